@@ -1,0 +1,44 @@
+cmake_minimum_required(VERSION 3.20)
+project(magpend VERSION 0.1.0 LANGUAGES CXX)
+
+# Release by default; `Asan` adds AddressSanitizer + UndefinedBehaviorSanitizer.
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_FLAGS_ASAN "-O1 -g -fno-omit-frame-pointer -fsanitize=address,undefined -fno-sanitize-recover=all"
+    CACHE STRING "Flags for the Asan build type")
+set(CMAKE_EXE_LINKER_FLAGS_ASAN "-fsanitize=address,undefined" CACHE STRING "")
+set(CMAKE_SHARED_LINKER_FLAGS_ASAN "-fsanitize=address,undefined" CACHE STRING "")
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+add_compile_options(-Wall -Wextra -Wpedantic)
+
+# Every dependency is a Debian package; a missing one stops configuration with the package to install.
+# scripts/install-deps installs all of them.
+include(cmake/Dependencies.cmake)
+
+find_package(Git QUIET)
+set(MAGPEND_GIT_REVISION "unknown")
+if(GIT_FOUND AND EXISTS "${CMAKE_SOURCE_DIR}/.git")
+  execute_process(COMMAND ${GIT_EXECUTABLE} describe --always --dirty --abbrev=12
+                  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
+                  OUTPUT_VARIABLE MAGPEND_GIT_REVISION OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+endif()
+configure_file(pipeline/version.hpp.in ${CMAKE_BINARY_DIR}/generated/magpend/version.hpp @ONLY)
+
+add_subdirectory(pipeline)
+add_subdirectory(fits)
+add_subdirectory(reports)
+add_subdirectory(pipeline/cli)
+
+include(CTest)
+if(BUILD_TESTING)
+  add_subdirectory(tests)
+endif()
+option(MAGPEND_BENCH "Build benchmarks under bench/" ON)
+if(MAGPEND_BENCH)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,6 @@
+# Benchmarks: plain programs that time with std::chrono and print ratios against a baseline
+# measured in the same run.
+add_executable(bench_equilibria bench_equilibria.cpp)
+target_link_libraries(bench_equilibria PRIVATE magpend_app)
+add_executable(bench_integrators bench_integrators.cpp)
+target_link_libraries(bench_integrators PRIVATE magpend_app)

@@ -1,0 +1,41 @@
+# Finds every library magpend uses. Each failure names the Debian 12 package that provides it.
+macro(magpend_require found what package)
+  if(NOT ${found})
+    message(FATAL_ERROR "magpend: ${what} not found. Install the Debian package '${package}' "
+                        "(or run scripts/install-deps, which installs everything magpend needs).")
+  endif()
+endmacro()
+
+find_package(Eigen3 3.3 QUIET NO_MODULE)
+magpend_require(Eigen3_FOUND "Eigen 3" libeigen3-dev)
+
+find_package(SUNDIALS 6 QUIET)
+magpend_require(SUNDIALS_FOUND "SUNDIALS >= 6" libsundials-dev)
+
+find_package(Ceres 2 QUIET)
+magpend_require(Ceres_FOUND "Ceres Solver 2" libceres-dev)
+
+find_package(yaml-cpp QUIET)
+magpend_require(yaml-cpp_FOUND "yaml-cpp" libyaml-cpp-dev)
+
+find_package(nlohmann_json 3 QUIET)
+magpend_require(nlohmann_json_FOUND "nlohmann-json" nlohmann-json3-dev)
+
+find_package(CLI11 2 QUIET)
+magpend_require(CLI11_FOUND "CLI11" libcli11-dev)
+
+find_package(PkgConfig QUIET)
+magpend_require(PKG_CONFIG_FOUND "pkg-config" pkg-config)
+pkg_check_modules(CAIRO QUIET IMPORTED_TARGET cairo)
+magpend_require(CAIRO_FOUND "Cairo" libcairo2-dev)
+pkg_check_modules(PANGOCAIRO QUIET IMPORTED_TARGET pangocairo)
+magpend_require(PANGOCAIRO_FOUND "Pango (pangocairo)" libpango1.0-dev)
+pkg_check_modules(OSMESA QUIET IMPORTED_TARGET osmesa)
+magpend_require(OSMESA_FOUND "OSMesa" libosmesa6-dev)
+pkg_check_modules(FFTW3 QUIET IMPORTED_TARGET fftw3)
+magpend_require(FFTW3_FOUND "FFTW 3" libfftw3-dev)
+
+if(BUILD_TESTING OR NOT DEFINED BUILD_TESTING)
+  find_package(GTest QUIET)
+  magpend_require(GTest_FOUND "GoogleTest" libgtest-dev)
+endif()

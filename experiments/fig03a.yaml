@@ -1,0 +1,22 @@
+id: fig03a
+title: "Real parts of the Jacobian eigenvalues versus I2, I1 = -1.5 A"
+paper_figure: "3a"
+caption: "Real parts of the eigenvalues of the corresponding Jacobian matrix obtained for alpha = pi/6 rad and a) for I1 = -1.5 A."
+note: "Caption value I1 = -1.5 A; the text says -1.0 A, which fig02a's data covers (NOTES 3.5)."
+model: 1
+parameters:
+  preset: paper
+  alpha_rad: pi/6
+  sigma_nm_per_a: fit
+drive:
+  kind: constant
+  current_1_a: -1.5
+  current_2_a: 0
+analysis:
+  kind: equilibrium_sweep
+  parameter: current_2_a
+  from_a: -2.5
+  to_a: 2.5
+  count: 501
+outputs:
+  tables: [equilibria]

@@ -1,0 +1,18 @@
+id: fig04a
+title: "Potential U(theta), I1 = -1 A, I2 = -1 A"
+paper_figure: "4a"
+caption: "Shape of the potential U for different values of the coil currents I1, I2 and for alpha = pi/6 rad. a) I1 = I2 = -1.0 A."
+model: 1
+parameters:
+  preset: paper
+  alpha_rad: pi/6
+  sigma_nm_per_a: fit
+drive:
+  kind: constant
+  current_1_a: -1
+  current_2_a: -1
+analysis:
+  kind: potential
+  theta_min_rad: -pi
+  theta_max_rad: pi
+  points: 4001

@@ -1,0 +1,23 @@
+# libmagpend_core: models, the SUNDIALS reference integrator, analyses, specs and output helpers.
+add_library(magpend_core STATIC
+  io/atomic_file.cpp
+  io/csv.cpp
+  model/expression.cpp
+  model/parameters.cpp
+  model/torque.cpp
+  model/drive.cpp
+  model/pendulum.cpp
+  solve/integrator.cpp
+  solve/versions.cpp
+  analysis/equilibria.cpp
+  analysis/potential.cpp
+  analysis/claims.cpp
+  spec/yaml_reader.cpp
+  spec/spec.cpp
+)
+target_include_directories(magpend_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/generated/magpend)
+target_link_libraries(magpend_core
+  PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
+  PRIVATE yaml-cpp SUNDIALS::cvode_shared SUNDIALS::arkode_shared SUNDIALS::nvecserial_shared
+          SUNDIALS::sunmatrixdense_shared SUNDIALS::sunlinsoldense_shared
+          SUNDIALS::sunnonlinsolfixedpoint_shared)

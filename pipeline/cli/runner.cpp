@@ -1,0 +1,372 @@
+#include "cli/runner.hpp"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <limits>
+
+#include "analysis/claims.hpp"
+#include "analysis/equilibria.hpp"
+#include "analysis/potential.hpp"
+#include "fits/sigma_fit.hpp"
+#include "io/atomic_file.hpp"
+#include "io/csv.hpp"
+#include "solve/integrator.hpp"
+#include "version.hpp"
+
+namespace magpend {
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+// What one analysis produced.
+struct AnalysisOutput {
+  bool ok = true;
+  std::string message;
+  nlohmann::json summary = nlohmann::json::object();
+  nlohmann::json claims = nlohmann::json::array();
+  std::vector<Table> tables;
+};
+
+nlohmann::json Complex(std::complex<double> z) {
+  return nlohmann::json::array({z.real(), z.imag()});
+}
+
+nlohmann::json OptionsJson(const EquilibriaOptions& o) {
+  return {
+      {"theta_min_rad", o.theta_min_rad},
+      {"theta_max_rad", o.theta_max_rad},
+      {"grid_points", o.grid_points},
+      {"degenerate_torque_nm", o.degenerate_torque_nm},
+      {"method",
+       "critical points of F bracketed on the grid, then safeguarded Newton per monotone piece"}};
+}
+
+Table EquilibriaTable(const std::string& sweep_column) {
+  Table t{"equilibria", {}, {}};
+  if (!sweep_column.empty()) t.columns.push_back(sweep_column);
+  for (const char* c : {"index", "theta_rad", "stable", "degenerate", "eig1_re_per_s",
+                        "eig1_im_per_s", "eig2_re_per_s", "eig2_im_per_s"})
+    t.columns.push_back(c);
+  return t;
+}
+
+void AddEquilibriaRows(const EquilibriaResult& r, const double* sweep_value, Table* t) {
+  for (std::size_t k = 0; k < r.equilibria.size(); ++k) {
+    const Equilibrium& e = r.equilibria[k];
+    std::vector<double> row;
+    if (sweep_value) row.push_back(*sweep_value);
+    row.insert(row.end(),
+               {static_cast<double>(k), e.theta_rad, e.stable ? 1.0 : 0.0, e.degenerate ? 1.0 : 0.0,
+                e.eigenvalues[0].real(), e.eigenvalues[0].imag(), e.eigenvalues[1].real(),
+                e.eigenvalues[1].imag()});
+    t->AddRow(std::move(row));
+  }
+}
+
+AnalysisOutput Run(const EquilibriaAnalysis& a, const Pendulum& p, const ExperimentSpec& s) {
+  AnalysisOutput out;
+  const Currents c = s.drive.constant;
+  const EquilibriaResult r = FindEquilibria(p, c, a.options);
+  out.ok = r.ok;
+  out.message = r.message;
+  out.summary = EquilibriaToJson(r);
+  out.summary["options"] = OptionsJson(a.options);
+  out.summary["count"] = r.equilibria.size();
+  out.summary["stable_count"] = r.StableCount();
+  Table t = EquilibriaTable("");
+  AddEquilibriaRows(r, nullptr, &t);
+  out.tables.push_back(std::move(t));
+  return out;
+}
+
+AnalysisOutput Run(const EquilibriumSweepAnalysis& a, const Pendulum& p, const ExperimentSpec& s) {
+  AnalysisOutput out;
+  const bool sweep_i1 = a.parameter == "current_1_a";
+  const std::string column = sweep_i1 ? "i1_a" : "i2_a";
+  Table eq_table = EquilibriaTable(column);
+  Table approx{"approximate_roots", {column}, {}};
+  for (const char* l : ApproximateRoots::kLabels)
+    approx.columns.push_back(std::string("theta_") + l + "_rad");
+  for (const char* l : ApproximateRoots::kLabels)
+    approx.columns.push_back(std::string("expected_") + l);
+  for (const char* l : ApproximateRoots::kLabels)
+    approx.columns.push_back(std::string("deviation_") + l + "_rad");
+  const bool approx_applies = s.model == ModelKind::kCharges;
+
+  RootComparison cmp;
+  double deviation_sum = 0.0;
+  std::vector<Claim> per_point_claims;
+  std::vector<double> swept;
+  nlohmann::json segments = nlohmann::json::array();
+  int seg_count = -1, seg_stable = -1;
+  for (int k = 0; k < a.count; ++k) {
+    const double v = a.from_a + (a.to_a - a.from_a) * k / (a.count - 1);
+    Currents c = s.drive.constant;
+    (sweep_i1 ? c.i1_a : c.i2_a) = v;
+    const EquilibriaResult r = FindEquilibria(p, c, a.options);
+    if (!r.ok) {
+      out.ok = false;
+      out.message = r.message;
+      return out;
+    }
+    AddEquilibriaRows(r, &v, &eq_table);
+    const int n = static_cast<int>(r.equilibria.size()), st = r.StableCount();
+    if (n != seg_count || st != seg_stable) {
+      segments.push_back({{"from_a", v}, {"to_a", v}, {"equilibria", n}, {"stable", st}});
+      seg_count = n, seg_stable = st;
+    } else {
+      segments.back()["to_a"] = v;
+    }
+    per_point_claims.push_back(EquilibriumCountClaim(r, c, std::nullopt));
+    swept.push_back(v);
+    if (!approx_applies) continue;
+    const ApproximateRoots ar = ComputeApproximateRoots(p.parameters(), c);
+    std::vector<double> row = {v};
+    for (double th : ar.theta_rad) row.push_back(th);
+    int expected_count = 0;
+    for (bool e : ar.expected) row.push_back(e ? 1.0 : 0.0), expected_count += e;
+    ++cmp.points;
+    std::array<double, 5> dev;
+    dev.fill(kNaN);
+    if (expected_count == n) {
+      ++cmp.count_matches;
+      for (const Equilibrium& e : r.equilibria) {
+        const auto it =
+            std::find(ApproximateRoots::kLabels.begin(), ApproximateRoots::kLabels.end(), e.label);
+        if (it == ApproximateRoots::kLabels.end()) continue;
+        const std::size_t j = static_cast<std::size_t>(it - ApproximateRoots::kLabels.begin());
+        if (std::isnan(ar.theta_rad[j])) {
+          ++cmp.missing_approximations;
+          continue;
+        }
+        dev[j] = std::abs(e.theta_rad - ar.theta_rad[j]);
+        ++cmp.compared_roots;
+        deviation_sum += dev[j];
+        cmp.max_deviation_rad = std::max(cmp.max_deviation_rad, dev[j]);
+        cmp.per_label[e.label] = std::max(cmp.per_label.value(e.label, 0.0), dev[j]);
+      }
+    }
+    for (double d : dev) row.push_back(d);
+    approx.AddRow(std::move(row));
+  }
+  cmp.mean_deviation_rad = cmp.compared_roots ? deviation_sum / cmp.compared_roots : 0.0;
+  out.summary = {{"parameter", a.parameter},
+                 {"from_a", a.from_a},
+                 {"to_a", a.to_a},
+                 {"count", a.count},
+                 {"options", OptionsJson(a.options)},
+                 {"segments", segments}};
+  for (const Claim& c : AggregateSweepClaims(per_point_claims, swept, column))
+    out.claims.push_back(c.ToJson());
+  out.tables.push_back(std::move(eq_table));
+  if (approx_applies) {
+    constexpr double kTolerance = 0.02;  // rad, about 1.1°: agreement visible at the figure's scale
+    const Claim claim = ApproximateRootsClaim(cmp, kTolerance);
+    out.summary["approximate_roots"] = claim.evidence;
+    out.claims.push_back(claim.ToJson());
+    out.tables.push_back(std::move(approx));
+  } else {
+    out.summary["approximate_roots"] = "not applicable: EQUAT11-13 are written for model 1";
+  }
+  return out;
+}
+
+AnalysisOutput Run(const PotentialAnalysis& a, const Pendulum& p, const ExperimentSpec& s) {
+  AnalysisOutput out;
+  const Currents c = s.drive.constant;
+  const PotentialResult r = ComputePotential(p, c, a.options);
+  out.ok = r.ok;
+  out.message = r.message;
+  if (!r.ok) return out;
+  Table pot{"potential", {"theta_rad", "potential_j"}, {}};
+  for (std::size_t k = 0; k < r.theta_rad.size(); ++k)
+    pot.AddRow({r.theta_rad[k], r.potential_j[k]});
+  Table ext{"extrema", {"theta_rad", "potential_j", "minimum"}, {}};
+  nlohmann::json extrema = nlohmann::json::array();
+  for (const auto& e : r.extrema) {
+    ext.AddRow({e.theta_rad, e.potential_j, e.minimum ? 1.0 : 0.0});
+    extrema.push_back({{"theta_rad", e.theta_rad},
+                       {"potential_j", e.potential_j},
+                       {"kind", e.minimum ? "minimum" : "maximum"},
+                       {"label", e.label}});
+  }
+  out.summary = {{"wells", r.wells},
+                 {"shape", r.shape},
+                 {"asymmetry", r.asymmetry},
+                 {"extrema", extrema},
+                 {"points", a.options.points}};
+  const EquilibriaResult eq = FindEquilibria(p, c, a.options.equilibria);
+  out.claims.push_back(EquilibriumCountClaim(eq, c, r.asymmetry).ToJson());
+  out.tables.push_back(std::move(pot));
+  out.tables.push_back(std::move(ext));
+  return out;
+}
+
+AnalysisOutput Run(const TrajectoryAnalysis& a, const Pendulum& p, const ExperimentSpec& s) {
+  AnalysisOutput out;
+  TrajectoryRequest req;
+  req.y0 = {a.initial_state[0], a.initial_state[1]};
+  req.t_end = a.duration_s;
+  const long n = static_cast<long>(std::floor(a.duration_s * a.sample_rate_hz + 1e-9));
+  for (long k = 1; k <= n; ++k)
+    req.output_times.push_back(static_cast<double>(k) / a.sample_rate_hz);
+  if (req.output_times.empty() || req.output_times.back() < a.duration_s)
+    req.output_times.push_back(a.duration_s);
+  // Local maxima of θ: θ̇ crosses zero downwards.
+  req.events.push_back({[](double, const double* y) { return y[1]; }, -1, false});
+  const TrajectoryResult tr = Integrate(p, req, s.solver);
+  out.ok = tr.ok();
+  out.message = tr.message;
+  const bool constant = p.drive().IsConstant();
+  Table traj{
+      "trajectory", {"t_s", "theta_rad", "velocity_rad_per_s", "i1_a", "i2_a", "energy_j"}, {}};
+  auto row = [&](double t, const std::vector<double>& y) {
+    const Currents c = p.drive().At(t);
+    traj.AddRow({t, y[0], y[1], c.i1_a, c.i2_a, constant ? p.Energy(y[0], y[1], c) : kNaN});
+  };
+  row(0.0, req.y0);
+  for (std::size_t k = 0; k < tr.times.size(); ++k) row(tr.times[k], tr.states[k]);
+  Table maxima{"maxima", {"t_s", "theta_rad"}, {}};
+  for (const EventHit& e : tr.events) maxima.AddRow({e.t, e.y.empty() ? kNaN : e.y[0]});
+  double max_abs = 0.0;
+  for (const auto& y : tr.states) max_abs = std::max(max_abs, std::abs(y[0]));
+  out.summary = {{"samples", traj.rows.size()},
+                 {"maxima", maxima.rows.size()},
+                 {"max_abs_theta_rad", max_abs},
+                 {"t_final_s", tr.t_final},
+                 {"solver_stats",
+                  {{"steps", tr.stats.steps},
+                   {"rhs_evaluations", tr.stats.rhs_evaluations},
+                   {"failed_steps", tr.stats.failed_steps}}}};
+  if (constant && !tr.states.empty()) {
+    const Currents c = p.drive().At(0.0);
+    const double e0 = p.Energy(req.y0[0], req.y0[1], c);
+    out.summary["energy_initial_j"] = e0;
+    out.summary["energy_final_j"] = p.Energy(tr.y_final[0], tr.y_final[1], c);
+  }
+  out.tables.push_back(std::move(traj));
+  out.tables.push_back(std::move(maxima));
+  return out;
+}
+
+std::string Hostname() {
+  char buf[256] = {0};
+  if (::gethostname(buf, sizeof buf - 1) != 0) return "unknown";
+  return buf;
+}
+
+}  // namespace
+
+nlohmann::json EquilibriaToJson(const EquilibriaResult& r) {
+  nlohmann::json list = nlohmann::json::array();
+  for (const Equilibrium& e : r.equilibria) {
+    list.push_back({{"theta_rad", e.theta_rad},
+                    {"stable", e.stable},
+                    {"type", e.type},
+                    {"label", e.label},
+                    {"degenerate", e.degenerate},
+                    {"residual_nm", e.residual_nm},
+                    {"eigenvalues", {Complex(e.eigenvalues[0]), Complex(e.eigenvalues[1])}}});
+  }
+  return {{"equilibria", list}};
+}
+
+nlohmann::json Provenance() {
+  return {{"magpend_version", kVersion},
+          {"git_revision", kGitRevision},
+          {"sundials_version", SundialsVersion()},
+          {"ceres_version", CeresVersion()},
+          {"eigen_version", std::to_string(EIGEN_WORLD_VERSION) + "." +
+                                std::to_string(EIGEN_MAJOR_VERSION) + "." +
+                                std::to_string(EIGEN_MINOR_VERSION)},
+          {"compiler", __VERSION__},
+          {"host", Hostname()}};
+}
+
+bool ResolveSigma(const ExperimentSpec& spec, PendulumParameters* params, nlohmann::json* stage,
+                  std::string* why) {
+  *params = spec.parameters;
+  const bool needed = ModelNeedsSigma(spec.model);
+  if (!needed || !spec.sigma_from_fit) return true;
+  const SigmaFitResult fit = FitSigmaToModel2(spec.parameters, SigmaFitOptions{});
+  *stage = fit.ToJson();
+  if (!fit.ok) {
+    *why = "sigma fit failed: " + fit.message;
+    return false;
+  }
+  params->sigma_nm_per_a = fit.sigma_nm_per_a;
+  return true;
+}
+
+RunOutcome RunExperiment(const ExperimentSpec& spec, const std::filesystem::path& out_root) {
+  const auto start = std::chrono::steady_clock::now();
+  RunOutcome o;
+  o.directory = out_root / spec.id;
+  std::error_code ec;
+  std::filesystem::remove(o.directory / "result.json", ec);
+
+  nlohmann::json& j = o.result;
+  j["schema"] = "magpend-result/1";
+  j["id"] = spec.id;
+  j["title"] = spec.title;
+  j["paper_figure"] = spec.paper_figure;
+  j["caption"] = spec.caption;
+  j["note"] = spec.note;
+  j["model"] = ModelName(spec.model);
+  j["drive"] = spec.drive.Make()->Describe();
+  j["stages"] = nlohmann::json::array();
+  j["claims"] = nlohmann::json::array();
+  j["tables"] = nlohmann::json::array();
+
+  PendulumParameters params;
+  nlohmann::json stage;
+  std::string why;
+  AnalysisOutput out;
+  if (!ResolveSigma(spec, &params, &stage, &why)) {
+    out.ok = false;
+    out.message = why;
+  }
+  if (!stage.is_null()) j["stages"].push_back(stage);
+  j["parameters"] = ParametersToJson(params);
+  if (out.ok) {
+    try {
+      const Pendulum pendulum(spec.model, params, spec.drive.Make());
+      out = std::visit([&](const auto& a) { return Run(a, pendulum, spec); }, spec.analysis);
+    } catch (const std::invalid_argument& e) {
+      out.ok = false;
+      out.message = e.what();
+    }
+  }
+  j["analysis"] = {{"kind", AnalysisKindName(spec.analysis)}, {"summary", out.summary}};
+  if (spec.analysis.index() == 3)
+    j["solver"] = {{"method", MethodName(spec.solver.method)},
+                   {"rtol", spec.solver.rtol},
+                   {"atol", spec.solver.atol},
+                   {"max_steps", spec.solver.max_steps}};
+  j["claims"] = out.claims;
+  for (const Table& t : out.tables) {
+    if (std::find(spec.tables.begin(), spec.tables.end(), t.name) == spec.tables.end()) continue;
+    const std::string rel = "data/" + t.name + ".csv";
+    WriteCsv(t, o.directory / rel);
+    j["tables"].push_back(
+        {{"name", t.name}, {"file", rel}, {"columns", t.columns}, {"rows", t.rows.size()}});
+  }
+  o.ok = out.ok;
+  o.message = out.message;
+  j["status"] = out.ok ? "ok" : "failed";
+  j["message"] = out.message;
+  nlohmann::json prov = Provenance();
+  prov["spec_file"] = spec.source_file.string();
+  prov["spec_text"] = spec.source_text;
+  prov["run_time_s"] =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  j["provenance"] = prov;
+  WriteFileAtomically(o.directory / "result.json", j.dump(2) + "\n");
+  return o;
+}
+
+}  // namespace magpend

@@ -1,0 +1,52 @@
+// drive.hpp: the coil currents as functions of time.
+//
+// A Drive is an interface so square waves or recorded currents can be added without touching the
+// models: constant currents (section 3 of the paper) and sinusoids with a phase (section 4),
+// i1 = Im1 sin(ωt), i2 = Im2 sin(ωt − φ), ω = 2πf.
+//
+//   SineDrive d(1.0, 1.0, 1.8, 0.0);   Currents c = d.At(0.1);   // c.i1_a, c.i2_a
+#pragma once
+
+#include <nlohmann/json.hpp>
+
+namespace magpend {
+
+struct Currents {
+  double i1_a = 0.0;  // coil 1 (at +α), A
+  double i2_a = 0.0;  // coil 2 (at −α), A
+};
+
+class Drive {
+ public:
+  virtual ~Drive() = default;
+  [[nodiscard]] virtual Currents At(double t_s) const = 0;
+  // True when At() does not depend on time.
+  [[nodiscard]] virtual bool IsConstant() const = 0;
+  // {"kind": …, fields with units} for result files.
+  [[nodiscard]] virtual nlohmann::json Describe() const = 0;
+};
+
+class ConstantDrive final : public Drive {
+ public:
+  explicit ConstantDrive(Currents c) : c_(c) {}
+  [[nodiscard]] Currents At(double) const override { return c_; }
+  [[nodiscard]] bool IsConstant() const override { return true; }
+  [[nodiscard]] nlohmann::json Describe() const override;
+
+ private:
+  Currents c_;
+};
+
+class SineDrive final : public Drive {
+ public:
+  SineDrive(double amplitude_1_a, double amplitude_2_a, double frequency_hz, double phase_rad);
+  [[nodiscard]] Currents At(double t_s) const override;
+  [[nodiscard]] bool IsConstant() const override { return false; }
+  [[nodiscard]] nlohmann::json Describe() const override;
+  [[nodiscard]] double frequency_hz() const { return frequency_hz_; }
+
+ private:
+  double amplitude_1_a_, amplitude_2_a_, frequency_hz_, phase_rad_, omega_rad_per_s_;
+};
+
+}  // namespace magpend

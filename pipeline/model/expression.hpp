@@ -1,0 +1,32 @@
+// expression.hpp: numbers written as short arithmetic, so a spec can say `alpha_rad: pi/6`.
+//
+// Grammar (recursive descent): sum := product (('+'|'-') product)*;  product := unary (('*'|'/')
+// unary)*;  unary := ('+'|'-') unary | power;  power := atom ('^' unary)?;  atom := number | 'pi' |
+// 'sqrt' '(' sum ')' | '(' sum ')'. A trailing `deg` multiplies the whole value by π/180, so
+// `30 deg` equals `pi/6`. Whitespace is ignored. Anything else is an error that names its column.
+//
+//   double a = magpend::EvaluateExpression("pi/10");   // 0.3141592653589793
+//   magpend::EvaluateExpression("2*(1+");               // throws ExpressionError
+#pragma once
+
+#include <stdexcept>
+#include <string>
+#include <string_view>
+
+namespace magpend {
+
+class ExpressionError : public std::runtime_error {
+ public:
+  ExpressionError(const std::string& message, std::size_t column)
+      : std::runtime_error(message), column_(column) {}
+  // 0-based offset in the expression text where the problem was found.
+  [[nodiscard]] std::size_t column() const { return column_; }
+
+ private:
+  std::size_t column_;
+};
+
+// Evaluates text; throws ExpressionError for a syntax error or a non-finite result.
+double EvaluateExpression(std::string_view text);
+
+}  // namespace magpend

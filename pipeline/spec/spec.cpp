@@ -1,0 +1,294 @@
+#include "spec/spec.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <numbers>
+
+#include "io/atomic_file.hpp"
+#include "spec/yaml_reader.hpp"
+
+namespace magpend {
+
+using spec_detail::Diagnostics;
+using spec_detail::MapReader;
+using spec_detail::Range;
+
+std::string Diagnostic::ToString() const {
+  // Appends instead of operator+ chains: GCC 12 gives a false -Wrestrict on "literal" + string&&.
+  std::string s = file;
+  if (line > 0) {
+    s.append(":").append(std::to_string(line)).append(":").append(std::to_string(column));
+  }
+  s.append(": ");
+  if (!key_path.empty()) s.append(key_path).append(": ");
+  return s.append(message);
+}
+
+static std::string JoinDiagnostics(const std::vector<Diagnostic>& d) {
+  std::string s;
+  for (const auto& x : d) {
+    if (!s.empty()) s += '\n';
+    s += x.ToString();
+  }
+  return s;
+}
+
+SpecError::SpecError(std::vector<Diagnostic> diagnostics)
+    : std::runtime_error(JoinDiagnostics(diagnostics)), diagnostics_(std::move(diagnostics)) {}
+
+std::shared_ptr<const Drive> DriveSpec::Make() const {
+  if (kind == Kind::kConstant) return std::make_shared<ConstantDrive>(constant);
+  return std::make_shared<SineDrive>(amplitude_1_a, amplitude_2_a, frequency_hz, phase_rad);
+}
+
+const char* AnalysisKindName(const AnalysisSpec& a) {
+  static const char* kNames[] = {"equilibria", "equilibrium_sweep", "potential", "trajectory"};
+  return kNames[a.index()];
+}
+
+std::vector<std::string> AnalysisTables(const AnalysisSpec& a) {
+  switch (a.index()) {
+    case 0:
+      return {"equilibria"};
+    case 1:
+      return {"equilibria", "approximate_roots"};
+    case 2:
+      return {"potential", "extrema"};
+    default:
+      return {"trajectory", "maxima"};
+  }
+}
+
+std::string DidYouMean(const std::string& word, const std::vector<std::string>& candidates) {
+  auto distance = [](const std::string& a, const std::string& b) {
+    std::vector<std::size_t> row(b.size() + 1);
+    for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+    for (std::size_t i = 1; i <= a.size(); ++i) {
+      std::size_t diag = row[0];
+      row[0] = i;
+      for (std::size_t j = 1; j <= b.size(); ++j) {
+        const std::size_t up = row[j];
+        const bool same = std::tolower(static_cast<unsigned char>(a[i - 1])) ==
+                          std::tolower(static_cast<unsigned char>(b[j - 1]));
+        row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (same ? 0 : 1)});
+        diag = up;
+      }
+    }
+    return row[b.size()];
+  };
+  std::string best;
+  std::size_t best_d = static_cast<std::size_t>(-1);
+  for (const auto& c : candidates) {
+    const std::size_t d = distance(word, c);
+    if (d < best_d) best_d = d, best = c;
+  }
+  // Close enough: a few edits, or the word is a prefix of the candidate ("alpha" → "alpha_rad").
+  const std::size_t limit = std::max<std::size_t>(2, word.size() / 3);
+  if (best_d <= limit) return best;
+  for (const auto& c : candidates)
+    if (word.size() >= 3 && c.rfind(word, 0) == 0) return c;
+  return "";
+}
+
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+
+void ReadParameters(MapReader m, ExperimentSpec* s) {
+  if (auto preset = m.TakeChoice("preset", {"paper"})) s->parameters = PaperParameters();
+  for (const ParameterField& f : ParameterFields()) {
+    if (f.member == &PendulumParameters::sigma_nm_per_a) continue;
+    if (auto v = m.TakeNumber(f.key, Range{f.min, f.max, f.min_exclusive}))
+      s->parameters.*(f.member) = *v;
+  }
+  // σ: a number, or "fit" (the default) to identify it from model 2 (NOTES §3.1).
+  const YAML::Node sig = m.TakeNode("sigma_nm_per_a");
+  if (sig.IsDefined()) {
+    if (sig.IsScalar() && sig.Scalar() == "fit") {
+      s->sigma_from_fit = true;
+    } else if (auto v =
+                   m.NumberFromNode(sig, m.path() + ".sigma_nm_per_a", Range{0, 1e300, true})) {
+      s->parameters.sigma_nm_per_a = *v;
+      s->sigma_from_fit = false;
+    }
+  }
+  if (auto eps = m.TakeNumber("epsilon", Range{0, 1e300, true}))
+    s->parameters.epsilon_override = *eps;
+  if (auto r = m.TakeChoice("eta_reading", {"printed", "peak-matched"}))
+    s->parameters.eta_reading = *r == "printed" ? EtaReading::kPrinted : EtaReading::kPeakMatched;
+  m.Finish();
+}
+
+void ReadDrive(MapReader m, DriveSpec* d) {
+  const auto kind = m.TakeChoice("kind", {"constant", "sine"});
+  if (!m.Has("kind") && m.present())
+    m.Error("kind", "required string is missing (constant or sine)");
+  const Range current{-10.0, 10.0};
+  if (kind && *kind == "sine") {
+    d->kind = DriveSpec::Kind::kSine;
+    d->amplitude_1_a = m.TakeNumber("amplitude_1_a", 0.0, current);
+    d->amplitude_2_a = m.TakeNumber("amplitude_2_a", 0.0, current);
+    d->frequency_hz = m.RequireNumber("frequency_hz", Range{0, 1e3, true}).value_or(1.0);
+    d->phase_rad = m.TakeNumber("phase_rad", 0.0, Range{-2 * kPi, 2 * kPi});
+  } else {
+    d->kind = DriveSpec::Kind::kConstant;
+    d->constant.i1_a = m.TakeNumber("current_1_a", 0.0, current);
+    d->constant.i2_a = m.TakeNumber("current_2_a", 0.0, current);
+  }
+  m.Finish();
+}
+
+void ReadSolver(MapReader m, IntegratorOptions* o) {
+  if (auto name = m.TakeChoice("method", {"cvode-adams", "cvode-bdf", "arkode-erk"}))
+    ParseMethod(*name, &o->method);
+  o->rtol = m.TakeNumber("rtol", o->rtol, Range{0, 1e-2, true});
+  o->atol = m.TakeNumber("atol", o->atol, Range{0, 1, true});
+  if (auto v = m.TakeInteger("max_steps", 1, 1000000000)) o->max_steps = *v;
+  o->max_step = m.TakeNumber("max_step_s", o->max_step, Range{0, 1e6});
+  if (auto v = m.TakeInteger("erk_order", 2, 8)) o->erk_order = static_cast<int>(*v);
+  std::string why;
+  if (!o->IsValid(&why)) m.Error("method", why);
+  m.Finish();
+}
+
+void ReadEquilibriaOptions(MapReader& m, EquilibriaOptions* o) {
+  if (auto v = m.TakeInteger("grid_points", 3, 100000000)) o->grid_points = static_cast<int>(*v);
+  o->theta_min_rad = m.TakeNumber("theta_min_rad", o->theta_min_rad, Range{-10 * kPi, 10 * kPi});
+  o->theta_max_rad = m.TakeNumber("theta_max_rad", o->theta_max_rad, Range{-10 * kPi, 10 * kPi});
+  o->degenerate_torque_nm =
+      m.TakeNumber("degenerate_torque_nm", o->degenerate_torque_nm, Range{0, 1, true});
+  std::string why;
+  if (!o->IsValid(&why)) m.Error("theta_max_rad", why);
+}
+
+AnalysisSpec ReadAnalysis(MapReader m, const ExperimentSpec& s) {
+  const auto kind =
+      m.TakeChoice("kind", {"equilibria", "equilibrium_sweep", "potential", "trajectory"});
+  if (!kind) {
+    if (m.present() && !m.Has("kind")) m.Error("kind", "required analysis kind is missing");
+    m.Finish();
+    return EquilibriaAnalysis{};
+  }
+  AnalysisSpec out;
+  const bool constant = s.drive.kind == DriveSpec::Kind::kConstant;
+  if (*kind == "equilibria" || *kind == "equilibrium_sweep" || *kind == "potential") {
+    if (!constant) m.Error("kind", "'" + *kind + "' needs a constant drive (drive.kind: constant)");
+  }
+  if (*kind == "equilibria") {
+    EquilibriaAnalysis a;
+    ReadEquilibriaOptions(m, &a.options);
+    out = a;
+  } else if (*kind == "equilibrium_sweep") {
+    EquilibriumSweepAnalysis a;
+    if (auto p = m.TakeChoice("parameter", {"current_1_a", "current_2_a"})) a.parameter = *p;
+    a.from_a = m.RequireNumber("from_a", Range{-10, 10}).value_or(a.from_a);
+    a.to_a = m.RequireNumber("to_a", Range{-10, 10}).value_or(a.to_a);
+    if (auto c = m.TakeInteger("count", 2, 1000000)) a.count = static_cast<int>(*c);
+    if (!(a.to_a > a.from_a)) m.Error("to_a", "to_a must exceed from_a");
+    ReadEquilibriaOptions(m, &a.options);
+    out = a;
+  } else if (*kind == "potential") {
+    PotentialAnalysis a;
+    if (auto v = m.TakeInteger("points", 3, 10000000)) a.options.points = static_cast<int>(*v);
+    a.options.theta_min_rad =
+        m.TakeNumber("theta_min_rad", a.options.theta_min_rad, Range{-10 * kPi, 10 * kPi});
+    a.options.theta_max_rad =
+        m.TakeNumber("theta_max_rad", a.options.theta_max_rad, Range{-10 * kPi, 10 * kPi});
+    if (auto v = m.TakeInteger("grid_points", 3, 100000000))
+      a.options.equilibria.grid_points = static_cast<int>(*v);
+    std::string why;
+    if (!a.options.IsValid(&why)) m.Error("theta_max_rad", why);
+    out = a;
+  } else {
+    TrajectoryAnalysis a;
+    if (auto ic = m.TakeNumberList("initial_state", 2))
+      a.initial_state = {(*ic)[0], (*ic)[1]};
+    else if (!m.Has("initial_state"))
+      m.Error("initial_state", "required [theta_rad, velocity_rad_per_s] is missing");
+    a.duration_s = m.TakeNumber("duration_s", a.duration_s, Range{0, 1e6, true});
+    a.sample_rate_hz = m.TakeNumber("sample_rate_hz", a.sample_rate_hz, Range{0, 1e6, true});
+    if (a.duration_s * a.sample_rate_hz > 5e7)
+      m.Error("sample_rate_hz", "more than 5e7 samples requested");
+    out = a;
+  }
+  m.Finish();
+  return out;
+}
+
+bool ValidId(const std::string& id) {
+  return !id.empty() && std::all_of(id.begin(), id.end(), [](char c) {
+    return std::islower(static_cast<unsigned char>(c)) ||
+           std::isdigit(static_cast<unsigned char>(c)) || c == '_' || c == '-';
+  });
+}
+
+}  // namespace
+
+ExperimentSpec ParseSpec(const std::string& text, const std::string& file) {
+  Diagnostics diag(file);
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    diag.Add(e.mark, "", "YAML syntax error: " + e.msg);
+    throw SpecError(diag.Take());
+  }
+  ExperimentSpec s;
+  s.source_file = file;
+  s.source_text = text;
+  s.parameters = PaperParameters();
+  if (!root.IsMap()) {
+    diag.Add(root.Mark(), "", "a spec is a mapping with at least id, model, drive and analysis");
+    throw SpecError(diag.Take());
+  }
+  MapReader top(root, "", &diag);
+  if (auto id = top.RequireString("id")) {
+    if (ValidId(*id))
+      s.id = *id;
+    else
+      top.Error("id",
+                "'" + *id + "' must be lowercase letters, digits, '_' or '-' (it names a folder)");
+  }
+  s.title = top.TakeString("title").value_or(s.id);
+  s.paper_figure = top.TakeString("paper_figure").value_or("");
+  s.caption = top.TakeString("caption").value_or("");
+  s.note = top.TakeString("note").value_or("");
+  if (auto m = top.TakeChoice("model", {"1", "2", "hb"}))
+    ParseModel(*m, &s.model);
+  else if (!top.Has("model"))
+    top.Error("model", "required model is missing (1, 2 or hb)");
+  if (s.model == ModelKind::kFitted) s.sigma_from_fit = false;
+  ReadParameters(top.TakeMap("parameters"), &s);
+  if (s.model == ModelKind::kFitted) s.sigma_from_fit = false;
+  if (!top.Has("drive")) top.Error("drive", "required drive section is missing");
+  ReadDrive(top.TakeMap("drive"), &s.drive);
+  ReadSolver(top.TakeMap("solver"), &s.solver);
+  if (!top.Has("analysis")) top.Error("analysis", "required analysis section is missing");
+  s.analysis = ReadAnalysis(top.TakeMap("analysis"), s);
+  const std::vector<std::string> available = AnalysisTables(s.analysis);
+  MapReader out = top.TakeMap("outputs");
+  if (auto tables = out.TakeStringList("tables")) {
+    for (const auto& t : *tables) {
+      if (std::find(available.begin(), available.end(), t) == available.end()) {
+        std::string msg =
+            "table '" + t + "' is not written by analysis '" + AnalysisKindName(s.analysis) + "'";
+        const std::string hint = DidYouMean(t, available);
+        if (!hint.empty()) msg += " (did you mean '" + hint + "'?)";
+        out.Error("tables", msg);
+      }
+    }
+    s.tables = *tables;
+  } else {
+    s.tables = available;
+  }
+  out.Finish();
+  top.Finish();
+  if (!diag.empty()) throw SpecError(diag.Take());
+  return s;
+}
+
+ExperimentSpec LoadSpec(const std::filesystem::path& file) {
+  return ParseSpec(ReadFile(file), file.string());
+}
+
+}  // namespace magpend

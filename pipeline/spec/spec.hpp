@@ -1,0 +1,123 @@
+// spec.hpp: experiment specs: one YAML file per figure, read strictly into typed structs.
+//
+// A spec names an experiment (id, title, the paper's figure and caption), a model (1, 2, hb), its
+// parameters (a preset plus overrides, with expressions such as `pi/6`), a drive, a solver for the
+// analyses that integrate, one analysis (kind + options) and the tables it writes. Reading is
+// strict in the manner of pbrt-v4's ParameterDictionary::ReportUnused: every key read is recorded,
+// and an unknown or misspelt key, a wrong type, an out-of-range value or a duplicated key is a
+// Diagnostic with file:line:col, the key path and a did-you-mean where one fits. All diagnostics of
+// a file are collected, then thrown together as SpecError: nothing runs until the whole spec is
+// valid.
+//
+//   ExperimentSpec s = LoadSpec("experiments/fig02a.yaml");   // throws SpecError
+//   std::visit([](const auto& a) { ... }, s.analysis);
+#pragma once
+
+#include <array>
+#include <filesystem>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "analysis/equilibria.hpp"
+#include "analysis/potential.hpp"
+#include "model/drive.hpp"
+#include "model/parameters.hpp"
+#include "model/pendulum.hpp"
+#include "solve/integrator.hpp"
+
+namespace magpend {
+
+struct Diagnostic {
+  std::string file;
+  int line = 0;          // 1-based; 0 when unknown
+  int column = 0;        // 1-based; 0 when unknown
+  std::string key_path;  // e.g. "analysis.count"
+  std::string message;
+  // "file:line:col: key_path: message"
+  [[nodiscard]] std::string ToString() const;
+};
+
+class SpecError : public std::runtime_error {
+ public:
+  explicit SpecError(std::vector<Diagnostic> diagnostics);
+  [[nodiscard]] const std::vector<Diagnostic>& diagnostics() const { return diagnostics_; }
+
+ private:
+  std::vector<Diagnostic> diagnostics_;
+};
+
+struct DriveSpec {
+  enum class Kind { kConstant, kSine };
+  Kind kind = Kind::kConstant;
+  Currents constant;           // kConstant: coil currents, A
+  double amplitude_1_a = 0.0;  // kSine: Im1, A
+  double amplitude_2_a = 0.0;  // kSine: Im2, A
+  double frequency_hz = 1.0;   // kSine: f, Hz
+  double phase_rad = 0.0;      // kSine: φ, rad
+  [[nodiscard]] std::shared_ptr<const Drive> Make() const;
+};
+
+// Equilibria and their stability at the drive's constant currents.
+struct EquilibriaAnalysis {
+  EquilibriaOptions options;
+};
+
+// Equilibria, eigenvalues and the paper's approximate roots along a sweep of one current (Figs 2,
+// 3).
+struct EquilibriumSweepAnalysis {
+  std::string parameter = "current_2_a";  // "current_1_a" or "current_2_a"
+  double from_a = -2.5;                   // first value, A
+  double to_a = 2.5;                      // last value, A
+  int count = 501;                        // number of values, >= 2
+  EquilibriaOptions options;
+};
+
+// U(θ) and its extrema at the drive's constant currents (Fig 4).
+struct PotentialAnalysis {
+  PotentialOptions options;
+};
+
+// One trajectory from an initial state: samples and the local maxima of θ.
+struct TrajectoryAnalysis {
+  std::array<double, 2> initial_state = {0.0, 0.0};  // (θ0 rad, θ̇0 rad/s)
+  double duration_s = 10.0;                          // integration time, > 0
+  double sample_rate_hz = 200.0;                     // output samples per second, > 0
+};
+
+using AnalysisSpec = std::variant<EquilibriaAnalysis, EquilibriumSweepAnalysis, PotentialAnalysis,
+                                  TrajectoryAnalysis>;
+
+// "equilibria", "equilibrium_sweep", "potential", "trajectory".
+const char* AnalysisKindName(const AnalysisSpec& a);
+// The tables an analysis kind can write, in order; the first ones are written by default.
+std::vector<std::string> AnalysisTables(const AnalysisSpec& a);
+
+struct ExperimentSpec {
+  std::filesystem::path source_file;
+  std::string source_text;  // the YAML as read, for provenance
+  std::string id;           // [a-z0-9_-]+, the output folder name
+  std::string title;
+  std::string paper_figure;  // e.g. "2a"; empty when not a paper figure
+  std::string caption;       // the paper's caption, reproduced in the result
+  std::string note;          // the reading taken where the paper is unclear
+  ModelKind model = ModelKind::kCharges;
+  PendulumParameters parameters;  // σ NaN when sigma_from_fit
+  bool sigma_from_fit = true;     // σ is identified by the σ-fit stage
+  DriveSpec drive;
+  IntegratorOptions solver;  // for analyses that integrate
+  AnalysisSpec analysis;
+  std::vector<std::string> tables;  // which of AnalysisTables() to write
+};
+
+// Reads and validates one spec file. Throws SpecError (all diagnostics) or FileError.
+ExperimentSpec LoadSpec(const std::filesystem::path& file);
+// Same from text; `file` is only used in diagnostics.
+ExperimentSpec ParseSpec(const std::string& text, const std::string& file);
+
+// The closest of `candidates` to `word` by edit distance, or "" when none is close.
+std::string DidYouMean(const std::string& word, const std::vector<std::string>& candidates);
+
+}  // namespace magpend

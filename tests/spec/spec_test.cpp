@@ -1,0 +1,162 @@
+// Specs: strict reading with file:line:col diagnostics, and every shipped spec is valid.
+#include <filesystem>
+
+#include <gtest/gtest.h>
+
+#include "spec/spec.hpp"
+
+namespace magpend {
+namespace {
+
+const char* kValid = R"(id: tiny
+title: A tiny spec
+model: 1
+parameters:
+  preset: paper
+  alpha_rad: pi/10
+  sigma_nm_per_a: 2e-3
+drive:
+  kind: constant
+  current_1_a: -1
+  current_2_a: 0.5
+analysis:
+  kind: equilibrium_sweep
+  from_a: -1
+  to_a: 1
+  count: 11
+)";
+
+std::vector<Diagnostic> Diagnose(const std::string& text) {
+  try {
+    ParseSpec(text, "t.yaml");
+  } catch (const SpecError& e) {
+    return e.diagnostics();
+  }
+  return {};
+}
+
+std::string Replace(std::string s, const std::string& from, const std::string& to) {
+  const auto at = s.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  return s.replace(at, from.size(), to);
+}
+
+TEST(Spec, AValidSpecIsReadWithExpressions) {
+  const ExperimentSpec s = ParseSpec(kValid, "t.yaml");
+  EXPECT_EQ(s.id, "tiny");
+  EXPECT_EQ(s.model, ModelKind::kCharges);
+  EXPECT_DOUBLE_EQ(s.parameters.alpha_rad, 3.141592653589793 / 10);
+  EXPECT_DOUBLE_EQ(s.parameters.sigma_nm_per_a, 2e-3);
+  EXPECT_FALSE(s.sigma_from_fit);
+  EXPECT_DOUBLE_EQ(s.drive.constant.i1_a, -1);
+  const auto& a = std::get<EquilibriumSweepAnalysis>(s.analysis);
+  EXPECT_EQ(a.count, 11);
+  EXPECT_EQ(s.tables, (std::vector<std::string>{"equilibria", "approximate_roots"}));
+}
+
+TEST(Spec, AMisspeltKeyStopsWithLineColumnAndASuggestion) {
+  const auto d = Diagnose(Replace(kValid, "  alpha_rad: pi/10", "  alpah_rad: pi/10"));
+  ASSERT_EQ(d.size(), 1u);
+  EXPECT_EQ(d[0].line, 6);
+  EXPECT_EQ(d[0].column, 3);
+  EXPECT_EQ(d[0].key_path, "parameters.alpah_rad");
+  EXPECT_NE(d[0].message.find("did you mean 'alpha_rad'"), std::string::npos) << d[0].message;
+  EXPECT_EQ(d[0].ToString().rfind("t.yaml:6:3: parameters.alpah_rad: unknown key", 0), 0u)
+      << d[0].ToString();
+}
+
+TEST(Spec, AWrongTypeIsReported) {
+  const auto d = Diagnose(Replace(kValid, "count: 11", "count: eleven"));
+  ASSERT_EQ(d.size(), 1u);
+  EXPECT_EQ(d[0].key_path, "analysis.count");
+  EXPECT_NE(d[0].message.find("expected a number"), std::string::npos);
+  EXPECT_EQ(d[0].line, 16);
+}
+
+TEST(Spec, AnOutOfRangeValueNamesTheViolatedBound) {
+  const auto d = Diagnose(Replace(kValid, "alpha_rad: pi/10", "alpha_rad: 2"));
+  ASSERT_EQ(d.size(), 1u);
+  EXPECT_NE(d[0].message.find("2 violates 0 <= alpha_rad <= 1.5708"), std::string::npos)
+      << d[0].message;
+}
+
+TEST(Spec, AllProblemsOfAFileAreReportedTogether) {
+  std::string text = Replace(kValid, "model: 1", "model: 3");
+  text = Replace(text, "kind: constant", "kind: konstant");
+  text = Replace(text, "count: 11", "count: 1");
+  const auto d = Diagnose(text);
+  ASSERT_EQ(d.size(), 3u);
+  EXPECT_EQ(d[0].key_path, "model");
+  EXPECT_EQ(d[1].key_path, "drive.kind");
+  EXPECT_NE(d[1].message.find("did you mean 'constant'"), std::string::npos);
+  EXPECT_EQ(d[2].key_path, "analysis.count");
+}
+
+TEST(Spec, ADuplicatedKeyIsAnError) {
+  const auto d =
+      Diagnose(Replace(kValid, "  current_2_a: 0.5", "  current_2_a: 0.5\n  current_2_a: 0.7"));
+  ASSERT_FALSE(d.empty());
+  EXPECT_NE(d[0].message.find("duplicate key"), std::string::npos);
+}
+
+TEST(Spec, MissingRequiredSectionsAreNamed) {
+  const auto d = Diagnose("id: x\nmodel: 2\n");
+  ASSERT_EQ(d.size(), 2u);
+  EXPECT_EQ(d[0].key_path, "drive");
+  EXPECT_EQ(d[1].key_path, "analysis");
+}
+
+TEST(Spec, AnUnknownTableSuggestsTheClosestOne) {
+  const auto d = Diagnose(std::string(kValid) + "outputs:\n  tables: [equilibira]\n");
+  ASSERT_EQ(d.size(), 1u);
+  EXPECT_NE(d[0].message.find("did you mean 'equilibria'"), std::string::npos) << d[0].message;
+}
+
+TEST(Spec, AYamlSyntaxErrorHasItsLine) {
+  const auto d = Diagnose("id: x\nmodel: [1\n");
+  ASSERT_EQ(d.size(), 1u);
+  EXPECT_GT(d[0].line, 0);
+  EXPECT_NE(d[0].message.find("YAML syntax error"), std::string::npos);
+}
+
+TEST(Spec, EquilibriumAnalysesNeedAConstantDrive) {
+  const auto d = Diagnose(Replace(kValid, "  kind: constant\n  current_1_a: -1\n  current_2_a: 0.5",
+                                  "  kind: sine\n  amplitude_1_a: 1\n  frequency_hz: 1.8"));
+  ASSERT_EQ(d.size(), 1u);
+  EXPECT_NE(d[0].message.find("constant drive"), std::string::npos);
+}
+
+TEST(Spec, SigmaDefaultsToTheFitAndModelTwoNeedsNone) {
+  const ExperimentSpec s = ParseSpec(Replace(kValid, "  sigma_nm_per_a: 2e-3\n", ""), "t.yaml");
+  EXPECT_TRUE(s.sigma_from_fit);
+  const ExperimentSpec m2 = ParseSpec(
+      Replace(Replace(kValid, "  sigma_nm_per_a: 2e-3\n", ""), "model: 1", "model: 2"), "t.yaml");
+  EXPECT_FALSE(m2.sigma_from_fit);
+}
+
+TEST(Spec, DidYouMeanOnlySuggestsCloseWords) {
+  EXPECT_EQ(DidYouMean("alpha", {"alpha_rad", "r_m"}), "alpha_rad");
+  EXPECT_EQ(DidYouMean("gama_nm", {"gamma_nm", "mc_nm"}), "gamma_nm");
+  EXPECT_EQ(DidYouMean("zzzzzz", {"gamma_nm", "mc_nm"}), "");
+}
+
+TEST(Spec, EveryShippedExperimentIsValid) {
+  int n = 0;
+  for (const auto& e :
+       std::filesystem::directory_iterator(std::string(MAGPEND_SOURCE_DIR) + "/experiments")) {
+    if (e.path().extension() != ".yaml") continue;
+    ++n;
+    EXPECT_NO_THROW({
+      try {
+        const ExperimentSpec s = LoadSpec(e.path());
+        EXPECT_EQ(s.id, e.path().stem().string()) << "the file name is the id";
+      } catch (const SpecError& err) {
+        ADD_FAILURE() << err.what();
+      }
+    }) << e.path();
+  }
+  EXPECT_GE(n, 8);
+}
+
+}  // namespace
+}  // namespace magpend
