@@ -45,7 +45,8 @@ PotentialResult ComputePotential(const Pendulum& pendulum, Currents c,
   EquilibriaOptions eo = opt.equilibria;
   eo.theta_min_rad = opt.theta_min_rad;
   eo.theta_max_rad = opt.theta_max_rad;
-  const EquilibriaResult eq = FindEquilibria(pendulum, c, eo);
+  r.equilibria = FindEquilibria(pendulum, c, eo);
+  const EquilibriaResult& eq = r.equilibria;
   if (!eq.ok) {
     r.ok = false;
     r.message = eq.message;

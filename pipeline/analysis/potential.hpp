@@ -40,6 +40,7 @@ struct PotentialResult {
   int wells = 0;                           // number of minima
   double asymmetry = 0.0;                  // max|U(θ) − U(−θ)| / (max U − min U)
   std::string shape;                       // "monostable", "bistable", "tristable", "N-stable"
+  EquilibriaResult equilibria;             // the zeros of −dU/dθ behind `extrema`
 };
 
 PotentialResult ComputePotential(const Pendulum& pendulum, Currents currents,

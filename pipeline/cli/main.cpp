@@ -30,10 +30,7 @@ bool LoadAll(const std::vector<std::string>& files, std::vector<magpend::Experim
                   << "' is used by another spec of this run\n";
         ok = false;
       }
-    } catch (const magpend::SpecError& e) {
-      std::cerr << e.what() << "\n";
-      ok = false;
-    } catch (const magpend::FileError& e) {
+    } catch (const std::runtime_error& e) {  // SpecError (all diagnostics) or FileError
       std::cerr << e.what() << "\n";
       ok = false;
     }

@@ -199,8 +199,7 @@ AnalysisOutput Run(const PotentialAnalysis& a, const Pendulum& p, const Experime
                  {"asymmetry", r.asymmetry},
                  {"extrema", extrema},
                  {"points", a.options.points}};
-  const EquilibriaResult eq = FindEquilibria(p, c, a.options.equilibria);
-  out.claims.push_back(EquilibriumCountClaim(eq, c, r.asymmetry).ToJson());
+  out.claims.push_back(EquilibriumCountClaim(r.equilibria, c, r.asymmetry).ToJson());
   out.tables.push_back(std::move(pot));
   out.tables.push_back(std::move(ext));
   return out;
