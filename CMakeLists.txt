@@ -31,6 +31,7 @@ configure_file(pipeline/version.hpp.in ${CMAKE_BINARY_DIR}/generated/magpend/ver
 
 add_subdirectory(pipeline)
 add_subdirectory(fits)
+add_subdirectory(renderers)
 add_subdirectory(reports)
 add_subdirectory(pipeline/cli)
 

@@ -6,6 +6,7 @@
 //   Table t{"equilibria", {"i2_a", "theta_rad", "stable"}};
 //   t.AddRow({0.5, 0.31, 1});
 //   WriteCsv(t, dir / "data" / "equilibria.csv");
+//   Table back = ReadCsv(dir / "data" / "equilibria.csv");
 #pragma once
 
 #include <filesystem>
@@ -23,5 +24,14 @@ struct Table {
 
 std::string FormatCsv(const Table& table);
 void WriteCsv(const Table& table, const std::filesystem::path& path);
+
+// Reads a table written by WriteCsv (header of names, numeric cells, empty cell = NaN).
+// Throws FileError naming the file and line for a ragged row or a non-numeric cell.
+Table ReadCsv(const std::filesystem::path& path);
+
+// Index of `name` in table.columns; throws FileError naming the table when absent.
+std::size_t ColumnIndex(const Table& table, const std::string& name);
+// The values of one column.
+std::vector<double> Column(const Table& table, const std::string& name);
 
 }  // namespace magpend

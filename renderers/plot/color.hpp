@@ -56,22 +56,22 @@ const Colormap& Viridis();
 
 // A categorical palette: index i has colors[i] and a legend name names[i] (Pango markup).
 struct CategoricalPalette {
-  std::vector<Rgba> colors;         // one per category
-  std::vector<std::string> names;   // legend/colorbar label per category, same length as colors
+  std::vector<Rgba> colors{};        // one per category
+  std::vector<std::string> names{};  // legend/colorbar label per category, same length as colors
   Rgba out_of_range = colors::kLightGrey;  // colour of an index outside [0, size)
   Rgba At(int index) const;
 };
 
 // Category indices of the period code, in palette order.
 enum class PeriodCode : int {
-  kNoOscillation = 0,  // white
-  kP1 = 1,             // black
-  kP2 = 2,             // magenta
-  kP3 = 3,             // red
-  kP4 = 4,             // green
-  kP5To10 = 5,         // cyan
+  kNoOscillation = 0,    // white
+  kP1 = 1,               // black
+  kP2 = 2,               // magenta
+  kP3 = 3,               // red
+  kP4 = 4,               // green
+  kP5To10 = 5,           // cyan
   kAboveP10OrChaos = 6,  // blue
-  kFailed = 7,         // grey: the integration of this point failed
+  kFailed = 7,           // grey: the integration of this point failed
 };
 const CategoricalPalette& PeriodCodePalette();
 // Palette index of a detected period: 0 → no oscillation, 1..4 → P1..P4, 5..10 → P5–P10,
@@ -82,7 +82,7 @@ int PeriodCodeIndex(int period);
 enum class Dash { kSolid, kDashed, kDotted, kDashDot };
 enum class MarkerShape { kNone, kCircle, kCross, kSquare, kTriangle, kPlus, kDiamond };
 struct CycleEntry {
-  Rgba color;
+  Rgba color{};
   Dash dash = Dash::kSolid;
   MarkerShape marker = MarkerShape::kNone;
 };

@@ -32,74 +32,74 @@ enum class VAlign { kTop, kCenter, kBottom };
 
 // A polyline through (x[i], y[i]); a NaN in x or y breaks it. Drawn as one path.
 struct Line {
-  std::vector<double> x;                 // data units
-  std::vector<double> y;                 // data units, same length as x
-  Rgba color = CycleStyle(0).color;      // stroke colour
-  double width_pt = 1.2;                 // stroke width, pt
-  Dash dash = Dash::kSolid;              // dash pattern, scaled by width
+  std::vector<double> x{};                  // data units
+  std::vector<double> y{};                  // data units, same length as x
+  Rgba color = CycleStyle(0).color;         // stroke colour
+  double width_pt = 1.2;                    // stroke width, pt
+  Dash dash = Dash::kSolid;                 // dash pattern, scaled by width
   MarkerShape marker = MarkerShape::kNone;  // optional marker at every point
-  double marker_size_pt = 4.0;           // marker diameter, pt
-  std::string label;                     // legend entry (markup); empty: not in the legend
+  double marker_size_pt = 4.0;              // marker diameter, pt
+  std::string label{};                      // legend entry (markup); empty: not in the legend
 };
 
 // Markers at (x[i], y[i]). Filled shapes (circle, square, triangle, diamond) are filled with
 // `color`; cross and plus are stroked with it.
 struct Scatter {
-  std::vector<double> x;                    // data units
-  std::vector<double> y;                    // data units, same length as x
+  std::vector<double> x{};                   // data units
+  std::vector<double> y{};                   // data units, same length as x
   MarkerShape shape = MarkerShape::kCircle;  // marker shape
-  double size_pt = 4.0;                     // marker diameter, pt
-  Rgba color = CycleStyle(0).color;         // fill (or stroke for cross/plus)
-  double stroke_pt = 1.0;                   // stroke width of cross/plus, pt
-  std::string label;                        // legend entry; empty: not in the legend
+  double size_pt = 4.0;                      // marker diameter, pt
+  Rgba color = CycleStyle(0).color;          // fill (or stroke for cross/plus)
+  double stroke_pt = 1.0;                    // stroke width of cross/plus, pt
+  std::string label{};                       // legend entry; empty: not in the legend
 };
 
 // Vertical stems from `baseline` to y[i], with a marker at the top.
 struct Stem {
-  std::vector<double> x;                    // data units
-  std::vector<double> y;                    // data units, same length as x
-  double baseline = 0.0;                    // data units
-  Rgba color = CycleStyle(0).color;         // stem and marker colour
-  double width_pt = 0.8;                    // stem width, pt
+  std::vector<double> x{};                    // data units
+  std::vector<double> y{};                    // data units, same length as x
+  double baseline = 0.0;                      // data units
+  Rgba color = CycleStyle(0).color;           // stem and marker colour
+  double width_pt = 0.8;                      // stem width, pt
   MarkerShape marker = MarkerShape::kCircle;  // head marker (kNone: none)
-  double marker_size_pt = 3.0;              // head diameter, pt
-  std::string label;                        // legend entry; empty: not in the legend
+  double marker_size_pt = 3.0;                // head diameter, pt
+  std::string label{};                        // legend entry; empty: not in the legend
 };
 
 // The region between y_low(x) and y_high(x), filled.
 struct FilledBand {
-  std::vector<double> x;                 // data units, ascending
-  std::vector<double> y_low;             // data units, same length as x
-  std::vector<double> y_high;            // data units, same length as x
-  Rgba color{0.0, 0.447, 0.698, 0.25};   // fill (translucent Okabe–Ito blue by default)
-  std::string label;                     // legend entry; empty: not in the legend
+  std::vector<double> x{};              // data units, ascending
+  std::vector<double> y_low{};          // data units, same length as x
+  std::vector<double> y_high{};         // data units, same length as x
+  Rgba color{0.0, 0.447, 0.698, 0.25};  // fill (translucent Okabe–Ito blue by default)
+  std::string label{};                  // legend entry; empty: not in the legend
 };
 
 // A raster of nx × ny cells covering [x_min, x_max] × [y_min, y_max], drawn as one image with
 // nearest-neighbour scaling. values[j * nx + i] is cell i (from x_min) of row j (from y_min).
 struct Heatmap {
   enum class Mapping { kContinuous, kCategorical };
-  std::size_t nx = 0;                    // cells along x
-  std::size_t ny = 0;                    // cells along y
-  std::vector<double> values;            // nx * ny values (continuous) or category indices
-  double x_min = 0.0, x_max = 1.0;       // cell-edge extent along x, data units
-  double y_min = 0.0, y_max = 1.0;       // cell-edge extent along y, data units
+  std::size_t nx = 0;                      // cells along x
+  std::size_t ny = 0;                      // cells along y
+  std::vector<double> values{};            // nx * ny values (continuous) or category indices
+  double x_min = 0.0, x_max = 1.0;         // cell-edge extent along x, data units
+  double y_min = 0.0, y_max = 1.0;         // cell-edge extent along y, data units
   Mapping mapping = Mapping::kContinuous;  // colormap or palette
-  Colormap colormap = Viridis();         // continuous mapping
-  double v_min = kAuto, v_max = kAuto;   // continuous colour range; kAuto: the finite data range
+  Colormap colormap = Viridis();           // continuous mapping
+  double v_min = kAuto, v_max = kAuto;     // continuous colour range; kAuto: the finite data range
   CategoricalPalette palette = PeriodCodePalette();  // categorical mapping (index = round(value))
-  std::string label;                     // colorbar label (markup)
+  std::string label{};                               // colorbar label (markup)
 };
 
 // A piece of text at a point.
 struct Text {
-  std::string markup;                    // Pango markup
-  double x = 0.0, y = 0.0;               // position in `coords`
-  Coords coords = Coords::kData;         // data or axes fraction
-  HAlign h_align = HAlign::kLeft;        // which side of the text sits at x
-  VAlign v_align = VAlign::kBottom;      // which side of the text sits at y
-  double size_pt = 0.0;                  // font size, pt; 0: the figure's font size
-  Rgba color = colors::kBlack;           // text colour
+  std::string markup{};              // Pango markup
+  double x = 0.0, y = 0.0;           // position in `coords`
+  Coords coords = Coords::kData;     // data or axes fraction
+  HAlign h_align = HAlign::kLeft;    // which side of the text sits at x
+  VAlign v_align = VAlign::kBottom;  // which side of the text sits at y
+  double size_pt = 0.0;              // font size, pt; 0: the figure's font size
+  Rgba color = colors::kBlack;       // text colour
 };
 
 using Artist = std::variant<Line, Scatter, Stem, FilledBand, Heatmap, Text>;
@@ -109,7 +109,7 @@ struct AxisOptions {
   double min = kAuto;            // lower limit, data units; kAuto: data range plus margin
   double max = kAuto;            // upper limit, data units; kAuto: data range plus margin
   double margin = 0.05;          // auto-limit margin, fraction of the data span (scale space)
-  std::string label;             // axis label (markup); empty: none
+  std::string label{};           // axis label (markup); empty: none
   bool minor_ticks = true;       // draw minor ticks
   bool tick_labels = true;       // draw tick labels
 };
@@ -117,21 +117,21 @@ struct AxisOptions {
 enum class LegendLocation { kNone, kUpperRight, kUpperLeft, kLowerLeft, kLowerRight };
 
 struct ColorbarOptions {
-  bool show = false;       // a colorbar right of the plot for the last Heatmap of the Axes
-  double width_mm = 3.5;   // bar width, mm
-  double gap_mm = 2.5;     // gap between plot area and bar, mm
+  bool show = false;      // a colorbar right of the plot for the last Heatmap of the Axes
+  double width_mm = 3.5;  // bar width, mm
+  double gap_mm = 2.5;    // gap between plot area and bar, mm
 };
 
 class Axes {
  public:
-  AxisOptions x;                      // horizontal axis
-  AxisOptions y;                      // vertical axis
-  std::string title;                  // above the plot area (markup); empty: none
-  std::string panel_label;            // "(a)"… at the panel's top-left; empty: Figure decides
-  bool equal_aspect = false;          // one data unit has the same length along x and y
-  bool grid = false;                  // light lines at the major ticks
+  AxisOptions x;              // horizontal axis
+  AxisOptions y;              // vertical axis
+  std::string title{};        // above the plot area (markup); empty: none
+  std::string panel_label{};  // "(a)"… at the panel's top-left; empty: Figure decides
+  bool equal_aspect = false;  // one data unit has the same length along x and y
+  bool grid = false;          // light lines at the major ticks
   LegendLocation legend = LegendLocation::kNone;  // legend of the labelled artists, inside
-  ColorbarOptions colorbar;           // colorbar for the Heatmap
+  ColorbarOptions colorbar;                       // colorbar for the Heatmap
 
   // Adds an artist; drawn in the order added. Returns *this to chain.
   Axes& Add(Artist artist);
@@ -142,14 +142,14 @@ class Axes {
 };
 
 struct FigureOptions {
-  double width_mm = 160.0;                   // page width, mm
-  double height_mm = 100.0;                  // page height, mm
-  double dpi = 200.0;                        // raster resolution (PNG), pixels per inch
-  std::string font_family = "DejaVu Sans";   // one family for all text
-  double font_size_pt = 9.0;                 // tick labels; axis labels and titles derive from it
-  double padding_mm = 1.5;                   // clear border around the figure and between panels
-  Rgba background = colors::kWhite;          // page colour
-  bool auto_panel_labels = true;             // "(a)", "(b)"… row-major when there are >= 2 panels
+  double width_mm = 160.0;                  // page width, mm
+  double height_mm = 100.0;                 // page height, mm
+  double dpi = 200.0;                       // raster resolution (PNG), pixels per inch
+  std::string font_family = "DejaVu Sans";  // one family for all text
+  double font_size_pt = 9.0;                // tick labels; axis labels and titles derive from it
+  double padding_mm = 1.5;                  // clear border around the figure and between panels
+  Rgba background = colors::kWhite;         // page colour
+  bool auto_panel_labels = true;            // "(a)", "(b)"… row-major when there are >= 2 panels
   bool IsValid(std::string* why) const;
 };
 

@@ -23,10 +23,10 @@ double ScaleForward(Scale scale, double value);
 double ScaleInverse(Scale scale, double scaled);
 
 struct TickSet {
-  std::vector<double> major;        // data values of labelled ticks, ascending, inside the range
-  std::vector<std::string> labels;  // Pango markup, one per major tick
-  std::vector<double> minor;        // data values of unlabelled ticks, ascending, inside the range
-  double step = 0.0;                // linear: major step in data units; log: decades per major tick
+  std::vector<double> major{};        // data values of labelled ticks, ascending, inside the range
+  std::vector<std::string> labels{};  // Pango markup, one per major tick
+  std::vector<double> minor{};  // data values of unlabelled ticks, ascending, inside the range
+  double step = 0.0;            // linear: major step in data units; log: decades per major tick
 };
 
 // Ticks for [lo, hi] (lo < hi; lo > 0 on a log scale). target_count: about how many major ticks
