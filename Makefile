@@ -40,6 +40,7 @@ fig-%: build
 bench: build
 	$(BUILD_DIR)/bench/bench_equilibria
 	$(BUILD_DIR)/bench/bench_integrators
+	$(BUILD_DIR)/bench/bench_plot
 
 asan-test: deps
 	cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Asan -DMAGPEND_BENCH=OFF

@@ -18,5 +18,7 @@ analysis:
   from_a: -2.5
   to_a: 2.5
   count: 501
+render:
+  figure: eigenvalues
 outputs:
   tables: [equilibria]

@@ -13,6 +13,6 @@ drive:
   current_2_a: -1
 analysis:
   kind: potential
-  theta_min_rad: -pi
-  theta_max_rad: pi
+  theta_min_rad: -pi/2
+  theta_max_rad: pi/2
   points: 4001

@@ -1,4 +1,5 @@
 // magpend: the command-line entry point. Exit codes: 0 ok, 1 a computation failed, 2 bad input.
+#include <algorithm>
 #include <cstdio>
 #include <iostream>
 #include <set>
@@ -114,6 +115,8 @@ int main(int argc, char** argv) {
     if (*run) {
       std::vector<magpend::ExperimentSpec> specs;
       if (!LoadAll(run_files, &specs)) return kBadInput;
+      // Composite figures read other experiments' outputs: run them last.
+      std::stable_partition(specs.begin(), specs.end(), [](const auto& s) { return !s.composite; });
       int failed = 0;
       for (const auto& s : specs) {
         const magpend::RunOutcome o = magpend::RunExperiment(s, out_dir);

@@ -14,6 +14,7 @@
 #include "fits/sigma_fit.hpp"
 #include "io/atomic_file.hpp"
 #include "io/csv.hpp"
+#include "renderers/figures/figures.hpp"
 #include "solve/integrator.hpp"
 #include "version.hpp"
 
@@ -258,6 +259,80 @@ std::string Hostname() {
   return buf;
 }
 
+// Draws the figure of an experiment whose data files are written; a rendering failure fails the
+// run.
+template <class Output>
+void RenderInto(const std::filesystem::path& dir, const RenderSpec& render, nlohmann::json* j,
+                Output* out) {
+  try {
+    for (const std::string& f : figures::RenderExperiment(dir, *j, render))
+      (*j)["figures"].push_back(f);
+  } catch (const std::exception& e) {  // PlotError, FileError, invalid_argument
+    out->ok = false;
+    out->message = std::string("rendering the figure failed: ") + e.what();
+  }
+}
+
+void AddProvenance(const ExperimentSpec& spec, std::chrono::steady_clock::time_point start,
+                   nlohmann::json* j) {
+  nlohmann::json prov = Provenance();
+  prov["spec_file"] = spec.source_file.string();
+  prov["spec_text"] = spec.source_text;
+  prov["run_time_s"] =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  (*j)["provenance"] = prov;
+}
+
+// A composite figure: panels drawn from other experiments' folders, which must be complete.
+RunOutcome RunComposite(const ExperimentSpec& spec, const std::filesystem::path& out_root,
+                        std::chrono::steady_clock::time_point start, RunOutcome o) {
+  nlohmann::json& j = o.result;
+  j["id"] = spec.id;
+  j["kind"] = "composite";
+  j["title"] = spec.title;
+  j["paper_figure"] = spec.paper_figure;
+  j["caption"] = spec.caption;
+  j["note"] = spec.note;
+  j["panels"] = spec.composite->panels;
+  j["render"] = figures::RenderToJson(spec.render);
+  j["figures"] = nlohmann::json::array();
+  j["tables"] = nlohmann::json::array();
+  j["claims"] = nlohmann::json::array();
+  o.ok = true;
+  std::vector<std::filesystem::path> dirs;
+  for (const std::string& id : spec.composite->panels) {
+    const auto dir = out_root / id;
+    if (!std::filesystem::exists(dir / "result.json")) {
+      o.ok = false;
+      o.message =
+          "panel '" + id + "' has no result in " + out_root.string() + "; run its spec first";
+      break;
+    }
+    const nlohmann::json panel = nlohmann::json::parse(ReadFile(dir / "result.json"));
+    if (panel.value("status", "") != "ok") {
+      o.ok = false;
+      o.message = "panel '" + id + "' failed: " + panel.value("message", "");
+      break;
+    }
+    dirs.push_back(dir);
+  }
+  if (o.ok && spec.render.enabled) {
+    try {
+      for (const std::string& f : figures::RenderComposite(dirs, spec.composite->columns,
+                                                           spec.render, o.directory, spec.id))
+        j["figures"].push_back(f);
+    } catch (const std::exception& e) {
+      o.ok = false;
+      o.message = std::string("rendering the composite failed: ") + e.what();
+    }
+  }
+  j["status"] = o.ok ? "ok" : "failed";
+  j["message"] = o.message;
+  AddProvenance(spec, start, &j);
+  WriteFileAtomically(o.directory / "result.json", j.dump(2) + "\n");
+  return o;
+}
+
 }  // namespace
 
 nlohmann::json EquilibriaToJson(const EquilibriaResult& r) {
@@ -310,6 +385,7 @@ RunOutcome RunExperiment(const ExperimentSpec& spec, const std::filesystem::path
 
   nlohmann::json& j = o.result;
   j["schema"] = "magpend-result/1";
+  if (spec.composite) return RunComposite(spec, out_root, start, std::move(o));
   j["id"] = spec.id;
   j["title"] = spec.title;
   j["paper_figure"] = spec.paper_figure;
@@ -354,16 +430,14 @@ RunOutcome RunExperiment(const ExperimentSpec& spec, const std::filesystem::path
     j["tables"].push_back(
         {{"name", t.name}, {"file", rel}, {"columns", t.columns}, {"rows", t.rows.size()}});
   }
+  j["render"] = figures::RenderToJson(spec.render);
+  j["figures"] = nlohmann::json::array();
+  if (out.ok && spec.render.enabled) RenderInto(o.directory, spec.render, &j, &out);
   o.ok = out.ok;
   o.message = out.message;
   j["status"] = out.ok ? "ok" : "failed";
   j["message"] = out.message;
-  nlohmann::json prov = Provenance();
-  prov["spec_file"] = spec.source_file.string();
-  prov["spec_text"] = spec.source_text;
-  prov["run_time_s"] =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  j["provenance"] = prov;
+  AddProvenance(spec, start, &j);
   WriteFileAtomically(o.directory / "result.json", j.dump(2) + "\n");
   return o;
 }

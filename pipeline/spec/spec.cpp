@@ -59,6 +59,13 @@ std::vector<std::string> AnalysisTables(const AnalysisSpec& a) {
   }
 }
 
+std::vector<std::string> FigureKinds(const std::string& analysis_kind) {
+  if (analysis_kind == "equilibrium_sweep") return {"equilibria", "eigenvalues"};
+  if (analysis_kind == "potential") return {"potential"};
+  if (analysis_kind == "trajectory") return {"time_series", "phase_portrait"};
+  return {};
+}
+
 std::string DidYouMean(const std::string& word, const std::vector<std::string>& candidates) {
   auto distance = [](const std::string& a, const std::string& b) {
     std::vector<std::size_t> row(b.size() + 1);
@@ -215,6 +222,43 @@ AnalysisSpec ReadAnalysis(MapReader m, const ExperimentSpec& s) {
   return out;
 }
 
+void ReadRender(MapReader m, const std::string& analysis_kind, bool composite, RenderSpec* r) {
+  if (auto e = m.TakeBool("enabled")) r->enabled = *e;
+  if (!composite) {
+    const std::vector<std::string> kinds = FigureKinds(analysis_kind);
+    if (m.Has("figure")) {
+      if (kinds.empty()) {
+        m.TakeNode("figure");
+        m.Error("figure", "analysis '" + analysis_kind + "' has no figure");
+      } else if (auto f = m.TakeChoice("figure", kinds)) {
+        r->figure = *f;
+      }
+    } else if (!kinds.empty()) {
+      r->figure = kinds.front();
+    }
+    if (kinds.empty()) r->enabled = false;
+  }
+  if (auto f = m.TakeStringList("formats")) {
+    for (const auto& x : *f)
+      if (x != "png" && x != "svg" && x != "pdf")
+        m.Error("formats", "'" + x + "' is not one of: png, svg, pdf");
+    r->formats = *f;
+  }
+  r->width_mm = m.TakeNumber("width_mm", r->width_mm, Range{20, 500});
+  r->height_mm = m.TakeNumber("height_mm", r->height_mm, Range{20, 500});
+  r->dpi = m.TakeNumber("dpi", r->dpi, Range{50, 1200});
+  for (auto [key, field] :
+       {std::pair{"x_min", &RenderSpec::x_min}, std::pair{"x_max", &RenderSpec::x_max},
+        std::pair{"y_min", &RenderSpec::y_min}, std::pair{"y_max", &RenderSpec::y_max}})
+    if (auto v = m.TakeNumber(key)) r->*field = *v;
+  if (r->x_min >= r->x_max) m.Error("x_max", "x_max must exceed x_min");
+  if (r->y_min >= r->y_max) m.Error("y_max", "y_max must exceed y_min");
+  r->x_label = m.TakeString("x_label").value_or("");
+  r->y_label = m.TakeString("y_label").value_or("");
+  r->title = m.TakeString("title").value_or("");
+  m.Finish();
+}
+
 bool ValidId(const std::string& id) {
   return !id.empty() && std::all_of(id.begin(), id.end(), [](char c) {
     return std::islower(static_cast<unsigned char>(c)) ||
@@ -253,6 +297,33 @@ ExperimentSpec ParseSpec(const std::string& text, const std::string& file) {
   s.paper_figure = top.TakeString("paper_figure").value_or("");
   s.caption = top.TakeString("caption").value_or("");
   s.note = top.TakeString("note").value_or("");
+  if (top.Has("compose")) {
+    // A composite figure: panels from other experiments, nothing of its own to compute.
+    MapReader c = top.TakeMap("compose");
+    CompositeSpec comp;
+    if (auto panels = c.TakeStringList("panels")) {
+      comp.panels = *panels;
+      for (const auto& id : comp.panels)
+        if (!ValidId(id)) c.Error("panels", "'" + id + "' is not an experiment id");
+      if (comp.panels.empty()) c.Error("panels", "at least one panel is needed");
+    } else if (!c.Has("panels")) {
+      c.Error("panels", "required list of experiment ids is missing");
+    }
+    if (auto n = c.TakeInteger("columns", 1, 10)) comp.columns = static_cast<int>(*n);
+    c.Finish();
+    for (const char* k : {"model", "parameters", "drive", "solver", "analysis", "outputs"})
+      if (top.Has(k)) {
+        top.TakeNode(k);
+        top.Error(k, "a composite figure (compose) has no '" + std::string(k) + "' section");
+      }
+    s.composite = comp;
+    s.render.width_mm = 160;
+    s.render.height_mm = 55.0 * ((comp.panels.size() + comp.columns - 1) / comp.columns) + 5;
+    ReadRender(top.TakeMap("render"), "", true, &s.render);
+    top.Finish();
+    if (!diag.empty()) throw SpecError(diag.Take());
+    return s;
+  }
   if (auto m = top.TakeChoice("model", {"1", "2", "hb"}))
     ParseModel(*m, &s.model);
   else if (!top.Has("model"))
@@ -281,6 +352,7 @@ ExperimentSpec ParseSpec(const std::string& text, const std::string& file) {
   } else {
     s.tables = available;
   }
+  ReadRender(top.TakeMap("render"), AnalysisKindName(s.analysis), false, &s.render);
   out.Finish();
   top.Finish();
   if (!diag.empty()) throw SpecError(diag.Take());

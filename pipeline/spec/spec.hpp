@@ -15,7 +15,9 @@
 
 #include <array>
 #include <filesystem>
+#include <limits>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <variant>
@@ -95,6 +97,34 @@ const char* AnalysisKindName(const AnalysisSpec& a);
 // The tables an analysis kind can write, in order; the first ones are written by default.
 std::vector<std::string> AnalysisTables(const AnalysisSpec& a);
 
+// How the experiment's figure is drawn (renderers/figures). Every field has a default, so a spec
+// without `render` still gets its analysis kind's default figure.
+struct RenderSpec {
+  bool enabled = true;  // false: write data only
+  std::string figure;   // figure kind, "" = the analysis kind's default (FigureKinds)
+  std::vector<std::string> formats = {"png", "svg", "pdf"};  // any of png, svg, pdf
+  double width_mm = 80.0;                                    // page width, mm, [20, 500]
+  double height_mm = 60.0;                                   // page height, mm, [20, 500]
+  double dpi = 300.0;                                        // PNG resolution, [50, 1200]
+  double x_min = std::numeric_limits<double>::quiet_NaN();   // axis limits in the plotted
+  double x_max = std::numeric_limits<double>::quiet_NaN();   // units; NaN = automatic
+  double y_min = std::numeric_limits<double>::quiet_NaN();
+  double y_max = std::numeric_limits<double>::quiet_NaN();
+  std::string x_label;  // Pango markup; "" = the figure kind's label
+  std::string y_label;
+  std::string title;  // above the plot; "" = none
+};
+
+// A figure assembled from other experiments' outputs (the paper's multi-panel figures). It reads
+// `<out>/<panel>/result.json` and data, never re-running physics; panels must have run first.
+struct CompositeSpec {
+  std::vector<std::string> panels;  // experiment ids, drawn row-major
+  int columns = 2;                  // panels per row, >= 1
+};
+
+// The figure kinds an analysis kind can draw; the first is its default. Empty: no figure.
+std::vector<std::string> FigureKinds(const std::string& analysis_kind);
+
 struct ExperimentSpec {
   std::filesystem::path source_file;
   std::string source_text;  // the YAML as read, for provenance
@@ -110,6 +140,8 @@ struct ExperimentSpec {
   IntegratorOptions solver;  // for analyses that integrate
   AnalysisSpec analysis;
   std::vector<std::string> tables;  // which of AnalysisTables() to write
+  RenderSpec render;
+  std::optional<CompositeSpec> composite;  // set: a composite figure, no model/drive/analysis
 };
 
 // Reads and validates one spec file. Throws SpecError (all diagnostics) or FileError.

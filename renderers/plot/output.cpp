@@ -12,6 +12,10 @@ namespace magpend::plot {
 namespace {
 
 constexpr double kMinorTickPt = 2.0;
+constexpr double kLegendMarkerMinPt = 4.0;
+// Scatters with more points are embedded as an image in PDF/SVG (drawn as vectors in PNG anyway).
+constexpr std::size_t kRasterizeScatterAbove =
+    50000;  // smallest marker drawn in a legend sample, pt
 constexpr Rgba kGridColor{0.88, 0.88, 0.88, 1.0};
 
 struct ArtistPainter {
@@ -32,7 +36,20 @@ struct ArtistPainter {
       r.Markers(p, a.marker, a.marker_size_pt, a.color, a.width_pt);
   }
   void operator()(const Scatter& a) const {
-    r.Markers(Map(a.x, a.y), a.shape, a.size_pt, a.color, a.stroke_pt);
+    if (r.format() == OutputFormat::kPng || a.x.size() <= kRasterizeScatterAbove) {
+      r.Markers(Map(a.x, a.y), a.shape, a.size_pt, a.color, a.stroke_pt);
+      return;
+    }
+    // A bifurcation diagram's 10⁶ markers as vector paths make slow, huge PDF/SVG files; like
+    // matplotlib's rasterized=True, draw them into an image of the plot area at the figure's dpi.
+    const Rect& p = lay.plot;
+    Renderer raster(OutputFormat::kPng, p.width_pt, p.height_pt, fo.dpi);
+    std::vector<Point> pts = Map(a.x, a.y);
+    for (Point& q : pts) q.x_pt -= p.x_pt, q.y_pt -= p.y_pt;
+    raster.Markers(pts, a.shape, a.size_pt, a.color, a.stroke_pt);
+    const RasterImage img = raster.Pixels();
+    r.Image(img.pixels, img.width, img.height,
+            Rect{p.x_pt, p.y_pt, img.width * 72.0 / fo.dpi, img.height * 72.0 / fo.dpi});
   }
   void operator()(const Stem& a) const {
     std::vector<Point> seg;
@@ -104,7 +121,9 @@ void DrawLegendSample(const Artist& artist, const Rect& s, Renderer& r) {
     r.Polyline({{s.x_pt, cy}, {s.right(), cy}}, StrokeStyle{a->color, a->width_pt, a->dash, false});
     r.Markers({{cx, cy}}, a->marker, a->marker_size_pt, a->color, a->width_pt);
   } else if (const auto* a = std::get_if<Scatter>(&artist)) {
-    r.Markers({{cx, cy}}, a->shape, a->size_pt, a->color, a->stroke_pt);
+    // Dense scatters use tiny markers; the legend sample stays legible (matplotlib's markerscale).
+    r.Markers({{cx, cy}}, a->shape, std::max(a->size_pt, kLegendMarkerMinPt), a->color,
+              std::max(a->stroke_pt, 0.8));
   } else if (const auto* a = std::get_if<Stem>(&artist)) {
     r.Segments({{cx, s.bottom()}, {cx, s.y_pt + 0.2 * s.height_pt}},
                StrokeStyle{a->color, a->width_pt, Dash::kSolid, false});

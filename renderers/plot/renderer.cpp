@@ -336,8 +336,29 @@ void Renderer::Markers(const std::vector<Point>& centres, MarkerShape shape, dou
   cairo_t* cr = impl_->cr;
   cairo_new_path(cr);
   const double r = size_pt / 2.0;
+  SetColor(cr, color);
+  const bool stroked = shape == MarkerShape::kCross || shape == MarkerShape::kPlus;
+  if (stroked) {
+    cairo_set_dash(cr, nullptr, 0, 0);
+    cairo_set_line_width(cr, stroke_pt);
+    cairo_set_line_cap(cr, CAIRO_LINE_CAP_BUTT);
+  }
+  // One path of 10⁶ overlapping sub-paths makes Cairo's scan conversion superlinear; opaque markers
+  // give the same pixels when painted in batches, so flush the path every kBatch markers.
+  constexpr std::size_t kBatch = 256;
+  const bool batch = color.a >= 1.0;
+  std::size_t pending = 0;
+  auto flush = [&] {
+    if (stroked)
+      cairo_stroke(cr);
+    else
+      cairo_fill(cr);
+    pending = 0;
+  };
   for (const Point& c : centres) {
     if (!Finite(c)) continue;
+    if (batch && pending == kBatch) flush();
+    ++pending;
     const double x = c.x_pt, y = c.y_pt;
     switch (shape) {
       case MarkerShape::kCircle:
@@ -382,16 +403,10 @@ void Renderer::Markers(const std::vector<Point>& centres, MarkerShape shape, dou
         break;
     }
   }
-  SetColor(cr, color);
-  if (shape == MarkerShape::kCross || shape == MarkerShape::kPlus) {
-    cairo_set_dash(cr, nullptr, 0, 0);
-    cairo_set_line_width(cr, stroke_pt);
-    cairo_set_line_cap(cr, CAIRO_LINE_CAP_BUTT);
-    cairo_stroke(cr);
-  } else {
-    cairo_fill(cr);
-  }
+  flush();
 }
+
+OutputFormat Renderer::format() const { return impl_->format; }
 
 void Renderer::Image(const std::vector<std::uint32_t>& argb, int w, int h, const Rect& dest) {
   assert(static_cast<std::size_t>(w) * h == argb.size());

@@ -64,6 +64,8 @@ class Renderer {
   void PushClip(const Rect& rect);
   void PopClip();
 
+  [[nodiscard]] OutputFormat format() const;
+
   // Ends the drawing and returns the bytes of the PNG/SVG/PDF file. Call once.
   std::string Finish();
   // PNG only: the pixels of the surface (call instead of, or before, Finish).

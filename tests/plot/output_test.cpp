@@ -193,3 +193,37 @@ TEST(Output, MalformedMarkupIsAnErrorNamingTheText) {
 
 }  // namespace
 }  // namespace magpend::plot
+
+namespace magpend::plot {
+namespace {
+
+TEST(Output, ADenseScatterInAPdfIsAnImageThatLooksLikeThePng) {
+  // 60 000 markers (above the rasterisation threshold) on the left half of [0, 1]²: the PDF embeds
+  // them as an image; rendered back by poppler it shows ink on the left and paper on the right.
+  Figure fig({.width_mm = 60, .height_mm = 45, .dpi = 144});
+  Scatter s{.shape = MarkerShape::kCircle, .size_pt = 2.0, .color = colors::kBlack};
+  for (int k = 0; k < 60000; ++k) {
+    s.x.push_back(0.05 + 0.35 * (k % 300) / 300.0);
+    s.y.push_back(0.05 + 0.9 * (k / 300) / 200.0);
+  }
+  fig.At(0, 0).Add(s);
+  fig.At(0, 0).x.min = 0, fig.At(0, 0).x.max = 1, fig.At(0, 0).y.min = 0, fig.At(0, 0).y.max = 1;
+  const fs::path pdf = TempPath("dense.pdf");
+  Save(fig, pdf);
+  EXPECT_LT(fs::file_size(pdf), 400000u) << "markers should be one image, not 60 000 paths";
+  const fs::path stem = TempPath("dense");
+  ASSERT_EQ(
+      std::system(("pdftoppm -png -r 144 -singlefile " + Quote(pdf) + " " + Quote(stem)).c_str()),
+      0);
+  const RasterImage got = ReadPng(stem.string() + ".png");
+  const FigureLayout lay = ComputeLayout(fig);
+  const auto pixel = [&](double x, double y) {
+    const Point p = lay.axes[0].ToFigure(x, y);
+    return got.At(static_cast<int>(p.x_pt * 2), static_cast<int>(p.y_pt * 2)) & 0xFFFFFF;
+  };
+  EXPECT_EQ(pixel(0.2, 0.5), 0x000000u);
+  EXPECT_EQ(pixel(0.75, 0.5), 0xFFFFFFu);
+}
+
+}  // namespace
+}  // namespace magpend::plot

@@ -134,6 +134,31 @@ TEST(Spec, SigmaDefaultsToTheFitAndModelTwoNeedsNone) {
   EXPECT_FALSE(m2.sigma_from_fit);
 }
 
+TEST(Spec, RenderDefaultsToTheAnalysisFigureAndRejectsAnUnknownKind) {
+  const ExperimentSpec s = ParseSpec(kValid, "t.yaml");
+  EXPECT_TRUE(s.render.enabled);
+  EXPECT_EQ(s.render.figure, "equilibria");
+  EXPECT_EQ(s.render.formats, (std::vector<std::string>{"png", "svg", "pdf"}));
+  const auto d =
+      Diagnose(std::string(kValid) + "render:\n  figure: eigenvalue\n  formats: [png, gif]\n");
+  ASSERT_EQ(d.size(), 2u);
+  EXPECT_NE(d[0].message.find("did you mean 'eigenvalues'"), std::string::npos) << d[0].message;
+  EXPECT_EQ(d[1].key_path, "render.formats");
+}
+
+TEST(Spec, ACompositeNamesItsPanelsAndHasNothingToCompute) {
+  const ExperimentSpec s =
+      ParseSpec("id: fig9\ncompose: {panels: [a, b, c], columns: 2}\n", "c.yaml");
+  ASSERT_TRUE(s.composite.has_value());
+  EXPECT_EQ(s.composite->panels, (std::vector<std::string>{"a", "b", "c"}));
+  EXPECT_EQ(s.render.width_mm, 160);
+  EXPECT_EQ(s.render.height_mm, 115);  // two rows of 55 mm + 5 mm
+  const auto d = Diagnose("id: fig9\nmodel: 1\ncompose: {panels: [A]}\n");
+  ASSERT_EQ(d.size(), 2u);
+  EXPECT_EQ(d[0].key_path, "compose.panels");
+  EXPECT_EQ(d[1].key_path, "model");
+}
+
 TEST(Spec, DidYouMeanOnlySuggestsCloseWords) {
   EXPECT_EQ(DidYouMean("alpha", {"alpha_rad", "r_m"}), "alpha_rad");
   EXPECT_EQ(DidYouMean("gama_nm", {"gamma_nm", "mc_nm"}), "gamma_nm");

@@ -1,0 +1,49 @@
+// figures.hpp: an experiment's outputs (result.json + data/*.csv) turned into plot Figures.
+//
+// Each analysis kind offers figure kinds (spec.hpp: FigureKinds): equilibrium_sweep draws
+// "equilibria" (θ of every equilibrium against the swept current, stable ● / unstable ×, with the
+// paper's approximate roots EQUAT13 as dashed lines: Fig 2) or "eigenvalues" (real parts of both
+// eigenvalues of each equilibrium: Fig 3); potential draws "potential" (U(θ) with minima ● and
+// maxima ×: Fig 4); trajectory draws "time_series" or "phase_portrait". A panel is built only from
+// the files of an output folder, so the same code draws a figure on its own and as one panel of a
+// composite (the paper's multi-panel figures). Nothing here calls Cairo.
+//
+//   std::vector<std::string> files = RenderExperiment(dir, result_json, spec.render);
+//   RenderComposite({dir_a, dir_b}, 2, render, out_dir, "fig04");
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "renderers/plot/figure.hpp"
+#include "spec/spec.hpp"
+
+namespace magpend::figures {
+
+// Fills `axes` with the figure `render.figure` of the experiment in `dir` whose result is `result`
+// (the contents of dir/result.json, which may not be on disk yet). Throws FileError or
+// std::invalid_argument (unknown figure kind) with a message naming the experiment.
+void BuildPanel(const std::filesystem::path& dir, const nlohmann::json& result,
+                const RenderSpec& render, plot::Axes* axes);
+
+// Draws the experiment's own figure to dir/<id>.<format> for each format. Returns the file names
+// written (relative to dir). Throws plot::PlotError, FileError or std::invalid_argument.
+std::vector<std::string> RenderExperiment(const std::filesystem::path& dir,
+                                          const nlohmann::json& result, const RenderSpec& render);
+
+// One figure whose panels are the figures of other experiments, row-major with `columns` per row
+// and panel labels (a), (b)…; each panel uses its own experiment's render settings (read back from
+// its result.json "render"). Writes out_dir/<id>.<format>; returns the file names.
+std::vector<std::string> RenderComposite(const std::vector<std::filesystem::path>& panel_dirs,
+                                         int columns, const RenderSpec& render,
+                                         const std::filesystem::path& out_dir,
+                                         const std::string& id);
+
+// The RenderSpec as JSON for result.json (so a composite can rebuild the panel), and back.
+nlohmann::json RenderToJson(const RenderSpec& render);
+RenderSpec RenderFromJson(const nlohmann::json& j);
+
+}  // namespace magpend::figures

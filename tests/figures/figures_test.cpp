@@ -1,0 +1,149 @@
+// Figures from experiment outputs: what each figure kind draws, by value; files and composites.
+#include <filesystem>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "cli/runner.hpp"
+#include "io/atomic_file.hpp"
+#include "io/csv.hpp"
+#include "renderers/figures/figures.hpp"
+
+namespace magpend {
+namespace {
+
+namespace fs = std::filesystem;
+
+class Figures : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("magpend-fig-" + std::to_string(::getpid()) + "-" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  RunOutcome Run(const std::string& yaml) { return RunExperiment(ParseSpec(yaml, "t.yaml"), dir_); }
+  fs::path dir_;
+};
+
+const char* kPotential = R"(id: pot
+model: 1
+drive: {kind: constant, current_1_a: 1, current_2_a: 1}
+analysis: {kind: potential, points: 201, theta_min_rad: -pi/2, theta_max_rad: pi/2}
+render: {formats: [png, svg, pdf]}
+)";
+
+template <class T>
+std::vector<const T*> ArtistsOf(const plot::Axes& ax) {
+  std::vector<const T*> out;
+  for (const auto& a : ax.artists())
+    if (const T* t = std::get_if<T>(&a)) out.push_back(t);
+  return out;
+}
+
+TEST_F(Figures, ThePotentialFigureDrawsTheCurveAndMarksEveryExtremum) {
+  const RunOutcome o = Run(kPotential);
+  ASSERT_TRUE(o.ok) << o.message;
+  plot::Axes ax;
+  figures::BuildPanel(o.directory, o.result, figures::RenderFromJson(o.result["render"]), &ax);
+  const auto lines = ArtistsOf<plot::Line>(ax);
+  ASSERT_EQ(lines.size(), 1u);
+  EXPECT_EQ(lines[0]->x.size(), 201u);
+  // U is drawn in mJ.
+  const Table pot = ReadCsv(o.directory / "data" / "potential.csv");
+  EXPECT_DOUBLE_EQ(lines[0]->y[100], pot.rows[100][1] * 1e3);
+  const auto scatters = ArtistsOf<plot::Scatter>(ax);
+  ASSERT_EQ(scatters.size(), 2u);
+  EXPECT_EQ(scatters[0]->x.size(), 3u);  // three minima: tristable
+  EXPECT_EQ(scatters[1]->x.size(), 2u);  // two maxima
+  EXPECT_NE(ax.title.find("I<sub>1</sub> = 1 A"), std::string::npos) << ax.title;
+}
+
+TEST_F(Figures, EveryRequestedFormatIsWrittenAndListedInTheResult) {
+  const RunOutcome o = Run(kPotential);
+  ASSERT_TRUE(o.ok) << o.message;
+  EXPECT_EQ(o.result["figures"], (nlohmann::json{"pot.png", "pot.svg", "pot.pdf"}));
+  for (const char* f : {"pot.png", "pot.svg", "pot.pdf"})
+    EXPECT_GT(fs::file_size(o.directory / f), 1000u) << f;
+  const std::string cmd =
+      "pdfinfo " + (o.directory / "pot.pdf").string() + " | grep -q 'Pages: *1'";
+  EXPECT_EQ(std::system(cmd.c_str()), 0);
+}
+
+TEST_F(Figures, TheSweepFigureSplitsStableAndUnstableRootsAndDrawsTheApproximations) {
+  const RunOutcome o = Run(R"(id: sweep
+model: 1
+drive: {kind: constant, current_1_a: 1}
+analysis: {kind: equilibrium_sweep, from_a: 0.5, to_a: 1.5, count: 11}
+render: {formats: [png]}
+)");
+  ASSERT_TRUE(o.ok) << o.message;
+  plot::Axes ax;
+  figures::BuildPanel(o.directory, o.result, figures::RenderFromJson(o.result["render"]), &ax);
+  const auto scatters = ArtistsOf<plot::Scatter>(ax);
+  ASSERT_EQ(scatters.size(), 2u);
+  EXPECT_EQ(scatters[0]->x.size(), 33u);  // 11 points × 3 stable roots (five equilibria, tristable)
+  EXPECT_EQ(scatters[1]->x.size(), 22u);            // 11 points × 2 saddles
+  EXPECT_EQ(ArtistsOf<plot::Line>(ax).size(), 5u);  // θa, θb, θo, θc, θd of EQUAT13
+  EXPECT_EQ(ax.x.label, "I<sub>2</sub> (A)");
+}
+
+TEST_F(Figures, TheEigenvalueFigureDrawsBothRealPartsOfEveryEquilibrium) {
+  const RunOutcome o = Run(R"(id: eig
+model: 1
+drive: {kind: constant, current_1_a: 1}
+analysis: {kind: equilibrium_sweep, from_a: 0.5, to_a: 1.5, count: 11}
+render: {figure: eigenvalues, formats: [svg]}
+)");
+  ASSERT_TRUE(o.ok) << o.message;
+  plot::Axes ax;
+  figures::BuildPanel(o.directory, o.result, figures::RenderFromJson(o.result["render"]), &ax);
+  const auto scatters = ArtistsOf<plot::Scatter>(ax);
+  ASSERT_EQ(scatters.size(), 2u);
+  EXPECT_EQ(scatters[0]->x.size() + scatters[1]->x.size(), 2u * 55u);
+  for (double re : scatters[0]->y) EXPECT_LT(re, 0.0);  // stable: both real parts negative
+  EXPECT_TRUE(fs::exists(o.directory / "eig.svg"));
+  EXPECT_FALSE(fs::exists(o.directory / "eig.png"));
+}
+
+TEST_F(Figures, ACompositeDrawsItsPanelsFromTheirOutputsAndFailsClearlyWithoutThem) {
+  const ExperimentSpec comp = ParseSpec(R"(id: both
+caption: "panels a and b"
+compose: {panels: [pot, pot2], columns: 2}
+render: {formats: [png]}
+)",
+                                        "c.yaml");
+  RunOutcome missing = RunExperiment(comp, dir_);
+  EXPECT_FALSE(missing.ok);
+  EXPECT_NE(missing.message.find("panel 'pot' has no result"), std::string::npos)
+      << missing.message;
+  ASSERT_TRUE(Run(kPotential).ok);
+  std::string second = kPotential;
+  second.replace(second.find("id: pot"), 7, "id: pot2");
+  ASSERT_TRUE(Run(second).ok);
+  const RunOutcome o = RunExperiment(comp, dir_);
+  ASSERT_TRUE(o.ok) << o.message;
+  EXPECT_EQ(o.result["caption"], "panels a and b");
+  EXPECT_TRUE(fs::exists(dir_ / "both" / "both.png"));
+  const nlohmann::json saved = nlohmann::json::parse(ReadFile(dir_ / "both" / "result.json"));
+  EXPECT_EQ(saved["kind"], "composite");
+  EXPECT_EQ(saved["figures"][0], "both.png");
+}
+
+TEST_F(Figures, RenderSettingsSurviveTheRoundTripThroughResultJson) {
+  RenderSpec r;
+  r.figure = "eigenvalues";
+  r.x_min = -1;
+  r.y_label = "λ";
+  r.formats = {"pdf"};
+  const RenderSpec back = figures::RenderFromJson(figures::RenderToJson(r));
+  EXPECT_EQ(back.figure, "eigenvalues");
+  EXPECT_EQ(back.x_min, -1);
+  EXPECT_TRUE(std::isnan(back.x_max));
+  EXPECT_EQ(back.y_label, "λ");
+  EXPECT_EQ(back.formats, std::vector<std::string>{"pdf"});
+}
+
+}  // namespace
+}  // namespace magpend
