@@ -256,6 +256,16 @@ void ReadRender(MapReader m, const std::string& analysis_kind, bool composite, R
   r->x_label = m.TakeString("x_label").value_or("");
   r->y_label = m.TakeString("y_label").value_or("");
   r->title = m.TakeString("title").value_or("");
+  if (auto c = m.TakeStringList("colors")) {
+    for (const auto& x : *c) {
+      const bool hex =
+          x.size() == 7 && x[0] == '#' && std::all_of(x.begin() + 1, x.end(), [](char ch) {
+            return std::isxdigit(static_cast<unsigned char>(ch));
+          });
+      if (!hex) m.Error("colors", "'" + x + "' is not a colour of the form #rrggbb");
+    }
+    r->colors = *c;
+  }
   m.Finish();
 }
 

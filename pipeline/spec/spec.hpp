@@ -112,7 +112,8 @@ struct RenderSpec {
   double y_max = std::numeric_limits<double>::quiet_NaN();
   std::string x_label;  // Pango markup; "" = the figure kind's label
   std::string y_label;
-  std::string title;  // above the plot; "" = none
+  std::string title;                // above the plot; "" = none
+  std::vector<std::string> colors;  // "#rrggbb" per series, overriding the kind's defaults in order
 };
 
 // A figure assembled from other experiments' outputs (the paper's multi-panel figures). It reads

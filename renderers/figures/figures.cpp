@@ -52,6 +52,13 @@ std::string CurrentsTitle(const nlohmann::json& result, bool only_fixed) {
   return swept == "current_2_a" ? i1 : i2;
 }
 
+// Series `index` of a figure kind: the spec's colour when it names one, else `fallback`.
+plot::Rgba SeriesColor(const RenderSpec& r, std::size_t index, plot::Rgba fallback) {
+  if (index >= r.colors.size()) return fallback;
+  return plot::FromHex(
+      static_cast<std::uint32_t>(std::stoul(r.colors[index].substr(1), nullptr, 16)));
+}
+
 void ApplyAxes(const RenderSpec& r, const std::string& x_label, const std::string& y_label,
                plot::Axes* ax) {
   ax->x.label = r.x_label.empty() ? x_label : r.x_label;
@@ -88,11 +95,11 @@ void EquilibriaPanel(const std::filesystem::path& dir, const nlohmann::json& res
   // 10³ sweep points per branch: small markers read as curves, yet keep stability visible.
   plot::Scatter st{.shape = plot::MarkerShape::kCircle,
                    .size_pt = 1.5,
-                   .color = plot::colors::kBlack,
+                   .color = SeriesColor(r, 0, plot::colors::kBlack),
                    .label = eigenvalues ? "of a stable equilibrium" : "stable"};
   plot::Scatter un{.shape = plot::MarkerShape::kCross,
                    .size_pt = 2.0,
-                   .color = kUnstable,
+                   .color = SeriesColor(r, 1, kUnstable),
                    .stroke_pt = 0.5,
                    .label = eigenvalues ? "of an unstable equilibrium" : "unstable"};
   std::vector<double> all_y;
@@ -131,7 +138,7 @@ void EquilibriaPanel(const std::filesystem::path& dir, const nlohmann::json& res
         if (std::abs(th[k] - th[k - 1]) > 1.0) th[k] = kNaN;
       approximations.push_back(plot::Line{.x = ax_x,
                                           .y = th,
-                                          .color = kApproximate,
+                                          .color = SeriesColor(r, 2, kApproximate),
                                           .width_pt = 0.9,
                                           .dash = plot::Dash::kDashed,
                                           .label = first ? "EQUAT13 (approximate)" : ""});
@@ -156,16 +163,17 @@ void PotentialPanel(const std::filesystem::path& dir, const nlohmann::json& resu
   auto u = Column(pot, "potential_j");
   for (double& v : u) v *= 1e3;  // mJ: ticks read better than 0.0xx J
   const auto th = Column(pot, "theta_rad");
-  ax->Add(plot::Line{.x = th, .y = u, .color = plot::colors::kBlack, .width_pt = 1.1});
+  const plot::Rgba main = SeriesColor(r, 0, plot::colors::kBlack);
+  ax->Add(plot::Line{.x = th, .y = u, .color = main, .width_pt = 1.1});
   if (HasTable(result, "extrema")) {
     const Table ex = ReadTable(dir, result, "extrema");
     plot::Scatter mins{.shape = plot::MarkerShape::kCircle,
                        .size_pt = 4.0,
-                       .color = plot::colors::kBlack,
+                       .color = main,
                        .label = "minimum (stable)"};
     plot::Scatter maxs{.shape = plot::MarkerShape::kCross,
                        .size_pt = 4.5,
-                       .color = kUnstable,
+                       .color = SeriesColor(r, 1, kUnstable),
                        .stroke_pt = 1.0,
                        .label = "maximum (unstable)"};
     const auto et = Column(ex, "theta_rad"), eu = Column(ex, "potential_j"),
@@ -191,10 +199,12 @@ void TrajectoryPanel(const std::filesystem::path& dir, const nlohmann::json& res
   const auto t = Column(tr, "t_s"), th = Column(tr, "theta_rad"),
              v = Column(tr, "velocity_rad_per_s");
   if (phase) {
-    ax->Add(plot::Line{.x = th, .y = v, .color = plot::colors::kBlack, .width_pt = 0.7});
+    ax->Add(plot::Line{
+        .x = th, .y = v, .color = SeriesColor(r, 0, plot::colors::kBlack), .width_pt = 0.7});
     ApplyAxes(r, "θ (rad)", "θ\u0307 (rad s<sup>−1</sup>)", ax);
   } else {
-    ax->Add(plot::Line{.x = t, .y = th, .color = plot::colors::kBlack, .width_pt = 0.7});
+    ax->Add(plot::Line{
+        .x = t, .y = th, .color = SeriesColor(r, 0, plot::colors::kBlack), .width_pt = 0.7});
     ax->x.margin = 0.0;
     ApplyAxes(r, "t (s)", "θ (rad)", ax);
   }
@@ -264,7 +274,7 @@ nlohmann::json RenderToJson(const RenderSpec& r) {
           {"width_mm", r.width_mm}, {"height_mm", r.height_mm}, {"dpi", r.dpi},
           {"x_min", num(r.x_min)},  {"x_max", num(r.x_max)},    {"y_min", num(r.y_min)},
           {"y_max", num(r.y_max)},  {"x_label", r.x_label},     {"y_label", r.y_label},
-          {"title", r.title}};
+          {"title", r.title},       {"colors", r.colors}};
 }
 
 RenderSpec RenderFromJson(const nlohmann::json& j) {
@@ -282,6 +292,7 @@ RenderSpec RenderFromJson(const nlohmann::json& j) {
   r.x_label = j.value("x_label", r.x_label);
   r.y_label = j.value("y_label", r.y_label);
   r.title = j.value("title", r.title);
+  r.colors = j.value("colors", r.colors);
   return r;
 }
 

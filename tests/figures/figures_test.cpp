@@ -131,6 +131,18 @@ render: {formats: [png]}
   EXPECT_EQ(saved["figures"][0], "both.png");
 }
 
+TEST_F(Figures, SpecColoursReplaceTheSeriesColoursInOrder) {
+  std::string yaml = kPotential;
+  yaml.replace(yaml.find("render: {formats: [png, svg, pdf]}"), 34,
+               "render: {formats: [png], colors: ['#112233', '#ff0000']}");
+  const RunOutcome o = Run(yaml);
+  ASSERT_TRUE(o.ok) << o.message;
+  plot::Axes ax;
+  figures::BuildPanel(o.directory, o.result, figures::RenderFromJson(o.result["render"]), &ax);
+  EXPECT_EQ(ArtistsOf<plot::Line>(ax)[0]->color, plot::FromHex(0x112233));
+  EXPECT_EQ(ArtistsOf<plot::Scatter>(ax)[1]->color, plot::FromHex(0xFF0000));
+}
+
 TEST_F(Figures, RenderSettingsSurviveTheRoundTripThroughResultJson) {
   RenderSpec r;
   r.figure = "eigenvalues";

@@ -144,6 +144,9 @@ TEST(Spec, RenderDefaultsToTheAnalysisFigureAndRejectsAnUnknownKind) {
   ASSERT_EQ(d.size(), 2u);
   EXPECT_NE(d[0].message.find("did you mean 'eigenvalues'"), std::string::npos) << d[0].message;
   EXPECT_EQ(d[1].key_path, "render.formats");
+  const auto c = Diagnose(std::string(kValid) + "render:\n  colors: ['#00ff00', red]\n");
+  ASSERT_EQ(c.size(), 1u);
+  EXPECT_NE(c[0].message.find("'red' is not a colour of the form #rrggbb"), std::string::npos);
 }
 
 TEST(Spec, ACompositeNamesItsPanelsAndHasNothingToCompute) {
