@@ -24,6 +24,7 @@ magpend_require(nlohmann_json_FOUND "nlohmann-json" nlohmann-json3-dev)
 find_package(CLI11 2 QUIET)
 magpend_require(CLI11_FOUND "CLI11" libcli11-dev)
 
+find_package(Threads REQUIRED)
 find_package(PkgConfig QUIET)
 magpend_require(PKG_CONFIG_FOUND "pkg-config" pkg-config)
 pkg_check_modules(CAIRO QUIET IMPORTED_TARGET cairo)

@@ -12,12 +12,18 @@ add_library(magpend_core STATIC
   analysis/equilibria.cpp
   analysis/potential.cpp
   analysis/claims.cpp
+  analysis/strobe.cpp
+  analysis/lyapunov.cpp
+  analysis/harmonic_balance.cpp
+  analysis/spectrum.cpp
+  analysis/bifurcation.cpp
   spec/yaml_reader.cpp
   spec/spec.cpp
 )
 target_include_directories(magpend_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/generated/magpend)
 target_link_libraries(magpend_core
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
+  PRIVATE PkgConfig::FFTW3 Threads::Threads
   PRIVATE yaml-cpp SUNDIALS::cvode_shared SUNDIALS::arkode_shared SUNDIALS::nvecserial_shared
           SUNDIALS::sunmatrixdense_shared SUNDIALS::sunlinsoldense_shared
           SUNDIALS::sunnonlinsolfixedpoint_shared)

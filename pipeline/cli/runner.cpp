@@ -11,6 +11,7 @@
 #include "analysis/claims.hpp"
 #include "analysis/equilibria.hpp"
 #include "analysis/potential.hpp"
+#include "cli/analysis_output.hpp"
 #include "fits/sigma_fit.hpp"
 #include "io/atomic_file.hpp"
 #include "io/csv.hpp"
@@ -22,15 +23,6 @@ namespace magpend {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
-// What one analysis produced.
-struct AnalysisOutput {
-  bool ok = true;
-  std::string message;
-  nlohmann::json summary = nlohmann::json::object();
-  nlohmann::json claims = nlohmann::json::array();
-  std::vector<Table> tables;
-};
 
 nlohmann::json Complex(std::complex<double> z) {
   return nlohmann::json::array({z.real(), z.imag()});
@@ -253,6 +245,14 @@ AnalysisOutput Run(const TrajectoryAnalysis& a, const Pendulum& p, const Experim
   return out;
 }
 
+AnalysisOutput Run(const ForcedResponseAnalysis& a, const Pendulum& p, const ExperimentSpec& s) {
+  return RunForcedResponse(a, p, s);
+}
+
+AnalysisOutput Run(const BifurcationAnalysis& a, const Pendulum& p, const ExperimentSpec& s) {
+  return RunBifurcation(a, p, s);
+}
+
 std::string Hostname() {
   char buf[256] = {0};
   if (::gethostname(buf, sizeof buf - 1) != 0) return "unknown";
@@ -300,7 +300,11 @@ RunOutcome RunComposite(const ExperimentSpec& spec, const std::filesystem::path&
   j["claims"] = nlohmann::json::array();
   o.ok = true;
   std::vector<std::filesystem::path> dirs;
-  for (const std::string& id : spec.composite->panels) {
+  std::vector<std::string> kinds;
+  for (const std::string& panel : spec.composite->panels) {
+    const std::size_t colon = panel.find(':');
+    const std::string id = panel.substr(0, colon);
+    kinds.push_back(colon == std::string::npos ? "" : panel.substr(colon + 1));
     const auto dir = out_root / id;
     if (!std::filesystem::exists(dir / "result.json")) {
       o.ok = false;
@@ -308,17 +312,17 @@ RunOutcome RunComposite(const ExperimentSpec& spec, const std::filesystem::path&
           "panel '" + id + "' has no result in " + out_root.string() + "; run its spec first";
       break;
     }
-    const nlohmann::json panel = nlohmann::json::parse(ReadFile(dir / "result.json"));
-    if (panel.value("status", "") != "ok") {
+    const nlohmann::json panel_result = nlohmann::json::parse(ReadFile(dir / "result.json"));
+    if (panel_result.value("status", "") != "ok") {
       o.ok = false;
-      o.message = "panel '" + id + "' failed: " + panel.value("message", "");
+      o.message = "panel '" + id + "' failed: " + panel_result.value("message", "");
       break;
     }
     dirs.push_back(dir);
   }
   if (o.ok && spec.render.enabled) {
     try {
-      for (const std::string& f : figures::RenderComposite(dirs, spec.composite->columns,
+      for (const std::string& f : figures::RenderComposite(dirs, kinds, spec.composite->columns,
                                                            spec.render, o.directory, spec.id))
         j["figures"].push_back(f);
     } catch (const std::exception& e) {

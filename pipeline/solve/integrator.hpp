@@ -47,8 +47,11 @@ struct IntegratorOptions {
   double atol = 1e-12;                 // absolute tolerance per component, > 0
   long max_steps = 1000000;            // internal steps allowed per output interval, >= 1
   double max_step = 0.0;               // largest internal step in time units, 0 = no limit
-  int erk_order = 8;                   // ARKODE ERK method order: 2, 3, 4, 5, 6 or 8 (no default
-                                       // table of order 7 in ARKODE 6.4)
+  int erk_order = 6;                   // ARKODE ERK method order: 2, 3, 4, 5, 6 or 8 (no default
+                                       // table of order 7 in ARKODE 6.4). 6 (Verner 6(5), repaired
+                                       // here) by default: on the pendulum the order-8 table fails
+                                       // with ARK_ERR_FAILURE at rtol 1e-8 and is slower where it
+                                       // succeeds (bench_integrators)
   // False, with a message naming the field and the bound in *why (when not null), if out of range.
   bool IsValid(std::string* why) const;
 };

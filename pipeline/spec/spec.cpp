@@ -42,7 +42,8 @@ std::shared_ptr<const Drive> DriveSpec::Make() const {
 }
 
 const char* AnalysisKindName(const AnalysisSpec& a) {
-  static const char* kNames[] = {"equilibria", "equilibrium_sweep", "potential", "trajectory"};
+  static const char* kNames[] = {"equilibria", "equilibrium_sweep", "potential",
+                                 "trajectory", "forced_response",   "bifurcation"};
   return kNames[a.index()];
 }
 
@@ -54,8 +55,12 @@ std::vector<std::string> AnalysisTables(const AnalysisSpec& a) {
       return {"equilibria", "approximate_roots"};
     case 2:
       return {"potential", "extrema"};
-    default:
+    case 3:
       return {"trajectory", "maxima"};
+    case 4:
+      return {"portrait", "strobe", "spectrum", "peaks", "responses"};
+    default:
+      return {"maxima", "points"};
   }
 }
 
@@ -63,6 +68,8 @@ std::vector<std::string> FigureKinds(const std::string& analysis_kind) {
   if (analysis_kind == "equilibrium_sweep") return {"equilibria", "eigenvalues"};
   if (analysis_kind == "potential") return {"potential"};
   if (analysis_kind == "trajectory") return {"time_series", "phase_portrait"};
+  if (analysis_kind == "forced_response") return {"phase_portrait", "spectrum", "time_series"};
+  if (analysis_kind == "bifurcation") return {"maxima", "lyapunov", "period"};
   return {};
 }
 
@@ -168,9 +175,20 @@ void ReadEquilibriaOptions(MapReader& m, EquilibriaOptions* o) {
   if (!o->IsValid(&why)) m.Error("theta_max_rad", why);
 }
 
+void ReadStrobeOptions(MapReader& m, StrobeOptions* o) {
+  o->transient_periods = m.TakeNumber("transient_periods", o->transient_periods, Range{0, 1e7});
+  if (auto v = m.TakeInteger("sample_periods", 2, 10000000))
+    o->sample_periods = static_cast<int>(*v);
+  o->tolerance_rad = m.TakeNumber("tolerance_rad", o->tolerance_rad, Range{0, 1, true});
+  o->still_threshold_rad =
+      m.TakeNumber("still_threshold_rad", o->still_threshold_rad, Range{0, 1, true});
+  std::string why;
+  if (!o->IsValid(&why)) m.Error("sample_periods", why);
+}
+
 AnalysisSpec ReadAnalysis(MapReader m, const ExperimentSpec& s) {
-  const auto kind =
-      m.TakeChoice("kind", {"equilibria", "equilibrium_sweep", "potential", "trajectory"});
+  const auto kind = m.TakeChoice("kind", {"equilibria", "equilibrium_sweep", "potential",
+                                          "trajectory", "forced_response", "bifurcation"});
   if (!kind) {
     if (m.present() && !m.Has("kind")) m.Error("kind", "required analysis kind is missing");
     m.Finish();
@@ -181,6 +199,8 @@ AnalysisSpec ReadAnalysis(MapReader m, const ExperimentSpec& s) {
   if (*kind == "equilibria" || *kind == "equilibrium_sweep" || *kind == "potential") {
     if (!constant) m.Error("kind", "'" + *kind + "' needs a constant drive (drive.kind: constant)");
   }
+  if ((*kind == "forced_response" || *kind == "bifurcation") && constant)
+    m.Error("kind", "'" + *kind + "' needs a sinusoidal drive (drive.kind: sine)");
   if (*kind == "equilibria") {
     EquilibriaAnalysis a;
     ReadEquilibriaOptions(m, &a.options);
@@ -206,6 +226,72 @@ AnalysisSpec ReadAnalysis(MapReader m, const ExperimentSpec& s) {
     std::string why;
     if (!a.options.IsValid(&why)) m.Error("theta_max_rad", why);
     out = a;
+  } else if (*kind == "forced_response") {
+    ForcedResponseAnalysis a;
+    a.strobe.samples_per_period = 64;
+    if (const YAML::Node ics = m.TakeNode("initial_states"); ics.IsDefined()) {
+      a.initial_states.clear();
+      if (!ics.IsSequence() || ics.size() == 0)
+        m.Error("initial_states", "expected a list of [theta_rad, velocity_rad_per_s]");
+      for (std::size_t k = 0; ics.IsSequence() && k < ics.size(); ++k) {
+        const std::string path = m.path() + ".initial_states[" + std::to_string(k) + "]";
+        if (!ics[k].IsSequence() || ics[k].size() != 2) {
+          m.diagnostics()->Add(ics[k].Mark(), path, "expected [theta_rad, velocity_rad_per_s]");
+          continue;
+        }
+        const auto th = m.NumberFromNode(ics[k][0], path + "[0]", Range{-100, 100});
+        const auto v = m.NumberFromNode(ics[k][1], path + "[1]", Range{-1000, 1000});
+        a.initial_states.push_back({th.value_or(0), v.value_or(0)});
+      }
+    }
+    ReadStrobeOptions(m, &a.strobe);
+    if (auto v = m.TakeInteger("samples_per_period", 16, 4096))
+      a.strobe.samples_per_period = static_cast<int>(*v);
+    if (auto v = m.TakeBool("lyapunov")) a.lyapunov = *v;
+    if (auto v = m.TakeInteger("lyapunov_periods", 1, 1000000))
+      a.lyapunov_periods = static_cast<int>(*v);
+    MapReader sp = m.TakeMap("spectrum");
+    if (auto w = sp.TakeChoice("window", {"hann", "rectangular"})) a.spectrum.window = *w;
+    a.spectrum.peak_threshold =
+        sp.TakeNumber("peak_threshold", a.spectrum.peak_threshold, Range{0, 1, true});
+    if (auto v = sp.TakeInteger("max_peaks", 1, 100)) a.spectrum.max_peaks = static_cast<int>(*v);
+    sp.Finish();
+    MapReader cl = m.TakeMap("claims");
+    if (auto e = cl.TakeStringList("spectral_peaks")) a.expected_peaks = *e;
+    if (auto e = cl.TakeInteger("coexisting_chaotic_attractors", 1, 100))
+      a.expected_chaotic_attractors = static_cast<int>(*e);
+    cl.Finish();
+    out = a;
+  } else if (*kind == "bifurcation") {
+    BifurcationAnalysis a;
+    if (auto p = m.TakeChoice("parameter", {"frequency_hz", "amplitude_a"})) a.parameter = *p;
+    BifurcationOptions& o = a.options;
+    const Range r = a.parameter == "frequency_hz" ? Range{0, 1e3, true} : Range{0, 10};
+    o.from = m.RequireNumber("from", r).value_or(o.from);
+    o.to = m.RequireNumber("to", r).value_or(o.to);
+    if (!(o.to > o.from)) m.Error("to", "to must exceed from");
+    if (auto c = m.TakeInteger("count", 2, 1000000)) o.count = static_cast<int>(*c);
+    if (auto ic = m.TakeNumberList("initial_state", 2)) o.initial_state = {(*ic)[0], (*ic)[1]};
+    if (auto b = m.TakeStringList("branches")) {
+      o.fixed = o.continued_up = o.continued_down = false;
+      for (const auto& x : *b) {
+        if (x == "fixed")
+          o.fixed = true;
+        else if (x == "up")
+          o.continued_up = true;
+        else if (x == "down")
+          o.continued_down = true;
+        else
+          m.Error("branches", "'" + x + "' is not one of: fixed, up, down");
+      }
+      if (b->empty()) m.Error("branches", "at least one of fixed, up, down");
+    }
+    if (auto v = m.TakeBool("lyapunov")) o.lyapunov = *v;
+    if (auto v = m.TakeInteger("lyapunov_periods", 1, 1000000))
+      o.lyapunov_periods = static_cast<int>(*v);
+    if (auto v = m.TakeInteger("threads", 0, 1024)) o.threads = static_cast<int>(*v);
+    ReadStrobeOptions(m, &o.strobe);
+    out = a;
   } else {
     TrajectoryAnalysis a;
     if (auto ic = m.TakeNumberList("initial_state", 2))
@@ -226,15 +312,28 @@ void ReadRender(MapReader m, const std::string& analysis_kind, bool composite, R
   if (auto e = m.TakeBool("enabled")) r->enabled = *e;
   if (!composite) {
     const std::vector<std::string> kinds = FigureKinds(analysis_kind);
-    if (m.Has("figure")) {
-      if (kinds.empty()) {
-        m.TakeNode("figure");
-        m.Error("figure", "analysis '" + analysis_kind + "' has no figure");
-      } else if (auto f = m.TakeChoice("figure", kinds)) {
-        r->figure = *f;
+    // `figure`: one kind, or a list of kinds drawn as panels of one figure.
+    const YAML::Node node = m.TakeNode("figure");
+    if (node.IsDefined() && kinds.empty()) {
+      m.Error("figure", "analysis '" + analysis_kind + "' has no figure");
+    } else if (node.IsDefined()) {
+      std::vector<std::string> asked;
+      if (node.IsSequence()) {
+        for (const auto& x : node) asked.push_back(x.IsScalar() ? x.Scalar() : "?");
+      } else if (node.IsScalar()) {
+        asked.push_back(node.Scalar());
       }
+      if (asked.empty()) m.Error("figure", "expected a figure kind or a list of them");
+      for (const auto& f : asked) {
+        if (std::find(kinds.begin(), kinds.end(), f) != kinds.end()) continue;
+        std::string msg = "'" + f + "' is not a figure of analysis '" + analysis_kind + "'";
+        const std::string hint = DidYouMean(f, kinds);
+        if (!hint.empty()) msg += " (did you mean '" + hint + "'?)";
+        m.Error("figure", msg);
+      }
+      r->figures = asked;
     } else if (!kinds.empty()) {
-      r->figure = kinds.front();
+      r->figures = {kinds.front()};
     }
     if (kinds.empty()) r->enabled = false;
   }
@@ -313,8 +412,10 @@ ExperimentSpec ParseSpec(const std::string& text, const std::string& file) {
     CompositeSpec comp;
     if (auto panels = c.TakeStringList("panels")) {
       comp.panels = *panels;
-      for (const auto& id : comp.panels)
-        if (!ValidId(id)) c.Error("panels", "'" + id + "' is not an experiment id");
+      for (const auto& panel : comp.panels)
+        if (!ValidId(panel.substr(0, panel.find(':'))))
+          c.Error("panels",
+                  "'" + panel + "' is not an experiment id (optionally followed by :figure)");
       if (comp.panels.empty()) c.Error("panels", "at least one panel is needed");
     } else if (!c.Has("panels")) {
       c.Error("panels", "required list of experiment ids is missing");

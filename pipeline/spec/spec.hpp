@@ -23,8 +23,11 @@
 #include <variant>
 #include <vector>
 
+#include "analysis/bifurcation.hpp"
 #include "analysis/equilibria.hpp"
 #include "analysis/potential.hpp"
+#include "analysis/spectrum.hpp"
+#include "analysis/strobe.hpp"
 #include "model/drive.hpp"
 #include "model/parameters.hpp"
 #include "model/pendulum.hpp"
@@ -89,8 +92,28 @@ struct TrajectoryAnalysis {
   double sample_rate_hz = 200.0;                     // output samples per second, > 0
 };
 
+// Sinusoidal drive: the response from several initial states at once, transient removed:
+// portraits with stroboscopic points, period codes, spectra and Lyapunov exponents; coexisting
+// attractors told apart (Figs 9–12, 14–15).
+struct ForcedResponseAnalysis {
+  std::vector<std::array<double, 2>> initial_states = {{0.57, 5.0}};  // (θ0 rad, θ̇0 rad/s) each
+  StrobeOptions strobe;        // transient, window, tolerances; samples_per_period >= 16 here
+  bool lyapunov = true;        // largest exponent per initial state
+  int lyapunov_periods = 128;  // accumulation periods, >= 1
+  SpectrumOptions spectrum;    // of θ over the sampled window
+  std::vector<std::string> expected_peaks;  // claim 10: the peaks the paper names ("f/2", …)
+  int expected_chaotic_attractors = 0;      // claim 9: coexisting chaotic attractors (0: no claim)
+};
+
+// Bifurcation diagram over the drive frequency or the current amplitude (Im1 = Im2), with the
+// continued branches and Lyapunov exponents (Fig 8, and the Im reading of Figs 14–15).
+struct BifurcationAnalysis {
+  std::string parameter = "frequency_hz";  // "frequency_hz" or "amplitude_a"
+  BifurcationOptions options;
+};
+
 using AnalysisSpec = std::variant<EquilibriaAnalysis, EquilibriumSweepAnalysis, PotentialAnalysis,
-                                  TrajectoryAnalysis>;
+                                  TrajectoryAnalysis, ForcedResponseAnalysis, BifurcationAnalysis>;
 
 // "equilibria", "equilibrium_sweep", "potential", "trajectory".
 const char* AnalysisKindName(const AnalysisSpec& a);
@@ -100,8 +123,8 @@ std::vector<std::string> AnalysisTables(const AnalysisSpec& a);
 // How the experiment's figure is drawn (renderers/figures). Every field has a default, so a spec
 // without `render` still gets its analysis kind's default figure.
 struct RenderSpec {
-  bool enabled = true;  // false: write data only
-  std::string figure;   // figure kind, "" = the analysis kind's default (FigureKinds)
+  bool enabled = true;               // false: write data only
+  std::vector<std::string> figures;  // figure kinds, drawn side by side as panels (a), (b)…
   std::vector<std::string> formats = {"png", "svg", "pdf"};  // any of png, svg, pdf
   double width_mm = 80.0;                                    // page width, mm, [20, 500]
   double height_mm = 60.0;                                   // page height, mm, [20, 500]
@@ -119,7 +142,7 @@ struct RenderSpec {
 // A figure assembled from other experiments' outputs (the paper's multi-panel figures). It reads
 // `<out>/<panel>/result.json` and data, never re-running physics; panels must have run first.
 struct CompositeSpec {
-  std::vector<std::string> panels;  // experiment ids, drawn row-major
+  std::vector<std::string> panels;  // "id" (its first figure kind) or "id:kind", drawn row-major
   int columns = 2;                  // panels per row, >= 1
 };
 

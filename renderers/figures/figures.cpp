@@ -233,8 +233,7 @@ plot::FigureOptions Options(const RenderSpec& r) {
 }  // namespace
 
 void BuildPanel(const std::filesystem::path& dir, const nlohmann::json& result, const RenderSpec& r,
-                plot::Axes* ax) {
-  const std::string& f = r.figure;
+                const std::string& f, plot::Axes* ax) {
   if (f == "equilibria" || f == "eigenvalues")
     EquilibriaPanel(dir, result, r, f == "eigenvalues", ax);
   else if (f == "potential")
@@ -247,30 +246,33 @@ void BuildPanel(const std::filesystem::path& dir, const nlohmann::json& result, 
 
 std::vector<std::string> RenderExperiment(const std::filesystem::path& dir,
                                           const nlohmann::json& result, const RenderSpec& r) {
-  plot::Figure fig(Options(r));
-  BuildPanel(dir, result, r, &fig.At(0, 0));
+  plot::Figure fig(Options(r), 1, static_cast<int>(r.figures.size()));
+  for (std::size_t k = 0; k < r.figures.size(); ++k)
+    BuildPanel(dir, result, r, r.figures[k], &fig.At(0, static_cast<int>(k)));
   return SaveAll(fig, dir, result.value("id", std::string("figure")), r);
 }
 
 std::vector<std::string> RenderComposite(const std::vector<std::filesystem::path>& panel_dirs,
-                                         int columns, const RenderSpec& r,
-                                         const std::filesystem::path& out_dir,
+                                         const std::vector<std::string>& panel_kinds, int columns,
+                                         const RenderSpec& r, const std::filesystem::path& out_dir,
                                          const std::string& id) {
   const int n = static_cast<int>(panel_dirs.size());
   const int cols = std::min(columns, n), rows = (n + cols - 1) / cols;
   plot::Figure fig(Options(r), rows, cols);
   for (int k = 0; k < n; ++k) {
     const nlohmann::json result = nlohmann::json::parse(ReadFile(panel_dirs[k] / "result.json"));
-    BuildPanel(panel_dirs[k], result,
-               RenderFromJson(result.value("render", nlohmann::json::object())),
-               &fig.At(k / cols, k % cols));
+    const RenderSpec own = RenderFromJson(result.value("render", nlohmann::json::object()));
+    const std::string kind = !panel_kinds[k].empty() ? panel_kinds[k]
+                             : own.figures.empty()   ? ""
+                                                     : own.figures[0];
+    BuildPanel(panel_dirs[k], result, own, kind, &fig.At(k / cols, k % cols));
   }
   return SaveAll(fig, out_dir, id, r);
 }
 
 nlohmann::json RenderToJson(const RenderSpec& r) {
   auto num = [](double v) { return std::isnan(v) ? nlohmann::json(nullptr) : nlohmann::json(v); };
-  return {{"enabled", r.enabled},   {"figure", r.figure},       {"formats", r.formats},
+  return {{"enabled", r.enabled},   {"figures", r.figures},     {"formats", r.formats},
           {"width_mm", r.width_mm}, {"height_mm", r.height_mm}, {"dpi", r.dpi},
           {"x_min", num(r.x_min)},  {"x_max", num(r.x_max)},    {"y_min", num(r.y_min)},
           {"y_max", num(r.y_max)},  {"x_label", r.x_label},     {"y_label", r.y_label},
@@ -283,7 +285,7 @@ RenderSpec RenderFromJson(const nlohmann::json& j) {
     return j.contains(k) && j[k].is_number() ? j[k].get<double>() : kNaN;
   };
   r.enabled = j.value("enabled", r.enabled);
-  r.figure = j.value("figure", r.figure);
+  r.figures = j.value("figures", r.figures);
   r.formats = j.value("formats", r.formats);
   r.width_mm = j.value("width_mm", r.width_mm);
   r.height_mm = j.value("height_mm", r.height_mm);

@@ -9,7 +9,7 @@
 // composite (the paper's multi-panel figures). Nothing here calls Cairo.
 //
 //   std::vector<std::string> files = RenderExperiment(dir, result_json, spec.render);
-//   RenderComposite({dir_a, dir_b}, 2, render, out_dir, "fig04");
+//   RenderComposite({dir_a, dir_b}, {"", ""}, 2, render, out_dir, "fig04");
 #pragma once
 
 #include <filesystem>
@@ -23,22 +23,25 @@
 
 namespace magpend::figures {
 
-// Fills `axes` with the figure `render.figure` of the experiment in `dir` whose result is `result`
-// (the contents of dir/result.json, which may not be on disk yet). Throws FileError or
-// std::invalid_argument (unknown figure kind) with a message naming the experiment.
+// Fills `axes` with the figure `kind` of the experiment in `dir` whose result is `result` (the
+// contents of dir/result.json, which may not be on disk yet), with `render`'s limits, labels and
+// colours. Throws FileError or std::invalid_argument (unknown figure kind).
 void BuildPanel(const std::filesystem::path& dir, const nlohmann::json& result,
-                const RenderSpec& render, plot::Axes* axes);
+                const RenderSpec& render, const std::string& kind, plot::Axes* axes);
 
-// Draws the experiment's own figure to dir/<id>.<format> for each format. Returns the file names
-// written (relative to dir). Throws plot::PlotError, FileError or std::invalid_argument.
+// Draws the experiment's figure (one panel per kind in render.figures, side by side) to
+// dir/<id>.<format> for each format. Returns the file names written (relative to dir). Throws
+// plot::PlotError, FileError or std::invalid_argument.
 std::vector<std::string> RenderExperiment(const std::filesystem::path& dir,
                                           const nlohmann::json& result, const RenderSpec& render);
 
-// One figure whose panels are the figures of other experiments, row-major with `columns` per row
-// and panel labels (a), (b)…; each panel uses its own experiment's render settings (read back from
-// its result.json "render"). Writes out_dir/<id>.<format>; returns the file names.
+// One figure whose panels are figures of other experiments, row-major with `columns` per row and
+// panel labels (a), (b)…; panel k draws kind panel_kinds[k] ("" = that experiment's first kind)
+// with its own experiment's render settings (read back from its result.json "render"). Writes
+// out_dir/<id>.<format>; returns the file names.
 std::vector<std::string> RenderComposite(const std::vector<std::filesystem::path>& panel_dirs,
-                                         int columns, const RenderSpec& render,
+                                         const std::vector<std::string>& panel_kinds, int columns,
+                                         const RenderSpec& render,
                                          const std::filesystem::path& out_dir,
                                          const std::string& id);
 

@@ -46,7 +46,10 @@ TEST_F(Figures, ThePotentialFigureDrawsTheCurveAndMarksEveryExtremum) {
   const RunOutcome o = Run(kPotential);
   ASSERT_TRUE(o.ok) << o.message;
   plot::Axes ax;
-  figures::BuildPanel(o.directory, o.result, figures::RenderFromJson(o.result["render"]), &ax);
+  {
+    const RenderSpec rs = figures::RenderFromJson(o.result["render"]);
+    figures::BuildPanel(o.directory, o.result, rs, rs.figures.at(0), &ax);
+  }
   const auto lines = ArtistsOf<plot::Line>(ax);
   ASSERT_EQ(lines.size(), 1u);
   EXPECT_EQ(lines[0]->x.size(), 201u);
@@ -80,7 +83,10 @@ render: {formats: [png]}
 )");
   ASSERT_TRUE(o.ok) << o.message;
   plot::Axes ax;
-  figures::BuildPanel(o.directory, o.result, figures::RenderFromJson(o.result["render"]), &ax);
+  {
+    const RenderSpec rs = figures::RenderFromJson(o.result["render"]);
+    figures::BuildPanel(o.directory, o.result, rs, rs.figures.at(0), &ax);
+  }
   const auto scatters = ArtistsOf<plot::Scatter>(ax);
   ASSERT_EQ(scatters.size(), 2u);
   EXPECT_EQ(scatters[0]->x.size(), 33u);  // 11 points × 3 stable roots (five equilibria, tristable)
@@ -98,7 +104,10 @@ render: {figure: eigenvalues, formats: [svg]}
 )");
   ASSERT_TRUE(o.ok) << o.message;
   plot::Axes ax;
-  figures::BuildPanel(o.directory, o.result, figures::RenderFromJson(o.result["render"]), &ax);
+  {
+    const RenderSpec rs = figures::RenderFromJson(o.result["render"]);
+    figures::BuildPanel(o.directory, o.result, rs, rs.figures.at(0), &ax);
+  }
   const auto scatters = ArtistsOf<plot::Scatter>(ax);
   ASSERT_EQ(scatters.size(), 2u);
   EXPECT_EQ(scatters[0]->x.size() + scatters[1]->x.size(), 2u * 55u);
@@ -138,19 +147,22 @@ TEST_F(Figures, SpecColoursReplaceTheSeriesColoursInOrder) {
   const RunOutcome o = Run(yaml);
   ASSERT_TRUE(o.ok) << o.message;
   plot::Axes ax;
-  figures::BuildPanel(o.directory, o.result, figures::RenderFromJson(o.result["render"]), &ax);
+  {
+    const RenderSpec rs = figures::RenderFromJson(o.result["render"]);
+    figures::BuildPanel(o.directory, o.result, rs, rs.figures.at(0), &ax);
+  }
   EXPECT_EQ(ArtistsOf<plot::Line>(ax)[0]->color, plot::FromHex(0x112233));
   EXPECT_EQ(ArtistsOf<plot::Scatter>(ax)[1]->color, plot::FromHex(0xFF0000));
 }
 
 TEST_F(Figures, RenderSettingsSurviveTheRoundTripThroughResultJson) {
   RenderSpec r;
-  r.figure = "eigenvalues";
+  r.figures = {"eigenvalues"};
   r.x_min = -1;
   r.y_label = "λ";
   r.formats = {"pdf"};
   const RenderSpec back = figures::RenderFromJson(figures::RenderToJson(r));
-  EXPECT_EQ(back.figure, "eigenvalues");
+  EXPECT_EQ(back.figures, std::vector<std::string>{"eigenvalues"});
   EXPECT_EQ(back.x_min, -1);
   EXPECT_TRUE(std::isnan(back.x_max));
   EXPECT_EQ(back.y_label, "λ");

@@ -137,7 +137,7 @@ TEST(Spec, SigmaDefaultsToTheFitAndModelTwoNeedsNone) {
 TEST(Spec, RenderDefaultsToTheAnalysisFigureAndRejectsAnUnknownKind) {
   const ExperimentSpec s = ParseSpec(kValid, "t.yaml");
   EXPECT_TRUE(s.render.enabled);
-  EXPECT_EQ(s.render.figure, "equilibria");
+  EXPECT_EQ(s.render.figures, std::vector<std::string>{"equilibria"});
   EXPECT_EQ(s.render.formats, (std::vector<std::string>{"png", "svg", "pdf"}));
   const auto d =
       Diagnose(std::string(kValid) + "render:\n  figure: eigenvalue\n  formats: [png, gif]\n");

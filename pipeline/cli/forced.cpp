@@ -1,0 +1,350 @@
+// forced.cpp: the analyses of sinusoidally driven runs, as result summaries, claims and tables.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <numeric>
+
+#include "analysis/bifurcation.hpp"
+#include "analysis/claims.hpp"
+#include "analysis/lyapunov.hpp"
+#include "analysis/spectrum.hpp"
+#include "analysis/strobe.hpp"
+#include "cli/analysis_output.hpp"
+
+namespace magpend {
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+// |λ| below this (s⁻¹) is "zero" when the exponent is compared with the period code: periodic
+// responses must have λ < +kLyapunovZero, responses of code 11 λ > −kLyapunovZero. Periodic orbits
+// of the pendulum contract at about −(β+χMs)/(2J) ≈ −2 s⁻¹, far below.
+constexpr double kLyapunovZero = 0.02;
+
+bool LyapunovAgreesWithPeriod(int code, double lambda) {
+  if (std::isnan(lambda) || code < 0) return true;  // nothing to compare
+  return code <= 10 ? lambda < kLyapunovZero : lambda > -kLyapunovZero;
+}
+
+const SineDrive& Sine(const Pendulum& p) { return dynamic_cast<const SineDrive&>(p.drive()); }
+
+// Descriptor of a strobe cloud for telling attractors apart.
+struct Cloud {
+  int code;
+  double mean_theta, mean_v, sd_theta, sd_v;
+  std::vector<std::array<double, 2>> points;
+};
+
+Cloud Describe(const StrobeResult& st) {
+  Cloud c{st.period_code, 0, 0, 0, 0, st.strobe};
+  const double n = std::max<std::size_t>(1, st.strobe.size());
+  for (const auto& q : st.strobe) c.mean_theta += q[0] / n, c.mean_v += q[1] / n;
+  for (const auto& q : st.strobe)
+    c.sd_theta += (q[0] - c.mean_theta) * (q[0] - c.mean_theta) / n,
+        c.sd_v += (q[1] - c.mean_v) * (q[1] - c.mean_v) / n;
+  c.sd_theta = std::sqrt(c.sd_theta), c.sd_v = std::sqrt(c.sd_v);
+  return c;
+}
+
+// Same attractor: periodic responses of one code whose strobe points coincide (each point of one
+// within 10 tolerances of a point of the other); code-11 responses whose strobe clouds have means
+// within a quarter of their spread and spreads within 25 %.
+bool SameAttractor(const Cloud& a, const Cloud& b, const StrobeOptions& o) {
+  if (a.code != b.code) return false;
+  auto d = [&](const std::array<double, 2>& p, const std::array<double, 2>& q) {
+    return std::hypot(p[0] - q[0], o.velocity_scale_s * (p[1] - q[1]));
+  };
+  if (a.code >= 0 && a.code <= 10) {
+    for (const auto& p : a.points) {
+      double best = INFINITY;
+      for (const auto& q : b.points) best = std::min(best, d(p, q));
+      if (best > 10 * o.tolerance_rad) return false;
+    }
+    return true;
+  }
+  const double st = 0.5 * (a.sd_theta + b.sd_theta), sv = 0.5 * (a.sd_v + b.sd_v);
+  return std::abs(a.mean_theta - b.mean_theta) <= 0.25 * st &&
+         std::abs(a.mean_v - b.mean_v) <= 0.25 * sv &&
+         std::abs(a.sd_theta - b.sd_theta) <= 0.25 * st && std::abs(a.sd_v - b.sd_v) <= 0.25 * sv;
+}
+
+std::string PeriodName(int code) {
+  if (code < 0) return "failed";
+  if (code == 0) return "no oscillation";
+  if (code == 11) return "period > 10 or chaotic";
+  return "period " + std::to_string(code);
+}
+
+}  // namespace
+
+AnalysisOutput RunForcedResponse(const ForcedResponseAnalysis& a, const Pendulum& p,
+                                 const ExperimentSpec& s) {
+  AnalysisOutput out;
+  const double f = Sine(p).frequency_hz(), T = 1.0 / f;
+  StrobeOptions so = a.strobe;
+  so.solver = s.solver;
+  Table portrait{"portrait", {"ic", "t_s", "theta_rad", "velocity_rad_per_s"}, {}};
+  Table strobe{"strobe", {"ic", "k", "t_s", "theta_rad", "velocity_rad_per_s"}, {}};
+  Table spectrum{"spectrum", {"ic", "frequency_hz", "amplitude_rad"}, {}};
+  Table peaks{"peaks", {"ic", "frequency_hz", "amplitude_rad", "numerator", "denominator"}, {}};
+  Table responses{"responses",
+                  {"ic", "theta0_rad", "velocity0_rad_per_s", "period_code", "amplitude_rad",
+                   "lyapunov_per_s", "attractor"},
+                  {}};
+  nlohmann::json list = nlohmann::json::array();
+  std::vector<Cloud> clouds;
+  std::vector<int> attractor;
+  std::vector<double> lambdas;
+  std::vector<SpectrumResult> spectra;
+  for (std::size_t k = 0; k < a.initial_states.size(); ++k) {
+    const StrobeResult st = Stroboscope(p, T, 0.0, a.initial_states[k], so);
+    if (!st.ok) {
+      out.ok = false;
+      out.message = "initial state " + std::to_string(k) + ": " + st.message;
+      return out;
+    }
+    const double ic = static_cast<double>(k);
+    for (std::size_t j = 0; j < st.times_s.size(); ++j)
+      portrait.AddRow({ic, st.times_s[j], st.states[j][0], st.states[j][1]});
+    for (std::size_t j = 0; j < st.strobe.size(); ++j)
+      strobe.AddRow(
+          {ic, static_cast<double>(j), st.strobe_times_s[j], st.strobe[j][0], st.strobe[j][1]});
+    std::vector<double> theta;
+    for (const auto& y : st.states) theta.push_back(y[0]);
+    SpectrumResult sp = AmplitudeSpectrum(theta, T / so.samples_per_period, f, a.spectrum);
+    if (!sp.ok) {
+      out.ok = false;
+      out.message = "spectrum: " + sp.message;
+      return out;
+    }
+    for (std::size_t j = 0; j < sp.frequency_hz.size(); ++j)
+      spectrum.AddRow({ic, sp.frequency_hz[j], sp.amplitude[j]});
+    nlohmann::json pk = nlohmann::json::array();
+    for (const auto& q : sp.peaks) {
+      peaks.AddRow({ic, q.frequency_hz, q.amplitude_rad, static_cast<double>(q.numerator),
+                    static_cast<double>(q.denominator)});
+      pk.push_back({{"frequency_hz", q.frequency_hz},
+                    {"amplitude_rad", q.amplitude_rad},
+                    {"label", q.label}});
+    }
+    double lambda = kNaN, convergence = kNaN;
+    if (a.lyapunov) {
+      LyapunovOptions lo;
+      lo.duration_s = a.lyapunov_periods * T;
+      lo.renormalization_interval_s = T;
+      lo.solver = s.solver;
+      const LyapunovResult ly =
+          LargestLyapunovExponent(p, st.t_final_s, {st.final_state[0], st.final_state[1]}, lo);
+      if (!ly.ok) {
+        out.ok = false;
+        out.message = "Lyapunov exponent: " + ly.message;
+        return out;
+      }
+      lambda = ly.exponent_per_s;
+      convergence = ly.convergence_per_s;
+    }
+    const Cloud c = Describe(st);
+    int id = -1;
+    for (std::size_t j = 0; j < clouds.size() && id < 0; ++j)
+      if (SameAttractor(c, clouds[j], so)) id = attractor[j];
+    if (id < 0) id = clouds.empty() ? 0 : *std::max_element(attractor.begin(), attractor.end()) + 1;
+    clouds.push_back(c);
+    attractor.push_back(id);
+    lambdas.push_back(lambda);
+    responses.AddRow({ic, a.initial_states[k][0], a.initial_states[k][1],
+                      static_cast<double>(st.period_code), st.amplitude_rad, lambda,
+                      static_cast<double>(id)});
+    nlohmann::json strobe_json = nlohmann::json::array();
+    for (std::size_t j = 0; j < std::min<std::size_t>(st.strobe.size(), 12); ++j)
+      strobe_json.push_back({st.strobe[j][0], st.strobe[j][1]});
+    list.push_back(
+        {{"initial_state", {a.initial_states[k][0], a.initial_states[k][1]}},
+         {"period_code", st.period_code},
+         {"period", PeriodName(st.period_code)},
+         {"closure_rad", st.closure_rad},
+         {"amplitude_rad", st.amplitude_rad},
+         {"lyapunov_per_s", std::isnan(lambda) ? nlohmann::json(nullptr) : nlohmann::json(lambda)},
+         {"lyapunov_convergence_per_s",
+          std::isnan(convergence) ? nlohmann::json(nullptr) : nlohmann::json(convergence)},
+         {"lyapunov_agrees_with_period", LyapunovAgreesWithPeriod(st.period_code, lambda)},
+         {"attractor", std::string(1, static_cast<char>('A' + std::min(id, 25)))},
+         {"strobe_first", strobe_json},
+         {"spectrum_peaks", pk},
+         {"spectrum_resolution_hz", sp.resolution_hz}});
+    spectra.push_back(std::move(sp));
+  }
+  const int distinct =
+      attractor.empty() ? 0 : *std::max_element(attractor.begin(), attractor.end()) + 1;
+  out.summary = {{"frequency_hz", f},
+                 {"drive_period_s", T},
+                 {"responses", list},
+                 {"distinct_attractors", distinct},
+                 {"method",
+                  {{"transient_periods", so.transient_periods},
+                   {"sample_periods", so.sample_periods},
+                   {"samples_per_period", so.samples_per_period},
+                   {"tolerance_rad", so.tolerance_rad},
+                   {"still_threshold_rad", so.still_threshold_rad},
+                   {"spectrum_window", a.spectrum.window},
+                   {"lyapunov_periods", a.lyapunov ? a.lyapunov_periods : 0},
+                   {"lyapunov_convention",
+                    "largest exponent of the flow of the non-autonomous system "
+                    "in its 2-D state space (time is not a state), 1/s"},
+                   {"attractors_told_apart_by",
+                    "strobe points (periodic) or strobe-cloud mean and "
+                    "spread (period > 10 or chaotic)"}}}};
+  if (!a.expected_peaks.empty()) {
+    // Claim 10: the paper's named components are the largest peaks of the first response.
+    Claim c;
+    c.number = 10;
+    c.statement = "the spectrum's dominant components are those the paper names";
+    std::vector<SpectralPeak> byamp = spectra.front().peaks;
+    std::sort(byamp.begin(), byamp.end(),
+              [](auto& x, auto& y) { return x.amplitude_rad > y.amplitude_rad; });
+    std::vector<std::string> top, all;
+    for (std::size_t j = 0; j < byamp.size(); ++j) {
+      all.push_back(byamp[j].label);
+      if (j < a.expected_peaks.size()) top.push_back(byamp[j].label);
+    }
+    auto contains = [](const std::vector<std::string>& v, const std::string& x) {
+      return std::find(v.begin(), v.end(), x) != v.end();
+    };
+    int in_top = 0, anywhere = 0;
+    for (const auto& e : a.expected_peaks) in_top += contains(top, e), anywhere += contains(all, e);
+    const int n = static_cast<int>(a.expected_peaks.size());
+    c.verdict = in_top == n ? "holds" : anywhere > 0 ? "partly" : "does not hold";
+    c.evidence = {{"expected", a.expected_peaks},
+                  {"largest_peaks", top},
+                  {"all_peaks_by_amplitude", all},
+                  {"period", PeriodName(clouds.front().code)}};
+    out.claims.push_back(c.ToJson());
+  }
+  if (a.expected_chaotic_attractors > 0) {
+    Claim c;
+    c.number = 9;
+    c.statement = "coexisting chaotic attractors from the paper's initial states";
+    int chaotic = 0;
+    std::vector<bool> counted(distinct, false);
+    for (std::size_t k = 0; k < clouds.size(); ++k)
+      if (clouds[k].code == 11 && lambdas[k] > kLyapunovZero && !counted[attractor[k]])
+        counted[attractor[k]] = true, ++chaotic;
+    c.verdict = distinct == a.expected_chaotic_attractors && chaotic == distinct ? "holds"
+                : (chaotic > 0 || distinct > 1)                                  ? "partly"
+                                                                                 : "does not hold";
+    c.evidence = {{"expected", a.expected_chaotic_attractors},
+                  {"distinct_attractors", distinct},
+                  {"chaotic_distinct_attractors", chaotic},
+                  {"lyapunov_zero_per_s", kLyapunovZero}};
+    out.claims.push_back(c.ToJson());
+  }
+  out.tables = {std::move(portrait), std::move(strobe), std::move(spectrum), std::move(peaks),
+                std::move(responses)};
+  return out;
+}
+
+AnalysisOutput RunBifurcation(const BifurcationAnalysis& a, const Pendulum& p,
+                              const ExperimentSpec& s) {
+  AnalysisOutput out;
+  const auto start = std::chrono::steady_clock::now();
+  const SineDrive& d = Sine(p);
+  const nlohmann::json dj = d.Describe();
+  const double im1 = dj["amplitude_1_a"], im2 = dj["amplitude_2_a"], f0 = dj["frequency_hz"],
+               phase = dj["phase_rad"];
+  const bool by_frequency = a.parameter == "frequency_hz";
+  const ModelKind kind = p.kind();
+  const PendulumParameters params = p.parameters();
+  const SystemAt at = [&](double v) {
+    const double f = by_frequency ? v : f0;
+    auto drive =
+        std::make_shared<SineDrive>(by_frequency ? im1 : v, by_frequency ? im2 : v, f, phase);
+    return SweptSystem{std::make_shared<Pendulum>(kind, params, drive), 1.0 / f};
+  };
+  BifurcationOptions o = a.options;
+  o.strobe.solver = s.solver;
+  o.strobe.samples_per_period = 0;
+  const BifurcationResult r = Bifurcation(at, o);
+  if (!r.ok) {
+    out.ok = false;
+    out.message = r.message;
+    return out;
+  }
+  const std::string column = by_frequency ? "frequency_hz" : "amplitude_a";
+  Table maxima{"maxima", {"branch", column, "theta_max_rad"}, {}};
+  Table points{
+      "points", {"branch", column, "period_code", "amplitude_rad", "lyapunov_per_s", "ok"}, {}};
+  nlohmann::json branches = nlohmann::json::array();
+  const BifurcationBranch* fixed = nullptr;
+  const BifurcationBranch* up = nullptr;
+  int agree = 0, compared = 0;
+  for (std::size_t b = 0; b < r.branches.size(); ++b) {
+    const BifurcationBranch& br = r.branches[b];
+    const double code = br.mode == "fixed" ? 0 : br.mode == "up" ? 1 : 2;
+    if (br.mode == "fixed") fixed = &br;
+    if (br.mode == "up") up = &br;
+    std::array<int, 12> histogram{};
+    for (const BifurcationPoint& q : br.points) {
+      for (double m : q.maxima_rad) maxima.AddRow({code, q.value, m});
+      points.AddRow({code, q.value, static_cast<double>(q.period_code), q.amplitude_rad,
+                     q.lyapunov_per_s, q.ok ? 1.0 : 0.0});
+      if (q.ok && q.period_code >= 0) ++histogram[q.period_code];
+      if (q.ok && !std::isnan(q.lyapunov_per_s)) {
+        ++compared;
+        agree += LyapunovAgreesWithPeriod(q.period_code, q.lyapunov_per_s);
+      }
+    }
+    branches.push_back({{"mode", br.mode}, {"period_code_counts", histogram}});
+  }
+  int differ = 0, both = 0;
+  if (fixed && up) {
+    for (std::size_t k = 0; k < fixed->points.size(); ++k) {
+      const auto& x = fixed->points[k];
+      const auto& y = up->points[k];
+      if (!x.ok || !y.ok) continue;
+      ++both;
+      const bool amp_differs = std::abs(x.amplitude_rad - y.amplitude_rad) >
+                               0.05 * std::max(x.amplitude_rad, y.amplitude_rad) + 1e-3;
+      differ += x.period_code != y.period_code || amp_differs;
+    }
+  }
+  out.summary = {{"parameter", a.parameter},
+                 {"from", o.from},
+                 {"to", o.to},
+                 {"count", o.count},
+                 {"branches", branches},
+                 {"failed_points", r.failed_points},
+                 {"values_where_fixed_and_continued_differ", differ},
+                 {"values_compared", both},
+                 {"lyapunov_agrees_with_period", agree},
+                 {"lyapunov_compared", compared},
+                 {"lyapunov_zero_per_s", kLyapunovZero},
+                 {"run_time_s",
+                  std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()},
+                 {"method",
+                  {{"transient_periods", o.strobe.transient_periods},
+                   {"sample_periods", o.strobe.sample_periods},
+                   {"tolerance_rad", o.strobe.tolerance_rad},
+                   {"lyapunov_periods", o.lyapunov ? o.lyapunov_periods : 0},
+                   {"maxima", "events of the integrator: theta-dot crossing zero downwards"}}}};
+  if (fixed && up && o.lyapunov && compared > 0) {
+    Claim c;
+    c.number = 8;
+    c.statement =
+        "fixed-IC and continued-IC diagrams differ (multistability); the Lyapunov exponent agrees "
+        "with the diagram";
+    const double share = static_cast<double>(agree) / compared;
+    const bool multistable = differ > 0;
+    c.verdict = multistable && share >= 0.9     ? "holds"
+                : (multistable || share >= 0.9) ? "partly"
+                                                : "does not hold";
+    c.evidence = {{"values_where_fixed_and_continued_differ", differ},
+                  {"values_compared", both},
+                  {"lyapunov_agreement_share", share},
+                  {"agreement_rule",
+                   "period code 0-10 with lambda < 0.02 1/s, code 11 with lambda > -0.02 1/s"}};
+    out.claims.push_back(c.ToJson());
+  }
+  out.tables = {std::move(maxima), std::move(points)};
+  return out;
+}
+
+}  // namespace magpend
