@@ -27,5 +27,7 @@ AnalysisOutput RunForcedResponse(const ForcedResponseAnalysis& a, const Pendulum
                                  const ExperimentSpec& s);
 AnalysisOutput RunBifurcation(const BifurcationAnalysis& a, const Pendulum& p,
                               const ExperimentSpec& s);
+AnalysisOutput RunHarmonicBalance(const HarmonicBalanceAnalysis& a, const Pendulum& p,
+                                  const ExperimentSpec& s);
 
 }  // namespace magpend

@@ -7,6 +7,7 @@
 
 #include "analysis/bifurcation.hpp"
 #include "analysis/claims.hpp"
+#include "analysis/harmonic_balance.hpp"
 #include "analysis/lyapunov.hpp"
 #include "analysis/spectrum.hpp"
 #include "analysis/strobe.hpp"
@@ -344,6 +345,91 @@ AnalysisOutput RunBifurcation(const BifurcationAnalysis& a, const Pendulum& p,
     out.claims.push_back(c.ToJson());
   }
   out.tables = {std::move(maxima), std::move(points)};
+  return out;
+}
+
+AnalysisOutput RunHarmonicBalance(const HarmonicBalanceAnalysis& a, const Pendulum& p,
+                                  const ExperimentSpec& s) {
+  AnalysisOutput out;
+  const nlohmann::json dj = Sine(p).Describe();
+  const double f = dj["frequency_hz"], phase = dj["phase_rad"];
+  std::vector<double> currents(a.count);
+  for (int k = 0; k < a.count; ++k)
+    currents[k] = a.from_a + (a.to_a - a.from_a) * k / (a.count - 1);
+  HbSweepOptions so = a.sweep;
+  so.simulation.solver = s.solver;
+  const HbSweepResult r = SweepHarmonicBalance(p.parameters(), f, phase, currents, so);
+  if (!r.ok) {
+    out.ok = false;
+    out.message = r.message;
+    return out;
+  }
+  // balance: kind 0 = our branch (stable 0/1), 1 = a root of the paper's EQUAT16 (stable NaN).
+  Table balance{"balance", {"amplitude_a", "kind", "theta_m_rad", "stable"}, {}};
+  // simulated: model 0 = approximate (hb), 1 = model 1, 2 = model 2; NaN amplitude when escaped.
+  Table simulated{"simulated", {"amplitude_a", "model", "theta_m_rad", "escaped"}, {}};
+  int above = 0, paper_agrees = 0, ours_agrees = 0;
+  nlohmann::json points = nlohmann::json::array();
+  for (const HbSweepPoint& q : r.points) {
+    const double im = q.current_amplitude_a;
+    for (const HbBranch& b : q.balance.branches)
+      if (!b.trivial) balance.AddRow({im, 0, b.amplitude_rad, b.stable ? 1.0 : 0.0});
+    for (double root : q.balance.paper_roots_rad) balance.AddRow({im, 1, root, kNaN});
+    double model1 = kNaN;
+    for (std::size_t m = 0; m < q.simulated.size(); ++m) {
+      const SubharmonicAmplitude& sa = q.simulated[m];
+      const ModelKind mk = so.simulated_models[m];
+      const double code = mk == ModelKind::kCharges ? 1 : mk == ModelKind::kFitted ? 2 : 0;
+      simulated.AddRow({im, code, sa.ok ? sa.amplitude_rad : kNaN, sa.escaped ? 1.0 : 0.0});
+      if (mk == ModelKind::kCharges && sa.ok) model1 = sa.amplitude_rad;
+    }
+    points.push_back({{"amplitude_a", im},
+                      {"paper_roots_rad", q.balance.paper_roots_rad},
+                      {"branches", q.balance.branches.size()},
+                      {"comparison", q.balance.comparison},
+                      {"max_disagreement_relative", q.balance.max_disagreement_relative}});
+    if (a.claim_above_a >= 0 && im > a.claim_above_a && !std::isnan(model1)) {
+      ++above;
+      auto close = [&](double x) { return std::abs(x - model1) <= a.claim_tolerance * model1; };
+      paper_agrees +=
+          std::any_of(q.balance.paper_roots_rad.begin(), q.balance.paper_roots_rad.end(), close);
+      ours_agrees +=
+          std::any_of(q.balance.branches.begin(), q.balance.branches.end(),
+                      [&](const HbBranch& b) { return !b.trivial && close(b.amplitude_rad); });
+    }
+  }
+  out.summary = {
+      {"frequency_hz", f},
+      {"phase_rad", phase},
+      {"from_a", a.from_a},
+      {"to_a", a.to_a},
+      {"count", a.count},
+      {"points", points},
+      {"method",
+       {{"ansatz", "theta = A cos(wt/2) + B sin(wt/2) (EQUAT15)"},
+        {"quadrature_points", so.balance.quadrature_points},
+        {"newton_starts", so.balance.start_amplitudes * so.balance.start_phases + 1},
+        {"stability", "Floquet multipliers of the approximate model about the ansatz orbit"},
+        {"simulation", "f/2 component of theta after the transient"},
+        {"transient_periods", so.simulation.transient_drive_periods},
+        {"sample_response_periods", so.simulation.sample_response_periods}}}};
+  if (a.claim_above_a >= 0) {
+    Claim c;
+    c.number = 11;
+    c.statement = "harmonic balance agrees with simulation above the paper's current threshold";
+    c.verdict = above == 0              ? "not computed"
+                : paper_agrees == above ? "holds"
+                : paper_agrees > 0      ? "partly"
+                                        : "does not hold";
+    c.evidence = {{"threshold_a", a.claim_above_a},
+                  {"points_above", above},
+                  {"paper_polynomial_within_tolerance", paper_agrees},
+                  {"our_balance_within_tolerance", ours_agrees},
+                  {"tolerance_relative", a.claim_tolerance},
+                  {"simulated_reference", "model 1, f/2 amplitude"}};
+    out.claims.push_back(c.ToJson());
+  }
+  out.tables = {std::move(balance), std::move(simulated)};
   return out;
 }
 

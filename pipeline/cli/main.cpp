@@ -80,17 +80,70 @@ int main(int argc, char** argv) {
   std::string model = "1", alpha, currents = "0,0", sigma;
   std::vector<std::string> sets;
   bool json = false;
-  auto* probe = app.add_subcommand("probe", "Equilibria and stability at one parameter point");
+  std::string amplitude, amplitudes, frequency, phase = "0", ic = "0.57,5.0";
+  std::string transient_periods = "300", sample_periods = "64", samples_per_period = "64",
+              tolerance = "1e-3", lyapunov_periods = "128", rtol = "1e-8", method = "arkode-erk";
+  auto* probe = app.add_subcommand(
+      "probe",
+      "One parameter point: equilibria and stability (constant currents), or with --frequency "
+      "the AC response: period class, strobe points, amplitude, spectrum, Lyapunov exponent");
   probe->add_option("--model", model, "1, 2 or hb")
       ->check(CLI::IsMember({"1", "2", "hb"}))
       ->capture_default_str();
   probe->add_option("--alpha", alpha, "coil angle in rad, e.g. pi/6 (default: preset)");
-  probe->add_option("--currents", currents, "constant currents I1,I2 in A, e.g. 1,-1")
-      ->capture_default_str();
+  auto* currents_opt =
+      probe->add_option("--currents", currents, "constant currents I1,I2 in A, e.g. 1,-1")
+          ->capture_default_str();
   probe->add_option("--sigma", sigma, "model 1 strength in N m/A (default: fit to model 2)");
   probe->add_option("--set", sets,
                     "override a parameter, key=value (repeatable), e.g. j_kg_m2=7e-4");
   probe->add_flag("--json", json, "print JSON");
+  // AC drive: i1 = Im1 sin(2 pi f t), i2 = Im2 sin(2 pi f t - phase). Selected by --frequency.
+  const std::string ac = "AC drive (with --frequency)";
+  auto* frequency_opt =
+      probe->add_option("--frequency", frequency, "drive frequency f in Hz; selects the AC drive")
+          ->group(ac);
+  std::vector<CLI::Option*> ac_opts;
+  ac_opts.push_back(
+      probe->add_option("--amplitude", amplitude, "current amplitude Im1 = Im2 in A")->group(ac));
+  ac_opts.push_back(
+      probe->add_option("--amplitudes", amplitudes, "current amplitudes Im1,Im2 in A")->group(ac));
+  ac_opts.push_back(probe->add_option("--phase", phase, "phase of coil 2 in rad, e.g. pi")
+                        ->capture_default_str()
+                        ->group(ac));
+  ac_opts.push_back(probe->add_option("--ic", ic, "initial state theta rad,theta-dot rad/s")
+                        ->capture_default_str()
+                        ->group(ac));
+  ac_opts.push_back(probe
+                        ->add_option("--transient-periods", transient_periods,
+                                     "drive periods discarded before the window")
+                        ->capture_default_str()
+                        ->group(ac));
+  ac_opts.push_back(
+      probe->add_option("--sample-periods", sample_periods, "strobe points in the window (> 10)")
+          ->capture_default_str()
+          ->group(ac));
+  ac_opts.push_back(probe
+                        ->add_option("--samples-per-period", samples_per_period,
+                                     "theta samples per period for the spectrum")
+                        ->capture_default_str()
+                        ->group(ac));
+  ac_opts.push_back(
+      probe->add_option("--tolerance", tolerance, "strobe points closer than this are one, rad")
+          ->capture_default_str()
+          ->group(ac));
+  ac_opts.push_back(probe
+                        ->add_option("--lyapunov-periods", lyapunov_periods,
+                                     "periods of the Lyapunov exponent, after the window")
+                        ->capture_default_str()
+                        ->group(ac));
+  ac_opts.push_back(probe->add_option("--rtol", rtol, "relative tolerance (absolute: rtol*1e-2)")
+                        ->capture_default_str()
+                        ->group(ac));
+  ac_opts.push_back(probe->add_option("--method", method, "integrator")
+                        ->check(CLI::IsMember({"arkode-erk", "cvode-adams", "cvode-bdf"}))
+                        ->capture_default_str()
+                        ->group(ac));
 
   try {
     app.parse(argc, argv);
@@ -138,11 +191,58 @@ int main(int argc, char** argv) {
       magpend::ProbeRequest q;
       magpend::ParseModel(model, &q.model);
       if (!alpha.empty()) q.alpha_rad = ParseNumber("--alpha", alpha);
-      const auto comma = currents.find(',');
-      if (comma == std::string::npos)
-        throw CLI::ValidationError("--currents", "expected I1,I2, e.g. 1,-1");
-      q.currents = {ParseNumber("--currents", currents.substr(0, comma)),
-                    ParseNumber("--currents", currents.substr(comma + 1))};
+      const auto pair = [](const std::string& option, const std::string& text,
+                           const std::string& example) {
+        const auto comma = text.find(',');
+        if (comma == std::string::npos)
+          throw CLI::ValidationError(option, std::string("expected ").append(example));
+        return std::array<double, 2>{ParseNumber(option, text.substr(0, comma)),
+                                     ParseNumber(option, text.substr(comma + 1))};
+      };
+      const auto whole = [](const std::string& option, const std::string& text) {
+        const double x = ParseNumber(option, text);
+        if (!(x > -1e9 && x < 1e9 && static_cast<double>(static_cast<int>(x)) == x))
+          throw CLI::ValidationError(option,
+                                     std::string("expected a whole number, got ").append(text));
+        return static_cast<int>(x);
+      };
+      if (frequency_opt->count() == 0) {
+        for (const CLI::Option* o : ac_opts)
+          if (o->count() > 0)
+            throw CLI::ValidationError(o->get_name(),
+                                       "is an AC drive option: it needs --frequency");
+        const auto c = pair("--currents", currents, "I1,I2, e.g. 1,-1");
+        q.currents = {c[0], c[1]};
+      } else {
+        if (currents_opt->count() > 0)
+          throw CLI::ValidationError(
+              "--currents",
+              "gives constant currents and --frequency an AC drive: use one or the other");
+        const bool one = ac_opts[0]->count() > 0, two = ac_opts[1]->count() > 0;
+        if (one == two)
+          throw CLI::ValidationError("--frequency",
+                                     "needs exactly one of --amplitude Im or --amplitudes Im1,Im2");
+        magpend::AcDrive d;
+        if (one) {
+          d.amplitude_1_a = d.amplitude_2_a = ParseNumber("--amplitude", amplitude);
+        } else {
+          const auto a = pair("--amplitudes", amplitudes, "Im1,Im2, e.g. 1,0.5");
+          d.amplitude_1_a = a[0];
+          d.amplitude_2_a = a[1];
+        }
+        d.frequency_hz = ParseNumber("--frequency", frequency);
+        d.phase_rad = ParseNumber("--phase", phase);
+        d.initial_state = pair("--ic", ic, "theta,theta-dot, e.g. 0.57,5.0");
+        q.ac = d;
+        magpend::AcSettings& s = q.ac_settings;
+        s.transient_periods = whole("--transient-periods", transient_periods);
+        s.sample_periods = whole("--sample-periods", sample_periods);
+        s.samples_per_period = whole("--samples-per-period", samples_per_period);
+        s.tolerance_rad = ParseNumber("--tolerance", tolerance);
+        s.lyapunov_periods = whole("--lyapunov-periods", lyapunov_periods);
+        s.rtol = ParseNumber("--rtol", rtol);
+        magpend::ParseMethod(method, &s.method);
+      }
       if (!sigma.empty()) q.sigma_nm_per_a = ParseNumber("--sigma", sigma);
       for (const auto& kv : sets) {
         const auto eq = kv.find('=');

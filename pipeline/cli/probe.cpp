@@ -1,14 +1,36 @@
 #include "cli/probe.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
+#include <memory>
+#include <sstream>
 #include <stdexcept>
 
 #include "analysis/equilibria.hpp"
+#include "analysis/lyapunov.hpp"
+#include "analysis/spectrum.hpp"
+#include "analysis/strobe.hpp"
 #include "cli/runner.hpp"
 
 namespace magpend {
+namespace {
 
-nlohmann::json Probe(const ProbeRequest& q) {
+// The arguments streamed into one string (numbers as %g would print them).
+template <typename... Parts>
+std::string Cat(const Parts&... parts) {
+  std::ostringstream ss;
+  (ss << ... << parts);
+  return ss.str();
+}
+
+// The request's parameters with σ resolved, and where σ came from ("fit", "given", "unused").
+struct ResolvedParameters {
+  PendulumParameters params;
+  std::string sigma_source;
+};
+
+ResolvedParameters Resolve(const ProbeRequest& q) {
   ExperimentSpec spec;
   spec.model = q.model;
   spec.parameters = PaperParameters();
@@ -24,8 +46,10 @@ nlohmann::json Probe(const ProbeRequest& q) {
       std::vector<std::string> keys;
       for (const ParameterField& f : ParameterFields()) keys.push_back(f.key);
       const std::string hint = DidYouMean(key, keys);
-      throw std::invalid_argument("unknown parameter '" + key + "'" +
-                                  (hint.empty() ? "" : " (did you mean '" + hint + "'?)"));
+      std::string message = "unknown parameter '";
+      message.append(key).append("'");
+      if (!hint.empty()) message.append(" (did you mean '").append(hint).append("'?)");
+      throw std::invalid_argument(message);
     }
   }
   if (q.alpha_rad) spec.parameters.alpha_rad = *q.alpha_rad;
@@ -34,24 +58,151 @@ nlohmann::json Probe(const ProbeRequest& q) {
   std::string why;
   if (!spec.parameters.IsValid(&why)) throw std::invalid_argument(why);
 
-  PendulumParameters params;
+  ResolvedParameters r;
   nlohmann::json stage;
-  if (!ResolveSigma(spec, &params, &stage, &why)) throw std::runtime_error(why);
-  const Pendulum p(q.model, params, std::make_shared<ConstantDrive>(q.currents));
-  const EquilibriaResult r = FindEquilibria(p, q.currents, EquilibriaOptions{});
-  if (!r.ok) throw std::runtime_error(r.message);
-  nlohmann::json j = EquilibriaToJson(r);
-  j["model"] = ModelName(q.model);
-  j["alpha_rad"] = params.alpha_rad;
+  if (!ResolveSigma(spec, &r.params, &stage, &why)) throw std::runtime_error(why);
+  r.sigma_source = !ModelNeedsSigma(q.model) ? "unused" : (stage.is_null() ? "given" : "fit");
+  return r;
+}
+
+void AddCommon(const ProbeRequest& q, const ResolvedParameters& r, nlohmann::json* j) {
+  (*j)["model"] = ModelName(q.model);
+  (*j)["alpha_rad"] = r.params.alpha_rad;
+  (*j)["sigma_nm_per_a"] =
+      r.params.HasSigma() ? nlohmann::json(r.params.sigma_nm_per_a) : nlohmann::json(nullptr);
+  (*j)["sigma_source"] = r.sigma_source;
+}
+
+nlohmann::json ProbeConstant(const ProbeRequest& q) {
+  const ResolvedParameters r = Resolve(q);
+  const Pendulum p(q.model, r.params, std::make_shared<ConstantDrive>(q.currents));
+  const EquilibriaResult e = FindEquilibria(p, q.currents, EquilibriaOptions{});
+  if (!e.ok) throw std::runtime_error(e.message);
+  nlohmann::json j = EquilibriaToJson(e);
+  AddCommon(q, r, &j);
   j["currents_a"] = {q.currents.i1_a, q.currents.i2_a};
-  j["sigma_nm_per_a"] =
-      params.HasSigma() ? nlohmann::json(params.sigma_nm_per_a) : nlohmann::json(nullptr);
-  j["sigma_source"] = !ModelNeedsSigma(q.model) ? "unused" : (stage.is_null() ? "given" : "fit");
-  j["stable_count"] = r.StableCount();
+  j["stable_count"] = e.StableCount();
   return j;
 }
 
-std::string FormatProbe(const nlohmann::json& j) {
+std::string PeriodName(int code) {
+  if (code < 0) return "failed";
+  if (code == kPeriodStill) return "no oscillation";
+  if (code == kPeriodChaotic) return "period > 10 or chaotic";
+  return Cat("period ", code);
+}
+
+void CheckAc(const AcDrive& d, const AcSettings& s) {
+  const auto fail = [](const std::string& what) { throw std::invalid_argument(what); };
+  if (!std::isfinite(d.amplitude_1_a) || !std::isfinite(d.amplitude_2_a))
+    fail("amplitudes must be finite");
+  if (!(d.frequency_hz > 0 && std::isfinite(d.frequency_hz)))
+    fail(Cat("frequency = ", d.frequency_hz, " Hz must be finite and > 0"));
+  if (!std::isfinite(d.phase_rad)) fail("phase must be finite");
+  if (!std::isfinite(d.initial_state[0]) || !std::isfinite(d.initial_state[1]))
+    fail("initial state must be finite");
+  if (s.transient_periods < 0)
+    fail(Cat("transient-periods = ", s.transient_periods, " must be >= 0"));
+  if (s.sample_periods <= 10)
+    fail(Cat("sample-periods = ", s.sample_periods, " must exceed 10 (the longest period named)"));
+  if (s.samples_per_period < 2)
+    fail(Cat("samples-per-period = ", s.samples_per_period, " must be >= 2"));
+  if (!(s.tolerance_rad > 0 && std::isfinite(s.tolerance_rad)))
+    fail(Cat("tolerance = ", s.tolerance_rad, " rad must be finite and > 0"));
+  if (s.lyapunov_periods < 1) fail(Cat("lyapunov-periods = ", s.lyapunov_periods, " must be >= 1"));
+  if (!(s.rtol > 0 && s.rtol <= 1e-2)) fail(Cat("rtol = ", s.rtol, " must be in (0, 1e-2]"));
+}
+
+nlohmann::json ProbeAc(const ProbeRequest& q) {
+  const AcDrive& d = *q.ac;
+  const AcSettings& s = q.ac_settings;
+  CheckAc(d, s);
+  const ResolvedParameters r = Resolve(q);
+  const auto drive =
+      std::make_shared<SineDrive>(d.amplitude_1_a, d.amplitude_2_a, d.frequency_hz, d.phase_rad);
+  const Pendulum p(q.model, r.params, drive);
+  const double period_s = 1.0 / d.frequency_hz;
+
+  IntegratorOptions solver;
+  solver.method = s.method;
+  solver.rtol = s.rtol;
+  solver.atol = s.rtol * 1e-2;
+
+  StrobeOptions so;
+  so.transient_periods = s.transient_periods;
+  so.sample_periods = s.sample_periods;
+  so.samples_per_period = s.samples_per_period;
+  so.tolerance_rad = s.tolerance_rad;
+  so.solver = solver;
+  std::string why;
+  if (!so.IsValid(&why)) throw std::invalid_argument(why);
+  const StrobeResult st = Stroboscope(p, period_s, 0.0, d.initial_state, so);
+  if (!st.ok) throw std::runtime_error(Cat("stroboscope: ", st.message));
+
+  std::vector<double> theta;
+  theta.reserve(st.states.size());
+  for (const auto& y : st.states) theta.push_back(y[0]);
+  const SpectrumResult sp =
+      AmplitudeSpectrum(theta, period_s / s.samples_per_period, d.frequency_hz, SpectrumOptions{});
+  if (!sp.ok) throw std::runtime_error(Cat("spectrum: ", sp.message));
+
+  LyapunovOptions lo;
+  lo.duration_s = s.lyapunov_periods * period_s;
+  lo.renormalization_interval_s = period_s;
+  lo.solver = solver;
+  if (!lo.IsValid(&why)) throw std::invalid_argument(why);
+  const LyapunovResult ly =
+      LargestLyapunovExponent(p, st.t_final_s, {st.final_state[0], st.final_state[1]}, lo);
+  if (!ly.ok) throw std::runtime_error(Cat("lyapunov exponent: ", ly.message));
+
+  nlohmann::json j;
+  AddCommon(q, r, &j);
+  j["drive"] = {{"kind", "sine"},
+                {"amplitudes_a", {d.amplitude_1_a, d.amplitude_2_a}},
+                {"frequency_hz", d.frequency_hz},
+                {"period_s", period_s},
+                {"phase_rad", d.phase_rad}};
+  j["initial_state"] = {d.initial_state[0], d.initial_state[1]};
+  j["period"] = st.period_code;
+  j["period_name"] = PeriodName(st.period_code);
+  j["closure_rad"] = st.closure_rad;
+  j["strobe"] = nlohmann::json::array();
+  for (const auto& y : st.strobe) j["strobe"].push_back({y[0], y[1]});
+  j["amplitude_rad"] = st.amplitude_rad;
+  j["amplitude_from_events"] = st.amplitude_from_events;
+  j["extrema"] = {{"maxima", st.maxima_rad.size()}, {"minima", st.minima_rad.size()}};
+  j["lyapunov_per_s"] = ly.exponent_per_s;
+  j["lyapunov_convergence_per_s"] = ly.convergence_per_s;
+  j["lyapunov_per_period"] = ly.exponent_per_s * period_s;
+  j["spectrum_resolution_hz"] = sp.resolution_hz;
+  j["spectrum_peaks_hz"] = nlohmann::json::array();
+  j["spectrum_peaks"] = nlohmann::json::array();
+  for (const SpectralPeak& pk : sp.peaks) {
+    j["spectrum_peaks_hz"].push_back(pk.frequency_hz);
+    j["spectrum_peaks"].push_back({{"frequency_hz", pk.frequency_hz},
+                                   {"amplitude_rad", pk.amplitude_rad},
+                                   {"label", pk.label}});
+  }
+  j["final_state"] = {st.final_state[0], st.final_state[1]};
+  j["t_window_end_s"] = st.t_final_s;
+  j["solver_steps"] = st.stats.steps;
+  j["settings"] = {{"transient_periods", s.transient_periods},
+                   {"sample_periods", s.sample_periods},
+                   {"samples_per_period", s.samples_per_period},
+                   {"tolerance_rad", s.tolerance_rad},
+                   {"velocity_scale_s", so.velocity_scale_s},
+                   {"still_threshold_rad", so.still_threshold_rad},
+                   {"max_period", so.max_period},
+                   {"lyapunov_periods", s.lyapunov_periods},
+                   {"lyapunov_renormalization_s", period_s},
+                   {"spectrum_window", sp.window},
+                   {"method", MethodName(s.method)},
+                   {"rtol", solver.rtol},
+                   {"atol", solver.atol}};
+  return j;
+}
+
+std::string FormatConstant(const nlohmann::json& j) {
   std::string out;
   char buf[256];
   std::snprintf(buf, sizeof buf, "model %s, alpha = %.6g rad, I1 = %g A, I2 = %g A\n",
@@ -69,6 +220,76 @@ std::string FormatProbe(const nlohmann::json& j) {
     out += buf;
   }
   return out;
+}
+
+std::string FormatAc(const nlohmann::json& j) {
+  std::string out;
+  char buf[256];
+  const auto& d = j["drive"];
+  const auto& s = j["settings"];
+  std::snprintf(buf, sizeof buf,
+                "model %s, alpha = %.6g rad, Im1 = %g A, Im2 = %g A, f = %g Hz, phi = %.6g rad, "
+                "IC (%g, %g)\n",
+                j["model"].get<std::string>().c_str(), j["alpha_rad"].get<double>(),
+                d["amplitudes_a"][0].get<double>(), d["amplitudes_a"][1].get<double>(),
+                d["frequency_hz"].get<double>(), d["phase_rad"].get<double>(),
+                j["initial_state"][0].get<double>(), j["initial_state"][1].get<double>());
+  out += buf;
+  const int code = j["period"].get<int>();
+  std::snprintf(buf, sizeof buf, "  class      %s (code %d; closure %.3g rad, tolerance %g rad)\n",
+                j["period_name"].get<std::string>().c_str(), code, j["closure_rad"].get<double>(),
+                s["tolerance_rad"].get<double>());
+  out += buf;
+  std::snprintf(buf, sizeof buf, "  amplitude  %.6g rad (half peak-to-peak, %s)\n",
+                j["amplitude_rad"].get<double>(),
+                j["amplitude_from_events"].get<bool>() ? "from theta-dot = 0 events"
+                                                       : "from the strobe points");
+  out += buf;
+  std::snprintf(buf, sizeof buf, "  lyapunov   %+.4g 1/s (convergence %.2g 1/s, %d periods)\n",
+                j["lyapunov_per_s"].get<double>(), j["lyapunov_convergence_per_s"].get<double>(),
+                s["lyapunov_periods"].get<int>());
+  out += buf;
+  out += "  spectrum  ";
+  if (code == kPeriodStill)
+    out += " - (no oscillation: the peaks are at round-off level)";
+  else if (j["spectrum_peaks"].empty())
+    out += " no peaks";
+  for (const auto& p : code == kPeriodStill ? nlohmann::json::array() : j["spectrum_peaks"]) {
+    const std::string label = p["label"].get<std::string>();
+    std::snprintf(buf, sizeof buf, " %.4g Hz (%s) %.3g rad;", p["frequency_hz"].get<double>(),
+                  label.empty() ? "?" : label.c_str(), p["amplitude_rad"].get<double>());
+    out += buf;
+  }
+  if (out.back() == ';') out.pop_back();
+  out += "\n";
+  // The distinct strobe points of a periodic response (its first n), else the count.
+  const auto& strobe = j["strobe"];
+  const std::size_t shown =
+      code >= 1 && code <= 10 ? std::min<std::size_t>(code, strobe.size()) : 0;
+  std::snprintf(buf, sizeof buf, "  strobe     %zu points over %d periods after %d transient%s\n",
+                strobe.size(), s["sample_periods"].get<int>(), s["transient_periods"].get<int>(),
+                shown > 0 ? "; distinct (theta rad, theta-dot rad/s):" : "");
+  out += buf;
+  for (std::size_t k = 0; k < shown; ++k) {
+    std::snprintf(buf, sizeof buf, "             (%+.6f, %+.6f)\n", strobe[k][0].get<double>(),
+                  strobe[k][1].get<double>());
+    out += buf;
+  }
+  std::snprintf(
+      buf, sizeof buf, "  solver     %s, rtol %g; sigma %s N m/A (%s)\n",
+      s["method"].get<std::string>().c_str(), s["rtol"].get<double>(),
+      j["sigma_nm_per_a"].is_null() ? "-" : Cat(j["sigma_nm_per_a"].get<double>()).c_str(),
+      j["sigma_source"].get<std::string>().c_str());
+  out += buf;
+  return out;
+}
+
+}  // namespace
+
+nlohmann::json Probe(const ProbeRequest& q) { return q.ac ? ProbeAc(q) : ProbeConstant(q); }
+
+std::string FormatProbe(const nlohmann::json& j) {
+  return j.contains("period") ? FormatAc(j) : FormatConstant(j);
 }
 
 }  // namespace magpend

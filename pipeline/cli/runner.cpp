@@ -253,6 +253,10 @@ AnalysisOutput Run(const BifurcationAnalysis& a, const Pendulum& p, const Experi
   return RunBifurcation(a, p, s);
 }
 
+AnalysisOutput Run(const HarmonicBalanceAnalysis& a, const Pendulum& p, const ExperimentSpec& s) {
+  return RunHarmonicBalance(a, p, s);
+}
+
 std::string Hostname() {
   char buf[256] = {0};
   if (::gethostname(buf, sizeof buf - 1) != 0) return "unknown";

@@ -42,8 +42,9 @@ std::shared_ptr<const Drive> DriveSpec::Make() const {
 }
 
 const char* AnalysisKindName(const AnalysisSpec& a) {
-  static const char* kNames[] = {"equilibria", "equilibrium_sweep", "potential",
-                                 "trajectory", "forced_response",   "bifurcation"};
+  static const char* kNames[] = {"equilibria",      "equilibrium_sweep", "potential",
+                                 "trajectory",      "forced_response",   "bifurcation",
+                                 "harmonic_balance"};
   return kNames[a.index()];
 }
 
@@ -59,8 +60,10 @@ std::vector<std::string> AnalysisTables(const AnalysisSpec& a) {
       return {"trajectory", "maxima"};
     case 4:
       return {"portrait", "strobe", "spectrum", "peaks", "responses"};
-    default:
+    case 5:
       return {"maxima", "points"};
+    default:
+      return {"balance", "simulated"};
   }
 }
 
@@ -70,6 +73,7 @@ std::vector<std::string> FigureKinds(const std::string& analysis_kind) {
   if (analysis_kind == "trajectory") return {"time_series", "phase_portrait"};
   if (analysis_kind == "forced_response") return {"phase_portrait", "spectrum", "time_series"};
   if (analysis_kind == "bifurcation") return {"maxima", "lyapunov", "period"};
+  if (analysis_kind == "harmonic_balance") return {"amplitude"};
   return {};
 }
 
@@ -187,8 +191,9 @@ void ReadStrobeOptions(MapReader& m, StrobeOptions* o) {
 }
 
 AnalysisSpec ReadAnalysis(MapReader m, const ExperimentSpec& s) {
-  const auto kind = m.TakeChoice("kind", {"equilibria", "equilibrium_sweep", "potential",
-                                          "trajectory", "forced_response", "bifurcation"});
+  const auto kind =
+      m.TakeChoice("kind", {"equilibria", "equilibrium_sweep", "potential", "trajectory",
+                            "forced_response", "bifurcation", "harmonic_balance"});
   if (!kind) {
     if (m.present() && !m.Has("kind")) m.Error("kind", "required analysis kind is missing");
     m.Finish();
@@ -199,7 +204,8 @@ AnalysisSpec ReadAnalysis(MapReader m, const ExperimentSpec& s) {
   if (*kind == "equilibria" || *kind == "equilibrium_sweep" || *kind == "potential") {
     if (!constant) m.Error("kind", "'" + *kind + "' needs a constant drive (drive.kind: constant)");
   }
-  if ((*kind == "forced_response" || *kind == "bifurcation") && constant)
+  if ((*kind == "forced_response" || *kind == "bifurcation" || *kind == "harmonic_balance") &&
+      constant)
     m.Error("kind", "'" + *kind + "' needs a sinusoidal drive (drive.kind: sine)");
   if (*kind == "equilibria") {
     EquilibriaAnalysis a;
@@ -228,7 +234,8 @@ AnalysisSpec ReadAnalysis(MapReader m, const ExperimentSpec& s) {
     out = a;
   } else if (*kind == "forced_response") {
     ForcedResponseAnalysis a;
-    a.strobe.samples_per_period = 64;
+    a.strobe.samples_per_period =
+        256;  // the passage past a coil lasts ~5 ms: 256 per period draws it smoothly
     if (const YAML::Node ics = m.TakeNode("initial_states"); ics.IsDefined()) {
       a.initial_states.clear();
       if (!ics.IsSequence() || ics.size() == 0)
@@ -291,6 +298,38 @@ AnalysisSpec ReadAnalysis(MapReader m, const ExperimentSpec& s) {
       o.lyapunov_periods = static_cast<int>(*v);
     if (auto v = m.TakeInteger("threads", 0, 1024)) o.threads = static_cast<int>(*v);
     ReadStrobeOptions(m, &o.strobe);
+    out = a;
+  } else if (*kind == "harmonic_balance") {
+    HarmonicBalanceAnalysis a;
+    if (s.model != ModelKind::kApproximate)
+      m.Error("kind", "harmonic_balance is the balance of the approximate model: use model: hb");
+    a.from_a = m.TakeNumber("from_a", a.from_a, Range{0, 10});
+    a.to_a = m.TakeNumber("to_a", a.to_a, Range{0, 10});
+    if (!(a.to_a > a.from_a)) m.Error("to_a", "to_a must exceed from_a");
+    if (auto c = m.TakeInteger("count", 2, 100000)) a.count = static_cast<int>(*c);
+    if (auto ic = m.TakeNumberList("initial_state", 2)) a.sweep.initial_state = *ic;
+    if (auto models = m.TakeStringList("simulate")) {
+      a.sweep.simulated_models.clear();
+      for (const auto& x : *models) {
+        ModelKind k;
+        if (ParseModel(x, &k))
+          a.sweep.simulated_models.push_back(k);
+        else
+          m.Error("simulate", "'" + x + "' is not a model (1, 2, hb)");
+      }
+    }
+    a.sweep.simulation.transient_drive_periods = m.TakeNumber(
+        "transient_periods", a.sweep.simulation.transient_drive_periods, Range{0, 1e7});
+    if (auto v = m.TakeInteger("sample_response_periods", 1, 100000))
+      a.sweep.simulation.sample_response_periods = static_cast<int>(*v);
+    if (auto v = m.TakeInteger("start_amplitudes", 1, 1000))
+      a.sweep.balance.start_amplitudes = static_cast<int>(*v);
+    if (auto v = m.TakeInteger("start_phases", 1, 1000))
+      a.sweep.balance.start_phases = static_cast<int>(*v);
+    MapReader cl = m.TakeMap("claims");
+    a.claim_above_a = cl.TakeNumber("agrees_above_a", a.claim_above_a, Range{0, 10});
+    a.claim_tolerance = cl.TakeNumber("tolerance", a.claim_tolerance, Range{0, 1, true});
+    cl.Finish();
     out = a;
   } else {
     TrajectoryAnalysis a;

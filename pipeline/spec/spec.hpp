@@ -25,6 +25,7 @@
 
 #include "analysis/bifurcation.hpp"
 #include "analysis/equilibria.hpp"
+#include "analysis/harmonic_balance.hpp"
 #include "analysis/potential.hpp"
 #include "analysis/spectrum.hpp"
 #include "analysis/strobe.hpp"
@@ -112,8 +113,20 @@ struct BifurcationAnalysis {
   BifurcationOptions options;
 };
 
+// Fig 13: θm against Im1 = Im2 by our harmonic balance and the paper's EQUAT16, beside the f/2
+// amplitude of simulations of the approximate model and model 1.
+struct HarmonicBalanceAnalysis {
+  double from_a = 0.1;           // first Im, A
+  double to_a = 2.0;             // last Im, A, > from_a
+  int count = 40;                // values, >= 2
+  HbSweepOptions sweep;          // balance options, simulated models, initial state, simulation
+  double claim_above_a = -1.0;   // claim 11: agreement expected for Im above this (< 0: no claim)
+  double claim_tolerance = 0.1;  // relative amplitude difference counted as agreement
+};
+
 using AnalysisSpec = std::variant<EquilibriaAnalysis, EquilibriumSweepAnalysis, PotentialAnalysis,
-                                  TrajectoryAnalysis, ForcedResponseAnalysis, BifurcationAnalysis>;
+                                  TrajectoryAnalysis, ForcedResponseAnalysis, BifurcationAnalysis,
+                                  HarmonicBalanceAnalysis>;
 
 // "equilibria", "equilibrium_sweep", "potential", "trajectory".
 const char* AnalysisKindName(const AnalysisSpec& a);

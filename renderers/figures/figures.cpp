@@ -27,6 +27,15 @@ std::string Num(double v) {
   return s;
 }
 
+// An angle as π/k when it is one (k <= 12), else in rad.
+std::string AngleText(double rad) {
+  if (std::abs(rad) < 1e-12) return "0";
+  for (int k = 1; k <= 12; ++k)
+    if (std::abs(rad * k / 3.141592653589793 - 1.0) < 1e-9)
+      return k == 1 ? "π" : "π/" + std::to_string(k);
+  return Num(rad) + " rad";
+}
+
 Table ReadTable(const std::filesystem::path& dir, const nlohmann::json& result,
                 const std::string& name) {
   for (const auto& t : result.value("tables", nlohmann::json::array()))
@@ -210,6 +219,238 @@ void TrajectoryPanel(const std::filesystem::path& dir, const nlohmann::json& res
   }
 }
 
+// The paper's colours for several initial states (Fig 9: black, blue, magenta, green), then the
+// cycle.
+plot::Rgba ResponseColor(const RenderSpec& r, std::size_t k) {
+  static const plot::Rgba kPaper[] = {plot::colors::kBlack, plot::FromHex(0x0072B2),
+                                      plot::FromHex(0xCC79A7), plot::FromHex(0x009E73)};
+  return SeriesColor(r, k, k < 4 ? kPaper[k] : plot::CycleStyle(static_cast<int>(k)).color);
+}
+
+// Rows of `table` whose column `key` equals `value`, as columns.
+std::vector<std::vector<double>> Select(const Table& t, const std::string& key, double value,
+                                        const std::vector<std::string>& columns) {
+  const std::size_t kc = ColumnIndex(t, key);
+  std::vector<std::size_t> idx;
+  for (const auto& c : columns) idx.push_back(ColumnIndex(t, c));
+  std::vector<std::vector<double>> out(columns.size());
+  for (const auto& row : t.rows)
+    if (row[kc] == value)
+      for (std::size_t j = 0; j < idx.size(); ++j) out[j].push_back(row[idx[j]]);
+  return out;
+}
+
+std::string ForcedTitle(const nlohmann::json& result) {
+  const nlohmann::json& d = result.value("drive", nlohmann::json::object());
+  const double phase = d.value("phase_rad", 0.0);
+  const std::string phi = AngleText(phase);
+  return "f = " + Num(d.value("frequency_hz", 0.0)) +
+         " Hz, I<sub>m</sub> = " + Num(d.value("amplitude_1_a", 0.0)) + " A, φ = " + phi;
+}
+
+void ForcedPanel(const std::filesystem::path& dir, const nlohmann::json& result,
+                 const RenderSpec& r, const std::string& kind, plot::Axes* ax) {
+  const Table resp = ReadTable(dir, result, "responses");
+  const auto ics = Column(resp, "ic"), codes = Column(resp, "period_code");
+  const auto th0 = Column(resp, "theta0_rad"), v0 = Column(resp, "velocity0_rad_per_s");
+  auto label = [&](std::size_t k) {
+    const int code = static_cast<int>(codes[k]);
+    const std::string cls = code == 0    ? "still"
+                            : code == 11 ? "P>10/chaos"
+                                         : "P" + std::to_string(code);
+    return "(" + Num(th0[k]) + ", " + Num(v0[k]) + "): " + cls;
+  };
+  if (kind == "spectrum") {
+    // The first initial state's spectrum, up to 4f, with its peaks named.
+    const Table sp = ReadTable(dir, result, "spectrum");
+    const auto cols = Select(sp, "ic", ics.front(), {"frequency_hz", "amplitude_rad"});
+    const double f = result["drive"].value("frequency_hz", 1.0);
+    std::vector<double> x, y;
+    for (std::size_t j = 0; j < cols[0].size() && cols[0][j] <= 4.05 * f; ++j)
+      x.push_back(cols[0][j]), y.push_back(cols[1][j]);
+    ax->Add(plot::Line{.x = x, .y = y, .color = ResponseColor(r, 0), .width_pt = 0.8});
+    const Table pk = ReadTable(dir, result, "peaks");
+    const auto pc = Select(pk, "ic", ics.front(),
+                           {"frequency_hz", "amplitude_rad", "numerator", "denominator"});
+    double top = 0;
+    for (double a : y) top = std::max(top, a);
+    for (std::size_t j = 0; j < pc[0].size(); ++j) {
+      if (pc[0][j] > 4.05 * f || pc[1][j] < 0.05 * top) continue;
+      const int num = static_cast<int>(pc[2][j]), den = static_cast<int>(pc[3][j]);
+      std::string name = num == 0 && den == 1 && pc[0][j] > 0.5 * f / 6 ? Num(pc[0][j]) : "";
+      if (name.empty())
+        name = num == 0   ? "0"
+               : den == 1 ? (num == 1 ? "f" : std::to_string(num) + "f")
+                          : (num == 1 ? "" : std::to_string(num)) + "f/" + std::to_string(den);
+      ax->Add(plot::Text{.markup = name,
+                         .x = pc[0][j],
+                         .y = pc[1][j] + 0.03 * top,
+                         .h_align = plot::HAlign::kCenter,
+                         .v_align = plot::VAlign::kBottom});
+    }
+    ax->x.min = 0;
+    ax->x.max = 4 * f;
+    ax->y.min = 0;
+    ax->y.max = 1.15 * top;
+    ax->title = ForcedTitle(result);
+    ApplyAxes(r, "frequency (Hz)", "amplitude of θ (rad)", ax);
+    return;
+  }
+  const Table pt = ReadTable(dir, result, "portrait");
+  const Table st = ReadTable(dir, result, "strobe");
+  // Portraits and time series show the last kShownPeriods drive periods of the window (a whole
+  // periodic orbit, and a chaotic one still readable); strobe points are all drawn.
+  constexpr double kShownPeriods = 20;
+  const double shown_s = kShownPeriods / result["drive"].value("frequency_hz", 1.0);
+  std::vector<double> all_v;
+  for (std::size_t k = 0; k < ics.size(); ++k) {
+    const plot::Rgba c = ResponseColor(r, k);
+    auto tr = Select(pt, "ic", ics[k], {"t_s", "theta_rad", "velocity_rad_per_s"});
+    const double t_end = tr[0].empty() ? 0 : tr[0].back();
+    std::size_t first = 0;
+    while (first < tr[0].size() && tr[0][first] < t_end - shown_s) ++first;
+    for (auto& col : tr) col.erase(col.begin(), col.begin() + static_cast<std::ptrdiff_t>(first));
+    all_v.insert(all_v.end(), tr[kind == "time_series" ? 1 : 2].begin(),
+                 tr[kind == "time_series" ? 1 : 2].end());
+    if (kind == "time_series") {
+      ax->Add(plot::Line{.x = tr[0], .y = tr[1], .color = c, .width_pt = 0.6, .label = label(k)});
+      continue;
+    }
+    ax->Add(plot::Line{.x = tr[1], .y = tr[2], .color = c, .width_pt = 0.4, .label = label(k)});
+  }
+  if (kind != "time_series") {
+    for (std::size_t k = 0; k < ics.size(); ++k) {  // on top of every trajectory
+      const auto sp = Select(st, "ic", ics[k], {"theta_rad", "velocity_rad_per_s"});
+      ax->Add(plot::Scatter{.x = sp[0],
+                            .y = sp[1],
+                            .shape = plot::MarkerShape::kCircle,
+                            .size_pt = 2.4,
+                            .color = plot::FromHex(0xD55E00),
+                            .label = k == 0 ? "strobe points t = kT" : ""});
+    }
+  }
+  ax->legend = plot::LegendLocation::kUpperRight;
+  LegendHeadroom(all_v, std::min(0.45, 0.12 * (ics.size() + 1)), r, ax);
+  ax->title = ForcedTitle(result);
+  if (kind == "time_series") {
+    ax->x.margin = 0;
+    ApplyAxes(r, "t (s)", "θ (rad)", ax);
+  } else {
+    ApplyAxes(r, "θ (rad)", "θ\u0307 (rad s<sup>−1</sup>)", ax);
+  }
+}
+
+void BifurcationPanel(const std::filesystem::path& dir, const nlohmann::json& result,
+                      const RenderSpec& r, const std::string& kind, plot::Axes* ax) {
+  const std::string param = result["analysis"]["summary"].value("parameter", "frequency_hz");
+  const std::string xlabel = param == "frequency_hz" ? "f (Hz)" : "I<sub>m</sub> (A)";
+  // Branch codes 0 fixed, 1 up, 2 down; the paper draws fixed in black and continued in blue.
+  const plot::Rgba colors[] = {SeriesColor(r, 0, plot::colors::kBlack),
+                               SeriesColor(r, 1, plot::FromHex(0x0072B2)),
+                               SeriesColor(r, 2, plot::FromHex(0xD55E00))};
+  const char* names[] = {"fixed initial state", "continued, increasing", "continued, decreasing"};
+  const int order[] = {2, 1, 0};  // fixed on top
+  if (kind == "maxima") {
+    const Table mx = ReadTable(dir, result, "maxima");
+    for (int b : order) {
+      const auto c = Select(mx, "branch", b, {param, "theta_max_rad"});
+      if (c[0].empty()) continue;
+      ax->Add(plot::Scatter{.x = c[0],
+                            .y = c[1],
+                            .shape = plot::MarkerShape::kCircle,
+                            .size_pt = 0.7,
+                            .color = colors[b],
+                            .label = names[b]});
+    }
+    ax->legend = plot::LegendLocation::kUpperRight;
+    ApplyAxes(r, xlabel, "θ<sub>max</sub> (rad)", ax);
+  } else {
+    const Table pts = ReadTable(dir, result, "points");
+    const std::string col = kind == "lyapunov" ? "lyapunov_per_s" : "period_code";
+    for (int b : order) {
+      const auto c = Select(pts, "branch", b, {param, col});
+      if (c[0].empty()) continue;
+      if (kind == "lyapunov")
+        ax->Add(plot::Line{
+            .x = c[0], .y = c[1], .color = colors[b], .width_pt = 0.6, .label = names[b]});
+      else
+        ax->Add(plot::Scatter{.x = c[0],
+                              .y = c[1],
+                              .shape = plot::MarkerShape::kCircle,
+                              .size_pt = 1.2,
+                              .color = colors[b],
+                              .label = names[b]});
+    }
+    if (kind == "lyapunov") {
+      const auto x = Column(pts, param);
+      const auto [lo, hi] = std::minmax_element(x.begin(), x.end());
+      ax->Add(plot::Line{
+          .x = {*lo, *hi}, .y = {0.0, 0.0}, .color = plot::colors::kGrey, .width_pt = 0.5});
+    }
+    ax->legend = plot::LegendLocation::kLowerRight;
+    ApplyAxes(r, xlabel, kind == "lyapunov" ? "λ<sub>1</sub> (s<sup>−1</sup>)" : "period code", ax);
+  }
+  ax->x.margin = 0.0;
+  ax->title = param == "frequency_hz"
+                  ? ForcedTitle(result).substr(ForcedTitle(result).find(", ") + 2)
+                  : ForcedTitle(result);
+}
+
+void BalancePanel(const std::filesystem::path& dir, const nlohmann::json& result,
+                  const RenderSpec& r, plot::Axes* ax) {
+  const Table bal = ReadTable(dir, result, "balance");
+  const Table sim = ReadTable(dir, result, "simulated");
+  const auto ours = Select(bal, "kind", 0, {"amplitude_a", "theta_m_rad", "stable"});
+  plot::Scatter st{.shape = plot::MarkerShape::kCircle,
+                   .size_pt = 2.2,
+                   .color = SeriesColor(r, 0, plot::colors::kBlack),
+                   .label = "our balance, stable"};
+  plot::Scatter un{.shape = plot::MarkerShape::kCross,
+                   .size_pt = 2.4,
+                   .color = SeriesColor(r, 1, plot::colors::kGrey),
+                   .stroke_pt = 0.6,
+                   .label = "our balance, unstable"};
+  for (std::size_t k = 0; k < ours[0].size(); ++k) {
+    plot::Scatter& s = ours[2][k] > 0.5 ? st : un;
+    s.x.push_back(ours[0][k]);
+    s.y.push_back(ours[1][k]);
+  }
+  // The paper's EQUAT16 has one positive root here, drawn as its solid curve (NaN breaks gaps).
+  const auto paper = Select(bal, "kind", 1, {"amplitude_a", "theta_m_rad"});
+  ax->Add(plot::Line{.x = paper[0],
+                     .y = paper[1],
+                     .color = SeriesColor(r, 2, kApproximate),
+                     .width_pt = 1.2,
+                     .label = "EQUAT16 (paper, solid)"});
+  const char* names[] = {"simulation, approximate model", "simulation, model 1",
+                         "simulation, model 2"};
+  const plot::Rgba colors[] = {plot::FromHex(0x009E73), plot::FromHex(0xD55E00),
+                               plot::FromHex(0xCC79A7)};
+  std::vector<double> ys = ours[1];
+  ys.insert(ys.end(), paper[1].begin(), paper[1].end());
+  for (int m = 0; m < 3; ++m) {
+    const auto c = Select(sim, "model", m, {"amplitude_a", "theta_m_rad"});
+    if (c[0].empty()) continue;
+    ys.insert(ys.end(), c[1].begin(), c[1].end());
+    ax->Add(plot::Line{.x = c[0],
+                       .y = c[1],
+                       .color = SeriesColor(r, 3 + m, colors[m]),
+                       .width_pt = 1.0,
+                       .dash = plot::Dash::kDashed,
+                       .marker = plot::MarkerShape::kCircle,
+                       .marker_size_pt = 2.0,
+                       .label = names[m]});
+  }
+  ax->Add(st);
+  ax->Add(un);
+  ax->legend = plot::LegendLocation::kUpperLeft;
+  LegendHeadroom(ys, 0.4, r, ax);
+  const nlohmann::json& d = result.value("drive", nlohmann::json::object());
+  ax->title = "f = " + Num(d.value("frequency_hz", 0.0)) +
+              " Hz, α = " + AngleText(result["parameters"]["alpha_rad"].value("value", 0.0));
+  ApplyAxes(r, "I<sub>m</sub> (A)", "θ<sub>m</sub> (rad)", ax);
+}
+
 std::vector<std::string> SaveAll(const plot::Figure& fig, const std::filesystem::path& dir,
                                  const std::string& id, const RenderSpec& r) {
   std::vector<std::string> files;
@@ -238,6 +479,12 @@ void BuildPanel(const std::filesystem::path& dir, const nlohmann::json& result, 
     EquilibriaPanel(dir, result, r, f == "eigenvalues", ax);
   else if (f == "potential")
     PotentialPanel(dir, result, r, ax);
+  else if (result["analysis"].value("kind", "") == "forced_response")
+    ForcedPanel(dir, result, r, f, ax);
+  else if (result["analysis"].value("kind", "") == "harmonic_balance")
+    BalancePanel(dir, result, r, ax);
+  else if (result["analysis"].value("kind", "") == "bifurcation")
+    BifurcationPanel(dir, result, r, f, ax);
   else if (f == "time_series" || f == "phase_portrait")
     TrajectoryPanel(dir, result, r, f == "phase_portrait", ax);
   else

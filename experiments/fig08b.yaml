@@ -1,0 +1,34 @@
+id: fig08b
+title: "Bifurcation diagram and Lyapunov exponent versus f, out of phase"
+paper_figure: "8b,d"
+caption: "Bifurcation diagrams and corresponding Lyapunov exponents as a function of the frequency f obtained for a) and c) in phase and b) and d) out-of-phase coil currents respectively. The black curve is obtained with the following initial condition: theta(0) = 0.57 rad, theta-dot(0) = 5.0 rad/s. The blue curve is obtained for increasing f, where the final state at each iteration is used as the initial state for the next iteration."
+note: "As fig08a, out of phase."
+model: 1
+parameters:
+  preset: paper
+  alpha_rad: pi/10
+drive:
+  kind: sine
+  amplitude_1_a: 1
+  amplitude_2_a: 1
+  frequency_hz: 1
+  phase_rad: pi
+solver:
+  method: arkode-erk
+  rtol: 1e-8
+  atol: 1e-10
+analysis:
+  kind: bifurcation
+  parameter: frequency_hz
+  from: 0.2
+  to: 7
+  count: 1000
+  initial_state: [0.57, 5.0]
+  branches: [fixed, up]
+  transient_periods: 200
+  sample_periods: 32
+  lyapunov_periods: 32
+render:
+  figure: [maxima, lyapunov]
+  width_mm: 160
+  height_mm: 60

@@ -1,0 +1,139 @@
+// End to end for sinusoidal drives: forced responses, bifurcation sweeps and harmonic balance run
+// from specs into result.json, tables, claims and figures.
+#include <filesystem>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "cli/runner.hpp"
+#include "io/csv.hpp"
+
+namespace magpend {
+namespace {
+
+namespace fs = std::filesystem;
+
+class Forced : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("magpend-forced-" + std::to_string(::getpid()) + "-" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  RunOutcome Run(const std::string& yaml) { return RunExperiment(ParseSpec(yaml, "t.yaml"), dir_); }
+  fs::path dir_;
+};
+
+// A robustly period-1 point (out of phase, small current; stable across tolerance, transient and
+// initial-state perturbations): its spectrum is dominated by f.
+const char* kPeriodOne = R"(id: p1
+model: 1
+parameters: {alpha_rad: pi/10}
+drive: {kind: sine, amplitude_1_a: 0.05, amplitude_2_a: 0.05, frequency_hz: 1, phase_rad: pi}
+solver: {rtol: 1e-9, atol: 1e-11}
+analysis:
+  kind: forced_response
+  initial_states: [[0.01, 0], [-0.01, 0]]
+  transient_periods: 150
+  sample_periods: 24
+  samples_per_period: 64
+  lyapunov_periods: 24
+  claims: {spectral_peaks: [f]}
+render: {figure: [phase_portrait, spectrum], formats: [png]}
+)";
+
+TEST_F(Forced, APeriodOneResponseHasItsClassSpectrumExponentAndOneAttractor) {
+  const RunOutcome o = Run(kPeriodOne);
+  ASSERT_TRUE(o.ok) << o.message;
+  const auto& s = o.result["analysis"]["summary"];
+  ASSERT_EQ(s["responses"].size(), 2u);
+  for (const auto& r : s["responses"]) {
+    EXPECT_EQ(r["period_code"], 1);
+    EXPECT_LT(r["lyapunov_per_s"].get<double>(), -0.1);
+    EXPECT_TRUE(r["lyapunov_agrees_with_period"].get<bool>());
+    EXPECT_EQ(r["attractor"], "A");
+  }
+  EXPECT_EQ(s["distinct_attractors"], 1);
+  ASSERT_EQ(o.result["claims"].size(), 1u);
+  EXPECT_EQ(o.result["claims"][0]["claim"], 10);
+  EXPECT_EQ(o.result["claims"][0]["verdict"], "holds");
+  const Table strobe = ReadCsv(o.directory / "data" / "strobe.csv");
+  EXPECT_EQ(strobe.rows.size(), 48u);  // 24 strobe points per initial state
+  EXPECT_TRUE(fs::exists(o.directory / "p1.png"));
+}
+
+TEST_F(Forced, ABifurcationSweepWritesMaximaPerBranchAndItsClaim) {
+  const RunOutcome o = Run(R"(id: bif
+model: 2
+parameters: {alpha_rad: pi/10}
+drive: {kind: sine, amplitude_1_a: 0.05, amplitude_2_a: 0.05, frequency_hz: 1, phase_rad: pi}
+solver: {rtol: 1e-8, atol: 1e-10}
+analysis:
+  kind: bifurcation
+  parameter: frequency_hz
+  from: 0.9
+  to: 1.1
+  count: 4
+  initial_state: [0.01, 0]
+  branches: [fixed, up]
+  transient_periods: 100
+  sample_periods: 12
+  lyapunov_periods: 12
+render: {figure: [maxima, lyapunov], formats: [png]}
+)");
+  ASSERT_TRUE(o.ok) << o.message;
+  const Table points = ReadCsv(o.directory / "data" / "points.csv");
+  EXPECT_EQ(points.rows.size(), 8u);  // 4 values × 2 branches
+  for (const auto& row : points.rows) EXPECT_EQ(row[ColumnIndex(points, "period_code")], 1);
+  ASSERT_EQ(o.result["claims"].size(), 1u);
+  EXPECT_EQ(o.result["claims"][0]["claim"], 8);
+  // One attractor here: fixed and continued branches agree, so multistability is not shown.
+  EXPECT_EQ(o.result["claims"][0]["evidence"]["values_where_fixed_and_continued_differ"], 0);
+  EXPECT_TRUE(fs::exists(o.directory / "bif.png"));
+}
+
+TEST_F(Forced, TheHarmonicBalanceSweepComparesThePaperPolynomialWithSimulation) {
+  const RunOutcome o = Run(R"(id: hb
+model: hb
+parameters: {alpha_rad: pi/10}
+drive: {kind: sine, amplitude_1_a: 1, amplitude_2_a: 1, frequency_hz: 1.8}
+solver: {method: cvode-adams, rtol: 1e-8, atol: 1e-10}
+analysis:
+  kind: harmonic_balance
+  from_a: 1.0
+  to_a: 1.5
+  count: 2
+  simulate: ["1"]
+  transient_periods: 60
+  sample_response_periods: 8
+  start_amplitudes: 8
+  start_phases: 4
+  claims: {agrees_above_a: 0.5}
+render: {formats: [svg]}
+)");
+  ASSERT_TRUE(o.ok) << o.message;
+  const Table bal = ReadCsv(o.directory / "data" / "balance.csv");
+  int paper = 0;
+  for (const auto& row : bal.rows) paper += row[1] == 1;
+  EXPECT_EQ(paper, 2) << "EQUAT16 has one positive root at each of the two currents";
+  ASSERT_EQ(o.result["claims"].size(), 1u);
+  EXPECT_EQ(o.result["claims"][0]["claim"], 11);
+  EXPECT_EQ(o.result["claims"][0]["evidence"]["points_above"], 2);
+  EXPECT_TRUE(fs::exists(o.directory / "hb.svg"));
+}
+
+TEST_F(Forced, ForcedAnalysesRejectAConstantDriveAndHarmonicBalanceNeedsTheApproximateModel) {
+  EXPECT_THROW(
+      ParseSpec("id: x\nmodel: 1\ndrive: {kind: constant}\nanalysis: {kind: forced_response}\n",
+                "x"),
+      SpecError);
+  EXPECT_THROW(ParseSpec("id: x\nmodel: 1\ndrive: {kind: sine, frequency_hz: 1}\nanalysis: {kind: "
+                         "harmonic_balance}\n",
+                         "x"),
+               SpecError);
+}
+
+}  // namespace
+}  // namespace magpend
