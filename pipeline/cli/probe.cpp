@@ -183,7 +183,7 @@ nlohmann::json ProbeAc(const ProbeRequest& q) {
                                    {"amplitude_rad", pk.amplitude_rad},
                                    {"label", pk.label}});
   }
-  j["final_state"] = {st.final_state[0], st.final_state[1]};
+  j["window_end_state"] = {st.final_state[0], st.final_state[1]};
   j["t_window_end_s"] = st.t_final_s;
   j["solver_steps"] = st.stats.steps;
   j["settings"] = {{"transient_periods", s.transient_periods},

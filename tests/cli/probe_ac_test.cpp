@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <stdexcept>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -145,6 +146,19 @@ TEST(ProbeAc, TheBinaryRejectsBadAcOptionsWithExitTwo) {
   EXPECT_EQ(RunProbe("--frequency 2 --amplitude 1 --sample-periods 8").exit_code, 2);
   EXPECT_EQ(RunProbe("--frequency 2 --amplitude 1 --sample-periods 12.5").exit_code, 2);
   EXPECT_EQ(RunProbe("--frequency 2 --amplitude 1 --method euler").exit_code, 2);
+}
+
+TEST(ProbeAc, AFailedIntegrationExitsWithOneAndTheSolversMessage) {
+  // Currents of 1e308 A make the torque overflow: the integrator reports a non-finite derivative.
+  EXPECT_EQ(RunProbe("--frequency 2 --amplitude 1e308 --sigma 1e10").exit_code, 1);
+  ProbeRequest q = Short(1e308, 0.0);
+  q.sigma_nm_per_a = 1e10;
+  try {
+    Probe(q);
+    ADD_FAILURE() << "no exception";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("non-finite"), std::string::npos) << e.what();
+  }
 }
 
 TEST(ProbeAc, TheConstantCurrentProbeStillGivesItsOldKeys) {
