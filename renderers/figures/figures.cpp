@@ -387,7 +387,8 @@ void BifurcationPanel(const std::filesystem::path& dir, const nlohmann::json& re
       ax->Add(plot::Line{
           .x = {*lo, *hi}, .y = {0.0, 0.0}, .color = plot::colors::kGrey, .width_pt = 0.5});
     }
-    ax->legend = plot::LegendLocation::kLowerRight;
+    ax->legend = plot::LegendLocation::kUpperRight;
+    LegendHeadroom(Column(pts, col), 0.25, r, ax);
     ApplyAxes(r, xlabel, kind == "lyapunov" ? "λ<sub>1</sub> (s<sup>−1</sup>)" : "period code", ax);
   }
   ax->x.margin = 0.0;
