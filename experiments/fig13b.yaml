@@ -23,7 +23,7 @@ analysis:
   to_a: 2.0
   count: 20
   initial_state: [0.57, 5.0]
-  simulate: [hb, "1"]
+  simulate: [hb, "1", "2"]
   transient_periods: 200
   sample_response_periods: 20
   claims: {agrees_above_a: 0.8, tolerance: 0.1}

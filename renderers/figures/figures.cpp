@@ -282,11 +282,13 @@ void ForcedPanel(const std::filesystem::path& dir, const nlohmann::json& result,
         name = num == 0   ? "0"
                : den == 1 ? (num == 1 ? "f" : std::to_string(num) + "f")
                           : (num == 1 ? "" : std::to_string(num)) + "f/" + std::to_string(den);
-      ax->Add(plot::Text{.markup = name,
-                         .x = pc[0][j],
-                         .y = pc[1][j] + 0.03 * top,
-                         .h_align = plot::HAlign::kCenter,
-                         .v_align = plot::VAlign::kBottom});
+      // A label at 0 Hz would be centred on the axis and half clipped: start it there instead.
+      ax->Add(
+          plot::Text{.markup = name,
+                     .x = pc[0][j],
+                     .y = pc[1][j] + 0.03 * top,
+                     .h_align = pc[0][j] < 0.02 * f ? plot::HAlign::kLeft : plot::HAlign::kCenter,
+                     .v_align = plot::VAlign::kBottom});
     }
     ax->x.min = 0;
     ax->x.max = 4 * f;
