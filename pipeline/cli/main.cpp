@@ -176,8 +176,8 @@ int main(int argc, char** argv) {
         if (!o.ok) ++failed;
         if (!o.ok)
           std::cerr << s.id << ": FAILED: " << o.message << "\n";
-        else if (!quiet)
-          std::cout << s.id << ": ok -> " << (o.directory / "result.json").string() << "\n";
+        else if (!quiet)  // flushed per spec: a long run (minutes of sweeps) shows its progress
+          std::cout << s.id << ": ok -> " << (o.directory / "result.json").string() << std::endl;
       }
       return failed ? kComputationFailed : kOk;
     }

@@ -365,6 +365,7 @@ void BifurcationPanel(const std::filesystem::path& dir, const nlohmann::json& re
                             .label = names[b]});
     }
     ax->legend = plot::LegendLocation::kUpperRight;
+    LegendHeadroom(Column(mx, "theta_max_rad"), 0.25, r, ax);
     ApplyAxes(r, xlabel, "θ<sub>max</sub> (rad)", ax);
   } else {
     const Table pts = ReadTable(dir, result, "points");
@@ -394,9 +395,13 @@ void BifurcationPanel(const std::filesystem::path& dir, const nlohmann::json& re
     ApplyAxes(r, xlabel, kind == "lyapunov" ? "λ<sub>1</sub> (s<sup>−1</sup>)" : "period code", ax);
   }
   ax->x.margin = 0.0;
-  ax->title = param == "frequency_hz"
-                  ? ForcedTitle(result).substr(ForcedTitle(result).find(", ") + 2)
-                  : ForcedTitle(result);
+  // The swept quantity is on the axis, not in the title; α tells the panels of Figs 14–15 apart.
+  const nlohmann::json& d = result.value("drive", nlohmann::json::object());
+  const std::string fixed = param == "frequency_hz"
+                                ? "I<sub>m</sub> = " + Num(d.value("amplitude_1_a", 0.0)) + " A"
+                                : "f = " + Num(d.value("frequency_hz", 0.0)) + " Hz";
+  ax->title = fixed + ", α = " + AngleText(result["parameters"]["alpha_rad"].value("value", 0.0)) +
+              ", φ = " + AngleText(d.value("phase_rad", 0.0));
 }
 
 void BalancePanel(const std::filesystem::path& dir, const nlohmann::json& result,
