@@ -72,6 +72,11 @@ IndexSummary WriteIndex(const std::filesystem::path& dir) {
       files.push_back(f);
       links += " <a href=\"" + Escape(f) + "\">" + Escape(t.value("name", "")) + ".csv</a>";
     }
+    for (const auto& fig : r.value("figures", nlohmann::json::array())) {
+      const std::string f = id + "/" + fig.get<std::string>();
+      files.push_back(f);
+      links += " <a href=\"" + Escape(f) + "\">" + Escape(fig.get<std::string>()) + "</a>";
+    }
     std::string verdicts;
     for (const auto& c : r.value("claims", nlohmann::json::array()))
       verdicts += (verdicts.empty() ? "" : "; ") + std::string("claim ") +

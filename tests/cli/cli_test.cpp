@@ -139,9 +139,10 @@ TEST_F(Cli, ProbeListsEquilibriaOrderedByThetaWithTheStableKeys) {
 }
 
 TEST_F(Cli, TheIndexListsCompleteFailedAndIncompleteFolders) {
-  RunExperiment(
-      ParseSpec("id: a\nmodel: 2\ndrive: {kind: constant}\nanalysis: {kind: equilibria}\n", "a"),
-      dir_);
+  RunExperiment(ParseSpec("id: a\nmodel: 2\ndrive: {kind: constant}\nanalysis: {kind: potential, "
+                          "points: 51}\nrender: {formats: [png]}\n",
+                          "a"),
+                dir_);
   fs::create_directories(dir_ / "b");  // no result.json: an interrupted run
   const IndexSummary s = WriteIndex(dir_);
   EXPECT_EQ(s.experiments, 1);
@@ -149,6 +150,7 @@ TEST_F(Cli, TheIndexListsCompleteFailedAndIncompleteFolders) {
   const nlohmann::json j = ReadJson(dir_ / "index.json");
   EXPECT_EQ(j["experiments"][0]["id"], "a");
   EXPECT_EQ(j["experiments"][1]["status"], "incomplete");
+  EXPECT_EQ(j["experiments"][0]["files"].back(), "a/a.png") << "figures are listed with the data";
   EXPECT_TRUE(fs::exists(dir_ / "index.html"));
 }
 
