@@ -35,6 +35,13 @@ bool StrobeOptions::IsValid(std::string* why) const {
   return false;
 }
 
+std::string PeriodCodeName(int code) {
+  if (code < 0) return "failed";
+  if (code == kPeriodStill) return "no oscillation";
+  if (code == kPeriodChaotic) return "period > 10 or chaotic";
+  return "period " + std::to_string(code);
+}
+
 int ClassifyStrobe(const std::vector<std::array<double, 2>>& strobe, double amplitude_rad,
                    const StrobeOptions& options, double* closure_rad) {
   const auto distance = [&](const std::array<double, 2>& a, const std::array<double, 2>& b) {

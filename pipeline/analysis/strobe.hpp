@@ -76,6 +76,9 @@ struct StrobeResult {
 StrobeResult Stroboscope(const OdeSystem& system, double drive_period_s, double t0_s,
                          std::array<double, 2> y0, const StrobeOptions& options);
 
+// "no oscillation", "period n", "period > 10 or chaotic" or "failed" for a period code.
+std::string PeriodCodeName(int period_code);
+
 // The period class of given strobe points and amplitude under options' thresholds (the rule above;
 // reads tolerance_rad, velocity_scale_s, still_threshold_rad, max_period). *closure_rad, when not
 // null, receives the closure distance described in StrobeResult.

@@ -69,13 +69,6 @@ bool SameAttractor(const Cloud& a, const Cloud& b, const StrobeOptions& o) {
          std::abs(a.sd_theta - b.sd_theta) <= 0.25 * st && std::abs(a.sd_v - b.sd_v) <= 0.25 * sv;
 }
 
-std::string PeriodName(int code) {
-  if (code < 0) return "failed";
-  if (code == 0) return "no oscillation";
-  if (code == 11) return "period > 10 or chaotic";
-  return "period " + std::to_string(code);
-}
-
 }  // namespace
 
 AnalysisOutput RunForcedResponse(const ForcedResponseAnalysis& a, const Pendulum& p,
@@ -161,7 +154,7 @@ AnalysisOutput RunForcedResponse(const ForcedResponseAnalysis& a, const Pendulum
     list.push_back(
         {{"initial_state", {a.initial_states[k][0], a.initial_states[k][1]}},
          {"period_code", st.period_code},
-         {"period", PeriodName(st.period_code)},
+         {"period", PeriodCodeName(st.period_code)},
          {"closure_rad", st.closure_rad},
          {"amplitude_rad", st.amplitude_rad},
          {"lyapunov_per_s", std::isnan(lambda) ? nlohmann::json(nullptr) : nlohmann::json(lambda)},
@@ -217,7 +210,7 @@ AnalysisOutput RunForcedResponse(const ForcedResponseAnalysis& a, const Pendulum
     c.evidence = {{"expected", a.expected_peaks},
                   {"largest_peaks", top},
                   {"all_peaks_by_amplitude", all},
-                  {"period", PeriodName(clouds.front().code)}};
+                  {"period", PeriodCodeName(clouds.front().code)}};
     out.claims.push_back(c.ToJson());
   }
   if (a.expected_chaotic_attractors > 0) {

@@ -85,13 +85,6 @@ nlohmann::json ProbeConstant(const ProbeRequest& q) {
   return j;
 }
 
-std::string PeriodName(int code) {
-  if (code < 0) return "failed";
-  if (code == kPeriodStill) return "no oscillation";
-  if (code == kPeriodChaotic) return "period > 10 or chaotic";
-  return Cat("period ", code);
-}
-
 void CheckAc(const AcDrive& d, const AcSettings& s) {
   const auto fail = [](const std::string& what) { throw std::invalid_argument(what); };
   if (!std::isfinite(d.amplitude_1_a) || !std::isfinite(d.amplitude_2_a))
@@ -164,7 +157,7 @@ nlohmann::json ProbeAc(const ProbeRequest& q) {
                 {"phase_rad", d.phase_rad}};
   j["initial_state"] = {d.initial_state[0], d.initial_state[1]};
   j["period"] = st.period_code;
-  j["period_name"] = PeriodName(st.period_code);
+  j["period_name"] = PeriodCodeName(st.period_code);
   j["closure_rad"] = st.closure_rad;
   j["strobe"] = nlohmann::json::array();
   for (const auto& y : st.strobe) j["strobe"].push_back({y[0], y[1]});
