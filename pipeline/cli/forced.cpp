@@ -241,9 +241,8 @@ AnalysisOutput RunBifurcation(const BifurcationAnalysis& a, const Pendulum& p,
   AnalysisOutput out;
   const auto start = std::chrono::steady_clock::now();
   const SineDrive& d = Sine(p);
-  const nlohmann::json dj = d.Describe();
-  const double im1 = dj["amplitude_1_a"], im2 = dj["amplitude_2_a"], f0 = dj["frequency_hz"],
-               phase = dj["phase_rad"];
+  const double im1 = d.amplitude_1_a(), im2 = d.amplitude_2_a(), f0 = d.frequency_hz(),
+               phase = d.phase_rad();
   const bool by_frequency = a.parameter == "frequency_hz";
   const ModelKind kind = p.kind();
   const PendulumParameters params = p.parameters();
@@ -344,8 +343,7 @@ AnalysisOutput RunBifurcation(const BifurcationAnalysis& a, const Pendulum& p,
 AnalysisOutput RunHarmonicBalance(const HarmonicBalanceAnalysis& a, const Pendulum& p,
                                   const ExperimentSpec& s) {
   AnalysisOutput out;
-  const nlohmann::json dj = Sine(p).Describe();
-  const double f = dj["frequency_hz"], phase = dj["phase_rad"];
+  const double f = Sine(p).frequency_hz(), phase = Sine(p).phase_rad();
   std::vector<double> currents(a.count);
   for (int k = 0; k < a.count; ++k)
     currents[k] = a.from_a + (a.to_a - a.from_a) * k / (a.count - 1);

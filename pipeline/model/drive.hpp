@@ -44,6 +44,9 @@ class SineDrive final : public Drive {
   [[nodiscard]] bool IsConstant() const override { return false; }
   [[nodiscard]] nlohmann::json Describe() const override;
   [[nodiscard]] double frequency_hz() const { return frequency_hz_; }
+  [[nodiscard]] double amplitude_1_a() const { return amplitude_1_a_; }
+  [[nodiscard]] double amplitude_2_a() const { return amplitude_2_a_; }
+  [[nodiscard]] double phase_rad() const { return phase_rad_; }
 
  private:
   double amplitude_1_a_, amplitude_2_a_, frequency_hz_, phase_rad_, omega_rad_per_s_;
