@@ -47,13 +47,8 @@ BifurcationPoint Compute(const SystemAt& at, double value, std::array<double, 2>
   p.amplitude_rad = st.amplitude_rad;
   p.final_state = st.ok ? st.final_state : y0;
   if (st.ok && o.lyapunov) {
-    LyapunovOptions lo;
-    lo.transient_s = 0.0;  // the strobe run's transient already reached the attractor
-    lo.duration_s = o.lyapunov_periods * s.drive_period_s;
-    lo.renormalization_interval_s = s.drive_period_s;
-    lo.solver = o.strobe.solver;
-    const LyapunovResult ly = LargestLyapunovExponent(*s.system, st.t_final_s,
-                                                      {st.final_state[0], st.final_state[1]}, lo);
+    const LyapunovResult ly =
+        LyapunovAfterStrobe(*s.system, st, s.drive_period_s, o.lyapunov_periods, o.strobe.solver);
     if (ly.ok) {
       p.lyapunov_per_s = ly.exponent_per_s;
     } else {

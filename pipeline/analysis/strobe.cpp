@@ -35,6 +35,27 @@ bool StrobeOptions::IsValid(std::string* why) const {
   return false;
 }
 
+LyapunovResult LyapunovAfterStrobe(const OdeSystem& system, const StrobeResult& strobe,
+                                   double drive_period_s, int periods,
+                                   const IntegratorOptions& solver) {
+  LyapunovOptions lo;
+  lo.transient_s = 0.0;
+  lo.duration_s = periods * drive_period_s;
+  lo.renormalization_interval_s = drive_period_s;
+  lo.solver = solver;
+  return LargestLyapunovExponent(system, strobe.t_final_s,
+                                 {strobe.final_state[0], strobe.final_state[1]}, lo);
+}
+
+SpectrumResult SpectrumOfWindow(const StrobeResult& strobe, double drive_period_s,
+                                int samples_per_period, const SpectrumOptions& options) {
+  std::vector<double> theta;
+  theta.reserve(strobe.states.size());
+  for (const auto& y : strobe.states) theta.push_back(y[0]);
+  return AmplitudeSpectrum(theta, drive_period_s / samples_per_period, 1.0 / drive_period_s,
+                           options);
+}
+
 std::string PeriodCodeName(int code) {
   if (code < 0) return "failed";
   if (code == kPeriodStill) return "no oscillation";

@@ -26,6 +26,8 @@
 #include <string>
 #include <vector>
 
+#include "analysis/lyapunov.hpp"
+#include "analysis/spectrum.hpp"
 #include "solve/integrator.hpp"
 #include "solve/ode.hpp"
 
@@ -75,6 +77,17 @@ struct StrobeResult {
 // Integrates system (Dimension() == 2) from (t0_s, y0) and classifies its stroboscopic samples.
 StrobeResult Stroboscope(const OdeSystem& system, double drive_period_s, double t0_s,
                          std::array<double, 2> y0, const StrobeOptions& options);
+
+// The largest Lyapunov exponent continued from the end of a successful Stroboscope run (already on
+// its attractor, so no transient): `periods` drive periods, renormalised every period.
+LyapunovResult LyapunovAfterStrobe(const OdeSystem& system, const StrobeResult& strobe,
+                                   double drive_period_s, int periods,
+                                   const IntegratorOptions& solver);
+
+// The amplitude spectrum of θ over the sampled window of a Stroboscope run made with
+// samples_per_period > 0, peaks named as fractions of 1/drive_period_s.
+SpectrumResult SpectrumOfWindow(const StrobeResult& strobe, double drive_period_s,
+                                int samples_per_period, const SpectrumOptions& options);
 
 // "no oscillation", "period n", "period > 10 or chaotic" or "failed" for a period code.
 std::string PeriodCodeName(int period_code);

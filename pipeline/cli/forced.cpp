@@ -103,9 +103,7 @@ AnalysisOutput RunForcedResponse(const ForcedResponseAnalysis& a, const Pendulum
     for (std::size_t j = 0; j < st.strobe.size(); ++j)
       strobe.AddRow(
           {ic, static_cast<double>(j), st.strobe_times_s[j], st.strobe[j][0], st.strobe[j][1]});
-    std::vector<double> theta;
-    for (const auto& y : st.states) theta.push_back(y[0]);
-    SpectrumResult sp = AmplitudeSpectrum(theta, T / so.samples_per_period, f, a.spectrum);
+    SpectrumResult sp = SpectrumOfWindow(st, T, so.samples_per_period, a.spectrum);
     if (!sp.ok) {
       out.ok = false;
       out.message = "spectrum: " + sp.message;
@@ -123,12 +121,7 @@ AnalysisOutput RunForcedResponse(const ForcedResponseAnalysis& a, const Pendulum
     }
     double lambda = kNaN, convergence = kNaN;
     if (a.lyapunov) {
-      LyapunovOptions lo;
-      lo.duration_s = a.lyapunov_periods * T;
-      lo.renormalization_interval_s = T;
-      lo.solver = s.solver;
-      const LyapunovResult ly =
-          LargestLyapunovExponent(p, st.t_final_s, {st.final_state[0], st.final_state[1]}, lo);
+      const LyapunovResult ly = LyapunovAfterStrobe(p, st, T, a.lyapunov_periods, s.solver);
       if (!ly.ok) {
         out.ok = false;
         out.message = "Lyapunov exponent: " + ly.message;

@@ -102,7 +102,8 @@ void CheckAc(const AcDrive& d, const AcSettings& s) {
     fail(Cat("samples-per-period = ", s.samples_per_period, " must be >= 2"));
   if (!(s.tolerance_rad > 0 && std::isfinite(s.tolerance_rad)))
     fail(Cat("tolerance = ", s.tolerance_rad, " rad must be finite and > 0"));
-  if (s.lyapunov_periods < 1) fail(Cat("lyapunov-periods = ", s.lyapunov_periods, " must be >= 1"));
+  // The exponent's convergence measure compares the run with its first half: two periods at least.
+  if (s.lyapunov_periods < 2) fail(Cat("lyapunov-periods = ", s.lyapunov_periods, " must be >= 2"));
   if (!(s.rtol > 0 && s.rtol <= 1e-2)) fail(Cat("rtol = ", s.rtol, " must be in (0, 1e-2]"));
 }
 
@@ -132,20 +133,10 @@ nlohmann::json ProbeAc(const ProbeRequest& q) {
   const StrobeResult st = Stroboscope(p, period_s, 0.0, d.initial_state, so);
   if (!st.ok) throw std::runtime_error(Cat("stroboscope: ", st.message));
 
-  std::vector<double> theta;
-  theta.reserve(st.states.size());
-  for (const auto& y : st.states) theta.push_back(y[0]);
-  const SpectrumResult sp =
-      AmplitudeSpectrum(theta, period_s / s.samples_per_period, d.frequency_hz, SpectrumOptions{});
+  const SpectrumResult sp = SpectrumOfWindow(st, period_s, s.samples_per_period, SpectrumOptions{});
   if (!sp.ok) throw std::runtime_error(Cat("spectrum: ", sp.message));
 
-  LyapunovOptions lo;
-  lo.duration_s = s.lyapunov_periods * period_s;
-  lo.renormalization_interval_s = period_s;
-  lo.solver = solver;
-  if (!lo.IsValid(&why)) throw std::invalid_argument(why);
-  const LyapunovResult ly =
-      LargestLyapunovExponent(p, st.t_final_s, {st.final_state[0], st.final_state[1]}, lo);
+  const LyapunovResult ly = LyapunovAfterStrobe(p, st, period_s, s.lyapunov_periods, solver);
   if (!ly.ok) throw std::runtime_error(Cat("lyapunov exponent: ", ly.message));
 
   nlohmann::json j;
