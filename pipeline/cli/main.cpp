@@ -108,42 +108,23 @@ int main(int argc, char** argv) {
       probe->add_option("--amplitude", amplitude, "current amplitude Im1 = Im2 in A")->group(ac));
   ac_opts.push_back(
       probe->add_option("--amplitudes", amplitudes, "current amplitudes Im1,Im2 in A")->group(ac));
-  ac_opts.push_back(probe->add_option("--phase", phase, "phase of coil 2 in rad, e.g. pi")
-                        ->capture_default_str()
-                        ->group(ac));
-  ac_opts.push_back(probe->add_option("--ic", ic, "initial state theta rad,theta-dot rad/s")
-                        ->capture_default_str()
-                        ->group(ac));
-  ac_opts.push_back(probe
-                        ->add_option("--transient-periods", transient_periods,
-                                     "drive periods discarded before the window")
-                        ->capture_default_str()
-                        ->group(ac));
-  ac_opts.push_back(
-      probe->add_option("--sample-periods", sample_periods, "strobe points in the window (> 10)")
-          ->capture_default_str()
-          ->group(ac));
-  ac_opts.push_back(probe
-                        ->add_option("--samples-per-period", samples_per_period,
-                                     "theta samples per period for the spectrum")
-                        ->capture_default_str()
-                        ->group(ac));
-  ac_opts.push_back(
-      probe->add_option("--tolerance", tolerance, "strobe points closer than this are one, rad")
-          ->capture_default_str()
-          ->group(ac));
-  ac_opts.push_back(probe
-                        ->add_option("--lyapunov-periods", lyapunov_periods,
-                                     "periods of the Lyapunov exponent, after the window")
-                        ->capture_default_str()
-                        ->group(ac));
-  ac_opts.push_back(probe->add_option("--rtol", rtol, "relative tolerance (absolute: rtol*1e-2)")
-                        ->capture_default_str()
-                        ->group(ac));
-  ac_opts.push_back(probe->add_option("--method", method, "integrator")
-                        ->check(CLI::IsMember({"arkode-erk", "cvode-adams", "cvode-bdf"}))
-                        ->capture_default_str()
-                        ->group(ac));
+  // Every remaining AC setting is a string option with its default shown in --help.
+  const auto ac_setting = [&](const char* name, std::string& value, const char* help) {
+    ac_opts.push_back(probe->add_option(name, value, help)->capture_default_str()->group(ac));
+    return ac_opts.back();
+  };
+  ac_setting("--phase", phase, "phase of coil 2 in rad, e.g. pi");
+  ac_setting("--ic", ic, "initial state theta rad,theta-dot rad/s");
+  ac_setting("--transient-periods", transient_periods, "drive periods discarded before the window");
+  ac_setting("--sample-periods", sample_periods, "strobe points in the window (> 10)");
+  ac_setting("--samples-per-period", samples_per_period,
+             "theta samples per period for the spectrum");
+  ac_setting("--tolerance", tolerance, "strobe points closer than this are one, rad");
+  ac_setting("--lyapunov-periods", lyapunov_periods,
+             "periods of the Lyapunov exponent, after the window");
+  ac_setting("--rtol", rtol, "relative tolerance (absolute: rtol*1e-2)");
+  ac_setting("--method", method, "integrator")
+      ->check(CLI::IsMember({"arkode-erk", "cvode-adams", "cvode-bdf"}));
 
   try {
     app.parse(argc, argv);
