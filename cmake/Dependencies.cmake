@@ -24,6 +24,9 @@ magpend_require(nlohmann_json_FOUND "nlohmann-json" nlohmann-json3-dev)
 find_package(CLI11 2 QUIET)
 magpend_require(CLI11_FOUND "CLI11" libcli11-dev)
 
+find_package(hwy 1 QUIET)
+magpend_require(hwy_FOUND "Highway (SIMD with runtime dispatch)" libhwy-dev)
+
 find_package(Threads REQUIRED)
 find_package(PkgConfig QUIET)
 magpend_require(PKG_CONFIG_FOUND "pkg-config" pkg-config)

@@ -2,6 +2,7 @@
 add_library(magpend_core STATIC
   io/atomic_file.cpp
   io/csv.cpp
+  io/progress.cpp
   model/expression.cpp
   model/parameters.cpp
   model/torque.cpp
@@ -17,13 +18,18 @@ add_library(magpend_core STATIC
   analysis/harmonic_balance.cpp
   analysis/spectrum.cpp
   analysis/bifurcation.cpp
+  ensemble/kernel.cpp
+  ensemble/strobe_cells.cpp
+  ensemble/tiles.cpp
+  analysis/period_map.cpp
+  analysis/basins.cpp
   spec/yaml_reader.cpp
   spec/spec.cpp
 )
 target_include_directories(magpend_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/generated/magpend)
 target_link_libraries(magpend_core
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
-  PRIVATE PkgConfig::FFTW3 Threads::Threads
+  PRIVATE PkgConfig::FFTW3 Threads::Threads hwy::hwy
   PRIVATE yaml-cpp SUNDIALS::cvode_shared SUNDIALS::arkode_shared SUNDIALS::nvecserial_shared
           SUNDIALS::sunmatrixdense_shared SUNDIALS::sunlinsoldense_shared
           SUNDIALS::sunnonlinsolfixedpoint_shared)

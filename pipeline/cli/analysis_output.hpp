@@ -27,6 +27,9 @@ AnalysisOutput RunForcedResponse(const ForcedResponseAnalysis& a, const Pendulum
                                  const ExperimentSpec& s);
 AnalysisOutput RunBifurcation(const BifurcationAnalysis& a, const Pendulum& p,
                               const ExperimentSpec& s);
+// Sweeps on the ensemble integrator (sweeps.cpp).
+AnalysisOutput RunPeriodMap(const PeriodMapAnalysis& a, const Pendulum& p, const ExperimentSpec& s);
+AnalysisOutput RunBasins(const BasinsAnalysis& a, const Pendulum& p, const ExperimentSpec& s);
 AnalysisOutput RunHarmonicBalance(const HarmonicBalanceAnalysis& a, const Pendulum& p,
                                   const ExperimentSpec& s);
 

@@ -257,6 +257,14 @@ AnalysisOutput Run(const HarmonicBalanceAnalysis& a, const Pendulum& p, const Ex
   return RunHarmonicBalance(a, p, s);
 }
 
+AnalysisOutput Run(const PeriodMapAnalysis& a, const Pendulum& p, const ExperimentSpec& s) {
+  return RunPeriodMap(a, p, s);
+}
+
+AnalysisOutput Run(const BasinsAnalysis& a, const Pendulum& p, const ExperimentSpec& s) {
+  return RunBasins(a, p, s);
+}
+
 std::string Hostname() {
   char buf[256] = {0};
   if (::gethostname(buf, sizeof buf - 1) != 0) return "unknown";
@@ -323,6 +331,24 @@ RunOutcome RunComposite(const ExperimentSpec& spec, const std::filesystem::path&
       break;
     }
     dirs.push_back(dir);
+  }
+  if (o.ok && spec.composite->no_oscillation_grows_with_alpha.size() == 2) {
+    // Claim 5's second half compares two in-phase maps' summaries (no physics re-run).
+    std::vector<nlohmann::json> summaries;
+    for (const std::string& id : spec.composite->no_oscillation_grows_with_alpha) {
+      const auto file = out_root / id / "result.json";
+      if (!std::filesystem::exists(file)) {
+        o.ok = false;
+        o.message = "claim 5 needs '" + id + "', which has no result; run its spec first";
+        break;
+      }
+      summaries.push_back(nlohmann::json::parse(ReadFile(file))["analysis"]["summary"]);
+    }
+    if (o.ok) {
+      Claim c = NoOscillationGrowsClaim(summaries[0], summaries[1]);
+      c.evidence["maps"] = spec.composite->no_oscillation_grows_with_alpha;
+      j["claims"].push_back(c.ToJson());
+    }
   }
   if (o.ok && spec.render.enabled) {
     try {

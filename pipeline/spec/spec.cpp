@@ -42,9 +42,9 @@ std::shared_ptr<const Drive> DriveSpec::Make() const {
 }
 
 const char* AnalysisKindName(const AnalysisSpec& a) {
-  static const char* kNames[] = {"equilibria",      "equilibrium_sweep", "potential",
-                                 "trajectory",      "forced_response",   "bifurcation",
-                                 "harmonic_balance"};
+  static const char* kNames[] = {"equilibria",       "equilibrium_sweep", "potential",
+                                 "trajectory",       "forced_response",   "bifurcation",
+                                 "harmonic_balance", "period_map",        "basins"};
   return kNames[a.index()];
 }
 
@@ -62,8 +62,12 @@ std::vector<std::string> AnalysisTables(const AnalysisSpec& a) {
       return {"portrait", "strobe", "spectrum", "peaks", "responses"};
     case 5:
       return {"maxima", "points"};
-    default:
+    case 6:
       return {"balance", "simulated"};
+    case 7:
+      return {"map", "reference"};
+    default:
+      return {"basins", "equilibria", "capture_times"};
   }
 }
 
@@ -74,6 +78,8 @@ std::vector<std::string> FigureKinds(const std::string& analysis_kind) {
   if (analysis_kind == "forced_response") return {"phase_portrait", "spectrum", "time_series"};
   if (analysis_kind == "bifurcation") return {"maxima", "lyapunov", "period"};
   if (analysis_kind == "harmonic_balance") return {"amplitude"};
+  if (analysis_kind == "period_map") return {"period_map"};
+  if (analysis_kind == "basins") return {"basins"};
   return {};
 }
 
@@ -190,10 +196,85 @@ void ReadStrobeOptions(MapReader& m, StrobeOptions* o) {
   if (!o->IsValid(&why)) m.Error("sample_periods", why);
 }
 
+// A grid axis {from, to, count}; from/to may be required.
+void ReadAxis(MapReader m, Range range, long max_count, double* from, double* to, int* count) {
+  *from = m.TakeNumber("from", *from, range);
+  *to = m.TakeNumber("to", *to, range);
+  if (auto c = m.TakeInteger("count", 2, max_count)) *count = static_cast<int>(*c);
+  if (!(*to > *from)) m.Error("to", "to must exceed from");
+  m.Finish();
+}
+
+std::array<double, 2> ReadState(MapReader& m, const std::string& key, std::array<double, 2> v) {
+  if (auto ic = m.TakeNumberList(key, 2)) v = {(*ic)[0], (*ic)[1]};
+  return v;
+}
+
+PeriodMapAnalysis ReadPeriodMap(MapReader& m) {
+  PeriodMapAnalysis a;
+  PeriodMapOptions& o = a.options;
+  ReadAxis(m.TakeMap("frequency_hz"), Range{0, 1e3, true}, 100000, &o.frequency_from_hz,
+           &o.frequency_to_hz, &o.frequency_count);
+  ReadAxis(m.TakeMap("amplitude_a"), Range{0, 10}, 100000, &o.amplitude_from_a, &o.amplitude_to_a,
+           &o.amplitude_count);
+  o.initial_state = ReadState(m, "initial_state", o.initial_state);
+  o.shifted_initial_state = ReadState(m, "shifted_initial_state", o.shifted_initial_state);
+  StrobeCellsOptions& e = o.engine;
+  if (auto v = m.TakeInteger("transient_periods", 0, 10000000)) e.transient_periods = int(*v);
+  if (auto v = m.TakeInteger("sample_periods", 2, 100000)) e.sample_periods = int(*v);
+  if (auto v = m.TakeInteger("steps_per_period", 8, 1000000)) e.steps_per_period = int(*v);
+  e.max_step_s = m.TakeNumber("max_step_s", e.max_step_s, Range{0, 1, true});
+  if (auto v = m.TakeBool("early_exit")) e.early_exit = *v;
+  e.exit_tolerance_rad =
+      m.TakeNumber("exit_tolerance_rad", e.exit_tolerance_rad, Range{0, 1e-3, true});
+  if (auto v = m.TakeInteger("exit_repeats", 2, 1000)) e.exit_repeats = int(*v);
+  o.classify.tolerance_rad =
+      m.TakeNumber("tolerance_rad", o.classify.tolerance_rad, Range{0, 1, true});
+  o.classify.still_threshold_rad =
+      m.TakeNumber("still_threshold_rad", o.classify.still_threshold_rad, Range{0, 1});
+  o.classify.velocity_scale_s =
+      m.TakeNumber("velocity_scale_s", o.classify.velocity_scale_s, Range{0, 10});
+  e.velocity_scale_s = o.classify.velocity_scale_s;
+  o.classify.transient_periods = e.transient_periods;
+  o.classify.sample_periods = e.sample_periods;
+  if (auto v = m.TakeInteger("sensitivity_sample", 0, 1000000)) o.sensitivity_sample = int(*v);
+  if (auto v = m.TakeInteger("reference_sample", 0, 100000)) o.reference_sample = int(*v);
+  if (auto v = m.TakeInteger("threads", 0, 1024)) o.threads = static_cast<int>(*v);
+  if (auto v = m.TakeInteger("tile_cells", 1, 100000)) o.tile_cells = static_cast<int>(*v);
+  MapReader cl = m.TakeMap("claims");
+  a.small_amplitude_a = cl.TakeNumber("small_amplitude_a", a.small_amplitude_a, Range{0, 10, true});
+  a.sensitive_above_hz =
+      cl.TakeNumber("sensitive_above_hz", a.sensitive_above_hz, Range{0, 1e3, true});
+  cl.Finish();
+  std::string why;
+  if (!o.IsValid(&why)) m.Error("sample_periods", why);
+  return a;
+}
+
+BasinsAnalysis ReadBasins(MapReader& m) {
+  BasinsAnalysis a;
+  BasinOptions& o = a.options;
+  ReadAxis(m.TakeMap("theta_rad"), Range{-10 * kPi, 10 * kPi}, 100000, &o.theta_min_rad,
+           &o.theta_max_rad, &o.theta_count);
+  ReadAxis(m.TakeMap("velocity_rad_per_s"), Range{-1000, 1000}, 100000, &o.velocity_min_rad_per_s,
+           &o.velocity_max_rad_per_s, &o.velocity_count);
+  o.step_s = m.TakeNumber("step_s", o.step_s, Range{0, 0.1, true});
+  if (auto v = m.TakeInteger("check_steps", 1, 100000)) o.check_steps = static_cast<int>(*v);
+  o.max_time_s = m.TakeNumber("max_time_s", o.max_time_s, Range{0, 1e5, true});
+  if (auto v = m.TakeBool("energy_exit")) o.energy_exit = *v;
+  if (auto v = m.TakeInteger("exit_check_sample", 0, 1000000)) o.exit_check_sample = int(*v);
+  if (auto v = m.TakeInteger("reference_sample", 0, 100000)) o.reference_sample = int(*v);
+  o.reference_time_s = m.TakeNumber("reference_time_s", o.reference_time_s, Range{0, 1e5, true});
+  if (auto v = m.TakeInteger("threads", 0, 1024)) o.threads = static_cast<int>(*v);
+  std::string why;
+  if (!o.IsValid(&why)) m.Error("step_s", why);
+  return a;
+}
+
 AnalysisSpec ReadAnalysis(MapReader m, const ExperimentSpec& s) {
-  const auto kind =
-      m.TakeChoice("kind", {"equilibria", "equilibrium_sweep", "potential", "trajectory",
-                            "forced_response", "bifurcation", "harmonic_balance"});
+  const auto kind = m.TakeChoice(
+      "kind", {"equilibria", "equilibrium_sweep", "potential", "trajectory", "forced_response",
+               "bifurcation", "harmonic_balance", "period_map", "basins"});
   if (!kind) {
     if (m.present() && !m.Has("kind")) m.Error("kind", "required analysis kind is missing");
     m.Finish();
@@ -201,10 +282,12 @@ AnalysisSpec ReadAnalysis(MapReader m, const ExperimentSpec& s) {
   }
   AnalysisSpec out;
   const bool constant = s.drive.kind == DriveSpec::Kind::kConstant;
-  if (*kind == "equilibria" || *kind == "equilibrium_sweep" || *kind == "potential") {
+  if (*kind == "equilibria" || *kind == "equilibrium_sweep" || *kind == "potential" ||
+      *kind == "basins") {
     if (!constant) m.Error("kind", "'" + *kind + "' needs a constant drive (drive.kind: constant)");
   }
-  if ((*kind == "forced_response" || *kind == "bifurcation" || *kind == "harmonic_balance") &&
+  if ((*kind == "forced_response" || *kind == "bifurcation" || *kind == "harmonic_balance" ||
+       *kind == "period_map") &&
       constant)
     m.Error("kind", "'" + *kind + "' needs a sinusoidal drive (drive.kind: sine)");
   if (*kind == "equilibria") {
@@ -299,6 +382,10 @@ AnalysisSpec ReadAnalysis(MapReader m, const ExperimentSpec& s) {
     if (auto v = m.TakeInteger("threads", 0, 1024)) o.threads = static_cast<int>(*v);
     ReadStrobeOptions(m, &o.strobe);
     out = a;
+  } else if (*kind == "period_map") {
+    out = ReadPeriodMap(m);
+  } else if (*kind == "basins") {
+    out = ReadBasins(m);
   } else if (*kind == "harmonic_balance") {
     HarmonicBalanceAnalysis a;
     if (s.model != ModelKind::kApproximate)
@@ -460,6 +547,12 @@ ExperimentSpec ParseSpec(const std::string& text, const std::string& file) {
       c.Error("panels", "required list of experiment ids is missing");
     }
     if (auto n = c.TakeInteger("columns", 1, 10)) comp.columns = static_cast<int>(*n);
+    if (auto ids = c.TakeStringList("no_oscillation_grows_with_alpha")) {
+      comp.no_oscillation_grows_with_alpha = *ids;
+      if (ids->size() != 2 || !ValidId((*ids)[0]) || !ValidId((*ids)[1]))
+        c.Error("no_oscillation_grows_with_alpha",
+                "expected [id of the smaller-alpha in-phase map, id of the larger-alpha one]");
+    }
     c.Finish();
     for (const char* k : {"model", "parameters", "drive", "solver", "analysis", "outputs"})
       if (top.Has(k)) {
@@ -501,6 +594,8 @@ ExperimentSpec ParseSpec(const std::string& text, const std::string& file) {
     s.tables = *tables;
   } else {
     s.tables = available;
+    // Capture times of a basin map are a million numbers nobody asked for: only on request.
+    std::erase(s.tables, std::string("capture_times"));
   }
   ReadRender(top.TakeMap("render"), AnalysisKindName(s.analysis), false, &s.render);
   out.Finish();

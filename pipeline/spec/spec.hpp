@@ -23,9 +23,11 @@
 #include <variant>
 #include <vector>
 
+#include "analysis/basins.hpp"
 #include "analysis/bifurcation.hpp"
 #include "analysis/equilibria.hpp"
 #include "analysis/harmonic_balance.hpp"
+#include "analysis/period_map.hpp"
 #include "analysis/potential.hpp"
 #include "analysis/spectrum.hpp"
 #include "analysis/strobe.hpp"
@@ -124,9 +126,23 @@ struct HarmonicBalanceAnalysis {
   double claim_tolerance = 0.1;  // relative amplitude difference counted as agreement
 };
 
+// Figs 6–7: the period class over (Im1 = Im2, f) on the ensemble integrator, with its
+// sensitivity and reference checks; claims 5 (first half), 6 and 7. The drive's phase is used, its
+// amplitudes and frequency are replaced by the grid.
+struct PeriodMapAnalysis {
+  PeriodMapOptions options;
+  double small_amplitude_a = 0.5;   // claims 5, 6: "small current amplitudes" are (0, this]
+  double sensitive_above_hz = 4.0;  // claim 7: "above 4 Hz"
+};
+
+// Fig 5: basins of attraction of the stable equilibria at the drive's constant currents.
+struct BasinsAnalysis {
+  BasinOptions options;
+};
+
 using AnalysisSpec = std::variant<EquilibriaAnalysis, EquilibriumSweepAnalysis, PotentialAnalysis,
                                   TrajectoryAnalysis, ForcedResponseAnalysis, BifurcationAnalysis,
-                                  HarmonicBalanceAnalysis>;
+                                  HarmonicBalanceAnalysis, PeriodMapAnalysis, BasinsAnalysis>;
 
 // "equilibria", "equilibrium_sweep", "potential", "trajectory".
 const char* AnalysisKindName(const AnalysisSpec& a);
@@ -157,6 +173,8 @@ struct RenderSpec {
 struct CompositeSpec {
   std::vector<std::string> panels;  // "id" (its first figure kind) or "id:kind", drawn row-major
   int columns = 2;                  // panels per row, >= 1
+  // Claim 5's second half from two in-phase period maps: [smaller α id, larger α id] (optional).
+  std::vector<std::string> no_oscillation_grows_with_alpha;
 };
 
 // The figure kinds an analysis kind can draw; the first is its default. Empty: no figure.

@@ -479,6 +479,124 @@ plot::FigureOptions Options(const RenderSpec& r) {
   return o;
 }
 
+// Figs 6–7: the period class over (Im, f), the paper's colours, the settings under the title.
+void PeriodMapPanel(const std::filesystem::path& dir, const nlohmann::json& result,
+                    const RenderSpec& r, plot::Axes* ax) {
+  const Table map = ReadTable(dir, result, "map");
+  const auto f = Column(map, "frequency_hz"), a = Column(map, "amplitude_a"),
+             code = Column(map, "period_code");
+  const nlohmann::json& sum = result["analysis"]["summary"];
+  const auto& g = sum["grid"];
+  const std::size_t nf = g["frequency_hz"][2].get<std::size_t>();
+  const std::size_t na = g["amplitude_a"][2].get<std::size_t>();
+  if (code.size() != nf * na)
+    throw std::invalid_argument("period map table does not fill its grid");
+  const double f0 = g["frequency_hz"][0], f1 = g["frequency_hz"][1];
+  const double a0 = g["amplitude_a"][0], a1 = g["amplitude_a"][1];
+  const double df = (f1 - f0) / double(nf - 1), da = (a1 - a0) / double(na - 1);
+  // Rows are frequencies (y), columns amplitudes (x); the table is frequency-major.
+  plot::Heatmap h{.nx = na,
+                  .ny = nf,
+                  .x_min = a0 - da / 2,
+                  .x_max = a1 + da / 2,
+                  .y_min = f0 - df / 2,
+                  .y_max = f1 + df / 2,
+                  .mapping = plot::Heatmap::Mapping::kCategorical};
+  h.values.resize(code.size());
+  for (std::size_t k = 0; k < code.size(); ++k) {
+    const int c = static_cast<int>(code[k]);
+    h.values[k] = c < 0 ? static_cast<double>(plot::PeriodCode::kFailed) : plot::PeriodCodeIndex(c);
+  }
+  ax->Add(h);
+  ax->colorbar.show = true;
+  ax->x.margin = ax->y.margin = 0.0;
+  char settings[200];
+  std::snprintf(settings, sizeof settings,
+                "<span size='small'>(θ<sub>0</sub>, θ\u0307<sub>0</sub>) = (%s, %s), %d + %d T, "
+                "tol %s rad</span>",
+                Num(sum["initial_state"][0]).c_str(), Num(sum["initial_state"][1]).c_str(),
+                sum.value("transient_periods", 0), sum.value("sample_periods", 0),
+                Num(sum.value("tolerance_rad", 0.0)).c_str());
+  ax->title = "φ = " + AngleText(sum.value("phase_rad", 0.0)) +
+              ", α = " + AngleText(sum.value("alpha_rad", 0.0)) + "\n" + settings;
+  ApplyAxes(r, "I<sub>m1</sub> = I<sub>m2</sub> (A)", "f (Hz)", ax);
+}
+
+// Fig 5: the basin of each stable equilibrium over (θ0, θ̇0), equilibria marked.
+void BasinsPanel(const std::filesystem::path& dir, const nlohmann::json& result,
+                 const RenderSpec& r, plot::Axes* ax) {
+  const Table basins = ReadTable(dir, result, "basins");
+  const Table eq = ReadTable(dir, result, "equilibria");
+  const nlohmann::json& sum = result["analysis"]["summary"];
+  const auto& g = sum["grid"];
+  const double t0 = g["theta_rad"][0], t1 = g["theta_rad"][1];
+  const double v0 = g["velocity_rad_per_s"][0], v1 = g["velocity_rad_per_s"][1];
+  const std::size_t nt = g["theta_rad"][2].get<std::size_t>();
+  const std::size_t nv = g["velocity_rad_per_s"][2].get<std::size_t>();
+  const auto ti = Column(basins, "theta_index"), vi = Column(basins, "velocity_index"),
+             label = Column(basins, "label");
+  const auto eth = Column(eq, "theta_rad"), est = Column(eq, "stable"), elab = Column(eq, "label");
+  // Light fills, so that the black equilibrium markers stay visible on every basin.
+  static const std::uint32_t kFills[] = {0x9ECAE9, 0xF5C27A, 0x8FD3B6, 0xE3AECB,
+                                         0xF0E442, 0xC9C9F0, 0xBFE3A5};
+  // Only the equilibria that own some cell are named; colours follow their θ order.
+  int labels = 0;
+  for (std::size_t k = 0; k < eth.size(); ++k) labels = std::max(labels, int(elab[k]) + 1);
+  std::vector<char> present(static_cast<std::size_t>(labels) + 1, 0);
+  for (double l : label) present[l >= 0 ? std::size_t(l) : std::size_t(labels)] = 1;
+  std::vector<int> slot(static_cast<std::size_t>(labels) + 1, -1);
+  plot::CategoricalPalette palette;
+  for (int l = 0; l < labels; ++l) {
+    if (!present[l]) continue;
+    double theta = kNaN;
+    for (std::size_t k = 0; k < eth.size(); ++k)
+      if (int(elab[k]) == l) theta = eth[k];
+    slot[l] = static_cast<int>(palette.colors.size());
+    palette.colors.push_back(plot::FromHex(kFills[l % 7]));
+    palette.names.push_back("θ* = " + Num(std::round(theta * 1000) / 1000));
+  }
+  if (present[labels]) {
+    slot[labels] = static_cast<int>(palette.colors.size());
+    palette.colors.push_back(plot::colors::kLightGrey);
+    palette.names.push_back("none in " + Num(sum.value("max_time_s", 0.0)) + " s");
+  }
+  plot::Heatmap h{.nx = nt,
+                  .ny = nv,
+                  .x_min = t0,
+                  .x_max = t1,
+                  .y_min = v0,
+                  .y_max = v1,
+                  .mapping = plot::Heatmap::Mapping::kCategorical};
+  h.values.assign(nt * nv, -1.0);  // a cell the table lacks shows in the out-of-range grey
+  for (std::size_t k = 0; k < label.size(); ++k) {
+    const int l = int(label[k]);
+    h.values[std::size_t(vi[k]) * nt + std::size_t(ti[k])] = slot[l >= 0 ? l : labels];
+  }
+  h.palette = palette;
+  ax->Add(h);
+  ax->colorbar.show = true;
+  plot::Scatter stable{.shape = plot::MarkerShape::kCircle,
+                       .size_pt = 4.5,
+                       .color = plot::colors::kBlack,
+                       .label = "stable"};
+  plot::Scatter unstable{.shape = plot::MarkerShape::kCross,
+                         .size_pt = 5.0,
+                         .color = plot::colors::kBlack,
+                         .stroke_pt = 1.2,
+                         .label = "unstable"};
+  for (std::size_t k = 0; k < eth.size(); ++k) {
+    if (eth[k] < t0 || eth[k] > t1) continue;
+    plot::Scatter& s = est[k] > 0.5 ? stable : unstable;
+    s.x.push_back(eth[k]);
+    s.y.push_back(0.0);
+  }
+  ax->Add(stable);
+  ax->Add(unstable);
+  ax->x.margin = ax->y.margin = 0.0;
+  ax->title = CurrentsTitle(result, false);
+  ApplyAxes(r, "θ<sub>0</sub> (rad)", "θ\u0307<sub>0</sub> (rad/s)", ax);
+}
+
 }  // namespace
 
 void BuildPanel(const std::filesystem::path& dir, const nlohmann::json& result, const RenderSpec& r,
@@ -493,6 +611,10 @@ void BuildPanel(const std::filesystem::path& dir, const nlohmann::json& result, 
     BalancePanel(dir, result, r, ax);
   else if (result["analysis"].value("kind", "") == "bifurcation")
     BifurcationPanel(dir, result, r, f, ax);
+  else if (f == "period_map")
+    PeriodMapPanel(dir, result, r, ax);
+  else if (f == "basins")
+    BasinsPanel(dir, result, r, ax);
   else if (f == "time_series" || f == "phase_portrait")
     TrajectoryPanel(dir, result, r, f == "phase_portrait", ax);
   else

@@ -1,0 +1,9 @@
+id: fig06_m2
+title: "Period maps, in and out of phase, alpha = pi/10 (model 2 companion)"
+paper_figure: "6"
+caption: "Two-parameter bifurcation diagrams obtained when the current sources are a) in phase and b) out of phase in the plane (Im1 = Im2, f) and for alpha = pi/10 rad."
+compose:
+  panels: [fig06a_m2, fig06b_m2]
+  columns: 2
+render:
+  height_mm: 80

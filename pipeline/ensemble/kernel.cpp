@@ -1,0 +1,325 @@
+// kernel.cpp: the vector kernel, compiled once per SIMD target by Highway (foreach_target
+// re-includes this file), with the scalar baseline and the dispatch at the end. See kernel.hpp.
+#undef HWY_TARGET_INCLUDE
+#define HWY_TARGET_INCLUDE "ensemble/kernel.cpp"
+#include <hwy/foreach_target.h>  // IWYU pragma: keep
+
+#include <hwy/contrib/math/math-inl.h>
+#include <hwy/highway.h>
+
+#include "ensemble/kernel.hpp"
+
+HWY_BEFORE_NAMESPACE();
+namespace magpend {
+namespace HWY_NAMESPACE {
+namespace hn = hwy::HWY_NAMESPACE;
+
+// Vectors processed together: two independent dependency chains keep the FMA units busy while
+// one waits on a long math latency.
+constexpr int kUnroll = 2;
+
+template <class D, class V = hn::Vec<D>>
+HWY_INLINE V Acceleration(D d, const KernelCoefficients& k, V th, V v, V i1, V i2) {
+  V magnetic, restoring, friction;
+  const V s = hn::Sin(d, th);
+  if (k.law == 0) {
+    const V c = hn::Cos(d, th);
+    const V ca = hn::Set(d, k.cos_a), sa = hn::Set(d, k.sin_a);
+    // sin(θ ∓ α) and cos(θ ∓ α) from one sine and cosine of θ.
+    const V sx1 = hn::MulSub(s, ca, hn::Mul(c, sa));
+    const V cx1 = hn::MulAdd(c, ca, hn::Mul(s, sa));
+    const V sx2 = hn::MulAdd(s, ca, hn::Mul(c, sa));
+    const V cx2 = hn::MulSub(c, ca, hn::Mul(s, sa));
+    const V q1 = hn::Sub(hn::Set(d, k.one_plus_eps), cx1);
+    const V q2 = hn::Sub(hn::Set(d, k.one_plus_eps), cx2);
+    // g = sin x / q^{3/2} for both coils with one division: r = 1 / (q1^{3/2} q2^{3/2}).
+    const V p1 = hn::Mul(q1, hn::Sqrt(q1)), p2 = hn::Mul(q2, hn::Sqrt(q2));
+    const V r = hn::Div(hn::Set(d, 1.0), hn::Mul(p1, p2));
+    const V g1 = hn::Mul(hn::Mul(sx1, p2), r);
+    const V g2 = hn::Mul(hn::Mul(sx2, p1), r);
+    magnetic = hn::Mul(hn::Set(d, k.sigma), hn::MulAdd(i1, g1, hn::Mul(i2, g2)));
+  } else if (k.law == 1) {
+    const V x1 = hn::Sub(th, hn::Set(d, k.alpha));
+    const V x2 = hn::Add(th, hn::Set(d, k.alpha));
+    const V nb = hn::Set(d, -k.inv_b);
+    const V g1 = hn::Mul(x1, hn::Exp(d, hn::Mul(nb, hn::Mul(x1, x1))));
+    const V g2 = hn::Mul(x2, hn::Exp(d, hn::Mul(nb, hn::Mul(x2, x2))));
+    magnetic = hn::Mul(hn::Set(d, k.two_a_over_b), hn::MulAdd(i1, g1, hn::Mul(i2, g2)));
+  } else {
+    const V x1 = hn::Sub(th, hn::Set(d, k.alpha));
+    const V x2 = hn::Add(th, hn::Set(d, k.alpha));
+    const V mu2 = hn::Set(d, k.mu2);
+    const V g1 = hn::Div(x1, hn::MulAdd(x1, x1, mu2));
+    const V g2 = hn::Div(x2, hn::MulAdd(x2, x2, mu2));
+    magnetic = hn::Mul(hn::Set(d, k.eta), hn::MulAdd(i1, g1, hn::Mul(i2, g2)));
+  }
+  if (k.approximate) {
+    const V cubic = hn::Mul(hn::Set(d, 1.0 / 6.0), hn::Mul(th, hn::Mul(th, th)));
+    restoring = hn::MulAdd(hn::Set(d, k.c), th, hn::Mul(hn::Set(d, k.gamma), hn::Sub(th, cubic)));
+    friction = hn::Mul(hn::Set(d, k.linear_friction), v);
+  } else {
+    restoring = hn::MulAdd(hn::Set(d, k.c), th, hn::Mul(hn::Set(d, k.gamma), s));
+    const V e = hn::Exp(d, hn::Mul(hn::Set(d, -k.inv_vs2), hn::Mul(v, v)));
+    const V level = hn::MulAdd(hn::Set(d, k.dm), e, hn::Set(d, k.mc));
+    const V t = hn::Tanh(d, hn::Mul(hn::Set(d, k.chi), v));
+    friction = hn::MulAdd(hn::Set(d, k.beta), v, hn::Mul(level, t));
+  }
+  return hn::Mul(hn::Set(d, k.inv_j), hn::Sub(hn::Sub(magnetic, restoring), friction));
+}
+
+void RunLanesImpl(const KernelCoefficients& k, const ChunkPlan& plan, LaneSource* source) {
+  const hn::ScalableTag<double> d;
+  using V = hn::Vec<decltype(d)>;
+  const int w = static_cast<int>(hn::Lanes(d));
+  const int lanes = kUnroll * w;
+  std::vector<double> buf(static_cast<std::size_t>(lanes) * 8);
+  double* th_a = buf.data();
+  double* v_a = th_a + lanes;
+  double* a1_a = v_a + lanes;
+  double* a2_a = a1_a + lanes;
+  double* lo_a = a2_a + lanes;
+  double* hi_a = lo_a + lanes;
+  std::vector<char> active(static_cast<std::size_t>(lanes), 0);
+  int running = 0;
+  const auto load = [&](int lane) {
+    LaneStart s;
+    if (source->Load(lane, &s)) {
+      th_a[lane] = s.theta;
+      v_a[lane] = s.velocity;
+      a1_a[lane] = s.amplitude_1;
+      a2_a[lane] = s.amplitude_2;
+      if (!active[lane]) ++running;
+      active[lane] = 1;
+    } else {
+      // An idle lane integrates the pendulum at rest, which stays finite; its results are unused.
+      th_a[lane] = v_a[lane] = a1_a[lane] = a2_a[lane] = 0.0;
+      if (active[lane]) --running;
+      active[lane] = 0;
+    }
+  };
+  for (int lane = 0; lane < lanes; ++lane) load(lane);
+
+  const double h = plan.step_s;
+  const V half = hn::Set(d, 0.5 * h), full = hn::Set(d, h), sixth = hn::Set(d, h / 6.0);
+  const V two = hn::Set(d, 2.0);
+  while (running > 0) {
+    V th[kUnroll], v[kUnroll], a1[kUnroll], a2[kUnroll], lo[kUnroll], hi[kUnroll];
+    for (int u = 0; u < kUnroll; ++u) {
+      th[u] = hn::LoadU(d, th_a + u * w);
+      v[u] = hn::LoadU(d, v_a + u * w);
+      a1[u] = hn::LoadU(d, a1_a + u * w);
+      a2[u] = hn::LoadU(d, a2_a + u * w);
+      lo[u] = hi[u] = th[u];
+    }
+    for (int j = 0; j < plan.steps; ++j) {
+      const double* d1 = plan.drive_1.data() + 3 * j;
+      const double* d2 = plan.drive_2.data() + 3 * j;
+      const V s10 = hn::Set(d, d1[0]), s11 = hn::Set(d, d1[1]), s12 = hn::Set(d, d1[2]);
+      const V s20 = hn::Set(d, d2[0]), s21 = hn::Set(d, d2[1]), s22 = hn::Set(d, d2[2]);
+      for (int u = 0; u < kUnroll; ++u) {
+        const V i1m = hn::Mul(a1[u], s11), i2m = hn::Mul(a2[u], s21);
+        const V k1 = Acceleration(d, k, th[u], v[u], hn::Mul(a1[u], s10), hn::Mul(a2[u], s20));
+        const V th2 = hn::MulAdd(half, v[u], th[u]);
+        const V v2 = hn::MulAdd(half, k1, v[u]);
+        const V k2 = Acceleration(d, k, th2, v2, i1m, i2m);
+        const V th3 = hn::MulAdd(half, v2, th[u]);
+        const V v3 = hn::MulAdd(half, k2, v[u]);
+        const V k3 = Acceleration(d, k, th3, v3, i1m, i2m);
+        const V th4 = hn::MulAdd(full, v3, th[u]);
+        const V v4 = hn::MulAdd(full, k3, v[u]);
+        const V k4 = Acceleration(d, k, th4, v4, hn::Mul(a1[u], s12), hn::Mul(a2[u], s22));
+        th[u] = hn::MulAdd(sixth, hn::Add(hn::MulAdd(two, hn::Add(v2, v3), v[u]), v4), th[u]);
+        v[u] = hn::MulAdd(sixth, hn::Add(hn::MulAdd(two, hn::Add(k2, k3), k1), k4), v[u]);
+        lo[u] = hn::Min(lo[u], th[u]);
+        hi[u] = hn::Max(hi[u], th[u]);
+      }
+    }
+    for (int u = 0; u < kUnroll; ++u) {
+      hn::StoreU(th[u], d, th_a + u * w);
+      hn::StoreU(v[u], d, v_a + u * w);
+      hn::StoreU(lo[u], d, lo_a + u * w);
+      hn::StoreU(hi[u], d, hi_a + u * w);
+    }
+    for (int lane = 0; lane < lanes; ++lane) {
+      if (active[lane] && source->AfterChunk(lane, th_a[lane], v_a[lane], lo_a[lane], hi_a[lane]))
+        load(lane);
+    }
+  }
+}
+
+int LanesImpl() { return kUnroll * static_cast<int>(hn::Lanes(hn::ScalableTag<double>())); }
+
+}  // namespace HWY_NAMESPACE
+}  // namespace magpend
+HWY_AFTER_NAMESPACE();
+
+#if HWY_ONCE
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace magpend {
+
+HWY_EXPORT(RunLanesImpl);
+HWY_EXPORT(LanesImpl);
+
+KernelCoefficients KernelCoefficientsFor(const Pendulum& pendulum) {
+  const PendulumParameters& p = pendulum.parameters();
+  KernelCoefficients k;
+  k.inv_j = 1.0 / p.j_kg_m2;
+  k.c = p.c_nm_per_rad;
+  k.gamma = p.gamma_nm;
+  k.beta = p.beta_nm_s_per_rad;
+  k.mc = p.mc_nm;
+  k.dm = p.ms_nm - p.mc_nm;
+  k.inv_vs2 = 1.0 / (p.vs_rad_per_s * p.vs_rad_per_s);
+  k.chi = p.chi_s_per_rad;
+  k.linear_friction = p.beta_nm_s_per_rad + p.chi_s_per_rad * p.ms_nm;
+  k.alpha = p.alpha_rad;
+  k.sin_a = std::sin(p.alpha_rad);
+  k.cos_a = std::cos(p.alpha_rad);
+  switch (pendulum.kind()) {
+    case ModelKind::kCharges:
+      k.law = 0;
+      k.sigma = p.sigma_nm_per_a;
+      k.one_plus_eps = 1.0 + p.Epsilon();
+      break;
+    case ModelKind::kFitted:
+      k.law = 1;
+      k.two_a_over_b = 2.0 * p.a_nm_rad_per_a / p.b_rad2;
+      k.inv_b = 1.0 / p.b_rad2;
+      break;
+    case ModelKind::kApproximate: {
+      k.law = 2;
+      k.approximate = true;
+      const auto rc = ApproximateModelCoefficients(p.sigma_nm_per_a, p.Epsilon(), p.eta_reading);
+      k.eta = rc.eta;
+      k.mu2 = rc.mu_rad * rc.mu_rad;
+      break;
+    }
+  }
+  return k;
+}
+
+ChunkPlan ChunkPlan::Periodic(double frequency_hz, double phase_rad, int steps) {
+  ChunkPlan p;
+  p.steps = steps;
+  p.step_s = 1.0 / (frequency_hz * steps);
+  p.drive_1.resize(3 * static_cast<std::size_t>(steps));
+  p.drive_2.resize(p.drive_1.size());
+  for (int j = 0; j < steps; ++j) {
+    for (int s = 0; s < 3; ++s) {
+      // Phase ωt of stage s of step j, from the index: 2π (j + s/2) / steps.
+      const double phase = 2.0 * std::numbers::pi * (j + 0.5 * s) / steps;
+      p.drive_1[3 * j + s] = std::sin(phase);
+      p.drive_2[3 * j + s] = std::sin(phase - phase_rad);
+    }
+  }
+  return p;
+}
+
+ChunkPlan ChunkPlan::Constant(double step_s, int steps) {
+  ChunkPlan p;
+  p.steps = steps;
+  p.step_s = step_s;
+  p.drive_1.assign(3 * static_cast<std::size_t>(steps), 1.0);
+  p.drive_2 = p.drive_1;
+  return p;
+}
+
+namespace {
+
+double ScalarAcceleration(const KernelCoefficients& k, double th, double v, double i1, double i2) {
+  double magnetic;
+  const double s = std::sin(th);
+  if (k.law == 0) {
+    const auto g = [&](double x) {
+      const double q = k.one_plus_eps - std::cos(x);
+      return std::sin(x) / (q * std::sqrt(q));
+    };
+    magnetic = k.sigma * (i1 * g(th - k.alpha) + i2 * g(th + k.alpha));
+  } else if (k.law == 1) {
+    const auto g = [&](double x) { return x * std::exp(-k.inv_b * x * x); };
+    magnetic = k.two_a_over_b * (i1 * g(th - k.alpha) + i2 * g(th + k.alpha));
+  } else {
+    const auto g = [&](double x) { return x / (x * x + k.mu2); };
+    magnetic = k.eta * (i1 * g(th - k.alpha) + i2 * g(th + k.alpha));
+  }
+  double restoring, friction;
+  if (k.approximate) {
+    restoring = k.c * th + k.gamma * (th - th * th * th / 6.0);
+    friction = k.linear_friction * v;
+  } else {
+    restoring = k.c * th + k.gamma * s;
+    friction = k.beta * v + (k.mc + k.dm * std::exp(-k.inv_vs2 * v * v)) * std::tanh(k.chi * v);
+  }
+  return k.inv_j * (magnetic - restoring - friction);
+}
+
+}  // namespace
+
+void RunLanesScalar(const KernelCoefficients& k, const ChunkPlan& plan, LaneSource* source) {
+  const double h = plan.step_s;
+  LaneStart s;
+  while (source->Load(0, &s)) {
+    double th = s.theta, v = s.velocity;
+    for (bool done = false; !done;) {
+      double lo = th, hi = th;
+      for (int j = 0; j < plan.steps; ++j) {
+        const double* d1 = plan.drive_1.data() + 3 * j;
+        const double* d2 = plan.drive_2.data() + 3 * j;
+        const double k1 =
+            ScalarAcceleration(k, th, v, s.amplitude_1 * d1[0], s.amplitude_2 * d2[0]);
+        const double th2 = th + 0.5 * h * v, v2 = v + 0.5 * h * k1;
+        const double k2 =
+            ScalarAcceleration(k, th2, v2, s.amplitude_1 * d1[1], s.amplitude_2 * d2[1]);
+        const double th3 = th + 0.5 * h * v2, v3 = v + 0.5 * h * k2;
+        const double k3 =
+            ScalarAcceleration(k, th3, v3, s.amplitude_1 * d1[1], s.amplitude_2 * d2[1]);
+        const double th4 = th + h * v3, v4 = v + h * k3;
+        const double k4 =
+            ScalarAcceleration(k, th4, v4, s.amplitude_1 * d1[2], s.amplitude_2 * d2[2]);
+        th += h / 6.0 * (v + 2.0 * (v2 + v3) + v4);
+        v += h / 6.0 * (k1 + 2.0 * (k2 + k3) + k4);
+        lo = std::min(lo, th);
+        hi = std::max(hi, th);
+      }
+      done = source->AfterChunk(0, th, v, lo, hi);
+    }
+  }
+}
+
+void RunLanes(const KernelCoefficients& k, const ChunkPlan& plan, LaneSource* source) {
+  HWY_DYNAMIC_DISPATCH(RunLanesImpl)(k, plan, source);
+}
+
+int EnsembleLanes() { return HWY_DYNAMIC_DISPATCH(LanesImpl)(); }
+
+std::string EnsembleTarget() {
+  // The best target both compiled in and supported (what dynamic dispatch picks).
+  const auto targets = hwy::SupportedAndGeneratedTargets();
+  return targets.empty() ? "SCALAR" : hwy::TargetName(targets.front());
+}
+
+std::vector<std::string> EnsembleTargets() {
+  std::vector<std::string> names;
+  for (const int64_t t : hwy::SupportedAndGeneratedTargets()) names.push_back(hwy::TargetName(t));
+  return names;
+}
+
+bool ForceEnsembleTarget(const std::string& name) {
+  if (name.empty()) {
+    hwy::SetSupportedTargetsForTest(0);
+    return true;
+  }
+  for (const int64_t t : hwy::SupportedAndGeneratedTargets()) {
+    if (name == hwy::TargetName(t)) {
+      hwy::SetSupportedTargetsForTest(t);
+      return true;
+    }
+  }
+  return false;
+}
+
+}  // namespace magpend
+#endif  // HWY_ONCE

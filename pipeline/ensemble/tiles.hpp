@@ -1,0 +1,24 @@
+// tiles.hpp: a sweep's cells cut into tiles and run on worker threads.
+//
+// A tile is a unit of work whose result depends only on its own cells (the kernel's lanes are
+// independent), so the order in which tiles are taken, the thread that takes them, and whether
+// they run in one process or are spread over several, never change a result: a later step can
+// hand tiles to processes or machines and merge identical maps.
+//
+//   RunTiles(tiles.size(), 0, [&](std::size_t t) { Compute(tiles[t]); });
+#pragma once
+
+#include <cstddef>
+#include <functional>
+
+namespace magpend {
+
+// Calls run(t) once for every t in [0, count) on `threads` workers (0: hardware concurrency),
+// tiles taken in index order from a shared counter. The first exception thrown by a tile is
+// rethrown after all workers stop.
+void RunTiles(std::size_t count, int threads, const std::function<void(std::size_t)>& run);
+
+// Hardware threads, at least 1.
+int HardwareThreads();
+
+}  // namespace magpend
