@@ -41,6 +41,7 @@ bench: build
 	$(BUILD_DIR)/bench/bench_equilibria
 	$(BUILD_DIR)/bench/bench_integrators
 	$(BUILD_DIR)/bench/bench_plot
+	$(BUILD_DIR)/bench/bench_sweeps
 
 asan-test: deps
 	cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Asan -DMAGPEND_BENCH=OFF

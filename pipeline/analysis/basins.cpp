@@ -202,6 +202,23 @@ std::vector<std::size_t> SampleCells(std::size_t n, std::size_t count, std::uint
   return all;
 }
 
+// True when I1 = I2, the grid is symmetric about the origin and so are the stable equilibria.
+bool Symmetric(Currents c, const BasinOptions& o, const BasinResult& b) {
+  if (c.i1_a != c.i2_a) return false;
+  const double scale_t = std::max(1.0, std::abs(o.theta_max_rad));
+  const double scale_v = std::max(1.0, std::abs(o.velocity_max_rad_per_s));
+  if (std::abs(o.theta_min_rad + o.theta_max_rad) > 1e-12 * scale_t ||
+      std::abs(o.velocity_min_rad_per_s + o.velocity_max_rad_per_s) > 1e-12 * scale_v)
+    return false;
+  const std::size_t n = b.stable.size();
+  for (std::size_t l = 0; l < n; ++l) {
+    const double a = b.equilibria.equilibria[b.stable[l]].theta_rad;
+    const double m = b.equilibria.equilibria[b.stable[n - 1 - l]].theta_rad;
+    if (std::abs(a + m) > 1e-9) return false;
+  }
+  return true;
+}
+
 }  // namespace
 
 BasinResult ComputeBasins(const Pendulum& pendulum, const BasinOptions& o) {
@@ -230,7 +247,10 @@ BasinResult ComputeBasins(const Pendulum& pendulum, const BasinOptions& o) {
     std::unique_ptr<Progress> bar;
     if (!o.progress_label.empty())
       bar = std::make_unique<Progress>(o.progress_label, nt * nv, "cells");
-    RunTiles(nv, o.threads, [&](std::size_t vi) {
+    b.mirrored = o.use_symmetry && Symmetric(c, o, b);
+    // With the mirror symmetry only the rows θ̇0 < 0 (and a middle row) are integrated.
+    const std::size_t rows = b.mirrored ? (nv + 1) / 2 : nv;
+    RunTiles(rows, o.threads, [&](std::size_t vi) {
       std::vector<CellStart> cells(nt);
       for (std::size_t ti = 0; ti < nt; ++ti)
         cells[ti] = {b.thetas_rad[ti], b.velocities_rad_per_s[vi]};
@@ -239,8 +259,21 @@ BasinResult ComputeBasins(const Pendulum& pendulum, const BasinOptions& o) {
       RunCells(k, wells, o, c, cells, &labels, &times);
       std::copy(labels.begin(), labels.end(), b.labels.begin() + static_cast<long>(vi * nt));
       std::copy(times.begin(), times.end(), b.capture_time_s.begin() + static_cast<long>(vi * nt));
-      if (bar) bar->Add(nt);
+      if (bar) bar->Add(b.mirrored && vi != nv - 1 - vi ? 2 * nt : nt);
     });
+    if (b.mirrored) {
+      // (θ, θ̇) → (−θ, −θ̇) maps the system onto itself and stable equilibrium l onto S − 1 − l.
+      const int last = static_cast<int>(b.stable.size()) - 1;
+      for (std::size_t vi = nv - rows; vi < nv; ++vi) {
+        for (std::size_t ti = 0; ti < nt; ++ti) {
+          const std::size_t from = (nv - 1 - vi) * nt + (nt - 1 - ti), to = vi * nt + ti;
+          if (vi == nv - 1 - vi && ti <= nt - 1 - ti) continue;  // middle row: computed half
+          const int l = b.labels[from];
+          b.labels[to] = l >= 0 ? last - l : l;
+          b.capture_time_s[to] = b.capture_time_s[from];
+        }
+      }
+    }
   }
   b.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 

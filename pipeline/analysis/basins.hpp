@@ -9,6 +9,10 @@
 // that start captured are labelled without integration. Labels: 0..S−1 the stable equilibria in
 // increasing θ, kBasinNone (−1) not captured within max_time_s, kBasinDiverged (−2).
 //
+// Symmetry (exact): with I1 = I2 the equation is invariant under (θ, θ̇) → (−θ, −θ̇) (odd torques,
+// odd friction), so on a grid symmetric about the origin only half the cells are integrated and the
+// other half are their mirror images, with stable equilibrium l ↔ S − 1 − l.
+//
 // Checks on a seeded sample: the same cells with the exit off (integrated for max_time_s, then
 // labelled by the same criterion), and through SUNDIALS for reference_time_s (an independent
 // integrator); each reported as the share of equal labels.
@@ -38,9 +42,10 @@ struct BasinOptions {
   double velocity_max_rad_per_s = 10.0;
   int velocity_count = 1000;       // >= 2
   double step_s = 1e-3;            // RK4 step, s, > 0
-  int check_steps = 10;            // steps between capture tests, >= 1
+  int check_steps = 25;            // steps between capture tests, >= 1
   double max_time_s = 60.0;        // time limit per cell, s, > 0
   bool energy_exit = true;         // false: every cell runs to max_time_s
+  bool use_symmetry = true;        // I1 = I2 on a symmetric grid: mirror half the cells
   bool scalar = false;             // the scalar baseline instead of the vector kernel
   int exit_check_sample = 200;     // cells rerun with the exit off (0: none)
   int reference_sample = 64;       // cells run through SUNDIALS (0: none)
@@ -63,6 +68,7 @@ struct BasinResult {
   std::vector<double> fractions;                         // per label
   double none_fraction = 0.0, diverged_fraction = 0.0;
   double instant_fraction = 0.0;  // cells labelled without integration
+  bool mirrored = false;          // half the grid came from the mirror symmetry
   double mean_capture_time_s = 0.0;
   double seconds = 0.0;
   int threads = 1;

@@ -1,6 +1,7 @@
 // sweeps.cpp: the analyses on the ensemble integrator (period maps, basins) as result summaries,
 // claims and tables.
 #include <cmath>
+#include <cstdio>
 
 #include "analysis/basins.hpp"
 #include "analysis/claims.hpp"
@@ -10,6 +11,13 @@
 namespace magpend {
 
 namespace {
+
+std::string SolverText(const IntegratorOptions& o) {
+  char buf[96];
+  std::snprintf(buf, sizeof buf, "SUNDIALS %s, rtol %g, atol %g", MethodName(o.method), o.rtol,
+                o.atol);
+  return buf;
+}
 
 nlohmann::json EngineJson(const std::string& target, int lanes, int threads) {
   return {{"integrator", "fixed-step RK4, SIMD across trajectories (ensemble kernel)"},
@@ -105,8 +113,7 @@ AnalysisOutput RunPeriodMap(const PeriodMapAnalysis& a, const Pendulum& p,
       {"sensitivity_min_share",
        m.sensitivity.empty() ? nlohmann::json() : nlohmann::json(min_share)},
       {"reference",
-       {{"solver", "SUNDIALS " + std::string(MethodName(o.reference_solver.method)) + ", rtol " +
-                       std::to_string(o.reference_solver.rtol)},
+       {{"solver", SolverText(o.reference_solver)},
         {"compared", m.reference_compared},
         {"same_class", m.reference_same_class},
         {"same_class_share",
@@ -164,6 +171,7 @@ AnalysisOutput RunBasins(const BasinsAnalysis& a, const Pendulum& p, const Exper
                  {"check_steps", o.check_steps},
                  {"max_time_s", o.max_time_s},
                  {"energy_exit", o.energy_exit},
+                 {"mirror_symmetry_used", b.mirrored},
                  {"engine", EngineJson(b.target, b.lanes, b.threads)},
                  {"cells", b.labels.size()},
                  {"seconds", b.seconds},
@@ -178,7 +186,7 @@ AnalysisOutput RunBasins(const BasinsAnalysis& a, const Pendulum& p, const Exper
                    {"compared", b.exit_check_compared},
                    {"agree", b.exit_check_agree}}},
                  {"reference",
-                  {{"what", "SUNDIALS " + std::string(MethodName(o.reference_solver.method)) +
+                  {{"what", SolverText(o.reference_solver) +
                                 " for reference_time_s, then labelled by the same well test"},
                    {"reference_time_s", o.reference_time_s},
                    {"compared", b.reference_compared},

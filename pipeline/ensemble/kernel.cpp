@@ -18,12 +18,88 @@ namespace hn = hwy::HWY_NAMESPACE;
 // one waits on a long math latency.
 constexpr int kUnroll = 2;
 
+// sin x and cos x with one range reduction (fdlibm's kernels on [−π/4, π/4]; x = kπ/2 + r with
+// π/2 in three parts, exact for |k| < 2^20, i.e. |x| < 1.6e6 rad; the kernel stops runs at 1e3).
+template <class D, class V = hn::Vec<D>>
+HWY_INLINE void SinCos(D d, V x, V* sin_x, V* cos_x) {
+  const V k = hn::Round(hn::Mul(x, hn::Set(d, 0.63661977236758134308)));
+  V r = hn::NegMulAdd(k, hn::Set(d, 1.57079632673412561417e+00), x);
+  r = hn::NegMulAdd(k, hn::Set(d, 6.07710050630396597660e-11), r);
+  r = hn::NegMulAdd(k, hn::Set(d, 2.02226624879595063154e-21), r);
+  const V z = hn::Mul(r, r);
+  V ps = hn::Set(d, 1.58969099521155010221e-10);
+  ps = hn::MulAdd(ps, z, hn::Set(d, -2.50507602534068634195e-08));
+  ps = hn::MulAdd(ps, z, hn::Set(d, 2.75573137070700676789e-06));
+  ps = hn::MulAdd(ps, z, hn::Set(d, -1.98412698298579493134e-04));
+  ps = hn::MulAdd(ps, z, hn::Set(d, 8.33333333332248946124e-03));
+  ps = hn::MulAdd(ps, z, hn::Set(d, -1.66666666666666324348e-01));
+  const V sr = hn::MulAdd(hn::Mul(ps, z), r, r);
+  V pc = hn::Set(d, -1.13596475577881948265e-11);
+  pc = hn::MulAdd(pc, z, hn::Set(d, 2.08757232129817482790e-09));
+  pc = hn::MulAdd(pc, z, hn::Set(d, -2.75573143513906633035e-07));
+  pc = hn::MulAdd(pc, z, hn::Set(d, 2.48015872894767294178e-05));
+  pc = hn::MulAdd(pc, z, hn::Set(d, -1.38888888888741095749e-03));
+  pc = hn::MulAdd(pc, z, hn::Set(d, 4.16666666666666019037e-02));
+  const V cr = hn::MulAdd(hn::Mul(pc, z), z, hn::NegMulAdd(hn::Set(d, 0.5), z, hn::Set(d, 1.0)));
+  // Quadrant n = k mod 4: (sin, cos) = (s, c), (c, −s), (−s, −c), (−c, s).
+  const V n = hn::Sub(k, hn::Mul(hn::Set(d, 4.0), hn::Floor(hn::Mul(k, hn::Set(d, 0.25)))));
+  const auto odd =
+      hn::Eq(hn::Sub(n, hn::Mul(hn::Set(d, 2.0), hn::Floor(hn::Mul(n, hn::Set(d, 0.5))))),
+             hn::Set(d, 1.0));
+  const V s1 = hn::IfThenElse(odd, cr, sr), c1 = hn::IfThenElse(odd, sr, cr);
+  const auto neg_s = hn::Ge(n, hn::Set(d, 2.0));
+  const auto neg_c = hn::And(hn::Ge(n, hn::Set(d, 1.0)), hn::Le(n, hn::Set(d, 2.0)));
+  *sin_x = hn::IfThenElse(neg_s, hn::Neg(s1), s1);
+  *cos_x = hn::IfThenElse(neg_c, hn::Neg(c1), c1);
+}
+
+// exp(x) for x <= 0 (arguments below −700 give exp(−700) ≈ 1e−304, zero for the model): x =
+// n ln 2 + r with |r| <= ln2/2, Highway's degree-12 minimax polynomial for e^r, and 2^n built
+// from the integer bits of n + 1.5·2^52 (no float–integer conversions, which cost shuffles).
+template <class D, class V = hn::Vec<D>>
+HWY_INLINE V ExpNonPositive(D d, V x) {
+  const hn::RebindToSigned<D> di;
+  x = hn::Max(x, hn::Set(d, -700.0));
+  const V magic = hn::Set(d, 6755399441055744.0);  // 1.5·2^52
+  const V t = hn::MulAdd(x, hn::Set(d, 1.442695040888963407359924681), magic);
+  const V n = hn::Sub(t, magic);  // round(x / ln 2)
+  V r = hn::MulAdd(n, hn::Set(d, -0.6931471805596629565116018), x);
+  r = hn::MulAdd(n, hn::Set(d, -0.28235290563031577122588448175e-12), r);
+  V p = hn::Set(d, +2.08860621107283687536341e-9);
+  p = hn::MulAdd(p, r, hn::Set(d, +2.51112930892876518610661e-8));
+  p = hn::MulAdd(p, r, hn::Set(d, +2.75573911234900471893338e-7));
+  p = hn::MulAdd(p, r, hn::Set(d, +2.75572362911928827629423e-6));
+  p = hn::MulAdd(p, r, hn::Set(d, +2.4801587159235472998791e-5));
+  p = hn::MulAdd(p, r, hn::Set(d, +0.000198412698960509205564975));
+  p = hn::MulAdd(p, r, hn::Set(d, +0.00138888888889774492207962));
+  p = hn::MulAdd(p, r, hn::Set(d, +0.00833333333331652721664984));
+  p = hn::MulAdd(p, r, hn::Set(d, +0.0416666666666665047591422));
+  p = hn::MulAdd(p, r, hn::Set(d, +0.166666666666666851703837));
+  p = hn::MulAdd(p, r, hn::Set(d, +0.5));
+  const V er = hn::Add(hn::MulAdd(p, hn::Mul(r, r), r), hn::Set(d, 1.0));
+  // bits(t) = 0x4338000000000000 + n; (n + 1023) << 52 is 2^n.
+  const auto bits =
+      hn::Add(hn::BitCast(di, t), hn::Set(di, int64_t{1023} - int64_t{0x4338000000000000}));
+  return hn::Mul(er, hn::BitCast(d, hn::ShiftLeft<52>(bits)));
+}
+
 template <class D, class V = hn::Vec<D>>
 HWY_INLINE V Acceleration(D d, const KernelCoefficients& k, V th, V v, V i1, V i2) {
-  V magnetic, restoring, friction;
-  const V s = hn::Sin(d, th);
+  V s, c;
+  SinCos(d, th, &s, &c);
+  // Stribeck friction (models 1, 2): tanh(χθ̇) = sign · (1 − e)/(1 + e), e = exp(−2χ|θ̇|); the
+  // division is shared with model 1's torque below.
+  V tanh_num = hn::Zero(d), tanh_den = hn::Set(d, 1.0), level = hn::Zero(d);
+  if (!k.approximate) {
+    const V cv = hn::Mul(hn::Set(d, k.chi), v);
+    const V e2 = ExpNonPositive(d, hn::Mul(hn::Set(d, -2.0), hn::Abs(cv)));
+    tanh_num = hn::CopySign(hn::Sub(hn::Set(d, 1.0), e2), cv);
+    tanh_den = hn::Add(hn::Set(d, 1.0), e2);
+    const V e = ExpNonPositive(d, hn::Mul(hn::Set(d, -k.inv_vs2), hn::Mul(v, v)));
+    level = hn::MulAdd(hn::Set(d, k.dm), e, hn::Set(d, k.mc));
+  }
+  V magnetic, tanh;
   if (k.law == 0) {
-    const V c = hn::Cos(d, th);
     const V ca = hn::Set(d, k.cos_a), sa = hn::Set(d, k.sin_a);
     // sin(θ ∓ α) and cos(θ ∓ α) from one sine and cosine of θ.
     const V sx1 = hn::MulSub(s, ca, hn::Mul(c, sa));
@@ -32,19 +108,24 @@ HWY_INLINE V Acceleration(D d, const KernelCoefficients& k, V th, V v, V i1, V i
     const V cx2 = hn::MulSub(c, ca, hn::Mul(s, sa));
     const V q1 = hn::Sub(hn::Set(d, k.one_plus_eps), cx1);
     const V q2 = hn::Sub(hn::Set(d, k.one_plus_eps), cx2);
-    // g = sin x / q^{3/2} for both coils with one division: r = 1 / (q1^{3/2} q2^{3/2}).
+    // g = sin x / q^{3/2} for both coils and tanh with one division:
+    // r = 1 / (q1^{3/2} q2^{3/2} (1 + e)).
     const V p1 = hn::Mul(q1, hn::Sqrt(q1)), p2 = hn::Mul(q2, hn::Sqrt(q2));
-    const V r = hn::Div(hn::Set(d, 1.0), hn::Mul(p1, p2));
-    const V g1 = hn::Mul(hn::Mul(sx1, p2), r);
-    const V g2 = hn::Mul(hn::Mul(sx2, p1), r);
+    const V p12 = hn::Mul(p1, p2);
+    const V r = hn::Div(hn::Set(d, 1.0), hn::Mul(p12, tanh_den));
+    const V rg = hn::Mul(r, tanh_den);
+    const V g1 = hn::Mul(hn::Mul(sx1, p2), rg);
+    const V g2 = hn::Mul(hn::Mul(sx2, p1), rg);
+    tanh = hn::Mul(tanh_num, hn::Mul(p12, r));
     magnetic = hn::Mul(hn::Set(d, k.sigma), hn::MulAdd(i1, g1, hn::Mul(i2, g2)));
   } else if (k.law == 1) {
     const V x1 = hn::Sub(th, hn::Set(d, k.alpha));
     const V x2 = hn::Add(th, hn::Set(d, k.alpha));
     const V nb = hn::Set(d, -k.inv_b);
-    const V g1 = hn::Mul(x1, hn::Exp(d, hn::Mul(nb, hn::Mul(x1, x1))));
-    const V g2 = hn::Mul(x2, hn::Exp(d, hn::Mul(nb, hn::Mul(x2, x2))));
+    const V g1 = hn::Mul(x1, ExpNonPositive(d, hn::Mul(nb, hn::Mul(x1, x1))));
+    const V g2 = hn::Mul(x2, ExpNonPositive(d, hn::Mul(nb, hn::Mul(x2, x2))));
     magnetic = hn::Mul(hn::Set(d, k.two_a_over_b), hn::MulAdd(i1, g1, hn::Mul(i2, g2)));
+    tanh = hn::Div(tanh_num, tanh_den);
   } else {
     const V x1 = hn::Sub(th, hn::Set(d, k.alpha));
     const V x2 = hn::Add(th, hn::Set(d, k.alpha));
@@ -52,17 +133,16 @@ HWY_INLINE V Acceleration(D d, const KernelCoefficients& k, V th, V v, V i1, V i
     const V g1 = hn::Div(x1, hn::MulAdd(x1, x1, mu2));
     const V g2 = hn::Div(x2, hn::MulAdd(x2, x2, mu2));
     magnetic = hn::Mul(hn::Set(d, k.eta), hn::MulAdd(i1, g1, hn::Mul(i2, g2)));
+    tanh = hn::Zero(d);
   }
+  V restoring, friction;
   if (k.approximate) {
     const V cubic = hn::Mul(hn::Set(d, 1.0 / 6.0), hn::Mul(th, hn::Mul(th, th)));
     restoring = hn::MulAdd(hn::Set(d, k.c), th, hn::Mul(hn::Set(d, k.gamma), hn::Sub(th, cubic)));
     friction = hn::Mul(hn::Set(d, k.linear_friction), v);
   } else {
     restoring = hn::MulAdd(hn::Set(d, k.c), th, hn::Mul(hn::Set(d, k.gamma), s));
-    const V e = hn::Exp(d, hn::Mul(hn::Set(d, -k.inv_vs2), hn::Mul(v, v)));
-    const V level = hn::MulAdd(hn::Set(d, k.dm), e, hn::Set(d, k.mc));
-    const V t = hn::Tanh(d, hn::Mul(hn::Set(d, k.chi), v));
-    friction = hn::MulAdd(hn::Set(d, k.beta), v, hn::Mul(level, t));
+    friction = hn::MulAdd(hn::Set(d, k.beta), v, hn::Mul(level, tanh));
   }
   return hn::Mul(hn::Set(d, k.inv_j), hn::Sub(hn::Sub(magnetic, restoring), friction));
 }
@@ -308,17 +388,15 @@ std::vector<std::string> EnsembleTargets() {
 }
 
 bool ForceEnsembleTarget(const std::string& name) {
-  if (name.empty()) {
-    hwy::SetSupportedTargetsForTest(0);
-    return true;
-  }
+  hwy::SetSupportedTargetsForTest(0);  // the search below sees every supported target
+  if (name.empty()) return true;
   for (const int64_t t : hwy::SupportedAndGeneratedTargets()) {
     if (name == hwy::TargetName(t)) {
       hwy::SetSupportedTargetsForTest(t);
       return true;
     }
   }
-  return false;
+  return false;  // left unrestricted
 }
 
 }  // namespace magpend

@@ -247,7 +247,10 @@ PeriodMapAnalysis ReadPeriodMap(MapReader& m) {
       cl.TakeNumber("sensitive_above_hz", a.sensitive_above_hz, Range{0, 1e3, true});
   cl.Finish();
   std::string why;
-  if (!o.IsValid(&why)) m.Error("sample_periods", why);
+  // Axis errors are reported by ReadAxis already.
+  const bool axes =
+      o.frequency_to_hz > o.frequency_from_hz && o.amplitude_to_a > o.amplitude_from_a;
+  if (axes && !o.IsValid(&why)) m.Error("sample_periods", why);
   return a;
 }
 
@@ -262,12 +265,15 @@ BasinsAnalysis ReadBasins(MapReader& m) {
   if (auto v = m.TakeInteger("check_steps", 1, 100000)) o.check_steps = static_cast<int>(*v);
   o.max_time_s = m.TakeNumber("max_time_s", o.max_time_s, Range{0, 1e5, true});
   if (auto v = m.TakeBool("energy_exit")) o.energy_exit = *v;
+  if (auto v = m.TakeBool("use_symmetry")) o.use_symmetry = *v;
   if (auto v = m.TakeInteger("exit_check_sample", 0, 1000000)) o.exit_check_sample = int(*v);
   if (auto v = m.TakeInteger("reference_sample", 0, 100000)) o.reference_sample = int(*v);
   o.reference_time_s = m.TakeNumber("reference_time_s", o.reference_time_s, Range{0, 1e5, true});
   if (auto v = m.TakeInteger("threads", 0, 1024)) o.threads = static_cast<int>(*v);
   std::string why;
-  if (!o.IsValid(&why)) m.Error("step_s", why);
+  const bool axes =
+      o.theta_max_rad > o.theta_min_rad && o.velocity_max_rad_per_s > o.velocity_min_rad_per_s;
+  if (axes && !o.IsValid(&why)) m.Error("step_s", why);
   return a;
 }
 

@@ -126,6 +126,30 @@ TEST(Spec, EquilibriumAnalysesNeedAConstantDrive) {
   EXPECT_NE(d[0].message.find("constant drive"), std::string::npos);
 }
 
+TEST(Spec, PeriodMapsAreReadAndTheirAxesChecked) {
+  const std::string sine =
+      Replace(kValid, "  kind: constant\n  current_1_a: -1\n  current_2_a: 0.5",
+              "  kind: sine\n  amplitude_1_a: 1\n  frequency_hz: 1.8\n"
+              "  phase_rad: pi");
+  const std::string analysis =
+      "analysis:\n  kind: period_map\n"
+      "  frequency_hz: {from: 0.5, to: 8, count: 30}\n"
+      "  amplitude_a: {from: 0, to: 2, count: 20}\n"
+      "  transient_periods: 100\n  sample_periods: 32\n";
+  const std::string text = Replace(sine, sine.substr(sine.find("analysis:")), analysis);
+  const ExperimentSpec s = ParseSpec(text, "t.yaml");
+  const auto& a = std::get<PeriodMapAnalysis>(s.analysis);
+  EXPECT_EQ(a.options.frequency_count, 30);
+  EXPECT_EQ(a.options.engine.transient_periods, 100);
+  EXPECT_EQ(a.options.classify.sample_periods, 32);
+  const auto d = Diagnose(Replace(text, "{from: 0, to: 2, count: 20}", "{from: 2, to: 1}"));
+  ASSERT_EQ(d.size(), 1u);
+  EXPECT_EQ(d[0].key_path, "analysis.amplitude_a.to");
+  EXPECT_GT(d[0].line, 0);
+  // A period map needs a sinusoidal drive, basins a constant one.
+  EXPECT_FALSE(Diagnose(Replace(text, "kind: sine", "kind: constant")).empty());
+}
+
 TEST(Spec, SigmaDefaultsToTheFitAndModelTwoNeedsNone) {
   const ExperimentSpec s = ParseSpec(Replace(kValid, "  sigma_nm_per_a: 2e-3\n", ""), "t.yaml");
   EXPECT_TRUE(s.sigma_from_fit);

@@ -1,0 +1,295 @@
+// The ensemble integrator against its baselines, measured in one run (issue: sweeps at speed).
+//
+//  1. Right-hand sides per second per core: the scalar std:: build, the same RK4 on Eigen arrays
+//     (the alternative to a SIMD library), then every SIMD target the CPU supports (forced one at
+//     a time), on the same 64 trajectories; ratios against scalar.
+//  2. One small grid (8 × 8 cells of Fig 6a's settings, 300 + 64 periods, early exit off so every
+//     method does the same work) through: per-trajectory CVODE (Adams, rtol 1e-8), ARKODE ERK on
+//     one batched vector per frequency row, the ensemble kernel, and SciPy's solve_ivp (DOP853,
+//     rtol 1e-8; a subset of cells, extrapolated, because it takes ~10 s a cell); ratios against
+//     the ensemble.
+//  3. The full-size sweeps of the report: a 200 × 200 period map (Fig 6a) and 1000 × 1000 basins
+//     (Fig 5a, 5d), on all cores, in cells per second.
+//
+// Options: --quick skips part 3; --no-scipy skips SciPy.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <functional>
+#include <memory>
+#include <numbers>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+#include <nlohmann/json.hpp>
+
+#include "analysis/basins.hpp"
+#include "analysis/period_map.hpp"
+#include "analysis/strobe.hpp"
+#include "ensemble/kernel.hpp"
+#include "ensemble/strobe_cells.hpp"
+#include "ensemble/tiles.hpp"
+#include "fits/sigma_fit.hpp"
+#include "solve/integrator.hpp"
+
+using namespace magpend;
+
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+
+double Seconds(const std::function<void()>& f) {
+  const auto a = std::chrono::steady_clock::now();
+  f();
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - a).count();
+}
+
+// θ'' of N pendulums of one frequency row in one state vector, for ARKODE on a batched vector.
+struct BatchedRow final : OdeSystem {
+  std::vector<std::unique_ptr<Pendulum>> cells;
+  [[nodiscard]] std::size_t Dimension() const override { return 2 * cells.size(); }
+  void Rhs(double t, const double* y, double* dydt) const override {
+    for (std::size_t i = 0; i < cells.size(); ++i) cells[i]->Rhs(t, y + 2 * i, dydt + 2 * i);
+  }
+};
+
+std::string RunCommand(const std::string& cmd, const std::string& input) {
+  const std::string in_file = "/tmp/magpend_bench_scipy_in.json";
+  std::FILE* f = std::fopen(in_file.c_str(), "w");
+  if (f == nullptr) return "";
+  std::fputs(input.c_str(), f);
+  std::fclose(f);
+  std::FILE* p = popen((cmd + " < " + in_file).c_str(), "r");
+  if (p == nullptr) return "";
+  std::string out;
+  char buf[4096];
+  while (std::fgets(buf, sizeof buf, p) != nullptr) out += buf;
+  pclose(p);
+  return out;
+}
+
+// The same RK4 on Eigen arrays of 16 lanes (Eigen's own vector math: the alternative to a SIMD
+// library): seconds for `steps` steps of 64 trajectories of model 1.
+double EigenArraysSeconds(const KernelCoefficients& k, const ChunkPlan& plan, int periods) {
+  using A = Eigen::Array<double, 16, 1>;
+  const auto accel = [&k](const A& th, const A& v, const A& i1, const A& i2) -> A {
+    const A x1 = th - k.alpha, x2 = th + k.alpha;
+    const A q1 = k.one_plus_eps - x1.cos(), q2 = k.one_plus_eps - x2.cos();
+    const A g1 = x1.sin() / (q1 * q1.sqrt()), g2 = x2.sin() / (q2 * q2.sqrt());
+    const A fr = k.beta * v + (k.mc + k.dm * (-k.inv_vs2 * v * v).exp()) * (k.chi * v).tanh();
+    return k.inv_j * (k.sigma * (i1 * g1 + i2 * g2) - k.c * th - k.gamma * th.sin() - fr);
+  };
+  const double h = plan.step_s;
+  A sink = A::Zero();
+  const double s = Seconds([&] {
+    for (int batch = 0; batch < 4; ++batch) {
+      A th = A::Constant(0.57), v = A::Constant(5.0), amp;
+      for (int i = 0; i < 16; ++i) amp[i] = 0.05 * (16 * batch + i);
+      for (int per = 0; per < periods; ++per) {
+        for (int j = 0; j < plan.steps; ++j) {
+          const double* d1 = plan.drive_1.data() + 3 * j;
+          const double* d2 = plan.drive_2.data() + 3 * j;
+          const A k1 = accel(th, v, amp * d1[0], amp * d2[0]);
+          const A th2 = th + 0.5 * h * v, v2 = v + 0.5 * h * k1;
+          const A k2 = accel(th2, v2, amp * d1[1], amp * d2[1]);
+          const A th3 = th + 0.5 * h * v2, v3 = v + 0.5 * h * k2;
+          const A k3 = accel(th3, v3, amp * d1[1], amp * d2[1]);
+          const A th4 = th + h * v3, v4 = v + h * k3;
+          const A k4 = accel(th4, v4, amp * d1[2], amp * d2[2]);
+          th += h / 6.0 * (v + 2.0 * (v2 + v3) + v4);
+          v += h / 6.0 * (k1 + 2.0 * (k2 + k3) + k4);
+        }
+      }
+      sink += th;
+    }
+  });
+  if (!std::isfinite(sink.sum())) std::printf("   (Eigen run diverged)\n");
+  return s;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  bool quick = false, scipy = true;
+  for (int i = 1; i < argc; ++i) {
+    quick = quick || std::strcmp(argv[i], "--quick") == 0;
+    scipy = scipy && std::strcmp(argv[i], "--no-scipy") != 0;
+  }
+  PendulumParameters p = PaperParameters();
+  p.alpha_rad = kPi / 10;
+  p.sigma_nm_per_a = FitSigmaToModel2(p, {}).sigma_nm_per_a;
+  std::printf("ensemble kernel: dispatched target %s, %d lanes; compiled and supported:",
+              EnsembleTarget().c_str(), EnsembleLanes());
+  const std::vector<std::string> targets = EnsembleTargets();
+  for (const auto& t : targets) std::printf(" %s", t.c_str());
+  std::printf("; %d hardware threads\n\n", HardwareThreads());
+
+  // 1. Right-hand sides per second per core.
+  {
+    const Pendulum pend(ModelKind::kCharges, p, std::make_shared<SineDrive>(1.0, 1.0, 1.8, 0.0));
+    const KernelCoefficients k = KernelCoefficientsFor(pend);
+    std::vector<StrobeCell> cells;
+    for (int i = 0; i < 64; ++i) cells.push_back({0.05 * i, 0.05 * i, {0.57, 5.0}});
+    StrobeCellsOptions o;
+    o.transient_periods = 40;
+    o.sample_periods = 11;
+    o.early_exit = false;
+    const double rhs = 64.0 * 51 * StepsPerPeriod(1.8, o) * 4;
+    o.scalar = true;
+    const double scalar = Seconds([&] { (void)RunStrobeCells(k, 1.8, 0.0, cells, o); });
+    o.scalar = false;
+    std::printf("1. right-hand sides per second per core (model 1, 64 trajectories, 1 thread)\n");
+    std::printf("   %-16s %12s %10s %8s\n", "build", "rhs/s", "ns/rhs", "ratio");
+    std::printf("   %-16s %12.3g %10.2f %8.2f\n", "scalar (std::)", rhs / scalar,
+                scalar / rhs * 1e9, 1.0);
+    const double eigen =
+        EigenArraysSeconds(k, ChunkPlan::Periodic(1.8, 0.0, StepsPerPeriod(1.8, o)), 51);
+    std::printf("   %-16s %12.3g %10.2f %8.2f\n", "Eigen arrays x16", rhs / eigen,
+                eigen / rhs * 1e9, scalar / eigen);
+    for (const auto& t : targets) {
+      ForceEnsembleTarget(t);
+      const double s = Seconds([&] { (void)RunStrobeCells(k, 1.8, 0.0, cells, o); });
+      std::printf("   %-16s %12.3g %10.2f %8.2f\n", ("Highway " + t).c_str(), rhs / s,
+                  s / rhs * 1e9, scalar / s);
+    }
+    ForceEnsembleTarget("");
+  }
+
+  // 2. One 8 × 8 grid through every method.
+  {
+    std::printf("\n2. an 8 x 8 grid of Fig 6a (f 0.5..8 Hz, Im 0.25..3 A, 300 + 64 periods)\n");
+    std::vector<double> fs, ims;
+    for (int i = 0; i < 8; ++i)
+      fs.push_back(0.5 + 7.5 * i / 7.0), ims.push_back(0.25 + 2.75 * i / 7.0);
+    const Pendulum proto(ModelKind::kCharges, p, std::make_shared<ConstantDrive>(Currents{}));
+    PeriodMapOptions mo;
+    mo.frequency_from_hz = fs.front();
+    mo.frequency_to_hz = fs.back();
+    mo.amplitude_from_a = ims.front();
+    mo.amplitude_to_a = ims.back();
+    mo.frequency_count = mo.amplitude_count = 8;
+    mo.sensitivity_sample = mo.reference_sample = 0;
+    mo.engine.early_exit = false;
+    mo.threads = 1;
+    PeriodMapResult ens;
+    const double t_ens = Seconds([&] { ens = ComputePeriodMap(proto, 0.0, mo); });
+    mo.engine.early_exit = true;
+    const double t_exit = Seconds([&] { (void)ComputePeriodMap(proto, 0.0, mo); });
+
+    IntegratorOptions cv;
+    cv.method = Method::kCvodeAdams;
+    cv.rtol = 1e-8;
+    cv.atol = 1e-10;
+    StrobeOptions so;
+    so.solver = cv;
+    int same = 0;
+    const double t_cvode = Seconds([&] {
+      for (std::size_t fi = 0; fi < 8; ++fi) {
+        for (std::size_t ai = 0; ai < 8; ++ai) {
+          const Pendulum pend(ModelKind::kCharges, p,
+                              std::make_shared<SineDrive>(ims[ai], ims[ai], fs[fi], 0.0));
+          const StrobeResult r = Stroboscope(pend, 1.0 / fs[fi], 0.0, {0.57, 5.0}, so);
+          same += r.ok && r.period_code == ens.codes[ens.Index(fi, ai)];
+        }
+      }
+    });
+    IntegratorOptions erk;
+    erk.rtol = 1e-8;
+    erk.atol = 1e-10;
+    erk.max_steps = 100000000;
+    const double t_batched = Seconds([&] {
+      for (std::size_t fi = 0; fi < 8; ++fi) {
+        BatchedRow row;
+        TrajectoryRequest req;
+        for (std::size_t ai = 0; ai < 8; ++ai) {
+          row.cells.push_back(std::make_unique<Pendulum>(
+              ModelKind::kCharges, p, std::make_shared<SineDrive>(ims[ai], ims[ai], fs[fi], 0.0)));
+          req.y0.insert(req.y0.end(), {0.57, 5.0});
+        }
+        req.t_end = 364 / fs[fi];
+        for (int k = 301; k <= 364; ++k) req.output_times.push_back(k / fs[fi]);
+        req.output_times.back() = req.t_end;
+        (void)Integrate(row, req, erk);
+      }
+    });
+    std::printf("   %-46s %10s %10s %10s\n", "method", "s", "ms/cell", "ratio");
+    const auto row = [&](const char* name, double s, double cells) {
+      std::printf("   %-46s %10.2f %10.2f %10.1f\n", name, s, 1e3 * s / cells,
+                  (s / cells) / (t_ens / 64));
+    };
+    row("ensemble kernel (RK4, 1 thread, exit off)", t_ens, 64);
+    row("ensemble kernel (RK4, 1 thread, early exit)", t_exit, 64);
+    row("ARKODE ERK6 on one vector per row, rtol 1e-8", t_batched, 64);
+    row("CVODE Adams per trajectory, rtol 1e-8", t_cvode, 64);
+    if (scipy) {
+      // Every 8th cell (8 of 64): SciPy takes seconds per cell.
+      nlohmann::json job = {{"phase_rad", 0.0},
+                            {"initial_state", {0.57, 5.0}},
+                            {"transient_periods", 300},
+                            {"sample_periods", 64},
+                            {"rtol", 1e-8},
+                            {"atol", 1e-10},
+                            {"params",
+                             {{"j", p.j_kg_m2},
+                              {"c", p.c_nm_per_rad},
+                              {"gamma", p.gamma_nm},
+                              {"beta", p.beta_nm_s_per_rad},
+                              {"mc", p.mc_nm},
+                              {"ms", p.ms_nm},
+                              {"vs", p.vs_rad_per_s},
+                              {"chi", p.chi_s_per_rad},
+                              {"sigma", p.sigma_nm_per_a},
+                              {"eps", p.Epsilon()},
+                              {"alpha", p.alpha_rad}}}};
+      job["cells"] = nlohmann::json::array();
+      for (std::size_t i = 0; i < 8; ++i) job["cells"].push_back({fs[i], ims[(3 * i) % 8]});
+      const std::string out =
+          RunCommand("python3 " MAGPEND_SOURCE_DIR "/bench/scipy_baseline.py", job.dump());
+      try {
+        const auto r = nlohmann::json::parse(out);
+        row("SciPy solve_ivp DOP853, rtol 1e-8 (8 cells)", r["seconds"].get<double>() * 8, 64);
+      } catch (const std::exception&) {
+        std::printf("   SciPy baseline did not run (python3-scipy missing?)\n");
+      }
+    }
+    std::printf(
+        "   classes: CVODE and the ensemble agree at %d of 64 cells (chaotic transients "
+        "from (0.57, 5) may settle differently)\n",
+        same);
+  }
+  if (quick) return 0;
+
+  // 3. The report's full-size sweeps on every core.
+  {
+    std::printf("\n3. full-size sweeps, %d threads\n", HardwareThreads());
+    const Pendulum proto(ModelKind::kCharges, p, std::make_shared<ConstantDrive>(Currents{}));
+    PeriodMapOptions mo;  // Fig 6a: 200 x 200, 300 + 64 periods, early exit on
+    mo.sensitivity_sample = mo.reference_sample = 0;
+    mo.engine.max_step_s = 1e-3;
+    const PeriodMapResult m = ComputePeriodMap(proto, 0.0, mo);
+    int exits = 0;
+    for (int e : m.exit_period) exits += e > 0;
+    std::printf(
+        "   period map 200 x 200 (Fig 6a):  %7.1f s  %9.0f cells/s  (target <= 60 s; %.0f%% "
+        "of cells exited early)\n",
+        m.seconds, m.codes.size() / m.seconds, 100.0 * exits / m.codes.size());
+    PendulumParameters p6 = p;
+    p6.alpha_rad = kPi / 6;
+    p6.sigma_nm_per_a = FitSigmaToModel2(p6, {}).sigma_nm_per_a;
+    for (Currents c : {Currents{-1, -1}, Currents{1, 1}}) {
+      const Pendulum pend(ModelKind::kCharges, p6, std::make_shared<ConstantDrive>(c));
+      BasinOptions bo;  // Fig 5: 1000 x 1000
+      bo.exit_check_sample = bo.reference_sample = 0;
+      const BasinResult b = ComputeBasins(pend, bo);
+      std::printf(
+          "   basins 1000 x 1000 (I = %+g, %+g A): %7.1f s  %9.0f cells/s  (target <= 30 s; "
+          "%.0f%% labelled at once, mean %.2f s simulated per cell)\n",
+          c.i1_a, c.i2_a, b.seconds, b.labels.size() / b.seconds, 100 * b.instant_fraction,
+          b.mean_capture_time_s);
+    }
+  }
+  return 0;
+}
