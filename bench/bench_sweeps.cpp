@@ -17,6 +17,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <fstream>
 #include <functional>
 #include <memory>
 #include <numbers>
@@ -246,8 +247,11 @@ int main(int argc, char** argv) {
                               {"alpha", p.alpha_rad}}}};
       job["cells"] = nlohmann::json::array();
       for (std::size_t i = 0; i < 8; ++i) job["cells"].push_back({fs[i], ims[(3 * i) % 8]});
-      const std::string out =
-          RunCommand("python3 " MAGPEND_SOURCE_DIR "/bench/scipy_baseline.py", job.dump());
+      // Debian's interpreter, where python3-scipy installs (a python3 earlier on PATH may lack it).
+      const char* python =
+          std::ifstream("/usr/bin/python3").good() ? "/usr/bin/python3" : "python3";
+      const std::string out = RunCommand(
+          std::string(python) + " " MAGPEND_SOURCE_DIR "/bench/scipy_baseline.py", job.dump());
       try {
         const auto r = nlohmann::json::parse(out);
         row("SciPy solve_ivp DOP853, rtol 1e-8 (8 cells)", r["seconds"].get<double>() * 8, 64);

@@ -1,4 +1,4 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """SciPy's solve_ivp (DOP853) on period-map cells of model 1: the baseline of bench_sweeps.
 
 Reads one JSON object on stdin: {"params": {...}, "cells": [[f_hz, im_a], ...], "phase_rad": ...,

@@ -21,7 +21,7 @@ analysis:
   transient_periods: 300
   sample_periods: 64
   tolerance_rad: 1e-3
-  steps_per_period: 256
+  steps_per_period: 64
   max_step_s: 1e-3
   sensitivity_sample: 200
   reference_sample: 24

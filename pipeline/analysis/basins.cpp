@@ -185,23 +185,6 @@ std::vector<double> Centres(double from, double to, int count) {
   return v;
 }
 
-std::vector<std::size_t> SampleCells(std::size_t n, std::size_t count, std::uint64_t* state) {
-  // SplitMix64 with a partial Fisher–Yates shuffle: the same sample on every platform.
-  const auto next = [state] {
-    std::uint64_t z = (*state += 0x9E3779B97F4A7C15ull);
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-    return z ^ (z >> 31);
-  };
-  count = std::min(count, n);
-  std::vector<std::size_t> all(n);
-  for (std::size_t i = 0; i < n; ++i) all[i] = i;
-  for (std::size_t i = 0; i < count; ++i) std::swap(all[i], all[i + next() % (n - i)]);
-  all.resize(count);
-  std::sort(all.begin(), all.end());
-  return all;
-}
-
 // True when I1 = I2, the grid is symmetric about the origin and so are the stable equilibria.
 bool Symmetric(Currents c, const BasinOptions& o, const BasinResult& b) {
   if (c.i1_a != c.i2_a) return false;
@@ -298,7 +281,7 @@ BasinResult ComputeBasins(const Pendulum& pendulum, const BasinOptions& o) {
   if (o.exit_check_sample > 0) {
     // The exit's effect: the same cells integrated for the whole time limit.
     const auto chosen =
-        SampleCells(b.labels.size(), static_cast<std::size_t>(o.exit_check_sample), &state);
+        ChooseIndices(b.labels.size(), static_cast<std::size_t>(o.exit_check_sample), &state);
     BasinOptions off = o;
     off.energy_exit = false;
     std::vector<CellStart> cells;
@@ -314,7 +297,7 @@ BasinResult ComputeBasins(const Pendulum& pendulum, const BasinOptions& o) {
   if (o.reference_sample > 0) {
     const auto ref_start = std::chrono::steady_clock::now();
     const auto chosen =
-        SampleCells(b.labels.size(), static_cast<std::size_t>(o.reference_sample), &state);
+        ChooseIndices(b.labels.size(), static_cast<std::size_t>(o.reference_sample), &state);
     std::vector<int> ref(chosen.size(), kBasinNone);
     RunTiles(chosen.size(), o.threads, [&](std::size_t j) {
       const std::size_t i = chosen[j];

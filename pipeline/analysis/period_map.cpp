@@ -52,29 +52,6 @@ std::vector<double> Linear(double from, double to, int count) {
   return v;
 }
 
-// SplitMix64: a fixed, portable generator, so samples are the same on every platform.
-struct SplitMix {
-  std::uint64_t s;
-  std::uint64_t Next() {
-    std::uint64_t z = (s += 0x9E3779B97F4A7C15ull);
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-    return z ^ (z >> 31);
-  }
-  std::size_t Below(std::size_t n) { return static_cast<std::size_t>(Next() % n); }
-};
-
-// `count` distinct values of [0, n), in increasing order.
-std::vector<std::size_t> Choose(std::size_t n, std::size_t count, SplitMix* rng) {
-  std::vector<std::size_t> all(n);
-  for (std::size_t i = 0; i < n; ++i) all[i] = i;
-  count = std::min(count, n);
-  for (std::size_t i = 0; i < count; ++i) std::swap(all[i], all[i + rng->Below(n - i)]);
-  all.resize(count);
-  std::sort(all.begin(), all.end());
-  return all;
-}
-
 // Cells of the sample grouped by frequency row, so each group shares one kernel run.
 struct Sample {
   std::vector<std::size_t> rows;                  // frequency indices
@@ -86,16 +63,16 @@ struct Sample {
   }
 };
 
-Sample DrawSample(std::size_t nf, std::size_t na, int cells, SplitMix* rng) {
+Sample DrawSample(std::size_t nf, std::size_t na, int cells, std::uint64_t* rng) {
   Sample s;
   if (cells <= 0) return s;
   constexpr std::size_t kPerRow = 8;
   const std::size_t rows = std::min(nf, (static_cast<std::size_t>(cells) + kPerRow - 1) / kPerRow);
-  s.rows = Choose(nf, rows, rng);
+  s.rows = ChooseIndices(nf, rows, rng);
   std::size_t left = static_cast<std::size_t>(cells);
   for (std::size_t r = 0; r < s.rows.size(); ++r) {
     const std::size_t here = std::min({kPerRow, left, na});
-    s.columns.push_back(Choose(na, here, rng));
+    s.columns.push_back(ChooseIndices(na, here, rng));
     left -= here;
   }
   return s;
@@ -188,7 +165,7 @@ PeriodMapResult ComputePeriodMap(const Pendulum& pendulum, double phase_rad,
   }
   m.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
-  SplitMix rng{o.seed};
+  std::uint64_t rng = o.seed;
   // Sensitivity: the sample rerun under each variant (classification tolerance ×10 reclassifies
   // the variant-free rerun, since it changes no trajectory).
   const Sample sample = DrawSample(nf, na, o.sensitivity_sample, &rng);
@@ -238,7 +215,7 @@ PeriodMapResult ComputePeriodMap(const Pendulum& pendulum, double phase_rad,
   if (o.reference_sample > 0) {
     const auto ref_start = std::chrono::steady_clock::now();
     const std::vector<std::size_t> chosen =
-        Choose(cells, static_cast<std::size_t>(o.reference_sample), &rng);
+        ChooseIndices(cells, static_cast<std::size_t>(o.reference_sample), &rng);
     m.reference_cells = chosen;
     m.reference_codes.assign(chosen.size(), kPeriodFailed);
     std::vector<double> closure(chosen.size(), -1.0);

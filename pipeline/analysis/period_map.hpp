@@ -43,10 +43,11 @@ struct PeriodMapOptions {
   double amplitude_to_a = 5.0;                        // last, A, > from
   int amplitude_count = 200;                          // amplitudes, >= 2
   std::array<double, 2> initial_state = {0.57, 5.0};  // (θ0 rad, θ̇0 rad/s) of every cell
-  StrobeCellsOptions engine;     // transient, window, steps per period, early exit
-  StrobeOptions classify;        // tolerance_rad, velocity_scale_s, still_threshold_rad, max_period
-  int threads = 0;               // 0: hardware concurrency
-  int tile_cells = 32;           // amplitudes per tile, >= 1
+  StrobeCellsOptions engine;  // transient, window, steps per period, early exit
+  StrobeOptions classify;     // tolerance_rad, velocity_scale_s, still_threshold_rad, max_period
+  int threads = 0;            // 0: hardware concurrency
+  int tile_cells = 256;       // amplitudes per tile, >= 1 (a whole row of the default grid: fewer
+                              // idle lanes at the end of a tile)
   int sensitivity_sample = 200;  // cells of the sensitivity check (0: none)
   std::array<double, 2> shifted_initial_state = {0.58, 5.05};  // its "another initial state"
   int reference_sample = 24;           // cells run through SUNDIALS (0: none)

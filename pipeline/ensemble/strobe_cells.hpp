@@ -30,7 +30,7 @@ namespace magpend {
 struct StrobeCellsOptions {
   int transient_periods = 300;       // periods discarded, >= 0
   int sample_periods = 64;           // strobe samples kept, > max_period
-  int steps_per_period = 256;        // RK4 steps per drive period at least, >= 8
+  int steps_per_period = 64;         // RK4 steps per drive period at least, >= 8
   double max_step_s = 2e-3;          // and no step longer than this, s, > 0
   bool early_exit = true;            // stop trajectories whose strobe repeats to exit_tolerance_rad
   double exit_tolerance_rad = 1e-9;  // "repeats exactly", rad, > 0

@@ -9,6 +9,23 @@
 
 namespace magpend {
 
+std::vector<std::size_t> ChooseIndices(std::size_t n, std::size_t count, std::uint64_t* state) {
+  const auto next = [state] {
+    std::uint64_t z = (*state += 0x9E3779B97F4A7C15ull);
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+    return z ^ (z >> 31);
+  };
+  count = std::min(count, n);
+  std::vector<std::size_t> all(n);
+  for (std::size_t i = 0; i < n; ++i) all[i] = i;
+  // A partial Fisher–Yates shuffle.
+  for (std::size_t i = 0; i < count; ++i) std::swap(all[i], all[i + next() % (n - i)]);
+  all.resize(count);
+  std::sort(all.begin(), all.end());
+  return all;
+}
+
 int HardwareThreads() { return std::max(1, static_cast<int>(std::thread::hardware_concurrency())); }
 
 void RunTiles(std::size_t count, int threads, const std::function<void(std::size_t)>& run) {

@@ -9,7 +9,9 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <functional>
+#include <vector>
 
 namespace magpend {
 
@@ -20,5 +22,9 @@ void RunTiles(std::size_t count, int threads, const std::function<void(std::size
 
 // Hardware threads, at least 1.
 int HardwareThreads();
+
+// `count` distinct indices of [0, n) in increasing order, drawn with SplitMix64 from *state (which
+// advances): the same sample on every platform and standard library, for the sweeps' checks.
+std::vector<std::size_t> ChooseIndices(std::size_t n, std::size_t count, std::uint64_t* state);
 
 }  // namespace magpend
