@@ -395,11 +395,14 @@ AxesLayout LayoutAxes(const Figure& fig, const Axes& ax, std::size_t index, cons
     out.texts.push_back(PlacedText{ax.y.label, f.label, colors::kBlack, box, 90.0, "ylabel"});
   }
   if (!ax.title.empty()) {
-    out.texts.push_back(PlacedText{
-        ax.title, f.title, colors::kBlack,
+    Rect box =
         AnchorBox({plot.x_pt + plot.width_pt / 2.0, plot.y_pt - ym.max_h / 2.0 - kLabelPadPt},
-                  title_e, HAlign::kCenter, VAlign::kBottom),
-        0.0, "title"});
+                  title_e, HAlign::kCenter, VAlign::kBottom);
+    // A title wider than the plot must not run into the panel label at the cell's corner: it
+    // moves right of the label, and back left no further than the cell's edge.
+    if (!panel.empty()) box.x_pt = std::max(box.x_pt, cell.x_pt + panel_e.width_pt + 0.5 * fs);
+    box.x_pt = std::min(box.x_pt, cell.right() - box.width_pt);
+    out.texts.push_back(PlacedText{ax.title, f.title, colors::kBlack, box, 0.0, "title"});
   }
   if (!panel.empty()) {
     out.texts.push_back(PlacedText{

@@ -133,6 +133,34 @@ TEST(Layout, TextBoxesOfAPanelDoNotOverlapEachOther) {
   }
 }
 
+// A two-line title wider than its plot (the period maps' settings line) stays clear of the panel
+// label and inside its cell.
+TEST(Layout, AWideTitleKeepsClearOfThePanelLabel) {
+  Figure fig({.width_mm = 160, .height_mm = 80}, 1, 2);
+  for (int c = 0; c < 2; ++c) {
+    Axes& ax = fig.At(0, c);
+    ax.title =
+        "φ = 0, α = π/10\n<span size='small'>(θ<sub>0</sub>, θ\u0307<sub>0</sub>) = (0.57, 5), "
+        "300 + 64 T, tol 0.001 rad</span>";
+    ax.Add(Heatmap{
+        .nx = 2, .ny = 2, .values = {0, 1, 2, 3}, .mapping = Heatmap::Mapping::kCategorical});
+    ax.colorbar.show = true;
+  }
+  const FigureLayout lay = ComputeLayout(fig);
+  for (const AxesLayout& a : lay.axes) {
+    const PlacedText* title = nullptr;
+    const PlacedText* panel = nullptr;
+    for (const PlacedText& t : a.texts) {
+      if (t.role == "title") title = &t;
+      if (t.role == "panel") panel = &t;
+    }
+    ASSERT_NE(title, nullptr);
+    ASSERT_NE(panel, nullptr);
+    EXPECT_FALSE(title->box.Intersects(panel->box));
+    EXPECT_TRUE(a.cell.Contains(title->box));
+  }
+}
+
 TEST(Layout, CrowdedTickLabelsAreThinnedNotOverlapped) {
   Figure fig({.width_mm = 30, .height_mm = 30, .font_size_pt = 9});
   fig.At(0, 0).x.min = 123456.0;
