@@ -3,6 +3,7 @@ add_library(magpend_core STATIC
   io/atomic_file.cpp
   io/csv.cpp
   io/progress.cpp
+  io/encoder_log.cpp
   model/expression.cpp
   model/parameters.cpp
   model/torque.cpp
@@ -23,6 +24,7 @@ add_library(magpend_core STATIC
   ensemble/tiles.cpp
   analysis/period_map.cpp
   analysis/basins.cpp
+  analysis/differentiate.cpp
   spec/yaml_reader.cpp
   spec/spec.cpp
 )
