@@ -25,6 +25,7 @@ add_library(magpend_core STATIC
   analysis/period_map.cpp
   analysis/basins.cpp
   analysis/differentiate.cpp
+  rig/virtual_rig.cpp
   spec/yaml_reader.cpp
   spec/spec.cpp
 )

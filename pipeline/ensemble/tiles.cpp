@@ -1,5 +1,7 @@
 #include "ensemble/tiles.hpp"
 
+#include "model/random.hpp"
+
 #include <algorithm>
 #include <atomic>
 #include <exception>
@@ -10,12 +12,8 @@
 namespace magpend {
 
 std::vector<std::size_t> ChooseIndices(std::size_t n, std::size_t count, std::uint64_t* state) {
-  const auto next = [state] {
-    std::uint64_t z = (*state += 0x9E3779B97F4A7C15ull);
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-    return z ^ (z >> 31);
-  };
+  SplitMix64 rng(*state);
+  const auto next = [&rng] { return rng.Next(); };
   count = std::min(count, n);
   std::vector<std::size_t> all(n);
   for (std::size_t i = 0; i < n; ++i) all[i] = i;
@@ -23,6 +21,7 @@ std::vector<std::size_t> ChooseIndices(std::size_t n, std::size_t count, std::ui
   for (std::size_t i = 0; i < count; ++i) std::swap(all[i], all[i + next() % (n - i)]);
   all.resize(count);
   std::sort(all.begin(), all.end());
+  *state = rng.state();
   return all;
 }
 
