@@ -4,7 +4,6 @@
 #define HWY_TARGET_INCLUDE "ensemble/kernel.cpp"
 #include <hwy/foreach_target.h>  // IWYU pragma: keep
 
-#include <hwy/contrib/math/math-inl.h>
 #include <hwy/highway.h>
 
 #include "ensemble/kernel.hpp"
