@@ -9,11 +9,15 @@
 
 namespace magpend {
 
-std::vector<double> SavitzkyGolayDerivative(const std::vector<double>& y, double dt,
-                                            int half_window, int order) {
+namespace {
+
+// The value (derivative 0) or the slope (derivative 1) of the window's polynomial at every sample.
+std::vector<double> SavitzkyGolay(const std::vector<double>& y, double dt, int half_window,
+                                  int order, int derivative) {
   const int m = half_window, width = 2 * half_window + 1;
-  if (m < 1 || order < 1 || order >= width || !(dt > 0))
-    throw std::invalid_argument("Savitzky-Golay: need half_window >= 1, 1 <= order < " +
+  if (m < 1 || order < derivative || order >= width || !(dt > 0))
+    throw std::invalid_argument("Savitzky-Golay: need half_window >= 1, " +
+                                std::to_string(derivative) + " <= order < " +
                                 std::to_string(width) + " and dt > 0");
   if (static_cast<int>(y.size()) < width)
     throw std::invalid_argument("Savitzky-Golay: " + std::to_string(y.size()) +
@@ -23,12 +27,15 @@ std::vector<double> SavitzkyGolayDerivative(const std::vector<double>& y, double
   for (int j = 0; j < width; ++j)
     for (int i = 0; i <= order; ++i) v(j, i) = std::pow(static_cast<double>(j - m) / m, i);
   const Eigen::MatrixXd pinv = v.completeOrthogonalDecomposition().pseudoInverse();
-  // Weights of the derivative at offset r: Σ_i i (r/m)^{i−1} / m · pinv(i, ·).
+  // Weights at offset r: the value Σ_i (r/m)^i pinv(i, ·), or the slope Σ_i i (r/m)^{i−1}/m ….
   const auto weights = [&](int r) {
     Eigen::RowVectorXd d = Eigen::RowVectorXd::Zero(order + 1);
-    for (int i = 1; i <= order; ++i) d(i) = i * std::pow(static_cast<double>(r) / m, i - 1) / m;
+    const double u = static_cast<double>(r) / m;
+    for (int i = derivative; i <= order; ++i)
+      d(i) = derivative == 0 ? std::pow(u, i) : i * std::pow(u, i - 1) / m;
     return Eigen::RowVectorXd(d * pinv);
   };
+  const double scale = derivative == 0 ? 1.0 : 1.0 / dt;
   const int n = static_cast<int>(y.size());
   std::vector<double> out(y.size());
   const Eigen::RowVectorXd centre = weights(0);
@@ -39,9 +46,21 @@ std::vector<double> SavitzkyGolayDerivative(const std::vector<double>& y, double
     const Eigen::RowVectorXd w = r == 0 ? centre : weights(r);
     double acc = 0.0;
     for (int j = 0; j < width; ++j) acc += w(j) * y[static_cast<std::size_t>(s + j)];
-    out[static_cast<std::size_t>(k)] = acc / dt;
+    out[static_cast<std::size_t>(k)] = acc * scale;
   }
   return out;
+}
+
+}  // namespace
+
+std::vector<double> SavitzkyGolayDerivative(const std::vector<double>& y, double dt,
+                                            int half_window, int order) {
+  if (order < 1) throw std::invalid_argument("Savitzky-Golay derivative: need order >= 1");
+  return SavitzkyGolay(y, dt, half_window, order, 1);
+}
+
+std::vector<double> SavitzkyGolaySmooth(const std::vector<double>& y, int half_window, int order) {
+  return SavitzkyGolay(y, 1.0, half_window, order, 0);
 }
 
 }  // namespace magpend

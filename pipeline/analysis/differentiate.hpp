@@ -20,4 +20,8 @@ namespace magpend {
 std::vector<double> SavitzkyGolayDerivative(const std::vector<double>& y, double dt,
                                             int half_window, int order);
 
+// The window polynomial's value at every sample: smoothing that keeps polynomials up to `order`
+// (order >= 0) exactly. Same requirements on the window as above.
+std::vector<double> SavitzkyGolaySmooth(const std::vector<double>& y, int half_window, int order);
+
 }  // namespace magpend

@@ -45,6 +45,24 @@ TEST(SavitzkyGolay, BeatsTheDifferenceQuotientOnQuantisedData) {
   EXPECT_LT(e_sg, 0.03);  // rad/s, against a 5.3 rad/s amplitude (0.6 %)
 }
 
+TEST(SavitzkyGolay, SmoothingKeepsAQuadraticAndQuietsNoise) {
+  std::vector<double> y, noisy;
+  for (int k = 0; k < 400; ++k) {
+    const double t = k * 1e-3;
+    y.push_back(1 - 3 * t + 7 * t * t);
+    noisy.push_back(y.back() + ((k * 7919) % 13 - 6) * 1e-3);  // ±6e-3 deterministic noise
+  }
+  const auto s = SavitzkyGolaySmooth(y, 12, 2);
+  for (std::size_t k = 0; k < y.size(); ++k) EXPECT_NEAR(s[k], y[k], 1e-10) << k;  // ends too
+  const auto n = SavitzkyGolaySmooth(noisy, 12, 2);
+  double e_raw = 0, e_smooth = 0;
+  for (std::size_t k = 12; k + 12 < y.size(); ++k) {
+    e_raw += std::pow(noisy[k] - y[k], 2);
+    e_smooth += std::pow(n[k] - y[k], 2);
+  }
+  EXPECT_LT(e_smooth, 0.25 * e_raw);
+}
+
 TEST(SavitzkyGolay, RejectsImpossibleWindows) {
   const std::vector<double> y(10, 0.0);
   EXPECT_THROW(SavitzkyGolayDerivative(y, 1e-3, 5, 2), std::invalid_argument);  // 11 > 10
