@@ -7,9 +7,11 @@
 
 #include <CLI/CLI.hpp>
 
+#include "cli/fit_command.hpp"
 #include "cli/probe.hpp"
 #include "cli/runner.hpp"
 #include "io/atomic_file.hpp"
+#include "io/csv.hpp"
 #include "model/expression.hpp"
 #include "reports/index.hpp"
 #include "spec/spec.hpp"
@@ -126,6 +128,38 @@ int main(int argc, char** argv) {
   ac_setting("--method", method, "integrator")
       ->check(CLI::IsMember({"arkode-erk", "cvode-adams", "cvode-bdf"}));
 
+  auto* fit =
+      app.add_subcommand("fit", "Fit model 1 or 2 to encoder logs (magpend CSV or LabVIEW LVM)");
+  std::string fit_model = "2", fit_free, fit_sigma, fit_window, fit_trace;
+  std::vector<std::string> fit_logs, fit_sets;
+  double fit_segment = magpend::TrajectoryFitOptions{}.segment_s;
+  bool fit_json = false;
+  magpend::LvmChannels lvm;
+  fit->add_option("--model", fit_model, "1 or 2")
+      ->check(CLI::IsMember({"1", "2"}))
+      ->capture_default_str();
+  fit->add_option("--log", fit_logs, "log file(s): .csv (magpend log v1) or .lvm")
+      ->required()
+      ->check(CLI::ExistingFile);
+  fit->add_option("--free", fit_free,
+                  "parameters to fit, comma-separated: J, beta, C, gamma, Mc, Ms, vs, chi, alpha, "
+                  "and a, b (model 2) or sigma, epsilon (model 1)")
+      ->required();
+  fit->add_option("--set", fit_sets, "start value of a parameter, key=value (spec keys)");
+  fit->add_option("--sigma", fit_sigma, "model 1 start sigma in N m/A (default: fit to model 2)");
+  fit->add_option("--segment", fit_segment, "shooting segment length, s")->capture_default_str();
+  fit->add_option("--window", fit_window, "fitted time window from,to in s (default: all)");
+  fit->add_option("--trace", fit_trace, "write data and fitted theta to this CSV");
+  fit->add_flag("--json", fit_json, "print JSON");
+  fit->add_option("--lvm-angle", lvm.angle, "LVM: the angle channel's name");
+  fit->add_option("--lvm-angle-unit", lvm.angle_unit, "LVM: counts, deg or rad")
+      ->check(CLI::IsMember({"counts", "deg", "rad"}))
+      ->capture_default_str();
+  fit->add_option("--lvm-current-1", lvm.current_1, "LVM: coil 1 current channel (A)");
+  fit->add_option("--lvm-current-2", lvm.current_2, "LVM: coil 2 current channel (A)");
+  fit->add_option("--lvm-counts-per-rev", lvm.counts_per_rev, "LVM: encoder counts per revolution")
+      ->capture_default_str();
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -167,6 +201,42 @@ int main(int argc, char** argv) {
       std::cout << index_dir << "/index.json: " << s.experiments << " experiments, " << s.failed
                 << " failed, " << s.incomplete << " incomplete\n";
       return s.failed || s.incomplete ? kComputationFailed : kOk;
+    }
+    if (*fit) {
+      magpend::FitLogRequest q;
+      magpend::ParseModel(fit_model, &q.model);
+      for (const auto& f : fit_logs) q.logs.emplace_back(f);
+      q.lvm = lvm;
+      std::stringstream names(fit_free);
+      for (std::string name; std::getline(names, name, ',');)
+        if (!name.empty()) q.options.free.push_back(name);
+      for (const auto& kv : fit_sets) {
+        const auto eq = kv.find('=');
+        if (eq == std::string::npos)
+          throw CLI::ValidationError("--set", "expected key=value, got '" + kv + "'");
+        q.overrides[kv.substr(0, eq)] = ParseNumber("--set", kv.substr(eq + 1));
+      }
+      if (!fit_sigma.empty()) q.sigma_nm_per_a = ParseNumber("--sigma", fit_sigma);
+      q.options.segment_s = fit_segment;
+      if (!fit_window.empty()) {
+        const auto comma = fit_window.find(',');
+        if (comma == std::string::npos)
+          throw CLI::ValidationError("--window", "expected from,to in s, e.g. 2,20");
+        q.options.from_s = ParseNumber("--window", fit_window.substr(0, comma));
+        q.options.to_s = ParseNumber("--window", fit_window.substr(comma + 1));
+      }
+      const magpend::TrajectoryFitResult r = magpend::FitLogs(q);
+      if (!fit_trace.empty() && !r.traces.empty()) {
+        magpend::Table t{"fit_trace", {"log", "t_s", "theta_data_rad", "theta_model_rad"}, {}};
+        for (std::size_t l = 0; l < r.traces.size(); ++l)
+          for (std::size_t k = 0; k < r.traces[l].t_s.size(); ++k)
+            t.AddRow({static_cast<double>(l), r.traces[l].t_s[k], r.traces[l].theta_data_rad[k],
+                      r.traces[l].theta_model_rad[k]});
+        magpend::WriteCsv(t, fit_trace);
+      }
+      std::cout << (fit_json ? r.ToJson().dump(2) + "\n" : magpend::FormatFit(r));
+      if (!r.ok) std::cerr << "magpend: the fit failed: " << r.message << "\n";
+      return r.ok ? kOk : kComputationFailed;
     }
     if (*probe) {
       magpend::ProbeRequest q;
@@ -239,6 +309,9 @@ int main(int argc, char** argv) {
     std::cerr << "magpend: " << e.what() << "\n";
     return kBadInput;
   } catch (const std::invalid_argument& e) {
+    std::cerr << "magpend: " << e.what() << "\n";
+    return kBadInput;
+  } catch (const magpend::LogError& e) {
     std::cerr << "magpend: " << e.what() << "\n";
     return kBadInput;
   } catch (const magpend::FileError& e) {

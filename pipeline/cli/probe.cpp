@@ -31,10 +31,23 @@ struct ResolvedParameters {
 };
 
 ResolvedParameters Resolve(const ProbeRequest& q) {
+  ResolvedParameters r;
+  r.params =
+      ResolveCliParameters(q.model, q.overrides, q.alpha_rad, q.sigma_nm_per_a, &r.sigma_source);
+  return r;
+}
+
+}  // namespace
+
+PendulumParameters ResolveCliParameters(ModelKind model,
+                                        const std::map<std::string, double>& overrides,
+                                        std::optional<double> alpha_rad,
+                                        std::optional<double> sigma_nm_per_a,
+                                        std::string* sigma_source) {
   ExperimentSpec spec;
-  spec.model = q.model;
+  spec.model = model;
   spec.parameters = PaperParameters();
-  for (const auto& [key, value] : q.overrides) {
+  for (const auto& [key, value] : overrides) {
     bool found = false;
     for (const ParameterField& f : ParameterFields()) {
       if (key == f.key) {
@@ -52,18 +65,20 @@ ResolvedParameters Resolve(const ProbeRequest& q) {
       throw std::invalid_argument(message);
     }
   }
-  if (q.alpha_rad) spec.parameters.alpha_rad = *q.alpha_rad;
-  if (q.sigma_nm_per_a) spec.parameters.sigma_nm_per_a = *q.sigma_nm_per_a;
+  if (alpha_rad) spec.parameters.alpha_rad = *alpha_rad;
+  if (sigma_nm_per_a) spec.parameters.sigma_nm_per_a = *sigma_nm_per_a;
   spec.sigma_from_fit = !spec.parameters.HasSigma();
   std::string why;
   if (!spec.parameters.IsValid(&why)) throw std::invalid_argument(why);
-
-  ResolvedParameters r;
+  PendulumParameters out;
   nlohmann::json stage;
-  if (!ResolveSigma(spec, &r.params, &stage, &why)) throw std::runtime_error(why);
-  r.sigma_source = !ModelNeedsSigma(q.model) ? "unused" : (stage.is_null() ? "given" : "fit");
-  return r;
+  if (!ResolveSigma(spec, &out, &stage, &why)) throw std::runtime_error(why);
+  if (sigma_source)
+    *sigma_source = !ModelNeedsSigma(model) ? "unused" : (stage.is_null() ? "given" : "fit");
+  return out;
 }
+
+namespace {
 
 void AddCommon(const ProbeRequest& q, const ResolvedParameters& r, nlohmann::json* j) {
   (*j)["model"] = ModelName(q.model);

@@ -62,6 +62,15 @@ struct ProbeRequest {
   std::map<std::string, double> overrides;  // any ParameterFields() key → value
 };
 
+// The paper preset with command-line overrides (ParameterFields() keys; a did-you-mean for a
+// misspelt one), α and σ; σ unset is identified by the σ fit. *sigma_source (when not null) is
+// "fit", "given" or "unused". Throws std::invalid_argument for bad input.
+PendulumParameters ResolveCliParameters(ModelKind model,
+                                        const std::map<std::string, double>& overrides,
+                                        std::optional<double> alpha_rad,
+                                        std::optional<double> sigma_nm_per_a,
+                                        std::string* sigma_source);
+
 // Throws std::invalid_argument for bad input, std::runtime_error when a computation fails (the
 // message is the solver's).
 nlohmann::json Probe(const ProbeRequest& request);

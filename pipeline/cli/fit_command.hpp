@@ -1,0 +1,44 @@
+// fit_command.hpp: `magpend fit`: fit model 1 or 2 to one or more encoder logs from the command
+// line, without a spec.
+//
+// Logs ending in .lvm are read as LabVIEW LVM with the request's channel map, any other as
+// magpend's CSV log. Parameters start from the paper preset with the request's overrides (σ for
+// model 1 from the σ fit unless given); parameters not freed keep those values. The JSON is
+// TrajectoryFitResult::ToJson: {"parameters": {"a": {"value", "ci95": [lo, hi], …}, …},
+// "cost", "converged", "ok", "warnings", …}.
+//
+//   FitLogRequest q;  q.model = ModelKind::kFitted;  q.logs = {"run.csv"};  q.free = {"a", "b"};
+//   TrajectoryFitResult r = FitLogs(q);   // throws LogError / FileError for a bad log
+#pragma once
+
+#include <filesystem>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "fits/trajectory_fit.hpp"
+#include "io/encoder_log.hpp"
+
+namespace magpend {
+
+struct FitLogRequest {
+  ModelKind model = ModelKind::kFitted;
+  std::vector<std::filesystem::path> logs;
+  LvmChannels lvm;                          // for .lvm logs
+  std::map<std::string, double> overrides;  // ParameterFields() keys
+  std::optional<double> sigma_nm_per_a;     // model 1 start; default: the σ fit
+  TrajectoryFitOptions options;             // options.free: the freed parameters
+};
+
+// Reads one log by its extension (.lvm: LVM with `lvm`, otherwise CSV).
+EncoderLog ReadAnyLog(const std::filesystem::path& file, const LvmChannels& lvm);
+
+// Reads the logs and fits. Throws LogError or FileError for an unreadable log and
+// std::invalid_argument for bad parameters; a failed fit returns ok = false with its message.
+TrajectoryFitResult FitLogs(const FitLogRequest& request);
+
+// A plain-text table of a fit for people: estimates, intervals, residuals, warnings.
+std::string FormatFit(const TrajectoryFitResult& fit);
+
+}  // namespace magpend

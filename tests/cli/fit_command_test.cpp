@@ -1,0 +1,123 @@
+// `magpend fit` on logs of the virtual rig (richer than the models): a free decay identifies the
+// bearing friction the rig was built with, bad logs and names fail clearly, and the binary's JSON
+// has the promised shape and exit codes.
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "cli/fit_command.hpp"
+#include "fits/sigma_fit.hpp"
+#include "io/atomic_file.hpp"
+#include "rig/virtual_rig.hpp"
+
+namespace magpend {
+namespace {
+
+namespace fs = std::filesystem;
+
+class FitCommand : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("magpend-fit-" + std::to_string(::getpid()) + "-" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  fs::path dir_;
+};
+
+RigBuild Build() {
+  RigBuild b;
+  b.pendulum = PaperParameters();
+  b.pendulum.sigma_nm_per_a = FitSigmaToModel2(b.pendulum, {}).sigma_nm_per_a;
+  return b;
+}
+
+TEST_F(FitCommand, AFreeDecayOfTheRigIdentifiesItsBearingFriction) {
+  const RigBuild b = Build();
+  WriteEncoderLog(SimulateRig(b, RigRun{.duration_s = 15, .initial_state = {0.9, 0.0}}, nullptr),
+                  dir_ / "decay.csv");
+  FitLogRequest q;
+  q.model = ModelKind::kFitted;
+  q.logs = {dir_ / "decay.csv"};
+  q.options.free = {"beta", "C", "gamma", "Mc", "Ms"};
+  q.options.segment_s = 1.0;
+  const TrajectoryFitResult r = FitLogs(q);
+  ASSERT_TRUE(r.ok) << r.message;
+  // The rig's Stribeck levels are the table's × 1.15; its stiffness and gravity the table's.
+  for (const auto& p : r.parameters) {
+    if (p.name == "Mc") {
+      EXPECT_NEAR(p.value, 1.15 * b.pendulum.mc_nm, 0.1 * b.pendulum.mc_nm);
+    }
+    if (p.name == "Ms") {
+      EXPECT_NEAR(p.value, 1.15 * b.pendulum.ms_nm, 0.15 * b.pendulum.ms_nm);
+    }
+    if (p.name == "C") {
+      EXPECT_NEAR(p.value, b.pendulum.c_nm_per_rad, 0.03 * b.pendulum.c_nm_per_rad);
+    }
+    if (p.name == "gamma") {
+      EXPECT_NEAR(p.value, b.pendulum.gamma_nm, 0.03 * b.pendulum.gamma_nm);
+    }
+  }
+  EXPECT_LT(r.rms_residual_rad, 3 * r.noise_rad);
+  EXPECT_NE(FormatFit(r).find("95 % interval"), std::string::npos);
+}
+
+TEST_F(FitCommand, ABadLogNamesFileAndLine) {
+  WriteFileAtomically(dir_ / "bad.csv",
+                      "# magpend-log: 1\n# encoder_counts_per_rev: 4000\n# sample_rate_hz: 1000\n"
+                      "# drive: none\nt_s,encoder_counts\n0.000,0\n0.001,nan\n");
+  FitLogRequest q;
+  q.logs = {dir_ / "bad.csv"};
+  q.options.free = {"beta"};
+  try {
+    FitLogs(q);
+    ADD_FAILURE() << "no error";
+  } catch (const LogError& e) {
+    EXPECT_NE(std::string(e.what()).find("bad.csv:7:"), std::string::npos) << e.what();
+  }
+}
+
+int RunMagpend(const std::string& args, std::string* out) {
+  const std::string cmd = std::string(MAGPEND_BINARY) + " " + args + " 2>&1";
+  FILE* p = ::popen(cmd.c_str(), "r");
+  char buf[4096];
+  out->clear();
+  while (std::fgets(buf, sizeof buf, p)) out->append(buf);
+  const int status = ::pclose(p);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+TEST_F(FitCommand, TheBinaryPrintsJsonAndExitsNonZeroOnFailure) {
+  const RigBuild b = Build();
+  WriteEncoderLog(SimulateRig(b, RigRun{.duration_s = 4, .initial_state = {0.6, 0.0}}, nullptr),
+                  dir_ / "decay.csv");
+  std::string out;
+  ASSERT_EQ(
+      RunMagpend("fit --model 2 --log " + (dir_ / "decay.csv").string() + " --free beta,C --json",
+                 &out),
+      0)
+      << out;
+  const auto j = nlohmann::json::parse(out);
+  EXPECT_TRUE(j["converged"].get<bool>());
+  EXPECT_EQ(j["parameters"]["beta"]["ci95"].size(), 2u);
+  EXPECT_FALSE(j["parameters"]["Ms"]["free"].get<bool>());
+  EXPECT_EQ(
+      RunMagpend("fit --model 2 --log " + (dir_ / "decay.csv").string() + " --free sigma", &out), 1)
+      << out;
+  EXPECT_NE(out.find("not part of model 2"), std::string::npos) << out;
+  WriteFileAtomically(dir_ / "bad.csv", "# magpend-log: 2\n");
+  EXPECT_EQ(RunMagpend("fit --log " + (dir_ / "bad.csv").string() + " --free beta", &out), 2)
+      << out;
+  EXPECT_NE(out.find("bad.csv:1:"), std::string::npos) << out;
+}
+
+}  // namespace
+}  // namespace magpend
