@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <sstream>
 #include <stdexcept>
 
 #include "model/random.hpp"
@@ -134,7 +135,12 @@ EncoderLog SimulateRig(const RigBuild& b, const RigRun& r, nlohmann::json* truth
     log.drive_phase_rad = r.phase_rad;
   }
   log.metadata["source"] = "virtual rig (magpend), not a measurement";
-  log.metadata["alpha_rad"] = std::to_string(b.pendulum.alpha_rad);
+  {
+    std::ostringstream alpha;  // round-trip exact, as every number of the log
+    alpha.precision(17);
+    alpha << b.pendulum.alpha_rad;
+    log.metadata["alpha_rad"] = alpha.str();
+  }
   log.metadata["seed"] = std::to_string(b.seed);
   const double q = 2.0 * kPi / b.counts_per_rev;
   for (std::size_t k = 0; k < samples; ++k) {
