@@ -622,7 +622,8 @@ TrajectoryFitResult FitTrajectories(ModelKind model, const PendulumParameters& s
   }
   const double rho = res.residual_lag1_correlation;
   res.interval_inflation = std::sqrt((1 + rho) / (1 - rho));
-  const int p = static_cast<int>(opt.free.size()) + 2 * res.segments;
+  const int p =
+      static_cast<int>(std::count(is_free.begin(), is_free.end(), true)) + 2 * res.segments;
   res.residual_scale = std::sqrt(2.0 * res.cost / std::max(1, m - p));
   if (outliers > 0)
     res.warnings.push_back(std::to_string(outliers) + " of " + std::to_string(m) +
