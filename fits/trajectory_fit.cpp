@@ -17,88 +17,11 @@ namespace magpend {
 
 namespace {
 
-constexpr int kNumParams = 13;
-enum Slot { kJ, kBeta, kC, kGamma, kMc, kMs, kVs, kChi, kAlpha, kSigma, kEpsilon, kA, kB };
-
-double Get(const PendulumParameters& p, int slot) {
-  switch (slot) {
-    case kJ:
-      return p.j_kg_m2;
-    case kBeta:
-      return p.beta_nm_s_per_rad;
-    case kC:
-      return p.c_nm_per_rad;
-    case kGamma:
-      return p.gamma_nm;
-    case kMc:
-      return p.mc_nm;
-    case kMs:
-      return p.ms_nm;
-    case kVs:
-      return p.vs_rad_per_s;
-    case kChi:
-      return p.chi_s_per_rad;
-    case kAlpha:
-      return p.alpha_rad;
-    case kSigma:
-      return p.sigma_nm_per_a;
-    case kEpsilon:
-      return p.Epsilon();
-    case kA:
-      return p.a_nm_rad_per_a;
-    default:
-      return p.b_rad2;
-  }
-}
-
-void Set(PendulumParameters* p, int slot, double v) {
-  switch (slot) {
-    case kJ:
-      p->j_kg_m2 = v;
-      break;
-    case kBeta:
-      p->beta_nm_s_per_rad = v;
-      break;
-    case kC:
-      p->c_nm_per_rad = v;
-      break;
-    case kGamma:
-      p->gamma_nm = v;
-      break;
-    case kMc:
-      p->mc_nm = v;
-      break;
-    case kMs:
-      p->ms_nm = v;
-      break;
-    case kVs:
-      p->vs_rad_per_s = v;
-      break;
-    case kChi:
-      p->chi_s_per_rad = v;
-      break;
-    case kAlpha:
-      p->alpha_rad = v;
-      break;
-    case kSigma:
-      p->sigma_nm_per_a = v;
-      break;
-    case kEpsilon:
-      p->epsilon_override = v;
-      break;
-    case kA:
-      p->a_nm_rad_per_a = v;
-      break;
-    default:
-      p->b_rad2 = v;
-      break;
-  }
-}
-
-bool UsedBy(ModelKind m, int slot) {
-  const FitParameterInfo& f = FitParameters()[static_cast<std::size_t>(slot)];
-  return m == ModelKind::kCharges ? f.model_1 : f.model_2;
-}
+using namespace fit_slot;  // NOLINT: the slots name the parameters in the equation below
+constexpr int kNumParams = kCount;
+double Get(const PendulumParameters& p, int slot) { return GetFitParameter(p, slot); }
+void Set(PendulumParameters* p, int slot, double v) { SetFitParameter(p, slot, v); }
+bool UsedBy(ModelKind m, int slot) { return FitParameterUsedBy(m, slot); }
 
 // θ̈ of model 1 (charges) or model 2 (fitted) with parameter values P[slot].
 template <class T>
@@ -208,6 +131,16 @@ struct FinalSegmentCost {
   }
 };
 
+// 1.4826 × the median absolute residual (a standard deviation for Gaussian residuals).
+double RobustSpread(const std::vector<std::vector<double>>& r) {
+  std::vector<double> a;
+  for (const auto& rl : r)
+    for (double v : rl) a.push_back(std::abs(v));
+  if (a.empty()) return 0.0;
+  std::nth_element(a.begin(), a.begin() + static_cast<std::ptrdiff_t>(a.size() / 2), a.end());
+  return 1.4826 * a[a.size() / 2];
+}
+
 std::string Fmt(double v) {
   std::ostringstream s;
   s.precision(4);
@@ -282,76 +215,6 @@ bool FillCurrents(const EncoderLog& log, const TrajectoryFitOptions& opt, LogDat
 }
 
 }  // namespace
-
-const std::vector<FitParameterInfo>& FitParameters() {
-  static const std::vector<FitParameterInfo> kTable = {
-      {"J", "j_kg_m2", "J", "kg m^2", true, true},
-      {"beta", "beta_nm_s_per_rad", "β", "N m s/rad", true, true},
-      {"C", "c_nm_per_rad", "C", "N m/rad", true, true},
-      {"gamma", "gamma_nm", "γ", "N m", true, true},
-      {"Mc", "mc_nm", "Mc", "N m", true, true},
-      {"Ms", "ms_nm", "Ms", "N m", true, true},
-      {"vs", "vs_rad_per_s", "vs", "rad/s", true, true},
-      {"chi", "chi_s_per_rad", "χ", "s/rad", true, true},
-      {"alpha", "alpha_rad", "α", "rad", true, true},
-      {"sigma", "sigma_nm_per_a", "σ", "N m/A", true, false},
-      {"epsilon", "epsilon", "ε", "1", true, false},
-      {"a", "a_nm_rad_per_a", "a", "N m rad/A", false, true},
-      {"b", "b_rad2", "b", "rad^2", false, true},
-  };
-  return kTable;
-}
-
-int FitParameterIndex(const std::string& s) {
-  const auto& t = FitParameters();
-  for (std::size_t k = 0; k < t.size(); ++k) {
-    std::string lower_name = t[k].name, lower_s = s;
-    for (auto& c : lower_name) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-    for (auto& c : lower_s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-    if (lower_s == lower_name || s == t[k].key) return static_cast<int>(k);
-  }
-  return -1;
-}
-
-double FitParameterValue(const PendulumParameters& p, const std::string& name_or_key) {
-  const int k = FitParameterIndex(name_or_key);
-  if (k < 0) throw std::invalid_argument("unknown fit parameter '" + name_or_key + "'");
-  return Get(p, k);
-}
-
-bool TrajectoryFitOptions::IsValid(std::string* why) const {
-  auto fail = [&](const std::string& m) {
-    if (why) *why = m;
-    return false;
-  };
-  if (!(segment_s > 0)) return fail("segment_s = " + Fmt(segment_s) + " violates segment_s > 0");
-  if (substeps < 1 || substeps > 16)
-    return fail("substeps = " + std::to_string(substeps) + " violates 1 <= substeps <= 16");
-  if (!(to_s > from_s) || from_s < 0) return fail("the window needs 0 <= from_s < to_s");
-  if (!(theta_noise_rad >= 0)) return fail("theta_noise_rad violates theta_noise_rad >= 0");
-  if (!(continuity_weight > 0)) return fail("continuity_weight violates continuity_weight > 0");
-  if (!(huber_scale > 0)) return fail("huber_scale violates huber_scale > 0");
-  if (robust_rounds < 0 || robust_rounds > 10)
-    return fail("robust_rounds = " + std::to_string(robust_rounds) +
-                " violates 0 <= robust_rounds <= 10");
-  if (!(bound_factor > 1)) return fail("bound_factor violates bound_factor > 1");
-  if (max_iterations < 1) return fail("max_iterations violates max_iterations >= 1");
-  if (velocity_half_window < 2) return fail("velocity_half_window violates >= 2");
-  if (current_harmonics < 1 || current_harmonics > 15)
-    return fail("current_harmonics = " + std::to_string(current_harmonics) +
-                " violates 1 <= current_harmonics <= 15");
-  if (current_half_window < 0 || current_half_window == 1)
-    return fail("current_half_window violates current_half_window = 0 or >= 2");
-  if (free.empty()) return fail("no parameter is free");
-  for (const auto& f : free)
-    if (FitParameterIndex(f) < 0) {
-      std::string names;
-      for (const auto& p : FitParameters())
-        names += std::string(names.empty() ? "" : ", ") + p.name;
-      return fail("unknown parameter '" + f + "' (one of: " + names + ")");
-    }
-  return true;
-}
 
 double FitModelAcceleration(ModelKind model, const PendulumParameters& p, double theta,
                             double velocity, double i1, double i2) {
@@ -565,6 +428,7 @@ TrajectoryFitResult FitTrajectories(ModelKind model, const PendulumParameters& s
 
   ceres::Solver::Summary summary;
   int iterations = 0;
+  double threshold = opt.huber_scale;  // noise units
   // Stage 0: the segments' start states alone, the parameters held at their start values; the
   // velocities estimated from counts are too rough at the coil passages to start the full fit.
   problem.SetParameterBlockConstant(x.data());
@@ -577,12 +441,15 @@ TrajectoryFitResult FitTrajectories(ModelKind model, const PendulumParameters& s
     iterations += static_cast<int>(summary.iterations.size());
     if (summary.termination_type == ceres::FAILURE || !summary.IsSolutionUsable()) break;
     if (round == opt.robust_rounds) break;
-    // Huber weights from the residuals of this solve.
+    // Huber weights from the residuals of this solve, the threshold in units of their robust
+    // spread (1.4826 MAD, at least the noise): a model that misses the data everywhere is not
+    // made of outliers.
     const auto r = evaluate(false);
+    threshold = opt.huber_scale * std::max(1.0, RobustSpread(r));
     for (std::size_t l = 0; l < data.size(); ++l)
       for (std::size_t k = 0; k < r[l].size(); ++k) {
         const double a = std::abs(r[l][k]);
-        data[l].weight[k] = a <= opt.huber_scale ? 1.0 : std::sqrt(opt.huber_scale / a);
+        data[l].weight[k] = a <= threshold ? 1.0 : std::sqrt(threshold / a);
       }
   }
   res.iterations = iterations;
@@ -602,7 +469,7 @@ TrajectoryFitResult FitTrajectories(ModelKind model, const PendulumParameters& s
     double sl = 0;
     for (double v : r[l]) {
       sl += v * v;
-      if (std::abs(v) > opt.huber_scale) ++outliers;
+      if (std::abs(v) > threshold) ++outliers;
     }
     ss += sl;
     m += static_cast<int>(r[l].size());
@@ -627,7 +494,7 @@ TrajectoryFitResult FitTrajectories(ModelKind model, const PendulumParameters& s
   res.residual_scale = std::sqrt(2.0 * res.cost / std::max(1, m - p));
   if (outliers > 0)
     res.warnings.push_back(std::to_string(outliers) + " of " + std::to_string(m) +
-                           " samples lie beyond " + Fmt(opt.huber_scale) +
+                           " samples lie beyond " + Fmt(threshold) +
                            " noise units and were down-weighted (Huber)");
   // Parameter states along the traces' velocity: the segments' fitted start velocities are not
   // resampled here; the model velocity is integrated with θ.

@@ -6,6 +6,7 @@ add_library(magpend_core STATIC
   io/encoder_log.cpp
   model/expression.cpp
   model/parameters.cpp
+  model/fit_parameters.cpp
   model/torque.cpp
   model/drive.cpp
   model/pendulum.cpp
@@ -25,6 +26,7 @@ add_library(magpend_core STATIC
   analysis/period_map.cpp
   analysis/basins.cpp
   analysis/differentiate.cpp
+  analysis/agreement.cpp
   rig/virtual_rig.cpp
   spec/yaml_reader.cpp
   spec/spec.cpp

@@ -3,7 +3,9 @@
 // The runner turns it into result.json ("analysis.summary", "claims") and data/<table>.csv.
 #pragma once
 
+#include <filesystem>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -20,6 +22,9 @@ struct AnalysisOutput {
   nlohmann::json summary = nlohmann::json::object();
   nlohmann::json claims = nlohmann::json::array();
   std::vector<Table> tables;
+  // Other files of the experiment's folder (logs, fit.json): path relative to it → content,
+  // written atomically and listed in result.json "files".
+  std::vector<std::pair<std::string, std::string>> files;
 };
 
 // Sinusoidal drives (forced.cpp).
@@ -30,6 +35,11 @@ AnalysisOutput RunBifurcation(const BifurcationAnalysis& a, const Pendulum& p,
 // Sweeps on the ensemble integrator (sweeps.cpp).
 AnalysisOutput RunPeriodMap(const PeriodMapAnalysis& a, const Pendulum& p, const ExperimentSpec& s);
 AnalysisOutput RunBasins(const BasinsAnalysis& a, const Pendulum& p, const ExperimentSpec& s);
+// The virtual rig's runs, analysed from their logs (forced.cpp).
+AnalysisOutput RunRig(const RigAnalysis& a, const Pendulum& p, const ExperimentSpec& s);
+// A trajectory fit to logs of rig experiments under out_root or to files (fit_command.cpp).
+AnalysisOutput RunFit(const FitAnalysis& a, const PendulumParameters& start,
+                      const ExperimentSpec& s, const std::filesystem::path& out_root);
 AnalysisOutput RunHarmonicBalance(const HarmonicBalanceAnalysis& a, const Pendulum& p,
                                   const ExperimentSpec& s);
 

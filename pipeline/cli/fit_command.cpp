@@ -1,9 +1,13 @@
 #include "cli/fit_command.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <sstream>
 
+#include "cli/analysis_output.hpp"
 #include "cli/probe.hpp"
+#include "io/atomic_file.hpp"
 
 namespace magpend {
 
@@ -20,6 +24,95 @@ TrajectoryFitResult FitLogs(const FitLogRequest& q) {
   const PendulumParameters start =
       ResolveCliParameters(q.model, q.overrides, std::nullopt, q.sigma_nm_per_a, nullptr);
   return FitTrajectories(q.model, start, logs, q.options);
+}
+
+AnalysisOutput RunFit(const FitAnalysis& a, const PendulumParameters& start,
+                      const ExperimentSpec& s, const std::filesystem::path& out_root) {
+  AnalysisOutput out;
+  std::vector<EncoderLog> logs;
+  std::vector<nlohmann::json> truths;  // the rig's model-equivalent values per log, or null
+  nlohmann::json sources = nlohmann::json::array();
+  try {
+    for (const auto& src : a.logs) {
+      if (src.file.empty()) {
+        const std::filesystem::path dir = out_root / src.experiment;
+        std::error_code ec;
+        if (!std::filesystem::exists(dir / "result.json", ec))
+          throw std::runtime_error("logs: experiment '" + src.experiment + "' has not run (no " +
+                                   (dir / "result.json").string() + ")");
+        const nlohmann::json result = nlohmann::json::parse(ReadFile(dir / "result.json"));
+        if (result["analysis"].value("kind", "") != "rig")
+          throw std::runtime_error("logs: experiment '" + src.experiment +
+                                   "' is not a rig experiment (analysis kind rig)");
+        const nlohmann::json truth = nlohmann::json::parse(ReadFile(dir / "logs/truth.json"));
+        const int n = static_cast<int>(truth["runs"].size());
+        std::vector<int> runs = src.runs;
+        if (runs.empty())
+          for (int k = 0; k < n; ++k) runs.push_back(k);
+        for (int k : runs) {
+          if (k >= n)
+            throw std::runtime_error("logs: experiment '" + src.experiment + "' has runs 0.." +
+                                     std::to_string(n - 1) + ", not " + std::to_string(k));
+          const std::filesystem::path file = dir / ("logs/run_" + std::to_string(k) + ".csv");
+          logs.push_back(ReadEncoderLog(file));
+          truths.push_back(truth["runs"][static_cast<std::size_t>(k)]["model_equivalent"]);
+          sources.push_back({{"experiment", src.experiment}, {"run", k}, {"file", file.string()}});
+        }
+      } else {
+        logs.push_back(ReadAnyLog(src.file, src.lvm));
+        truths.emplace_back(nullptr);
+        sources.push_back({{"file", src.file.string()}});
+      }
+    }
+  } catch (const std::exception& e) {  // LogError, FileError, JSON errors
+    out.ok = false;
+    out.message = std::string("reading the logs failed: ") + e.what();
+    return out;
+  }
+  const TrajectoryFitResult r = FitTrajectories(s.model, start, logs, a.options);
+  nlohmann::json fit = r.ToJson();
+  fit["id"] = s.id;
+  fit["sources"] = sources;
+  // Against the rig's truth, where every log comes from the rig and they agree.
+  Table estimates{"estimates", {"index", "start", "value", "ci95_lo", "ci95_hi", "truth"}, {}};
+  nlohmann::json truth_cmp = nlohmann::json::object();
+  const bool all_rig = std::all_of(truths.begin(), truths.end(),
+                                   [](const nlohmann::json& t) { return t.is_object(); });
+  int index = 0;
+  for (const auto& p : r.parameters) {
+    if (!p.free) continue;
+    double truth = NAN;
+    if (all_rig && !truths.empty() && truths.front().contains(p.name)) {
+      truth = truths.front()[p.name].get<double>();
+      bool same = true;
+      for (const auto& t : truths) same = same && t.contains(p.name) && t[p.name] == truth;
+      if (!same) truth = NAN;
+    }
+    estimates.AddRow({static_cast<double>(index++), p.start, p.value, p.ci95_lo, p.ci95_hi, truth});
+    if (std::isfinite(truth))
+      truth_cmp[p.name] = {{"truth", truth},
+                           {"value", p.value},
+                           {"relative_error", (p.value - truth) / truth},
+                           {"inside_ci95", truth >= p.ci95_lo && truth <= p.ci95_hi}};
+  }
+  fit["against_rig_truth"] = truth_cmp;
+  out.files.emplace_back("fit.json", fit.dump(2) + "\n");
+  // The traces at 200 Hz (every fifth sample of a 1 kHz log) for the figure.
+  Table trace{"fit_trace", {"log", "t_s", "theta_data_rad", "theta_model_rad"}, {}};
+  for (std::size_t l = 0; l < r.traces.size(); ++l)
+    for (std::size_t k = 0; k < r.traces[l].t_s.size(); k += 5)
+      trace.AddRow({static_cast<double>(l), r.traces[l].t_s[k], r.traces[l].theta_data_rad[k],
+                    r.traces[l].theta_model_rad[k]});
+  fit.erase("logs");
+  fit["logs"] = r.ToJson()["logs"];
+  out.summary = fit;
+  out.tables.push_back(std::move(trace));
+  out.tables.push_back(std::move(estimates));
+  if (!r.ok) {
+    out.ok = false;
+    out.message = "the fit failed: " + r.message;
+  }
+  return out;
 }
 
 std::string FormatFit(const TrajectoryFitResult& r) {

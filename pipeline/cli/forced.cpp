@@ -3,15 +3,19 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <numbers>
 #include <numeric>
 
 #include "analysis/bifurcation.hpp"
 #include "analysis/claims.hpp"
+#include "analysis/differentiate.hpp"
 #include "analysis/harmonic_balance.hpp"
 #include "analysis/lyapunov.hpp"
 #include "analysis/spectrum.hpp"
 #include "analysis/strobe.hpp"
 #include "cli/analysis_output.hpp"
+#include "io/encoder_log.hpp"
+#include "rig/virtual_rig.hpp"
 
 namespace magpend {
 namespace {
@@ -226,6 +230,182 @@ AnalysisOutput RunForcedResponse(const ForcedResponseAnalysis& a, const Pendulum
   }
   out.tables = {std::move(portrait), std::move(strobe), std::move(spectrum), std::move(peaks),
                 std::move(responses)};
+  return out;
+}
+
+namespace {
+
+// y at tq by linear interpolation of samples (t increasing); *at is a cursor for increasing tq.
+double Interpolate(const std::vector<double>& t, const std::vector<double>& y, double tq,
+                   std::size_t* at) {
+  while (*at + 2 < t.size() && t[*at + 1] < tq) ++*at;
+  const std::size_t k = *at;
+  const double u = (tq - t[k]) / (t[k + 1] - t[k]);
+  return y[k] + std::clamp(u, 0.0, 1.0) * (y[k + 1] - y[k]);
+}
+
+}  // namespace
+
+AnalysisOutput RunRig(const RigAnalysis& a, const Pendulum& p, const ExperimentSpec& s) {
+  AnalysisOutput out;
+  const bool sine = s.drive.kind == DriveSpec::Kind::kSine;
+  const double f = sine ? s.drive.frequency_hz : 0.0, T = sine ? 1.0 / f : 0.0;
+  RigBuild b;
+  b.pendulum = p.parameters();
+  b.bearing_friction_scale = a.bearing_friction_scale;
+  StrobeOptions so;
+  so.tolerance_rad = a.tolerance_rad;
+  // Quantisation is 1.57e-3 rad a count: "still" means within a few counts.
+  so.still_threshold_rad = 5e-3;
+  Table portrait{"portrait", {"ic", "t_s", "theta_rad", "velocity_rad_per_s"}, {}};
+  Table strobe{"strobe", {"ic", "k", "t_s", "theta_rad", "velocity_rad_per_s"}, {}};
+  Table spectrum{"spectrum", {"ic", "frequency_hz", "amplitude_rad"}, {}};
+  Table peaks{"peaks", {"ic", "frequency_hz", "amplitude_rad", "numerator", "denominator"}, {}};
+  Table responses{"responses",
+                  {"ic", "theta0_rad", "velocity0_rad_per_s", "period_code", "amplitude_rad",
+                   "lyapunov_per_s", "attractor"},
+                  {}};
+  nlohmann::json truths = nlohmann::json::array(), runs = nlohmann::json::array();
+  std::vector<Cloud> clouds;
+  std::vector<int> attractor;
+  for (std::size_t k = 0; k < a.initial_states.size(); ++k) {
+    RigRun r;
+    r.drive = sine ? "sine" : (a.ramp ? "ramp" : "none");
+    r.frequency_hz = sine ? f : 1.0;
+    r.amplitude_1_a = s.drive.amplitude_1_a;
+    r.amplitude_2_a = s.drive.amplitude_2_a;
+    r.phase_rad = s.drive.phase_rad;
+    r.ramp_from_a = a.ramp_from_a;
+    r.ramp_to_a = a.ramp_to_a;
+    r.duration_s = a.duration_s;
+    r.initial_state = a.initial_states[k];
+    b.seed = a.seed + k;
+    nlohmann::json truth;
+    EncoderLog log;
+    try {
+      log = SimulateRig(b, r, &truth);
+    } catch (const std::exception& e) {
+      out.ok = false;
+      out.message = "rig run " + std::to_string(k) + ": " + e.what();
+      return out;
+    }
+    log.metadata["experiment"] = s.id;
+    log.metadata["run"] = std::to_string(k);
+    const std::string stem = "logs/run_" + std::to_string(k);
+    out.files.emplace_back(stem + ".csv", FormatEncoderLog(log));
+    if (a.write_lvm) out.files.emplace_back(stem + ".lvm", FormatLvm(log));
+    truth["log"] = stem + ".csv";
+    truths.push_back(truth);
+
+    // The log analysed as a measurement: θ at the centre of each count, θ̇ by Savitzky–Golay.
+    const double q = 2 * std::numbers::pi / log.counts_per_rev;
+    std::vector<double> theta(log.counts.size());
+    for (std::size_t j = 0; j < theta.size(); ++j) theta[j] = (log.counts[j] + 0.5) * q;
+    const std::vector<double> v =
+        SavitzkyGolayDerivative(theta, 1.0 / log.sample_rate_hz, a.velocity_half_window, 3);
+    const double ic = static_cast<double>(k);
+    const double t0 = a.transient_s;
+    std::size_t cursor = 0, cursor_v = 0;
+    StrobeResult st;  // what Stroboscope would report, from the log
+    std::vector<double> uniform;
+    double lo = INFINITY, hi = -INFINITY;
+    nlohmann::json pk = nlohmann::json::array();
+    if (sine) {
+      const int periods = static_cast<int>(std::floor((log.t_s.back() - t0) / T + 1e-9));
+      const int per = a.samples_per_period;
+      for (int i = 0; i <= periods * per; ++i) {
+        const double t = t0 + i * T / per;
+        const double th = Interpolate(log.t_s, theta, t, &cursor);
+        const double om = Interpolate(log.t_s, v, t, &cursor_v);
+        if (i < periods * per) uniform.push_back(th);
+        portrait.AddRow({ic, t, th, om});
+        lo = std::min(lo, th), hi = std::max(hi, th);
+        if (i % per == 0) {
+          strobe.AddRow({ic, static_cast<double>(i / per), t, th, om});
+          st.strobe.push_back({th, om});
+          st.strobe_times_s.push_back(t);
+        }
+      }
+      st.amplitude_rad = 0.5 * (hi - lo);
+      st.period_code = ClassifyStrobe(st.strobe, st.amplitude_rad, so, &st.closure_rad);
+      const SpectrumResult sp = AmplitudeSpectrum(uniform, T / per, f, a.spectrum);
+      if (!sp.ok) {
+        out.ok = false;
+        out.message = "spectrum of rig run " + std::to_string(k) + ": " + sp.message;
+        return out;
+      }
+      for (std::size_t j = 0; j < sp.frequency_hz.size(); ++j)
+        spectrum.AddRow({ic, sp.frequency_hz[j], sp.amplitude[j]});
+      for (const auto& pq : sp.peaks) {
+        peaks.AddRow({ic, pq.frequency_hz, pq.amplitude_rad, static_cast<double>(pq.numerator),
+                      static_cast<double>(pq.denominator)});
+        pk.push_back({{"frequency_hz", pq.frequency_hz},
+                      {"amplitude_rad", pq.amplitude_rad},
+                      {"label", pq.label}});
+      }
+    } else {
+      // Free decays and ramps: the record at 200 Hz, no strobe.
+      for (double t = t0; t <= log.t_s.back(); t += 5e-3) {
+        const double th = Interpolate(log.t_s, theta, t, &cursor);
+        portrait.AddRow({ic, t, th, Interpolate(log.t_s, v, t, &cursor_v)});
+        lo = std::min(lo, th), hi = std::max(hi, th);
+      }
+      st.amplitude_rad = 0.5 * (hi - lo);
+      st.period_code = -1;
+    }
+    const Cloud c = Describe(st);
+    int id = -1;
+    for (std::size_t j = 0; sine && j < clouds.size() && id < 0; ++j)
+      if (SameAttractor(c, clouds[j], so)) id = attractor[j];
+    if (id < 0) id = clouds.empty() ? 0 : *std::max_element(attractor.begin(), attractor.end()) + 1;
+    clouds.push_back(c);
+    attractor.push_back(id);
+    responses.AddRow({ic, a.initial_states[k][0], a.initial_states[k][1],
+                      static_cast<double>(st.period_code), st.amplitude_rad, kNaN,
+                      static_cast<double>(id)});
+    runs.push_back({{"initial_state", {a.initial_states[k][0], a.initial_states[k][1]}},
+                    {"log", stem + ".csv"},
+                    {"lvm", a.write_lvm ? nlohmann::json(stem + ".lvm") : nlohmann::json(nullptr)},
+                    {"samples", log.t_s.size()},
+                    {"seed", b.seed},
+                    {"period_code", st.period_code},
+                    {"period", sine ? PeriodCodeName(st.period_code) : "not driven"},
+                    {"amplitude_rad", st.amplitude_rad},
+                    {"attractor", std::string(1, static_cast<char>('A' + std::min(id, 25)))},
+                    {"spectrum_peaks", pk},
+                    {"notes", log.notes}});
+  }
+  out.files.emplace_back("logs/truth.json", nlohmann::json({{"runs", truths}}).dump(2) + "\n");
+  const int distinct =
+      attractor.empty() ? 0 : *std::max_element(attractor.begin(), attractor.end()) + 1;
+  out.summary = {
+      {"source", "virtual rig (simulated; NOTES §6), not a measurement"},
+      {"frequency_hz", f},
+      {"drive_period_s", T},
+      {"drive", sine ? "sine" : (a.ramp ? "ramp" : "none")},
+      {"ramp", a.ramp ? nlohmann::json({{"from_a", a.ramp_from_a}, {"to_a", a.ramp_to_a}})
+                      : nlohmann::json(nullptr)},
+      {"responses", runs},
+      {"distinct_attractors", sine ? distinct : 0},
+      {"truth", "logs/truth.json"},
+      {"method",
+       {{"duration_s", a.duration_s},
+        {"transient_s", a.transient_s},
+        {"theta", "(counts + 1/2) 2 pi / counts_per_rev"},
+        {"velocity", "Savitzky-Golay derivative, order 3, " +
+                         std::to_string(2 * a.velocity_half_window + 1) + " samples"},
+        {"samples_per_period", a.samples_per_period},
+        {"tolerance_rad", so.tolerance_rad},
+        {"still_threshold_rad", so.still_threshold_rad},
+        {"velocity_scale_s", so.velocity_scale_s},
+        {"bearing_friction_scale", a.bearing_friction_scale},
+        {"attractors_told_apart_by",
+         "strobe points (periodic) or strobe-cloud mean and spread (period > 10 or chaotic)"}}}};
+  out.tables.push_back(std::move(portrait));
+  out.tables.push_back(std::move(strobe));
+  out.tables.push_back(std::move(spectrum));
+  out.tables.push_back(std::move(peaks));
+  out.tables.push_back(std::move(responses));
   return out;
 }
 

@@ -183,8 +183,14 @@ int main(int argc, char** argv) {
     if (*run) {
       std::vector<magpend::ExperimentSpec> specs;
       if (!LoadAll(run_files, &specs)) return kBadInput;
-      // Composite figures read other experiments' outputs: run them last.
-      std::stable_partition(specs.begin(), specs.end(), [](const auto& s) { return !s.composite; });
+      // Specs read other experiments' outputs (composite panels, fits' logs, from_fit): run
+      // what they read first.
+      std::string cycle;
+      specs = magpend::OrderByDependencies(std::move(specs), &cycle);
+      if (!cycle.empty()) {
+        std::cerr << "magpend: specs depend on each other in a cycle: " << cycle << "\n";
+        return kBadInput;
+      }
       int failed = 0;
       for (const auto& s : specs) {
         const magpend::RunOutcome o = magpend::RunExperiment(s, out_dir);

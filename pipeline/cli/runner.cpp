@@ -7,12 +7,15 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <type_traits>
 
+#include "analysis/agreement.hpp"
 #include "analysis/claims.hpp"
 #include "analysis/equilibria.hpp"
 #include "analysis/potential.hpp"
 #include "cli/analysis_output.hpp"
 #include "fits/sigma_fit.hpp"
+#include "fits/trajectory_fit.hpp"
 #include "io/atomic_file.hpp"
 #include "io/csv.hpp"
 #include "renderers/figures/figures.hpp"
@@ -265,6 +268,57 @@ AnalysisOutput Run(const BasinsAnalysis& a, const Pendulum& p, const ExperimentS
   return RunBasins(a, p, s);
 }
 
+AnalysisOutput Run(const RigAnalysis& a, const Pendulum& p, const ExperimentSpec& s) {
+  return RunRig(a, p, s);
+}
+
+// The spec's parameters with its fit sources applied: each fit.json's values over the preset, in
+// order, then the spec's own keys again (they win). *sources lists what was read.
+bool ApplyFitSources(const ExperimentSpec& spec, const std::filesystem::path& out_root,
+                     ExperimentSpec* resolved, nlohmann::json* sources, std::string* why) {
+  *resolved = spec;
+  *sources = nlohmann::json::array();
+  if (spec.parameters_from_fit.empty()) return true;
+  PendulumParameters p = spec.parameters;
+  bool sigma_given = false;
+  for (const auto& id : spec.parameters_from_fit) {
+    const std::filesystem::path file = out_root / id / "fit.json";
+    std::error_code ec;
+    if (!std::filesystem::exists(file, ec)) {
+      *why = "parameters.from_fit: fit '" + id + "' has not run (no " + file.string() + ")";
+      return false;
+    }
+    try {
+      const nlohmann::json fit = nlohmann::json::parse(ReadFile(file));
+      if (!fit.value("ok", false)) {
+        *why = "parameters.from_fit: fit '" + id + "' failed: " + fit.value("message", "");
+        return false;
+      }
+      p = ParametersFromFitJson(fit, p);
+      sigma_given = sigma_given || fit["parameter_values"].contains("sigma_nm_per_a");
+      sources->push_back({{"fit", id},
+                          {"file", file.string()},
+                          {"model", fit.value("model", "")},
+                          {"values", fit["parameter_values"]}});
+    } catch (const std::exception& e) {
+      *why = "parameters.from_fit: " + file.string() + ": " + e.what();
+      return false;
+    }
+  }
+  // The spec's own keys win over the fits'.
+  for (const std::string& key : spec.parameter_keys_set) {
+    if (key == "epsilon") {
+      p.epsilon_override = spec.parameters.epsilon_override;
+      continue;
+    }
+    for (const ParameterField& f : ParameterFields())
+      if (key == f.key) p.*(f.member) = spec.parameters.*(f.member);
+  }
+  resolved->parameters = p;
+  if (sigma_given && resolved->sigma_from_fit && p.HasSigma()) resolved->sigma_from_fit = false;
+  return true;
+}
+
 std::string Hostname() {
   char buf[256] = {0};
   if (::gethostname(buf, sizeof buf - 1) != 0) return "unknown";
@@ -293,6 +347,45 @@ void AddProvenance(const ExperimentSpec& spec, std::chrono::steady_clock::time_p
   prov["run_time_s"] =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   (*j)["provenance"] = prov;
+}
+
+// A forced-response or rig experiment's responses, read back from its folder for comparison.
+ResponseSet LoadResponses(const std::filesystem::path& dir) {
+  const nlohmann::json result = nlohmann::json::parse(ReadFile(dir / "result.json"));
+  if (result.value("status", "") != "ok")
+    throw std::runtime_error("'" + dir.filename().string() +
+                             "' failed: " + result.value("message", ""));
+  const std::string kind = result["analysis"].value("kind", "");
+  if (kind != "forced_response" && kind != "rig")
+    throw std::runtime_error("'" + dir.filename().string() +
+                             "' is neither a forced response nor a rig experiment");
+  ResponseSet set;
+  set.id = dir.filename().string();
+  set.model = kind == "rig" ? "experiment" : result.value("model", "");
+  set.paper_parameters = !result.contains("parameter_sources");
+  set.distinct_attractors = result["analysis"]["summary"].value("distinct_attractors", 0);
+  const Table resp = ReadCsv(dir / "data/responses.csv");
+  const Table peaks = ReadCsv(dir / "data/peaks.csv");
+  const Table spec = ReadCsv(dir / "data/spectrum.csv");
+  const Table port = ReadCsv(dir / "data/portrait.csv");
+  for (const auto& row : resp.rows) {  // ic, θ0, θ̇0, code, amplitude, λ, attractor
+    ResponseSet::Response r;
+    const double ic = row[0];
+    r.period_code = static_cast<int>(row[3]);
+    r.amplitude_rad = row[4];
+    r.attractor = static_cast<int>(row[6]);
+    double best = -1;
+    for (const auto& p : peaks.rows)  // ic, f, amplitude, num, den
+      if (p[0] == ic && p[2] > best) best = p[2], r.dominant_hz = p[1];
+    std::vector<double> bins;
+    for (const auto& b : spec.rows)
+      if (b[0] == ic && bins.size() < 2) bins.push_back(b[1]);
+    r.resolution_hz = bins.size() == 2 ? bins[1] - bins[0] : 0.0;
+    for (const auto& q : port.rows)
+      if (q[0] == ic) r.portrait.push_back({q[2], q[3]});
+    set.responses.push_back(std::move(r));
+  }
+  return set;
 }
 
 // A composite figure: panels drawn from other experiments' folders, which must be complete.
@@ -348,6 +441,46 @@ RunOutcome RunComposite(const ExperimentSpec& spec, const std::filesystem::path&
       Claim c = NoOscillationGrowsClaim(summaries[0], summaries[1]);
       c.evidence["maps"] = spec.composite->no_oscillation_grows_with_alpha;
       j["claims"].push_back(c.ToJson());
+    }
+  }
+  if (o.ok && !spec.composite->agreement_experiment.empty()) {
+    // Figs 17–21: each model against the experiment, and claim 12.
+    try {
+      const ResponseSet exp = LoadResponses(out_root / spec.composite->agreement_experiment);
+      std::vector<ResponseSet> models;
+      for (const auto& id : spec.composite->agreement_models)
+        models.push_back(LoadResponses(out_root / id));
+      const AgreementResult a = CompareWithExperiment(exp, models);
+      j["agreement"] = {{"experiment", spec.composite->agreement_experiment},
+                        {"models", a.per_model},
+                        {"method",
+                         "per initial state: period codes, dominant spectral frequency (within 1.5 "
+                         "bins), amplitude, portrait distance = symmetric mean nearest-neighbour "
+                         "distance in (theta, theta-dot / 10 s^-1), rad"}};
+      Table t{"agreement",
+              {"model_index", "ic", "code_experiment", "code_model", "dominant_hz_experiment",
+               "dominant_hz_model", "amplitude_experiment_rad", "amplitude_model_rad",
+               "portrait_distance_rad"},
+              {}};
+      for (std::size_t m = 0; m < a.per_model.size(); ++m)
+        for (const auto& r : a.per_model[m]["per_initial_state"])
+          t.AddRow({static_cast<double>(m), r["initial_state"].get<double>(),
+                    r["period_code"]["experiment"].get<double>(),
+                    r["period_code"]["model"].get<double>(),
+                    r["dominant_hz"]["experiment"].get<double>(),
+                    r["dominant_hz"]["model"].get<double>(),
+                    r["amplitude_rad"]["experiment"].get<double>(),
+                    r["amplitude_rad"]["model"].get<double>(),
+                    r["portrait_distance_rad"].get<double>()});
+      WriteCsv(t, o.directory / "data/agreement.csv");
+      j["tables"].push_back({{"name", t.name},
+                             {"file", "data/agreement.csv"},
+                             {"columns", t.columns},
+                             {"rows", t.rows.size()}});
+      j["claims"].push_back(a.claim.ToJson());
+    } catch (const std::exception& e) {
+      o.ok = false;
+      o.message = std::string("experiment agreement: ") + e.what();
     }
   }
   if (o.ok && spec.render.enabled) {
@@ -432,19 +565,29 @@ RunOutcome RunExperiment(const ExperimentSpec& spec, const std::filesystem::path
   j["tables"] = nlohmann::json::array();
 
   PendulumParameters params;
-  nlohmann::json stage;
+  nlohmann::json stage, sources;
   std::string why;
   AnalysisOutput out;
-  if (!ResolveSigma(spec, &params, &stage, &why)) {
+  ExperimentSpec resolved;
+  if (!ApplyFitSources(spec, out_root, &resolved, &sources, &why) ||
+      !ResolveSigma(resolved, &params, &stage, &why)) {
     out.ok = false;
     out.message = why;
   }
   if (!stage.is_null()) j["stages"].push_back(stage);
+  if (!sources.empty()) j["parameter_sources"] = sources;
   j["parameters"] = ParametersToJson(params);
   if (out.ok) {
     try {
       const Pendulum pendulum(spec.model, params, spec.drive.Make());
-      out = std::visit([&](const auto& a) { return Run(a, pendulum, spec); }, spec.analysis);
+      out = std::visit(
+          [&](const auto& a) {
+            if constexpr (std::is_same_v<std::decay_t<decltype(a)>, FitAnalysis>)
+              return RunFit(a, params, spec, out_root);
+            else
+              return Run(a, pendulum, spec);
+          },
+          spec.analysis);
     } catch (const std::invalid_argument& e) {
       out.ok = false;
       out.message = e.what();
@@ -463,6 +606,11 @@ RunOutcome RunExperiment(const ExperimentSpec& spec, const std::filesystem::path
     WriteCsv(t, o.directory / rel);
     j["tables"].push_back(
         {{"name", t.name}, {"file", rel}, {"columns", t.columns}, {"rows", t.rows.size()}});
+  }
+  if (!out.files.empty()) j["files"] = nlohmann::json::array();
+  for (const auto& [rel, content] : out.files) {
+    WriteFileAtomically(o.directory / rel, content);
+    j["files"].push_back(rel);
   }
   j["render"] = figures::RenderToJson(spec.render);
   j["figures"] = nlohmann::json::array();

@@ -53,7 +53,8 @@ Table ReadCsv(const std::filesystem::path& path) {
     std::size_t start = 0;
     for (;;) {
       const std::size_t comma = s.find(',', start);
-      cells.push_back(s.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
+      cells.push_back(
+          s.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
       if (comma == std::string::npos) return cells;
       start = comma + 1;
     }
@@ -68,8 +69,9 @@ Table ReadCsv(const std::filesystem::path& path) {
     if (line.empty()) continue;
     const std::vector<std::string> cells = split(line);
     if (cells.size() != t.columns.size()) {
-      throw FileError(path.string() + ":" + std::to_string(line_no) + ": " + std::to_string(cells.size()) +
-                      " cells, the header has " + std::to_string(t.columns.size()));
+      throw FileError(path.string() + ":" + std::to_string(line_no) + ": " +
+                      std::to_string(cells.size()) + " cells, the header has " +
+                      std::to_string(t.columns.size()));
     }
     std::vector<double> row;
     row.reserve(cells.size());
@@ -81,8 +83,8 @@ Table ReadCsv(const std::filesystem::path& path) {
       char* end = nullptr;
       const double v = std::strtod(cells[c].c_str(), &end);
       if (end != cells[c].c_str() + cells[c].size()) {
-        throw FileError(path.string() + ":" + std::to_string(line_no) + ": column '" + t.columns[c] +
-                        "': '" + cells[c] + "' is not a number");
+        throw FileError(path.string() + ":" + std::to_string(line_no) + ": column '" +
+                        t.columns[c] + "': '" + cells[c] + "' is not a number");
       }
       row.push_back(v);
     }

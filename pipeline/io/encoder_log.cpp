@@ -347,6 +347,42 @@ EncoderLog ParseLvm(const std::string& text, const std::string& file, const LvmC
   return log;
 }
 
+std::string FormatLvm(const EncoderLog& log) {
+  std::ostringstream out;
+  out.precision(17);
+  const LvmChannels ch = WrittenLvmChannels(log.counts_per_rev);
+  out << "LabVIEW Measurement\t\nWriter_Version\t2\nReader_Version\t2\nSeparator\tTab\n"
+         "Decimal_Separator\t.\nMultiple_Headers\tNo\nX_Columns\tOne\nTime_Pref\tRelative\n"
+         "Operator\tmagpend\n";
+  for (const auto& [k, v] : log.metadata) out << "Description\t" << k << ": " << v << "\n";
+  out << "***End_of_Header***\t\n\nChannels\t3\nSamples\t" << log.t_s.size() << "\t"
+      << log.t_s.size() << "\t" << log.t_s.size() << "\nDelta_X\t" << 1.0 / log.sample_rate_hz
+      << "\t" << 1.0 / log.sample_rate_hz << "\t" << 1.0 / log.sample_rate_hz
+      << "\n***End_of_Header***\t\n"
+      << ch.time << "\t" << ch.angle << "\t" << ch.current_1 << "\t" << ch.current_2
+      << "\tComment\n";
+  for (std::size_t k = 0; k < log.t_s.size(); ++k) {
+    out << log.t_s[k] << "\t" << log.counts[k];
+    for (const auto* col : {&log.i1_a, &log.i2_a})
+      out << "\t" << (k < col->size() && std::isfinite((*col)[k]) ? (*col)[k] : 0.0);
+    out << "\n";
+  }
+  return out.str();
+}
+
+void WriteLvm(const EncoderLog& log, const std::filesystem::path& file) {
+  WriteFileAtomically(file, FormatLvm(log));
+}
+
+LvmChannels WrittenLvmChannels(double counts_per_rev) {
+  return LvmChannels{.time = "X_Value",
+                     .angle = "Encoder",
+                     .angle_unit = "counts",
+                     .current_1 = "I1",
+                     .current_2 = "I2",
+                     .counts_per_rev = counts_per_rev};
+}
+
 EncoderLog ReadLvm(const std::filesystem::path& file, const LvmChannels& channels) {
   return ParseLvm(ReadFile(file), file.string(), channels);
 }

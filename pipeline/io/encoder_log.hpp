@@ -70,5 +70,10 @@ struct LvmChannels {
 };
 EncoderLog ParseLvm(const std::string& text, const std::string& file, const LvmChannels& channels);
 EncoderLog ReadLvm(const std::filesystem::path& file, const LvmChannels& channels);
+// An LVM file of the log (Tab separated; channels X_Value, Encoder in counts, I1, I2 in A; the
+// metadata as Description lines), written atomically. WrittenLvmChannels() reads it back.
+std::string FormatLvm(const EncoderLog& log);
+void WriteLvm(const EncoderLog& log, const std::filesystem::path& file);
+LvmChannels WrittenLvmChannels(double counts_per_rev);
 
 }  // namespace magpend

@@ -36,8 +36,9 @@ class Rig final : public OdeSystem {
       *i = a * std::sin(w * t - ph);
       *di = a * w * std::cos(w * t - ph);
     } else if (r_.drive == "ramp") {
-      const double slope = (r_.ramp_to_a - r_.ramp_from_a) / r_.duration_s;
-      *i = r_.ramp_from_a + slope * t;
+      const auto kk = static_cast<std::size_t>(k);
+      const double slope = (r_.ramp_to_a[kk] - r_.ramp_from_a[kk]) / r_.duration_s;
+      *i = r_.ramp_from_a[kk] + slope * t;
       *di = slope;
     } else {
       *i = *di = 0.0;
@@ -153,7 +154,16 @@ EncoderLog SimulateRig(const RigBuild& b, const RigRun& r, nlohmann::json* truth
     log.i2_a.push_back(i2 + b.current_noise_a * noise.Normal());
   }
   if (truth != nullptr) {
+    const PendulumParameters& q = b.pendulum;
+    const double fs = b.bearing_friction_scale;
+    const nlohmann::json equivalent = {{"J", q.j_kg_m2},        {"beta", q.beta_nm_s_per_rad},
+                                       {"C", q.c_nm_per_rad},   {"gamma", q.gamma_nm},
+                                       {"Mc", q.mc_nm * fs},    {"Ms", q.ms_nm * fs},
+                                       {"vs", q.vs_rad_per_s},  {"chi", q.chi_s_per_rad},
+                                       {"alpha", q.alpha_rad},  {"sigma", q.sigma_nm_per_a},
+                                       {"epsilon", q.Epsilon()}};
     *truth = {{"source", "virtual rig"},
+              {"model_equivalent", equivalent},
               {"pendulum", ParametersToJson(b.pendulum)},
               {"coil_1_angle_error_rad", b.coil_1_angle_error_rad},
               {"coil_2_angle_error_rad", b.coil_2_angle_error_rad},

@@ -48,15 +48,19 @@ struct RigBuild {
 };
 
 struct RigRun {
-  std::string drive = "none";  // none, sine, or ramp (a current ramp on both coils)
+  std::string drive = "none";  // none, sine, or ramp (each coil's command ramped linearly)
   double frequency_hz = 1.0, amplitude_1_a = 0.0, amplitude_2_a = 0.0, phase_rad = 0.0;  // sine
-  double ramp_from_a = 0.0, ramp_to_a = 0.0;  // ramp: i_cmd from → to over the run, both coils
+  std::array<double, 2> ramp_from_a = {0.0, 0.0};  // ramp: coil k's command goes from
+  std::array<double, 2> ramp_to_a = {0.0, 0.0};    // ramp_from_a[k] to ramp_to_a[k] over the run
   double duration_s = 10.0;
   std::array<double, 2> initial_state = {0.0, 0.0};  // (θ rad, θ̇ rad/s)
 };
 
 // Simulates one run. Throws std::invalid_argument for an invalid build or run, std::runtime_error
-// when the integration fails. *truth (when not null) receives the build, the run and the seed.
+// when the integration fails. *truth (when not null) receives the build, the run, the seed and
+// "model_equivalent": the values a fitted model 1 or 2 should approach where the rig has a direct
+// counterpart (J, β, C, γ, vs, χ as built; Mc, Ms scaled by the bearing; α, σ, ε nominal, while
+// the rig's coils are offset and its magnet is not a point).
 EncoderLog SimulateRig(const RigBuild& rig, const RigRun& run, nlohmann::json* truth);
 
 }  // namespace magpend

@@ -42,9 +42,10 @@ std::shared_ptr<const Drive> DriveSpec::Make() const {
 }
 
 const char* AnalysisKindName(const AnalysisSpec& a) {
-  static const char* kNames[] = {"equilibria",       "equilibrium_sweep", "potential",
-                                 "trajectory",       "forced_response",   "bifurcation",
-                                 "harmonic_balance", "period_map",        "basins"};
+  static const char* kNames[] = {
+      "equilibria",  "equilibrium_sweep", "potential",  "trajectory", "forced_response",
+      "bifurcation", "harmonic_balance",  "period_map", "basins",     "rig",
+      "fit"};
   return kNames[a.index()];
 }
 
@@ -66,8 +67,12 @@ std::vector<std::string> AnalysisTables(const AnalysisSpec& a) {
       return {"balance", "simulated"};
     case 7:
       return {"map", "reference"};
-    default:
+    case 8:
       return {"basins", "equilibria", "capture_times"};
+    case 9:
+      return {"portrait", "strobe", "spectrum", "peaks", "responses"};
+    default:
+      return {"fit_trace", "estimates"};
   }
 }
 
@@ -80,6 +85,8 @@ std::vector<std::string> FigureKinds(const std::string& analysis_kind) {
   if (analysis_kind == "harmonic_balance") return {"amplitude"};
   if (analysis_kind == "period_map") return {"period_map"};
   if (analysis_kind == "basins") return {"basins"};
+  if (analysis_kind == "rig") return {"phase_portrait", "time_series", "spectrum"};
+  if (analysis_kind == "fit") return {"fit_trace", "fit_residual"};
   return {};
 }
 
@@ -118,12 +125,27 @@ namespace {
 
 constexpr double kPi = std::numbers::pi;
 
+bool ValidId(const std::string& id);  // [a-z0-9_-]+
+
 void ReadParameters(MapReader m, ExperimentSpec* s) {
   if (auto preset = m.TakeChoice("preset", {"paper"})) s->parameters = PaperParameters();
+  const YAML::Node from = m.TakeNode("from_fit");
+  if (from.IsDefined()) {
+    std::vector<std::string> ids;
+    if (from.IsScalar()) ids.push_back(from.Scalar());
+    for (std::size_t k = 0; from.IsSequence() && k < from.size(); ++k)
+      ids.push_back(from[k].IsScalar() ? from[k].Scalar() : "");
+    if (ids.empty()) m.Error("from_fit", "expected a fit experiment's id or a list of them");
+    for (const auto& id : ids)
+      if (!ValidId(id)) m.Error("from_fit", "'" + id + "' is not an experiment id");
+    s->parameters_from_fit = ids;
+  }
   for (const ParameterField& f : ParameterFields()) {
     if (f.member == &PendulumParameters::sigma_nm_per_a) continue;
-    if (auto v = m.TakeNumber(f.key, Range{f.min, f.max, f.min_exclusive}))
+    if (auto v = m.TakeNumber(f.key, Range{f.min, f.max, f.min_exclusive})) {
       s->parameters.*(f.member) = *v;
+      s->parameter_keys_set.emplace_back(f.key);
+    }
   }
   // σ: a number, or "fit" (the default) to identify it from model 2 (NOTES §3.1).
   const YAML::Node sig = m.TakeNode("sigma_nm_per_a");
@@ -134,10 +156,13 @@ void ReadParameters(MapReader m, ExperimentSpec* s) {
                    m.NumberFromNode(sig, m.path() + ".sigma_nm_per_a", Range{0, 1e300, true})) {
       s->parameters.sigma_nm_per_a = *v;
       s->sigma_from_fit = false;
+      s->parameter_keys_set.emplace_back("sigma_nm_per_a");
     }
   }
-  if (auto eps = m.TakeNumber("epsilon", Range{0, 1e300, true}))
+  if (auto eps = m.TakeNumber("epsilon", Range{0, 1e300, true})) {
     s->parameters.epsilon_override = *eps;
+    s->parameter_keys_set.emplace_back("epsilon");
+  }
   if (auto r = m.TakeChoice("eta_reading", {"printed", "peak-matched"}))
     s->parameters.eta_reading = *r == "printed" ? EtaReading::kPrinted : EtaReading::kPeakMatched;
   m.Finish();
@@ -254,6 +279,126 @@ PeriodMapAnalysis ReadPeriodMap(MapReader& m) {
   return a;
 }
 
+void ReadInitialStates(MapReader& m, std::vector<std::array<double, 2>>* out) {
+  if (const YAML::Node ics = m.TakeNode("initial_states"); ics.IsDefined()) {
+    out->clear();
+    if (!ics.IsSequence() || ics.size() == 0)
+      m.Error("initial_states", "expected a list of [theta_rad, velocity_rad_per_s]");
+    for (std::size_t k = 0; ics.IsSequence() && k < ics.size(); ++k) {
+      const std::string path = m.path() + ".initial_states[" + std::to_string(k) + "]";
+      if (!ics[k].IsSequence() || ics[k].size() != 2) {
+        m.diagnostics()->Add(ics[k].Mark(), path, "expected [theta_rad, velocity_rad_per_s]");
+        continue;
+      }
+      const auto th = m.NumberFromNode(ics[k][0], path + "[0]", Range{-100, 100});
+      const auto v = m.NumberFromNode(ics[k][1], path + "[1]", Range{-1000, 1000});
+      out->push_back({th.value_or(0), v.value_or(0)});
+    }
+  }
+}
+
+void ReadSpectrumOptions(MapReader sp, SpectrumOptions* o) {
+  if (auto w = sp.TakeChoice("window", {"hann", "rectangular"})) o->window = *w;
+  o->peak_threshold = sp.TakeNumber("peak_threshold", o->peak_threshold, Range{0, 1, true});
+  if (auto v = sp.TakeInteger("max_peaks", 1, 100)) o->max_peaks = static_cast<int>(*v);
+  sp.Finish();
+}
+
+RigAnalysis ReadRig(MapReader& m, const ExperimentSpec& s) {
+  RigAnalysis a;
+  if (s.model != ModelKind::kCharges)
+    m.Error("kind", "the rig's magnet follows model 1's charge law: use model: 1");
+  ReadInitialStates(m, &a.initial_states);
+  a.duration_s = m.TakeNumber("duration_s", a.duration_s, Range{0, 3600, true});
+  a.transient_s = m.TakeNumber("transient_s", a.transient_s, Range{0, 3600});
+  if (!(a.transient_s < a.duration_s)) m.Error("transient_s", "must be below duration_s");
+  MapReader ramp = m.TakeMap("ramp");
+  if (ramp.present()) {
+    a.ramp = true;
+    if (auto v = ramp.TakeNumberList("from_a", 2)) a.ramp_from_a = {(*v)[0], (*v)[1]};
+    if (auto v = ramp.TakeNumberList("to_a", 2)) a.ramp_to_a = {(*v)[0], (*v)[1]};
+    if (s.drive.kind != DriveSpec::Kind::kConstant || s.drive.constant.i1_a != 0 ||
+        s.drive.constant.i2_a != 0)
+      ramp.Error("from_a", "a ramp replaces the drive: use drive: {kind: constant} (zero)");
+  }
+  ramp.Finish();
+  if (!a.ramp && s.drive.kind == DriveSpec::Kind::kConstant &&
+      (s.drive.constant.i1_a != 0 || s.drive.constant.i2_a != 0))
+    m.Error("kind", "the rig runs free (zero constant drive), a ramp, or a sine drive");
+  if (auto v = m.TakeInteger("seed", 0, 1L << 40)) a.seed = static_cast<std::uint64_t>(*v);
+  if (auto v = m.TakeBool("write_lvm")) a.write_lvm = *v;
+  a.bearing_friction_scale =
+      m.TakeNumber("bearing_friction_scale", a.bearing_friction_scale, Range{0, 100});
+  if (auto v = m.TakeInteger("samples_per_period", 16, 4096))
+    a.samples_per_period = static_cast<int>(*v);
+  a.tolerance_rad = m.TakeNumber("tolerance_rad", a.tolerance_rad, Range{0, 10, true});
+  if (auto v = m.TakeInteger("velocity_half_window", 2, 1000))
+    a.velocity_half_window = static_cast<int>(*v);
+  ReadSpectrumOptions(m.TakeMap("spectrum"), &a.spectrum);
+  return a;
+}
+
+FitAnalysis ReadFit(MapReader& m, const ExperimentSpec& s) {
+  FitAnalysis a;
+  TrajectoryFitOptions& o = a.options;
+  if (s.model == ModelKind::kApproximate) m.Error("kind", "only models 1 and 2 can be fitted");
+  const YAML::Node logs = m.TakeNode("logs");
+  if (!logs.IsDefined()) m.Error("logs", "required list of log sources is missing");
+  if (logs.IsDefined() && (!logs.IsSequence() || logs.size() == 0))
+    m.Error("logs", "expected a list of {experiment: id, runs: [...]} or {file: path}");
+  for (std::size_t k = 0; logs.IsSequence() && k < logs.size(); ++k) {
+    MapReader l(logs[k], m.path() + ".logs[" + std::to_string(k) + "]", m.diagnostics());
+    FitAnalysis::LogSource src;
+    if (auto e = l.TakeString("experiment")) {
+      src.experiment = *e;
+      if (!ValidId(*e)) l.Error("experiment", "'" + *e + "' is not an experiment id");
+    }
+    if (auto runs = l.TakeNumberList("runs", 0))
+      for (double r : *runs) {
+        if (r < 0 || r != std::floor(r)) l.Error("runs", "run numbers are whole numbers >= 0");
+        src.runs.push_back(static_cast<int>(r));
+      }
+    if (auto f = l.TakeString("file")) {
+      src.file = *f;
+      if (src.file.is_relative()) src.file = s.source_file.parent_path() / src.file;
+    }
+    MapReader lvm = l.TakeMap("lvm");
+    if (auto v = lvm.TakeString("time")) src.lvm.time = *v;
+    if (auto v = lvm.TakeString("angle")) src.lvm.angle = *v;
+    if (auto v = lvm.TakeChoice("angle_unit", {"counts", "deg", "rad"})) src.lvm.angle_unit = *v;
+    if (auto v = lvm.TakeString("current_1")) src.lvm.current_1 = *v;
+    if (auto v = lvm.TakeString("current_2")) src.lvm.current_2 = *v;
+    src.lvm.counts_per_rev =
+        lvm.TakeNumber("counts_per_rev", src.lvm.counts_per_rev, Range{0, 1e9, true});
+    lvm.Finish();
+    if (src.experiment.empty() == src.file.empty())
+      l.Error("experiment", "give exactly one of experiment (a rig experiment's id) or file");
+    if (!src.file.empty() && src.file.extension() == ".lvm" && src.lvm.angle.empty())
+      l.Error("lvm", "an LVM log needs lvm.angle (the angle channel's name)");
+    l.Finish();
+    a.logs.push_back(src);
+  }
+  if (auto f = m.TakeStringList("free")) o.free = *f;
+  if (!m.Has("free") && o.free.empty()) m.Error("free", "required list of fitted parameters");
+  o.segment_s = m.TakeNumber("segment_s", o.segment_s, Range{0, 100, true});
+  if (auto v = m.TakeInteger("substeps", 1, 16)) o.substeps = static_cast<int>(*v);
+  if (auto w = m.TakeNumberList("window_s", 2)) o.from_s = (*w)[0], o.to_s = (*w)[1];
+  o.huber_scale = m.TakeNumber("huber_scale", o.huber_scale, Range{0, 1e3, true});
+  if (auto v = m.TakeInteger("robust_rounds", 0, 10)) o.robust_rounds = static_cast<int>(*v);
+  o.continuity_weight = m.TakeNumber("continuity_weight", o.continuity_weight, Range{0, 1e6, true});
+  if (auto v = m.TakeInteger("current_harmonics", 1, 15)) o.current_harmonics = int(*v);
+  if (auto v = m.TakeInteger("max_iterations", 1, 10000)) o.max_iterations = int(*v);
+  std::string why;
+  if (!o.free.empty() && !o.IsValid(&why)) m.Error("free", why);
+  for (const auto& f : o.free) {
+    const int k = FitParameterIndex(f);
+    if (k >= 0 && (s.model == ModelKind::kCharges || s.model == ModelKind::kFitted) &&
+        !FitParameterUsedBy(s.model, k))
+      m.Error("free", "'" + f + "' is not a parameter of model " + ModelName(s.model));
+  }
+  return a;
+}
+
 BasinsAnalysis ReadBasins(MapReader& m) {
   BasinsAnalysis a;
   BasinOptions& o = a.options;
@@ -280,7 +425,7 @@ BasinsAnalysis ReadBasins(MapReader& m) {
 AnalysisSpec ReadAnalysis(MapReader m, const ExperimentSpec& s) {
   const auto kind = m.TakeChoice(
       "kind", {"equilibria", "equilibrium_sweep", "potential", "trajectory", "forced_response",
-               "bifurcation", "harmonic_balance", "period_map", "basins"});
+               "bifurcation", "harmonic_balance", "period_map", "basins", "rig", "fit"});
   if (!kind) {
     if (m.present() && !m.Has("kind")) m.Error("kind", "required analysis kind is missing");
     m.Finish();
@@ -325,33 +470,14 @@ AnalysisSpec ReadAnalysis(MapReader m, const ExperimentSpec& s) {
     ForcedResponseAnalysis a;
     a.strobe.samples_per_period =
         256;  // the passage past a coil lasts ~5 ms: 256 per period draws it smoothly
-    if (const YAML::Node ics = m.TakeNode("initial_states"); ics.IsDefined()) {
-      a.initial_states.clear();
-      if (!ics.IsSequence() || ics.size() == 0)
-        m.Error("initial_states", "expected a list of [theta_rad, velocity_rad_per_s]");
-      for (std::size_t k = 0; ics.IsSequence() && k < ics.size(); ++k) {
-        const std::string path = m.path() + ".initial_states[" + std::to_string(k) + "]";
-        if (!ics[k].IsSequence() || ics[k].size() != 2) {
-          m.diagnostics()->Add(ics[k].Mark(), path, "expected [theta_rad, velocity_rad_per_s]");
-          continue;
-        }
-        const auto th = m.NumberFromNode(ics[k][0], path + "[0]", Range{-100, 100});
-        const auto v = m.NumberFromNode(ics[k][1], path + "[1]", Range{-1000, 1000});
-        a.initial_states.push_back({th.value_or(0), v.value_or(0)});
-      }
-    }
+    ReadInitialStates(m, &a.initial_states);
     ReadStrobeOptions(m, &a.strobe);
     if (auto v = m.TakeInteger("samples_per_period", 16, 4096))
       a.strobe.samples_per_period = static_cast<int>(*v);
     if (auto v = m.TakeBool("lyapunov")) a.lyapunov = *v;
     if (auto v = m.TakeInteger("lyapunov_periods", 1, 1000000))
       a.lyapunov_periods = static_cast<int>(*v);
-    MapReader sp = m.TakeMap("spectrum");
-    if (auto w = sp.TakeChoice("window", {"hann", "rectangular"})) a.spectrum.window = *w;
-    a.spectrum.peak_threshold =
-        sp.TakeNumber("peak_threshold", a.spectrum.peak_threshold, Range{0, 1, true});
-    if (auto v = sp.TakeInteger("max_peaks", 1, 100)) a.spectrum.max_peaks = static_cast<int>(*v);
-    sp.Finish();
+    ReadSpectrumOptions(m.TakeMap("spectrum"), &a.spectrum);
     MapReader cl = m.TakeMap("claims");
     if (auto e = cl.TakeStringList("spectral_peaks")) a.expected_peaks = *e;
     if (auto e = cl.TakeInteger("coexisting_chaotic_attractors", 1, 100))
@@ -392,6 +518,10 @@ AnalysisSpec ReadAnalysis(MapReader m, const ExperimentSpec& s) {
     out = ReadPeriodMap(m);
   } else if (*kind == "basins") {
     out = ReadBasins(m);
+  } else if (*kind == "rig") {
+    out = ReadRig(m, s);
+  } else if (*kind == "fit") {
+    out = ReadFit(m, s);
   } else if (*kind == "harmonic_balance") {
     HarmonicBalanceAnalysis a;
     if (s.model != ModelKind::kApproximate)
@@ -559,6 +689,18 @@ ExperimentSpec ParseSpec(const std::string& text, const std::string& file) {
         c.Error("no_oscillation_grows_with_alpha",
                 "expected [id of the smaller-alpha in-phase map, id of the larger-alpha one]");
     }
+    MapReader ag = c.TakeMap("experiment_agreement");
+    if (ag.present()) {
+      if (auto e = ag.RequireString("experiment")) comp.agreement_experiment = *e;
+      if (auto m = ag.TakeStringList("models")) comp.agreement_models = *m;
+      if (comp.agreement_models.empty())
+        ag.Error("models", "required list of model experiments to compare is missing");
+      for (const auto& id : comp.agreement_models)
+        if (!ValidId(id)) ag.Error("models", "'" + id + "' is not an experiment id");
+      if (!comp.agreement_experiment.empty() && !ValidId(comp.agreement_experiment))
+        ag.Error("experiment", "'" + comp.agreement_experiment + "' is not an experiment id");
+    }
+    ag.Finish();
     c.Finish();
     for (const char* k : {"model", "parameters", "drive", "solver", "analysis", "outputs"})
       if (top.Has(k)) {
@@ -580,7 +722,10 @@ ExperimentSpec ParseSpec(const std::string& text, const std::string& file) {
   if (s.model == ModelKind::kFitted) s.sigma_from_fit = false;
   ReadParameters(top.TakeMap("parameters"), &s);
   if (s.model == ModelKind::kFitted) s.sigma_from_fit = false;
-  if (!top.Has("drive")) top.Error("drive", "required drive section is missing");
+  // A fit's drive is in its logs.
+  const bool is_fit = root["analysis"].IsMap() && root["analysis"]["kind"].IsScalar() &&
+                      root["analysis"]["kind"].Scalar() == "fit";
+  if (!top.Has("drive") && !is_fit) top.Error("drive", "required drive section is missing");
   ReadDrive(top.TakeMap("drive"), &s.drive);
   ReadSolver(top.TakeMap("solver"), &s.solver);
   if (!top.Has("analysis")) top.Error("analysis", "required analysis section is missing");
@@ -608,6 +753,59 @@ ExperimentSpec ParseSpec(const std::string& text, const std::string& file) {
   top.Finish();
   if (!diag.empty()) throw SpecError(diag.Take());
   return s;
+}
+
+std::vector<std::string> SpecDependencies(const ExperimentSpec& spec) {
+  std::vector<std::string> out;
+  auto add = [&](const std::string& id) {
+    if (std::find(out.begin(), out.end(), id) == out.end()) out.push_back(id);
+  };
+  if (spec.composite) {
+    for (const auto& p : spec.composite->panels) add(p.substr(0, p.find(':')));
+    for (const auto& p : spec.composite->no_oscillation_grows_with_alpha) add(p);
+    if (!spec.composite->agreement_experiment.empty()) add(spec.composite->agreement_experiment);
+    for (const auto& p : spec.composite->agreement_models) add(p);
+  }
+  for (const auto& id : spec.parameters_from_fit) add(id);
+  if (const auto* fit = std::get_if<FitAnalysis>(&spec.analysis))
+    for (const auto& src : fit->logs)
+      if (!src.experiment.empty()) add(src.experiment);
+  return out;
+}
+
+std::vector<ExperimentSpec> OrderByDependencies(std::vector<ExperimentSpec> specs,
+                                                std::string* cycle) {
+  const std::size_t n = specs.size();
+  std::vector<std::vector<std::size_t>> deps(n);
+  for (std::size_t i = 0; i < n; ++i)
+    for (const auto& id : SpecDependencies(specs[i]))
+      for (std::size_t j = 0; j < n; ++j)
+        if (j != i && specs[j].id == id) deps[i].push_back(j);
+  // Repeatedly take the first spec (in the given order) whose dependencies are all placed.
+  std::vector<bool> placed(n, false);
+  std::vector<std::size_t> order;
+  while (order.size() < n) {
+    bool progress = false;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (placed[i]) continue;
+      if (std::all_of(deps[i].begin(), deps[i].end(), [&](std::size_t j) { return placed[j]; })) {
+        placed[i] = true;
+        order.push_back(i);
+        progress = true;
+        break;
+      }
+    }
+    if (!progress) {
+      cycle->clear();
+      for (std::size_t i = 0; i < n; ++i)
+        if (!placed[i]) *cycle += (cycle->empty() ? "" : ", ") + specs[i].id;
+      return specs;
+    }
+  }
+  std::vector<ExperimentSpec> out;
+  out.reserve(n);
+  for (std::size_t i : order) out.push_back(std::move(specs[i]));
+  return out;
 }
 
 ExperimentSpec LoadSpec(const std::filesystem::path& file) {

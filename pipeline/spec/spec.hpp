@@ -31,7 +31,9 @@
 #include "analysis/potential.hpp"
 #include "analysis/spectrum.hpp"
 #include "analysis/strobe.hpp"
+#include "io/encoder_log.hpp"
 #include "model/drive.hpp"
+#include "model/fit_parameters.hpp"
 #include "model/parameters.hpp"
 #include "model/pendulum.hpp"
 #include "solve/integrator.hpp"
@@ -140,9 +142,46 @@ struct BasinsAnalysis {
   BasinOptions options;
 };
 
+// The virtual rig (NOTES §6): one run per initial state, each written as a magpend CSV log (and an
+// LVM copy) beside the rig's truth, and analysed from the logs alone like a measurement: θ from
+// the counts, θ̇ by Savitzky–Golay, strobe points, period class, attractors and spectrum over the
+// window [transient_s, duration_s] (the experiment panel of Figs 17–21). The spec's parameters
+// (model 1, σ resolved) are the rig's mechanics and magnet; the drive is its sine command, or a
+// constant zero for free decays and ramps.
+struct RigAnalysis {
+  std::vector<std::array<double, 2>> initial_states = {{0.0, 0.0}};  // (θ0 rad, θ̇0 rad/s) each
+  double duration_s = 30.0;                                          // each run, s
+  double transient_s = 0.0;                    // start of the analysed window, s
+  bool ramp = false;                           // a current ramp instead of the drive
+  std::array<double, 2> ramp_from_a = {0, 0};  // coil commands at t = 0, A
+  std::array<double, 2> ramp_to_a = {0, 0};    // coil commands at the end, A
+  std::uint64_t seed = 1;                      // run k uses seed + k
+  bool write_lvm = true;                       // an LVM copy of every log
+  double bearing_friction_scale = 1.15;        // the rig's Stribeck levels over the table's
+  int samples_per_period = 128;                // portrait and spectrum samples (sine runs)
+  double tolerance_rad = 0.03;                 // strobe points closer than this are one
+  int velocity_half_window = 12;               // Savitzky–Golay window of θ̇, samples each side
+  SpectrumOptions spectrum;
+};
+
+// Fits model 1 or 2 (the spec's model; its parameters are the start values) to logs: those of rig
+// experiments (all their runs, or chosen ones) or files (CSV, or LVM with a channel map). Writes
+// fit.json, which other specs name as `parameters: {from_fit: <id>}`.
+struct FitAnalysis {
+  struct LogSource {
+    std::string experiment;      // a rig experiment's id ...
+    std::vector<int> runs;       // ... and which of its runs (empty: all)
+    std::filesystem::path file;  // or a log file (relative to the spec's folder)
+    LvmChannels lvm;             // for a .lvm file
+  };
+  std::vector<LogSource> logs;
+  TrajectoryFitOptions options;
+};
+
 using AnalysisSpec = std::variant<EquilibriaAnalysis, EquilibriumSweepAnalysis, PotentialAnalysis,
                                   TrajectoryAnalysis, ForcedResponseAnalysis, BifurcationAnalysis,
-                                  HarmonicBalanceAnalysis, PeriodMapAnalysis, BasinsAnalysis>;
+                                  HarmonicBalanceAnalysis, PeriodMapAnalysis, BasinsAnalysis,
+                                  RigAnalysis, FitAnalysis>;
 
 // "equilibria", "equilibrium_sweep", "potential", "trajectory".
 const char* AnalysisKindName(const AnalysisSpec& a);
@@ -175,6 +214,10 @@ struct CompositeSpec {
   int columns = 2;                  // panels per row, >= 1
   // Claim 5's second half from two in-phase period maps: [smaller α id, larger α id] (optional).
   std::vector<std::string> no_oscillation_grows_with_alpha;
+  // Figs 17–21: numbers of agreement between an experiment (a rig experiment, or any forced
+  // response) and models, and claim 12 (optional).
+  std::string agreement_experiment;
+  std::vector<std::string> agreement_models;
 };
 
 // The figure kinds an analysis kind can draw; the first is its default. Empty: no figure.
@@ -191,6 +234,10 @@ struct ExperimentSpec {
   ModelKind model = ModelKind::kCharges;
   PendulumParameters parameters;  // σ NaN when sigma_from_fit
   bool sigma_from_fit = true;     // σ is identified by the σ-fit stage
+  // Fit experiments whose fit.json values replace the preset's, in order, before the spec's own
+  // keys (which win); a fit that gives σ replaces the σ stage.
+  std::vector<std::string> parameters_from_fit;
+  std::vector<std::string> parameter_keys_set;  // ParameterFields keys the spec sets itself
   DriveSpec drive;
   IntegratorOptions solver;  // for analyses that integrate
   AnalysisSpec analysis;
@@ -198,6 +245,14 @@ struct ExperimentSpec {
   RenderSpec render;
   std::optional<CompositeSpec> composite;  // set: a composite figure, no model/drive/analysis
 };
+
+// The experiments whose outputs a spec reads: composite panels, a fit's rig experiments and its
+// parameters' fits (ids, in order, without repeats). What make dependencies are built from.
+std::vector<std::string> SpecDependencies(const ExperimentSpec& spec);
+// The specs reordered so that each comes after the ones it depends on among them (otherwise in
+// the given order). A cycle leaves *cycle naming its ids and returns the specs unchanged.
+std::vector<ExperimentSpec> OrderByDependencies(std::vector<ExperimentSpec> specs,
+                                                std::string* cycle);
 
 // Reads and validates one spec file. Throws SpecError (all diagnostics) or FileError.
 ExperimentSpec LoadSpec(const std::filesystem::path& file);

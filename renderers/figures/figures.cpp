@@ -242,6 +242,14 @@ std::vector<std::vector<double>> Select(const Table& t, const std::string& key, 
 
 std::string ForcedTitle(const nlohmann::json& result) {
   const nlohmann::json& d = result.value("drive", nlohmann::json::object());
+  if (result["analysis"].value("kind", "") == "rig") {
+    const std::string drive = result["analysis"]["summary"].value("drive", "");
+    if (drive == "none") return "virtual rig: free decays";
+    if (drive == "ramp") return "virtual rig: quasi-static current ramp";
+    return "rig: f = " + Num(d.value("frequency_hz", 0.0)) +
+           " Hz, I<sub>m</sub> = " + Num(d.value("amplitude_1_a", 0.0)) +
+           " A, φ = " + AngleText(d.value("phase_rad", 0.0));
+  }
   const double phase = d.value("phase_rad", 0.0);
   const std::string phi = AngleText(phase);
   return "f = " + Num(d.value("frequency_hz", 0.0)) +
@@ -255,6 +263,7 @@ void ForcedPanel(const std::filesystem::path& dir, const nlohmann::json& result,
   const auto th0 = Column(resp, "theta0_rad"), v0 = Column(resp, "velocity0_rad_per_s");
   auto label = [&](std::size_t k) {
     const int code = static_cast<int>(codes[k]);
+    if (code < 0) return "(" + Num(th0[k]) + ", " + Num(v0[k]) + ")";  // a run not driven
     const std::string cls = code == 0    ? "still"
                             : code == 11 ? "P>10/chaos"
                                          : "P" + std::to_string(code);
@@ -303,7 +312,9 @@ void ForcedPanel(const std::filesystem::path& dir, const nlohmann::json& result,
   // Portraits and time series show the last kShownPeriods drive periods of the window (a whole
   // periodic orbit, and a chaotic one still readable); strobe points are all drawn.
   constexpr double kShownPeriods = 20;
-  const double shown_s = kShownPeriods / result["drive"].value("frequency_hz", 1.0);
+  const bool driven = result["drive"].contains("frequency_hz");
+  const double shown_s =
+      driven ? kShownPeriods / result["drive"].value("frequency_hz", 1.0) : INFINITY;
   std::vector<double> all_v;
   for (std::size_t k = 0; k < ics.size(); ++k) {
     const plot::Rgba c = ResponseColor(r, k);
@@ -340,6 +351,64 @@ void ForcedPanel(const std::filesystem::path& dir, const nlohmann::json& result,
   } else {
     ApplyAxes(r, "θ (rad)", "θ\u0307 (rad s<sup>−1</sup>)", ax);
   }
+}
+
+// A fit over its data: the first log's first seconds of encoder θ (dots) and the fitted model
+// (line, segment by segment), or the residual model − data in mrad over every log, with the RMS
+// residual against the quantisation noise in the title.
+void FitPanel(const std::filesystem::path& dir, const nlohmann::json& result, const RenderSpec& r,
+              bool residual, plot::Axes* ax) {
+  const Table tr = ReadTable(dir, result, "fit_trace");
+  const auto& sm = result["analysis"]["summary"];
+  char buf[160];
+  std::snprintf(buf, sizeof buf, "residual %.3g mrad rms (noise %.3g)",
+                1e3 * sm.value("rms_residual_rad", 0.0), 1e3 * sm.value("noise_rad", 0.0));
+  ax->title = residual ? std::string(buf)
+                       : "model " + result.value("model", std::string("?")) + " fitted to the logs";
+  if (residual) {
+    const auto logs = Column(tr, "log");
+    const double n = logs.empty() ? 0 : *std::max_element(logs.begin(), logs.end()) + 1;
+    for (int l = 0; l < static_cast<int>(n); ++l) {
+      const auto c = Select(tr, "log", l, {"t_s", "theta_data_rad", "theta_model_rad"});
+      std::vector<double> res(c[0].size());
+      for (std::size_t k = 0; k < res.size(); ++k) res[k] = 1e3 * (c[2][k] - c[1][k]);
+      ax->Add(plot::Scatter{.x = c[0],
+                            .y = res,
+                            .shape = plot::MarkerShape::kCircle,
+                            .size_pt = 0.6,
+                            .color = ResponseColor(r, static_cast<std::size_t>(l)),
+                            .label = "log " + std::to_string(l + 1)});
+    }
+    std::vector<double> all;
+    for (const auto& row : tr.rows) all.push_back(1e3 * (row[3] - row[2]));
+    ax->legend = plot::LegendLocation::kUpperRight;
+    LegendHeadroom(all, 0.25, r, ax);
+    ax->x.margin = 0;
+    ApplyAxes(r, "t (s)", "model − encoder (mrad)", ax);
+    return;
+  }
+  const auto c = Select(tr, "log", 0, {"t_s", "theta_data_rad", "theta_model_rad"});
+  constexpr double kShownS = 3.0;
+  std::vector<double> t, data, model;
+  for (std::size_t k = 0; k < c[0].size() && c[0][k] <= c[0].front() + kShownS; ++k)
+    t.push_back(c[0][k]), data.push_back(c[1][k]), model.push_back(c[2][k]);
+  ax->Add(plot::Line{.x = t,
+                     .y = model,
+                     .color = SeriesColor(r, 1, plot::FromHex(0x0072B2)),
+                     .width_pt = 0.6,
+                     .label = "model " + result.value("model", std::string(""))});
+  ax->Add(plot::Scatter{.x = t,
+                        .y = data,
+                        .shape = plot::MarkerShape::kCircle,
+                        .size_pt = 1.0,
+                        .color = SeriesColor(r, 0, plot::FromHex(0x555555)),
+                        .label = "encoder, log 1 (every 5th sample)"});
+  ax->legend = plot::LegendLocation::kUpperRight;
+  std::vector<double> all = data;
+  all.insert(all.end(), model.begin(), model.end());
+  LegendHeadroom(all, 0.3, r, ax);
+  ax->x.margin = 0;
+  ApplyAxes(r, "t (s)", "θ (rad)", ax);
 }
 
 void BifurcationPanel(const std::filesystem::path& dir, const nlohmann::json& result,
@@ -605,8 +674,11 @@ void BuildPanel(const std::filesystem::path& dir, const nlohmann::json& result, 
     EquilibriaPanel(dir, result, r, f == "eigenvalues", ax);
   else if (f == "potential")
     PotentialPanel(dir, result, r, ax);
-  else if (result["analysis"].value("kind", "") == "forced_response")
+  else if (result["analysis"].value("kind", "") == "forced_response" ||
+           result["analysis"].value("kind", "") == "rig")
     ForcedPanel(dir, result, r, f, ax);
+  else if (f == "fit_trace" || f == "fit_residual")
+    FitPanel(dir, result, r, f == "fit_residual", ax);
   else if (result["analysis"].value("kind", "") == "harmonic_balance")
     BalancePanel(dir, result, r, ax);
   else if (result["analysis"].value("kind", "") == "bifurcation")
@@ -644,6 +716,7 @@ std::vector<std::string> RenderComposite(const std::vector<std::filesystem::path
                                                      : own.figures[0];
     BuildPanel(panel_dirs[k], result, own, kind, &fig.At(k / cols, k % cols));
   }
+  for (int k = n; k < rows * cols; ++k) fig.At(k / cols, k % cols).visible = false;
   return SaveAll(fig, out_dir, id, r);
 }
 

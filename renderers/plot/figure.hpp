@@ -130,6 +130,7 @@ class Axes {
   std::string panel_label{};  // "(a)"… at the panel's top-left; empty: Figure decides
   bool equal_aspect = false;  // one data unit has the same length along x and y
   bool grid = false;          // light lines at the major ticks
+  bool visible = true;        // false: an empty cell of the grid (nothing drawn, no label)
   LegendLocation legend = LegendLocation::kNone;  // legend of the labelled artists, inside
   ColorbarOptions colorbar;                       // colorbar for the Heatmap
 

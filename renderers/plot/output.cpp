@@ -275,6 +275,7 @@ void DrawFigure(const Figure& fig, const FigureLayout& layout, Renderer& rendere
   renderer.Clear(fig.options().background);
   for (int row = 0; row < fig.rows(); ++row) {
     for (int col = 0; col < fig.cols(); ++col) {
+      if (!fig.At(row, col).visible) continue;
       DrawAxes(fig, fig.At(row, col), layout.axes[static_cast<std::size_t>(row) * fig.cols() + col],
                renderer, options);
     }

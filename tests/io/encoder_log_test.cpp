@@ -112,6 +112,27 @@ const char* kLvm =
     "***End_of_Header***\t\nX_Value\tAngle\tI1\tI2\tComment\n"
     "0.000\t0.0\t0.1\t-0.1\t\n0.001\t0.9\t0.1\t-0.1\t\n0.002\t1.8\t0.1\t-0.1\n";
 
+TEST(EncoderLog, LvmRoundTripsThroughItsWriter) {
+  EncoderLog log;
+  log.counts_per_rev = 4000;
+  log.sample_rate_hz = 1000;
+  log.metadata["seed"] = "3";
+  for (int k = 0; k < 50; ++k) {
+    log.t_s.push_back(k * 1e-3 + (k % 3) * 1e-6);
+    log.counts.push_back(k * 7 - 100);
+    log.i1_a.push_back(0.25 + k * 1e-3);
+    log.i2_a.push_back(-0.5);
+  }
+  const EncoderLog back = ParseLvm(FormatLvm(log), "w.lvm", WrittenLvmChannels(4000));
+  ASSERT_EQ(back.t_s.size(), 50u);
+  EXPECT_DOUBLE_EQ(back.sample_rate_hz, 1000.0);
+  for (std::size_t k = 0; k < 50; ++k) {
+    EXPECT_DOUBLE_EQ(back.t_s[k], log.t_s[k]);
+    EXPECT_DOUBLE_EQ(back.counts[k], log.counts[k]);
+    EXPECT_DOUBLE_EQ(back.i1_a[k], log.i1_a[k]);
+  }
+}
+
 TEST(EncoderLog, ReadsLvmWithMappedChannelsInDegrees) {
   const LvmChannels ch{.time = "X_Value",
                        .angle = "Angle",

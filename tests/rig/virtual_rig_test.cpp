@@ -69,7 +69,10 @@ TEST(VirtualRig, TheSupplyClipsTheCoilCurrent) {
   // A 4 A command needs 42 V across 10.6 Ω: the 30 V supply caps the current at 30/10.6 A.
   const RigBuild b = Build();
   const EncoderLog log = SimulateRig(
-      b, RigRun{.drive = "ramp", .ramp_from_a = 4.0, .ramp_to_a = 4.0, .duration_s = 0.2}, nullptr);
+      b,
+      RigRun{
+          .drive = "ramp", .ramp_from_a = {4.0, 4.0}, .ramp_to_a = {4.0, 4.0}, .duration_s = 0.2},
+      nullptr);
   double tail = 0;
   for (std::size_t k = log.i1_a.size() - 50; k < log.i1_a.size(); ++k) tail += log.i1_a[k] / 50;
   EXPECT_NEAR(tail, b.supply_v / b.resistance_ohm, 0.01);

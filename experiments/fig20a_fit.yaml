@@ -1,0 +1,25 @@
+id: fig20a_fit
+title: "Model 1, parameters fitted to the rig: Im = 1.0 A, f = 3.5 Hz, out of phase"
+paper_figure: "20a"
+caption: "Phase portraits for Im1 = Im2 = 1.0 A, f = 3.5 Hz, phi = pi (out of phase), alpha = pi/6, initial states (+-0.57, +-8.14) and (0, 5.0): model 1 (a), experiment (b), model 2 (c)."
+note: "Window and classification as the experiment's: a transient of 20 s, then 20 s sampled; strobe points closer than 0.03 rad are one, still below 5 mrad."
+model: 1
+parameters: {preset: paper, from_fit: [fit_decay, fit_ac_m1]}
+drive: {kind: sine, amplitude_1_a: 1.0, amplitude_2_a: 1.0, frequency_hz: 3.5, phase_rad: pi}
+solver:
+  method: arkode-erk
+  rtol: 1e-9
+  atol: 1e-11
+analysis:
+  kind: forced_response
+  initial_states: [[0.57, 8.14], [0.57, -8.14], [-0.57, -8.14], [-0.57, 8.14], [0.0, 5.0]]
+  transient_periods: 70
+  sample_periods: 70
+  samples_per_period: 128
+  lyapunov_periods: 64
+  tolerance_rad: 0.03
+  still_threshold_rad: 5e-3
+render:
+  title: "model 1, fitted to the rig"
+  width_mm: 80
+  height_mm: 70

@@ -1,0 +1,10 @@
+id: fit_ramp_m2
+title: "The coil torque of model 2 (a, b) from the rig's quasi-static ramp of coil 1"
+note: "Mechanics from fit_decay. The rig's magnet is model 1's charge law averaged over its width, with coils off their nominal angles: neither model is the rig."
+model: 2
+parameters: {preset: paper, from_fit: fit_decay}
+analysis:
+  kind: fit
+  logs: [{experiment: rig_ramp}]
+  free: [a, b]
+render: {figure: [fit_trace, fit_residual], width_mm: 170, height_mm: 60}
