@@ -37,6 +37,15 @@ AnalysisOutput RunPeriodMap(const PeriodMapAnalysis& a, const Pendulum& p, const
 AnalysisOutput RunBasins(const BasinsAnalysis& a, const Pendulum& p, const ExperimentSpec& s);
 // The virtual rig's runs, analysed from their logs (forced.cpp).
 AnalysisOutput RunRig(const RigAnalysis& a, const Pendulum& p, const ExperimentSpec& s);
+// Logs analysed as a measurement, like the rig's (forced.cpp).
+AnalysisOutput RunLogs(const LogsAnalysis& a, const ExperimentSpec& s,
+                       const std::filesystem::path& out_root);
+// Reads the logs a spec names: rig experiments' runs under out_root (with the rig's
+// model-equivalent truth per log) or files (truth null). False with *why on any error
+// (fit_command.cpp).
+bool LoadLogSources(const std::vector<LogSource>& sources, const std::filesystem::path& out_root,
+                    std::vector<EncoderLog>* logs, std::vector<nlohmann::json>* truths,
+                    nlohmann::json* described, std::string* why);
 // A trajectory fit to logs of rig experiments under out_root or to files (fit_command.cpp).
 AnalysisOutput RunFit(const FitAnalysis& a, const PendulumParameters& start,
                       const ExperimentSpec& s, const std::filesystem::path& out_root);

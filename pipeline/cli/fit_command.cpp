@@ -26,14 +26,12 @@ TrajectoryFitResult FitLogs(const FitLogRequest& q) {
   return FitTrajectories(q.model, start, logs, q.options);
 }
 
-AnalysisOutput RunFit(const FitAnalysis& a, const PendulumParameters& start,
-                      const ExperimentSpec& s, const std::filesystem::path& out_root) {
-  AnalysisOutput out;
-  std::vector<EncoderLog> logs;
-  std::vector<nlohmann::json> truths;  // the rig's model-equivalent values per log, or null
-  nlohmann::json sources = nlohmann::json::array();
+bool LoadLogSources(const std::vector<LogSource>& list, const std::filesystem::path& out_root,
+                    std::vector<EncoderLog>* logs, std::vector<nlohmann::json>* truths,
+                    nlohmann::json* sources, std::string* why) {
+  *sources = nlohmann::json::array();
   try {
-    for (const auto& src : a.logs) {
+    for (const auto& src : list) {
       if (src.file.empty()) {
         const std::filesystem::path dir = out_root / src.experiment;
         std::error_code ec;
@@ -54,19 +52,33 @@ AnalysisOutput RunFit(const FitAnalysis& a, const PendulumParameters& start,
             throw std::runtime_error("logs: experiment '" + src.experiment + "' has runs 0.." +
                                      std::to_string(n - 1) + ", not " + std::to_string(k));
           const std::filesystem::path file = dir / ("logs/run_" + std::to_string(k) + ".csv");
-          logs.push_back(ReadEncoderLog(file));
-          truths.push_back(truth["runs"][static_cast<std::size_t>(k)]["model_equivalent"]);
-          sources.push_back({{"experiment", src.experiment}, {"run", k}, {"file", file.string()}});
+          logs->push_back(ReadEncoderLog(file));
+          truths->push_back(truth["runs"][static_cast<std::size_t>(k)]["model_equivalent"]);
+          sources->push_back({{"experiment", src.experiment}, {"run", k}, {"file", file.string()}});
         }
       } else {
-        logs.push_back(ReadAnyLog(src.file, src.lvm));
-        truths.emplace_back(nullptr);
-        sources.push_back({{"file", src.file.string()}});
+        logs->push_back(ReadAnyLog(src.file, src.lvm));
+        truths->emplace_back(nullptr);
+        sources->push_back({{"file", src.file.string()}});
       }
     }
   } catch (const std::exception& e) {  // LogError, FileError, JSON errors
+    *why = std::string("reading the logs failed: ") + e.what();
+    return false;
+  }
+  return true;
+}
+
+AnalysisOutput RunFit(const FitAnalysis& a, const PendulumParameters& start,
+                      const ExperimentSpec& s, const std::filesystem::path& out_root) {
+  AnalysisOutput out;
+  std::vector<EncoderLog> logs;
+  std::vector<nlohmann::json> truths;  // the rig's model-equivalent values per log, or null
+  nlohmann::json sources;
+  std::string why;
+  if (!LoadLogSources(a.logs, out_root, &logs, &truths, &sources, &why)) {
     out.ok = false;
-    out.message = std::string("reading the logs failed: ") + e.what();
+    out.message = why;
     return out;
   }
   const TrajectoryFitResult r = FitTrajectories(s.model, start, logs, a.options);

@@ -246,15 +246,19 @@ double Interpolate(const std::vector<double>& t, const std::vector<double>& y, d
 
 }  // namespace
 
-AnalysisOutput RunRig(const RigAnalysis& a, const Pendulum& p, const ExperimentSpec& s) {
+namespace {
+
+// Logs analysed as a measurement (LogResponseOptions): one response per log, with the tables of
+// a forced response. initial_states[k] labels log k. `source` says where the logs come from.
+AnalysisOutput AnalyseLogResponses(const std::vector<EncoderLog>& logs,
+                                   const std::vector<std::array<double, 2>>& initial_states,
+                                   const LogResponseOptions& o, const ExperimentSpec& s,
+                                   const std::string& source) {
   AnalysisOutput out;
   const bool sine = s.drive.kind == DriveSpec::Kind::kSine;
   const double f = sine ? s.drive.frequency_hz : 0.0, T = sine ? 1.0 / f : 0.0;
-  RigBuild b;
-  b.pendulum = p.parameters();
-  b.bearing_friction_scale = a.bearing_friction_scale;
   StrobeOptions so;
-  so.tolerance_rad = a.tolerance_rad;
+  so.tolerance_rad = o.tolerance_rad;
   // Quantisation is 1.57e-3 rad a count: "still" means within a few counts.
   so.still_threshold_rad = 5e-3;
   Table portrait{"portrait", {"ic", "t_s", "theta_rad", "velocity_rad_per_s"}, {}};
@@ -265,46 +269,34 @@ AnalysisOutput RunRig(const RigAnalysis& a, const Pendulum& p, const ExperimentS
                   {"ic", "theta0_rad", "velocity0_rad_per_s", "period_code", "amplitude_rad",
                    "lyapunov_per_s", "attractor"},
                   {}};
-  nlohmann::json truths = nlohmann::json::array(), runs = nlohmann::json::array();
+  nlohmann::json runs = nlohmann::json::array();
   std::vector<Cloud> clouds;
   std::vector<int> attractor;
-  for (std::size_t k = 0; k < a.initial_states.size(); ++k) {
-    RigRun r;
-    r.drive = sine ? "sine" : (a.ramp ? "ramp" : "none");
-    r.frequency_hz = sine ? f : 1.0;
-    r.amplitude_1_a = s.drive.amplitude_1_a;
-    r.amplitude_2_a = s.drive.amplitude_2_a;
-    r.phase_rad = s.drive.phase_rad;
-    r.ramp_from_a = a.ramp_from_a;
-    r.ramp_to_a = a.ramp_to_a;
-    r.duration_s = a.duration_s;
-    r.initial_state = a.initial_states[k];
-    b.seed = a.seed + k;
-    nlohmann::json truth;
-    EncoderLog log;
-    try {
-      log = SimulateRig(b, r, &truth);
-    } catch (const std::exception& e) {
+  for (std::size_t k = 0; k < logs.size(); ++k) {
+    const EncoderLog& log = logs[k];
+    if (sine && log.drive == "sine" &&
+        std::abs(log.drive_frequency_hz - f) > 1e-9 * std::max(1.0, f)) {
       out.ok = false;
-      out.message = "rig run " + std::to_string(k) + ": " + e.what();
+      out.message = log.source.string() + ": the log's drive is " +
+                    std::to_string(log.drive_frequency_hz) + " Hz, the spec's " +
+                    std::to_string(f) + " Hz";
       return out;
     }
-    log.metadata["experiment"] = s.id;
-    log.metadata["run"] = std::to_string(k);
-    const std::string stem = "logs/run_" + std::to_string(k);
-    out.files.emplace_back(stem + ".csv", FormatEncoderLog(log));
-    if (a.write_lvm) out.files.emplace_back(stem + ".lvm", FormatLvm(log));
-    truth["log"] = stem + ".csv";
-    truths.push_back(truth);
-
-    // The log analysed as a measurement: θ at the centre of each count, θ̇ by Savitzky–Golay.
+    // θ at the centre of each count, θ̇ by Savitzky–Golay.
     const double q = 2 * std::numbers::pi / log.counts_per_rev;
     std::vector<double> theta(log.counts.size());
     for (std::size_t j = 0; j < theta.size(); ++j) theta[j] = (log.counts[j] + 0.5) * q;
+    if (static_cast<int>(theta.size()) < 2 * o.velocity_half_window + 2 ||
+        !(log.t_s.back() > o.transient_s + T)) {
+      out.ok = false;
+      out.message = log.source.string() + ": too short for the window from transient_s = " +
+                    std::to_string(o.transient_s) + " s";
+      return out;
+    }
     const std::vector<double> v =
-        SavitzkyGolayDerivative(theta, 1.0 / log.sample_rate_hz, a.velocity_half_window, 3);
+        SavitzkyGolayDerivative(theta, 1.0 / log.sample_rate_hz, o.velocity_half_window, 3);
     const double ic = static_cast<double>(k);
-    const double t0 = a.transient_s;
+    const double t0 = o.transient_s;
     std::size_t cursor = 0, cursor_v = 0;
     StrobeResult st;  // what Stroboscope would report, from the log
     std::vector<double> uniform;
@@ -312,7 +304,7 @@ AnalysisOutput RunRig(const RigAnalysis& a, const Pendulum& p, const ExperimentS
     nlohmann::json pk = nlohmann::json::array();
     if (sine) {
       const int periods = static_cast<int>(std::floor((log.t_s.back() - t0) / T + 1e-9));
-      const int per = a.samples_per_period;
+      const int per = o.samples_per_period;
       for (int i = 0; i <= periods * per; ++i) {
         const double t = t0 + i * T / per;
         const double th = Interpolate(log.t_s, theta, t, &cursor);
@@ -328,10 +320,10 @@ AnalysisOutput RunRig(const RigAnalysis& a, const Pendulum& p, const ExperimentS
       }
       st.amplitude_rad = 0.5 * (hi - lo);
       st.period_code = ClassifyStrobe(st.strobe, st.amplitude_rad, so, &st.closure_rad);
-      const SpectrumResult sp = AmplitudeSpectrum(uniform, T / per, f, a.spectrum);
+      const SpectrumResult sp = AmplitudeSpectrum(uniform, T / per, f, o.spectrum);
       if (!sp.ok) {
         out.ok = false;
-        out.message = "spectrum of rig run " + std::to_string(k) + ": " + sp.message;
+        out.message = "spectrum of log " + std::to_string(k) + ": " + sp.message;
         return out;
       }
       for (std::size_t j = 0; j < sp.frequency_hz.size(); ++j)
@@ -360,14 +352,13 @@ AnalysisOutput RunRig(const RigAnalysis& a, const Pendulum& p, const ExperimentS
     if (id < 0) id = clouds.empty() ? 0 : *std::max_element(attractor.begin(), attractor.end()) + 1;
     clouds.push_back(c);
     attractor.push_back(id);
-    responses.AddRow({ic, a.initial_states[k][0], a.initial_states[k][1],
-                      static_cast<double>(st.period_code), st.amplitude_rad, kNaN,
+    const std::array<double, 2> y0 =
+        k < initial_states.size() ? initial_states[k] : std::array<double, 2>{theta[0], v[0]};
+    responses.AddRow({ic, y0[0], y0[1], static_cast<double>(st.period_code), st.amplitude_rad, kNaN,
                       static_cast<double>(id)});
-    runs.push_back({{"initial_state", {a.initial_states[k][0], a.initial_states[k][1]}},
-                    {"log", stem + ".csv"},
-                    {"lvm", a.write_lvm ? nlohmann::json(stem + ".lvm") : nlohmann::json(nullptr)},
+    runs.push_back({{"initial_state", {y0[0], y0[1]}},
+                    {"log", log.source.string()},
                     {"samples", log.t_s.size()},
-                    {"seed", b.seed},
                     {"period_code", st.period_code},
                     {"period", sine ? PeriodCodeName(st.period_code) : "not driven"},
                     {"amplitude_rad", st.amplitude_rad},
@@ -375,30 +366,24 @@ AnalysisOutput RunRig(const RigAnalysis& a, const Pendulum& p, const ExperimentS
                     {"spectrum_peaks", pk},
                     {"notes", log.notes}});
   }
-  out.files.emplace_back("logs/truth.json", nlohmann::json({{"runs", truths}}).dump(2) + "\n");
   const int distinct =
       attractor.empty() ? 0 : *std::max_element(attractor.begin(), attractor.end()) + 1;
   out.summary = {
-      {"source", "virtual rig (simulated; NOTES §6), not a measurement"},
+      {"source", source},
       {"frequency_hz", f},
       {"drive_period_s", T},
-      {"drive", sine ? "sine" : (a.ramp ? "ramp" : "none")},
-      {"ramp", a.ramp ? nlohmann::json({{"from_a", a.ramp_from_a}, {"to_a", a.ramp_to_a}})
-                      : nlohmann::json(nullptr)},
+      {"drive", sine ? "sine" : "none"},
       {"responses", runs},
       {"distinct_attractors", sine ? distinct : 0},
-      {"truth", "logs/truth.json"},
       {"method",
-       {{"duration_s", a.duration_s},
-        {"transient_s", a.transient_s},
+       {{"transient_s", o.transient_s},
         {"theta", "(counts + 1/2) 2 pi / counts_per_rev"},
         {"velocity", "Savitzky-Golay derivative, order 3, " +
-                         std::to_string(2 * a.velocity_half_window + 1) + " samples"},
-        {"samples_per_period", a.samples_per_period},
+                         std::to_string(2 * o.velocity_half_window + 1) + " samples"},
+        {"samples_per_period", o.samples_per_period},
         {"tolerance_rad", so.tolerance_rad},
         {"still_threshold_rad", so.still_threshold_rad},
         {"velocity_scale_s", so.velocity_scale_s},
-        {"bearing_friction_scale", a.bearing_friction_scale},
         {"attractors_told_apart_by",
          "strobe points (periodic) or strobe-cloud mean and spread (period > 10 or chaotic)"}}}};
   out.tables.push_back(std::move(portrait));
@@ -406,6 +391,82 @@ AnalysisOutput RunRig(const RigAnalysis& a, const Pendulum& p, const ExperimentS
   out.tables.push_back(std::move(spectrum));
   out.tables.push_back(std::move(peaks));
   out.tables.push_back(std::move(responses));
+  return out;
+}
+
+}  // namespace
+
+AnalysisOutput RunRig(const RigAnalysis& a, const Pendulum& p, const ExperimentSpec& s) {
+  const bool sine = s.drive.kind == DriveSpec::Kind::kSine;
+  RigBuild b;
+  b.pendulum = p.parameters();
+  b.bearing_friction_scale = a.bearing_friction_scale;
+  std::vector<EncoderLog> logs;
+  std::vector<std::pair<std::string, std::string>> files;
+  nlohmann::json truths = nlohmann::json::array();
+  for (std::size_t k = 0; k < a.initial_states.size(); ++k) {
+    RigRun r;
+    r.drive = sine ? "sine" : (a.ramp ? "ramp" : "none");
+    r.frequency_hz = sine ? s.drive.frequency_hz : 1.0;
+    r.amplitude_1_a = s.drive.amplitude_1_a;
+    r.amplitude_2_a = s.drive.amplitude_2_a;
+    r.phase_rad = s.drive.phase_rad;
+    r.ramp_from_a = a.ramp_from_a;
+    r.ramp_to_a = a.ramp_to_a;
+    r.duration_s = a.duration_s;
+    r.initial_state = a.initial_states[k];
+    b.seed = a.seed + k;
+    nlohmann::json truth;
+    try {
+      logs.push_back(SimulateRig(b, r, &truth));
+    } catch (const std::exception& e) {
+      AnalysisOutput failed;
+      failed.ok = false;
+      failed.message = "rig run " + std::to_string(k) + ": " + e.what();
+      return failed;
+    }
+    EncoderLog& log = logs.back();
+    log.metadata["experiment"] = s.id;
+    log.metadata["run"] = std::to_string(k);
+    const std::string stem = "logs/run_" + std::to_string(k);
+    log.source = stem + ".csv";
+    files.emplace_back(stem + ".csv", FormatEncoderLog(log));
+    if (a.write_lvm) files.emplace_back(stem + ".lvm", FormatLvm(log));
+    truth["log"] = stem + ".csv";
+    truths.push_back(truth);
+  }
+  files.emplace_back("logs/truth.json", nlohmann::json({{"runs", truths}}).dump(2) + "\n");
+  AnalysisOutput out = AnalyseLogResponses(logs, a.initial_states, a.response, s,
+                                           "virtual rig (simulated; NOTES §6), not a measurement");
+  out.files = std::move(files);
+  out.summary["drive"] = sine ? "sine" : (a.ramp ? "ramp" : "none");
+  out.summary["ramp"] = a.ramp ? nlohmann::json({{"from_a", a.ramp_from_a}, {"to_a", a.ramp_to_a}})
+                               : nlohmann::json(nullptr);
+  out.summary["truth"] = "logs/truth.json";
+  out.summary["method"]["duration_s"] = a.duration_s;
+  out.summary["method"]["bearing_friction_scale"] = a.bearing_friction_scale;
+  for (std::size_t k = 0; k < out.summary["responses"].size(); ++k) {
+    out.summary["responses"][k]["seed"] = a.seed + k;
+    out.summary["responses"][k]["lvm"] =
+        a.write_lvm ? nlohmann::json("logs/run_" + std::to_string(k) + ".lvm") : nullptr;
+  }
+  return out;
+}
+
+AnalysisOutput RunLogs(const LogsAnalysis& a, const ExperimentSpec& s,
+                       const std::filesystem::path& out_root) {
+  std::vector<EncoderLog> logs;
+  std::vector<nlohmann::json> truths;
+  nlohmann::json sources;
+  std::string why;
+  if (!LoadLogSources(a.logs, out_root, &logs, &truths, &sources, &why)) {
+    AnalysisOutput failed;
+    failed.ok = false;
+    failed.message = why;
+    return failed;
+  }
+  AnalysisOutput out = AnalyseLogResponses(logs, {}, a.response, s, "logs");
+  out.summary["logs"] = sources;
   return out;
 }
 

@@ -356,12 +356,12 @@ ResponseSet LoadResponses(const std::filesystem::path& dir) {
     throw std::runtime_error("'" + dir.filename().string() +
                              "' failed: " + result.value("message", ""));
   const std::string kind = result["analysis"].value("kind", "");
-  if (kind != "forced_response" && kind != "rig")
+  if (kind != "forced_response" && kind != "rig" && kind != "logs")
     throw std::runtime_error("'" + dir.filename().string() +
                              "' is neither a forced response nor a rig experiment");
   ResponseSet set;
   set.id = dir.filename().string();
-  set.model = kind == "rig" ? "experiment" : result.value("model", "");
+  set.model = kind == "forced_response" ? result.value("model", "") : "experiment";
   set.paper_parameters = !result.contains("parameter_sources");
   set.distinct_attractors = result["analysis"]["summary"].value("distinct_attractors", 0);
   const Table resp = ReadCsv(dir / "data/responses.csv");
@@ -584,6 +584,8 @@ RunOutcome RunExperiment(const ExperimentSpec& spec, const std::filesystem::path
           [&](const auto& a) {
             if constexpr (std::is_same_v<std::decay_t<decltype(a)>, FitAnalysis>)
               return RunFit(a, params, spec, out_root);
+            else if constexpr (std::is_same_v<std::decay_t<decltype(a)>, LogsAnalysis>)
+              return RunLogs(a, spec, out_root);
             else
               return Run(a, pendulum, spec);
           },

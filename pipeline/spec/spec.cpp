@@ -42,10 +42,19 @@ std::shared_ptr<const Drive> DriveSpec::Make() const {
 }
 
 const char* AnalysisKindName(const AnalysisSpec& a) {
-  static const char* kNames[] = {
-      "equilibria",  "equilibrium_sweep", "potential",  "trajectory", "forced_response",
-      "bifurcation", "harmonic_balance",  "period_map", "basins",     "rig",
-      "fit"};
+  static const char* kNames[] = {"equilibria",
+                                 "equilibrium_sweep",
+                                 "potential",
+                                 "trajectory",
+                                 "forced_response",
+                                 "bifurcation",
+                                 "harmonic_balance",
+                                 "period_map",
+                                 "basins",
+                                 "rig",
+                                 "fit",
+                                 "logs"};
+  static_assert(std::size(kNames) == std::variant_size_v<AnalysisSpec>, "a name per analysis");
   return kNames[a.index()];
 }
 
@@ -70,6 +79,7 @@ std::vector<std::string> AnalysisTables(const AnalysisSpec& a) {
     case 8:
       return {"basins", "equilibria", "capture_times"};
     case 9:
+    case 11:
       return {"portrait", "strobe", "spectrum", "peaks", "responses"};
     default:
       return {"fit_trace", "estimates"};
@@ -85,7 +95,8 @@ std::vector<std::string> FigureKinds(const std::string& analysis_kind) {
   if (analysis_kind == "harmonic_balance") return {"amplitude"};
   if (analysis_kind == "period_map") return {"period_map"};
   if (analysis_kind == "basins") return {"basins"};
-  if (analysis_kind == "rig") return {"phase_portrait", "time_series", "spectrum"};
+  if (analysis_kind == "rig" || analysis_kind == "logs")
+    return {"phase_portrait", "time_series", "spectrum"};
   if (analysis_kind == "fit") return {"fit_trace", "fit_residual"};
   return {};
 }
@@ -304,51 +315,26 @@ void ReadSpectrumOptions(MapReader sp, SpectrumOptions* o) {
   sp.Finish();
 }
 
-RigAnalysis ReadRig(MapReader& m, const ExperimentSpec& s) {
-  RigAnalysis a;
-  if (s.model != ModelKind::kCharges)
-    m.Error("kind", "the rig's magnet follows model 1's charge law: use model: 1");
-  ReadInitialStates(m, &a.initial_states);
-  a.duration_s = m.TakeNumber("duration_s", a.duration_s, Range{0, 3600, true});
-  a.transient_s = m.TakeNumber("transient_s", a.transient_s, Range{0, 3600});
-  if (!(a.transient_s < a.duration_s)) m.Error("transient_s", "must be below duration_s");
-  MapReader ramp = m.TakeMap("ramp");
-  if (ramp.present()) {
-    a.ramp = true;
-    if (auto v = ramp.TakeNumberList("from_a", 2)) a.ramp_from_a = {(*v)[0], (*v)[1]};
-    if (auto v = ramp.TakeNumberList("to_a", 2)) a.ramp_to_a = {(*v)[0], (*v)[1]};
-    if (s.drive.kind != DriveSpec::Kind::kConstant || s.drive.constant.i1_a != 0 ||
-        s.drive.constant.i2_a != 0)
-      ramp.Error("from_a", "a ramp replaces the drive: use drive: {kind: constant} (zero)");
-  }
-  ramp.Finish();
-  if (!a.ramp && s.drive.kind == DriveSpec::Kind::kConstant &&
-      (s.drive.constant.i1_a != 0 || s.drive.constant.i2_a != 0))
-    m.Error("kind", "the rig runs free (zero constant drive), a ramp, or a sine drive");
-  if (auto v = m.TakeInteger("seed", 0, 1L << 40)) a.seed = static_cast<std::uint64_t>(*v);
-  if (auto v = m.TakeBool("write_lvm")) a.write_lvm = *v;
-  a.bearing_friction_scale =
-      m.TakeNumber("bearing_friction_scale", a.bearing_friction_scale, Range{0, 100});
+void ReadLogResponseOptions(MapReader& m, LogResponseOptions* o) {
+  o->transient_s = m.TakeNumber("transient_s", o->transient_s, Range{0, 1e6});
   if (auto v = m.TakeInteger("samples_per_period", 16, 4096))
-    a.samples_per_period = static_cast<int>(*v);
-  a.tolerance_rad = m.TakeNumber("tolerance_rad", a.tolerance_rad, Range{0, 10, true});
+    o->samples_per_period = static_cast<int>(*v);
+  o->tolerance_rad = m.TakeNumber("tolerance_rad", o->tolerance_rad, Range{0, 10, true});
   if (auto v = m.TakeInteger("velocity_half_window", 2, 1000))
-    a.velocity_half_window = static_cast<int>(*v);
-  ReadSpectrumOptions(m.TakeMap("spectrum"), &a.spectrum);
-  return a;
+    o->velocity_half_window = static_cast<int>(*v);
+  ReadSpectrumOptions(m.TakeMap("spectrum"), &o->spectrum);
 }
 
-FitAnalysis ReadFit(MapReader& m, const ExperimentSpec& s) {
-  FitAnalysis a;
-  TrajectoryFitOptions& o = a.options;
-  if (s.model == ModelKind::kApproximate) m.Error("kind", "only models 1 and 2 can be fitted");
+// `logs: [{experiment: id, runs: [...]} | {file: path, lvm: {...}}, ...]`.
+std::vector<LogSource> ReadLogSources(MapReader& m, const ExperimentSpec& s) {
+  std::vector<LogSource> out;
   const YAML::Node logs = m.TakeNode("logs");
   if (!logs.IsDefined()) m.Error("logs", "required list of log sources is missing");
   if (logs.IsDefined() && (!logs.IsSequence() || logs.size() == 0))
     m.Error("logs", "expected a list of {experiment: id, runs: [...]} or {file: path}");
   for (std::size_t k = 0; logs.IsSequence() && k < logs.size(); ++k) {
     MapReader l(logs[k], m.path() + ".logs[" + std::to_string(k) + "]", m.diagnostics());
-    FitAnalysis::LogSource src;
+    LogSource src;
     if (auto e = l.TakeString("experiment")) {
       src.experiment = *e;
       if (!ValidId(*e)) l.Error("experiment", "'" + *e + "' is not an experiment id");
@@ -376,8 +362,54 @@ FitAnalysis ReadFit(MapReader& m, const ExperimentSpec& s) {
     if (!src.file.empty() && src.file.extension() == ".lvm" && src.lvm.angle.empty())
       l.Error("lvm", "an LVM log needs lvm.angle (the angle channel's name)");
     l.Finish();
-    a.logs.push_back(src);
+    out.push_back(src);
   }
+  return out;
+}
+
+LogsAnalysis ReadLogs(MapReader& m, const ExperimentSpec& s) {
+  LogsAnalysis a;
+  a.logs = ReadLogSources(m, s);
+  ReadLogResponseOptions(m, &a.response);
+  if (s.drive.kind == DriveSpec::Kind::kConstant &&
+      (s.drive.constant.i1_a != 0 || s.drive.constant.i2_a != 0))
+    m.Error("kind", "logs are analysed under a sine drive or none (zero constant drive)");
+  return a;
+}
+
+RigAnalysis ReadRig(MapReader& m, const ExperimentSpec& s) {
+  RigAnalysis a;
+  if (s.model != ModelKind::kCharges)
+    m.Error("kind", "the rig's magnet follows model 1's charge law: use model: 1");
+  ReadInitialStates(m, &a.initial_states);
+  a.duration_s = m.TakeNumber("duration_s", a.duration_s, Range{0, 3600, true});
+  ReadLogResponseOptions(m, &a.response);
+  if (!(a.response.transient_s < a.duration_s)) m.Error("transient_s", "must be below duration_s");
+  MapReader ramp = m.TakeMap("ramp");
+  if (ramp.present()) {
+    a.ramp = true;
+    if (auto v = ramp.TakeNumberList("from_a", 2)) a.ramp_from_a = {(*v)[0], (*v)[1]};
+    if (auto v = ramp.TakeNumberList("to_a", 2)) a.ramp_to_a = {(*v)[0], (*v)[1]};
+    if (s.drive.kind != DriveSpec::Kind::kConstant || s.drive.constant.i1_a != 0 ||
+        s.drive.constant.i2_a != 0)
+      ramp.Error("from_a", "a ramp replaces the drive: use drive: {kind: constant} (zero)");
+  }
+  ramp.Finish();
+  if (!a.ramp && s.drive.kind == DriveSpec::Kind::kConstant &&
+      (s.drive.constant.i1_a != 0 || s.drive.constant.i2_a != 0))
+    m.Error("kind", "the rig runs free (zero constant drive), a ramp, or a sine drive");
+  if (auto v = m.TakeInteger("seed", 0, 1L << 40)) a.seed = static_cast<std::uint64_t>(*v);
+  if (auto v = m.TakeBool("write_lvm")) a.write_lvm = *v;
+  a.bearing_friction_scale =
+      m.TakeNumber("bearing_friction_scale", a.bearing_friction_scale, Range{0, 100});
+  return a;
+}
+
+FitAnalysis ReadFit(MapReader& m, const ExperimentSpec& s) {
+  FitAnalysis a;
+  TrajectoryFitOptions& o = a.options;
+  if (s.model == ModelKind::kApproximate) m.Error("kind", "only models 1 and 2 can be fitted");
+  a.logs = ReadLogSources(m, s);
   if (auto f = m.TakeStringList("free")) o.free = *f;
   if (!m.Has("free") && o.free.empty()) m.Error("free", "required list of fitted parameters");
   o.segment_s = m.TakeNumber("segment_s", o.segment_s, Range{0, 100, true});
@@ -425,7 +457,7 @@ BasinsAnalysis ReadBasins(MapReader& m) {
 AnalysisSpec ReadAnalysis(MapReader m, const ExperimentSpec& s) {
   const auto kind = m.TakeChoice(
       "kind", {"equilibria", "equilibrium_sweep", "potential", "trajectory", "forced_response",
-               "bifurcation", "harmonic_balance", "period_map", "basins", "rig", "fit"});
+               "bifurcation", "harmonic_balance", "period_map", "basins", "rig", "fit", "logs"});
   if (!kind) {
     if (m.present() && !m.Has("kind")) m.Error("kind", "required analysis kind is missing");
     m.Finish();
@@ -522,6 +554,8 @@ AnalysisSpec ReadAnalysis(MapReader m, const ExperimentSpec& s) {
     out = ReadRig(m, s);
   } else if (*kind == "fit") {
     out = ReadFit(m, s);
+  } else if (*kind == "logs") {
+    out = ReadLogs(m, s);
   } else if (*kind == "harmonic_balance") {
     HarmonicBalanceAnalysis a;
     if (s.model != ModelKind::kApproximate)
@@ -767,9 +801,11 @@ std::vector<std::string> SpecDependencies(const ExperimentSpec& spec) {
     for (const auto& p : spec.composite->agreement_models) add(p);
   }
   for (const auto& id : spec.parameters_from_fit) add(id);
-  if (const auto* fit = std::get_if<FitAnalysis>(&spec.analysis))
-    for (const auto& src : fit->logs)
-      if (!src.experiment.empty()) add(src.experiment);
+  const std::vector<LogSource>* sources = nullptr;
+  if (const auto* fit = std::get_if<FitAnalysis>(&spec.analysis)) sources = &fit->logs;
+  if (const auto* logs = std::get_if<LogsAnalysis>(&spec.analysis)) sources = &logs->logs;
+  for (std::size_t k = 0; sources && k < sources->size(); ++k)
+    if (!(*sources)[k].experiment.empty()) add((*sources)[k].experiment);
   return out;
 }
 

@@ -142,38 +142,54 @@ struct BasinsAnalysis {
   BasinOptions options;
 };
 
+// How encoder logs are analysed as a measurement (rig and logs analyses): θ from the counts, θ̇
+// by Savitzky–Golay, and over the window [transient_s, end]: strobe points interpolated at
+// t = kT, the period class, the attractors and the spectrum of θ (sine drives), or the record at
+// 200 Hz (no drive).
+struct LogResponseOptions {
+  double transient_s = 0.0;       // start of the analysed window, s
+  int samples_per_period = 128;   // portrait and spectrum samples (sine runs)
+  double tolerance_rad = 0.03;    // strobe points closer than this are one
+  int velocity_half_window = 12;  // Savitzky–Golay window of θ̇, samples each side
+  SpectrumOptions spectrum;
+};
+
 // The virtual rig (NOTES §6): one run per initial state, each written as a magpend CSV log (and an
-// LVM copy) beside the rig's truth, and analysed from the logs alone like a measurement: θ from
-// the counts, θ̇ by Savitzky–Golay, strobe points, period class, attractors and spectrum over the
-// window [transient_s, duration_s] (the experiment panel of Figs 17–21). The spec's parameters
-// (model 1, σ resolved) are the rig's mechanics and magnet; the drive is its sine command, or a
-// constant zero for free decays and ramps.
+// LVM copy) beside the rig's truth, and analysed from the logs alone like a measurement (the
+// experiment panel of Figs 17–21). The spec's parameters (model 1, σ resolved) are the rig's
+// mechanics and magnet; the drive is its sine command, or a constant zero for free decays and
+// ramps.
 struct RigAnalysis {
   std::vector<std::array<double, 2>> initial_states = {{0.0, 0.0}};  // (θ0 rad, θ̇0 rad/s) each
   double duration_s = 30.0;                                          // each run, s
-  double transient_s = 0.0;                    // start of the analysed window, s
   bool ramp = false;                           // a current ramp instead of the drive
   std::array<double, 2> ramp_from_a = {0, 0};  // coil commands at t = 0, A
   std::array<double, 2> ramp_to_a = {0, 0};    // coil commands at the end, A
   std::uint64_t seed = 1;                      // run k uses seed + k
   bool write_lvm = true;                       // an LVM copy of every log
   double bearing_friction_scale = 1.15;        // the rig's Stribeck levels over the table's
-  int samples_per_period = 128;                // portrait and spectrum samples (sine runs)
-  double tolerance_rad = 0.03;                 // strobe points closer than this are one
-  int velocity_half_window = 12;               // Savitzky–Golay window of θ̇, samples each side
-  SpectrumOptions spectrum;
+  LogResponseOptions response;
 };
 
-// Fits model 1 or 2 (the spec's model; its parameters are the start values) to logs: those of rig
-// experiments (all their runs, or chosen ones) or files (CSV, or LVM with a channel map). Writes
+// A log named by a spec: a rig experiment's runs, or a file (CSV, or LVM with a channel map).
+struct LogSource {
+  std::string experiment;      // a rig experiment's id ...
+  std::vector<int> runs;       // ... and which of its runs (empty: all)
+  std::filesystem::path file;  // or a log file (relative to the spec's folder)
+  LvmChannels lvm;             // for a .lvm file
+};
+
+// A measurement: the user's logs (or a rig experiment's) analysed exactly as the rig's are, one
+// response per log; the initial state of each is read from its first samples. The drive of the
+// spec (sine, or constant zero) says how.
+struct LogsAnalysis {
+  std::vector<LogSource> logs;
+  LogResponseOptions response;
+};
+
+// Fits model 1 or 2 (the spec's model; its parameters are the start values) to logs. Writes
 // fit.json, which other specs name as `parameters: {from_fit: <id>}`.
 struct FitAnalysis {
-  struct LogSource {
-    std::string experiment;      // a rig experiment's id ...
-    std::vector<int> runs;       // ... and which of its runs (empty: all)
-    std::filesystem::path file;  // or a log file (relative to the spec's folder)
-    LvmChannels lvm;             // for a .lvm file
-  };
   std::vector<LogSource> logs;
   TrajectoryFitOptions options;
 };
@@ -181,7 +197,7 @@ struct FitAnalysis {
 using AnalysisSpec = std::variant<EquilibriaAnalysis, EquilibriumSweepAnalysis, PotentialAnalysis,
                                   TrajectoryAnalysis, ForcedResponseAnalysis, BifurcationAnalysis,
                                   HarmonicBalanceAnalysis, PeriodMapAnalysis, BasinsAnalysis,
-                                  RigAnalysis, FitAnalysis>;
+                                  RigAnalysis, FitAnalysis, LogsAnalysis>;
 
 // "equilibria", "equilibrium_sweep", "potential", "trajectory".
 const char* AnalysisKindName(const AnalysisSpec& a);

@@ -242,6 +242,12 @@ std::vector<std::vector<double>> Select(const Table& t, const std::string& key, 
 
 std::string ForcedTitle(const nlohmann::json& result) {
   const nlohmann::json& d = result.value("drive", nlohmann::json::object());
+  if (result["analysis"].value("kind", "") == "logs") {
+    if (!d.contains("frequency_hz")) return "logs: not driven";
+    return "logs: f = " + Num(d.value("frequency_hz", 0.0)) +
+           " Hz, I<sub>m</sub> = " + Num(d.value("amplitude_1_a", 0.0)) +
+           " A, φ = " + AngleText(d.value("phase_rad", 0.0));
+  }
   if (result["analysis"].value("kind", "") == "rig") {
     const std::string drive = result["analysis"]["summary"].value("drive", "");
     if (drive == "none") return "virtual rig: free decays";
@@ -675,7 +681,8 @@ void BuildPanel(const std::filesystem::path& dir, const nlohmann::json& result, 
   else if (f == "potential")
     PotentialPanel(dir, result, r, ax);
   else if (result["analysis"].value("kind", "") == "forced_response" ||
-           result["analysis"].value("kind", "") == "rig")
+           result["analysis"].value("kind", "") == "rig" ||
+           result["analysis"].value("kind", "") == "logs")
     ForcedPanel(dir, result, r, f, ax);
   else if (f == "fit_trace" || f == "fit_residual")
     FitPanel(dir, result, r, f == "fit_residual", ax);

@@ -108,6 +108,53 @@ render: {enabled: false}
   EXPECT_TRUE(fs::exists(dir_ / "fig/data/agreement.csv"));
 }
 
+TEST_F(Chain, YourOwnLogsGetTheSameAnalysisAsTheRigs) {
+  const RunOutcome rig = Run(R"(id: rig
+model: 1
+parameters: {preset: paper}
+drive: {kind: sine, amplitude_1_a: 0.5, amplitude_2_a: 0.5, frequency_hz: 3}
+analysis: {kind: rig, initial_states: [[0.57, 8.14], [0, 0.14]], duration_s: 8, transient_s: 3}
+render: {enabled: false}
+)");
+  ASSERT_TRUE(rig.ok) << rig.message;
+  // "Your" logs: the rig's, copied elsewhere, one as CSV and one as LVM.
+  fs::create_directories(dir_ / "mine");
+  fs::copy_file(dir_ / "rig/logs/run_0.csv", dir_ / "mine/a.csv");
+  fs::copy_file(dir_ / "rig/logs/run_1.lvm", dir_ / "mine/b.lvm");
+  const RunOutcome mine = RunExperiment(ParseSpec(R"(id: mine
+model: 1
+drive: {kind: sine, amplitude_1_a: 0.5, amplitude_2_a: 0.5, frequency_hz: 3}
+analysis:
+  kind: logs
+  logs: [{file: mine/a.csv}, {file: mine/b.lvm, lvm: {angle: Encoder, current_1: I1, current_2: I2}}]
+  transient_s: 3
+render: {enabled: false}
+)",
+                                                  (dir_ / "mine.yaml").string()),
+                                        dir_);
+  ASSERT_TRUE(mine.ok) << mine.message;
+  const auto& a = rig.result["analysis"]["summary"]["responses"];
+  const auto& b = mine.result["analysis"]["summary"]["responses"];
+  ASSERT_EQ(b.size(), 2u);
+  for (std::size_t k = 0; k < 2; ++k) {
+    EXPECT_EQ(a[k]["period_code"], b[k]["period_code"]) << k;
+    EXPECT_DOUBLE_EQ(a[k]["amplitude_rad"].get<double>(), b[k]["amplitude_rad"].get<double>());
+  }
+  // The initial state is read from the log's first samples.
+  EXPECT_NEAR(b[0]["initial_state"][0].get<double>(), 0.57, 2e-3);
+  // A fit to a file is the same as to the rig experiment's run.
+  const RunOutcome fit = RunExperiment(ParseSpec(R"(id: fitmine
+model: 1
+parameters: {preset: paper}
+analysis: {kind: fit, logs: [{file: mine/a.csv}], free: [sigma]}
+render: {enabled: false}
+)",
+                                                 (dir_ / "fitmine.yaml").string()),
+                                       dir_);
+  ASSERT_TRUE(fit.ok) << fit.message;
+  EXPECT_TRUE(ReadJson(dir_ / "fitmine/fit.json")["ok"].get<bool>());
+}
+
 TEST_F(Chain, AMissingFitStopsTheRunWithItsName) {
   const RunOutcome o = Run(R"(id: model
 model: 2

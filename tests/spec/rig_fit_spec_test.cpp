@@ -37,7 +37,7 @@ analysis:
                                        "rig.yaml");
   const auto& r = std::get<RigAnalysis>(rig.analysis);
   EXPECT_EQ(r.initial_states.size(), 2u);
-  EXPECT_DOUBLE_EQ(r.transient_s, 4);
+  EXPECT_DOUBLE_EQ(r.response.transient_s, 4);
   EXPECT_EQ(r.seed, 7u);
   const ExperimentSpec fit = ParseSpec(R"(id: fit
 model: 2
