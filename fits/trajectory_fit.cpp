@@ -496,10 +496,6 @@ TrajectoryFitResult FitTrajectories(ModelKind model, const PendulumParameters& s
     res.warnings.push_back(std::to_string(outliers) + " of " + std::to_string(m) +
                            " samples lie beyond " + Fmt(threshold) +
                            " noise units and were down-weighted (Huber)");
-  // Parameter states along the traces' velocity: the segments' fitted start velocities are not
-  // resampled here; the model velocity is integrated with θ.
-  for (auto& tr : res.traces) tr.velocity_model_rad_per_s.clear();
-
   for (int k = 0; k < kNumParams; ++k)
     Set(&res.fitted, k, x[static_cast<std::size_t>(k)] * sh.scale[k]);
   if (!is_free[kEpsilon]) res.fitted.epsilon_override = start.epsilon_override;

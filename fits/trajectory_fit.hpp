@@ -72,7 +72,7 @@ struct FittedParameter {
 struct FittedTrace {
   std::string source;
   std::string currents;  // how the model's drive was obtained from the log
-  std::vector<double> t_s, theta_data_rad, theta_model_rad, velocity_model_rad_per_s;
+  std::vector<double> t_s, theta_data_rad, theta_model_rad;
   double rms_residual_rad = 0.0;
 };
 

@@ -26,6 +26,15 @@ TrajectoryFitResult FitLogs(const FitLogRequest& q) {
   return FitTrajectories(q.model, start, logs, q.options);
 }
 
+Table FitTraceTable(const TrajectoryFitResult& r, std::size_t stride) {
+  Table trace{"fit_trace", {"log", "t_s", "theta_data_rad", "theta_model_rad"}, {}};
+  for (std::size_t l = 0; l < r.traces.size(); ++l)
+    for (std::size_t k = 0; k < r.traces[l].t_s.size(); k += stride)
+      trace.AddRow({static_cast<double>(l), r.traces[l].t_s[k], r.traces[l].theta_data_rad[k],
+                    r.traces[l].theta_model_rad[k]});
+  return trace;
+}
+
 bool LoadLogSources(const std::vector<LogSource>& list, const std::filesystem::path& out_root,
                     std::vector<EncoderLog>* logs, std::vector<nlohmann::json>* truths,
                     nlohmann::json* sources, std::string* why) {
@@ -109,16 +118,9 @@ AnalysisOutput RunFit(const FitAnalysis& a, const PendulumParameters& start,
   }
   fit["against_rig_truth"] = truth_cmp;
   out.files.emplace_back("fit.json", fit.dump(2) + "\n");
-  // The traces at 200 Hz (every fifth sample of a 1 kHz log) for the figure.
-  Table trace{"fit_trace", {"log", "t_s", "theta_data_rad", "theta_model_rad"}, {}};
-  for (std::size_t l = 0; l < r.traces.size(); ++l)
-    for (std::size_t k = 0; k < r.traces[l].t_s.size(); k += 5)
-      trace.AddRow({static_cast<double>(l), r.traces[l].t_s[k], r.traces[l].theta_data_rad[k],
-                    r.traces[l].theta_model_rad[k]});
-  fit.erase("logs");
-  fit["logs"] = r.ToJson()["logs"];
   out.summary = fit;
-  out.tables.push_back(std::move(trace));
+  // The traces at 200 Hz (every fifth sample of a 1 kHz log) for the figure.
+  out.tables.push_back(FitTraceTable(r, 5));
   out.tables.push_back(std::move(estimates));
   if (!r.ok) {
     out.ok = false;

@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "fits/trajectory_fit.hpp"
+#include "io/csv.hpp"
 #include "io/encoder_log.hpp"
 
 namespace magpend {
@@ -37,6 +38,10 @@ EncoderLog ReadAnyLog(const std::filesystem::path& file, const LvmChannels& lvm)
 // Reads the logs and fits. Throws LogError or FileError for an unreadable log and
 // std::invalid_argument for bad parameters; a failed fit returns ok = false with its message.
 TrajectoryFitResult FitLogs(const FitLogRequest& request);
+
+// The fitted model over the data, every stride-th sample of each log: columns log, t_s,
+// theta_data_rad, theta_model_rad.
+Table FitTraceTable(const TrajectoryFitResult& fit, std::size_t stride);
 
 // A plain-text table of a fit for people: estimates, intervals, residuals, warnings.
 std::string FormatFit(const TrajectoryFitResult& fit);

@@ -73,14 +73,9 @@ bool SameAttractor(const Cloud& a, const Cloud& b, const StrobeOptions& o) {
          std::abs(a.sd_theta - b.sd_theta) <= 0.25 * st && std::abs(a.sd_v - b.sd_v) <= 0.25 * sv;
 }
 
-}  // namespace
-
-AnalysisOutput RunForcedResponse(const ForcedResponseAnalysis& a, const Pendulum& p,
-                                 const ExperimentSpec& s) {
-  AnalysisOutput out;
-  const double f = Sine(p).frequency_hz(), T = 1.0 / f;
-  StrobeOptions so = a.strobe;
-  so.solver = s.solver;
+// The tables of a forced response (one schema for simulated runs and logs alike), the spectra's
+// rows, and the grouping of responses into attractors.
+struct ResponseTables {
   Table portrait{"portrait", {"ic", "t_s", "theta_rad", "velocity_rad_per_s"}, {}};
   Table strobe{"strobe", {"ic", "k", "t_s", "theta_rad", "velocity_rad_per_s"}, {}};
   Table spectrum{"spectrum", {"ic", "frequency_hz", "amplitude_rad"}, {}};
@@ -89,9 +84,53 @@ AnalysisOutput RunForcedResponse(const ForcedResponseAnalysis& a, const Pendulum
                   {"ic", "theta0_rad", "velocity0_rad_per_s", "period_code", "amplitude_rad",
                    "lyapunov_per_s", "attractor"},
                   {}};
-  nlohmann::json list = nlohmann::json::array();
   std::vector<Cloud> clouds;
   std::vector<int> attractor;
+
+  // The spectrum's bins and peaks for initial state ic; returns the peaks as JSON.
+  nlohmann::json AddSpectrum(double ic, const SpectrumResult& sp) {
+    for (std::size_t j = 0; j < sp.frequency_hz.size(); ++j)
+      spectrum.AddRow({ic, sp.frequency_hz[j], sp.amplitude[j]});
+    nlohmann::json pk = nlohmann::json::array();
+    for (const auto& q : sp.peaks) {
+      peaks.AddRow({ic, q.frequency_hz, q.amplitude_rad, static_cast<double>(q.numerator),
+                    static_cast<double>(q.denominator)});
+      pk.push_back({{"frequency_hz", q.frequency_hz},
+                    {"amplitude_rad", q.amplitude_rad},
+                    {"label", q.label}});
+    }
+    return pk;
+  }
+  // The attractor of a response: that of an earlier one it matches (when `group`), else a new one.
+  int AddAttractor(const StrobeResult& st, const StrobeOptions& so, bool group = true) {
+    const Cloud c = Describe(st);
+    int id = -1;
+    for (std::size_t j = 0; group && j < clouds.size() && id < 0; ++j)
+      if (SameAttractor(c, clouds[j], so)) id = attractor[j];
+    if (id < 0) id = clouds.empty() ? 0 : *std::max_element(attractor.begin(), attractor.end()) + 1;
+    clouds.push_back(c);
+    attractor.push_back(id);
+    return id;
+  }
+  [[nodiscard]] int Distinct() const {
+    return attractor.empty() ? 0 : *std::max_element(attractor.begin(), attractor.end()) + 1;
+  }
+  void MoveInto(AnalysisOutput* out) {
+    out->tables = {std::move(portrait), std::move(strobe), std::move(spectrum), std::move(peaks),
+                   std::move(responses)};
+  }
+};
+
+}  // namespace
+
+AnalysisOutput RunForcedResponse(const ForcedResponseAnalysis& a, const Pendulum& p,
+                                 const ExperimentSpec& s) {
+  AnalysisOutput out;
+  const double f = Sine(p).frequency_hz(), T = 1.0 / f;
+  StrobeOptions so = a.strobe;
+  so.solver = s.solver;
+  ResponseTables tables;
+  nlohmann::json list = nlohmann::json::array();
   std::vector<double> lambdas;
   std::vector<SpectrumResult> spectra;
   for (std::size_t k = 0; k < a.initial_states.size(); ++k) {
@@ -103,9 +142,9 @@ AnalysisOutput RunForcedResponse(const ForcedResponseAnalysis& a, const Pendulum
     }
     const double ic = static_cast<double>(k);
     for (std::size_t j = 0; j < st.times_s.size(); ++j)
-      portrait.AddRow({ic, st.times_s[j], st.states[j][0], st.states[j][1]});
+      tables.portrait.AddRow({ic, st.times_s[j], st.states[j][0], st.states[j][1]});
     for (std::size_t j = 0; j < st.strobe.size(); ++j)
-      strobe.AddRow(
+      tables.strobe.AddRow(
           {ic, static_cast<double>(j), st.strobe_times_s[j], st.strobe[j][0], st.strobe[j][1]});
     SpectrumResult sp = SpectrumOfWindow(st, T, so.samples_per_period, a.spectrum);
     if (!sp.ok) {
@@ -113,16 +152,7 @@ AnalysisOutput RunForcedResponse(const ForcedResponseAnalysis& a, const Pendulum
       out.message = "spectrum: " + sp.message;
       return out;
     }
-    for (std::size_t j = 0; j < sp.frequency_hz.size(); ++j)
-      spectrum.AddRow({ic, sp.frequency_hz[j], sp.amplitude[j]});
-    nlohmann::json pk = nlohmann::json::array();
-    for (const auto& q : sp.peaks) {
-      peaks.AddRow({ic, q.frequency_hz, q.amplitude_rad, static_cast<double>(q.numerator),
-                    static_cast<double>(q.denominator)});
-      pk.push_back({{"frequency_hz", q.frequency_hz},
-                    {"amplitude_rad", q.amplitude_rad},
-                    {"label", q.label}});
-    }
+    const nlohmann::json pk = tables.AddSpectrum(ic, sp);
     double lambda = kNaN, convergence = kNaN;
     if (a.lyapunov) {
       const LyapunovResult ly = LyapunovAfterStrobe(p, st, T, a.lyapunov_periods, s.solver);
@@ -134,17 +164,11 @@ AnalysisOutput RunForcedResponse(const ForcedResponseAnalysis& a, const Pendulum
       lambda = ly.exponent_per_s;
       convergence = ly.convergence_per_s;
     }
-    const Cloud c = Describe(st);
-    int id = -1;
-    for (std::size_t j = 0; j < clouds.size() && id < 0; ++j)
-      if (SameAttractor(c, clouds[j], so)) id = attractor[j];
-    if (id < 0) id = clouds.empty() ? 0 : *std::max_element(attractor.begin(), attractor.end()) + 1;
-    clouds.push_back(c);
-    attractor.push_back(id);
+    const int id = tables.AddAttractor(st, so);
     lambdas.push_back(lambda);
-    responses.AddRow({ic, a.initial_states[k][0], a.initial_states[k][1],
-                      static_cast<double>(st.period_code), st.amplitude_rad, lambda,
-                      static_cast<double>(id)});
+    tables.responses.AddRow({ic, a.initial_states[k][0], a.initial_states[k][1],
+                             static_cast<double>(st.period_code), st.amplitude_rad, lambda,
+                             static_cast<double>(id)});
     nlohmann::json strobe_json = nlohmann::json::array();
     for (std::size_t j = 0; j < std::min<std::size_t>(st.strobe.size(), 12); ++j)
       strobe_json.push_back({st.strobe[j][0], st.strobe[j][1]});
@@ -164,8 +188,7 @@ AnalysisOutput RunForcedResponse(const ForcedResponseAnalysis& a, const Pendulum
          {"spectrum_resolution_hz", sp.resolution_hz}});
     spectra.push_back(std::move(sp));
   }
-  const int distinct =
-      attractor.empty() ? 0 : *std::max_element(attractor.begin(), attractor.end()) + 1;
+  const int distinct = tables.Distinct();
   out.summary = {{"frequency_hz", f},
                  {"drive_period_s", T},
                  {"responses", list},
@@ -207,7 +230,7 @@ AnalysisOutput RunForcedResponse(const ForcedResponseAnalysis& a, const Pendulum
     c.evidence = {{"expected", a.expected_peaks},
                   {"largest_peaks", top},
                   {"all_peaks_by_amplitude", all},
-                  {"period", PeriodCodeName(clouds.front().code)}};
+                  {"period", PeriodCodeName(tables.clouds.front().code)}};
     out.claims.push_back(c.ToJson());
   }
   if (a.expected_chaotic_attractors > 0) {
@@ -216,9 +239,10 @@ AnalysisOutput RunForcedResponse(const ForcedResponseAnalysis& a, const Pendulum
     c.statement = "coexisting chaotic attractors from the paper's initial states";
     int chaotic = 0;
     std::vector<bool> counted(distinct, false);
-    for (std::size_t k = 0; k < clouds.size(); ++k)
-      if (clouds[k].code == 11 && lambdas[k] > kLyapunovZero && !counted[attractor[k]])
-        counted[attractor[k]] = true, ++chaotic;
+    for (std::size_t k = 0; k < tables.clouds.size(); ++k)
+      if (tables.clouds[k].code == 11 && lambdas[k] > kLyapunovZero &&
+          !counted[tables.attractor[k]])
+        counted[tables.attractor[k]] = true, ++chaotic;
     c.verdict = distinct == a.expected_chaotic_attractors && chaotic == distinct ? "holds"
                 : (chaotic > 0 || distinct > 1)                                  ? "partly"
                                                                                  : "does not hold";
@@ -228,8 +252,7 @@ AnalysisOutput RunForcedResponse(const ForcedResponseAnalysis& a, const Pendulum
                   {"lyapunov_zero_per_s", kLyapunovZero}};
     out.claims.push_back(c.ToJson());
   }
-  out.tables = {std::move(portrait), std::move(strobe), std::move(spectrum), std::move(peaks),
-                std::move(responses)};
+  tables.MoveInto(&out);
   return out;
 }
 
@@ -261,17 +284,8 @@ AnalysisOutput AnalyseLogResponses(const std::vector<EncoderLog>& logs,
   so.tolerance_rad = o.tolerance_rad;
   // Quantisation is 1.57e-3 rad a count: "still" means within a few counts.
   so.still_threshold_rad = 5e-3;
-  Table portrait{"portrait", {"ic", "t_s", "theta_rad", "velocity_rad_per_s"}, {}};
-  Table strobe{"strobe", {"ic", "k", "t_s", "theta_rad", "velocity_rad_per_s"}, {}};
-  Table spectrum{"spectrum", {"ic", "frequency_hz", "amplitude_rad"}, {}};
-  Table peaks{"peaks", {"ic", "frequency_hz", "amplitude_rad", "numerator", "denominator"}, {}};
-  Table responses{"responses",
-                  {"ic", "theta0_rad", "velocity0_rad_per_s", "period_code", "amplitude_rad",
-                   "lyapunov_per_s", "attractor"},
-                  {}};
+  ResponseTables tables;
   nlohmann::json runs = nlohmann::json::array();
-  std::vector<Cloud> clouds;
-  std::vector<int> attractor;
   for (std::size_t k = 0; k < logs.size(); ++k) {
     const EncoderLog& log = logs[k];
     if (sine && log.drive == "sine" &&
@@ -310,10 +324,10 @@ AnalysisOutput AnalyseLogResponses(const std::vector<EncoderLog>& logs,
         const double th = Interpolate(log.t_s, theta, t, &cursor);
         const double om = Interpolate(log.t_s, v, t, &cursor_v);
         if (i < periods * per) uniform.push_back(th);
-        portrait.AddRow({ic, t, th, om});
+        tables.portrait.AddRow({ic, t, th, om});
         lo = std::min(lo, th), hi = std::max(hi, th);
         if (i % per == 0) {
-          strobe.AddRow({ic, static_cast<double>(i / per), t, th, om});
+          tables.strobe.AddRow({ic, static_cast<double>(i / per), t, th, om});
           st.strobe.push_back({th, om});
           st.strobe_times_s.push_back(t);
         }
@@ -326,36 +340,22 @@ AnalysisOutput AnalyseLogResponses(const std::vector<EncoderLog>& logs,
         out.message = "spectrum of log " + std::to_string(k) + ": " + sp.message;
         return out;
       }
-      for (std::size_t j = 0; j < sp.frequency_hz.size(); ++j)
-        spectrum.AddRow({ic, sp.frequency_hz[j], sp.amplitude[j]});
-      for (const auto& pq : sp.peaks) {
-        peaks.AddRow({ic, pq.frequency_hz, pq.amplitude_rad, static_cast<double>(pq.numerator),
-                      static_cast<double>(pq.denominator)});
-        pk.push_back({{"frequency_hz", pq.frequency_hz},
-                      {"amplitude_rad", pq.amplitude_rad},
-                      {"label", pq.label}});
-      }
+      pk = tables.AddSpectrum(ic, sp);
     } else {
       // Free decays and ramps: the record at 200 Hz, no strobe.
       for (double t = t0; t <= log.t_s.back(); t += 5e-3) {
         const double th = Interpolate(log.t_s, theta, t, &cursor);
-        portrait.AddRow({ic, t, th, Interpolate(log.t_s, v, t, &cursor_v)});
+        tables.portrait.AddRow({ic, t, th, Interpolate(log.t_s, v, t, &cursor_v)});
         lo = std::min(lo, th), hi = std::max(hi, th);
       }
       st.amplitude_rad = 0.5 * (hi - lo);
       st.period_code = -1;
     }
-    const Cloud c = Describe(st);
-    int id = -1;
-    for (std::size_t j = 0; sine && j < clouds.size() && id < 0; ++j)
-      if (SameAttractor(c, clouds[j], so)) id = attractor[j];
-    if (id < 0) id = clouds.empty() ? 0 : *std::max_element(attractor.begin(), attractor.end()) + 1;
-    clouds.push_back(c);
-    attractor.push_back(id);
+    const int id = tables.AddAttractor(st, so, sine);
     const std::array<double, 2> y0 =
         k < initial_states.size() ? initial_states[k] : std::array<double, 2>{theta[0], v[0]};
-    responses.AddRow({ic, y0[0], y0[1], static_cast<double>(st.period_code), st.amplitude_rad, kNaN,
-                      static_cast<double>(id)});
+    tables.responses.AddRow({ic, y0[0], y0[1], static_cast<double>(st.period_code),
+                             st.amplitude_rad, kNaN, static_cast<double>(id)});
     runs.push_back({{"initial_state", {y0[0], y0[1]}},
                     {"log", log.source.string()},
                     {"samples", log.t_s.size()},
@@ -366,8 +366,7 @@ AnalysisOutput AnalyseLogResponses(const std::vector<EncoderLog>& logs,
                     {"spectrum_peaks", pk},
                     {"notes", log.notes}});
   }
-  const int distinct =
-      attractor.empty() ? 0 : *std::max_element(attractor.begin(), attractor.end()) + 1;
+  const int distinct = tables.Distinct();
   out.summary = {
       {"source", source},
       {"frequency_hz", f},
@@ -386,11 +385,7 @@ AnalysisOutput AnalyseLogResponses(const std::vector<EncoderLog>& logs,
         {"velocity_scale_s", so.velocity_scale_s},
         {"attractors_told_apart_by",
          "strobe points (periodic) or strobe-cloud mean and spread (period > 10 or chaotic)"}}}};
-  out.tables.push_back(std::move(portrait));
-  out.tables.push_back(std::move(strobe));
-  out.tables.push_back(std::move(spectrum));
-  out.tables.push_back(std::move(peaks));
-  out.tables.push_back(std::move(responses));
+  tables.MoveInto(&out);
   return out;
 }
 

@@ -232,14 +232,8 @@ int main(int argc, char** argv) {
         q.options.to_s = ParseNumber("--window", fit_window.substr(comma + 1));
       }
       const magpend::TrajectoryFitResult r = magpend::FitLogs(q);
-      if (!fit_trace.empty() && !r.traces.empty()) {
-        magpend::Table t{"fit_trace", {"log", "t_s", "theta_data_rad", "theta_model_rad"}, {}};
-        for (std::size_t l = 0; l < r.traces.size(); ++l)
-          for (std::size_t k = 0; k < r.traces[l].t_s.size(); ++k)
-            t.AddRow({static_cast<double>(l), r.traces[l].t_s[k], r.traces[l].theta_data_rad[k],
-                      r.traces[l].theta_model_rad[k]});
-        magpend::WriteCsv(t, fit_trace);
-      }
+      if (!fit_trace.empty() && !r.traces.empty())
+        magpend::WriteCsv(magpend::FitTraceTable(r, 1), fit_trace);
       std::cout << (fit_json ? r.ToJson().dump(2) + "\n" : magpend::FormatFit(r));
       if (!r.ok) std::cerr << "magpend: the fit failed: " << r.message << "\n";
       return r.ok ? kOk : kComputationFailed;
