@@ -36,6 +36,8 @@ pkg_check_modules(PANGOCAIRO QUIET IMPORTED_TARGET pangocairo)
 magpend_require(PANGOCAIRO_FOUND "Pango (pangocairo)" libpango1.0-dev)
 pkg_check_modules(OSMESA QUIET IMPORTED_TARGET osmesa)
 magpend_require(OSMESA_FOUND "OSMesa" libosmesa6-dev)
+pkg_check_modules(WEBPMUX QUIET IMPORTED_TARGET libwebpmux)
+magpend_require(WEBPMUX_FOUND "libwebp (animated WebP encoder)" libwebp-dev)
 pkg_check_modules(FFTW3 QUIET IMPORTED_TARGET fftw3)
 magpend_require(FFTW3_FOUND "FFTW 3" libfftw3-dev)
 

@@ -1,4 +1,4 @@
-# renderers/: the only code that talks to Cairo/Pango (plot/) and, later, OSMesa (scene/).
+# renderers/: the only code that talks to Cairo/Pango (plot/), OSMesa and libwebp (scene/).
 add_library(magpend_plot STATIC
   plot/color.cpp
   plot/figure.cpp
@@ -9,6 +9,17 @@ add_library(magpend_plot STATIC
 target_include_directories(magpend_plot PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(magpend_plot PUBLIC magpend_core PkgConfig::PANGOCAIRO PkgConfig::CAIRO)
 
+# magpend_scene: 3-D scenes drawn off-screen by OSMesa, and animated WebP output.
+add_library(magpend_scene STATIC
+  scene/animation.cpp
+  scene/camera.cpp
+  scene/mesh.cpp
+  scene/phase_scene.cpp
+  scene/render.cpp
+  scene/rig_scene.cpp)
+target_link_libraries(magpend_scene PUBLIC magpend_plot magpend_core PRIVATE PkgConfig::OSMESA
+                      PkgConfig::WEBPMUX)
+
 # magpend_figures: experiment outputs → plot Figures (no Cairo here).
-add_library(magpend_figures STATIC figures/figures.cpp)
-target_link_libraries(magpend_figures PUBLIC magpend_plot magpend_core)
+add_library(magpend_figures STATIC figures/figures.cpp figures/scenes.cpp)
+target_link_libraries(magpend_figures PUBLIC magpend_plot magpend_scene magpend_core)

@@ -272,6 +272,41 @@ AnalysisOutput Run(const RigAnalysis& a, const Pendulum& p, const ExperimentSpec
   return RunRig(a, p, s);
 }
 
+// The pose's geometry (the magnetic-charge model's: magnet at ℓ, coil faces at ℓ + r on ±α) and
+// each coil's torque there; the figure draws the same pose (renderers/scene/rig_scene).
+AnalysisOutput Run(const RigViewAnalysis& a, const Pendulum& p, const ExperimentSpec&) {
+  AnalysisOutput out;
+  const PendulumParameters& q = p.parameters();
+  const Currents c = p.drive().At(0.0);
+  auto point = [](double radius, double angle) {
+    return std::array<double, 3>{radius * std::sin(angle), 0.0, -radius * std::cos(angle)};
+  };
+  const std::array<double, 3> magnet = point(q.ell_m, a.theta_rad);
+  const std::array<double, 3> faces[2] = {point(q.ell_m + q.r_m, q.alpha_rad),
+                                          point(q.ell_m + q.r_m, -q.alpha_rad)};
+  Table geometry{"geometry", {"point", "x_m", "y_m", "z_m"}, {}};
+  geometry.AddRow({0, 0.0, 0.0, 0.0});
+  geometry.AddRow({1, magnet[0], magnet[1], magnet[2]});
+  for (int k = 0; k < 2; ++k) geometry.AddRow({2.0 + k, faces[k][0], faces[k][1], faces[k][2]});
+  nlohmann::json coils = nlohmann::json::array();
+  for (int k = 0; k < 2; ++k) {
+    const double dx = magnet[0] - faces[k][0], dz = magnet[2] - faces[k][2];
+    const Currents only = k == 0 ? Currents{c.i1_a, 0.0} : Currents{0.0, c.i2_a};
+    coils.push_back({{"coil", k + 1},
+                     {"axis_rad", k == 0 ? q.alpha_rad : -q.alpha_rad},
+                     {"current_a", k == 0 ? c.i1_a : c.i2_a},
+                     {"magnet_distance_m", std::hypot(dx, dz)},
+                     {"torque_nm", p.MagneticTorque(a.theta_rad, only)}});
+  }
+  out.summary = {{"theta_rad", a.theta_rad},
+                 {"points", {"pivot", "magnet", "coil_1_face", "coil_2_face"}},
+                 {"coils", coils},
+                 {"magnetic_torque_nm", p.MagneticTorque(a.theta_rad, c)},
+                 {"static_torque_nm", p.StaticTorque(a.theta_rad, c)}};
+  out.tables.push_back(std::move(geometry));
+  return out;
+}
+
 // The spec's parameters with its fit sources applied: each fit.json's values over the preset, in
 // order, then the spec's own keys again (they win). *sources lists what was read.
 bool ApplyFitSources(const ExperimentSpec& spec, const std::filesystem::path& out_root,
@@ -346,6 +381,14 @@ void AddProvenance(const ExperimentSpec& spec, std::chrono::steady_clock::time_p
   prov["spec_text"] = spec.source_text;
   prov["run_time_s"] =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (spec.render.enabled &&
+      std::any_of(spec.render.figures.begin(), spec.render.figures.end(), figures::IsSceneFigure)) {
+    try {
+      prov["opengl"] = figures::SceneRenderer();
+    } catch (const std::exception& e) {
+      prov["opengl"] = std::string("unavailable: ") + e.what();
+    }
+  }
   (*j)["provenance"] = prov;
 }
 

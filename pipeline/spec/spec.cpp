@@ -53,7 +53,8 @@ const char* AnalysisKindName(const AnalysisSpec& a) {
                                  "basins",
                                  "rig",
                                  "fit",
-                                 "logs"};
+                                 "logs",
+                                 "rig_view"};
   static_assert(std::size(kNames) == std::variant_size_v<AnalysisSpec>, "a name per analysis");
   return kNames[a.index()];
 }
@@ -81,6 +82,8 @@ std::vector<std::string> AnalysisTables(const AnalysisSpec& a) {
     case 9:
     case 11:
       return {"portrait", "strobe", "spectrum", "peaks", "responses"};
+    case 12:
+      return {"geometry"};
     default:
       return {"fit_trace", "estimates"};
   }
@@ -89,8 +92,12 @@ std::vector<std::string> AnalysisTables(const AnalysisSpec& a) {
 std::vector<std::string> FigureKinds(const std::string& analysis_kind) {
   if (analysis_kind == "equilibrium_sweep") return {"equilibria", "eigenvalues"};
   if (analysis_kind == "potential") return {"potential"};
-  if (analysis_kind == "trajectory") return {"time_series", "phase_portrait"};
-  if (analysis_kind == "forced_response") return {"phase_portrait", "spectrum", "time_series"};
+  if (analysis_kind == "trajectory")
+    return {"time_series", "phase_portrait", "snapshot", "filmstrip", "multi_exposure"};
+  if (analysis_kind == "forced_response")
+    return {"phase_portrait", "spectrum",       "time_series", "snapshot",
+            "filmstrip",      "multi_exposure", "attractor_3d"};
+  if (analysis_kind == "rig_view") return {"rig_view", "signal_flow"};
   if (analysis_kind == "bifurcation") return {"maxima", "lyapunov", "period"};
   if (analysis_kind == "harmonic_balance") return {"amplitude"};
   if (analysis_kind == "period_map") return {"period_map"};
@@ -455,9 +462,10 @@ BasinsAnalysis ReadBasins(MapReader& m) {
 }
 
 AnalysisSpec ReadAnalysis(MapReader m, const ExperimentSpec& s) {
-  const auto kind = m.TakeChoice(
-      "kind", {"equilibria", "equilibrium_sweep", "potential", "trajectory", "forced_response",
-               "bifurcation", "harmonic_balance", "period_map", "basins", "rig", "fit", "logs"});
+  const auto kind =
+      m.TakeChoice("kind", {"equilibria", "equilibrium_sweep", "potential", "trajectory",
+                            "forced_response", "bifurcation", "harmonic_balance", "period_map",
+                            "basins", "rig", "fit", "logs", "rig_view"});
   if (!kind) {
     if (m.present() && !m.Has("kind")) m.Error("kind", "required analysis kind is missing");
     m.Finish();
@@ -466,7 +474,7 @@ AnalysisSpec ReadAnalysis(MapReader m, const ExperimentSpec& s) {
   AnalysisSpec out;
   const bool constant = s.drive.kind == DriveSpec::Kind::kConstant;
   if (*kind == "equilibria" || *kind == "equilibrium_sweep" || *kind == "potential" ||
-      *kind == "basins") {
+      *kind == "basins" || *kind == "rig_view") {
     if (!constant) m.Error("kind", "'" + *kind + "' needs a constant drive (drive.kind: constant)");
   }
   if ((*kind == "forced_response" || *kind == "bifurcation" || *kind == "harmonic_balance" ||
@@ -588,6 +596,10 @@ AnalysisSpec ReadAnalysis(MapReader m, const ExperimentSpec& s) {
     a.claim_tolerance = cl.TakeNumber("tolerance", a.claim_tolerance, Range{0, 1, true});
     cl.Finish();
     out = a;
+  } else if (*kind == "rig_view") {
+    RigViewAnalysis a;
+    a.theta_rad = m.TakeNumber("theta_rad", a.theta_rad, Range{-3.2, 3.2});
+    out = a;
   } else {
     TrajectoryAnalysis a;
     if (auto ic = m.TakeNumberList("initial_state", 2))
@@ -661,6 +673,31 @@ void ReadRender(MapReader m, const std::string& analysis_kind, bool composite, R
     }
     r->colors = *c;
   }
+  MapReader sc = m.TakeMap("scene");
+  SceneView& v = r->scene;
+  if (auto x = sc.TakeNumber("azimuth_deg", Range{-360, 360})) v.azimuth_deg = *x;
+  if (auto x = sc.TakeNumber("elevation_deg", Range{-85, 85})) v.elevation_deg = *x;
+  v.fov_deg = sc.TakeNumber("fov_deg", v.fov_deg, Range{2, 110});
+  v.zoom = sc.TakeNumber("zoom", v.zoom, Range{0.05, 50});
+  if (auto f = sc.TakeChoice("focus", {"rig", "coils", "coil_1", "coil_2"})) v.focus = *f;
+  if (auto t = sc.TakeNumberList("times_s", 0)) {
+    for (double x : *t)
+      if (!(x >= 0.0)) sc.Error("times_s", "times must be >= 0 s");
+    if (t->size() > 24) sc.Error("times_s", "at most 24 snapshot times");
+    v.times_s = *t;
+  }
+  if (auto x = sc.TakeInteger("frames", 1, 24)) v.frames = static_cast<int>(*x);
+  if (auto x = sc.TakeInteger("exposures", 2, 64)) v.exposures = static_cast<int>(*x);
+  if (auto x = sc.TakeInteger("response", 0, 1000)) v.response = static_cast<int>(*x);
+  if (auto x = sc.TakeInteger("periods", 1, 2000)) v.periods = static_cast<int>(*x);
+  if (auto x = sc.TakeInteger("supersample", 1, 4)) v.supersample = static_cast<int>(*x);
+  if (auto b = sc.TakeBool("current_hints")) v.current_hints = *b;
+  if (auto b = sc.TakeBool("animation")) v.animation = *b;
+  if (v.animation && analysis_kind != "trajectory" && analysis_kind != "forced_response")
+    sc.Error("animation", "an animation needs a trajectory or forced_response analysis");
+  if (auto x = sc.TakeInteger("animation_frames", 4, 240))
+    v.animation_frames = static_cast<int>(*x);
+  sc.Finish();
   m.Finish();
 }
 

@@ -194,15 +194,44 @@ struct FitAnalysis {
   TrajectoryFitOptions options;
 };
 
+// The rig at one pose (Figs 1, 16): θ and the drive's constant currents; writes the geometry
+// (pivot, magnet, coil faces), the magnet–coil distances and each coil's torque at that pose.
+struct RigViewAnalysis {
+  double theta_rad = 0.35;  // pendulum angle drawn, rad
+};
+
 using AnalysisSpec = std::variant<EquilibriaAnalysis, EquilibriumSweepAnalysis, PotentialAnalysis,
                                   TrajectoryAnalysis, ForcedResponseAnalysis, BifurcationAnalysis,
                                   HarmonicBalanceAnalysis, PeriodMapAnalysis, BasinsAnalysis,
-                                  RigAnalysis, FitAnalysis, LogsAnalysis>;
+                                  RigAnalysis, FitAnalysis, LogsAnalysis, RigViewAnalysis>;
 
 // "equilibria", "equilibrium_sweep", "potential", "trajectory".
 const char* AnalysisKindName(const AnalysisSpec& a);
 // The tables an analysis kind can write, in order; the first ones are written by default.
 std::vector<std::string> AnalysisTables(const AnalysisSpec& a);
+
+// How the 3-D figure kinds are drawn (rig_view, snapshot, filmstrip, multi_exposure,
+// attractor_3d: renderers/scene, off-screen by OSMesa).
+struct SceneView {
+  // Camera about the vertical (0 looks along the shaft, +y) and above the horizontal, degrees;
+  // NaN: the figure kind's (rig −25°, 12°; attractor −30°, 35°).
+  double azimuth_deg = std::numeric_limits<double>::quiet_NaN();    // [-360, 360]
+  double elevation_deg = std::numeric_limits<double>::quiet_NaN();  // [-85, 85]
+  double fov_deg = 28.0;  // vertical field of view, (1, 120)
+  double zoom = 1.0;      // > 1 frames tighter, (0.05, 50]
+  // What the rig's camera frames: "rig" (all of it), "coils" (both coils and the magnet's reach),
+  // "coil_1" or "coil_2" (that coil and the magnet near it).
+  std::string focus = "rig";
+  std::vector<double> times_s;  // snapshot / filmstrip instants, s (empty: evenly spaced)
+  int frames = 6;               // filmstrip frames when times_s is empty, [1, 24]
+  int exposures = 12;           // multi-exposure poses over one drive period, [2, 64]
+  int response = 0;             // which initial state of a forced response, >= 0
+  int periods = 8;              // attractor_3d: last drive periods drawn per orbit, [1, 2000]
+  int supersample = 3;          // antialiasing factor, [1, 4]
+  bool current_hints = true;    // coil current rings and arrows
+  bool animation = false;       // also write <id>.webp: one drive period (or the run), looping
+  int animation_frames = 48;    // frames of the animation, [4, 240]
+};
 
 // How the experiment's figure is drawn (renderers/figures). Every field has a default, so a spec
 // without `render` still gets its analysis kind's default figure.
@@ -221,6 +250,7 @@ struct RenderSpec {
   std::string y_label;
   std::string title;                // above the plot; "" = none
   std::vector<std::string> colors;  // "#rrggbb" per series, overriding the kind's defaults in order
+  SceneView scene;                  // the 3-D figure kinds
 };
 
 // A figure assembled from other experiments' outputs (the paper's multi-panel figures). It reads

@@ -8,20 +8,25 @@
 
 #include "io/atomic_file.hpp"
 #include "io/csv.hpp"
+#include "renderers/figures/panels.hpp"
 #include "renderers/plot/output.hpp"
 
 namespace magpend::figures {
 namespace {
+using namespace detail;
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 // Okabe–Ito vermillion and blue: unstable equilibria and the paper's approximations.
 const plot::Rgba kUnstable = plot::FromHex(0xD55E00);
 const plot::Rgba kApproximate = plot::FromHex(0x0072B2);
 
+}  // namespace
+namespace detail {
+
 // "%g" with a true minus sign, for labels.
-std::string Num(double v) {
+std::string Num(double v, int significant) {
   char buf[32];
-  std::snprintf(buf, sizeof buf, "%g", v);
+  std::snprintf(buf, sizeof buf, "%.*g", significant, v);
   std::string s = buf;
   if (!s.empty() && s[0] == '-') s.replace(0, 1, "\u2212");
   return s;
@@ -67,6 +72,9 @@ plot::Rgba SeriesColor(const RenderSpec& r, std::size_t index, plot::Rgba fallba
   return plot::FromHex(
       static_cast<std::uint32_t>(std::stoul(r.colors[index].substr(1), nullptr, 16)));
 }
+
+}  // namespace detail
+namespace {
 
 void ApplyAxes(const RenderSpec& r, const std::string& x_label, const std::string& y_label,
                plot::Axes* ax) {
@@ -219,6 +227,9 @@ void TrajectoryPanel(const std::filesystem::path& dir, const nlohmann::json& res
   }
 }
 
+}  // namespace
+namespace detail {
+
 // The paper's colours for several initial states (Fig 9: black, blue, magenta, green), then the
 // cycle.
 plot::Rgba ResponseColor(const RenderSpec& r, std::size_t k) {
@@ -261,6 +272,9 @@ std::string ForcedTitle(const nlohmann::json& result) {
   return "f = " + Num(d.value("frequency_hz", 0.0)) +
          " Hz, I<sub>m</sub> = " + Num(d.value("amplitude_1_a", 0.0)) + " A, φ = " + phi;
 }
+
+}  // namespace detail
+namespace {
 
 void ForcedPanel(const std::filesystem::path& dir, const nlohmann::json& result,
                  const RenderSpec& r, const std::string& kind, plot::Axes* ax) {
@@ -676,7 +690,9 @@ void BasinsPanel(const std::filesystem::path& dir, const nlohmann::json& result,
 
 void BuildPanel(const std::filesystem::path& dir, const nlohmann::json& result, const RenderSpec& r,
                 const std::string& f, plot::Axes* ax) {
-  if (f == "equilibria" || f == "eigenvalues")
+  if (IsSceneFigure(f))
+    ScenePanel(dir, result, r, f, ax);
+  else if (f == "equilibria" || f == "eigenvalues")
     EquilibriaPanel(dir, result, r, f == "eigenvalues", ax);
   else if (f == "potential")
     PotentialPanel(dir, result, r, ax);
@@ -705,7 +721,9 @@ std::vector<std::string> RenderExperiment(const std::filesystem::path& dir,
   plot::Figure fig(Options(r), 1, static_cast<int>(r.figures.size()));
   for (std::size_t k = 0; k < r.figures.size(); ++k)
     BuildPanel(dir, result, r, r.figures[k], &fig.At(0, static_cast<int>(k)));
-  return SaveAll(fig, dir, result.value("id", std::string("figure")), r);
+  std::vector<std::string> files = SaveAll(fig, dir, result.value("id", std::string("figure")), r);
+  if (r.scene.animation) files.push_back(WriteSceneAnimation(dir, result, r));
+  return files;
 }
 
 std::vector<std::string> RenderComposite(const std::vector<std::filesystem::path>& panel_dirs,
@@ -729,11 +747,35 @@ std::vector<std::string> RenderComposite(const std::vector<std::filesystem::path
 
 nlohmann::json RenderToJson(const RenderSpec& r) {
   auto num = [](double v) { return std::isnan(v) ? nlohmann::json(nullptr) : nlohmann::json(v); };
-  return {{"enabled", r.enabled},   {"figures", r.figures},     {"formats", r.formats},
-          {"width_mm", r.width_mm}, {"height_mm", r.height_mm}, {"dpi", r.dpi},
-          {"x_min", num(r.x_min)},  {"x_max", num(r.x_max)},    {"y_min", num(r.y_min)},
-          {"y_max", num(r.y_max)},  {"x_label", r.x_label},     {"y_label", r.y_label},
-          {"title", r.title},       {"colors", r.colors}};
+  return {{"enabled", r.enabled},
+          {"figures", r.figures},
+          {"formats", r.formats},
+          {"width_mm", r.width_mm},
+          {"height_mm", r.height_mm},
+          {"dpi", r.dpi},
+          {"x_min", num(r.x_min)},
+          {"x_max", num(r.x_max)},
+          {"y_min", num(r.y_min)},
+          {"y_max", num(r.y_max)},
+          {"x_label", r.x_label},
+          {"y_label", r.y_label},
+          {"title", r.title},
+          {"colors", r.colors},
+          {"scene",
+           {{"azimuth_deg", num(r.scene.azimuth_deg)},
+            {"elevation_deg", num(r.scene.elevation_deg)},
+            {"fov_deg", r.scene.fov_deg},
+            {"zoom", r.scene.zoom},
+            {"focus", r.scene.focus},
+            {"times_s", r.scene.times_s},
+            {"frames", r.scene.frames},
+            {"exposures", r.scene.exposures},
+            {"response", r.scene.response},
+            {"periods", r.scene.periods},
+            {"supersample", r.scene.supersample},
+            {"current_hints", r.scene.current_hints},
+            {"animation", r.scene.animation},
+            {"animation_frames", r.scene.animation_frames}}}};
 }
 
 RenderSpec RenderFromJson(const nlohmann::json& j) {
@@ -752,6 +794,25 @@ RenderSpec RenderFromJson(const nlohmann::json& j) {
   r.y_label = j.value("y_label", r.y_label);
   r.title = j.value("title", r.title);
   r.colors = j.value("colors", r.colors);
+  const nlohmann::json sc = j.value("scene", nlohmann::json::object());
+  SceneView& v = r.scene;
+  auto snum = [&](const char* k) {
+    return sc.contains(k) && sc[k].is_number() ? sc[k].get<double>() : kNaN;
+  };
+  v.azimuth_deg = snum("azimuth_deg");
+  v.elevation_deg = snum("elevation_deg");
+  v.fov_deg = sc.value("fov_deg", v.fov_deg);
+  v.zoom = sc.value("zoom", v.zoom);
+  v.focus = sc.value("focus", v.focus);
+  v.times_s = sc.value("times_s", v.times_s);
+  v.frames = sc.value("frames", v.frames);
+  v.exposures = sc.value("exposures", v.exposures);
+  v.response = sc.value("response", v.response);
+  v.periods = sc.value("periods", v.periods);
+  v.supersample = sc.value("supersample", v.supersample);
+  v.current_hints = sc.value("current_hints", v.current_hints);
+  v.animation = sc.value("animation", v.animation);
+  v.animation_frames = sc.value("animation_frames", v.animation_frames);
   return r;
 }
 

@@ -45,6 +45,13 @@ std::vector<std::string> RenderComposite(const std::vector<std::filesystem::path
                                          const std::filesystem::path& out_dir,
                                          const std::string& id);
 
+// The 3-D figure kinds (drawn by renderers/scene): rig_view, signal_flow, snapshot, filmstrip,
+// multi_exposure, attractor_3d.
+bool IsSceneFigure(const std::string& kind);
+// The OpenGL that draws them, e.g. "4.5 (Compatibility Profile) Mesa 22.3.6 (llvmpipe …)", for
+// provenance. Throws scene::SceneError when no context can be created.
+std::string SceneRenderer();
+
 // The RenderSpec as JSON for result.json (so a composite can rebuild the panel), and back.
 nlohmann::json RenderToJson(const RenderSpec& render);
 RenderSpec RenderFromJson(const nlohmann::json& j);

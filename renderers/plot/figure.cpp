@@ -68,6 +68,18 @@ struct ArtistCheck {
     return true;
   }
   bool operator()(const Text&) const { return true; }
+  bool operator()(const Image& a) const {
+    if (a.width <= 0 || a.height <= 0 ||
+        a.argb.size() != static_cast<std::size_t>(a.width) * static_cast<std::size_t>(a.height)) {
+      *msg = "Image: argb.size() must be width * height > 0";
+      return false;
+    }
+    if (!(a.x_max > a.x_min) || !(a.y_max > a.y_min)) {
+      *msg = "Image: extent must have x_max > x_min and y_max > y_min";
+      return false;
+    }
+    return true;
+  }
   bool Same(std::size_t a, std::size_t b, const char* what) const {
     if (a == b) return true;
     *msg = what;

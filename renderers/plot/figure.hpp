@@ -1,8 +1,8 @@
 // figure.hpp: the plot object model (Figure → Axes → Artists), pure data that never calls Cairo.
 //
 // In the spirit of matplotlib's Artist/RendererBase split: a Figure holds a grid of Axes; each
-// Axes holds its artists (Line, Scatter, Stem, FilledBand, Heatmap, Text) and the options of its
-// two axes, legend and colorbar. `ComputeLayout` (layout.hpp) turns a Figure into positions in
+// Axes holds its artists (Line, Scatter, Stem, FilledBand, Heatmap, Text, Image) and the options of
+// its two axes, legend and colorbar. `ComputeLayout` (layout.hpp) turns a Figure into positions in
 // points; `Save` (output.hpp) draws it through the one Renderer. All text is Pango markup
 // (θ̇ = "θ\u0307", I<sub>1</sub>, s<sup>−1</sup>) in one font family, sizes in pt.
 //
@@ -13,6 +13,7 @@
 
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <limits>
 #include <string>
 #include <variant>
@@ -102,7 +103,16 @@ struct Text {
   Rgba color = colors::kBlack;       // text colour
 };
 
-using Artist = std::variant<Line, Scatter, Stem, FilledBand, Heatmap, Text>;
+// A picture (e.g. a rendered 3-D scene) of width × height straight-alpha ARGB32 pixels, row 0
+// on top, covering [x_min, x_max] × [y_min, y_max]; smoothly filtered when scaled.
+struct Image {
+  int width = 0, height = 0;          // pixels
+  std::vector<std::uint32_t> argb{};  // width * height, 0xAARRGGBB
+  double x_min = 0.0, x_max = 1.0;    // extent along x, data units
+  double y_min = 0.0, y_max = 1.0;    // extent along y, data units
+};
+
+using Artist = std::variant<Line, Scatter, Stem, FilledBand, Heatmap, Text, Image>;
 
 struct AxisOptions {
   Scale scale = Scale::kLinear;  // linear or log10
@@ -131,6 +141,7 @@ class Axes {
   bool equal_aspect = false;  // one data unit has the same length along x and y
   bool grid = false;          // light lines at the major ticks
   bool visible = true;        // false: an empty cell of the grid (nothing drawn, no label)
+  bool frame = true;          // false: no frame, ticks or tick labels (a picture panel)
   LegendLocation legend = LegendLocation::kNone;  // legend of the labelled artists, inside
   ColorbarOptions colorbar;                       // colorbar for the Heatmap
 

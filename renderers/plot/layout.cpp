@@ -86,6 +86,12 @@ Ranges DataRanges(const Axes& ax) {
       points(b->x, b->y_low);
       points(b->x, b->y_high);
     }
+    if (const auto* im = std::get_if<Image>(&a)) {
+      r.x_img.Add(im->x_min, xs);
+      r.x_img.Add(im->x_max, xs);
+      r.y_img.Add(im->y_min, ys);
+      r.y_img.Add(im->y_max, ys);
+    }
     if (const auto* h = std::get_if<Heatmap>(&a)) {
       r.x_img.Add(h->x_min, xs);
       r.x_img.Add(h->x_max, xs);
@@ -283,11 +289,14 @@ AxesLayout LayoutAxes(const Figure& fig, const Axes& ax, std::size_t index, cons
                                TargetTicks(std::max(plot.width_pt, 1.0), 5.5 * fs));
     out.y_ticks = ComputeTicks(ax.y.scale, out.y_lo, out.y_hi,
                                TargetTicks(std::max(plot.height_pt, 1.0), 3.2 * fs));
-    xm = ax.x.tick_labels ? MeasureAll(out.x_ticks.labels, f.family, f.tick) : Measured{};
-    ym = ax.y.tick_labels ? MeasureAll(out.y_ticks.labels, f.family, f.tick) : Measured{};
-    double left = kTickMajorPt + (ym.max_w > 0 ? kTickPadPt + ym.max_w : 0.0);
+    xm = ax.frame && ax.x.tick_labels ? MeasureAll(out.x_ticks.labels, f.family, f.tick)
+                                      : Measured{};
+    ym = ax.frame && ax.y.tick_labels ? MeasureAll(out.y_ticks.labels, f.family, f.tick)
+                                      : Measured{};
+    const double tick_pt = ax.frame ? kTickMajorPt : 0.0;
+    double left = tick_pt + (ym.max_w > 0 ? kTickPadPt + ym.max_w : 0.0);
     if (!ax.y.label.empty()) left += kLabelPadPt + ylabel_e.height_pt;
-    double bottom = kTickMajorPt + (xm.max_h > 0 ? kTickPadPt + xm.max_h : 0.0);
+    double bottom = tick_pt + (xm.max_h > 0 ? kTickPadPt + xm.max_h : 0.0);
     if (!ax.x.label.empty()) bottom += kLabelPadPt + xlabel_e.height_pt;
     // Title and panel label sit in a band above the half of the top y tick label that overhangs.
     double band = 0.0;

@@ -101,6 +101,12 @@ struct ArtistPainter {
     const Point br = lay.ToFigure(a.x_max, a.y_min);
     r.Image(px, w, h, Rect{tl.x_pt, tl.y_pt, br.x_pt - tl.x_pt, br.y_pt - tl.y_pt});
   }
+  void operator()(const Image& a) const {
+    const Point tl = lay.ToFigure(a.x_min, a.y_max);
+    const Point br = lay.ToFigure(a.x_max, a.y_min);
+    r.Image(a.argb, a.width, a.height, Rect{tl.x_pt, tl.y_pt, br.x_pt - tl.x_pt, br.y_pt - tl.y_pt},
+            /*smooth=*/true);
+  }
   void operator()(const Text& a) const {
     if (!opt.draw_text) return;
     const FontSpec font{a.size_pt > 0 ? a.size_pt : fo.font_size_pt, false};
@@ -134,26 +140,9 @@ void DrawLegendSample(const Artist& artist, const Rect& s, Renderer& r) {
   }
 }
 
-void DrawAxes(const Figure& fig, const Axes& ax, const AxesLayout& lay, Renderer& r,
-              const RenderOptions& opt) {
-  const FigureOptions& fo = fig.options();
+// The frame of the plot area and its major and minor ticks.
+void DrawFrameAndTicks(const Axes& ax, const AxesLayout& lay, Renderer& r) {
   const Rect& p = lay.plot;
-  if (ax.grid) {
-    std::vector<Point> g;
-    for (double v : lay.x_ticks.major) {
-      const double x = lay.XToFigure(v);
-      g.insert(g.end(), {{x, p.y_pt}, {x, p.bottom()}});
-    }
-    for (double v : lay.y_ticks.major) {
-      const double y = lay.YToFigure(v);
-      g.insert(g.end(), {{p.x_pt, y}, {p.right(), y}});
-    }
-    r.Segments(g, StrokeStyle{kGridColor, 0.5, Dash::kSolid, false});
-  }
-  r.PushClip(p);
-  for (const Artist& a : ax.artists()) std::visit(ArtistPainter{lay, fo, r, opt}, a);
-  r.PopClip();
-
   const StrokeStyle frame{colors::kBlack, 0.8, Dash::kSolid, false};
   r.StrokeRect(p, frame);
   std::vector<Point> ticks;
@@ -181,6 +170,30 @@ void DrawAxes(const Figure& fig, const Axes& ax, const AxesLayout& lay, Renderer
     }
   }
   r.Segments(minor, StrokeStyle{colors::kBlack, 0.6, Dash::kSolid, false});
+}
+
+void DrawAxes(const Figure& fig, const Axes& ax, const AxesLayout& lay, Renderer& r,
+              const RenderOptions& opt) {
+  const FigureOptions& fo = fig.options();
+  const Rect& p = lay.plot;
+  if (ax.grid) {
+    std::vector<Point> g;
+    for (double v : lay.x_ticks.major) {
+      const double x = lay.XToFigure(v);
+      g.insert(g.end(), {{x, p.y_pt}, {x, p.bottom()}});
+    }
+    for (double v : lay.y_ticks.major) {
+      const double y = lay.YToFigure(v);
+      g.insert(g.end(), {{p.x_pt, y}, {p.right(), y}});
+    }
+    r.Segments(g, StrokeStyle{kGridColor, 0.5, Dash::kSolid, false});
+  }
+  r.PushClip(p);
+  for (const Artist& a : ax.artists()) std::visit(ArtistPainter{lay, fo, r, opt}, a);
+  r.PopClip();
+
+  if (ax.frame) DrawFrameAndTicks(ax, lay, r);
+  const double tl = lay.tick_length_pt;
 
   if (lay.has_colorbar) {
     const Heatmap* heat = nullptr;

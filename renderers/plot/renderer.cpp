@@ -408,7 +408,8 @@ void Renderer::Markers(const std::vector<Point>& centres, MarkerShape shape, dou
 
 OutputFormat Renderer::format() const { return impl_->format; }
 
-void Renderer::Image(const std::vector<std::uint32_t>& argb, int w, int h, const Rect& dest) {
+void Renderer::Image(const std::vector<std::uint32_t>& argb, int w, int h, const Rect& dest,
+                     bool smooth) {
   assert(static_cast<std::size_t>(w) * h == argb.size());
   if (w <= 0 || h <= 0 || !std::isfinite(dest.x_pt) || !std::isfinite(dest.y_pt) ||
       !std::isfinite(dest.width_pt) || !std::isfinite(dest.height_pt) || dest.width_pt == 0.0 ||
@@ -432,7 +433,7 @@ void Renderer::Image(const std::vector<std::uint32_t>& argb, int w, int h, const
   cairo_translate(cr, dest.x_pt, dest.y_pt);
   cairo_scale(cr, dest.width_pt / w, dest.height_pt / h);
   cairo_set_source_surface(cr, img, 0, 0);
-  cairo_pattern_set_filter(cairo_get_source(cr), CAIRO_FILTER_NEAREST);
+  cairo_pattern_set_filter(cairo_get_source(cr), smooth ? CAIRO_FILTER_GOOD : CAIRO_FILTER_NEAREST);
   cairo_pattern_set_extend(cairo_get_source(cr), CAIRO_EXTEND_PAD);
   cairo_paint(cr);
   cairo_restore(cr);

@@ -57,8 +57,9 @@ class Renderer {
   void Markers(const std::vector<Point>& centres, MarkerShape shape, double size_pt,
                const Rgba& color, double stroke_pt);
   // Paints an image of w × h straight-alpha ARGB32 pixels (row 0 on top) scaled into `dest`,
-  // nearest-neighbour.
-  void Image(const std::vector<std::uint32_t>& argb, int w, int h, const Rect& dest);
+  // nearest-neighbour (cells of a heatmap) or smoothly filtered (pictures).
+  void Image(const std::vector<std::uint32_t>& argb, int w, int h, const Rect& dest,
+             bool smooth = false);
   void DrawText(const PlacedText& text, const std::string& family);
   // Clip to a rectangle until PopClip.
   void PushClip(const Rect& rect);

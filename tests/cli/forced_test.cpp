@@ -1,11 +1,15 @@
 // End to end for sinusoidal drives: forced responses, bifurcation sweeps and harmonic balance run
 // from specs into result.json, tables, claims and figures.
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
+#include <numbers>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
 #include "cli/runner.hpp"
+#include "io/atomic_file.hpp"
 #include "io/csv.hpp"
 
 namespace magpend {
@@ -133,6 +137,87 @@ TEST_F(Forced, ForcedAnalysesRejectAConstantDriveAndHarmonicBalanceNeedsTheAppro
                          "harmonic_balance}\n",
                          "x"),
                SpecError);
+}
+
+}  // namespace
+}  // namespace magpend
+
+namespace magpend {
+namespace {
+
+TEST_F(Forced, TheRigViewWritesItsGeometryTorquesAndPicture) {
+  const RunOutcome o = Run(R"(id: rv
+model: 1
+parameters: {alpha_rad: pi/6}
+drive: {kind: constant, current_1_a: 1.5, current_2_a: -0.8}
+analysis: {kind: rig_view, theta_rad: 0.35}
+render: {figure: [rig_view, signal_flow], formats: [png], width_mm: 120, height_mm: 50, dpi: 100}
+)");
+  ASSERT_TRUE(o.ok) << o.message;
+  const auto& s = o.result["analysis"]["summary"];
+  const double ell = 1.2, r = 0.1, a = std::numbers::pi / 6, th = 0.35;
+  ASSERT_EQ(s["coils"].size(), 2u);
+  const double d1 =
+      std::sqrt(ell * ell + (ell + r) * (ell + r) - 2 * ell * (ell + r) * std::cos(th - a));
+  EXPECT_NEAR(s["coils"][0]["magnet_distance_m"].get<double>(), d1, 1e-12);
+  // Positive current repels: coil 1 at +α pushes the magnet (θ < α) to smaller θ; coil 2 at −α
+  // with a negative current attracts it, also to smaller θ.
+  EXPECT_LT(s["coils"][0]["torque_nm"].get<double>(), 0.0);
+  EXPECT_LT(s["coils"][1]["torque_nm"].get<double>(), 0.0);
+  EXPECT_NEAR(s["magnetic_torque_nm"].get<double>(),
+              s["coils"][0]["torque_nm"].get<double>() + s["coils"][1]["torque_nm"].get<double>(),
+              1e-15);
+  const Table g = ReadCsv(o.directory / "data" / "geometry.csv");
+  ASSERT_EQ(g.rows.size(), 4u);
+  EXPECT_NEAR(g.rows[1][1], ell * std::sin(th), 1e-12);
+  EXPECT_NEAR(g.rows[1][3], -ell * std::cos(th), 1e-12);
+  EXPECT_TRUE(fs::exists(o.directory / "rv.png"));
+}
+
+TEST_F(Forced, TheMotionIsDrawnIn3DAsSnapshotsGhostsTheTorusAndAnAnimation) {
+  const RunOutcome o = Run(R"(id: m
+model: 1
+parameters: {alpha_rad: pi/10}
+drive: {kind: sine, amplitude_1_a: 0.05, amplitude_2_a: 0.05, frequency_hz: 1, phase_rad: pi}
+solver: {rtol: 1e-8, atol: 1e-10}
+analysis:
+  kind: forced_response
+  initial_states: [[0.01, 0], [-0.01, 0]]
+  transient_periods: 20
+  sample_periods: 12
+  samples_per_period: 32
+  lyapunov: false
+render:
+  figure: [snapshot, filmstrip, multi_exposure, attractor_3d]
+  formats: [png]
+  width_mm: 160
+  height_mm: 40
+  dpi: 100
+  scene: {focus: coils, frames: 3, exposures: 4, periods: 2, animation: true, animation_frames: 6}
+)");
+  ASSERT_TRUE(o.ok) << o.message;
+  EXPECT_TRUE(fs::exists(o.directory / "m.png"));
+  ASSERT_TRUE(fs::exists(o.directory / "m.webp"));
+  const std::string webp = ReadFile(o.directory / "m.webp");
+  EXPECT_EQ(webp.substr(0, 4), "RIFF");
+  const auto files = o.result["figures"];
+  EXPECT_NE(std::find(files.begin(), files.end(), "m.webp"), files.end()) << files.dump();
+  // A snapshot time outside the run is an error that names it, not a blank picture.
+  const RunOutcome bad = Run(R"(id: m2
+model: 1
+parameters: {alpha_rad: pi/10}
+drive: {kind: sine, amplitude_1_a: 0.05, amplitude_2_a: 0.05, frequency_hz: 1, phase_rad: pi}
+analysis:
+  kind: forced_response
+  initial_states: [[0.01, 0]]
+  transient_periods: 20
+  sample_periods: 12
+  samples_per_period: 32
+  lyapunov: false
+render: {figure: snapshot, formats: [png], scene: {times_s: [1]}}
+)");
+  EXPECT_FALSE(bad.ok);
+  EXPECT_NE(bad.message.find("times_s"), std::string::npos) << bad.message;
 }
 
 }  // namespace

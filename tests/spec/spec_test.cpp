@@ -1,5 +1,6 @@
 // Specs: strict reading with file:line:col diagnostics, every shipped spec is valid, and the
 // experimental side (rig, fit, from_fit, experiment agreement, ordering by dependencies).
+#include <cmath>
 #include <filesystem>
 
 #include <gtest/gtest.h>
@@ -322,6 +323,46 @@ TEST(RigFitSpec, SpecsRunAfterWhatTheyRead) {
                  "analysis: {kind: rig}\n")};
   OrderByDependencies(specs, &cycle);
   EXPECT_EQ(cycle, "f, r");
+}
+
+}  // namespace
+}  // namespace magpend
+
+namespace magpend {
+namespace {
+
+const char* kRigView = R"(id: rv
+model: 2
+drive: {kind: constant, current_1_a: 1, current_2_a: 0}
+analysis: {kind: rig_view, theta_rad: 0.3}
+render:
+  figure: [rig_view, signal_flow]
+  scene: {focus: coil_1, azimuth_deg: -40, frames: 4}
+)";
+
+TEST(Spec, SceneSettingsAreReadAndCheckedLikeEveryOtherKey) {
+  const ExperimentSpec s = ParseSpec(kRigView, "t.yaml");
+  EXPECT_EQ(s.render.figures, (std::vector<std::string>{"rig_view", "signal_flow"}));
+  EXPECT_EQ(s.render.scene.focus, "coil_1");
+  EXPECT_DOUBLE_EQ(s.render.scene.azimuth_deg, -40.0);
+  EXPECT_TRUE(std::isnan(s.render.scene.elevation_deg));  // the figure kind's default
+  EXPECT_EQ(s.render.scene.frames, 4);
+  auto d = Diagnose(Replace(kRigView, "focus: coil_1", "focus: coil_3"));
+  ASSERT_EQ(d.size(), 1u);
+  EXPECT_EQ(d[0].key_path, "render.scene.focus");
+  d = Diagnose(Replace(kRigView, "frames: 4", "frames: 40"));
+  ASSERT_EQ(d.size(), 1u);
+  EXPECT_EQ(d[0].key_path, "render.scene.frames");
+  d = Diagnose(Replace(kRigView, "frames: 4", "animation: true"));
+  ASSERT_EQ(d.size(), 1u);
+  EXPECT_NE(d[0].message.find("trajectory or forced_response"), std::string::npos);
+  d = Diagnose(Replace(kRigView, "kind: constant, current_1_a: 1, current_2_a: 0",
+                       "kind: sine, amplitude_1_a: 1, amplitude_2_a: 1, frequency_hz: 1"));
+  ASSERT_FALSE(d.empty());
+  EXPECT_NE(d[0].message.find("constant drive"), std::string::npos);
+  d = Diagnose(Replace(kRigView, "[rig_view, signal_flow]", "[rig_veiw]"));
+  ASSERT_EQ(d.size(), 1u);
+  EXPECT_NE(d[0].message.find("did you mean 'rig_view'"), std::string::npos);
 }
 
 }  // namespace
