@@ -1,6 +1,9 @@
 # magpend: the user's entry point.
-#   make report     install missing Debian packages, build, run every spec in experiments/,
-#                   write build/out/<id>/ and build/out/index.{json,html}
+#   make report     install missing Debian packages, build, (re)run every spec in experiments/
+#                   whose spec, inputs or binary changed (build/out/<id>/), then write the report:
+#                   build/report/{index.html,report.pdf,manifest.json}. make -j is safe.
+#   make report QUICK=1   the same at reduced resolution (a few minutes), in build/out-quick/ and
+#                   build/report-quick/; every figure says "quick profile"
 #   make test       install missing packages, build, run the test suite (ctest)
 #   make fig-ID     run one spec, e.g. make fig-fig04d
 #   make bench      run the benchmarks under bench/
@@ -9,7 +12,9 @@
 BUILD_DIR  ?= build
 BUILD_TYPE ?= Release
 JOBS       ?= $(shell nproc 2>/dev/null || echo 2)
-OUT        ?= $(BUILD_DIR)/out
+PROFILE    := $(if $(QUICK),quick,full)
+OUT        ?= $(BUILD_DIR)/$(if $(QUICK),out-quick,out)
+REPORT_DIR ?= $(BUILD_DIR)/$(if $(QUICK),report-quick,report)
 MAGPEND    := $(BUILD_DIR)/magpend
 SPECS      := $(sort $(wildcard experiments/*.yaml))
 SOURCES     = $(shell git ls-files '*.cpp' '*.hpp' 2>/dev/null)
@@ -27,15 +32,22 @@ $(BUILD_DIR)/CMakeCache.txt: | deps
 build: deps $(BUILD_DIR)/CMakeCache.txt
 	cmake --build $(BUILD_DIR) -j $(JOBS)
 
+# The runs are rules of a generated makefile ($(OUT)/rules.mk, from `magpend deps`): each result
+# depends on its spec, the binary, its log files and the results it reads. A failed run does not
+# stop the others (-k); the report then shows it as a failure box, and `make report` fails.
 report: build
-	$(MAGPEND) run --out $(OUT) $(SPECS)
-	$(MAGPEND) index $(OUT)
+	@mkdir -p $(OUT)
+	$(MAGPEND) deps --out $(OUT) --profile $(PROFILE) --magpend $(MAGPEND) \
+	  --makefile $(OUT)/rules.mk $(SPECS)
+	@status=0; $(MAKE) --no-print-directory -k -f $(OUT)/rules.mk all || status=1; \
+	  $(MAGPEND) index $(OUT) >/dev/null || true; \
+	  $(MAGPEND) report --out $(OUT) --report $(REPORT_DIR) || status=1; exit $$status
 
 test: build
 	ctest --test-dir $(BUILD_DIR) --output-on-failure -j $(JOBS)
 
 fig-%: build
-	$(MAGPEND) run --out $(OUT) experiments/$*.yaml
+	$(MAGPEND) run --out $(OUT) --profile $(PROFILE) experiments/$*.yaml
 
 bench: build
 	$(BUILD_DIR)/bench/bench_equilibria

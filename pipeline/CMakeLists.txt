@@ -1,6 +1,7 @@
 # libmagpend_core: models, the SUNDIALS reference integrator, analyses, specs and output helpers.
 add_library(magpend_core STATIC
   io/atomic_file.cpp
+  io/sha256.cpp
   io/csv.cpp
   io/progress.cpp
   io/encoder_log.cpp
@@ -30,6 +31,7 @@ add_library(magpend_core STATIC
   rig/virtual_rig.cpp
   spec/yaml_reader.cpp
   spec/spec.cpp
+  spec/profile.cpp
 )
 target_include_directories(magpend_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/generated/magpend)
 target_link_libraries(magpend_core

@@ -1,5 +1,6 @@
 # libmagpend_app: what the subcommands do (testable without a process); `magpend`: the CLI itself.
-add_library(magpend_app STATIC runner.cpp probe.cpp forced.cpp sweeps.cpp fit_command.cpp)
+add_library(magpend_app STATIC runner.cpp probe.cpp forced.cpp sweeps.cpp fit_command.cpp
+                               make_rules.cpp)
 target_include_directories(magpend_app PUBLIC ${CMAKE_SOURCE_DIR}/pipeline ${CMAKE_SOURCE_DIR})
 target_link_libraries(magpend_app PUBLIC magpend_core magpend_fits magpend_reports magpend_figures)
 

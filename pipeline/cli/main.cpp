@@ -8,12 +8,15 @@
 #include <CLI/CLI.hpp>
 
 #include "cli/fit_command.hpp"
+#include "cli/make_rules.hpp"
 #include "cli/probe.hpp"
 #include "cli/runner.hpp"
 #include "io/atomic_file.hpp"
 #include "io/csv.hpp"
 #include "model/expression.hpp"
 #include "reports/index.hpp"
+#include "reports/report.hpp"
+#include "spec/profile.hpp"
 #include "spec/spec.hpp"
 #include "version.hpp"
 
@@ -67,6 +70,23 @@ int main(int argc, char** argv) {
   run->add_option("specs", run_files, "spec files (YAML)")->required()->check(CLI::ExistingFile);
   run->add_option("--out", out_dir, "output folder")->capture_default_str();
   run->add_flag("-q,--quiet", quiet, "print only failures");
+  std::string profile = "full";
+  run->add_option("--profile", profile, "full, or quick: every spec at reduced resolution")
+      ->check(CLI::IsMember(magpend::ProfileNames()))
+      ->capture_default_str();
+
+  std::vector<std::string> deps_files;
+  std::string deps_out = "build/out", deps_profile = "full", deps_makefile, deps_binary;
+  auto* deps = app.add_subcommand(
+      "deps", "Write a makefile that reruns each spec when it, its inputs or magpend change");
+  deps->add_option("specs", deps_files, "spec files (YAML)")->required()->check(CLI::ExistingFile);
+  deps->add_option("--out", deps_out, "output folder of the runs")->capture_default_str();
+  deps->add_option("--profile", deps_profile, "profile of the runs")
+      ->check(CLI::IsMember(magpend::ProfileNames()))
+      ->capture_default_str();
+  deps->add_option("--makefile", deps_makefile, "file to write (rewritten only when it changes)")
+      ->required();
+  deps->add_option("--magpend", deps_binary, "the binary the rules run (default: this one)");
 
   std::vector<std::string> validate_files;
   auto* validate = app.add_subcommand("validate", "Check specs without running them");
@@ -78,6 +98,14 @@ int main(int argc, char** argv) {
   auto* index = app.add_subcommand(
       "index", "Write <dir>/index.json and index.html from the results in <dir>");
   index->add_option("dir", index_dir, "output folder")->capture_default_str();
+
+  std::string report_out = "build/out", report_dir = "build/report";
+  bool report_no_pdf = false;
+  auto* report = app.add_subcommand(
+      "report", "Write the report (index.html, report.pdf, manifest.json) from the results");
+  report->add_option("--out", report_out, "output folder of the runs")->capture_default_str();
+  report->add_option("--report", report_dir, "report folder to write")->capture_default_str();
+  report->add_flag("--no-pdf", report_no_pdf, "skip report.pdf");
 
   std::string model = "1", alpha, currents = "0,0", sigma;
   std::vector<std::string> sets;
@@ -183,6 +211,7 @@ int main(int argc, char** argv) {
     if (*run) {
       std::vector<magpend::ExperimentSpec> specs;
       if (!LoadAll(run_files, &specs)) return kBadInput;
+      for (auto& s : specs) magpend::ApplyProfile(profile, &s, nullptr);
       // Specs read other experiments' outputs (composite panels, fits' logs, from_fit): run
       // what they read first.
       std::string cycle;
@@ -201,6 +230,34 @@ int main(int argc, char** argv) {
           std::cout << s.id << ": ok -> " << (o.directory / "result.json").string() << std::endl;
       }
       return failed ? kComputationFailed : kOk;
+    }
+    if (*deps) {
+      std::vector<magpend::ExperimentSpec> specs;
+      if (!LoadAll(deps_files, &specs)) return kBadInput;
+      std::string why;
+      const std::string mk =
+          magpend::MakeRules(specs, deps_files, deps_out, deps_profile,
+                             deps_binary.empty() ? std::string(argv[0]) : deps_binary, &why);
+      if (mk.empty()) {
+        std::cerr << "magpend deps: " << why << "\n";
+        return kBadInput;
+      }
+      std::string old;
+      try {
+        old = magpend::ReadFile(deps_makefile);
+      } catch (const std::exception&) {
+      }
+      if (old != mk) magpend::WriteFileAtomically(deps_makefile, mk);
+      return kOk;
+    }
+    if (*report) {
+      const magpend::ReportSummary s = magpend::WriteReport(
+          {.out_dir = report_out, .report_dir = report_dir, .pdf = !report_no_pdf});
+      std::cout << report_dir << "/index.html: " << s.experiments << " experiments, " << s.failed
+                << " failed, " << s.missing << " missing, " << s.claims << " of 12 claims computed";
+      if (!report_no_pdf) std::cout << "; report.pdf: " << s.pdf_pages << " pages";
+      std::cout << "\n";
+      return s.failed || s.missing ? kComputationFailed : kOk;
     }
     if (*index) {
       const magpend::IndexSummary s = magpend::WriteIndex(index_dir);

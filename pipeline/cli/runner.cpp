@@ -19,6 +19,7 @@
 #include "io/atomic_file.hpp"
 #include "io/csv.hpp"
 #include "renderers/figures/figures.hpp"
+#include "renderers/plot/renderer.hpp"
 #include "solve/integrator.hpp"
 #include "version.hpp"
 
@@ -436,12 +437,14 @@ RunOutcome RunComposite(const ExperimentSpec& spec, const std::filesystem::path&
                         std::chrono::steady_clock::time_point start, RunOutcome o) {
   nlohmann::json& j = o.result;
   j["id"] = spec.id;
+  j["profile"] = spec.profile;
   j["kind"] = "composite";
   j["title"] = spec.title;
   j["paper_figure"] = spec.paper_figure;
   j["caption"] = spec.caption;
   j["note"] = spec.note;
   j["panels"] = spec.composite->panels;
+  j["columns"] = spec.composite->columns;
   j["render"] = figures::RenderToJson(spec.render);
   j["figures"] = nlohmann::json::array();
   j["tables"] = nlohmann::json::array();
@@ -567,6 +570,7 @@ nlohmann::json Provenance() {
           {"eigen_version", std::to_string(EIGEN_WORLD_VERSION) + "." +
                                 std::to_string(EIGEN_MAJOR_VERSION) + "." +
                                 std::to_string(EIGEN_MINOR_VERSION)},
+          {"cairo_pango", plot::LibraryVersions()},
           {"compiler", __VERSION__},
           {"host", Hostname()}};
 }
@@ -597,6 +601,7 @@ RunOutcome RunExperiment(const ExperimentSpec& spec, const std::filesystem::path
   j["schema"] = "magpend-result/1";
   if (spec.composite) return RunComposite(spec, out_root, start, std::move(o));
   j["id"] = spec.id;
+  j["profile"] = spec.profile;
   j["title"] = spec.title;
   j["paper_figure"] = spec.paper_figure;
   j["caption"] = spec.caption;

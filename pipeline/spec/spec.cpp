@@ -846,6 +846,16 @@ std::vector<std::string> SpecDependencies(const ExperimentSpec& spec) {
   return out;
 }
 
+std::vector<std::filesystem::path> SpecInputFiles(const ExperimentSpec& spec) {
+  std::vector<std::filesystem::path> out;
+  const std::vector<LogSource>* sources = nullptr;
+  if (const auto* fit = std::get_if<FitAnalysis>(&spec.analysis)) sources = &fit->logs;
+  if (const auto* logs = std::get_if<LogsAnalysis>(&spec.analysis)) sources = &logs->logs;
+  for (std::size_t k = 0; sources && k < sources->size(); ++k)
+    if (!(*sources)[k].file.empty()) out.push_back((*sources)[k].file);
+  return out;
+}
+
 std::vector<ExperimentSpec> OrderByDependencies(std::vector<ExperimentSpec> specs,
                                                 std::string* cycle) {
   const std::size_t n = specs.size();

@@ -290,11 +290,14 @@ struct ExperimentSpec {
   std::vector<std::string> tables;  // which of AnalysisTables() to write
   RenderSpec render;
   std::optional<CompositeSpec> composite;  // set: a composite figure, no model/drive/analysis
+  std::string profile = "full";            // the run profile applied (spec/profile.hpp)
 };
 
 // The experiments whose outputs a spec reads: composite panels, a fit's rig experiments and its
 // parameters' fits (ids, in order, without repeats). What make dependencies are built from.
 std::vector<std::string> SpecDependencies(const ExperimentSpec& spec);
+// The files a spec reads besides itself and other experiments' outputs: its log files.
+std::vector<std::filesystem::path> SpecInputFiles(const ExperimentSpec& spec);
 // The specs reordered so that each comes after the ones it depends on among them (otherwise in
 // the given order). A cycle leaves *cycle naming its ids and returns the specs unchanged.
 std::vector<ExperimentSpec> OrderByDependencies(std::vector<ExperimentSpec> specs,

@@ -714,22 +714,38 @@ void BuildPanel(const std::filesystem::path& dir, const nlohmann::json& result, 
     TrajectoryPanel(dir, result, r, f == "phase_portrait", ax);
   else
     throw std::invalid_argument("unknown figure kind '" + f + "'");
+  // A figure of a reduced-resolution run says so on its face.
+  const std::string profile = result.value("profile", std::string("full"));
+  if (profile != "full")
+    ax->Add(plot::Text{.markup = "<b>" + profile + " profile</b>",
+                       .x = 0.99,
+                       .y = 0.99,
+                       .coords = plot::Coords::kAxes,
+                       .h_align = plot::HAlign::kRight,
+                       .v_align = plot::VAlign::kTop,
+                       .size_pt = 6.0,
+                       .color = plot::FromHex(0xC0392B)});
+}
+
+plot::Figure ExperimentFigure(const std::filesystem::path& dir, const nlohmann::json& result,
+                              const RenderSpec& r) {
+  plot::Figure fig(Options(r), 1, static_cast<int>(r.figures.size()));
+  for (std::size_t k = 0; k < r.figures.size(); ++k)
+    BuildPanel(dir, result, r, r.figures[k], &fig.At(0, static_cast<int>(k)));
+  return fig;
 }
 
 std::vector<std::string> RenderExperiment(const std::filesystem::path& dir,
                                           const nlohmann::json& result, const RenderSpec& r) {
-  plot::Figure fig(Options(r), 1, static_cast<int>(r.figures.size()));
-  for (std::size_t k = 0; k < r.figures.size(); ++k)
-    BuildPanel(dir, result, r, r.figures[k], &fig.At(0, static_cast<int>(k)));
+  const plot::Figure fig = ExperimentFigure(dir, result, r);
   std::vector<std::string> files = SaveAll(fig, dir, result.value("id", std::string("figure")), r);
   if (r.scene.animation) files.push_back(WriteSceneAnimation(dir, result, r));
   return files;
 }
 
-std::vector<std::string> RenderComposite(const std::vector<std::filesystem::path>& panel_dirs,
-                                         const std::vector<std::string>& panel_kinds, int columns,
-                                         const RenderSpec& r, const std::filesystem::path& out_dir,
-                                         const std::string& id) {
+plot::Figure CompositeFigure(const std::vector<std::filesystem::path>& panel_dirs,
+                             const std::vector<std::string>& panel_kinds, int columns,
+                             const RenderSpec& r) {
   const int n = static_cast<int>(panel_dirs.size());
   const int cols = std::min(columns, n), rows = (n + cols - 1) / cols;
   plot::Figure fig(Options(r), rows, cols);
@@ -742,7 +758,28 @@ std::vector<std::string> RenderComposite(const std::vector<std::filesystem::path
     BuildPanel(panel_dirs[k], result, own, kind, &fig.At(k / cols, k % cols));
   }
   for (int k = n; k < rows * cols; ++k) fig.At(k / cols, k % cols).visible = false;
-  return SaveAll(fig, out_dir, id, r);
+  return fig;
+}
+
+std::vector<std::string> RenderComposite(const std::vector<std::filesystem::path>& panel_dirs,
+                                         const std::vector<std::string>& panel_kinds, int columns,
+                                         const RenderSpec& r, const std::filesystem::path& out_dir,
+                                         const std::string& id) {
+  return SaveAll(CompositeFigure(panel_dirs, panel_kinds, columns, r), out_dir, id, r);
+}
+
+plot::Figure FigureOfResult(const std::filesystem::path& out_root, const nlohmann::json& result) {
+  const RenderSpec r = RenderFromJson(result.value("render", nlohmann::json::object()));
+  const std::string id = result.value("id", std::string());
+  if (result.value("kind", "") != "composite") return ExperimentFigure(out_root / id, result, r);
+  std::vector<std::filesystem::path> dirs;
+  std::vector<std::string> kinds;
+  for (const std::string& panel : result.value("panels", std::vector<std::string>{})) {
+    const std::size_t colon = panel.find(':');
+    dirs.push_back(out_root / panel.substr(0, colon));
+    kinds.push_back(colon == std::string::npos ? "" : panel.substr(colon + 1));
+  }
+  return CompositeFigure(dirs, kinds, result.value("columns", 2), r);
 }
 
 nlohmann::json RenderToJson(const RenderSpec& r) {

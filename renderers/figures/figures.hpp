@@ -52,6 +52,15 @@ bool IsSceneFigure(const std::string& kind);
 // provenance. Throws scene::SceneError when no context can be created.
 std::string SceneRenderer();
 
+// The Figures that RenderExperiment and RenderComposite save, for drawing elsewhere (the report's
+// PDF), and the figure of any finished result under out_root (an experiment or a composite).
+plot::Figure ExperimentFigure(const std::filesystem::path& dir, const nlohmann::json& result,
+                              const RenderSpec& render);
+plot::Figure CompositeFigure(const std::vector<std::filesystem::path>& panel_dirs,
+                             const std::vector<std::string>& panel_kinds, int columns,
+                             const RenderSpec& render);
+plot::Figure FigureOfResult(const std::filesystem::path& out_root, const nlohmann::json& result);
+
 // The RenderSpec as JSON for result.json (so a composite can rebuild the panel), and back.
 nlohmann::json RenderToJson(const RenderSpec& render);
 RenderSpec RenderFromJson(const nlohmann::json& j);

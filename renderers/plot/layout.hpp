@@ -35,6 +35,7 @@ struct Rect {
 struct FontSpec {
   double size_pt = 9.0;  // font size, pt
   bool bold = false;
+  double wrap_width_pt = 0.0;  // > 0: lines wrap (at words) to this width, pt
 };
 
 // Logical extents of a markup string in the figure's family (Pango). Throws std::invalid_argument

@@ -285,7 +285,10 @@ std::string Render(const Figure& fig, OutputFormat format, const RenderOptions& 
 
 void DrawFigure(const Figure& fig, const FigureLayout& layout, Renderer& renderer,
                 const RenderOptions& options) {
-  renderer.Clear(fig.options().background);
+  if (options.clear_page)
+    renderer.Clear(fig.options().background);
+  else
+    renderer.FillRect(Rect{0.0, 0.0, layout.width_pt, layout.height_pt}, fig.options().background);
   for (int row = 0; row < fig.rows(); ++row) {
     for (int col = 0; col < fig.cols(); ++col) {
       if (!fig.At(row, col).visible) continue;

@@ -25,7 +25,8 @@ class PlotError : public std::runtime_error {
 };
 
 struct RenderOptions {
-  bool draw_text = true;  // false: skip every glyph (layout unchanged), for pixel comparisons
+  bool draw_text = true;   // false: skip every glyph (layout unchanged), for pixel comparisons
+  bool clear_page = true;  // false: paint only the figure's rectangle (a figure in a document)
 };
 
 // The format of ".png", ".svg", ".pdf" (case-insensitive). Throws PlotError otherwise.

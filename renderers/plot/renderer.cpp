@@ -62,6 +62,11 @@ void ConfigureLayout(PangoLayout* layout, const std::string& markup, const std::
   pango_font_description_set_weight(desc, font.bold ? PANGO_WEIGHT_BOLD : PANGO_WEIGHT_NORMAL);
   pango_layout_set_font_description(layout, desc);
   pango_font_description_free(desc);
+  pango_layout_set_width(layout,
+                         font.wrap_width_pt > 0
+                             ? static_cast<int>(std::lround(font.wrap_width_pt * PANGO_SCALE))
+                             : -1);
+  pango_layout_set_wrap(layout, PANGO_WRAP_WORD_CHAR);
   pango_layout_set_markup(layout, markup.c_str(), -1);
 }
 
@@ -171,6 +176,12 @@ struct Renderer::Impl {
   std::string bytes;   // SVG/PDF streams write here as they go
   double scale = 1.0;  // device units per point: dpi / 72 for PNG, 1 for SVG/PDF
   bool finished = false;
+  // PushTransform's stack: offset and scale of the drawing, composed (text is laid out in device
+  // units, so DrawText applies them itself).
+  struct Transform {
+    double dx_pt = 0.0, dy_pt = 0.0, scale = 1.0;
+  };
+  std::vector<Transform> transforms{Transform{}};
 };
 
 Renderer::Renderer(OutputFormat format, double width_pt, double height_pt, double dpi)
@@ -445,13 +456,16 @@ void Renderer::DrawText(const PlacedText& t, const std::string& family) {
   cairo_save(cr);
   // Text is laid out in device units: Pango 1.50 mis-sizes <sub>/<sup> (font_scale) under a
   // scaled Cairo matrix. Unhinted metrics scale linearly, so the measured box still fits.
-  const double s = impl_->scale;
+  const Impl::Transform& tr = impl_->transforms.back();
+  const double s = impl_->scale * tr.scale;
   cairo_identity_matrix(cr);
+  cairo_translate(cr, impl_->scale * tr.dx_pt, impl_->scale * tr.dy_pt);
   PangoLayout* layout = pango_cairo_create_layout(cr);
   ConfigureContext(pango_layout_get_context(layout));
   pango_layout_context_changed(layout);
   FontSpec font = t.font;
   font.size_pt *= s;
+  font.wrap_width_pt *= s;
   ConfigureLayout(layout, t.markup, family, font);
   PangoRectangle logical;
   pango_layout_get_extents(layout, nullptr, &logical);
@@ -477,6 +491,30 @@ void Renderer::PushClip(const Rect& r) {
 }
 
 void Renderer::PopClip() { cairo_restore(impl_->cr); }
+
+void Renderer::PushTransform(double dx_pt, double dy_pt, double scale) {
+  cairo_save(impl_->cr);
+  cairo_translate(impl_->cr, dx_pt, dy_pt);
+  cairo_scale(impl_->cr, scale, scale);
+  const Impl::Transform& t = impl_->transforms.back();
+  impl_->transforms.push_back(
+      {t.dx_pt + t.scale * dx_pt, t.dy_pt + t.scale * dy_pt, t.scale * scale});
+}
+
+void Renderer::PopTransform() {
+  assert(impl_->transforms.size() > 1);
+  impl_->transforms.pop_back();
+  cairo_restore(impl_->cr);
+}
+
+void Renderer::NewPage() {
+  if (impl_->format != OutputFormat::kPdf) throw std::logic_error("Renderer::NewPage: PDF only");
+  cairo_show_page(impl_->cr);
+}
+
+std::string LibraryVersions() {
+  return std::string("Cairo ") + cairo_version_string() + ", Pango " + pango_version_string();
+}
 
 std::string Renderer::Finish() {
   assert(!impl_->finished);

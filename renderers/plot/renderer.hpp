@@ -64,6 +64,12 @@ class Renderer {
   // Clip to a rectangle until PopClip.
   void PushClip(const Rect& rect);
   void PopClip();
+  // Until PopTransform, everything drawn is scaled by `scale` and moved by (dx, dy) points:
+  // a figure placed on a page of a document.
+  void PushTransform(double dx_pt, double dy_pt, double scale);
+  void PopTransform();
+  // PDF: ends the page; the next drawing is on a new page of the same size.
+  void NewPage();
 
   [[nodiscard]] OutputFormat format() const;
 
@@ -76,6 +82,9 @@ class Renderer {
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };
+
+// "Cairo 1.16.0, Pango 1.50.12": the libraries that draw every figure, for provenance.
+std::string LibraryVersions();
 
 // Reads a PNG file (e.g. one written by pdftoppm). Throws std::runtime_error.
 RasterImage ReadPng(const std::string& path);

@@ -1,0 +1,27 @@
+// profile.hpp: run profiles: the same specs at another resolution.
+//
+// "full" runs every spec as written. "quick" is for CI and for trying a change: every sweep,
+// grid, window and fit is cut to a size that keeps the whole report to a few minutes on two cores
+// while every analysis, figure and claim still runs (the numbers are coarser, and a quick claim
+// verdict can differ from the full one). The profile is written to result.json ("profile") and
+// printed on every figure drawn from a non-full run.
+//
+//   std::string why;
+//   if (!ApplyProfile("quick", &spec, &why)) ...;   // spec.profile == "quick"
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "spec/spec.hpp"
+
+namespace magpend {
+
+// "full", "quick".
+const std::vector<std::string>& ProfileNames();
+
+// Rewrites the spec's resolutions for the profile and sets spec->profile. False with *why for an
+// unknown profile name.
+bool ApplyProfile(const std::string& profile, ExperimentSpec* spec, std::string* why);
+
+}  // namespace magpend

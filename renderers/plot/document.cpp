@@ -1,0 +1,151 @@
+#include "renderers/plot/document.hpp"
+
+#include <algorithm>
+#include <numeric>
+
+#include "renderers/plot/layout.hpp"
+#include "renderers/plot/output.hpp"
+
+namespace magpend::plot {
+
+namespace {
+constexpr double kLineGap = 1.25;  // paragraph spacing, in font sizes
+const Rgba kRule{0.75, 0.77, 0.80, 1.0};
+const Rgba kHeaderFill{0.93, 0.94, 0.96, 1.0};
+}  // namespace
+
+Document::Document(DocumentOptions options)
+    : o_(std::move(options)),
+      r_(std::make_unique<Renderer>(OutputFormat::kPdf, o_.page_width_pt, o_.page_height_pt, 72)),
+      y_(o_.margin_pt) {}
+
+Document::~Document() = default;
+
+double Document::TextHeight(const std::string& markup, double size_pt, bool bold,
+                            double width) const {
+  return MeasureText(markup, o_.font_family, FontSpec{size_pt, bold, width}).height_pt;
+}
+
+void Document::DrawTextAt(const std::string& markup, double size_pt, bool bold, Rgba color,
+                          double x, double y, double width) {
+  const FontSpec font{size_pt, bold, width};
+  const TextExtent e = MeasureText(markup, o_.font_family, font);
+  r_->DrawText(PlacedText{markup, font, color, Rect{x, y, e.width_pt, e.height_pt}, 0.0, "text"},
+               o_.font_family);
+}
+
+void Document::Ensure(double height_pt) {
+  if (y_ + height_pt > o_.page_height_pt - o_.margin_pt && y_ > o_.margin_pt + 1e-6) NewPage();
+}
+
+void Document::NewPage() {
+  r_->NewPage();
+  ++pages_;
+  y_ = o_.margin_pt;
+}
+
+void Document::Space(double pt) { y_ += pt; }
+
+void Document::Heading(const std::string& markup, int level) {
+  const double sizes[] = {2.0, 1.55, 1.25, 1.08};
+  const double size = o_.font_size_pt * sizes[std::clamp(level, 0, 3)];
+  if (level == 1 && y_ > o_.margin_pt + 1e-6) NewPage();
+  const double h = TextHeight(markup, size, true, TextWidth());
+  Ensure(h + 4 * o_.font_size_pt);  // keep a heading with what follows
+  y_ += level == 0 ? 0.0 : 0.4 * size;
+  DrawTextAt(markup, size, true, colors::kBlack, o_.margin_pt, y_, TextWidth());
+  y_ += h + 0.45 * size;
+}
+
+void Document::Paragraph(const std::string& markup, double size_pt, Rgba color) {
+  const double size = size_pt > 0 ? size_pt : o_.font_size_pt;
+  const double h = TextHeight(markup, size, false, TextWidth());
+  Ensure(std::min(h, 3 * size));
+  if (h > o_.page_height_pt - o_.margin_pt - y_) {
+    // Longer than the rest of the page: draw it anyway (Pango does not split a layout); it is
+    // clipped by the page only in pathological cases of one paragraph longer than a page.
+    NewPage();
+  }
+  DrawTextAt(markup, size, false, color, o_.margin_pt, y_, TextWidth());
+  y_ += h + (kLineGap - 1.0) * size + 0.3 * size;
+}
+
+void Document::Box(const std::string& markup, Rgba fill, Rgba border) {
+  const double pad = 0.7 * o_.font_size_pt;
+  const double h = TextHeight(markup, o_.font_size_pt, false, TextWidth() - 2 * pad) + 2 * pad;
+  Ensure(h);
+  const Rect box{o_.margin_pt, y_, TextWidth(), h};
+  r_->FillRect(box, fill);
+  r_->StrokeRect(box, StrokeStyle{border, 0.8, Dash::kSolid, false});
+  DrawTextAt(markup, o_.font_size_pt, false, colors::kBlack, o_.margin_pt + pad, y_ + pad,
+             TextWidth() - 2 * pad);
+  y_ += h + 0.6 * o_.font_size_pt;
+}
+
+void Document::Table(const std::vector<std::vector<std::string>>& rows,
+                     const std::vector<double>& fractions, bool header, double size_pt) {
+  if (rows.empty()) return;
+  const double size = size_pt > 0 ? size_pt : 0.9 * o_.font_size_pt;
+  const double total = std::accumulate(fractions.begin(), fractions.end(), 0.0);
+  std::vector<double> x = {o_.margin_pt}, w;
+  for (double f : fractions) {
+    w.push_back(TextWidth() * f / total);
+    x.push_back(x.back() + w.back());
+  }
+  const double pad = 0.3 * size;
+  auto row_height = [&](const std::vector<std::string>& row, bool bold) {
+    double h = 0.0;
+    for (std::size_t c = 0; c < row.size() && c < w.size(); ++c)
+      h = std::max(h, TextHeight(row[c], size, bold, w[c] - 2 * pad));
+    return h + 2 * pad;
+  };
+  auto draw_row = [&](const std::vector<std::string>& row, bool bold) {
+    const double h = row_height(row, bold);
+    if (bold) r_->FillRect(Rect{o_.margin_pt, y_, TextWidth(), h}, kHeaderFill);
+    for (std::size_t c = 0; c < row.size() && c < w.size(); ++c)
+      DrawTextAt(row[c], size, bold, colors::kBlack, x[c] + pad, y_ + pad, w[c] - 2 * pad);
+    y_ += h;
+    r_->Segments({{o_.margin_pt, y_}, {o_.margin_pt + TextWidth(), y_}},
+                 StrokeStyle{kRule, 0.5, Dash::kSolid, false});
+  };
+  std::size_t first = 0;
+  if (header) {
+    Ensure(row_height(rows[0], true) + row_height(rows.size() > 1 ? rows[1] : rows[0], false));
+    draw_row(rows[0], true);
+    first = 1;
+  }
+  for (std::size_t k = first; k < rows.size(); ++k) {
+    const double h = row_height(rows[k], false);
+    if (y_ + h > o_.page_height_pt - o_.margin_pt) {
+      NewPage();
+      if (header) draw_row(rows[0], true);
+    }
+    draw_row(rows[k], false);
+  }
+  y_ += 0.8 * o_.font_size_pt;
+}
+
+void Document::AddFigure(const Figure& figure, const std::string& caption) {
+  const FigureLayout lay = ComputeLayout(figure);
+  const double cap_size = 0.9 * o_.font_size_pt;
+  const double cap_h = caption.empty() ? 0.0 : TextHeight(caption, cap_size, false, TextWidth());
+  const double room = o_.page_height_pt - 2 * o_.margin_pt - cap_h - cap_size;
+  const double scale = std::min({1.0, TextWidth() / lay.width_pt, room / lay.height_pt});
+  const double w = lay.width_pt * scale, h = lay.height_pt * scale;
+  Ensure(h + cap_h + cap_size);
+  r_->PushTransform(o_.margin_pt + (TextWidth() - w) / 2.0, y_, scale);
+  RenderOptions ro;
+  ro.clear_page = false;
+  DrawFigure(figure, lay, *r_, ro);
+  r_->PopTransform();
+  y_ += h + 0.4 * cap_size;
+  if (!caption.empty()) {
+    DrawTextAt(caption, cap_size, false, Rgba{0.2, 0.22, 0.25, 1}, o_.margin_pt, y_, TextWidth());
+    y_ += cap_h;
+  }
+  y_ += o_.font_size_pt;
+}
+
+std::string Document::Finish() { return r_->Finish(); }
+
+}  // namespace magpend::plot

@@ -1,0 +1,72 @@
+// document.hpp: a paginated PDF of headings, wrapped paragraphs, tables, boxes and vector figures.
+//
+// The report's PDF (reports/) is written through this: Pango lays out and wraps every text,
+// figures are the plot Figures themselves drawn onto the page (vector, scaled to the text width
+// when wider), and a block that does not fit on the page starts a new one. Same calls in, same
+// bytes out (fixed PDF metadata).
+//
+//   plot::Document doc;
+//   doc.Heading("Claims", 1);
+//   doc.Paragraph("Each claim with the verdict computed by the pipeline.");
+//   doc.Table({{"claim", "verdict"}, {"1", "holds"}}, {0.2, 0.8});
+//   doc.AddFigure(fig, "Fig 4: the potential …");
+//   std::string pdf = doc.Finish();
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "renderers/plot/figure.hpp"
+#include "renderers/plot/renderer.hpp"
+
+namespace magpend::plot {
+
+struct DocumentOptions {
+  double page_width_pt = 595.28;   // A4
+  double page_height_pt = 841.89;  // A4
+  double margin_pt = 48.0;         // all four sides
+  std::string font_family = "DejaVu Sans";
+  double font_size_pt = 9.0;  // body text; headings derive from it
+};
+
+class Document {
+ public:
+  explicit Document(DocumentOptions options = {});
+  ~Document();
+  Document(const Document&) = delete;
+  Document& operator=(const Document&) = delete;
+
+  // level 0: the title; 1: a section (starts a new page unless at its top); 2, 3: subsections.
+  void Heading(const std::string& markup, int level);
+  void Paragraph(const std::string& markup, double size_pt = 0.0, Rgba color = colors::kBlack);
+  // A paragraph on a coloured panel with a border (failures, notes).
+  void Box(const std::string& markup, Rgba fill, Rgba border);
+  // Rows of cells (Pango markup) over the text width split by `column_fractions`; row 0 is a
+  // header (bold, repeated on a new page) when `header`.
+  void Table(const std::vector<std::vector<std::string>>& rows,
+             const std::vector<double>& column_fractions, bool header = true, double size_pt = 0.0);
+  // The figure at its size (scaled down to the text width and the page height when larger),
+  // centred, with a caption below.
+  void AddFigure(const Figure& figure, const std::string& caption);
+  void Space(double pt);
+  void NewPage();
+  [[nodiscard]] int pages() const { return pages_; }
+
+  // The PDF bytes. Call once.
+  std::string Finish();
+
+ private:
+  double TextHeight(const std::string& markup, double size_pt, bool bold, double width) const;
+  void DrawTextAt(const std::string& markup, double size_pt, bool bold, Rgba color, double x,
+                  double y, double width);
+  void Ensure(double height_pt);
+  double TextWidth() const { return o_.page_width_pt - 2 * o_.margin_pt; }
+
+  DocumentOptions o_;
+  std::unique_ptr<Renderer> r_;
+  double y_;  // top of the next block, pt from the page top
+  int pages_ = 1;
+};
+
+}  // namespace magpend::plot

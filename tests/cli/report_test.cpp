@@ -1,0 +1,161 @@
+// The report end to end: tiny specs run into a folder, then index.html, report.pdf and
+// manifest.json are written from it; failures show as boxes; the make rules and the quick profile.
+#include <cstdio>
+#include <filesystem>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "cli/make_rules.hpp"
+#include "cli/runner.hpp"
+#include "io/atomic_file.hpp"
+#include "io/sha256.hpp"
+#include "reports/report.hpp"
+#include "spec/profile.hpp"
+
+namespace magpend {
+namespace {
+
+namespace fs = std::filesystem;
+
+class Report : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("magpend-report-" + std::to_string(::getpid()) + "-" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  RunOutcome Run(const std::string& yaml) {
+    return RunExperiment(ParseSpec(yaml, "t.yaml"), dir_ / "out");
+  }
+  fs::path dir_;
+};
+
+const char* kPotential = R"(id: fig04a
+paper_figure: "4a"
+title: "Potential"
+caption: "Shape of the potential."
+model: 1
+drive: {kind: constant, current_1_a: -1, current_2_a: -1}
+analysis: {kind: potential, points: 401}
+render: {formats: [png, svg], width_mm: 60, height_mm: 45, dpi: 100}
+)";
+
+// A trajectory whose drive pushes it off: escapes, so the run fails with a message.
+const char* kFailing = R"(id: fig05a
+paper_figure: "5a"
+model: 2
+drive: {kind: constant, current_1_a: 0, current_2_a: 0}
+solver: {max_steps: 3}
+analysis: {kind: trajectory, initial_state: [0.5, 0], duration_s: 50}
+render: {formats: [png]}
+)";
+
+TEST_F(Report, WritesThePageThePdfAndAManifestWhoseHashesMatch) {
+  ASSERT_TRUE(Run(kPotential).ok);
+  const RunOutcome bad = Run(kFailing);
+  ASSERT_FALSE(bad.ok);
+  ASSERT_TRUE(Run(R"(id: fig04
+paper_figure: "4"
+compose: {panels: [fig04a], columns: 1}
+render: {formats: [png], width_mm: 80, height_mm: 60, dpi: 100}
+)")
+                  .ok);
+  const ReportSummary s = WriteReport({.out_dir = dir_ / "out", .report_dir = dir_ / "report"});
+  EXPECT_EQ(s.experiments, 3);
+  EXPECT_EQ(s.failed, 1);
+  EXPECT_EQ(s.missing, 19);  // paper figures with no experiment here
+  EXPECT_GE(s.claims, 1);    // claim 1, from the potential
+  EXPECT_GE(s.pdf_pages, 20);
+
+  const std::string html = ReadFile(dir_ / "report" / "index.html");
+  EXPECT_NE(html.find("Claims checklist"), std::string::npos);
+  EXPECT_NE(html.find("id=\"claim-1\""), std::string::npos);
+  EXPECT_NE(html.find("experiments/fig04a/fig04a.png"), std::string::npos);
+  EXPECT_NE(html.find("experiments/fig04/fig04.png"), std::string::npos);
+  // The failure is a visible box with the run's message, the missing figures boxes too.
+  EXPECT_NE(html.find("class=\"failed\""), std::string::npos);
+  EXPECT_NE(html.find("No experiment reproduces this figure"), std::string::npos);
+  EXPECT_EQ(html.find("http://"), std::string::npos);
+  EXPECT_EQ(html.find("https://"), std::string::npos);
+  EXPECT_EQ(html.find("<script"), std::string::npos);
+
+  const std::string pdf = ReadFile(dir_ / "report" / "report.pdf");
+  EXPECT_EQ(pdf.substr(0, 5), "%PDF-");
+  const std::string cmd = "pdfinfo " + (dir_ / "report" / "report.pdf").string() + " >/dev/null";
+  EXPECT_EQ(std::system(cmd.c_str()), 0);
+
+  const auto manifest = nlohmann::json::parse(ReadFile(dir_ / "report" / "manifest.json"));
+  int checked = 0;
+  bool has_pdf = false;
+  for (const auto& f : manifest["files"]) {
+    const std::string bytes = ReadFile(dir_ / "report" / f["path"].get<std::string>());
+    EXPECT_EQ(Sha256Hex(bytes), f["sha256"]) << f["path"];
+    has_pdf |= f["path"] == "report.pdf";
+    ++checked;
+  }
+  EXPECT_TRUE(has_pdf);
+  EXPECT_GE(checked, 8);
+  // Same results in, same report out.
+  WriteReport({.out_dir = dir_ / "out", .report_dir = dir_ / "report2"});
+  EXPECT_EQ(ReadFile(dir_ / "report2" / "index.html"), html);
+  EXPECT_EQ(ReadFile(dir_ / "report2" / "report.pdf"), pdf);
+}
+
+TEST_F(Report, MakeRulesFollowWhatEachSpecReads) {
+  const ExperimentSpec a = ParseSpec(kPotential, "experiments/fig04a.yaml");
+  const ExperimentSpec c = ParseSpec(R"(id: fig04
+compose: {panels: ["fig04a:potential"], columns: 1}
+)",
+                                     "experiments/fig04.yaml");
+  std::string why;
+  const std::string mk = MakeRules({a, c}, {"experiments/fig04a.yaml", "experiments/fig04.yaml"},
+                                   dir_ / "out", "quick", "build/magpend", &why);
+  ASSERT_FALSE(mk.empty()) << why;
+  const std::string out = (dir_ / "out").string();
+  EXPECT_NE(mk.find(out + "/fig04/result.json: experiments/fig04.yaml $(MAGPEND) " + out +
+                    "/fig04a/result.json"),
+            std::string::npos)
+      << mk;
+  EXPECT_NE(mk.find("run -q --profile quick --out " + out + " experiments/fig04a.yaml"),
+            std::string::npos);
+  // Never run: forced. After a successful run: not forced.
+  EXPECT_NE(mk.find("experiments/fig04a.yaml $(MAGPEND) magpend-force"), std::string::npos);
+  ASSERT_TRUE(Run(kPotential).ok);
+  const std::string after = MakeRules({a, c}, {"experiments/fig04a.yaml", "experiments/fig04.yaml"},
+                                      dir_ / "out", "quick", "build/magpend", &why);
+  EXPECT_EQ(after.find("experiments/fig04a.yaml $(MAGPEND) magpend-force"), std::string::npos);
+  // A dependency outside the specs, and a path make cannot hold, are errors.
+  EXPECT_TRUE(MakeRules({c}, {"experiments/fig04.yaml"}, dir_ / "out", "full", "m", &why).empty());
+  EXPECT_NE(why.find("fig04a"), std::string::npos);
+  EXPECT_TRUE(MakeRules({a}, {"my specs/fig04a.yaml"}, dir_ / "out", "full", "m", &why).empty());
+  EXPECT_NE(why.find("spaces"), std::string::npos);
+}
+
+TEST(Profile, QuickCutsEverySweepAndKeepsTheSpecValid) {
+  ExperimentSpec s = ParseSpec(R"(id: b
+model: 1
+drive: {kind: sine, amplitude_1_a: 1, amplitude_2_a: 1, frequency_hz: 1}
+analysis: {kind: bifurcation, parameter: frequency_hz, from: 0.5, to: 5, count: 400,
+           transient_periods: 300, sample_periods: 64}
+)",
+                               "b.yaml");
+  std::string why;
+  ASSERT_TRUE(ApplyProfile("quick", &s, &why));
+  EXPECT_EQ(s.profile, "quick");
+  const auto& o = std::get<BifurcationAnalysis>(s.analysis).options;
+  EXPECT_EQ(o.count, 48);
+  EXPECT_LE(o.strobe.transient_periods, 80);
+  EXPECT_GT(o.strobe.sample_periods, o.strobe.max_period);
+  EXPECT_TRUE(o.IsValid(&why)) << why;
+  EXPECT_FALSE(ApplyProfile("fast", &s, &why));
+  EXPECT_NE(why.find("full, quick"), std::string::npos);
+  ExperimentSpec full = ParseSpec(kPotential, "p.yaml");
+  ASSERT_TRUE(ApplyProfile("full", &full, &why));
+  EXPECT_EQ(std::get<PotentialAnalysis>(full.analysis).options.points, 401);
+}
+
+}  // namespace
+}  // namespace magpend

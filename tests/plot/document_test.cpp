@@ -1,0 +1,60 @@
+// plot::Document: pages break where blocks no longer fit, text wraps, figures stay vector.
+#include <cstdio>
+#include <filesystem>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "io/atomic_file.hpp"
+#include "renderers/plot/document.hpp"
+
+namespace magpend::plot {
+namespace {
+
+std::string PdfText(const std::string& pdf) {
+  const auto dir = std::filesystem::temp_directory_path();
+  const auto in = dir / ("doc-" + std::to_string(::getpid()) + ".pdf");
+  const auto out = dir / ("doc-" + std::to_string(::getpid()) + ".txt");
+  WriteFileAtomically(in, pdf);
+  const std::string cmd = "pdftotext -layout " + in.string() + " " + out.string();
+  EXPECT_EQ(std::system(cmd.c_str()), 0);
+  std::string text = ReadFile(out);
+  std::filesystem::remove(in);
+  std::filesystem::remove(out);
+  return text;
+}
+
+TEST(Document, BreaksPagesWrapsTextAndKeepsFiguresVector) {
+  Document doc;
+  doc.Heading("Title of the document", 0);
+  std::string long_text;
+  for (int i = 0; i < 60; ++i) long_text += "wrapped words of a long paragraph ";
+  doc.Paragraph(long_text);
+  std::vector<std::vector<std::string>> rows = {{"name", "value"}};
+  for (int i = 0; i < 120; ++i) rows.push_back({"row " + std::to_string(i), std::to_string(i * i)});
+  doc.Table(rows, {0.5, 0.5});
+  Figure fig({.width_mm = 300, .height_mm = 80});  // wider than the page: scaled down
+  fig.At(0, 0).x.label = "UniqueAxisLabel";
+  fig.At(0, 0).Add(Line{.x = {0, 1, 2}, .y = {0, 1, 4}});
+  doc.AddFigure(fig, "Caption under the figure");
+  doc.Box("A failure box", FromHex(0xFDECEA), FromHex(0xB42318));
+  EXPECT_GE(doc.pages(), 3);
+  const int pages = doc.pages();
+  const std::string pdf = doc.Finish();
+  ASSERT_EQ(pdf.substr(0, 5), "%PDF-");
+  const std::string text = PdfText(pdf);
+  EXPECT_NE(text.find("UniqueAxisLabel"), std::string::npos);  // drawn as text, not pixels
+  EXPECT_NE(text.find("Caption under the figure"), std::string::npos);
+  EXPECT_NE(text.find("row 119"), std::string::npos);
+  // The table's header is repeated on every page it runs over.
+  std::size_t headers = 0;
+  for (std::size_t at = text.find("name"); at != std::string::npos; at = text.find("name", at + 4))
+    ++headers;
+  EXPECT_GE(headers, 2u);
+  std::size_t breaks = 0;
+  for (char c : text) breaks += c == '\f';
+  EXPECT_EQ(static_cast<int>(breaks), pages);
+}
+
+}  // namespace
+}  // namespace magpend::plot
