@@ -68,6 +68,39 @@ constexpr const char* kClaims[] = {
     "The experiment confirms the multistability of model 1 and model 2 (Figs 17–21)",
 };
 
+// NOTES §3: what the paper leaves open, the reading taken, and where the report shows it.
+struct Reading {
+  const char* open;
+  const char* taken;
+  const char* where;  // an anchor of the page
+};
+constexpr Reading kReadings[] = {
+    {"σ of model 1 is never given.",
+     "σ is identified by a least-squares fit of model 1's torque to model 2's (unit current, ε "
+     "from r and ℓ); fits to the rig's logs give it again.",
+     "parameters"},
+    {"ℓ = 1.2 m is implausible for J and γ (0.12 m fits both).",
+     "The table's value is kept; ε depends only on r/ℓ, so only the physical reading of σ "
+     "changes. The rig views are drawn with ℓ = 1.2 m.",
+     "parameters"},
+    {"Period n, \"no oscillation\", transients and tolerances are not defined.",
+     "Period n is the number of distinct stroboscopic points (θ, θ̇) at t = kT after a transient, "
+     "within a stated tolerance; every spec states its transient, window and tolerances.",
+     "fig-6"},
+    {"Figs 14–15: the captions say bifurcation diagrams against Im, the text a portrait and a "
+     "spectrum at f = 1.8 Hz, Im = 0.2 A.",
+     "Both readings are computed (fig14_caption*, fig14_text, fig15_text).", "fig-14"},
+    {"Fig 11: caption α = π/10, text π/8; Fig 3: caption I1 = ±1.5 A, text ±1 A; Fig 8: "
+     "caption θ(0) = 0.57, text −0.57.",
+     "The caption's version is the figure; fig11_text is the text's.", "fig-11"},
+    {"The text calls the f/2-dominated response near 1.8 Hz period-3.",
+     "The period class is computed (Fig 10 reports what the strobe finds).", "fig-10"},
+    {"There is no experimental data in the paper.",
+     "A virtual rig, richer than both models, writes logs in the rig's formats; Figs 17–21 use "
+     "them.",
+     "fig-17"},
+};
+
 std::string Escape(const std::string& s) {
   std::string out;
   for (char c : s) {
@@ -454,6 +487,28 @@ std::vector<const Entry*> FigureGroup(const std::vector<Entry>& entries, int n) 
   return g;
 }
 
+struct GroupClaim {
+  int claim;
+  std::string model_one, model_two;
+};
+
+// The claims that a figure's experiments compute, each with their verdicts combined.
+std::vector<GroupClaim> GroupClaims(const std::vector<const Entry*>& group) {
+  std::map<int, std::pair<std::vector<std::string>, std::vector<std::string>>> v;
+  for (const Entry* e : group) {
+    if (!e->ok()) continue;
+    for (const auto& c : e->r.value("claims", json::array())) {
+      const int n = c.value("claim", 0);
+      if (n < 1 || n > 12) continue;
+      auto& side = e->ModelTwo() ? v[n].second : v[n].first;
+      side.push_back(c.value("verdict", std::string("not computed")));
+    }
+  }
+  std::vector<GroupClaim> out;
+  for (const auto& [n, pair] : v) out.push_back({n, Combine(pair.first), Combine(pair.second)});
+  return out;
+}
+
 std::string ParameterRow(const json& p, const std::string& key) {
   if (!p.is_object())  // a reading, e.g. eta_reading: "printed"
     return "<tr><td></td><td><code>" + Escape(key) + "</code></td><td>" +
@@ -573,6 +628,14 @@ std::string BuildHtml(const std::vector<Entry>& entries, const Claims& claims,
       h.Raw("<p class=\"small fails\">⚠ " +
             Escape(w.is_string() ? w.get<std::string>() : w.dump()) + "</p>");
   }
+  h.Raw(
+      "<h3>What the paper leaves open, and the reading taken (NOTES §3)</h3><div "
+      "class=\"scroll\"><table><tr><th>open in the paper</th><th>reading taken</th><th>see</th>"
+      "</tr>");
+  for (const Reading& r : kReadings)
+    h.Raw("<tr><td>" + Escape(r.open) + "</td><td>" + Escape(r.taken) + "</td><td>" +
+          Link(std::string("#") + r.where, r.where) + "</td></tr>");
+  h.Raw("</table></div>\n");
   // Figures of the paper.
   for (const CatalogEntry& c : kCatalog) {
     h.Raw("<h2 id=\"fig-" + std::to_string(c.number) + "\">Fig " + std::to_string(c.number) + ": " +
@@ -581,6 +644,18 @@ std::string BuildHtml(const std::vector<Entry>& entries, const Claims& claims,
     if (group.empty()) {
       h.Raw("<div class=\"missing\">No experiment reproduces this figure.</div>\n");
       continue;
+    }
+    // What the paper claims about this figure, with the verdicts of its experiments combined.
+    const std::vector<GroupClaim> gc = GroupClaims(group);
+    if (!gc.empty()) {
+      h.Raw(
+          "<p class=\"small\"><b>The paper claims</b> (NOTES §5; verdicts of this figure's "
+          "experiments):</p><ul class=\"small\">");
+      for (const GroupClaim& g : gc)
+        h.Raw("<li><a href=\"#claim-" + std::to_string(g.claim) + "\">" + std::to_string(g.claim) +
+              "</a>. " + Escape(kClaims[g.claim - 1]) + ": model 1 " + VerdictSpan(g.model_one) +
+              ", model 2 " + VerdictSpan(g.model_two) + "</li>");
+      h.Raw("</ul>\n");
     }
     std::vector<const Entry*> panels;
     for (const Entry* e : group) {
@@ -766,12 +841,21 @@ std::string BuildPdf(const fs::path& out, const std::vector<Entry>& entries, con
     d.Paragraph("<b>" + Escape(f->id) + "</b> (" + Escape(f->Label()) + ")", 8.0);
     d.Table(t, {0.22, 0.14, 0.14, 0.24, 0.14, 0.12}, true, 7.5);
   }
+  d.Heading("What the paper leaves open, and the reading taken", 2);
+  std::vector<std::vector<std::string>> rd = {{"open in the paper", "reading taken"}};
+  for (const Reading& r : kReadings) rd.push_back({Escape(r.open), Escape(r.taken)});
+  d.Table(rd, {0.45, 0.55}, true, 7.5);
   for (const CatalogEntry& c : kCatalog) {
     d.Heading("Fig " + std::to_string(c.number) + ": " + c.what, 1);
     const auto group = FigureGroup(entries, c.number);
     if (group.empty())
       d.Box("No experiment reproduces this figure.", plot::FromHex(0xFFF8E1),
             plot::FromHex(0x9A6700));
+    for (const GroupClaim& g : GroupClaims(group))
+      d.Paragraph("<b>Claim " + std::to_string(g.claim) + "</b> (" + Escape(kClaims[g.claim - 1]) +
+                      "): model 1 " + PangoVerdict(g.model_one) + ", model 2 " +
+                      PangoVerdict(g.model_two),
+                  8.0);
     for (const Entry* e : group) PdfEntry(out, *e, &d);
   }
   d.Heading("Beyond the paper", 1);
