@@ -1,5 +1,8 @@
 // The report end to end: tiny specs run into a folder, then index.html, report.pdf and
 // manifest.json are written from it; failures show as boxes; the make rules and the quick profile.
+#include <sys/wait.h>
+
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
 
@@ -12,6 +15,7 @@
 #include "io/sha256.hpp"
 #include "reports/report.hpp"
 #include "spec/profile.hpp"
+#include "spec/spec.hpp"
 
 namespace magpend {
 namespace {
@@ -155,6 +159,50 @@ analysis: {kind: bifurcation, parameter: frequency_hz, from: 0.5, to: 5, count: 
   ExperimentSpec full = ParseSpec(kPotential, "p.yaml");
   ASSERT_TRUE(ApplyProfile("full", &full, &why));
   EXPECT_EQ(std::get<PotentialAnalysis>(full.analysis).options.points, 401);
+}
+
+}  // namespace
+}  // namespace magpend
+
+namespace magpend {
+namespace {
+
+TEST_F(Report, MakeRerunsOnlyWhatAnEditTouches) {
+  fs::create_directories(dir_ / "experiments");
+  WriteFileAtomically(dir_ / "experiments" / "fig04a.yaml", kPotential);
+  WriteFileAtomically(dir_ / "experiments" / "fig04.yaml",
+                      "id: fig04\ncompose: {panels: [fig04a], columns: 1}\n"
+                      "render: {formats: [png], width_mm: 60, height_mm: 40, dpi: 60}\n");
+  WriteFileAtomically(dir_ / "experiments" / "other.yaml",
+                      "id: other\nmodel: 1\ndrive: {kind: constant}\n"
+                      "analysis: {kind: equilibria}\nrender: {enabled: false}\n");
+  const std::vector<std::string> files = {"experiments/fig04a.yaml", "experiments/fig04.yaml",
+                                          "experiments/other.yaml"};
+  std::vector<ExperimentSpec> specs;
+  for (const auto& f : files) specs.push_back(LoadSpec(dir_ / f));
+  std::string why;
+  const std::string mk = MakeRules(specs, files, dir_ / "out", "full", MAGPEND_BINARY, &why);
+  ASSERT_FALSE(mk.empty()) << why;
+  WriteFileAtomically(dir_ / "rules.mk", mk);
+  auto make = [&](const std::string& flags) {
+    const std::string cmd =
+        "cd " + dir_.string() + " && make -s " + flags + " -f rules.mk all >/dev/null 2>&1";
+    return WEXITSTATUS(std::system(cmd.c_str()));
+  };
+  ASSERT_EQ(make(""), 0);
+  ASSERT_TRUE(fs::exists(dir_ / "out" / "fig04" / "fig04.png"));
+  // The rules are regenerated after the runs (nothing is forced any more): all up to date.
+  WriteFileAtomically(dir_ / "rules.mk",
+                      MakeRules(specs, files, dir_ / "out", "full", MAGPEND_BINARY, &why));
+  EXPECT_EQ(make("-q"), 0);
+  const auto other_time = fs::last_write_time(dir_ / "out" / "other" / "result.json");
+  // Editing the panel's spec reruns the panel and the composite, not the other spec.
+  fs::last_write_time(dir_ / "experiments" / "fig04a.yaml",
+                      fs::file_time_type::clock::now() + std::chrono::seconds(2));
+  EXPECT_EQ(make("-q"), 1);
+  ASSERT_EQ(make(""), 0);
+  EXPECT_EQ(fs::last_write_time(dir_ / "out" / "other" / "result.json"), other_time);
+  EXPECT_GT(fs::last_write_time(dir_ / "out" / "fig04" / "result.json"), other_time);
 }
 
 }  // namespace
