@@ -327,7 +327,13 @@ std::vector<const Entry*> FitEntries(const std::vector<Entry>& entries) {
 std::vector<std::string> ArtifactsOf(const Entry& e) {
   std::vector<std::string> files = {"result.json"};
   if (e.r.is_null()) return {};
-  for (const auto& f : e.r.value("figures", json::array())) files.push_back(f.get<std::string>());
+  // The page shows PNG (and WebP) figures and the PDF draws its own vector figures: the
+  // experiments' SVG and PDF copies stay in the output folder.
+  for (const auto& f : e.r.value("figures", json::array())) {
+    const std::string name = f.get<std::string>();
+    const std::string ext = fs::path(name).extension().string();
+    if (ext != ".svg" && ext != ".pdf") files.push_back(name);
+  }
   for (const auto& t : e.r.value("tables", json::array()))
     if (t.contains("file")) files.push_back(t["file"].get<std::string>());
   for (const auto& f : e.r.value("files", json::array())) {
