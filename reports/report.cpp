@@ -14,6 +14,7 @@
 #include "io/sha256.hpp"
 #include "renderers/figures/figures.hpp"
 #include "renderers/plot/document.hpp"
+#include "reports/html.hpp"
 #include "version.hpp"
 
 namespace magpend {
@@ -101,28 +102,7 @@ constexpr Reading kReadings[] = {
      "fig-17"},
 };
 
-std::string Escape(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    switch (c) {
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '&':
-        out += "&amp;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
-}
+std::string Escape(const std::string& s) { return HtmlEscape(s); }
 
 // Pango markup of the catalog (<sub>) is also valid HTML; plain text is escaped for both.
 std::string Num(double v, int digits = 4) {
@@ -395,7 +375,7 @@ std::string VerdictSpan(const std::string& v) {
   return "<span class=\"v " + VerdictClass(v) + "\">" + Escape(v) + "</span>";
 }
 
-void HtmlEntry(const Entry& e, bool large, Html* h) {
+void HtmlEntry(const Entry& e, Html* h) {
   const std::string base = "experiments/" + e.id + "/";
   h->Raw("<div class=\"card\" id=\"" + Escape(e.id) + "\"><h3>" +
          (e.figure > 0 ? "Fig " + Escape(e.r.value("paper_figure", "")) + ": " : "") +
@@ -415,7 +395,6 @@ void HtmlEntry(const Entry& e, bool large, Html* h) {
     if (!webp.empty())
       h->Raw("<p class=\"small muted\">Animation (looping):</p><img src=\"" + Escape(base + webp) +
              "\" alt=\"animation of " + Escape(e.id) + "\" loading=\"lazy\">\n");
-    (void)large;
     const std::string caption = e.r.value("caption", "");
     if (!caption.empty())
       h->Raw("<p class=\"small\"><b>Paper's caption:</b> " + Escape(caption) + "</p>\n");
@@ -666,7 +645,7 @@ std::string BuildHtml(const std::vector<Entry>& entries, const Claims& claims,
     std::vector<const Entry*> panels;
     for (const Entry* e : group) {
       if (e->panel.empty())
-        HtmlEntry(*e, true, &h);
+        HtmlEntry(*e, &h);
       else
         panels.push_back(e);
     }
@@ -674,7 +653,7 @@ std::string BuildHtml(const std::vector<Entry>& entries, const Claims& claims,
       h.Raw("<details" + std::string(group.size() == panels.size() ? " open" : "") +
             "><summary>panels, companions and the runs behind them (" +
             std::to_string(panels.size()) + ")</summary><div class=\"grid\">");
-      for (const Entry* e : panels) HtmlEntry(*e, false, &h);
+      for (const Entry* e : panels) HtmlEntry(*e, &h);
       h.Raw("</div></details>\n");
     }
   }
@@ -682,7 +661,7 @@ std::string BuildHtml(const std::vector<Entry>& entries, const Claims& claims,
       "<h2 id=\"beyond\">Beyond the paper</h2><p class=\"small muted\">The virtual rig's runs, "
       "the fits to them and the 3-D views of the motion.</p><div class=\"grid\">");
   for (const Entry& e : entries)
-    if (e.figure == 0) HtmlEntry(e, false, &h);
+    if (e.figure == 0) HtmlEntry(e, &h);
   h.Raw("</div>\n");
   // Provenance.
   h.Raw("<h2 id=\"provenance\">Provenance</h2>");
