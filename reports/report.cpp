@@ -353,7 +353,7 @@ th{background:#f3f4f6}.scroll{overflow-x:auto}
 .badge{display:inline-block;font-size:.78rem;border:1px solid var(--line);border-radius:1rem;
 padding:0 .5rem;margin-left:.4rem;color:var(--muted)}
 .grid{display:grid;grid-template-columns:repeat(auto-fill,minmax(18rem,1fr));gap:.6rem}
-nav ol{columns:2;font-size:.9rem}@media(max-width:40rem){nav ol{columns:1}body{font-size:14px}}
+nav ol{columns:2;font-size:.9rem}@media(max-width:40rem){nav ol{columns:1}body{font-size:14px}.v{white-space:normal}th,td{padding:.2rem .25rem}}
 details{margin:.3rem 0}summary{cursor:pointer;color:var(--muted)}
 code{font-size:.85em;word-break:break-all}
 )";
