@@ -494,16 +494,60 @@ std::vector<GroupClaim> GroupClaims(const std::vector<const Entry*>& group) {
   return out;
 }
 
-std::string ParameterRow(const json& p, const std::string& key) {
-  if (!p.is_object())  // a reading, e.g. eta_reading: "printed"
-    return "<tr><td></td><td><code>" + Escape(key) + "</code></td><td>" +
-           Escape(p.is_string() ? p.get<std::string>() : p.dump()) +
-           "</td><td></td><td>reading "
-           "taken</td></tr>";
-  return "<tr><td>" + Escape(p.value("symbol", key)) + "</td><td><code>" + Escape(key) +
-         "</code></td><td>" + JsonNum(p.value("value", json(nullptr)), 5) + "</td><td>" +
-         Escape(p.value("unit", "")) + "</td><td>" + Escape(p.value("description", "")) +
-         "</td></tr>";
+// A table as rows of cells (row 0 the header). Cells are escaped text with at most <b>/<i>, valid
+// both as HTML and as Pango markup, so the page and the PDF draw the same rows.
+using Rows = std::vector<std::vector<std::string>>;
+
+std::string HtmlTable(const Rows& rows, int code_column = -1) {
+  std::string out = "<div class=\"scroll\"><table>";
+  for (std::size_t r = 0; r < rows.size(); ++r) {
+    out += "<tr>";
+    for (std::size_t c = 0; c < rows[r].size(); ++c) {
+      const bool code = r > 0 && static_cast<int>(c) == code_column;
+      out += std::string(r == 0 ? "<th>" : "<td>") + (code ? "<code>" : "") + rows[r][c] +
+             (code ? "</code>" : "") + (r == 0 ? "</th>" : "</td>");
+    }
+    out += "</tr>";
+  }
+  return out + "</table></div>";
+}
+
+// Table 1 as used: symbol, key, value, unit, what (a reading such as eta_reading in its row).
+Rows ParameterRows(const json& params) {
+  Rows rows = {{"symbol", "key", "value", "unit", "what"}};
+  for (auto it = params.begin(); it != params.end(); ++it) {
+    const json& p = it.value();
+    if (!p.is_object())
+      rows.push_back({"", Escape(it.key()), Escape(p.is_string() ? p.get<std::string>() : p.dump()),
+                      "", "reading taken"});
+    else
+      rows.push_back({Escape(p.value("symbol", it.key())), Escape(it.key()),
+                      JsonNum(p.value("value", json(nullptr)), 5), Escape(p.value("unit", "")),
+                      Escape(p.value("description", ""))});
+  }
+  return rows;
+}
+
+// A fit's free parameters: start, estimate, 95 % interval, the rig's truth and the error.
+Rows FitRows(const json& summary) {
+  Rows rows = {{"parameter", "start (Table 1)", "fitted", "95 % interval", "rig truth", "error"}};
+  const json truth = summary.value("against_rig_truth", json::object());
+  const json params = summary.value("parameters", json::object());
+  for (auto it = params.begin(); it != params.end(); ++it) {
+    const json& p = it.value();
+    if (!p.value("free", false)) continue;
+    const json ci = p.value("ci95", json::array());
+    const json t = truth.value(it.key(), json::object());
+    rows.push_back(
+        {Escape(p.value("symbol", it.key())) + " (" + Escape(p.value("unit", "")) + ")",
+         JsonNum(p.value("start", json(nullptr))), JsonNum(p.value("value", json(nullptr))),
+         ci.size() == 2 ? "[" + JsonNum(ci[0]) + ", " + JsonNum(ci[1]) + "]" : "–",
+         JsonNum(t.value("truth", json(nullptr))),
+         t.contains("relative_error") ? Num(100.0 * t["relative_error"].get<double>(), 3) + " %" +
+                                            (t.value("inside_ci95", false) ? "" : " (outside)")
+                                      : "–"});
+  }
+  return rows;
 }
 
 std::string BuildHtml(const std::vector<Entry>& entries, const Claims& claims,
@@ -558,12 +602,8 @@ std::string BuildHtml(const std::vector<Entry>& entries, const Claims& claims,
   // Parameters.
   h.Raw("<h2 id=\"parameters\">Parameters</h2>");
   if (const Entry* t1 = TableOneSource(entries)) {
-    h.Raw("<h3>Table 1 (as used, from " + Link("#" + t1->id, t1->id) +
-          ")</h3><div class=\"scroll\"><table><tr><th>symbol</th><th>key</th><th>value</th>"
-          "<th>unit</th><th>what</th></tr>");
-    for (auto it = t1->r["parameters"].begin(); it != t1->r["parameters"].end(); ++it)
-      h.Raw(ParameterRow(it.value(), it.key()));
-    h.Raw("</table></div>");
+    h.Raw("<h3>Table 1 (as used, from " + Link("#" + t1->id, t1->id) + ")</h3>" +
+          HtmlTable(ParameterRows(t1->r["parameters"]), 1));
     const json& st = t1->r["stages"][0];
     h.Raw("<p><b>σ as identified</b> (model 1 fitted to model 2's torque, NOTES §3.1): σ = " +
           JsonNum(st.value("sigma_nm_per_a", json(nullptr)), 5) + " N m/A (closed form " +
@@ -586,29 +626,7 @@ std::string BuildHtml(const std::vector<Entry>& entries, const Claims& claims,
     }
     const json& sm = f->r["analysis"]["summary"];
     h.Raw("<p class=\"small\"><b>" + Link("#" + f->id, Escape(f->id)) + "</b> (" +
-          Escape(f->Label()) +
-          ")</p><div class=\"scroll\"><table><tr><th>parameter</th>"
-          "<th>start (Table 1)</th><th>fitted</th><th>95 % interval</th><th>rig truth</th>"
-          "<th>error</th></tr>");
-    const json truth = sm.value("against_rig_truth", json::object());
-    const json params = sm.value("parameters", json::object());
-    for (auto it = params.begin(); it != params.end(); ++it) {
-      const json& p = it.value();
-      if (!p.value("free", false)) continue;
-      const json ci = p.value("ci95", json::array());
-      const json t = truth.value(it.key(), json::object());
-      h.Raw("<tr><td>" + Escape(p.value("symbol", it.key())) + " (" + Escape(p.value("unit", "")) +
-            ")</td><td>" + JsonNum(p.value("start", json(nullptr))) + "</td><td>" +
-            JsonNum(p.value("value", json(nullptr))) + "</td><td>" +
-            (ci.size() == 2 ? "[" + JsonNum(ci[0]) + ", " + JsonNum(ci[1]) + "]" : "–") +
-            "</td><td>" + JsonNum(t.value("truth", json(nullptr))) + "</td><td>" +
-            (t.contains("relative_error")
-                 ? Num(100.0 * t["relative_error"].get<double>(), 3) + " %" +
-                       (t.value("inside_ci95", false) ? "" : " (outside)")
-                 : "–") +
-            "</td></tr>");
-    }
-    h.Raw("</table></div>");
+          Escape(f->Label()) + ")</p>" + HtmlTable(FitRows(sm)));
     for (const auto& w : sm.value("warnings", json::array()))
       h.Raw("<p class=\"small fails\">⚠ " +
             Escape(w.is_string() ? w.get<std::string>() : w.dump()) + "</p>");
@@ -779,20 +797,8 @@ std::string BuildPdf(const fs::path& out, const std::vector<Entry>& entries, con
   d.Table(rows, {0.04, 0.36, 0.12, 0.12, 0.36}, true, 7.5);
   d.Heading("Parameters", 1);
   if (const Entry* t1 = TableOneSource(entries)) {
-    std::vector<std::vector<std::string>> p = {{"symbol", "key", "value", "unit", "what"}};
-    for (auto it = t1->r["parameters"].begin(); it != t1->r["parameters"].end(); ++it)
-      if (!it.value().is_object())
-        p.push_back(
-            {"", Escape(it.key()),
-             Escape(it.value().is_string() ? it.value().get<std::string>() : it.value().dump()), "",
-             "reading taken"});
-      else
-        p.push_back({Escape(it.value().value("symbol", it.key())), Escape(it.key()),
-                     JsonNum(it.value().value("value", json(nullptr)), 5),
-                     Escape(it.value().value("unit", "")),
-                     Escape(it.value().value("description", ""))});
     d.Heading("Table 1 (as used)", 2);
-    d.Table(p, {0.1, 0.25, 0.15, 0.15, 0.35}, true, 7.5);
+    d.Table(ParameterRows(t1->r["parameters"]), {0.1, 0.25, 0.15, 0.15, 0.35}, true, 7.5);
     const json& st = t1->r["stages"][0];
     d.Paragraph("<b>σ as identified</b> (model 1 fitted to model 2's torque): σ = " +
                 JsonNum(st.value("sigma_nm_per_a", json(nullptr)), 5) + " N m/A (closed form " +
@@ -805,26 +811,8 @@ std::string BuildPdf(const fs::path& out, const std::vector<Entry>& entries, con
             plot::FromHex(0xB42318));
       continue;
     }
-    const json& sm = f->r["analysis"]["summary"];
-    std::vector<std::vector<std::string>> t = {
-        {"parameter", "start", "fitted", "95 % interval", "rig truth", "error"}};
-    const json truth = sm.value("against_rig_truth", json::object());
-    const json params = sm.value("parameters", json::object());
-    for (auto it = params.begin(); it != params.end(); ++it) {
-      const json& p = it.value();
-      if (!p.value("free", false)) continue;
-      const json ci = p.value("ci95", json::array());
-      const json tr = truth.value(it.key(), json::object());
-      t.push_back(
-          {Escape(p.value("symbol", it.key())) + " (" + Escape(p.value("unit", "")) + ")",
-           JsonNum(p.value("start", json(nullptr))), JsonNum(p.value("value", json(nullptr))),
-           ci.size() == 2 ? "[" + JsonNum(ci[0]) + ", " + JsonNum(ci[1]) + "]" : "–",
-           JsonNum(tr.value("truth", json(nullptr))),
-           tr.contains("relative_error") ? Num(100.0 * tr["relative_error"].get<double>(), 3) + " %"
-                                         : "–"});
-    }
     d.Paragraph("<b>" + Escape(f->id) + "</b> (" + Escape(f->Label()) + ")", 8.0);
-    d.Table(t, {0.22, 0.14, 0.14, 0.24, 0.14, 0.12}, true, 7.5);
+    d.Table(FitRows(f->r["analysis"]["summary"]), {0.22, 0.14, 0.14, 0.24, 0.14, 0.12}, true, 7.5);
   }
   d.Heading("What the paper leaves open, and the reading taken", 2);
   std::vector<std::vector<std::string>> rd = {{"open in the paper", "reading taken"}};

@@ -60,12 +60,9 @@ void Document::Heading(const std::string& markup, int level) {
 void Document::Paragraph(const std::string& markup, double size_pt, Rgba color) {
   const double size = size_pt > 0 ? size_pt : o_.font_size_pt;
   const double h = TextHeight(markup, size, false, TextWidth());
-  Ensure(std::min(h, 3 * size));
-  if (h > o_.page_height_pt - o_.margin_pt - y_) {
-    // Longer than the rest of the page: draw it anyway (Pango does not split a layout); it is
-    // clipped by the page only in pathological cases of one paragraph longer than a page.
-    NewPage();
-  }
+  // Pango does not split a layout: a paragraph that does not fit starts a new page (one longer
+  // than a whole page would run off it).
+  Ensure(h);
   DrawTextAt(markup, size, false, color, o_.margin_pt, y_, TextWidth());
   y_ += h + (kLineGap - 1.0) * size + 0.3 * size;
 }
