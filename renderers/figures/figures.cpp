@@ -714,17 +714,12 @@ void BuildPanel(const std::filesystem::path& dir, const nlohmann::json& result, 
     TrajectoryPanel(dir, result, r, f == "phase_portrait", ax);
   else
     throw std::invalid_argument("unknown figure kind '" + f + "'");
-  // A figure of a reduced-resolution run says so on its face.
+  // A figure of a reduced-resolution run says so on its face: a line under the panel's title,
+  // outside the plot area, so no legend or picture covers it.
   const std::string profile = result.value("profile", std::string("full"));
   if (profile != "full")
-    ax->Add(plot::Text{.markup = "<b>" + profile + " profile</b>",
-                       .x = 0.99,
-                       .y = 0.99,
-                       .coords = plot::Coords::kAxes,
-                       .h_align = plot::HAlign::kRight,
-                       .v_align = plot::VAlign::kTop,
-                       .size_pt = 6.0,
-                       .color = plot::FromHex(0xC0392B)});
+    ax->title += std::string(ax->title.empty() ? "" : "\n") +
+                 "<span size='smaller' foreground='#C0392B'><b>" + profile + " profile</b></span>";
 }
 
 plot::Figure ExperimentFigure(const std::filesystem::path& dir, const nlohmann::json& result,
