@@ -27,13 +27,13 @@ if(GIT_FOUND AND EXISTS "${CMAKE_SOURCE_DIR}/.git")
                   WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
                   OUTPUT_VARIABLE MAGPEND_GIT_REVISION OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
 endif()
-configure_file(pipeline/version.hpp.in ${CMAKE_BINARY_DIR}/generated/magpend/version.hpp @ONLY)
+configure_file(core/version.hpp.in ${CMAKE_BINARY_DIR}/generated/core/version.hpp @ONLY)
 
-add_subdirectory(pipeline)
+add_subdirectory(core)
 add_subdirectory(fits)
 add_subdirectory(renderers)
 add_subdirectory(reports)
-add_subdirectory(pipeline/cli)
+add_subdirectory(pipeline)
 
 include(CTest)
 if(BUILD_TESTING)

@@ -7,7 +7,7 @@
 #include <cstdio>
 #include <vector>
 
-#include "analysis/equilibria.hpp"
+#include "core/analysis/equilibria.hpp"
 #include "fits/sigma_fit.hpp"
 
 using namespace magpend;

@@ -10,9 +10,9 @@
 #include <utility>
 #include <vector>
 
+#include "core/model/pendulum.hpp"
+#include "core/solve/integrator.hpp"
 #include "fits/sigma_fit.hpp"
-#include "model/pendulum.hpp"
-#include "solve/integrator.hpp"
 
 using namespace magpend;
 

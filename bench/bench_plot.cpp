@@ -11,10 +11,10 @@
 #include <numbers>
 #include <vector>
 
+#include "core/model/pendulum.hpp"
+#include "core/solve/integrator.hpp"
 #include "fits/sigma_fit.hpp"
-#include "model/pendulum.hpp"
 #include "renderers/plot/output.hpp"
-#include "solve/integrator.hpp"
 
 using namespace magpend;
 

@@ -27,14 +27,14 @@
 #include <Eigen/Core>
 #include <nlohmann/json.hpp>
 
-#include "analysis/basins.hpp"
-#include "analysis/period_map.hpp"
-#include "analysis/strobe.hpp"
-#include "ensemble/kernel.hpp"
-#include "ensemble/strobe_cells.hpp"
-#include "ensemble/tiles.hpp"
+#include "core/analysis/basins.hpp"
+#include "core/analysis/period_map.hpp"
+#include "core/analysis/strobe.hpp"
+#include "core/ensemble/kernel.hpp"
+#include "core/ensemble/strobe_cells.hpp"
+#include "core/ensemble/tiles.hpp"
+#include "core/solve/integrator.hpp"
 #include "fits/sigma_fit.hpp"
-#include "solve/integrator.hpp"
 
 using namespace magpend;
 

@@ -2,7 +2,7 @@ id: fig03b
 title: "Real parts of the Jacobian eigenvalues versus I2, I1 = +1.5 A"
 paper_figure: "3b"
 caption: "Real parts of the eigenvalues of the corresponding Jacobian matrix obtained for alpha = pi/6 rad and b) for I1 = 1.5 A."
-note: "Caption value I1 = +1.5 A; the text says +1.0 A, which fig02b's data covers (NOTES 3.5)."
+note: "Caption value I1 = +1.5 A; the text says +1.0 A, which fig02b's data covers (docs/model.md §3.5)."
 model: 1
 parameters:
   preset: paper

@@ -2,7 +2,7 @@ id: fig07a_m2
 title: "Period map over (Im1 = Im2, f), in phase, alpha = pi/6 (model 2 companion)"
 paper_figure: "7a"
 caption: "Two-parameter bifurcation diagrams obtained when the current sources are a) in phase and b) out of phase in the plane (Im1 = Im2, f) and for alpha = pi/6 rad."
-note: "The paper states no initial state, transient, window or tolerance (NOTES 3.3). Every cell starts at (0.57, 5.0) (the paper's usual state), 300 transient and 64 sampled drive periods, strobe tolerance 1e-3 rad; fixed-step RK4 with no step longer than 1 ms and at least 64 steps per period. The sensitivity of the classes to these choices is measured on a sample and reported."
+note: "The paper states no initial state, transient, window or tolerance (docs/model.md §3.3). Every cell starts at (0.57, 5.0) (the paper's usual state), 300 transient and 64 sampled drive periods, strobe tolerance 1e-3 rad; fixed-step RK4 with no step longer than 1 ms and at least 64 steps per period. The sensitivity of the classes to these choices is measured on a sample and reported."
 model: 2
 parameters:
   preset: paper

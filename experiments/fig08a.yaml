@@ -2,7 +2,7 @@ id: fig08a
 title: "Bifurcation diagram and Lyapunov exponent versus f, in phase"
 paper_figure: "8a,c"
 caption: "Bifurcation diagrams and corresponding Lyapunov exponents as a function of the frequency f obtained for a) and c) in phase and b) and d) out-of-phase coil currents respectively. The black curve is obtained with the following initial condition: theta(0) = 0.57 rad, theta-dot(0) = 5.0 rad/s. The blue curve is obtained for increasing f, where the final state at each iteration is used as the initial state for the next iteration."
-note: "Caption initial state (0.57, 5.0); the text says (-0.57, 5.0) (NOTES 3.5). The sweep starts at 0.2 Hz (Table 1's lower bound) instead of 0. Transient 200 and window 32 drive periods, Lyapunov over 32 periods: the paper states none."
+note: "Caption initial state (0.57, 5.0); the text says (-0.57, 5.0) (docs/model.md §3.5). The sweep starts at 0.2 Hz (Table 1's lower bound) instead of 0. Transient 200 and window 32 drive periods, Lyapunov over 32 periods: the paper states none."
 model: 1
 parameters:
   preset: paper

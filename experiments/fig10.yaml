@@ -2,7 +2,7 @@ id: fig10
 title: "Phase portrait and spectrum, f = 1.8 Hz, Im = 1 A, in phase, alpha = pi/10"
 paper_figure: "10"
 caption: "a) Phase portrait of the system when f = 1.8 Hz, Im1 = Im2 = 1 A, phi = 0 rad and alpha = pi/10 rad. b) Corresponding frequency spectrum of angular displacement."
-note: "The paper gives no initial state for Figs 10-12; (0.57, 5.0) of Fig 8 is used. The paper calls this response period-3 while naming f/2 and 3f/2 (NOTES 3.6); the period code is computed."
+note: "The paper gives no initial state for Figs 10-12; (0.57, 5.0) of Fig 8 is used. The paper calls this response period-3 while naming f/2 and 3f/2 (docs/model.md §3.6); the period code is computed."
 model: 1
 parameters:
   preset: paper

@@ -2,7 +2,7 @@ id: fig11_m2
 title: "Phase portrait and spectrum, f = 2 Hz, Im = 1 A, out of phase, alpha = pi/10 (caption) (model 2 companion)"
 paper_figure: "11 (model 2)"
 caption: "a) Phase portrait of the system when f = 2.0 Hz, Im1 = Im2 = 1 A, phi = pi rad and alpha = pi/10 rad. b) Corresponding frequency spectrum of angular displacement."
-note: "Caption alpha = pi/10; the text says pi/8, computed in fig11_text (NOTES 3.5). The paper gives no initial state for Figs 10-12; (0.57, 5.0) of Fig 8 is used."
+note: "Caption alpha = pi/10; the text says pi/8, computed in fig11_text (docs/model.md §3.5). The paper gives no initial state for Figs 10-12; (0.57, 5.0) of Fig 8 is used."
 model: 2
 parameters:
   preset: paper

@@ -2,7 +2,7 @@ id: fig14_caption
 title: "Bifurcation diagrams versus Im at f = 1.8 Hz (caption reading of Figs 14 and 15)"
 paper_figure: "14, 15 (caption)"
 caption: "Bifurcation diagrams as a function of the amplitude Im1 = Im2 and plotted for different values of alpha: a) alpha = pi/10 rad and b) alpha = pi/8 rad."
-note: "Figs 14 and 15 share this caption; their text describes a phase portrait and a spectrum instead (fig14_text, fig15_text). NOTES 3.4."
+note: "Figs 14 and 15 share this caption; their text describes a phase portrait and a spectrum instead (fig14_text, fig15_text). docs/model.md §3.4."
 compose:
   panels: [fig14_caption_a:maxima, fig14_caption_b:maxima, fig14_caption_a:lyapunov, fig14_caption_b:lyapunov]
   columns: 2

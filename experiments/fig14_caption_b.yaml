@@ -2,7 +2,7 @@ id: fig14_caption_b
 title: "Bifurcation diagram versus Im at f = 1.8 Hz, alpha = pi/8 (caption reading)"
 paper_figure: "14b (caption)"
 caption: "Bifurcation diagrams as a function of the amplitude Im1 = Im2 and plotted for different values of alpha: a) alpha = pi/10 rad and b) alpha = pi/8 rad."
-note: "Caption reading of Figs 14-15 (NOTES 3.4), alpha = pi/8."
+note: "Caption reading of Figs 14-15 (docs/model.md §3.4), alpha = pi/8."
 model: 1
 parameters:
   preset: paper

@@ -2,7 +2,7 @@ id: fig15_text
 title: "Phase portrait and spectrum, f = 1.8 Hz, Im = 0.2 A, in phase, alpha = pi/8 (text reading)"
 paper_figure: "15"
 caption: "Bifurcation diagrams as a function of the amplitude Im1 = Im2 and plotted for different values of alpha: a) alpha = pi/10 rad and b) alpha = pi/8 rad."
-note: "Text reading of Fig 15 (NOTES 3.4): a) phase portrait, b) spectrum at f = 1.8 Hz, Im = 0.2 A, alpha = pi/8; paper: peaks at 0, 1.8, 2.7, 3.6 Hz. The caption reading is fig14_caption (Fig 15 repeats the caption of Fig 14)."
+note: "Text reading of Fig 15 (docs/model.md §3.4): a) phase portrait, b) spectrum at f = 1.8 Hz, Im = 0.2 A, alpha = pi/8; paper: peaks at 0, 1.8, 2.7, 3.6 Hz. The caption reading is fig14_caption (Fig 15 repeats the caption of Fig 14)."
 model: 1
 parameters:
   preset: paper

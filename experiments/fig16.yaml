@@ -2,7 +2,7 @@ id: fig16
 title: "The experimental rig and its measurement chain"
 paper_figure: "16"
 caption: "Experimental rig (photo) and the signal-flow diagram: LabVIEW commands through an NI DAQ card and OPA541 voltage-to-current amplifiers to the coils; the HEDS-6140 encoder read back through the DAQ card."
-note: "The paper's photo is not available. (a) renders the rig from Table 1 at rest with both coils off; (b) draws the measurement chain of NOTES section 6. The report's experimental data come from the virtual rig (magpend rig), which simulates this chain and writes logs in the same formats."
+note: "The paper's photo is not available. (a) renders the rig from Table 1 at rest with both coils off; (b) draws the measurement chain of docs/model.md §6. The report's experimental data come from the virtual rig (magpend rig), which simulates this chain and writes logs in the same formats."
 model: 1
 parameters: {preset: paper}
 drive: {kind: constant, current_1_a: 0, current_2_a: 0}

@@ -2,7 +2,7 @@ id: fig18b
 title: "Experiment (virtual rig): Im = 0.5 A, f = 3.0 Hz, in phase"
 paper_figure: "18b"
 caption: "Phase portraits for Im1 = Im2 = 0.5 A, f = 3.0 Hz, phi = 0 (in phase), alpha = pi/6, initial states (0.57, 8.14), (0.0, 0.14), (0.232, -9.968): model 1 (a), experiment (b), model 2 (c)."
-note: "Simulated logs of the virtual rig (NOTES §6), analysed like measurements: 40 s runs, the last 20 s shown. A real rig's logs can replace them (analysis kind fit or rig-less specs)."
+note: "Simulated logs of the virtual rig (docs/model.md §6), analysed like measurements: 40 s runs, the last 20 s shown. A real rig's logs can replace them (analysis kind fit or rig-less specs)."
 model: 1
 parameters: {preset: paper}
 drive: {kind: sine, amplitude_1_a: 0.5, amplitude_2_a: 0.5, frequency_hz: 3.0, phase_rad: 0}

@@ -1,6 +1,6 @@
 id: rig_decay
 title: "Virtual rig: free decays from three angles"
-note: "Simulated logs (NOTES §6): the data the mechanical parameters are fitted to. Bearing friction 1.15 x the table's Stribeck levels."
+note: "Simulated logs (docs/model.md §6): the data the mechanical parameters are fitted to. Bearing friction 1.15 x the table's Stribeck levels."
 model: 1
 parameters: {preset: paper}
 drive: {kind: constant}

@@ -5,7 +5,7 @@
 
 #include <ceres/ceres.h>
 
-#include "model/torque.hpp"
+#include "core/model/torque.hpp"
 
 namespace magpend {
 

@@ -1,6 +1,7 @@
 // sigma_fit.hpp: identify model 1's strength σ by fitting its coil torque to model 2's.
 //
-// The paper never gives σ (NOTES §3.1). This stage fixes ε from the geometry and finds σ minimising
+// The paper never gives σ (docs/model.md §3.1). This stage fixes ε from the geometry and finds σ
+// minimising
 //   Σ_k [σ g(x_k) − h(x_k)]²,   g(x) = sin x/(1+ε−cos x)^{3/2},   h(x) = (2a x/b) exp(−x²/b),
 // over evenly spaced x_k ∈ [x_min, x_max] (default [−π/2, π/2]), i.e. one coil at unit current.
 // It is solved as a Ceres problem (automatic differentiation, dense QR), and because the problem is
@@ -14,7 +15,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "model/parameters.hpp"
+#include "core/model/parameters.hpp"
 
 namespace magpend {
 

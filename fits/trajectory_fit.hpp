@@ -38,8 +38,8 @@
 // correlation above 0.99 or an interval wider than the estimate is reported as an identifiability
 // warning.
 //
-// The equation of motion is written here once more as a template (jets need it); a test holds it
-// to Pendulum::Rhs to 1e-12.
+// The equation of motion is the one definition of core/model/equation_of_motion.hpp, evaluated
+// with jets; FitModelAcceleration evaluates it in double (equal to Pendulum::Rhs).
 //
 //   TrajectoryFitOptions o;  o.free = {"beta", "c", "gamma", "mc", "ms", "vs", "chi"};
 //   TrajectoryFitResult r = FitTrajectories(ModelKind::kFitted, PaperParameters(), logs, o);
@@ -52,10 +52,10 @@
 #include <Eigen/Core>
 #include <nlohmann/json.hpp>
 
-#include "io/encoder_log.hpp"
-#include "model/fit_parameters.hpp"
-#include "model/parameters.hpp"
-#include "model/pendulum.hpp"
+#include "core/io/encoder_log.hpp"
+#include "core/model/fit_parameters.hpp"
+#include "core/model/parameters.hpp"
+#include "core/model/pendulum.hpp"
 
 namespace magpend {
 
@@ -107,8 +107,8 @@ TrajectoryFitResult FitTrajectories(ModelKind model, const PendulumParameters& s
                                     const std::vector<EncoderLog>& logs,
                                     const TrajectoryFitOptions& options);
 
-// θ̈ of model 1 or 2 at (θ, θ̇) with coil currents (i1, i2), for doubles; the same template the
-// fit differentiates. Exposed for the test that holds it to Pendulum::Rhs.
+// θ̈ of model 1 or 2 at (θ, θ̇) with coil currents (i1, i2), for doubles, from the fit's parameter
+// slots: eom::Acceleration, the template the fit differentiates. Exposed for the tests.
 double FitModelAcceleration(ModelKind model, const PendulumParameters& p, double theta,
                             double velocity, double i1, double i2);
 

@@ -1,42 +1,24 @@
-# libmagpend_core: models, the SUNDIALS reference integrator, analyses, specs and output helpers.
-add_library(magpend_core STATIC
-  io/atomic_file.cpp
-  io/sha256.cpp
-  io/csv.cpp
-  io/progress.cpp
-  io/encoder_log.cpp
-  model/expression.cpp
-  model/parameters.cpp
-  model/fit_parameters.cpp
-  model/torque.cpp
-  model/drive.cpp
-  model/pendulum.cpp
-  solve/integrator.cpp
-  solve/versions.cpp
-  analysis/equilibria.cpp
-  analysis/potential.cpp
-  analysis/claims.cpp
-  analysis/strobe.cpp
-  analysis/lyapunov.cpp
-  analysis/harmonic_balance.cpp
-  analysis/spectrum.cpp
-  analysis/bifurcation.cpp
-  ensemble/kernel.cpp
-  ensemble/strobe_cells.cpp
-  ensemble/tiles.cpp
-  analysis/period_map.cpp
-  analysis/basins.cpp
-  analysis/differentiate.cpp
-  analysis/agreement.cpp
-  rig/virtual_rig.cpp
+# The orchestration, on top of everything: spec reading, the analysis kinds' descriptors, the
+# runner, make rules, profiles and the subcommands (libmagpend_app, testable without a process),
+# and `magpend`, the CLI itself.
+# Every analysis kind is its own file under kinds/ (README: "Adding an analysis kind").
+file(GLOB MAGPEND_KINDS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/kinds/*.cpp)
+add_library(magpend_app STATIC ${MAGPEND_KINDS}
   spec/yaml_reader.cpp
   spec/spec.cpp
   spec/profile.cpp
-)
-target_include_directories(magpend_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/generated/magpend)
-target_link_libraries(magpend_core
-  PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
-  PRIVATE PkgConfig::FFTW3 Threads::Threads hwy::hwy
-  PRIVATE yaml-cpp SUNDIALS::cvode_shared SUNDIALS::arkode_shared SUNDIALS::nvecserial_shared
-          SUNDIALS::sunmatrixdense_shared SUNDIALS::sunlinsoldense_shared
-          SUNDIALS::sunnonlinsolfixedpoint_shared)
+  spec/read_options.cpp
+  cli/runner.cpp
+  cli/composite.cpp
+  cli/probe.cpp
+  cli/fit_command.cpp
+  cli/make_rules.cpp)
+target_link_libraries(magpend_app PUBLIC magpend_core magpend_fits magpend_reports magpend_figures
+                      PRIVATE yaml-cpp)
+
+add_executable(magpend cli/main.cpp
+  cli/commands.cpp
+  cli/probe_subcommand.cpp
+  cli/fit_subcommand.cpp)
+target_link_libraries(magpend PRIVATE magpend_app CLI11::CLI11)
+set_target_properties(magpend PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

@@ -7,7 +7,6 @@ add_library(magpend_plot STATIC
   plot/output.cpp
   plot/renderer.cpp
   plot/ticks.cpp)
-target_include_directories(magpend_plot PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(magpend_plot PUBLIC magpend_core PkgConfig::PANGOCAIRO PkgConfig::CAIRO)
 
 # magpend_scene: 3-D scenes drawn off-screen by OSMesa, and animated WebP output.

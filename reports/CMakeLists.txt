@@ -1,4 +1,16 @@
-# libmagpend_reports: assembly of outputs into an index (the full report builds on this).
-add_library(magpend_reports STATIC index.cpp report.cpp)
-target_include_directories(magpend_reports PUBLIC ${CMAKE_SOURCE_DIR})
+# libmagpend_reports: the index of an output folder, and the full report: a document model built
+# once from the results (build_report), written as the page (html_writer) and the PDF
+# (pdf_writer), with the manifest.
+add_library(magpend_reports STATIC
+  build_entry.cpp
+  build_report.cpp
+  document.cpp
+  format.cpp
+  html_writer.cpp
+  index.cpp
+  manifest.cpp
+  paper_text.cpp
+  pdf_writer.cpp
+  report.cpp
+  results.cpp)
 target_link_libraries(magpend_reports PUBLIC magpend_core magpend_figures)

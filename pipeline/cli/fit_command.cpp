@@ -1,13 +1,15 @@
-#include "cli/fit_command.hpp"
+#include "pipeline/cli/fit_command.hpp"
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <sstream>
 
-#include "cli/analysis_output.hpp"
-#include "cli/probe.hpp"
-#include "io/atomic_file.hpp"
+#include "core/analysis/tables.hpp"
+#include "core/io/atomic_file.hpp"
+#include "core/io/format.hpp"
+#include "pipeline/cli/probe.hpp"
+#include "pipeline/kinds/experiment.hpp"
+#include "pipeline/spec/spec.hpp"
 
 namespace magpend {
 
@@ -27,7 +29,7 @@ TrajectoryFitResult FitLogs(const FitLogRequest& q) {
 }
 
 Table FitTraceTable(const TrajectoryFitResult& r, std::size_t stride) {
-  Table trace{"fit_trace", {"log", "t_s", "theta_data_rad", "theta_model_rad"}, {}};
+  Table trace = tables::kFitTrace.Make();
   for (std::size_t l = 0; l < r.traces.size(); ++l)
     for (std::size_t k = 0; k < r.traces[l].t_s.size(); k += stride)
       trace.AddRow({static_cast<double>(l), r.traces[l].t_s[k], r.traces[l].theta_data_rad[k],
@@ -95,7 +97,7 @@ AnalysisOutput RunFit(const FitAnalysis& a, const PendulumParameters& start,
   fit["id"] = s.id;
   fit["sources"] = sources;
   // Against the rig's truth, where every log comes from the rig and they agree.
-  Table estimates{"estimates", {"index", "start", "value", "ci95_lo", "ci95_hi", "truth"}, {}};
+  Table estimates = tables::kEstimates.Make();
   nlohmann::json truth_cmp = nlohmann::json::object();
   const bool all_rig = std::all_of(truths.begin(), truths.end(),
                                    [](const nlohmann::json& t) { return t.is_object(); });
@@ -131,7 +133,6 @@ AnalysisOutput RunFit(const FitAnalysis& a, const PendulumParameters& start,
 
 std::string FormatFit(const TrajectoryFitResult& r) {
   std::ostringstream out;
-  char buf[256];
   out << "model " << ModelName(r.model) << " fitted to " << r.traces.size() << " log(s), "
       << r.samples << " samples in " << r.segments << " segments: " << (r.ok ? "ok" : "FAILED")
       << (r.converged ? ", converged" : ", not converged") << "\n";
@@ -139,24 +140,23 @@ std::string FormatFit(const TrajectoryFitResult& r) {
     out << "  " << r.message << "\n";
     return out.str();
   }
-  std::snprintf(buf, sizeof buf, "  %-8s %-12s %14s %14s %29s\n", "name", "unit", "start", "value",
-                "95 % interval");
-  out << buf;
+  // Columns: name and unit left-aligned, numbers right-aligned as %.6g.
+  const auto g6 = [](double v, std::size_t width) { return PadLeft(FormatNumber(v, 6), width); };
+  const auto g3 = [](double v) { return FormatNumber(v, 3); };
+  out << "  " << PadRight("name", 8) << " " << PadRight("unit", 12) << " " << PadLeft("start", 14)
+      << " " << PadLeft("value", 14) << " " << PadLeft("95 % interval", 29) << "\n";
   for (const auto& p : r.parameters) {
+    out << "  " << PadRight(p.name, 8) << " " << PadRight(p.unit, 12) << " " << g6(p.start, 14);
     if (p.free)
-      std::snprintf(buf, sizeof buf, "  %-8s %-12s %14.6g %14.6g  [%12.6g, %12.6g]\n",
-                    p.name.c_str(), p.unit.c_str(), p.start, p.value, p.ci95_lo, p.ci95_hi);
+      out << " " << g6(p.value, 14) << "  [" << g6(p.ci95_lo, 12) << ", " << g6(p.ci95_hi, 12)
+          << "]\n";
     else
-      std::snprintf(buf, sizeof buf, "  %-8s %-12s %14.6g %14s  (fixed)\n", p.name.c_str(),
-                    p.unit.c_str(), p.start, "");
-    out << buf;
+      out << " " << PadLeft("", 14) << "  (fixed)\n";
   }
-  std::snprintf(buf, sizeof buf,
-                "  residual %.3g rad rms (noise %.3g rad; scale %.3g, AR(1) widening %.3g); "
-                "cost %.6g -> %.6g in %d iterations, %.1f s\n",
-                r.rms_residual_rad, r.noise_rad, r.residual_scale, r.interval_inflation,
-                r.initial_cost, r.cost, r.iterations, r.seconds);
-  out << buf;
+  out << "  residual " << g3(r.rms_residual_rad) << " rad rms (noise " << g3(r.noise_rad)
+      << " rad; scale " << g3(r.residual_scale) << ", AR(1) widening " << g3(r.interval_inflation)
+      << "); cost " << FormatNumber(r.initial_cost, 6) << " -> " << FormatNumber(r.cost, 6)
+      << " in " << r.iterations << " iterations, " << FormatFixed(r.seconds, 1) << " s\n";
   for (const auto& w : r.warnings) out << "  warning: " << w << "\n";
   if (!r.ok) out << "  " << r.message << "\n";
   return out.str();

@@ -17,9 +17,9 @@
 #include <string>
 #include <vector>
 
+#include "core/io/csv.hpp"
+#include "core/io/encoder_log.hpp"
 #include "fits/trajectory_fit.hpp"
-#include "io/csv.hpp"
-#include "io/encoder_log.hpp"
 
 namespace magpend {
 

@@ -1,4 +1,4 @@
-#include "cli/make_rules.hpp"
+#include "pipeline/cli/make_rules.hpp"
 
 #include <algorithm>
 #include <set>
@@ -6,7 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "io/atomic_file.hpp"
+#include "core/io/atomic_file.hpp"
 
 namespace magpend {
 

@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "spec/spec.hpp"
+#include "pipeline/spec/spec.hpp"
 
 namespace magpend {
 

@@ -1,28 +1,19 @@
-#include "cli/probe.hpp"
+#include "pipeline/cli/probe.hpp"
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <memory>
-#include <sstream>
 #include <stdexcept>
 
-#include "analysis/equilibria.hpp"
-#include "analysis/lyapunov.hpp"
-#include "analysis/spectrum.hpp"
-#include "analysis/strobe.hpp"
-#include "cli/runner.hpp"
+#include "core/analysis/equilibria.hpp"
+#include "core/analysis/lyapunov.hpp"
+#include "core/analysis/spectrum.hpp"
+#include "core/analysis/strobe.hpp"
+#include "core/io/format.hpp"
+#include "pipeline/cli/runner.hpp"
 
 namespace magpend {
 namespace {
-
-// The arguments streamed into one string (numbers as %g would print them).
-template <typename... Parts>
-std::string Cat(const Parts&... parts) {
-  std::ostringstream ss;
-  (ss << ... << parts);
-  return ss.str();
-}
 
 // The request's parameters with σ resolved, and where σ came from ("fit", "given", "unused").
 struct ResolvedParameters {
@@ -105,21 +96,24 @@ void CheckAc(const AcDrive& d, const AcSettings& s) {
   if (!std::isfinite(d.amplitude_1_a) || !std::isfinite(d.amplitude_2_a))
     fail("amplitudes must be finite");
   if (!(d.frequency_hz > 0 && std::isfinite(d.frequency_hz)))
-    fail(Cat("frequency = ", d.frequency_hz, " Hz must be finite and > 0"));
+    fail("frequency = " + FormatNumber(d.frequency_hz) + " Hz must be finite and > 0");
   if (!std::isfinite(d.phase_rad)) fail("phase must be finite");
   if (!std::isfinite(d.initial_state[0]) || !std::isfinite(d.initial_state[1]))
     fail("initial state must be finite");
   if (s.transient_periods < 0)
-    fail(Cat("transient-periods = ", s.transient_periods, " must be >= 0"));
+    fail("transient-periods = " + std::to_string(s.transient_periods) + " must be >= 0");
   if (s.sample_periods <= 10)
-    fail(Cat("sample-periods = ", s.sample_periods, " must exceed 10 (the longest period named)"));
+    fail("sample-periods = " + std::to_string(s.sample_periods) +
+         " must exceed 10 (the longest period named)");
   if (s.samples_per_period < 2)
-    fail(Cat("samples-per-period = ", s.samples_per_period, " must be >= 2"));
+    fail("samples-per-period = " + std::to_string(s.samples_per_period) + " must be >= 2");
   if (!(s.tolerance_rad > 0 && std::isfinite(s.tolerance_rad)))
-    fail(Cat("tolerance = ", s.tolerance_rad, " rad must be finite and > 0"));
+    fail("tolerance = " + FormatNumber(s.tolerance_rad) + " rad must be finite and > 0");
   // The exponent's convergence measure compares the run with its first half: two periods at least.
-  if (s.lyapunov_periods < 2) fail(Cat("lyapunov-periods = ", s.lyapunov_periods, " must be >= 2"));
-  if (!(s.rtol > 0 && s.rtol <= 1e-2)) fail(Cat("rtol = ", s.rtol, " must be in (0, 1e-2]"));
+  if (s.lyapunov_periods < 2)
+    fail("lyapunov-periods = " + std::to_string(s.lyapunov_periods) + " must be >= 2");
+  if (!(s.rtol > 0 && s.rtol <= 1e-2))
+    fail("rtol = " + FormatNumber(s.rtol) + " must be in (0, 1e-2]");
 }
 
 nlohmann::json ProbeAc(const ProbeRequest& q) {
@@ -146,13 +140,13 @@ nlohmann::json ProbeAc(const ProbeRequest& q) {
   std::string why;
   if (!so.IsValid(&why)) throw std::invalid_argument(why);
   const StrobeResult st = Stroboscope(p, period_s, 0.0, d.initial_state, so);
-  if (!st.ok) throw std::runtime_error(Cat("stroboscope: ", st.message));
+  if (!st.ok) throw std::runtime_error("stroboscope: " + st.message);
 
   const SpectrumResult sp = SpectrumOfWindow(st, period_s, s.samples_per_period, SpectrumOptions{});
-  if (!sp.ok) throw std::runtime_error(Cat("spectrum: ", sp.message));
+  if (!sp.ok) throw std::runtime_error("spectrum: " + sp.message);
 
   const LyapunovResult ly = LyapunovAfterStrobe(p, st, period_s, s.lyapunov_periods, solver);
-  if (!ly.ok) throw std::runtime_error(Cat("lyapunov exponent: ", ly.message));
+  if (!ly.ok) throw std::runtime_error("lyapunov exponent: " + ly.message);
 
   nlohmann::json j;
   AddCommon(q, r, &j);
@@ -201,53 +195,53 @@ nlohmann::json ProbeAc(const ProbeRequest& q) {
   return j;
 }
 
+// A number of the probe's JSON as %.<significant>g (Num) and %+.<significant>g (Signed) print it.
+std::string Num(const nlohmann::json& v, int significant = 6) {
+  return FormatNumber(v.get<double>(), significant);
+}
+std::string Signed(const nlohmann::json& v, int significant) {
+  return FormatNumber(v.get<double>(), significant, Sign::kAlways);
+}
+// ... and as %+.<decimals>f.
+std::string SignedFixed(const nlohmann::json& v, int decimals) {
+  return FormatFixed(v.get<double>(), decimals, Sign::kAlways);
+}
+
 std::string FormatConstant(const nlohmann::json& j) {
-  std::string out;
-  char buf[256];
-  std::snprintf(buf, sizeof buf, "model %s, alpha = %.6g rad, I1 = %g A, I2 = %g A\n",
-                j["model"].get<std::string>().c_str(), j["alpha_rad"].get<double>(),
-                j["currents_a"][0].get<double>(), j["currents_a"][1].get<double>());
-  out += buf;
+  std::string out = "model " + j["model"].get<std::string>() + ", alpha = " + Num(j["alpha_rad"]) +
+                    " rad, I1 = " + Num(j["currents_a"][0]) +
+                    " A, I2 = " + Num(j["currents_a"][1]) + " A\n";
   out += "  theta_rad      stable  type             eigenvalues (1/s)\n";
   for (const auto& e : j["equilibria"]) {
     const auto& ev = e["eigenvalues"];
-    std::snprintf(buf, sizeof buf, "  %+.9f  %-6s  %-15s  %+.4g%+.4gi, %+.4g%+.4gi  %s\n",
-                  e["theta_rad"].get<double>(), e["stable"].get<bool>() ? "yes" : "no",
-                  e["type"].get<std::string>().c_str(), ev[0][0].get<double>(),
-                  ev[0][1].get<double>(), ev[1][0].get<double>(), ev[1][1].get<double>(),
-                  e["label"].get<std::string>().c_str());
-    out += buf;
+    out += "  " + SignedFixed(e["theta_rad"], 9) + "  " +
+           PadRight(e["stable"].get<bool>() ? "yes" : "no", 6) + "  " +
+           PadRight(e["type"].get<std::string>(), 15) + "  " + Signed(ev[0][0], 4) +
+           Signed(ev[0][1], 4) + "i, " + Signed(ev[1][0], 4) + Signed(ev[1][1], 4) + "i  " +
+           e["label"].get<std::string>() + "\n";
   }
   return out;
 }
 
 std::string FormatAc(const nlohmann::json& j) {
-  std::string out;
-  char buf[256];
   const auto& d = j["drive"];
   const auto& s = j["settings"];
-  std::snprintf(buf, sizeof buf,
-                "model %s, alpha = %.6g rad, Im1 = %g A, Im2 = %g A, f = %g Hz, phi = %.6g rad, "
-                "IC (%g, %g)\n",
-                j["model"].get<std::string>().c_str(), j["alpha_rad"].get<double>(),
-                d["amplitudes_a"][0].get<double>(), d["amplitudes_a"][1].get<double>(),
-                d["frequency_hz"].get<double>(), d["phase_rad"].get<double>(),
-                j["initial_state"][0].get<double>(), j["initial_state"][1].get<double>());
-  out += buf;
+  std::string out = "model " + j["model"].get<std::string>() + ", alpha = " + Num(j["alpha_rad"]) +
+                    " rad, Im1 = " + Num(d["amplitudes_a"][0]) +
+                    " A, Im2 = " + Num(d["amplitudes_a"][1]) + " A, f = " + Num(d["frequency_hz"]) +
+                    " Hz, phi = " + Num(d["phase_rad"]) + " rad, IC (" +
+                    Num(j["initial_state"][0]) + ", " + Num(j["initial_state"][1]) + ")\n";
   const int code = j["period"].get<int>();
-  std::snprintf(buf, sizeof buf, "  class      %s (code %d; closure %.3g rad, tolerance %g rad)\n",
-                j["period_name"].get<std::string>().c_str(), code, j["closure_rad"].get<double>(),
-                s["tolerance_rad"].get<double>());
-  out += buf;
-  std::snprintf(buf, sizeof buf, "  amplitude  %.6g rad (half peak-to-peak, %s)\n",
-                j["amplitude_rad"].get<double>(),
-                j["amplitude_from_events"].get<bool>() ? "from theta-dot = 0 events"
-                                                       : "from the strobe points");
-  out += buf;
-  std::snprintf(buf, sizeof buf, "  lyapunov   %+.4g 1/s (convergence %.2g 1/s, %d periods)\n",
-                j["lyapunov_per_s"].get<double>(), j["lyapunov_convergence_per_s"].get<double>(),
-                s["lyapunov_periods"].get<int>());
-  out += buf;
+  out += "  class      " + j["period_name"].get<std::string>() + " (code " + std::to_string(code) +
+         "; closure " + Num(j["closure_rad"], 3) + " rad, tolerance " + Num(s["tolerance_rad"]) +
+         " rad)\n";
+  out += "  amplitude  " + Num(j["amplitude_rad"]) + " rad (half peak-to-peak, " +
+         (j["amplitude_from_events"].get<bool>() ? "from theta-dot = 0 events"
+                                                 : "from the strobe points") +
+         ")\n";
+  out += "  lyapunov   " + Signed(j["lyapunov_per_s"], 4) + " 1/s (convergence " +
+         Num(j["lyapunov_convergence_per_s"], 2) + " 1/s, " +
+         std::to_string(s["lyapunov_periods"].get<int>()) + " periods)\n";
   out += "  spectrum  ";
   if (code == kPeriodStill)
     out += " - (no oscillation: the peaks are at round-off level)";
@@ -255,9 +249,8 @@ std::string FormatAc(const nlohmann::json& j) {
     out += " no peaks";
   for (const auto& p : code == kPeriodStill ? nlohmann::json::array() : j["spectrum_peaks"]) {
     const std::string label = p["label"].get<std::string>();
-    std::snprintf(buf, sizeof buf, " %.4g Hz (%s) %.3g rad;", p["frequency_hz"].get<double>(),
-                  label.empty() ? "?" : label.c_str(), p["amplitude_rad"].get<double>());
-    out += buf;
+    out += " " + Num(p["frequency_hz"], 4) + " Hz (" + (label.empty() ? "?" : label) + ") " +
+           Num(p["amplitude_rad"], 3) + " rad;";
   }
   if (out.back() == ';') out.pop_back();
   out += "\n";
@@ -265,21 +258,16 @@ std::string FormatAc(const nlohmann::json& j) {
   const auto& strobe = j["strobe"];
   const std::size_t shown =
       code >= 1 && code <= 10 ? std::min<std::size_t>(code, strobe.size()) : 0;
-  std::snprintf(buf, sizeof buf, "  strobe     %zu points over %d periods after %d transient%s\n",
-                strobe.size(), s["sample_periods"].get<int>(), s["transient_periods"].get<int>(),
-                shown > 0 ? "; distinct (theta rad, theta-dot rad/s):" : "");
-  out += buf;
-  for (std::size_t k = 0; k < shown; ++k) {
-    std::snprintf(buf, sizeof buf, "             (%+.6f, %+.6f)\n", strobe[k][0].get<double>(),
-                  strobe[k][1].get<double>());
-    out += buf;
-  }
-  std::snprintf(
-      buf, sizeof buf, "  solver     %s, rtol %g; sigma %s N m/A (%s)\n",
-      s["method"].get<std::string>().c_str(), s["rtol"].get<double>(),
-      j["sigma_nm_per_a"].is_null() ? "-" : Cat(j["sigma_nm_per_a"].get<double>()).c_str(),
-      j["sigma_source"].get<std::string>().c_str());
-  out += buf;
+  out += "  strobe     " + std::to_string(strobe.size()) + " points over " +
+         std::to_string(s["sample_periods"].get<int>()) + " periods after " +
+         std::to_string(s["transient_periods"].get<int>()) + " transient" +
+         (shown > 0 ? "; distinct (theta rad, theta-dot rad/s):" : "") + "\n";
+  for (std::size_t k = 0; k < shown; ++k)
+    out += "             (" + SignedFixed(strobe[k][0], 6) + ", " + SignedFixed(strobe[k][1], 6) +
+           ")\n";
+  out += "  solver     " + s["method"].get<std::string>() + ", rtol " + Num(s["rtol"]) +
+         "; sigma " + (j["sigma_nm_per_a"].is_null() ? "-" : Num(j["sigma_nm_per_a"])) +
+         " N m/A (" + j["sigma_source"].get<std::string>() + ")\n";
   return out;
 }
 

@@ -6,8 +6,8 @@
 //
 // AC drive (request.ac set; i1 = Im1 sin ωt, i2 = Im2 sin(ωt − φ)): one trajectory from the
 // initial state through transient_periods + sample_periods drive periods T = 1/f (Stroboscope():
-// the period class of NOTES §3.3, the strobe points, the amplitude from the θ̇ = 0 events and
-// samples_per_period dense θ samples per period), the amplitude spectrum of those samples
+// the period class of docs/model.md §3.3, the strobe points, the amplitude from the θ̇ = 0 events
+// and samples_per_period dense θ samples per period), the amplitude spectrum of those samples
 // (AmplitudeSpectrum(), peaks named as fractions of f), and the largest Lyapunov exponent over
 // lyapunov_periods more periods from where the window ends (renormalised every T). JSON keys:
 // "period" (0 none, 1..10, 11 longer or chaotic), "period_name", "strobe" ([[θ, θ̇], …]),
@@ -28,9 +28,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "model/drive.hpp"
-#include "model/pendulum.hpp"
-#include "solve/integrator.hpp"
+#include "core/model/drive.hpp"
+#include "core/model/pendulum.hpp"
+#include "core/solve/integrator.hpp"
 
 namespace magpend {
 

@@ -14,7 +14,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "spec/spec.hpp"
+#include "pipeline/spec/spec.hpp"
 
 namespace magpend {
 
@@ -33,10 +33,6 @@ RunOutcome RunExperiment(const ExperimentSpec& spec, const std::filesystem::path
 // `stage` receives the fit's JSON when a fit ran. Returns false (with `why`) when the fit failed.
 bool ResolveSigma(const ExperimentSpec& spec, PendulumParameters* params, nlohmann::json* stage,
                   std::string* why);
-
-// {"equilibria": [...]} entries: theta_rad, stable, type, label, degenerate, residual_nm,
-// eigenvalues.
-nlohmann::json EquilibriaToJson(const EquilibriaResult& r);
 
 // Software versions and the machine, for provenance.
 nlohmann::json Provenance();

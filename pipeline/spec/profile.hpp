@@ -13,12 +13,16 @@
 #include <string>
 #include <vector>
 
-#include "spec/spec.hpp"
+#include "pipeline/spec/spec.hpp"
 
 namespace magpend {
 
 // "full", "quick".
 const std::vector<std::string>& ProfileNames();
+
+// The quick profile's strobe window: a shorter transient, the fewest samples that still tell
+// period 10 from chaos (sample_periods must exceed max_period).
+void QuickStrobe(StrobeOptions* s);
 
 // Rewrites the spec's resolutions for the profile and sets spec->profile. False with *why for an
 // unknown profile name.

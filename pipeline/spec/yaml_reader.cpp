@@ -1,9 +1,9 @@
-#include "spec/yaml_reader.hpp"
+#include "pipeline/spec/yaml_reader.hpp"
 
 #include <cmath>
 #include <sstream>
 
-#include "model/expression.hpp"
+#include "core/model/expression.hpp"
 
 namespace magpend::spec_detail {
 

@@ -14,7 +14,7 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include "spec/spec.hpp"
+#include "pipeline/spec/spec.hpp"
 
 namespace magpend::spec_detail {
 

@@ -1,13 +1,16 @@
 #include "renderers/figures/figures.hpp"
 
+#include "core/analysis/tables.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <limits>
 #include <stdexcept>
 
-#include "io/atomic_file.hpp"
-#include "io/csv.hpp"
+#include "core/io/atomic_file.hpp"
+#include "core/io/csv.hpp"
+#include "core/io/format.hpp"
 #include "renderers/figures/panels.hpp"
 #include "renderers/plot/output.hpp"
 
@@ -24,13 +27,7 @@ const plot::Rgba kApproximate = plot::FromHex(0x0072B2);
 namespace detail {
 
 // "%g" with a true minus sign, for labels.
-std::string Num(double v, int significant) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.*g", significant, v);
-  std::string s = buf;
-  if (!s.empty() && s[0] == '-') s.replace(0, 1, "\u2212");
-  return s;
-}
+std::string Num(double v, int significant) { return DisplayNumber(v, significant); }
 
 // An angle as π/k when it is one (k <= 12), else in rad.
 std::string AngleText(double rad) {
@@ -47,6 +44,13 @@ Table ReadTable(const std::filesystem::path& dir, const nlohmann::json& result,
     if (t.value("name", "") == name) return ReadCsv(dir / t.value("file", ""));
   throw FileError("experiment '" + result.value("id", std::string("?")) + "' wrote no table '" +
                   name + "'");
+}
+
+Table ReadTable(const std::filesystem::path& dir, const nlohmann::json& result,
+                const TableSchema& schema) {
+  Table t = ReadTable(dir, result, schema.name);
+  CheckColumns(t, schema, t.source);
+  return t;
 }
 
 bool HasTable(const nlohmann::json& result, const std::string& name) {
@@ -176,14 +180,14 @@ void EquilibriaPanel(const std::filesystem::path& dir, const nlohmann::json& res
 
 void PotentialPanel(const std::filesystem::path& dir, const nlohmann::json& result,
                     const RenderSpec& r, plot::Axes* ax) {
-  const Table pot = ReadTable(dir, result, "potential");
+  const Table pot = ReadTable(dir, result, tables::kPotential);
   auto u = Column(pot, "potential_j");
   for (double& v : u) v *= 1e3;  // mJ: ticks read better than 0.0xx J
   const auto th = Column(pot, "theta_rad");
   const plot::Rgba main = SeriesColor(r, 0, plot::colors::kBlack);
   ax->Add(plot::Line{.x = th, .y = u, .color = main, .width_pt = 1.1});
   if (HasTable(result, "extrema")) {
-    const Table ex = ReadTable(dir, result, "extrema");
+    const Table ex = ReadTable(dir, result, tables::kExtrema);
     plot::Scatter mins{.shape = plot::MarkerShape::kCircle,
                        .size_pt = 4.0,
                        .color = main,
@@ -212,7 +216,7 @@ void PotentialPanel(const std::filesystem::path& dir, const nlohmann::json& resu
 
 void TrajectoryPanel(const std::filesystem::path& dir, const nlohmann::json& result,
                      const RenderSpec& r, bool phase, plot::Axes* ax) {
-  const Table tr = ReadTable(dir, result, "trajectory");
+  const Table tr = ReadTable(dir, result, tables::kTrajectory);
   const auto t = Column(tr, "t_s"), th = Column(tr, "theta_rad"),
              v = Column(tr, "velocity_rad_per_s");
   if (phase) {
@@ -278,7 +282,7 @@ namespace {
 
 void ForcedPanel(const std::filesystem::path& dir, const nlohmann::json& result,
                  const RenderSpec& r, const std::string& kind, plot::Axes* ax) {
-  const Table resp = ReadTable(dir, result, "responses");
+  const Table resp = ReadTable(dir, result, tables::kResponses);
   const auto ics = Column(resp, "ic"), codes = Column(resp, "period_code");
   const auto th0 = Column(resp, "theta0_rad"), v0 = Column(resp, "velocity0_rad_per_s");
   auto label = [&](std::size_t k) {
@@ -291,14 +295,14 @@ void ForcedPanel(const std::filesystem::path& dir, const nlohmann::json& result,
   };
   if (kind == "spectrum") {
     // The first initial state's spectrum, up to 4f, with its peaks named.
-    const Table sp = ReadTable(dir, result, "spectrum");
+    const Table sp = ReadTable(dir, result, tables::kSpectrum);
     const auto cols = Select(sp, "ic", ics.front(), {"frequency_hz", "amplitude_rad"});
     const double f = result["drive"].value("frequency_hz", 1.0);
     std::vector<double> x, y;
     for (std::size_t j = 0; j < cols[0].size() && cols[0][j] <= 4.05 * f; ++j)
       x.push_back(cols[0][j]), y.push_back(cols[1][j]);
     ax->Add(plot::Line{.x = x, .y = y, .color = ResponseColor(r, 0), .width_pt = 0.8});
-    const Table pk = ReadTable(dir, result, "peaks");
+    const Table pk = ReadTable(dir, result, tables::kPeaks);
     const auto pc = Select(pk, "ic", ics.front(),
                            {"frequency_hz", "amplitude_rad", "numerator", "denominator"});
     double top = 0;
@@ -327,8 +331,8 @@ void ForcedPanel(const std::filesystem::path& dir, const nlohmann::json& result,
     ApplyAxes(r, "frequency (Hz)", "amplitude of θ (rad)", ax);
     return;
   }
-  const Table pt = ReadTable(dir, result, "portrait");
-  const Table st = ReadTable(dir, result, "strobe");
+  const Table pt = ReadTable(dir, result, tables::kPortrait);
+  const Table st = ReadTable(dir, result, tables::kStrobe);
   // Portraits and time series show the last kShownPeriods drive periods of the window (a whole
   // periodic orbit, and a chaotic one still readable); strobe points are all drawn.
   constexpr double kShownPeriods = 20;
@@ -378,7 +382,7 @@ void ForcedPanel(const std::filesystem::path& dir, const nlohmann::json& result,
 // residual against the quantisation noise in the title.
 void FitPanel(const std::filesystem::path& dir, const nlohmann::json& result, const RenderSpec& r,
               bool residual, plot::Axes* ax) {
-  const Table tr = ReadTable(dir, result, "fit_trace");
+  const Table tr = ReadTable(dir, result, tables::kFitTrace);
   const auto& sm = result["analysis"]["summary"];
   char buf[160];
   std::snprintf(buf, sizeof buf, "residual %.3g mrad rms (noise %.3g)",
@@ -495,8 +499,8 @@ void BifurcationPanel(const std::filesystem::path& dir, const nlohmann::json& re
 
 void BalancePanel(const std::filesystem::path& dir, const nlohmann::json& result,
                   const RenderSpec& r, plot::Axes* ax) {
-  const Table bal = ReadTable(dir, result, "balance");
-  const Table sim = ReadTable(dir, result, "simulated");
+  const Table bal = ReadTable(dir, result, tables::kBalance);
+  const Table sim = ReadTable(dir, result, tables::kSimulated);
   const auto ours = Select(bal, "kind", 0, {"amplitude_a", "theta_m_rad", "stable"});
   plot::Scatter st{.shape = plot::MarkerShape::kCircle,
                    .size_pt = 2.2,
@@ -571,7 +575,7 @@ plot::FigureOptions Options(const RenderSpec& r) {
 // Figs 6–7: the period class over (Im, f), the paper's colours, the settings under the title.
 void PeriodMapPanel(const std::filesystem::path& dir, const nlohmann::json& result,
                     const RenderSpec& r, plot::Axes* ax) {
-  const Table map = ReadTable(dir, result, "map");
+  const Table map = ReadTable(dir, result, tables::kPeriodMap);
   const auto f = Column(map, "frequency_hz"), a = Column(map, "amplitude_a"),
              code = Column(map, "period_code");
   const nlohmann::json& sum = result["analysis"]["summary"];
@@ -614,8 +618,8 @@ void PeriodMapPanel(const std::filesystem::path& dir, const nlohmann::json& resu
 // Fig 5: the basin of each stable equilibrium over (θ0, θ̇0), equilibria marked.
 void BasinsPanel(const std::filesystem::path& dir, const nlohmann::json& result,
                  const RenderSpec& r, plot::Axes* ax) {
-  const Table basins = ReadTable(dir, result, "basins");
-  const Table eq = ReadTable(dir, result, "equilibria");
+  const Table basins = ReadTable(dir, result, tables::kBasins);
+  const Table eq = ReadTable(dir, result, tables::kBasinEquilibria);
   const nlohmann::json& sum = result["analysis"]["summary"];
   const auto& g = sum["grid"];
   const double t0 = g["theta_rad"][0], t1 = g["theta_rad"][1];
@@ -686,34 +690,136 @@ void BasinsPanel(const std::filesystem::path& dir, const nlohmann::json& result,
   ApplyAxes(r, "θ<sub>0</sub> (rad)", "θ\u0307<sub>0</sub> (rad/s)", ax);
 }
 
+// The equilibria of one current pair as their Jacobian eigenvalues in the complex plane: stable
+// equilibria's (both real parts negative) ●, unstable ones' ×.
+void EigenvaluePlanePanel(const std::filesystem::path& dir, const nlohmann::json& result,
+                          const RenderSpec& r, const std::string&, plot::Axes* ax) {
+  const Table eq = ReadTable(dir, result, tables::kEquilibria);
+  const auto stable = Column(eq, "stable");
+  plot::Scatter st{.shape = plot::MarkerShape::kCircle,
+                   .size_pt = 2.5,
+                   .color = SeriesColor(r, 0, plot::colors::kBlack),
+                   .label = "of a stable equilibrium"};
+  plot::Scatter un{.shape = plot::MarkerShape::kCross,
+                   .size_pt = 3.0,
+                   .color = SeriesColor(r, 1, kUnstable),
+                   .stroke_pt = 0.6,
+                   .label = "of an unstable equilibrium"};
+  std::vector<double> all_y;
+  for (const char* e : {"eig1", "eig2"}) {
+    const auto re = Column(eq, std::string(e) + "_re_per_s");
+    const auto im = Column(eq, std::string(e) + "_im_per_s");
+    for (std::size_t k = 0; k < re.size(); ++k) {
+      plot::Scatter& s = stable[k] > 0.5 ? st : un;
+      s.x.push_back(re[k]);
+      s.y.push_back(im[k]);
+      all_y.push_back(im[k]);
+    }
+  }
+  ax->Add(st);
+  ax->Add(un);
+  ax->legend = plot::LegendLocation::kUpperRight;
+  LegendHeadroom(all_y, 0.3, r, ax);
+  ax->title = CurrentsTitle(result, false);
+  ApplyAxes(r, "Re λ (s<sup>−1</sup>)", "Im λ (s<sup>−1</sup>)", ax);
+}
+
+// Each (analysis kind, figure kind) pair that can be drawn, and the builder that draws it. The
+// analysis kinds' descriptors (pipeline/kinds) list their figure kinds; a test checks that every
+// listed pair is here.
+using PanelBuilder = void (*)(const std::filesystem::path&, const nlohmann::json&,
+                              const RenderSpec&, const std::string&, plot::Axes*);
+
+struct PanelEntry {
+  const char* analysis;
+  const char* figure;
+  PanelBuilder build;
+};
+
+void Equilibria(const std::filesystem::path& d, const nlohmann::json& j, const RenderSpec& r,
+                const std::string& f, plot::Axes* ax) {
+  EquilibriaPanel(d, j, r, f == "eigenvalues", ax);
+}
+void Potential(const std::filesystem::path& d, const nlohmann::json& j, const RenderSpec& r,
+               const std::string&, plot::Axes* ax) {
+  PotentialPanel(d, j, r, ax);
+}
+void Trajectory(const std::filesystem::path& d, const nlohmann::json& j, const RenderSpec& r,
+                const std::string& f, plot::Axes* ax) {
+  TrajectoryPanel(d, j, r, f == "phase_portrait", ax);
+}
+void Fit(const std::filesystem::path& d, const nlohmann::json& j, const RenderSpec& r,
+         const std::string& f, plot::Axes* ax) {
+  FitPanel(d, j, r, f == "fit_residual", ax);
+}
+void Balance(const std::filesystem::path& d, const nlohmann::json& j, const RenderSpec& r,
+             const std::string&, plot::Axes* ax) {
+  BalancePanel(d, j, r, ax);
+}
+void PeriodMap(const std::filesystem::path& d, const nlohmann::json& j, const RenderSpec& r,
+               const std::string&, plot::Axes* ax) {
+  PeriodMapPanel(d, j, r, ax);
+}
+void Basins(const std::filesystem::path& d, const nlohmann::json& j, const RenderSpec& r,
+            const std::string&, plot::Axes* ax) {
+  BasinsPanel(d, j, r, ax);
+}
+
+constexpr PanelEntry kPanels[] = {
+    {"equilibria", "eigenvalue_plane", EigenvaluePlanePanel},
+    {"equilibrium_sweep", "equilibria", Equilibria},
+    {"equilibrium_sweep", "eigenvalues", Equilibria},
+    {"potential", "potential", Potential},
+    {"trajectory", "time_series", Trajectory},
+    {"trajectory", "phase_portrait", Trajectory},
+    {"trajectory", "snapshot", ScenePanel},
+    {"trajectory", "filmstrip", ScenePanel},
+    {"trajectory", "multi_exposure", ScenePanel},
+    {"forced_response", "phase_portrait", ForcedPanel},
+    {"forced_response", "spectrum", ForcedPanel},
+    {"forced_response", "time_series", ForcedPanel},
+    {"forced_response", "snapshot", ScenePanel},
+    {"forced_response", "filmstrip", ScenePanel},
+    {"forced_response", "multi_exposure", ScenePanel},
+    {"forced_response", "attractor_3d", ScenePanel},
+    {"rig", "phase_portrait", ForcedPanel},
+    {"rig", "time_series", ForcedPanel},
+    {"rig", "spectrum", ForcedPanel},
+    {"logs", "phase_portrait", ForcedPanel},
+    {"logs", "time_series", ForcedPanel},
+    {"logs", "spectrum", ForcedPanel},
+    {"fit", "fit_trace", Fit},
+    {"fit", "fit_residual", Fit},
+    {"bifurcation", "maxima", BifurcationPanel},
+    {"bifurcation", "lyapunov", BifurcationPanel},
+    {"bifurcation", "period", BifurcationPanel},
+    {"harmonic_balance", "amplitude", Balance},
+    {"period_map", "period_map", PeriodMap},
+    {"basins", "basins", Basins},
+    {"rig_view", "rig_view", ScenePanel},
+    {"rig_view", "signal_flow", ScenePanel},
+};
+
+const PanelEntry* FindPanel(const std::string& analysis, const std::string& figure) {
+  for (const PanelEntry& e : kPanels)
+    if (analysis == e.analysis && figure == e.figure) return &e;
+  return nullptr;
+}
+
 }  // namespace
+
+bool HasFigure(const std::string& analysis_kind, const std::string& figure_kind) {
+  return FindPanel(analysis_kind, figure_kind) != nullptr;
+}
 
 void BuildPanel(const std::filesystem::path& dir, const nlohmann::json& result, const RenderSpec& r,
                 const std::string& f, plot::Axes* ax) {
-  if (IsSceneFigure(f))
-    ScenePanel(dir, result, r, f, ax);
-  else if (f == "equilibria" || f == "eigenvalues")
-    EquilibriaPanel(dir, result, r, f == "eigenvalues", ax);
-  else if (f == "potential")
-    PotentialPanel(dir, result, r, ax);
-  else if (result["analysis"].value("kind", "") == "forced_response" ||
-           result["analysis"].value("kind", "") == "rig" ||
-           result["analysis"].value("kind", "") == "logs")
-    ForcedPanel(dir, result, r, f, ax);
-  else if (f == "fit_trace" || f == "fit_residual")
-    FitPanel(dir, result, r, f == "fit_residual", ax);
-  else if (result["analysis"].value("kind", "") == "harmonic_balance")
-    BalancePanel(dir, result, r, ax);
-  else if (result["analysis"].value("kind", "") == "bifurcation")
-    BifurcationPanel(dir, result, r, f, ax);
-  else if (f == "period_map")
-    PeriodMapPanel(dir, result, r, ax);
-  else if (f == "basins")
-    BasinsPanel(dir, result, r, ax);
-  else if (f == "time_series" || f == "phase_portrait")
-    TrajectoryPanel(dir, result, r, f == "phase_portrait", ax);
-  else
-    throw std::invalid_argument("unknown figure kind '" + f + "'");
+  const std::string analysis =
+      result.contains("analysis") ? result["analysis"].value("kind", std::string()) : std::string();
+  const PanelEntry* e = FindPanel(analysis, f);
+  if (e == nullptr)
+    throw std::invalid_argument("unknown figure kind '" + f + "' of analysis '" + analysis + "'");
+  e->build(dir, result, r, f, ax);
   // A figure of a reduced-resolution run says so on its face: a line under the panel's title,
   // outside the plot area, so no legend or picture covers it.
   const std::string profile = result.value("profile", std::string("full"));

@@ -1,6 +1,6 @@
 // figures.hpp: an experiment's outputs (result.json + data/*.csv) turned into plot Figures.
 //
-// Each analysis kind offers figure kinds (spec.hpp: FigureKinds): equilibrium_sweep draws
+// Each analysis kind offers figure kinds (its descriptor, pipeline/kinds): equilibrium_sweep draws
 // "equilibria" (θ of every equilibrium against the swept current, stable ● / unstable ×, with the
 // paper's approximate roots EQUAT13 as dashed lines: Fig 2) or "eigenvalues" (real parts of both
 // eigenvalues of each equilibrium: Fig 3); potential draws "potential" (U(θ) with minima ● and
@@ -18,8 +18,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "renderers/figures/render_spec.hpp"
 #include "renderers/plot/figure.hpp"
-#include "spec/spec.hpp"
 
 namespace magpend::figures {
 
@@ -44,6 +44,9 @@ std::vector<std::string> RenderComposite(const std::vector<std::filesystem::path
                                          const RenderSpec& render,
                                          const std::filesystem::path& out_dir,
                                          const std::string& id);
+
+// True when figure kind `figure_kind` can draw an experiment of analysis kind `analysis_kind`.
+bool HasFigure(const std::string& analysis_kind, const std::string& figure_kind);
 
 // The 3-D figure kinds (drawn by renderers/scene): rig_view, signal_flow, snapshot, filmstrip,
 // multi_exposure, attractor_3d.

@@ -8,9 +8,10 @@
 
 #include <nlohmann/json.hpp>
 
-#include "io/csv.hpp"
+#include "core/io/csv.hpp"
+#include "core/io/table_schema.hpp"
+#include "renderers/figures/render_spec.hpp"
 #include "renderers/plot/figure.hpp"
-#include "spec/spec.hpp"
 
 namespace magpend::figures::detail {
 
@@ -21,6 +22,10 @@ std::string AngleText(double rad);
 // The table `name` that the experiment wrote. Throws FileError.
 Table ReadTable(const std::filesystem::path& dir, const nlohmann::json& result,
                 const std::string& name);
+// The same, checked against its schema (core/analysis/tables.hpp): a missing column is a
+// FileError naming the file.
+Table ReadTable(const std::filesystem::path& dir, const nlohmann::json& result,
+                const TableSchema& schema);
 bool HasTable(const nlohmann::json& result, const std::string& name);
 // The constant currents of the drive as a panel title, e.g. "I₁ = −1 A, I₂ = 1 A".
 std::string CurrentsTitle(const nlohmann::json& result, bool only_fixed);

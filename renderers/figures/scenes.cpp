@@ -7,9 +7,10 @@
 #include <numbers>
 #include <stdexcept>
 
-#include "analysis/strobe.hpp"
-#include "io/atomic_file.hpp"
-#include "model/drive.hpp"
+#include "core/analysis/strobe.hpp"
+#include "core/analysis/tables.hpp"
+#include "core/io/atomic_file.hpp"
+#include "core/model/drive.hpp"
 #include "renderers/figures/panels.hpp"
 #include "renderers/scene/animation.hpp"
 #include "renderers/scene/phase_scene.hpp"
@@ -155,11 +156,11 @@ Motion ReadMotion(const std::filesystem::path& dir, const nlohmann::json& result
   const double f = DriveFrequency(result);
   m.period_s = f > 0.0 ? 1.0 / f : 0.0;
   if (kind == "trajectory") {
-    const Table tr = ReadTable(dir, result, "trajectory");
+    const Table tr = ReadTable(dir, result, tables::kTrajectory);
     const std::size_t ct = ColumnIndex(tr, "t_s"), cth = ColumnIndex(tr, "theta_rad");
     for (const auto& row : tr.rows) m.t_s.push_back(row[ct]), m.theta_rad.push_back(row[cth]);
   } else {
-    const Table resp = ReadTable(dir, result, "responses");
+    const Table resp = ReadTable(dir, result, tables::kResponses);
     const int n = static_cast<int>(resp.rows.size());
     if (r.scene.response >= n)
       throw std::invalid_argument("render.scene.response " + std::to_string(r.scene.response) +
@@ -168,8 +169,8 @@ Motion ReadMotion(const std::filesystem::path& dir, const nlohmann::json& result
     const auto& row = resp.rows[static_cast<std::size_t>(r.scene.response)];
     m.period_code = static_cast<int>(row[ColumnIndex(resp, "period_code")]);
     m.what = "(θ<sub>0</sub>, θ\u0307<sub>0</sub>) = (" + Num(row[1]) + ", " + Num(row[2]) + ")";
-    const auto sel =
-        Select(ReadTable(dir, result, "portrait"), "ic", r.scene.response, {"t_s", "theta_rad"});
+    const auto sel = Select(ReadTable(dir, result, tables::kPortrait), "ic", r.scene.response,
+                            {"t_s", "theta_rad"});
     m.t_s = sel[0];
     m.theta_rad = sel[1];
   }
@@ -388,9 +389,9 @@ void AttractorPanel(const std::filesystem::path& dir, const nlohmann::json& resu
   const double f = DriveFrequency(result);
   if (!(f > 0.0)) throw std::invalid_argument("attractor_3d needs a sinusoidal drive");
   const double T = 1.0 / f;
-  const Table resp = ReadTable(dir, result, "responses");
-  const Table portrait = ReadTable(dir, result, "portrait");
-  const Table strobe = ReadTable(dir, result, "strobe");
+  const Table resp = ReadTable(dir, result, tables::kResponses);
+  const Table portrait = ReadTable(dir, result, tables::kPortrait);
+  const Table strobe = ReadTable(dir, result, tables::kStrobe);
   std::vector<scene::PhaseOrbit> orbits;
   for (std::size_t k = 0; k < resp.rows.size(); ++k) {
     const auto p =
@@ -456,8 +457,8 @@ void AttractorPanel(const std::filesystem::path& dir, const nlohmann::json& resu
               " periods; ● strobe points on the section ωt = 0</small>";
 }
 
-// The measurement chain of the paper's rig (NOTES §6), as a loop of boxes: commands out along
-// the top, the coils and the pendulum down the right, the encoder back along the bottom.
+// The measurement chain of the paper's rig (docs/model.md §6), as a loop of boxes: commands out
+// along the top, the coils and the pendulum down the right, the encoder back along the bottom.
 void SignalFlowPanel(plot::Axes* ax) {
   ax->frame = false;
   ax->x.min = 0, ax->x.max = 100, ax->y.min = 0, ax->y.max = 64;

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "io/atomic_file.hpp"
+#include "core/io/atomic_file.hpp"
 
 namespace magpend::plot {
 

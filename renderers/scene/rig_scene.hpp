@@ -1,4 +1,5 @@
-// rig_scene.hpp: the two-coil pendulum rig (NOTES §1, §6) as a 3-D scene built from its geometry.
+// rig_scene.hpp: the two-coil pendulum rig (docs/model.md §1, §6) as a 3-D scene built from its
+// geometry.
 //
 // The swing plane is x–z with z up and the pivot O at the origin; the shaft runs along +y to a
 // post behind the pendulum. The arm hangs at angle θ from the downward vertical with the magnet's
@@ -15,7 +16,7 @@
 //   scene::Vec3 m = scene::MagnetCentre(g, 0.4);   // where the magnet is drawn
 #pragma once
 
-#include "model/parameters.hpp"
+#include "core/model/parameters.hpp"
 #include "renderers/scene/mesh.hpp"
 
 namespace magpend::scene {

@@ -4,7 +4,7 @@
 
 #include <gtest/gtest.h>
 
-#include "analysis/agreement.hpp"
+#include "core/analysis/agreement.hpp"
 
 namespace magpend {
 namespace {

@@ -6,7 +6,7 @@
 
 #include <gtest/gtest.h>
 
-#include "analysis/bifurcation.hpp"
+#include "core/analysis/bifurcation.hpp"
 
 namespace magpend {
 namespace {

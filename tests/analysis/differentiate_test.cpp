@@ -6,7 +6,7 @@
 
 #include <gtest/gtest.h>
 
-#include "analysis/differentiate.hpp"
+#include "core/analysis/differentiate.hpp"
 
 namespace magpend {
 namespace {

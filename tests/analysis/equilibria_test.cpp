@@ -5,9 +5,9 @@
 
 #include <gtest/gtest.h>
 
-#include "analysis/claims.hpp"
-#include "analysis/equilibria.hpp"
-#include "analysis/potential.hpp"
+#include "core/analysis/claims.hpp"
+#include "core/analysis/equilibria.hpp"
+#include "core/analysis/potential.hpp"
 #include "fits/sigma_fit.hpp"
 
 namespace magpend {

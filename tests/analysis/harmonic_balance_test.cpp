@@ -10,7 +10,7 @@
 #include <gtest/gtest.h>
 #include <Eigen/Eigenvalues>
 
-#include "analysis/harmonic_balance.hpp"
+#include "core/analysis/harmonic_balance.hpp"
 #include "fits/sigma_fit.hpp"
 
 namespace magpend {

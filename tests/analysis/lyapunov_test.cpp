@@ -10,9 +10,9 @@
 
 #include <gtest/gtest.h>
 
-#include "analysis/lyapunov.hpp"
+#include "core/analysis/lyapunov.hpp"
+#include "core/model/pendulum.hpp"
 #include "fits/sigma_fit.hpp"
-#include "model/pendulum.hpp"
 
 namespace magpend {
 namespace {

@@ -4,7 +4,7 @@
 
 #include <gtest/gtest.h>
 
-#include "analysis/spectrum.hpp"
+#include "core/analysis/spectrum.hpp"
 
 namespace magpend {
 namespace {

@@ -1,5 +1,5 @@
 // The stroboscopic map and its period classes: closed-form linear oscillators first, then the
-// pendulum where its class is robust (NOTES §7).
+// pendulum where its class is robust (docs/model.md §7).
 #include <chrono>
 #include <cmath>
 #include <complex>
@@ -10,9 +10,9 @@
 
 #include <gtest/gtest.h>
 
-#include "analysis/strobe.hpp"
+#include "core/analysis/strobe.hpp"
+#include "core/model/pendulum.hpp"
 #include "fits/sigma_fit.hpp"
-#include "model/pendulum.hpp"
 
 namespace magpend {
 namespace {
@@ -253,7 +253,7 @@ Timed TimedStrobe(const Pendulum& p, double f, std::array<double, 2> y0, const S
   return {std::move(r), s};
 }
 
-// Out of phase, θ = 0 is forced directly (NOTES §7); at 0.05 A and 1 Hz the response is a
+// Out of phase, θ = 0 is forced directly (docs/model.md §7); at 0.05 A and 1 Hz the response is a
 // small period-1 swing, the same across tolerance, transient and a perturbed initial state.
 // (The brief's point Im = 0.4 A, f = 2 Hz from (0.57, 5.0) is not robust: see the report.)
 TEST(Strobe, TheOutOfPhasePendulumAtSmallCurrentIsRobustlyPeriodOne) {

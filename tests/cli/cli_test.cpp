@@ -9,10 +9,11 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "cli/probe.hpp"
-#include "cli/runner.hpp"
-#include "io/atomic_file.hpp"
+#include "core/io/atomic_file.hpp"
+#include "pipeline/cli/probe.hpp"
+#include "pipeline/cli/runner.hpp"
 #include "reports/index.hpp"
+#include "tests/testing/scratch_dir.hpp"
 
 namespace magpend {
 namespace {
@@ -21,15 +22,8 @@ namespace fs = std::filesystem;
 
 class Cli : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("magpend-cli-" + std::to_string(::getpid()) + "-" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  fs::path dir_;
+  test::ScratchDir scratch_{"cli"};
+  const fs::path dir_ = scratch_.path();
 };
 
 nlohmann::json ReadJson(const fs::path& p) { return nlohmann::json::parse(ReadFile(p)); }

@@ -6,9 +6,10 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "cli/runner.hpp"
-#include "io/atomic_file.hpp"
-#include "io/encoder_log.hpp"
+#include "core/io/atomic_file.hpp"
+#include "core/io/encoder_log.hpp"
+#include "pipeline/cli/runner.hpp"
+#include "tests/testing/scratch_dir.hpp"
 
 namespace magpend {
 namespace {
@@ -19,18 +20,11 @@ nlohmann::json ReadJson(const fs::path& p) { return nlohmann::json::parse(ReadFi
 
 class Chain : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("magpend-chain-" + std::to_string(::getpid()) + "-" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
   RunOutcome Run(const std::string& text) {
     return RunExperiment(ParseSpec(text, (dir_ / "spec.yaml").string()), dir_);
   }
-  fs::path dir_;
+  test::ScratchDir scratch_{"chain"};
+  const fs::path dir_ = scratch_.path();
 };
 
 TEST_F(Chain, RigFitModelAndComparison) {

@@ -10,10 +10,11 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "cli/fit_command.hpp"
+#include "core/io/atomic_file.hpp"
+#include "core/rig/virtual_rig.hpp"
 #include "fits/sigma_fit.hpp"
-#include "io/atomic_file.hpp"
-#include "rig/virtual_rig.hpp"
+#include "pipeline/cli/fit_command.hpp"
+#include "tests/testing/scratch_dir.hpp"
 
 namespace magpend {
 namespace {
@@ -22,15 +23,8 @@ namespace fs = std::filesystem;
 
 class FitCommand : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("magpend-fit-" + std::to_string(::getpid()) + "-" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  fs::path dir_;
+  test::ScratchDir scratch_{"fit"};
+  const fs::path dir_ = scratch_.path();
 };
 
 RigBuild Build() {

@@ -8,9 +8,10 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "cli/runner.hpp"
-#include "io/atomic_file.hpp"
-#include "io/csv.hpp"
+#include "core/io/atomic_file.hpp"
+#include "core/io/csv.hpp"
+#include "pipeline/cli/runner.hpp"
+#include "tests/testing/scratch_dir.hpp"
 
 namespace magpend {
 namespace {
@@ -19,15 +20,9 @@ namespace fs = std::filesystem;
 
 class Forced : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("magpend-forced-" + std::to_string(::getpid()) + "-" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
   RunOutcome Run(const std::string& yaml) { return RunExperiment(ParseSpec(yaml, "t.yaml"), dir_); }
-  fs::path dir_;
+  test::ScratchDir scratch_{"forced"};
+  const fs::path dir_ = scratch_.path();
 };
 
 // A robustly period-1 point (out of phase, small current; stable across tolerance, transient and

@@ -12,7 +12,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "cli/probe.hpp"
+#include "pipeline/cli/probe.hpp"
 
 namespace magpend {
 namespace {

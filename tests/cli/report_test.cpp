@@ -9,13 +9,14 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "cli/make_rules.hpp"
-#include "cli/runner.hpp"
-#include "io/atomic_file.hpp"
-#include "io/sha256.hpp"
+#include "core/io/atomic_file.hpp"
+#include "core/io/sha256.hpp"
+#include "pipeline/cli/make_rules.hpp"
+#include "pipeline/cli/runner.hpp"
+#include "pipeline/spec/profile.hpp"
+#include "pipeline/spec/spec.hpp"
 #include "reports/report.hpp"
-#include "spec/profile.hpp"
-#include "spec/spec.hpp"
+#include "tests/testing/scratch_dir.hpp"
 
 namespace magpend {
 namespace {
@@ -24,17 +25,11 @@ namespace fs = std::filesystem;
 
 class Report : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("magpend-report-" + std::to_string(::getpid()) + "-" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
   RunOutcome Run(const std::string& yaml) {
     return RunExperiment(ParseSpec(yaml, "t.yaml"), dir_ / "out");
   }
-  fs::path dir_;
+  test::ScratchDir scratch_{"report"};
+  const fs::path dir_ = scratch_.path();
 };
 
 const char* kPotential = R"(id: fig04a

@@ -7,12 +7,12 @@
 
 #include <gtest/gtest.h>
 
-#include "analysis/basins.hpp"
-#include "analysis/period_map.hpp"
-#include "ensemble/kernel.hpp"
-#include "ensemble/strobe_cells.hpp"
+#include "core/analysis/basins.hpp"
+#include "core/analysis/period_map.hpp"
+#include "core/ensemble/kernel.hpp"
+#include "core/ensemble/strobe_cells.hpp"
+#include "core/solve/integrator.hpp"
 #include "fits/sigma_fit.hpp"
-#include "solve/integrator.hpp"
 
 namespace magpend {
 namespace {
@@ -109,8 +109,8 @@ TEST(EnsembleKernel, LanePositionDoesNotMatter) {
   }
 }
 
-// A robust period-1 response (out of phase, small current: NOTES §7): the exit fires early and
-// the completed window equals the one integrated to the end.
+// A robust period-1 response (out of phase, small current: docs/model.md §7): the exit fires early
+// and the completed window equals the one integrated to the end.
 TEST(EnsembleKernel, EarlyExitIsExactOnAPeriodicOrbit) {
   const Pendulum p = Sine(ModelKind::kCharges, kPi / 10, 0.1, 1.0, kPi);
   const KernelCoefficients k = KernelCoefficientsFor(p);
@@ -171,8 +171,8 @@ TEST(PeriodMap, IndependentOfThreadsAndTiles) {
 
 // The accuracy sample at small size: SUNDIALS (rtol 1e-10) from the same initial state gives the
 // same class at most cells (not all: from (0.57, 5.0) the transient is chaotic at many points and
-// two correct integrators may settle on different coexisting attractors, NOTES §7), and every
-// cycle the map calls periodic closes under SUNDIALS to within the classification tolerance.
+// two correct integrators may settle on different coexisting attractors, docs/model.md §7), and
+// every cycle the map calls periodic closes under SUNDIALS to within the classification tolerance.
 TEST(PeriodMap, AccuracySampleAgainstSundials) {
   int closures = 0;
   for (double phase : {0.0, kPi}) {
@@ -188,7 +188,7 @@ TEST(PeriodMap, AccuracySampleAgainstSundials) {
   EXPECT_GE(closures, 3);
 }
 
-// Out of phase, θ = 0 is forced directly (NOTES §7): from rest, small currents give a small
+// Out of phase, θ = 0 is forced directly (docs/model.md §7): from rest, small currents give a small
 // period-1 response at every frequency of the small map. (From (0.57, 5.0) the same currents can
 // end on a chaotic attractor: even 0.1 A kicks hard when the magnet passes a coil.)
 TEST(PeriodMap, OutOfPhaseSmallCurrentFromRestIsPeriodOne) {

@@ -4,10 +4,11 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "cli/runner.hpp"
-#include "io/atomic_file.hpp"
-#include "io/csv.hpp"
+#include "core/io/atomic_file.hpp"
+#include "core/io/csv.hpp"
+#include "pipeline/cli/runner.hpp"
 #include "renderers/figures/figures.hpp"
+#include "tests/testing/scratch_dir.hpp"
 
 namespace magpend {
 namespace {
@@ -16,15 +17,9 @@ namespace fs = std::filesystem;
 
 class Figures : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("magpend-fig-" + std::to_string(::getpid()) + "-" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
   RunOutcome Run(const std::string& yaml) { return RunExperiment(ParseSpec(yaml, "t.yaml"), dir_); }
-  fs::path dir_;
+  test::ScratchDir scratch_{"fig"};
+  const fs::path dir_ = scratch_.path();
 };
 
 const char* kPotential = R"(id: pot

@@ -7,10 +7,10 @@
 
 #include <gtest/gtest.h>
 
+#include "core/model/random.hpp"
+#include "core/solve/integrator.hpp"
 #include "fits/sigma_fit.hpp"
 #include "fits/trajectory_fit.hpp"
-#include "model/random.hpp"
-#include "solve/integrator.hpp"
 
 namespace magpend {
 namespace {

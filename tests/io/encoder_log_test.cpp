@@ -5,7 +5,7 @@
 
 #include <gtest/gtest.h>
 
-#include "io/encoder_log.hpp"
+#include "core/io/encoder_log.hpp"
 
 namespace magpend {
 namespace {

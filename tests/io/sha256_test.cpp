@@ -3,7 +3,7 @@
 
 #include <gtest/gtest.h>
 
-#include "io/sha256.hpp"
+#include "core/io/sha256.hpp"
 
 namespace magpend {
 namespace {

@@ -6,9 +6,9 @@
 
 #include <gtest/gtest.h>
 
+#include "core/model/expression.hpp"
+#include "core/model/pendulum.hpp"
 #include "fits/sigma_fit.hpp"
-#include "model/expression.hpp"
-#include "model/pendulum.hpp"
 
 namespace magpend {
 namespace {
@@ -43,7 +43,7 @@ TEST(Parameters, PaperPresetIsTableOneWithGeometricEpsilon) {
   const PendulumParameters p = PaperParameters();
   EXPECT_DOUBLE_EQ(p.j_kg_m2, 6.787e-4);
   EXPECT_DOUBLE_EQ(p.alpha_rad, kPi / 6);
-  EXPECT_NEAR(p.Epsilon(), 3.205e-3, 1e-6);  // NOTES §3.2
+  EXPECT_NEAR(p.Epsilon(), 3.205e-3, 1e-6);  // docs/model.md §3.2
   EXPECT_FALSE(p.HasSigma());
   std::string why;
   EXPECT_TRUE(p.IsValid(&why)) << why;
@@ -120,7 +120,7 @@ TEST(ApproximateModel, MuIsTheOffsetOfModelOnesPeakTorque) {
   for (double x = 1e-4; x < 0.5; x += 1e-6)
     if (law.Torque(x) > best) best = law.Torque(x), best_x = x;
   EXPECT_NEAR(rc.mu_rad, best_x, 2e-6);
-  EXPECT_NEAR(rc.mu_rad, std::sqrt(eps), 1e-3);  // NOTES §7: peak near √ε
+  EXPECT_NEAR(rc.mu_rad, std::sqrt(eps), 1e-3);  // docs/model.md §7: peak near √ε
 }
 
 TEST(ApproximateModel, PeakMatchedEtaReproducesModelOnesPeakAndPrintedEtaIsFourAndAHalfTimesIt) {

@@ -5,23 +5,21 @@
 
 #include <gtest/gtest.h>
 
-#include "io/atomic_file.hpp"
+#include "core/io/atomic_file.hpp"
 #include "renderers/plot/document.hpp"
+#include "tests/testing/scratch_dir.hpp"
 
 namespace magpend::plot {
 namespace {
 
 std::string PdfText(const std::string& pdf) {
-  const auto dir = std::filesystem::temp_directory_path();
-  const auto in = dir / ("doc-" + std::to_string(::getpid()) + ".pdf");
-  const auto out = dir / ("doc-" + std::to_string(::getpid()) + ".txt");
+  const test::ScratchDir dir("document");
+  const auto in = dir / "doc.pdf";
+  const auto out = dir / "doc.txt";
   WriteFileAtomically(in, pdf);
   const std::string cmd = "pdftotext -layout " + in.string() + " " + out.string();
   EXPECT_EQ(std::system(cmd.c_str()), 0);
-  std::string text = ReadFile(out);
-  std::filesystem::remove(in);
-  std::filesystem::remove(out);
-  return text;
+  return ReadFile(out);
 }
 
 TEST(Document, BreaksPagesWrapsTextAndKeepsFiguresVector) {

@@ -1,6 +1,5 @@
 // File outputs: PNG, SVG and PDF parse, are deterministic, and are written atomically.
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <cmath>
 #include <cstdlib>
@@ -8,6 +7,7 @@
 #include <sstream>
 
 #include "renderers/plot/output.hpp"
+#include "tests/testing/scratch_dir.hpp"
 
 namespace magpend::plot {
 namespace {
@@ -42,27 +42,6 @@ Figure Sample() {
   b.y.min = 0.1, b.y.max = 100;
   return fig;
 }
-
-fs::path TempDir() {
-  std::string name = "magpend_plot_test_";
-  name.append(std::to_string(::getpid()));
-  return fs::temp_directory_path() / name;
-}
-
-fs::path TempPath(const std::string& name) {
-  fs::create_directories(TempDir());
-  return TempDir() / name;
-}
-
-class RemoveTempDir : public ::testing::Environment {
- public:
-  void TearDown() override {
-    std::error_code ec;
-    fs::remove_all(TempDir(), ec);
-  }
-};
-[[maybe_unused]] ::testing::Environment* const kRemoveTempDir =
-    ::testing::AddGlobalTestEnvironment(new RemoveTempDir);
 
 std::string Slurp(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
@@ -107,14 +86,15 @@ TEST(Output, PngBytesDecodeToTheRasterDrawn) {
 }
 
 TEST(Output, PdfHasOnePageAndRendersWithPoppler) {
-  const fs::path pdf = TempPath("sample.pdf");
+  const test::ScratchDir scratch("plot");
+  const fs::path pdf = scratch / "sample.pdf";
   Save(Sample(), pdf);
-  const fs::path info = TempPath("pdfinfo.txt");
+  const fs::path info = scratch / "pdfinfo.txt";
   ASSERT_EQ(std::system(("pdfinfo " + Quote(pdf) + " > " + Quote(info)).c_str()), 0);
   const std::string text = Slurp(info);
   EXPECT_NE(text.find("\nPages:           1\n"), std::string::npos) << text;
   EXPECT_NE(text.find("magpend"), std::string::npos) << text;
-  const fs::path stem = TempPath("poppler");
+  const fs::path stem = scratch / "poppler";
   ASSERT_EQ(
       std::system(("pdftoppm -png -r 72 -singlefile " + Quote(pdf) + " " + Quote(stem)).c_str()),
       0);
@@ -124,11 +104,12 @@ TEST(Output, PdfHasOnePageAndRendersWithPoppler) {
 }
 
 TEST(Output, SvgIsWellFormedXml) {
+  const test::ScratchDir scratch("plot");
   const std::string svg = RenderToBytes(Sample(), OutputFormat::kSvg);
   EXPECT_EQ(svg.rfind("<?xml", 0), 0u);
   EXPECT_NE(svg.find("<svg"), std::string::npos);
   EXPECT_NE(svg.find("</svg>"), std::string::npos);
-  const fs::path path = TempPath("sample.svg");
+  const fs::path path = scratch / "sample.svg";
   Save(Sample(), path);
   if (fs::exists("/usr/bin/xmllint")) {
     EXPECT_EQ(std::system(("/usr/bin/xmllint --noout " + Quote(path)).c_str()), 0);
@@ -136,7 +117,8 @@ TEST(Output, SvgIsWellFormedXml) {
 }
 
 TEST(Output, SaveChoosesTheFormatByExtensionAndLeavesNoTemporaryFile) {
-  const fs::path dir = TempPath("nested/deeper");
+  const test::ScratchDir scratch("plot");
+  const fs::path dir = scratch / "nested/deeper";
   for (const char* name : {"f.png", "f.SVG", "f.pdf"}) {
     const fs::path p = dir / name;
     Save(Sample(), p);
@@ -158,8 +140,9 @@ TEST(Output, SaveChoosesTheFormatByExtensionAndLeavesNoTemporaryFile) {
 }
 
 TEST(Output, UnknownExtensionIsAnError) {
-  EXPECT_THROW(Save(Sample(), TempPath("f.jpg")), PlotError);
-  EXPECT_FALSE(fs::exists(TempPath("f.jpg")));
+  const test::ScratchDir scratch("plot");
+  EXPECT_THROW(Save(Sample(), scratch / "f.jpg"), PlotError);
+  EXPECT_FALSE(fs::exists(scratch / "f.jpg"));
 }
 
 TEST(Output, InvalidFigureIsAnErrorThatSaysWhy) {
@@ -208,10 +191,11 @@ TEST(Output, ADenseScatterInAPdfIsAnImageThatLooksLikeThePng) {
   }
   fig.At(0, 0).Add(s);
   fig.At(0, 0).x.min = 0, fig.At(0, 0).x.max = 1, fig.At(0, 0).y.min = 0, fig.At(0, 0).y.max = 1;
-  const fs::path pdf = TempPath("dense.pdf");
+  const test::ScratchDir scratch("plot");
+  const fs::path pdf = scratch / "dense.pdf";
   Save(fig, pdf);
   EXPECT_LT(fs::file_size(pdf), 400000u) << "markers should be one image, not 60 000 paths";
-  const fs::path stem = TempPath("dense");
+  const fs::path stem = scratch / "dense";
   ASSERT_EQ(
       std::system(("pdftoppm -png -r 144 -singlefile " + Quote(pdf) + " " + Quote(stem)).c_str()),
       0);

@@ -5,8 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include "core/rig/virtual_rig.hpp"
 #include "fits/sigma_fit.hpp"
-#include "rig/virtual_rig.hpp"
 
 namespace magpend {
 namespace {

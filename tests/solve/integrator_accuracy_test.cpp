@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "solve/integrator.hpp"
-#include "solve/ode.hpp"
+#include "core/solve/integrator.hpp"
+#include "core/solve/ode.hpp"
 
 namespace magpend {
 

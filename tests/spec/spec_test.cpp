@@ -5,7 +5,7 @@
 
 #include <gtest/gtest.h>
 
-#include "spec/spec.hpp"
+#include "pipeline/spec/spec.hpp"
 
 namespace magpend {
 namespace {

@@ -1,0 +1,86 @@
+// basins.hpp: basins of attraction of the stable equilibria under constant currents (Fig 5).
+//
+// Each cell (θ0, θ̇0) of a grid is integrated on the ensemble kernel (fixed-step RK4) and labelled
+// with the stable equilibrium it settles on. The exit is exact, not a heuristic: with constant
+// currents the energy E = J θ̇²/2 + U(θ) never increases (dE/dt = −θ̇ F(θ̇) ≤ 0, F odd and
+// increasing), so a state inside a well of U — between two consecutive maxima of U, the unstable
+// equilibria — whose energy is below the lower of the well's two barriers can never leave it, and
+// settles on the well's stable equilibrium. Every check_steps steps each lane is tested; states
+// that start captured are labelled without integration. Labels: 0..S−1 the stable equilibria in
+// increasing θ, kBasinNone (−1) not captured within max_time_s, kBasinDiverged (−2).
+//
+// Symmetry (exact): with I1 = I2 the equation is invariant under (θ, θ̇) → (−θ, −θ̇) (odd torques,
+// odd friction), so on a grid symmetric about the origin only half the cells are integrated and the
+// other half are their mirror images, with stable equilibrium l ↔ S − 1 − l.
+//
+// Checks on a seeded sample: the same cells with the exit off (integrated for max_time_s, then
+// labelled by the same criterion), and through SUNDIALS for reference_time_s (an independent
+// integrator); each reported as the share of equal labels.
+//
+//   BasinResult b = ComputeBasins(pendulum, BasinOptions{});   // pendulum with a ConstantDrive
+//   b.labels[vi * b.thetas_rad.size() + ti];  b.fractions;
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "core/analysis/equilibria.hpp"
+#include "core/model/pendulum.hpp"
+#include "core/solve/integrator.hpp"
+
+namespace magpend {
+
+inline constexpr int kBasinNone = -1;      // not captured within the time limit
+inline constexpr int kBasinDiverged = -2;  // θ non-finite or beyond 1e3 rad
+
+struct BasinOptions {
+  double theta_min_rad = -3.141592653589793;  // grid of θ0, rad
+  double theta_max_rad = 3.141592653589793;
+  int theta_count = 1000;                 // >= 2
+  double velocity_min_rad_per_s = -10.0;  // grid of θ̇0, rad/s
+  double velocity_max_rad_per_s = 10.0;
+  int velocity_count = 1000;       // >= 2
+  double step_s = 1e-3;            // RK4 step, s, > 0
+  int check_steps = 25;            // steps between capture tests, >= 1
+  double max_time_s = 60.0;        // time limit per cell, s, > 0
+  bool energy_exit = true;         // false: every cell runs to max_time_s
+  bool use_symmetry = true;        // I1 = I2 on a symmetric grid: mirror half the cells
+  bool scalar = false;             // the scalar baseline instead of the vector kernel
+  int exit_check_sample = 200;     // cells rerun with the exit off (0: none)
+  int reference_sample = 64;       // cells run through SUNDIALS (0: none)
+  double reference_time_s = 60.0;  // their duration, s
+  IntegratorOptions reference_solver;
+  std::uint64_t seed = 1;
+  int threads = 0;               // 0: hardware concurrency
+  std::string progress_label;    // "" : no progress bar
+  EquilibriaOptions equilibria;  // where the wells are searched
+  BasinOptions();
+  bool IsValid(std::string* why) const;
+};
+
+struct BasinResult {
+  std::vector<double> thetas_rad, velocities_rad_per_s;  // grid (cell centres)
+  std::vector<int> labels;                               // vi * thetas + ti
+  std::vector<float> capture_time_s;                     // per cell (0: captured at once)
+  EquilibriaResult equilibria;                           // all equilibria, by θ
+  std::vector<std::size_t> stable;                       // label → index into equilibria
+  std::vector<double> fractions;                         // per label
+  double none_fraction = 0.0, diverged_fraction = 0.0;
+  double instant_fraction = 0.0;  // cells labelled without integration
+  bool mirrored = false;          // half the grid came from the mirror symmetry
+  double mean_capture_time_s = 0.0;
+  double seconds = 0.0;
+  int threads = 1;
+  std::string target;
+  int lanes = 1;
+  int exit_check_compared = 0, exit_check_agree = 0;
+  int reference_compared = 0, reference_agree = 0;
+  double reference_seconds = 0.0;
+};
+
+// The currents are those of the pendulum's drive, which must be constant. Throws
+// std::invalid_argument when the options are invalid or the drive is not constant.
+BasinResult ComputeBasins(const Pendulum& pendulum, const BasinOptions& options);
+
+}  // namespace magpend

@@ -1,0 +1,105 @@
+#include "core/analysis/bifurcation.hpp"
+
+#include <cmath>
+
+#include "core/ensemble/thread_pool.hpp"
+
+namespace magpend {
+
+bool BifurcationOptions::IsValid(std::string* why) const {
+  std::string w;
+  if (!(to > from))
+    w = "to must exceed from";
+  else if (count < 2)
+    w = "count = " + std::to_string(count) + " violates count >= 2";
+  else if (!fixed && !continued_up && !continued_down)
+    w = "at least one branch (fixed, up, down) is needed";
+  else if (lyapunov_periods < 1)
+    w = "lyapunov_periods must be >= 1";
+  else if (threads < 0)
+    w = "threads must be >= 0";
+  else if (!strobe.IsValid(&w))
+    w = "strobe: " + w;
+  if (w.empty()) return true;
+  if (why) *why = w;
+  return false;
+}
+
+std::vector<double> SweepValues(const BifurcationOptions& o) {
+  std::vector<double> v(o.count);
+  for (int k = 0; k < o.count; ++k) v[k] = o.from + (o.to - o.from) * k / (o.count - 1);
+  return v;
+}
+
+namespace {
+
+BifurcationPoint Compute(const SystemAt& at, double value, std::array<double, 2> y0,
+                         const BifurcationOptions& o) {
+  BifurcationPoint p;
+  p.value = value;
+  const SweptSystem s = at(value);
+  const StrobeResult st = Stroboscope(*s.system, s.drive_period_s, 0.0, y0, o.strobe);
+  p.ok = st.ok;
+  p.message = st.message;
+  p.period_code = st.period_code;
+  p.maxima_rad = st.maxima_rad;
+  p.amplitude_rad = st.amplitude_rad;
+  p.final_state = st.ok ? st.final_state : y0;
+  if (st.ok && o.lyapunov) {
+    const LyapunovResult ly =
+        LyapunovAfterStrobe(*s.system, st, s.drive_period_s, o.lyapunov_periods, o.strobe.solver);
+    if (ly.ok) {
+      p.lyapunov_per_s = ly.exponent_per_s;
+    } else {
+      p.ok = false;
+      p.message = "Lyapunov: " + ly.message;
+    }
+  }
+  return p;
+}
+
+}  // namespace
+
+BifurcationResult Bifurcation(const SystemAt& at, const BifurcationOptions& o) {
+  BifurcationResult r;
+  std::string why;
+  if (!o.IsValid(&why)) {
+    r.ok = false;
+    r.message = "invalid bifurcation options: " + why;
+    return r;
+  }
+  const std::vector<double> values = SweepValues(o);
+  const std::size_t n = values.size();
+  BifurcationBranch fixed{"fixed", std::vector<BifurcationPoint>(o.fixed ? n : 0)};
+  BifurcationBranch up{"up", std::vector<BifurcationPoint>(o.continued_up ? n : 0)};
+  BifurcationBranch down{"down", std::vector<BifurcationPoint>(o.continued_down ? n : 0)};
+
+  // Tasks: the two chains first (they are the longest), then every fixed value on its own.
+  std::vector<std::function<void()>> tasks;
+  if (o.continued_up)
+    tasks.push_back([&] {
+      std::array<double, 2> y = o.initial_state;
+      for (std::size_t k = 0; k < n; ++k)
+        y = (up.points[k] = Compute(at, values[k], y, o)).final_state;
+    });
+  if (o.continued_down)
+    tasks.push_back([&] {
+      std::array<double, 2> y = o.initial_state;
+      for (std::size_t k = n; k-- > 0;)
+        y = (down.points[k] = Compute(at, values[k], y, o)).final_state;
+    });
+  if (o.fixed)
+    for (std::size_t k = 0; k < n; ++k)
+      tasks.push_back([&, k] { fixed.points[k] = Compute(at, values[k], o.initial_state, o); });
+
+  RunParallel(tasks.size(), o.threads, [&](std::size_t t) { tasks[t](); });
+
+  for (BifurcationBranch* b : {&fixed, &up, &down}) {
+    if (b->points.empty()) continue;
+    for (const auto& p : b->points) r.failed_points += !p.ok;
+    r.branches.push_back(std::move(*b));
+  }
+  return r;
+}
+
+}  // namespace magpend

@@ -1,0 +1,52 @@
+// tables.hpp: every data table the analyses write, declared once (name, columns in order with
+// their units, whether it is written by default, what a row is).
+//
+// The analysis kinds (pipeline/kinds) build their tables from these schemas and declare which
+// they write; the figures (renderers/figures), composites and the report read them back through
+// the same schemas, by column name. A table whose columns depend on the run (the swept current of
+// an equilibrium sweep, the swept parameter of a bifurcation diagram) has a function instead.
+//
+//   Table t = tables::kPeriodMap.Make();
+//   t.AddRow({f, im, code, amplitude, closure, periods, exit});
+#pragma once
+
+#include <string>
+
+#include "core/io/table_schema.hpp"
+
+namespace magpend::tables {
+
+// Equilibria at constant currents; a sweep puts the swept current ("i1_a" / "i2_a") first.
+extern const TableSchema kEquilibria;
+TableSchema SweptEquilibria(const std::string& swept_column);
+// The paper's approximate roots (EQUAT13) along a sweep: θ, whether the paper's case expects the
+// root, and its deviation from Newton–Raphson, per root label.
+TableSchema ApproximateRoots(const std::string& swept_column);
+extern const TableSchema kPotential;
+extern const TableSchema kExtrema;
+extern const TableSchema kTrajectory;
+extern const TableSchema kTrajectoryMaxima;
+// Forced responses (simulated runs and logs alike): one block of rows per initial state `ic`.
+extern const TableSchema kPortrait;
+extern const TableSchema kStrobe;
+extern const TableSchema kSpectrum;
+extern const TableSchema kPeaks;
+extern const TableSchema kResponses;
+// Bifurcation diagrams over `parameter_column` ("frequency_hz" or "amplitude_a"); branch 0 fixed,
+// 1 continued up, 2 continued down.
+TableSchema BifurcationMaxima(const std::string& parameter_column);
+TableSchema BifurcationPoints(const std::string& parameter_column);
+extern const TableSchema kBalance;
+extern const TableSchema kSimulated;
+extern const TableSchema kPeriodMap;
+extern const TableSchema kPeriodMapReference;
+extern const TableSchema kBasins;
+extern const TableSchema kBasinEquilibria;
+extern const TableSchema kCaptureTimes;
+extern const TableSchema kGeometry;
+extern const TableSchema kFitTrace;
+extern const TableSchema kEstimates;
+// A composite's agreement of models with an experiment (Figs 17–21).
+extern const TableSchema kAgreement;
+
+}  // namespace magpend::tables

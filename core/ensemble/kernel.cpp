@@ -1,0 +1,409 @@
+// kernel.cpp: the vector kernel, compiled once per SIMD target by Highway (foreach_target
+// re-includes this file), with the scalar baseline and the dispatch at the end. See kernel.hpp.
+#undef HWY_TARGET_INCLUDE
+#define HWY_TARGET_INCLUDE "core/ensemble/kernel.cpp"
+#include <hwy/foreach_target.h>  // IWYU pragma: keep
+
+#include <hwy/highway.h>
+
+#include "core/ensemble/kernel.hpp"
+
+HWY_BEFORE_NAMESPACE();
+namespace magpend {
+namespace HWY_NAMESPACE {
+namespace hn = hwy::HWY_NAMESPACE;
+
+// Vectors processed together: two independent dependency chains keep the FMA units busy while
+// one waits on a long math latency.
+constexpr int kUnroll = 2;
+
+// sin x and cos x with one range reduction (fdlibm's kernels on [−π/4, π/4]; x = kπ/2 + r with
+// π/2 in three parts, exact for |k| < 2^20, i.e. |x| < 1.6e6 rad; the kernel stops runs at 1e3).
+template <class D, class V = hn::Vec<D>>
+HWY_INLINE void SinCos(D d, V x, V* sin_x, V* cos_x) {
+  const V k = hn::Round(hn::Mul(x, hn::Set(d, 0.63661977236758134308)));
+  V r = hn::NegMulAdd(k, hn::Set(d, 1.57079632673412561417e+00), x);
+  r = hn::NegMulAdd(k, hn::Set(d, 6.07710050630396597660e-11), r);
+  r = hn::NegMulAdd(k, hn::Set(d, 2.02226624879595063154e-21), r);
+  const V z = hn::Mul(r, r);
+  V ps = hn::Set(d, 1.58969099521155010221e-10);
+  ps = hn::MulAdd(ps, z, hn::Set(d, -2.50507602534068634195e-08));
+  ps = hn::MulAdd(ps, z, hn::Set(d, 2.75573137070700676789e-06));
+  ps = hn::MulAdd(ps, z, hn::Set(d, -1.98412698298579493134e-04));
+  ps = hn::MulAdd(ps, z, hn::Set(d, 8.33333333332248946124e-03));
+  ps = hn::MulAdd(ps, z, hn::Set(d, -1.66666666666666324348e-01));
+  const V sr = hn::MulAdd(hn::Mul(ps, z), r, r);
+  V pc = hn::Set(d, -1.13596475577881948265e-11);
+  pc = hn::MulAdd(pc, z, hn::Set(d, 2.08757232129817482790e-09));
+  pc = hn::MulAdd(pc, z, hn::Set(d, -2.75573143513906633035e-07));
+  pc = hn::MulAdd(pc, z, hn::Set(d, 2.48015872894767294178e-05));
+  pc = hn::MulAdd(pc, z, hn::Set(d, -1.38888888888741095749e-03));
+  pc = hn::MulAdd(pc, z, hn::Set(d, 4.16666666666666019037e-02));
+  const V cr = hn::MulAdd(hn::Mul(pc, z), z, hn::NegMulAdd(hn::Set(d, 0.5), z, hn::Set(d, 1.0)));
+  // Quadrant n = k mod 4: (sin, cos) = (s, c), (c, −s), (−s, −c), (−c, s).
+  const V n = hn::Sub(k, hn::Mul(hn::Set(d, 4.0), hn::Floor(hn::Mul(k, hn::Set(d, 0.25)))));
+  const auto odd =
+      hn::Eq(hn::Sub(n, hn::Mul(hn::Set(d, 2.0), hn::Floor(hn::Mul(n, hn::Set(d, 0.5))))),
+             hn::Set(d, 1.0));
+  const V s1 = hn::IfThenElse(odd, cr, sr), c1 = hn::IfThenElse(odd, sr, cr);
+  const auto neg_s = hn::Ge(n, hn::Set(d, 2.0));
+  const auto neg_c = hn::And(hn::Ge(n, hn::Set(d, 1.0)), hn::Le(n, hn::Set(d, 2.0)));
+  *sin_x = hn::IfThenElse(neg_s, hn::Neg(s1), s1);
+  *cos_x = hn::IfThenElse(neg_c, hn::Neg(c1), c1);
+}
+
+// exp(x) for x <= 0 (arguments below −700 give exp(−700) ≈ 1e−304, zero for the model): x =
+// n ln 2 + r with |r| <= ln2/2, Highway's degree-12 minimax polynomial for e^r, and 2^n built
+// from the integer bits of n + 1.5·2^52 (no float–integer conversions, which cost shuffles).
+template <class D, class V = hn::Vec<D>>
+HWY_INLINE V ExpNonPositive(D d, V x) {
+  const hn::RebindToSigned<D> di;
+  x = hn::Max(x, hn::Set(d, -700.0));
+  const V magic = hn::Set(d, 6755399441055744.0);  // 1.5·2^52
+  const V t = hn::MulAdd(x, hn::Set(d, 1.442695040888963407359924681), magic);
+  const V n = hn::Sub(t, magic);  // round(x / ln 2)
+  V r = hn::MulAdd(n, hn::Set(d, -0.6931471805596629565116018), x);
+  r = hn::MulAdd(n, hn::Set(d, -0.28235290563031577122588448175e-12), r);
+  V p = hn::Set(d, +2.08860621107283687536341e-9);
+  p = hn::MulAdd(p, r, hn::Set(d, +2.51112930892876518610661e-8));
+  p = hn::MulAdd(p, r, hn::Set(d, +2.75573911234900471893338e-7));
+  p = hn::MulAdd(p, r, hn::Set(d, +2.75572362911928827629423e-6));
+  p = hn::MulAdd(p, r, hn::Set(d, +2.4801587159235472998791e-5));
+  p = hn::MulAdd(p, r, hn::Set(d, +0.000198412698960509205564975));
+  p = hn::MulAdd(p, r, hn::Set(d, +0.00138888888889774492207962));
+  p = hn::MulAdd(p, r, hn::Set(d, +0.00833333333331652721664984));
+  p = hn::MulAdd(p, r, hn::Set(d, +0.0416666666666665047591422));
+  p = hn::MulAdd(p, r, hn::Set(d, +0.166666666666666851703837));
+  p = hn::MulAdd(p, r, hn::Set(d, +0.5));
+  const V er = hn::Add(hn::MulAdd(p, hn::Mul(r, r), r), hn::Set(d, 1.0));
+  // bits(t) = 0x4338000000000000 + n; (n + 1023) << 52 is 2^n.
+  const auto bits =
+      hn::Add(hn::BitCast(di, t), hn::Set(di, int64_t{1023} - int64_t{0x4338000000000000}));
+  return hn::Mul(er, hn::BitCast(d, hn::ShiftLeft<52>(bits)));
+}
+
+template <class D, class V = hn::Vec<D>>
+HWY_INLINE V Acceleration(D d, const KernelCoefficients& k, V th, V v, V i1, V i2) {
+  V s, c;
+  SinCos(d, th, &s, &c);
+  // Stribeck friction (models 1, 2): tanh(χθ̇) = sign · (1 − e)/(1 + e), e = exp(−2χ|θ̇|); the
+  // division is shared with model 1's torque below.
+  V tanh_num = hn::Zero(d), tanh_den = hn::Set(d, 1.0), level = hn::Zero(d);
+  if (!k.approximate) {
+    const V cv = hn::Mul(hn::Set(d, k.chi), v);
+    const V e2 = ExpNonPositive(d, hn::Mul(hn::Set(d, -2.0), hn::Abs(cv)));
+    tanh_num = hn::CopySign(hn::Sub(hn::Set(d, 1.0), e2), cv);
+    tanh_den = hn::Add(hn::Set(d, 1.0), e2);
+    const V e = ExpNonPositive(d, hn::Mul(hn::Set(d, -k.inv_vs2), hn::Mul(v, v)));
+    level = hn::MulAdd(hn::Set(d, k.dm), e, hn::Set(d, k.mc));
+  }
+  V magnetic, tanh;
+  if (k.law == 0) {
+    const V ca = hn::Set(d, k.cos_a), sa = hn::Set(d, k.sin_a);
+    // sin(θ ∓ α) and cos(θ ∓ α) from one sine and cosine of θ.
+    const V sx1 = hn::MulSub(s, ca, hn::Mul(c, sa));
+    const V cx1 = hn::MulAdd(c, ca, hn::Mul(s, sa));
+    const V sx2 = hn::MulAdd(s, ca, hn::Mul(c, sa));
+    const V cx2 = hn::MulSub(c, ca, hn::Mul(s, sa));
+    const V q1 = hn::Sub(hn::Set(d, k.one_plus_eps), cx1);
+    const V q2 = hn::Sub(hn::Set(d, k.one_plus_eps), cx2);
+    // g = sin x / q^{3/2} for both coils and tanh with one division:
+    // r = 1 / (q1^{3/2} q2^{3/2} (1 + e)).
+    const V p1 = hn::Mul(q1, hn::Sqrt(q1)), p2 = hn::Mul(q2, hn::Sqrt(q2));
+    const V p12 = hn::Mul(p1, p2);
+    const V r = hn::Div(hn::Set(d, 1.0), hn::Mul(p12, tanh_den));
+    const V rg = hn::Mul(r, tanh_den);
+    const V g1 = hn::Mul(hn::Mul(sx1, p2), rg);
+    const V g2 = hn::Mul(hn::Mul(sx2, p1), rg);
+    tanh = hn::Mul(tanh_num, hn::Mul(p12, r));
+    magnetic = hn::Mul(hn::Set(d, k.sigma), hn::MulAdd(i1, g1, hn::Mul(i2, g2)));
+  } else if (k.law == 1) {
+    const V x1 = hn::Sub(th, hn::Set(d, k.alpha));
+    const V x2 = hn::Add(th, hn::Set(d, k.alpha));
+    const V nb = hn::Set(d, -k.inv_b);
+    const V g1 = hn::Mul(x1, ExpNonPositive(d, hn::Mul(nb, hn::Mul(x1, x1))));
+    const V g2 = hn::Mul(x2, ExpNonPositive(d, hn::Mul(nb, hn::Mul(x2, x2))));
+    magnetic = hn::Mul(hn::Set(d, k.two_a_over_b), hn::MulAdd(i1, g1, hn::Mul(i2, g2)));
+    tanh = hn::Div(tanh_num, tanh_den);
+  } else {
+    const V x1 = hn::Sub(th, hn::Set(d, k.alpha));
+    const V x2 = hn::Add(th, hn::Set(d, k.alpha));
+    const V mu2 = hn::Set(d, k.mu2);
+    const V g1 = hn::Div(x1, hn::MulAdd(x1, x1, mu2));
+    const V g2 = hn::Div(x2, hn::MulAdd(x2, x2, mu2));
+    magnetic = hn::Mul(hn::Set(d, k.eta), hn::MulAdd(i1, g1, hn::Mul(i2, g2)));
+    tanh = hn::Zero(d);
+  }
+  V restoring, friction;
+  if (k.approximate) {
+    const V cubic = hn::Mul(hn::Set(d, 1.0 / 6.0), hn::Mul(th, hn::Mul(th, th)));
+    restoring = hn::MulAdd(hn::Set(d, k.c), th, hn::Mul(hn::Set(d, k.gamma), hn::Sub(th, cubic)));
+    friction = hn::Mul(hn::Set(d, k.linear_friction), v);
+  } else {
+    restoring = hn::MulAdd(hn::Set(d, k.c), th, hn::Mul(hn::Set(d, k.gamma), s));
+    friction = hn::MulAdd(hn::Set(d, k.beta), v, hn::Mul(level, tanh));
+  }
+  return hn::Mul(hn::Set(d, k.inv_j), hn::Sub(hn::Sub(magnetic, restoring), friction));
+}
+
+void RunLanesImpl(const KernelCoefficients& k, const ChunkPlan& plan, LaneSource* source) {
+  const hn::ScalableTag<double> d;
+  using V = hn::Vec<decltype(d)>;
+  const int w = static_cast<int>(hn::Lanes(d));
+  const int lanes = kUnroll * w;
+  std::vector<double> buf(static_cast<std::size_t>(lanes) * 8);
+  double* th_a = buf.data();
+  double* v_a = th_a + lanes;
+  double* a1_a = v_a + lanes;
+  double* a2_a = a1_a + lanes;
+  double* lo_a = a2_a + lanes;
+  double* hi_a = lo_a + lanes;
+  std::vector<char> active(static_cast<std::size_t>(lanes), 0);
+  int running = 0;
+  const auto load = [&](int lane) {
+    LaneStart s;
+    if (source->Load(lane, &s)) {
+      th_a[lane] = s.theta;
+      v_a[lane] = s.velocity;
+      a1_a[lane] = s.amplitude_1;
+      a2_a[lane] = s.amplitude_2;
+      if (!active[lane]) ++running;
+      active[lane] = 1;
+    } else {
+      // An idle lane integrates the pendulum at rest, which stays finite; its results are unused.
+      th_a[lane] = v_a[lane] = a1_a[lane] = a2_a[lane] = 0.0;
+      if (active[lane]) --running;
+      active[lane] = 0;
+    }
+  };
+  for (int lane = 0; lane < lanes; ++lane) load(lane);
+
+  const double h = plan.step_s;
+  const V half = hn::Set(d, 0.5 * h), full = hn::Set(d, h), sixth = hn::Set(d, h / 6.0);
+  const V two = hn::Set(d, 2.0);
+  while (running > 0) {
+    V th[kUnroll], v[kUnroll], a1[kUnroll], a2[kUnroll], lo[kUnroll], hi[kUnroll];
+    for (int u = 0; u < kUnroll; ++u) {
+      th[u] = hn::LoadU(d, th_a + u * w);
+      v[u] = hn::LoadU(d, v_a + u * w);
+      a1[u] = hn::LoadU(d, a1_a + u * w);
+      a2[u] = hn::LoadU(d, a2_a + u * w);
+      lo[u] = hi[u] = th[u];
+    }
+    for (int j = 0; j < plan.steps; ++j) {
+      const double* d1 = plan.drive_1.data() + 3 * j;
+      const double* d2 = plan.drive_2.data() + 3 * j;
+      const V s10 = hn::Set(d, d1[0]), s11 = hn::Set(d, d1[1]), s12 = hn::Set(d, d1[2]);
+      const V s20 = hn::Set(d, d2[0]), s21 = hn::Set(d, d2[1]), s22 = hn::Set(d, d2[2]);
+      for (int u = 0; u < kUnroll; ++u) {
+        const V i1m = hn::Mul(a1[u], s11), i2m = hn::Mul(a2[u], s21);
+        const V k1 = Acceleration(d, k, th[u], v[u], hn::Mul(a1[u], s10), hn::Mul(a2[u], s20));
+        const V th2 = hn::MulAdd(half, v[u], th[u]);
+        const V v2 = hn::MulAdd(half, k1, v[u]);
+        const V k2 = Acceleration(d, k, th2, v2, i1m, i2m);
+        const V th3 = hn::MulAdd(half, v2, th[u]);
+        const V v3 = hn::MulAdd(half, k2, v[u]);
+        const V k3 = Acceleration(d, k, th3, v3, i1m, i2m);
+        const V th4 = hn::MulAdd(full, v3, th[u]);
+        const V v4 = hn::MulAdd(full, k3, v[u]);
+        const V k4 = Acceleration(d, k, th4, v4, hn::Mul(a1[u], s12), hn::Mul(a2[u], s22));
+        th[u] = hn::MulAdd(sixth, hn::Add(hn::MulAdd(two, hn::Add(v2, v3), v[u]), v4), th[u]);
+        v[u] = hn::MulAdd(sixth, hn::Add(hn::MulAdd(two, hn::Add(k2, k3), k1), k4), v[u]);
+        lo[u] = hn::Min(lo[u], th[u]);
+        hi[u] = hn::Max(hi[u], th[u]);
+      }
+    }
+    for (int u = 0; u < kUnroll; ++u) {
+      hn::StoreU(th[u], d, th_a + u * w);
+      hn::StoreU(v[u], d, v_a + u * w);
+      hn::StoreU(lo[u], d, lo_a + u * w);
+      hn::StoreU(hi[u], d, hi_a + u * w);
+    }
+    for (int lane = 0; lane < lanes; ++lane) {
+      if (active[lane] && source->AfterChunk(lane, th_a[lane], v_a[lane], lo_a[lane], hi_a[lane]))
+        load(lane);
+    }
+  }
+}
+
+void AccelerationsImpl(const KernelCoefficients& k, std::size_t n, const double* theta,
+                       const double* velocity, const double* i1, const double* i2, double* out) {
+  const hn::ScalableTag<double> d;
+  const std::size_t w = hn::Lanes(d);
+  // Partial vectors are padded with the pendulum at rest.
+  std::vector<double> buf(5 * w);
+  double *th_a = buf.data(), *v_a = th_a + w, *i1_a = v_a + w, *i2_a = i1_a + w, *a_a = i2_a + w;
+  for (std::size_t j = 0; j < n; j += w) {
+    const std::size_t m = n - j < w ? n - j : w;
+    for (std::size_t l = 0; l < w; ++l) {
+      th_a[l] = l < m ? theta[j + l] : 0.0;
+      v_a[l] = l < m ? velocity[j + l] : 0.0;
+      i1_a[l] = l < m ? i1[j + l] : 0.0;
+      i2_a[l] = l < m ? i2[j + l] : 0.0;
+    }
+    hn::StoreU(Acceleration(d, k, hn::LoadU(d, th_a), hn::LoadU(d, v_a), hn::LoadU(d, i1_a),
+                            hn::LoadU(d, i2_a)),
+               d, a_a);
+    for (std::size_t l = 0; l < m; ++l) out[j + l] = a_a[l];
+  }
+}
+
+int LanesImpl() { return kUnroll * static_cast<int>(hn::Lanes(hn::ScalableTag<double>())); }
+
+}  // namespace HWY_NAMESPACE
+}  // namespace magpend
+HWY_AFTER_NAMESPACE();
+
+#if HWY_ONCE
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace magpend {
+
+HWY_EXPORT(RunLanesImpl);
+HWY_EXPORT(LanesImpl);
+HWY_EXPORT(AccelerationsImpl);
+
+KernelCoefficients KernelCoefficientsFor(const Pendulum& pendulum) {
+  const PendulumParameters& p = pendulum.parameters();
+  KernelCoefficients k;
+  k.inv_j = 1.0 / p.j_kg_m2;
+  k.c = p.c_nm_per_rad;
+  k.gamma = p.gamma_nm;
+  k.beta = p.beta_nm_s_per_rad;
+  k.mc = p.mc_nm;
+  k.dm = p.ms_nm - p.mc_nm;
+  k.inv_vs2 = 1.0 / (p.vs_rad_per_s * p.vs_rad_per_s);
+  k.chi = p.chi_s_per_rad;
+  k.linear_friction = p.beta_nm_s_per_rad + p.chi_s_per_rad * p.ms_nm;
+  k.alpha = p.alpha_rad;
+  k.model = pendulum.kind();
+  k.coefficients = pendulum.coefficients();
+  k.sin_a = std::sin(p.alpha_rad);
+  k.cos_a = std::cos(p.alpha_rad);
+  switch (pendulum.kind()) {
+    case ModelKind::kCharges:
+      k.law = 0;
+      k.sigma = p.sigma_nm_per_a;
+      k.one_plus_eps = 1.0 + p.Epsilon();
+      break;
+    case ModelKind::kFitted:
+      k.law = 1;
+      k.two_a_over_b = 2.0 * p.a_nm_rad_per_a / p.b_rad2;
+      k.inv_b = 1.0 / p.b_rad2;
+      break;
+    case ModelKind::kApproximate: {
+      k.law = 2;
+      k.approximate = true;
+      const auto rc = ApproximateModelCoefficients(p.sigma_nm_per_a, p.Epsilon(), p.eta_reading);
+      k.eta = rc.eta;
+      k.mu2 = rc.mu_rad * rc.mu_rad;
+      break;
+    }
+  }
+  return k;
+}
+
+ChunkPlan ChunkPlan::Periodic(double frequency_hz, double phase_rad, int steps) {
+  ChunkPlan p;
+  p.steps = steps;
+  p.step_s = 1.0 / (frequency_hz * steps);
+  p.drive_1.resize(3 * static_cast<std::size_t>(steps));
+  p.drive_2.resize(p.drive_1.size());
+  for (int j = 0; j < steps; ++j) {
+    for (int s = 0; s < 3; ++s) {
+      // Phase ωt of stage s of step j, from the index: 2π (j + s/2) / steps.
+      const double phase = 2.0 * std::numbers::pi * (j + 0.5 * s) / steps;
+      p.drive_1[3 * j + s] = std::sin(phase);
+      p.drive_2[3 * j + s] = std::sin(phase - phase_rad);
+    }
+  }
+  return p;
+}
+
+ChunkPlan ChunkPlan::Constant(double step_s, int steps) {
+  ChunkPlan p;
+  p.steps = steps;
+  p.step_s = step_s;
+  p.drive_1.assign(3 * static_cast<std::size_t>(steps), 1.0);
+  p.drive_2 = p.drive_1;
+  return p;
+}
+
+namespace {
+
+double ScalarAcceleration(const KernelCoefficients& k, double th, double v, double i1, double i2) {
+  return eom::Acceleration(k.model, k.coefficients, th, v, i1, i2);
+}
+
+}  // namespace
+
+void RunLanesScalar(const KernelCoefficients& k, const ChunkPlan& plan, LaneSource* source) {
+  const double h = plan.step_s;
+  LaneStart s;
+  while (source->Load(0, &s)) {
+    double th = s.theta, v = s.velocity;
+    for (bool done = false; !done;) {
+      double lo = th, hi = th;
+      for (int j = 0; j < plan.steps; ++j) {
+        const double* d1 = plan.drive_1.data() + 3 * j;
+        const double* d2 = plan.drive_2.data() + 3 * j;
+        const double k1 =
+            ScalarAcceleration(k, th, v, s.amplitude_1 * d1[0], s.amplitude_2 * d2[0]);
+        const double th2 = th + 0.5 * h * v, v2 = v + 0.5 * h * k1;
+        const double k2 =
+            ScalarAcceleration(k, th2, v2, s.amplitude_1 * d1[1], s.amplitude_2 * d2[1]);
+        const double th3 = th + 0.5 * h * v2, v3 = v + 0.5 * h * k2;
+        const double k3 =
+            ScalarAcceleration(k, th3, v3, s.amplitude_1 * d1[1], s.amplitude_2 * d2[1]);
+        const double th4 = th + h * v3, v4 = v + h * k3;
+        const double k4 =
+            ScalarAcceleration(k, th4, v4, s.amplitude_1 * d1[2], s.amplitude_2 * d2[2]);
+        th += h / 6.0 * (v + 2.0 * (v2 + v3) + v4);
+        v += h / 6.0 * (k1 + 2.0 * (k2 + k3) + k4);
+        lo = std::min(lo, th);
+        hi = std::max(hi, th);
+      }
+      done = source->AfterChunk(0, th, v, lo, hi);
+    }
+  }
+}
+
+void RunLanes(const KernelCoefficients& k, const ChunkPlan& plan, LaneSource* source) {
+  HWY_DYNAMIC_DISPATCH(RunLanesImpl)(k, plan, source);
+}
+
+void KernelAccelerations(const KernelCoefficients& k, std::size_t n, const double* theta,
+                         const double* velocity, const double* i1, const double* i2, double* out) {
+  HWY_DYNAMIC_DISPATCH(AccelerationsImpl)(k, n, theta, velocity, i1, i2, out);
+}
+
+int EnsembleLanes() { return HWY_DYNAMIC_DISPATCH(LanesImpl)(); }
+
+std::string EnsembleTarget() {
+  // The best target both compiled in and supported (what dynamic dispatch picks).
+  const auto targets = hwy::SupportedAndGeneratedTargets();
+  return targets.empty() ? "SCALAR" : hwy::TargetName(targets.front());
+}
+
+std::vector<std::string> EnsembleTargets() {
+  std::vector<std::string> names;
+  for (const int64_t t : hwy::SupportedAndGeneratedTargets()) names.push_back(hwy::TargetName(t));
+  return names;
+}
+
+bool ForceEnsembleTarget(const std::string& name) {
+  hwy::SetSupportedTargetsForTest(0);  // the search below sees every supported target
+  if (name.empty()) return true;
+  for (const int64_t t : hwy::SupportedAndGeneratedTargets()) {
+    if (name == hwy::TargetName(t)) {
+      hwy::SetSupportedTargetsForTest(t);
+      return true;
+    }
+  }
+  return false;  // left unrestricted
+}
+
+}  // namespace magpend
+#endif  // HWY_ONCE

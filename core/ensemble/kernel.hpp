@@ -1,0 +1,99 @@
+// kernel.hpp: the batched ensemble integrator: many pendulums at once, SIMD across trajectories.
+//
+// Method. Classical fixed-step RK4, one step size per run, every trajectory in its own SIMD lane
+// (the lane width is the widest vector unit the CPU has, chosen at run time by Highway's dynamic
+// dispatch: AVX-512, AVX2, SSE4 or scalar). Work is cut into chunks of `steps` steps; for a
+// periodic drive one chunk is one drive period, so a chunk boundary is a stroboscopic sample t = kT
+// exactly. The coil currents of every lane are i1 = amplitude_1 · drive_1(t) and
+// i2 = amplitude_2 · drive_2(t), with the shared waveforms drive_1, drive_2 tabulated at the three
+// stage times of each step of a chunk (t_j, t_j + h/2, t_j + h) from the step index, never by
+// accumulating t; constant currents are the table of ones. After every chunk the LaneSource sees
+// each lane's state and the range of θ over the chunk's step points, and either lets it go on or
+// finishes it and loads the next trajectory into that lane. A lane's arithmetic depends only on its
+// own trajectory (no reduction across lanes), so results do not depend on which lane, batch, tile
+// or thread computed them; they can differ in the last bits between vector units (FMA contraction,
+// vector math), so the chosen target is reported with every result.
+//
+//   KernelCoefficients k = KernelCoefficientsFor(pendulum);
+//   ChunkPlan plan = ChunkPlan::Periodic(drive_frequency_hz, phase_rad, 256);
+//   RunLanes(k, plan, &my_source);        // my_source implements LaneSource
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "core/model/pendulum.hpp"
+
+namespace magpend {
+
+// The model flattened into the numbers the kernel needs (one struct for all three models).
+struct KernelCoefficients {
+  int law = 0;               // 0 charges (model 1), 1 fitted (model 2), 2 rational (model hb)
+  bool approximate = false;  // model hb: γ(θ − θ³/6) and linear friction (β + χ Ms) θ̇
+  double inv_j = 0, c = 0, gamma = 0, beta = 0, mc = 0, dm = 0, inv_vs2 = 0, chi = 0;
+  double linear_friction = 0;  // β + χ Ms
+  double alpha = 0, sin_a = 0, cos_a = 0;
+  double sigma = 0, one_plus_eps = 0;  // law 0
+  double two_a_over_b = 0, inv_b = 0;  // law 1
+  double eta = 0, mu2 = 0;             // law 2
+  // The same model for the scalar baseline, which evaluates the templates of
+  // core/model/equation_of_motion.hpp.
+  ModelKind model = ModelKind::kCharges;
+  ModelCoefficients<double> coefficients;
+};
+KernelCoefficients KernelCoefficientsFor(const Pendulum& pendulum);
+
+// The step schedule shared by all lanes of a run.
+struct ChunkPlan {
+  int steps = 256;              // RK4 steps per chunk, >= 1
+  double step_s = 0.0;          // h, s
+  std::vector<double> drive_1;  // 3·steps waveform values at (t_j, t_j + h/2, t_j + h)
+  std::vector<double> drive_2;
+  // One drive period of i1 = A1 sin(ωt), i2 = A2 sin(ωt − φ) in `steps` steps.
+  static ChunkPlan Periodic(double frequency_hz, double phase_rad, int steps);
+  // Constant currents (amplitudes are the currents): `steps` steps of step_s per chunk.
+  static ChunkPlan Constant(double step_s, int steps);
+};
+
+// The trajectory a lane integrates.
+struct LaneStart {
+  double amplitude_1 = 0, amplitude_2 = 0;  // A
+  double theta = 0, velocity = 0;           // rad, rad/s
+};
+
+// What a run is fed from and reports to; called from the thread that runs RunLanes only.
+class LaneSource {
+ public:
+  virtual ~LaneSource() = default;
+  // The next trajectory for `lane`, or false when there is none left (the lane idles).
+  virtual bool Load(int lane, LaneStart* start) = 0;
+  // After a chunk: the lane's state and min/max θ over the chunk's step points (start included).
+  // Returns true when the lane's trajectory is finished (the lane is then loaded again).
+  virtual bool AfterChunk(int lane, double theta, double velocity, double theta_min,
+                          double theta_max) = 0;
+};
+
+// Runs until every lane idles. `lanes` of the source are 0..EnsembleLanes()−1.
+void RunLanes(const KernelCoefficients& k, const ChunkPlan& plan, LaneSource* source);
+// The same method one trajectory at a time in plain C++ with the standard library's math: the
+// scalar baseline of the benchmarks and an independent check of the vector code. Its right-hand
+// side is eom::Acceleration, the same as Pendulum::Rhs bit for bit.
+void RunLanesScalar(const KernelCoefficients& k, const ChunkPlan& plan, LaneSource* source);
+
+// θ̈ of the vector kernel's right-hand side, as RunLanes evaluates it on the dispatched target, at
+// n states (θ, θ̇) with coil currents (i1, i2): out[j] for state j. For the tests that hold the
+// vector form to eom::Acceleration.
+void KernelAccelerations(const KernelCoefficients& k, std::size_t n, const double* theta,
+                         const double* velocity, const double* i1, const double* i2, double* out);
+
+// Lanes of RunLanes on this CPU (doubles per vector of the dispatched target), and the target's
+// name ("AVX3", "AVX2", "SSE4", "EMU128", …).
+int EnsembleLanes();
+std::string EnsembleTarget();
+// The targets compiled in and supported here, best first (for benchmarks and reports).
+std::vector<std::string> EnsembleTargets();
+// Restricts dispatch to the named target (as EnsembleTargets() spells it) for benchmarks; "" undoes
+// it. Returns false for an unknown or unsupported name.
+bool ForceEnsembleTarget(const std::string& name);
+
+}  // namespace magpend

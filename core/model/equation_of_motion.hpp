@@ -1,0 +1,129 @@
+// equation_of_motion.hpp: the equation of motion of the two-coil pendulum, written once for any
+// scalar type (docs/model.md §1, parameters §2).
+//
+//   J θ̈ = Γ(θ, t) − R(θ) − F(θ̇),   Γ = i1 g(θ − α) + i2 g(θ + α)
+//   model "1"  (charges):     g = σ sin x / (1+ε−cos x)^{3/2},  R = Cθ + γ sin θ,
+//                             F = βθ̇ + [Mc + (Ms − Mc) exp(−θ̇²/vs²)] tanh(χθ̇)
+//   model "2"  (fitted):      g = (2a x/b) exp(−x²/b),          R and F as model 1
+//   model "hb" (approximate): g = η x/(x²+μ²),  R = Cθ + γ(θ − θ³/6),  F = (β + χMs) θ̇
+//
+// Method. Every term is a function template over the scalar type T: double for the simulation
+// (Pendulum, the ensemble's scalar baseline) and ceres::Jet for the fits, whose derivatives flow
+// through these same expressions. Math functions are called unqualified after `using std::sin`
+// (and cos, exp, sqrt, tanh), so argument-dependent lookup finds the Jet overloads; this header
+// includes no Ceres. The operation order of each expression is part of its definition: with
+// doubles the results are bit for bit those of the simulation. Coil currents are inputs, always
+// double. The SIMD kernel (core/ensemble/kernel.cpp) keeps a vector form of its own (own
+// sin/cos/exp, FMA); tests/ensemble/equation_of_motion_test.cpp holds it to these templates.
+//
+//   ModelCoefficients<double> m = ModelCoefficientsFor(ModelKind::kCharges, params);
+//   double a = eom::Acceleration(ModelKind::kCharges, m, theta, velocity, i1, i2);
+//   // jets: ModelCoefficients<ceres::Jet<double, N>> with Jet θ, θ̇ give a and its derivatives
+#pragma once
+
+#include <cmath>
+
+namespace magpend {
+
+enum class ModelKind { kCharges, kFitted, kApproximate };
+
+// The parameter values the equation of motion reads, in the scalar type T. Only the torque law of
+// the model in use is read (σ, ε for model 1; a, b for model 2; η, μ for model hb).
+template <class T>
+struct ModelCoefficients {
+  T j{};                 // moment of inertia J, kg m²
+  T beta{};              // viscous damping β, N m s/rad
+  T c{};                 // joint stiffness C, N m/rad
+  T gamma{};             // gravity torque γ, N m
+  T mc{};                // Coulomb friction Mc, N m
+  T ms{};                // static friction Ms, N m
+  T vs{};                // Stribeck velocity vs, rad/s
+  T chi{};               // Stribeck regularisation χ, s/rad
+  T alpha{};             // coil angle α, rad
+  T sigma{}, epsilon{};  // model 1: strength σ, N m/A, and ε
+  T a{}, b{};            // model 2: amplitude a, N m rad/A, and width b, rad²
+  T eta{}, mu{};         // model hb: numerator η, N m rad/A, and peak offset μ, rad
+};
+
+namespace eom {
+
+// Torque per ampere of one coil at offset x = θ − θ_coil, N m/A, for each law.
+template <class T>
+T ChargesTorque(const T& sigma, const T& epsilon, const T& x) {
+  using std::cos;
+  using std::sin;
+  using std::sqrt;
+  const T q = 1.0 + epsilon - cos(x);
+  return sigma * sin(x) / (q * sqrt(q));
+}
+
+template <class T>
+T FittedTorque(const T& a, const T& b, const T& x) {
+  using std::exp;
+  return 2.0 * a * x / b * exp(-x * x / b);
+}
+
+template <class T>
+T RationalTorque(const T& eta, const T& mu, const T& x) {
+  return eta * x / (x * x + mu * mu);
+}
+
+// The law of `kind` at offset x.
+template <class T>
+T CoilTorque(ModelKind kind, const ModelCoefficients<T>& m, const T& x) {
+  switch (kind) {
+    case ModelKind::kCharges:
+      return ChargesTorque(m.sigma, m.epsilon, x);
+    case ModelKind::kFitted:
+      return FittedTorque(m.a, m.b, x);
+    case ModelKind::kApproximate:
+      break;
+  }
+  return RationalTorque(m.eta, m.mu, x);
+}
+
+// Γ(θ) = i1 g(θ − α) + i2 g(θ + α), N m.
+template <class T>
+T MagneticTorque(ModelKind kind, const ModelCoefficients<T>& m, const T& theta, double i1,
+                 double i2) {
+  return i1 * CoilTorque(kind, m, T(theta - m.alpha)) +
+         i2 * CoilTorque(kind, m, T(theta + m.alpha));
+}
+
+// R(θ) = Cθ + γ sin θ, or Cθ + γ(θ − θ³/6) for the approximate model, N m.
+template <class T>
+T RestoringTorque(ModelKind kind, const ModelCoefficients<T>& m, const T& theta) {
+  using std::sin;
+  if (kind == ModelKind::kApproximate)
+    return m.c * theta + m.gamma * (theta - theta * theta * theta / 6.0);
+  return m.c * theta + m.gamma * sin(theta);
+}
+
+// β + χ Ms: the approximate model's linear friction coefficient, N m s/rad (the slope at rest of
+// the Stribeck law).
+template <class T>
+T LinearFrictionCoefficient(const ModelCoefficients<T>& m) {
+  return m.beta + m.chi * m.ms;
+}
+
+// F(θ̇): viscous plus Stribeck friction, or (β + χMs) θ̇ for the approximate model, N m.
+template <class T>
+T FrictionTorque(ModelKind kind, const ModelCoefficients<T>& m, const T& v) {
+  using std::exp;
+  using std::tanh;
+  if (kind == ModelKind::kApproximate) return LinearFrictionCoefficient(m) * v;
+  const T e = exp(-v * v / (m.vs * m.vs));
+  return m.beta * v + (m.mc + (m.ms - m.mc) * e) * tanh(m.chi * v);
+}
+
+// θ̈ = (Γ − R − F) / J at (θ, θ̇) with coil currents (i1, i2), rad/s².
+template <class T>
+T Acceleration(ModelKind kind, const ModelCoefficients<T>& m, const T& theta, const T& velocity,
+               double i1, double i2) {
+  return (MagneticTorque(kind, m, theta, i1, i2) - RestoringTorque(kind, m, theta) -
+          FrictionTorque(kind, m, velocity)) /
+         m.j;
+}
+
+}  // namespace eom
+}  // namespace magpend

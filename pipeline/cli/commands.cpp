@@ -1,0 +1,217 @@
+// The subcommands on specs and their outputs (run, deps, validate, index, report) and what every
+// subcommand shares.
+#include "pipeline/cli/commands.hpp"
+
+#include <iostream>
+#include <memory>
+#include <set>
+#include <stdexcept>
+
+#include "core/io/atomic_file.hpp"
+#include "core/io/encoder_log.hpp"
+#include "core/model/expression.hpp"
+#include "pipeline/cli/make_rules.hpp"
+#include "pipeline/cli/runner.hpp"
+#include "pipeline/spec/profile.hpp"
+#include "reports/index.hpp"
+#include "reports/report.hpp"
+
+namespace magpend::cli {
+namespace {
+
+// Where each subcommand's options write (the defaults are the options' defaults).
+struct RunArgs {
+  std::vector<std::string> files;
+  std::string out_dir = "build/out";
+  bool quiet = false;
+  std::string profile = "full";
+};
+
+int RunSpecs(const RunArgs& o) {
+  std::vector<ExperimentSpec> specs;
+  if (!LoadAll(o.files, &specs)) return kBadInput;
+  for (auto& s : specs) ApplyProfile(o.profile, &s, nullptr);
+  // Specs read other experiments' outputs (composite panels, fits' logs, from_fit): run what they
+  // read first.
+  std::string cycle;
+  specs = OrderByDependencies(std::move(specs), &cycle);
+  if (!cycle.empty()) {
+    std::cerr << "magpend: specs depend on each other in a cycle: " << cycle << "\n";
+    return kBadInput;
+  }
+  int failed = 0;
+  for (const auto& s : specs) {
+    const RunOutcome outcome = RunExperiment(s, o.out_dir);
+    if (!outcome.ok) ++failed;
+    if (!outcome.ok)
+      std::cerr << s.id << ": FAILED: " << outcome.message << "\n";
+    else if (!o.quiet)  // flushed per spec: a long run (minutes of sweeps) shows its progress
+      std::cout << s.id << ": ok -> " << (outcome.directory / "result.json").string() << std::endl;
+  }
+  return failed ? kComputationFailed : kOk;
+}
+
+struct DepsArgs {
+  std::vector<std::string> files;
+  std::string out_dir = "build/out", profile = "full", makefile, binary;
+};
+
+int WriteDeps(const DepsArgs& o, const std::string& self) {
+  std::vector<ExperimentSpec> specs;
+  if (!LoadAll(o.files, &specs)) return kBadInput;
+  std::string why;
+  const std::string mk =
+      MakeRules(specs, o.files, o.out_dir, o.profile, o.binary.empty() ? self : o.binary, &why);
+  if (mk.empty()) {
+    std::cerr << "magpend deps: " << why << "\n";
+    return kBadInput;
+  }
+  std::string old;
+  try {
+    old = ReadFile(o.makefile);
+  } catch (const std::exception&) {
+  }
+  if (old != mk) WriteFileAtomically(o.makefile, mk);
+  return kOk;
+}
+
+struct ReportArgs {
+  std::string out_dir = "build/out", report_dir = "build/report";
+  bool no_pdf = false;
+};
+
+int WriteReportPages(const ReportArgs& o) {
+  const ReportSummary s =
+      WriteReport({.out_dir = o.out_dir, .report_dir = o.report_dir, .pdf = !o.no_pdf});
+  std::cout << o.report_dir << "/index.html: " << s.experiments << " experiments, " << s.failed
+            << " failed, " << s.missing << " missing, " << s.claims << " of 12 claims computed";
+  if (!o.no_pdf) std::cout << "; report.pdf: " << s.pdf_pages << " pages";
+  std::cout << "\n";
+  return s.failed || s.missing ? kComputationFailed : kOk;
+}
+
+}  // namespace
+
+Command AddRunCommand(CLI::App& app) {
+  auto o = std::make_shared<RunArgs>();
+  CLI::App* run = app.add_subcommand(
+      "run", "Run experiment specs; write <out>/<id>/result.json and data/*.csv");
+  run->add_option("specs", o->files, "spec files (YAML)")->required()->check(CLI::ExistingFile);
+  run->add_option("--out", o->out_dir, "output folder")->capture_default_str();
+  run->add_flag("-q,--quiet", o->quiet, "print only failures");
+  run->add_option("--profile", o->profile, "full, or quick: every spec at reduced resolution")
+      ->check(CLI::IsMember(ProfileNames()))
+      ->capture_default_str();
+  return {run, [o] { return RunSpecs(*o); }};
+}
+
+Command AddDepsCommand(CLI::App& app, const std::string& self) {
+  auto o = std::make_shared<DepsArgs>();
+  CLI::App* deps = app.add_subcommand(
+      "deps", "Write a makefile that reruns each spec when it, its inputs or magpend change");
+  deps->add_option("specs", o->files, "spec files (YAML)")->required()->check(CLI::ExistingFile);
+  deps->add_option("--out", o->out_dir, "output folder of the runs")->capture_default_str();
+  deps->add_option("--profile", o->profile, "profile of the runs")
+      ->check(CLI::IsMember(ProfileNames()))
+      ->capture_default_str();
+  deps->add_option("--makefile", o->makefile, "file to write (rewritten only when it changes)")
+      ->required();
+  deps->add_option("--magpend", o->binary, "the binary the rules run (default: this one)");
+  return {deps, [o, self] { return WriteDeps(*o, self); }};
+}
+
+Command AddValidateCommand(CLI::App& app) {
+  auto files = std::make_shared<std::vector<std::string>>();
+  CLI::App* validate = app.add_subcommand("validate", "Check specs without running them");
+  validate->add_option("specs", *files, "spec files (YAML)")->required()->check(CLI::ExistingFile);
+  return {validate, [files] {
+            std::vector<ExperimentSpec> specs;
+            if (!LoadAll(*files, &specs)) return kBadInput;
+            for (const auto& s : specs)
+              std::cout << s.source_file.string() << ": ok (" << s.id << ")\n";
+            return kOk;
+          }};
+}
+
+Command AddIndexCommand(CLI::App& app) {
+  auto dir = std::make_shared<std::string>("build/out");
+  CLI::App* index = app.add_subcommand(
+      "index", "Write <dir>/index.json and index.html from the results in <dir>");
+  index->add_option("dir", *dir, "output folder")->capture_default_str();
+  return {index, [dir] {
+            const IndexSummary s = WriteIndex(*dir);
+            std::cout << *dir << "/index.json: " << s.experiments << " experiments, " << s.failed
+                      << " failed, " << s.incomplete << " incomplete\n";
+            return s.failed || s.incomplete ? kComputationFailed : kOk;
+          }};
+}
+
+Command AddReportCommand(CLI::App& app) {
+  auto o = std::make_shared<ReportArgs>();
+  CLI::App* report = app.add_subcommand(
+      "report", "Write the report (index.html, report.pdf, manifest.json) from the results");
+  report->add_option("--out", o->out_dir, "output folder of the runs")->capture_default_str();
+  report->add_option("--report", o->report_dir, "report folder to write")->capture_default_str();
+  report->add_flag("--no-pdf", o->no_pdf, "skip report.pdf");
+  return {report, [o] { return WriteReportPages(*o); }};
+}
+
+int RunAction(const std::function<int()>& action) {
+  try {
+    return action();
+  } catch (const CLI::ValidationError& e) {
+    std::cerr << "magpend: " << e.what() << "\n";
+    return kBadInput;
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "magpend: " << e.what() << "\n";
+    return kBadInput;
+  } catch (const LogError& e) {
+    std::cerr << "magpend: " << e.what() << "\n";
+    return kBadInput;
+  } catch (const FileError& e) {
+    std::cerr << "magpend: " << e.what() << "\n";
+    return kBadInput;
+  } catch (const std::exception& e) {
+    std::cerr << "magpend: " << e.what() << "\n";
+    return kComputationFailed;
+  }
+}
+
+bool LoadAll(const std::vector<std::string>& files, std::vector<ExperimentSpec>* specs) {
+  bool ok = true;
+  std::set<std::string> ids;
+  for (const auto& f : files) {
+    try {
+      specs->push_back(LoadSpec(f));
+      if (!ids.insert(specs->back().id).second) {
+        std::cerr << f << ": id: '" << specs->back().id
+                  << "' is used by another spec of this run\n";
+        ok = false;
+      }
+    } catch (const std::runtime_error& e) {  // SpecError (all diagnostics) or FileError
+      std::cerr << e.what() << "\n";
+      ok = false;
+    }
+  }
+  return ok;
+}
+
+double ParseNumber(const std::string& option, const std::string& text) {
+  try {
+    return EvaluateExpression(text);
+  } catch (const ExpressionError& e) {
+    throw CLI::ValidationError(option, e.what());
+  }
+}
+
+void ParseOverrides(const std::vector<std::string>& entries,
+                    std::map<std::string, double>* overrides) {
+  for (const auto& kv : entries) {
+    const auto eq = kv.find('=');
+    if (eq == std::string::npos)
+      throw CLI::ValidationError("--set", "expected key=value, got '" + kv + "'");
+    (*overrides)[kv.substr(0, eq)] = ParseNumber("--set", kv.substr(eq + 1));
+  }
+}
+
+}  // namespace magpend::cli

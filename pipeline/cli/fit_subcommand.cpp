@@ -1,0 +1,85 @@
+// `magpend fit`: model 1 or 2 fitted to encoder logs from the command line (FitLogs,
+// fit_command.hpp).
+#include <iostream>
+#include <memory>
+#include <sstream>
+
+#include "core/io/csv.hpp"
+#include "pipeline/cli/commands.hpp"
+#include "pipeline/cli/fit_command.hpp"
+
+namespace magpend::cli {
+namespace {
+
+struct FitArgs {
+  std::string model = "2", free, sigma, window, trace;
+  std::vector<std::string> logs, sets;
+  double segment_s = TrajectoryFitOptions{}.segment_s;
+  bool json = false;
+  LvmChannels lvm;
+};
+
+FitLogRequest ParseFitRequest(const FitArgs& o) {
+  FitLogRequest q;
+  ParseModel(o.model, &q.model);
+  for (const auto& f : o.logs) q.logs.emplace_back(f);
+  q.lvm = o.lvm;
+  std::stringstream names(o.free);
+  for (std::string name; std::getline(names, name, ',');)
+    if (!name.empty()) q.options.free.push_back(name);
+  ParseOverrides(o.sets, &q.overrides);
+  if (!o.sigma.empty()) q.sigma_nm_per_a = ParseNumber("--sigma", o.sigma);
+  q.options.segment_s = o.segment_s;
+  if (!o.window.empty()) {
+    const auto comma = o.window.find(',');
+    if (comma == std::string::npos)
+      throw CLI::ValidationError("--window", "expected from,to in s, e.g. 2,20");
+    q.options.from_s = ParseNumber("--window", o.window.substr(0, comma));
+    q.options.to_s = ParseNumber("--window", o.window.substr(comma + 1));
+  }
+  return q;
+}
+
+int FitAndPrint(const FitArgs& o) {
+  const TrajectoryFitResult r = FitLogs(ParseFitRequest(o));
+  if (!o.trace.empty() && !r.traces.empty()) WriteCsv(FitTraceTable(r, 1), o.trace);
+  std::cout << (o.json ? r.ToJson().dump(2) + "\n" : FormatFit(r));
+  if (!r.ok) std::cerr << "magpend: the fit failed: " << r.message << "\n";
+  return r.ok ? kOk : kComputationFailed;
+}
+
+}  // namespace
+
+Command AddFitCommand(CLI::App& app) {
+  auto o = std::make_shared<FitArgs>();
+  CLI::App* fit =
+      app.add_subcommand("fit", "Fit model 1 or 2 to encoder logs (magpend CSV or LabVIEW LVM)");
+  fit->add_option("--model", o->model, "1 or 2")
+      ->check(CLI::IsMember({"1", "2"}))
+      ->capture_default_str();
+  fit->add_option("--log", o->logs, "log file(s): .csv (magpend log v1) or .lvm")
+      ->required()
+      ->check(CLI::ExistingFile);
+  fit->add_option("--free", o->free,
+                  "parameters to fit, comma-separated: J, beta, C, gamma, Mc, Ms, vs, chi, alpha, "
+                  "and a, b (model 2) or sigma, epsilon (model 1)")
+      ->required();
+  fit->add_option("--set", o->sets, "start value of a parameter, key=value (spec keys)");
+  fit->add_option("--sigma", o->sigma, "model 1 start sigma in N m/A (default: fit to model 2)");
+  fit->add_option("--segment", o->segment_s, "shooting segment length, s")->capture_default_str();
+  fit->add_option("--window", o->window, "fitted time window from,to in s (default: all)");
+  fit->add_option("--trace", o->trace, "write data and fitted theta to this CSV");
+  fit->add_flag("--json", o->json, "print JSON");
+  fit->add_option("--lvm-angle", o->lvm.angle, "LVM: the angle channel's name");
+  fit->add_option("--lvm-angle-unit", o->lvm.angle_unit, "LVM: counts, deg or rad")
+      ->check(CLI::IsMember({"counts", "deg", "rad"}))
+      ->capture_default_str();
+  fit->add_option("--lvm-current-1", o->lvm.current_1, "LVM: coil 1 current channel (A)");
+  fit->add_option("--lvm-current-2", o->lvm.current_2, "LVM: coil 2 current channel (A)");
+  fit->add_option("--lvm-counts-per-rev", o->lvm.counts_per_rev,
+                  "LVM: encoder counts per revolution")
+      ->capture_default_str();
+  return {fit, [o] { return FitAndPrint(*o); }};
+}
+
+}  // namespace magpend::cli

@@ -1,0 +1,208 @@
+#include "pipeline/kinds/experiment.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/analysis/tables.hpp"
+#include "core/model/fit_parameters.hpp"
+#include "core/model/pendulum.hpp"
+#include "core/rig/virtual_rig.hpp"
+#include "pipeline/spec/read_options.hpp"
+#include "pipeline/spec/spec.hpp"
+
+namespace magpend {
+
+using spec_detail::MapReader;
+using spec_detail::Range;
+
+namespace {
+
+// The drive frequency when the spec's drive is a sine, else 0 (free decays and ramps).
+double DrivenFrequency(const ExperimentSpec& s) {
+  return s.drive.kind == DriveSpec::Kind::kSine ? s.drive.frequency_hz : 0.0;
+}
+
+AnalysisOutput FromLogResponses(LogResponses r) {
+  AnalysisOutput out;
+  out.ok = r.ok;
+  out.message = std::move(r.message);
+  out.summary = std::move(r.summary);
+  out.tables = std::move(r.tables);
+  return out;
+}
+
+std::vector<TableSchema> ResponseSchemas() {
+  return {tables::kPortrait, tables::kStrobe, tables::kSpectrum, tables::kPeaks,
+          tables::kResponses};
+}
+
+}  // namespace
+
+// --- rig
+// -------------------------------------------------------------------------------------------
+
+RigAnalysis RigAnalysis::Read(MapReader& m, const ExperimentSpec& s) {
+  using namespace spec_detail;
+  RigAnalysis a;
+  if (s.model != ModelKind::kCharges)
+    m.Error("kind", "the rig's magnet follows model 1's charge law: use model: 1");
+  ReadInitialStates(m, &a.initial_states);
+  a.duration_s = m.TakeNumber("duration_s", a.duration_s, Range{0, 3600, true});
+  ReadLogResponseOptions(m, &a.response);
+  if (!(a.response.transient_s < a.duration_s)) m.Error("transient_s", "must be below duration_s");
+  MapReader ramp = m.TakeMap("ramp");
+  if (ramp.present()) {
+    a.ramp = true;
+    if (auto v = ramp.TakeNumberList("from_a", 2)) a.ramp_from_a = {(*v)[0], (*v)[1]};
+    if (auto v = ramp.TakeNumberList("to_a", 2)) a.ramp_to_a = {(*v)[0], (*v)[1]};
+    if (s.drive.kind != DriveSpec::Kind::kConstant || s.drive.constant.i1_a != 0 ||
+        s.drive.constant.i2_a != 0)
+      ramp.Error("from_a", "a ramp replaces the drive: use drive: {kind: constant} (zero)");
+  }
+  ramp.Finish();
+  if (!a.ramp && s.drive.kind == DriveSpec::Kind::kConstant &&
+      (s.drive.constant.i1_a != 0 || s.drive.constant.i2_a != 0))
+    m.Error("kind", "the rig runs free (zero constant drive), a ramp, or a sine drive");
+  if (auto v = m.TakeInteger("seed", 0, 1L << 40)) a.seed = static_cast<std::uint64_t>(*v);
+  if (auto v = m.TakeBool("write_lvm")) a.write_lvm = *v;
+  a.bearing_friction_scale =
+      m.TakeNumber("bearing_friction_scale", a.bearing_friction_scale, Range{0, 100});
+  return a;
+}
+
+std::vector<TableSchema> RigAnalysis::Tables(const RigAnalysis&) { return ResponseSchemas(); }
+
+AnalysisOutput RigAnalysis::Run(const RunContext& ctx) const {
+  const auto& a = *this;
+  const Pendulum& p = ctx.pendulum;
+  const ExperimentSpec& s = ctx.spec;
+  const bool sine = s.drive.kind == DriveSpec::Kind::kSine;
+  RigBuild b;
+  b.pendulum = p.parameters();
+  b.bearing_friction_scale = a.bearing_friction_scale;
+  std::vector<EncoderLog> logs;
+  std::vector<std::pair<std::string, std::string>> files;
+  nlohmann::json truths = nlohmann::json::array();
+  for (std::size_t k = 0; k < a.initial_states.size(); ++k) {
+    RigRun r;
+    r.drive = sine ? "sine" : (a.ramp ? "ramp" : "none");
+    r.frequency_hz = sine ? s.drive.frequency_hz : 1.0;
+    r.amplitude_1_a = s.drive.amplitude_1_a;
+    r.amplitude_2_a = s.drive.amplitude_2_a;
+    r.phase_rad = s.drive.phase_rad;
+    r.ramp_from_a = a.ramp_from_a;
+    r.ramp_to_a = a.ramp_to_a;
+    r.duration_s = a.duration_s;
+    r.initial_state = a.initial_states[k];
+    b.seed = a.seed + k;
+    nlohmann::json truth;
+    try {
+      logs.push_back(SimulateRig(b, r, &truth));
+    } catch (const std::exception& e) {
+      return AnalysisOutput::Failed("rig run " + std::to_string(k) + ": " + e.what());
+    }
+    EncoderLog& log = logs.back();
+    log.metadata["experiment"] = s.id;
+    log.metadata["run"] = std::to_string(k);
+    const std::string stem = "logs/run_" + std::to_string(k);
+    log.source = stem + ".csv";
+    files.emplace_back(stem + ".csv", FormatEncoderLog(log));
+    if (a.write_lvm) files.emplace_back(stem + ".lvm", FormatLvm(log));
+    truth["log"] = stem + ".csv";
+    truths.push_back(truth);
+  }
+  files.emplace_back("logs/truth.json", nlohmann::json({{"runs", truths}}).dump(2) + "\n");
+  AnalysisOutput out = FromLogResponses(
+      AnalyseLogResponses(logs, a.initial_states, a.response, DrivenFrequency(s),
+                          "virtual rig (simulated; docs/model.md §6), not a measurement"));
+  out.files = std::move(files);
+  out.summary["drive"] = sine ? "sine" : (a.ramp ? "ramp" : "none");
+  out.summary["ramp"] = a.ramp ? nlohmann::json({{"from_a", a.ramp_from_a}, {"to_a", a.ramp_to_a}})
+                               : nlohmann::json(nullptr);
+  out.summary["truth"] = "logs/truth.json";
+  out.summary["method"]["duration_s"] = a.duration_s;
+  out.summary["method"]["bearing_friction_scale"] = a.bearing_friction_scale;
+  for (std::size_t k = 0; k < out.summary["responses"].size(); ++k) {
+    out.summary["responses"][k]["seed"] = a.seed + k;
+    out.summary["responses"][k]["lvm"] =
+        a.write_lvm ? nlohmann::json("logs/run_" + std::to_string(k) + ".lvm") : nullptr;
+  }
+  return out;
+}
+
+// --- logs
+// ------------------------------------------------------------------------------------------
+
+LogsAnalysis LogsAnalysis::Read(MapReader& m, const ExperimentSpec& s) {
+  using namespace spec_detail;
+  LogsAnalysis a;
+  a.logs = ReadLogSources(m, s);
+  ReadLogResponseOptions(m, &a.response);
+  if (s.drive.kind == DriveSpec::Kind::kConstant &&
+      (s.drive.constant.i1_a != 0 || s.drive.constant.i2_a != 0))
+    m.Error("kind", "logs are analysed under a sine drive or none (zero constant drive)");
+  return a;
+}
+
+std::vector<TableSchema> LogsAnalysis::Tables(const LogsAnalysis&) { return ResponseSchemas(); }
+
+AnalysisOutput LogsAnalysis::Run(const RunContext& ctx) const {
+  const auto& a = *this;
+  const ExperimentSpec& s = ctx.spec;
+  std::vector<EncoderLog> logs;
+  std::vector<nlohmann::json> truths;
+  nlohmann::json sources;
+  std::string why;
+  if (!LoadLogSources(a.logs, ctx.out_root, &logs, &truths, &sources, &why))
+    return AnalysisOutput::Failed(why);
+  AnalysisOutput out =
+      FromLogResponses(AnalyseLogResponses(logs, {}, a.response, DrivenFrequency(s), "logs"));
+  out.summary["logs"] = sources;
+  return out;
+}
+
+// --- fit
+// -------------------------------------------------------------------------------------------
+
+FitAnalysis FitAnalysis::Read(MapReader& m, const ExperimentSpec& s) {
+  using namespace spec_detail;
+  FitAnalysis a;
+  TrajectoryFitOptions& o = a.options;
+  if (s.model == ModelKind::kApproximate) m.Error("kind", "only models 1 and 2 can be fitted");
+  a.logs = ReadLogSources(m, s);
+  if (auto f = m.TakeStringList("free")) o.free = *f;
+  if (!m.Has("free") && o.free.empty()) m.Error("free", "required list of fitted parameters");
+  o.segment_s = m.TakeNumber("segment_s", o.segment_s, Range{0, 100, true});
+  if (auto v = m.TakeInteger("substeps", 1, 16)) o.substeps = static_cast<int>(*v);
+  if (auto w = m.TakeNumberList("window_s", 2)) o.from_s = (*w)[0], o.to_s = (*w)[1];
+  o.huber_scale = m.TakeNumber("huber_scale", o.huber_scale, Range{0, 1e3, true});
+  if (auto v = m.TakeInteger("robust_rounds", 0, 10)) o.robust_rounds = static_cast<int>(*v);
+  o.continuity_weight = m.TakeNumber("continuity_weight", o.continuity_weight, Range{0, 1e6, true});
+  if (auto v = m.TakeInteger("current_harmonics", 1, 15)) o.current_harmonics = int(*v);
+  if (auto v = m.TakeInteger("max_iterations", 1, 10000)) o.max_iterations = int(*v);
+  std::string why;
+  if (!o.free.empty() && !o.IsValid(&why)) m.Error("free", why);
+  for (const auto& f : o.free) {
+    const int k = FitParameterIndex(f);
+    if (k >= 0 && (s.model == ModelKind::kCharges || s.model == ModelKind::kFitted) &&
+        !FitParameterUsedBy(s.model, k))
+      m.Error("free", "'" + f + "' is not a parameter of model " + ModelName(s.model));
+  }
+  return a;
+}
+
+void FitAnalysis::Quick() {
+  options.max_iterations = std::min(options.max_iterations, 30);
+  options.robust_rounds = std::min(options.robust_rounds, 1);
+  options.to_s = std::min(options.to_s, options.from_s + 8.0);  // the first 8 s of every log
+}
+
+std::vector<TableSchema> FitAnalysis::Tables(const FitAnalysis&) {
+  return {tables::kFitTrace, tables::kEstimates};
+}
+
+AnalysisOutput FitAnalysis::Run(const RunContext& ctx) const {
+  return RunFit(*this, ctx.parameters, ctx.spec, ctx.out_root);
+}
+
+}  // namespace magpend

@@ -1,0 +1,445 @@
+#include "pipeline/kinds/forced.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <memory>
+
+#include "core/analysis/claims.hpp"
+#include "core/analysis/lyapunov.hpp"
+#include "core/analysis/responses.hpp"
+#include "core/analysis/tables.hpp"
+#include "core/model/pendulum.hpp"
+#include "pipeline/spec/profile.hpp"
+#include "pipeline/spec/read_options.hpp"
+#include "pipeline/spec/spec.hpp"
+
+namespace magpend {
+
+using spec_detail::MapReader;
+using spec_detail::Range;
+
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+const SineDrive& Sine(const Pendulum& p) { return dynamic_cast<const SineDrive&>(p.drive()); }
+
+}  // namespace
+
+// --- forced response ---------------------------------------------------------------------------
+
+ForcedResponseAnalysis ForcedResponseAnalysis::Read(MapReader& m, const ExperimentSpec&) {
+  using namespace spec_detail;
+  ForcedResponseAnalysis a;
+  a.strobe.samples_per_period =
+      256;  // the passage past a coil lasts ~5 ms: 256 per period draws it smoothly
+  ReadInitialStates(m, &a.initial_states);
+  ReadStrobeOptions(m, &a.strobe);
+  if (auto v = m.TakeInteger("samples_per_period", 16, 4096))
+    a.strobe.samples_per_period = static_cast<int>(*v);
+  if (auto v = m.TakeBool("lyapunov")) a.lyapunov = *v;
+  if (auto v = m.TakeInteger("lyapunov_periods", 1, 1000000))
+    a.lyapunov_periods = static_cast<int>(*v);
+  ReadSpectrumOptions(m.TakeMap("spectrum"), &a.spectrum);
+  MapReader cl = m.TakeMap("claims");
+  if (auto e = cl.TakeStringList("spectral_peaks")) a.expected_peaks = *e;
+  if (auto e = cl.TakeInteger("coexisting_chaotic_attractors", 1, 100))
+    a.expected_chaotic_attractors = static_cast<int>(*e);
+  cl.Finish();
+  return a;
+}
+
+void ForcedResponseAnalysis::Quick() {
+  QuickStrobe(&strobe);
+  lyapunov_periods = std::min(lyapunov_periods, 32);
+}
+
+std::vector<TableSchema> ForcedResponseAnalysis::Tables(const ForcedResponseAnalysis&) {
+  return {tables::kPortrait, tables::kStrobe, tables::kSpectrum, tables::kPeaks,
+          tables::kResponses};
+}
+
+namespace {
+
+// One response's entry of the summary.
+nlohmann::json ResponseJson(const std::array<double, 2>& y0, const StrobeResult& st, double lambda,
+                            double convergence, int attractor, const nlohmann::json& peaks,
+                            double resolution_hz) {
+  nlohmann::json strobe_json = nlohmann::json::array();
+  for (std::size_t j = 0; j < std::min<std::size_t>(st.strobe.size(), 12); ++j)
+    strobe_json.push_back({st.strobe[j][0], st.strobe[j][1]});
+  auto number = [](double v) {
+    return std::isnan(v) ? nlohmann::json(nullptr) : nlohmann::json(v);
+  };
+  return {{"initial_state", {y0[0], y0[1]}},
+          {"period_code", st.period_code},
+          {"period", PeriodCodeName(st.period_code)},
+          {"closure_rad", st.closure_rad},
+          {"amplitude_rad", st.amplitude_rad},
+          {"lyapunov_per_s", number(lambda)},
+          {"lyapunov_convergence_per_s", number(convergence)},
+          {"lyapunov_agrees_with_period", LyapunovAgreesWithPeriod(st.period_code, lambda)},
+          {"attractor", AttractorLetter(attractor)},
+          {"strobe_first", strobe_json},
+          {"spectrum_peaks", peaks},
+          {"spectrum_resolution_hz", resolution_hz}};
+}
+
+nlohmann::json ForcedMethodJson(const ForcedResponseAnalysis& a, const StrobeOptions& so) {
+  return {{"transient_periods", so.transient_periods},
+          {"sample_periods", so.sample_periods},
+          {"samples_per_period", so.samples_per_period},
+          {"tolerance_rad", so.tolerance_rad},
+          {"still_threshold_rad", so.still_threshold_rad},
+          {"spectrum_window", a.spectrum.window},
+          {"lyapunov_periods", a.lyapunov ? a.lyapunov_periods : 0},
+          {"lyapunov_convention",
+           "largest exponent of the flow of the non-autonomous system "
+           "in its 2-D state space (time is not a state), 1/s"},
+          {"attractors_told_apart_by",
+           "strobe points (periodic) or strobe-cloud mean and "
+           "spread (period > 10 or chaotic)"}};
+}
+
+// The portrait and strobe rows of response ic.
+void AddWindow(double ic, const StrobeResult& st, ResponseTables* tables) {
+  for (std::size_t j = 0; j < st.times_s.size(); ++j)
+    tables->portrait.AddRow({ic, st.times_s[j], st.states[j][0], st.states[j][1]});
+  for (std::size_t j = 0; j < st.strobe.size(); ++j)
+    tables->strobe.AddRow(
+        {ic, static_cast<double>(j), st.strobe_times_s[j], st.strobe[j][0], st.strobe[j][1]});
+}
+
+}  // namespace
+
+AnalysisOutput ForcedResponseAnalysis::Run(const RunContext& ctx) const {
+  const auto& a = *this;
+  const Pendulum& p = ctx.pendulum;
+  const ExperimentSpec& s = ctx.spec;
+  AnalysisOutput out;
+  const double f = Sine(p).frequency_hz(), T = 1.0 / f;
+  StrobeOptions so = a.strobe;
+  so.solver = s.solver;
+  ResponseTables tables;
+  nlohmann::json list = nlohmann::json::array();
+  std::vector<double> lambdas;
+  std::vector<SpectrumResult> spectra;
+  for (std::size_t k = 0; k < a.initial_states.size(); ++k) {
+    const StrobeResult st = Stroboscope(p, T, 0.0, a.initial_states[k], so);
+    if (!st.ok)
+      return AnalysisOutput::Failed("initial state " + std::to_string(k) + ": " + st.message);
+    const double ic = static_cast<double>(k);
+    AddWindow(ic, st, &tables);
+    SpectrumResult sp = SpectrumOfWindow(st, T, so.samples_per_period, a.spectrum);
+    if (!sp.ok) return AnalysisOutput::Failed("spectrum: " + sp.message);
+    const nlohmann::json pk = tables.AddSpectrum(ic, sp);
+    double lambda = kNaN, convergence = kNaN;
+    if (a.lyapunov) {
+      const LyapunovResult ly = LyapunovAfterStrobe(p, st, T, a.lyapunov_periods, s.solver);
+      if (!ly.ok) return AnalysisOutput::Failed("Lyapunov exponent: " + ly.message);
+      lambda = ly.exponent_per_s;
+      convergence = ly.convergence_per_s;
+    }
+    const int id = tables.AddAttractor(st, so);
+    lambdas.push_back(lambda);
+    tables.responses.AddRow({ic, a.initial_states[k][0], a.initial_states[k][1],
+                             static_cast<double>(st.period_code), st.amplitude_rad, lambda,
+                             static_cast<double>(id)});
+    list.push_back(
+        ResponseJson(a.initial_states[k], st, lambda, convergence, id, pk, sp.resolution_hz));
+    spectra.push_back(std::move(sp));
+  }
+  const int distinct = tables.Distinct();
+  out.summary = {{"frequency_hz", f},
+                 {"drive_period_s", T},
+                 {"responses", list},
+                 {"distinct_attractors", distinct},
+                 {"method", ForcedMethodJson(a, so)}};
+  if (!a.expected_peaks.empty())  // claim 10: the paper's components among the first response's
+    out.claims.push_back(
+        SpectralPeaksClaim(spectra.front().peaks, a.expected_peaks, tables.clouds.front().code)
+            .ToJson());
+  if (a.expected_chaotic_attractors > 0) {
+    std::vector<int> codes;
+    for (const StrobeCloud& c : tables.clouds) codes.push_back(c.code);
+    out.claims.push_back(ChaoticAttractorsClaim(codes, lambdas, tables.attractor, distinct,
+                                                a.expected_chaotic_attractors)
+                             .ToJson());
+  }
+  out.tables = tables.Take();
+  return out;
+}
+
+// --- bifurcation -------------------------------------------------------------------------------
+
+BifurcationAnalysis BifurcationAnalysis::Read(MapReader& m, const ExperimentSpec&) {
+  using namespace spec_detail;
+  BifurcationAnalysis a;
+  if (auto p = m.TakeChoice("parameter", {"frequency_hz", "amplitude_a"})) a.parameter = *p;
+  BifurcationOptions& o = a.options;
+  const Range r = a.parameter == "frequency_hz" ? Range{0, 1e3, true} : Range{0, 10};
+  o.from = m.RequireNumber("from", r).value_or(o.from);
+  o.to = m.RequireNumber("to", r).value_or(o.to);
+  if (!(o.to > o.from)) m.Error("to", "to must exceed from");
+  if (auto c = m.TakeInteger("count", 2, 1000000)) o.count = static_cast<int>(*c);
+  if (auto ic = m.TakeNumberList("initial_state", 2)) o.initial_state = {(*ic)[0], (*ic)[1]};
+  if (auto b = m.TakeStringList("branches")) {
+    o.fixed = o.continued_up = o.continued_down = false;
+    for (const auto& x : *b) {
+      if (x == "fixed")
+        o.fixed = true;
+      else if (x == "up")
+        o.continued_up = true;
+      else if (x == "down")
+        o.continued_down = true;
+      else
+        m.Error("branches", "'" + x + "' is not one of: fixed, up, down");
+    }
+    if (b->empty()) m.Error("branches", "at least one of fixed, up, down");
+  }
+  if (auto v = m.TakeBool("lyapunov")) o.lyapunov = *v;
+  if (auto v = m.TakeInteger("lyapunov_periods", 1, 1000000))
+    o.lyapunov_periods = static_cast<int>(*v);
+  if (auto v = m.TakeInteger("threads", 0, 1024)) o.threads = static_cast<int>(*v);
+  ReadStrobeOptions(m, &o.strobe);
+  return a;
+}
+
+void BifurcationAnalysis::Quick() {
+  options.count = std::min(options.count, 48);
+  options.lyapunov_periods = std::min(options.lyapunov_periods, 16);
+  QuickStrobe(&options.strobe);
+}
+
+std::vector<TableSchema> BifurcationAnalysis::Tables(const BifurcationAnalysis& a) {
+  return {tables::BifurcationMaxima(a.parameter), tables::BifurcationPoints(a.parameter)};
+}
+
+namespace {
+
+// The values where the fixed-IC and the continued-up branch differ (class, or amplitude by more
+// than 5 % + 1e-3 rad), of those where both ran.
+void CompareBranches(const BifurcationBranch& fixed, const BifurcationBranch& up, int* differ,
+                     int* both) {
+  for (std::size_t k = 0; k < fixed.points.size(); ++k) {
+    const auto& x = fixed.points[k];
+    const auto& y = up.points[k];
+    if (!x.ok || !y.ok) continue;
+    ++*both;
+    const bool amp_differs = std::abs(x.amplitude_rad - y.amplitude_rad) >
+                             0.05 * std::max(x.amplitude_rad, y.amplitude_rad) + 1e-3;
+    *differ += x.period_code != y.period_code || amp_differs;
+  }
+}
+
+// The maxima and points rows of every branch, its class histogram, and the exponents that agree
+// with the class.
+struct BranchTables {
+  Table maxima, points;
+  nlohmann::json branches = nlohmann::json::array();
+  const BifurcationBranch* fixed = nullptr;
+  const BifurcationBranch* up = nullptr;
+  int agree = 0, compared = 0;
+};
+
+BranchTables TabulateBranches(const BifurcationResult& r, const std::string& column) {
+  BranchTables t{tables::BifurcationMaxima(column).Make(),
+                 tables::BifurcationPoints(column).Make()};
+  for (const BifurcationBranch& br : r.branches) {
+    const double code = br.mode == "fixed" ? 0 : br.mode == "up" ? 1 : 2;
+    if (br.mode == "fixed") t.fixed = &br;
+    if (br.mode == "up") t.up = &br;
+    std::array<int, 12> histogram{};
+    for (const BifurcationPoint& q : br.points) {
+      for (double m : q.maxima_rad) t.maxima.AddRow({code, q.value, m});
+      t.points.AddRow({code, q.value, static_cast<double>(q.period_code), q.amplitude_rad,
+                       q.lyapunov_per_s, q.ok ? 1.0 : 0.0});
+      if (q.ok && q.period_code >= 0) ++histogram[q.period_code];
+      if (q.ok && !std::isnan(q.lyapunov_per_s)) {
+        ++t.compared;
+        t.agree += LyapunovAgreesWithPeriod(q.period_code, q.lyapunov_per_s);
+      }
+    }
+    t.branches.push_back({{"mode", br.mode}, {"period_code_counts", histogram}});
+  }
+  return t;
+}
+
+}  // namespace
+
+AnalysisOutput BifurcationAnalysis::Run(const RunContext& ctx) const {
+  const auto& a = *this;
+  const Pendulum& p = ctx.pendulum;
+  const ExperimentSpec& s = ctx.spec;
+  AnalysisOutput out;
+  const auto start = std::chrono::steady_clock::now();
+  const SineDrive& d = Sine(p);
+  const double im1 = d.amplitude_1_a(), im2 = d.amplitude_2_a(), f0 = d.frequency_hz(),
+               phase = d.phase_rad();
+  const bool by_frequency = a.parameter == "frequency_hz";
+  const ModelKind kind = p.kind();
+  const PendulumParameters params = p.parameters();
+  const SystemAt at = [&](double v) {
+    const double f = by_frequency ? v : f0;
+    auto drive =
+        std::make_shared<SineDrive>(by_frequency ? im1 : v, by_frequency ? im2 : v, f, phase);
+    return SweptSystem{std::make_shared<Pendulum>(kind, params, drive), 1.0 / f};
+  };
+  BifurcationOptions o = a.options;
+  o.strobe.solver = s.solver;
+  o.strobe.samples_per_period = 0;
+  const BifurcationResult r = Bifurcation(at, o);
+  if (!r.ok) return AnalysisOutput::Failed(r.message);
+  BranchTables t = TabulateBranches(r, by_frequency ? "frequency_hz" : "amplitude_a");
+  int differ = 0, both = 0;
+  if (t.fixed && t.up) CompareBranches(*t.fixed, *t.up, &differ, &both);
+  out.summary = {{"parameter", a.parameter},
+                 {"from", o.from},
+                 {"to", o.to},
+                 {"count", o.count},
+                 {"branches", t.branches},
+                 {"failed_points", r.failed_points},
+                 {"values_where_fixed_and_continued_differ", differ},
+                 {"values_compared", both},
+                 {"lyapunov_agrees_with_period", t.agree},
+                 {"lyapunov_compared", t.compared},
+                 {"lyapunov_zero_per_s", kLyapunovZero},
+                 {"run_time_s",
+                  std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()},
+                 {"method",
+                  {{"transient_periods", o.strobe.transient_periods},
+                   {"sample_periods", o.strobe.sample_periods},
+                   {"tolerance_rad", o.strobe.tolerance_rad},
+                   {"lyapunov_periods", o.lyapunov ? o.lyapunov_periods : 0},
+                   {"maxima", "events of the integrator: theta-dot crossing zero downwards"}}}};
+  if (t.fixed && t.up && o.lyapunov && t.compared > 0)
+    out.claims.push_back(MultistabilityClaim(differ, both, t.agree, t.compared).ToJson());
+  out.tables = {std::move(t.maxima), std::move(t.points)};
+  return out;
+}
+
+// --- harmonic balance --------------------------------------------------------------------------
+
+HarmonicBalanceAnalysis HarmonicBalanceAnalysis::Read(MapReader& m, const ExperimentSpec& s) {
+  using namespace spec_detail;
+  HarmonicBalanceAnalysis a;
+  if (s.model != ModelKind::kApproximate)
+    m.Error("kind", "harmonic_balance is the balance of the approximate model: use model: hb");
+  a.from_a = m.TakeNumber("from_a", a.from_a, Range{0, 10});
+  a.to_a = m.TakeNumber("to_a", a.to_a, Range{0, 10});
+  if (!(a.to_a > a.from_a)) m.Error("to_a", "to_a must exceed from_a");
+  if (auto c = m.TakeInteger("count", 2, 100000)) a.count = static_cast<int>(*c);
+  if (auto ic = m.TakeNumberList("initial_state", 2)) a.sweep.initial_state = *ic;
+  if (auto models = m.TakeStringList("simulate")) {
+    a.sweep.simulated_models.clear();
+    for (const auto& x : *models) {
+      ModelKind k;
+      if (ParseModel(x, &k))
+        a.sweep.simulated_models.push_back(k);
+      else
+        m.Error("simulate", "'" + x + "' is not a model (1, 2, hb)");
+    }
+  }
+  a.sweep.simulation.transient_drive_periods =
+      m.TakeNumber("transient_periods", a.sweep.simulation.transient_drive_periods, Range{0, 1e7});
+  if (auto v = m.TakeInteger("sample_response_periods", 1, 100000))
+    a.sweep.simulation.sample_response_periods = static_cast<int>(*v);
+  if (auto v = m.TakeInteger("start_amplitudes", 1, 1000))
+    a.sweep.balance.start_amplitudes = static_cast<int>(*v);
+  if (auto v = m.TakeInteger("start_phases", 1, 1000))
+    a.sweep.balance.start_phases = static_cast<int>(*v);
+  MapReader cl = m.TakeMap("claims");
+  a.claim_above_a = cl.TakeNumber("agrees_above_a", a.claim_above_a, Range{0, 10});
+  a.claim_tolerance = cl.TakeNumber("tolerance", a.claim_tolerance, Range{0, 1, true});
+  cl.Finish();
+  return a;
+}
+
+void HarmonicBalanceAnalysis::Quick() {
+  count = std::min(count, 10);
+  sweep.simulation.transient_drive_periods =
+      std::min(sweep.simulation.transient_drive_periods, 80.0);
+  sweep.simulation.sample_response_periods = std::min(sweep.simulation.sample_response_periods, 8);
+}
+
+std::vector<TableSchema> HarmonicBalanceAnalysis::Tables(const HarmonicBalanceAnalysis&) {
+  return {tables::kBalance, tables::kSimulated};
+}
+
+AnalysisOutput HarmonicBalanceAnalysis::Run(const RunContext& ctx) const {
+  const auto& a = *this;
+  const Pendulum& p = ctx.pendulum;
+  const ExperimentSpec& s = ctx.spec;
+  AnalysisOutput out;
+  const double f = Sine(p).frequency_hz(), phase = Sine(p).phase_rad();
+  std::vector<double> currents(a.count);
+  for (int k = 0; k < a.count; ++k)
+    currents[k] = a.from_a + (a.to_a - a.from_a) * k / (a.count - 1);
+  HbSweepOptions so = a.sweep;
+  so.simulation.solver = s.solver;
+  const HbSweepResult r = SweepHarmonicBalance(p.parameters(), f, phase, currents, so);
+  if (!r.ok) {
+    out.ok = false;
+    out.message = r.message;
+    return out;
+  }
+  // balance: kind 0 = our branch (stable 0/1), 1 = a root of the paper's EQUAT16 (stable NaN).
+  Table balance = tables::kBalance.Make();
+  // simulated: model 0 = approximate (hb), 1 = model 1, 2 = model 2; NaN amplitude when escaped.
+  Table simulated = tables::kSimulated.Make();
+  int above = 0, paper_agrees = 0, ours_agrees = 0;
+  nlohmann::json points = nlohmann::json::array();
+  for (const HbSweepPoint& q : r.points) {
+    const double im = q.current_amplitude_a;
+    for (const HbBranch& b : q.balance.branches)
+      if (!b.trivial) balance.AddRow({im, 0, b.amplitude_rad, b.stable ? 1.0 : 0.0});
+    for (double root : q.balance.paper_roots_rad) balance.AddRow({im, 1, root, kNaN});
+    double model1 = kNaN;
+    for (std::size_t m = 0; m < q.simulated.size(); ++m) {
+      const SubharmonicAmplitude& sa = q.simulated[m];
+      const ModelKind mk = so.simulated_models[m];
+      const double code = mk == ModelKind::kCharges ? 1 : mk == ModelKind::kFitted ? 2 : 0;
+      simulated.AddRow({im, code, sa.ok ? sa.amplitude_rad : kNaN, sa.escaped ? 1.0 : 0.0});
+      if (mk == ModelKind::kCharges && sa.ok) model1 = sa.amplitude_rad;
+    }
+    points.push_back({{"amplitude_a", im},
+                      {"paper_roots_rad", q.balance.paper_roots_rad},
+                      {"branches", q.balance.branches.size()},
+                      {"comparison", q.balance.comparison},
+                      {"max_disagreement_relative", q.balance.max_disagreement_relative}});
+    if (a.claim_above_a >= 0 && im > a.claim_above_a && !std::isnan(model1)) {
+      ++above;
+      auto close = [&](double x) { return std::abs(x - model1) <= a.claim_tolerance * model1; };
+      paper_agrees +=
+          std::any_of(q.balance.paper_roots_rad.begin(), q.balance.paper_roots_rad.end(), close);
+      ours_agrees +=
+          std::any_of(q.balance.branches.begin(), q.balance.branches.end(),
+                      [&](const HbBranch& b) { return !b.trivial && close(b.amplitude_rad); });
+    }
+  }
+  out.summary = {
+      {"frequency_hz", f},
+      {"phase_rad", phase},
+      {"from_a", a.from_a},
+      {"to_a", a.to_a},
+      {"count", a.count},
+      {"points", points},
+      {"method",
+       {{"ansatz", "theta = A cos(wt/2) + B sin(wt/2) (EQUAT15)"},
+        {"quadrature_points", so.balance.quadrature_points},
+        {"newton_starts", so.balance.start_amplitudes * so.balance.start_phases + 1},
+        {"stability", "Floquet multipliers of the approximate model about the ansatz orbit"},
+        {"simulation", "f/2 component of theta after the transient"},
+        {"transient_periods", so.simulation.transient_drive_periods},
+        {"sample_response_periods", so.simulation.sample_response_periods}}}};
+  if (a.claim_above_a >= 0)
+    out.claims.push_back(
+        HarmonicBalanceClaim(a.claim_above_a, above, paper_agrees, ours_agrees, a.claim_tolerance)
+            .ToJson());
+  out.tables = {std::move(balance), std::move(simulated)};
+  return out;
+}
+
+}  // namespace magpend

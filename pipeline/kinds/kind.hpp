@@ -1,0 +1,102 @@
+// kind.hpp: what an analysis kind is: its descriptor, what it hands to the runner, and the
+// contract every kind is checked against at compile time.
+//
+// An analysis kind is one struct (its options, as the spec gives them) with a descriptor beside
+// it, in the manner of pbrt-v4's `Shape::Create` by name: the spec name, the drive it needs, how
+// it reads its keys, how the quick profile cuts it, how it runs, the tables it writes, the figure
+// kinds that draw it and the claims it computes. Every list of kinds (the spec reader's choices,
+// the profile, the runner's dispatch, the tables a spec may ask for, the figures it may draw) is
+// derived from the descriptors through pipeline/kinds/registry.hpp; a kind that lacks a member
+// fails the `AnalysisKind` concept there, and tests/spec/kinds_test.cpp walks every kind.
+//
+//   struct MyAnalysis {
+//     static constexpr KindInfo kInfo{"my_kind", DriveNeed::kSine, ...};
+//     static MyAnalysis Read(spec_detail::MapReader& m, const ExperimentSpec& s);
+//     void Quick();
+//     AnalysisOutput Run(const RunContext& c) const;
+//     static std::vector<TableSchema> Tables(const MyAnalysis& a);
+//   };
+#pragma once
+
+#include <concepts>
+#include <filesystem>
+#include <initializer_list>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "core/io/csv.hpp"
+#include "core/io/table_schema.hpp"
+
+namespace magpend {
+
+class Pendulum;
+struct PendulumParameters;
+struct ExperimentSpec;
+namespace spec_detail {
+class MapReader;
+}
+
+// The drive an analysis kind runs under.
+enum class DriveNeed {
+  kAny,       // constant or sine
+  kConstant,  // constant currents (drive.kind: constant)
+  kSine,      // a sinusoidal drive (drive.kind: sine)
+};
+
+// The static part of a descriptor.
+struct KindInfo {
+  const char* name;                            // the spec's analysis.kind
+  DriveNeed drive;                             // checked before the kind reads its keys
+  std::initializer_list<const char*> figures;  // figure kinds, the first is the default
+  std::initializer_list<int> claims;           // claims it can compute (docs/model.md §5)
+  const char* summary;                         // one line for --help and the README
+  const char* sample;  // the smallest valid spec of the kind (model, drive, analysis): tests, docs
+};
+
+// What one analysis run hands to the runner, which turns it into result.json ("analysis.summary",
+// "claims", and any top-level entries) and data/<table>.csv.
+struct AnalysisOutput {
+  bool ok = true;
+  std::string message;
+  nlohmann::json summary = nlohmann::json::object();
+  nlohmann::json claims = nlohmann::json::array();
+  std::vector<Table> tables;
+  // Other files of the experiment's folder (logs, fit.json): path relative to it → content,
+  // written atomically and listed in result.json "files".
+  std::vector<std::pair<std::string, std::string>> files;
+  // Entries of result.json beside "analysis" (e.g. "solver" for a trajectory).
+  nlohmann::json top_level = nlohmann::json::object();
+
+  // A failed run with its reason.
+  static AnalysisOutput Failed(std::string why) {
+    AnalysisOutput o;
+    o.ok = false;
+    o.message = std::move(why);
+    return o;
+  }
+};
+
+// What a kind runs with: the model with σ resolved and the spec's drive, the resolved parameters,
+// the spec (drive, solver, id, tables asked for) and the output root (other experiments' folders).
+struct RunContext {
+  const Pendulum& pendulum;
+  const PendulumParameters& parameters;
+  const ExperimentSpec& spec;
+  const std::filesystem::path& out_root;
+};
+
+// The contract of an analysis kind (see the example above).
+template <class K>
+concept AnalysisKind = requires(K& k, const K& ck, spec_detail::MapReader& m,
+                                const ExperimentSpec& s, const RunContext& c) {
+  { K::kInfo } -> std::convertible_to<const KindInfo&>;
+  { K::Read(m, s) } -> std::same_as<K>;
+  { k.Quick() } -> std::same_as<void>;
+  { ck.Run(c) } -> std::same_as<AnalysisOutput>;
+  { K::Tables(ck) } -> std::same_as<std::vector<TableSchema>>;
+};
+
+}  // namespace magpend

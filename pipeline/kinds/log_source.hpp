@@ -1,0 +1,20 @@
+// log_source.hpp: a log named by a spec: a rig experiment's runs, or a file (CSV, or LVM with a
+// channel map). Read by spec/read_options, loaded by pipeline/cli/fit_command (LoadLogSources).
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "core/io/encoder_log.hpp"
+
+namespace magpend {
+
+struct LogSource {
+  std::string experiment;      // a rig experiment's id ...
+  std::vector<int> runs;       // ... and which of its runs (empty: all)
+  std::filesystem::path file;  // or a log file (relative to the spec's folder)
+  LvmChannels lvm;             // for a .lvm file
+};
+
+}  // namespace magpend

@@ -1,0 +1,70 @@
+#include "pipeline/kinds/registry.hpp"
+
+#include <stdexcept>
+
+#include "pipeline/spec/spec.hpp"
+#include "pipeline/spec/yaml_reader.hpp"
+
+namespace magpend {
+namespace {
+
+template <class Variant>
+struct EveryKind;
+
+template <class... K>
+struct EveryKind<std::variant<K...>> {
+  static_assert((AnalysisKind<K> && ...), "every registered kind has the full descriptor");
+  static constexpr const KindInfo* kInfos[] = {&K::kInfo...};
+
+  static AnalysisSpec Read(const std::string& name, spec_detail::MapReader& m,
+                           const ExperimentSpec& s) {
+    AnalysisSpec out;
+    const bool found = ((name == K::kInfo.name ? (out = K::Read(m, s), true) : false) || ...);
+    if (!found) throw std::invalid_argument("unknown analysis kind '" + name + "'");
+    return out;
+  }
+};
+
+using Kinds = EveryKind<AnalysisSpec>;
+
+}  // namespace
+
+const KindInfo& Info(const AnalysisSpec& a) { return *Kinds::kInfos[a.index()]; }
+
+const char* AnalysisKindName(const AnalysisSpec& a) { return Info(a).name; }
+
+const KindInfo* FindKind(const std::string& name) {
+  for (const KindInfo* k : Kinds::kInfos)
+    if (name == k->name) return k;
+  return nullptr;
+}
+
+std::vector<std::string> AnalysisKindNames() {
+  std::vector<std::string> out;
+  for (const KindInfo* k : Kinds::kInfos) out.emplace_back(k->name);
+  return out;
+}
+
+std::vector<TableSchema> AnalysisTables(const AnalysisSpec& a) {
+  return std::visit([](const auto& k) { return k.Tables(k); }, a);
+}
+
+std::vector<std::string> FigureKinds(const std::string& analysis_kind) {
+  const KindInfo* k = FindKind(analysis_kind);
+  if (k == nullptr) return {};
+  return {k->figures.begin(), k->figures.end()};
+}
+
+AnalysisSpec ReadKind(const std::string& name, spec_detail::MapReader& m, const ExperimentSpec& s) {
+  return Kinds::Read(name, m, s);
+}
+
+void ApplyQuick(AnalysisSpec* a) {
+  std::visit([](auto& k) { k.Quick(); }, *a);
+}
+
+AnalysisOutput RunKind(const AnalysisSpec& a, const RunContext& c) {
+  return std::visit([&](const auto& k) { return k.Run(c); }, a);
+}
+
+}  // namespace magpend

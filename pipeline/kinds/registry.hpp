@@ -1,0 +1,60 @@
+// registry.hpp: the registered analysis kinds, and every list of kinds derived from them.
+//
+// `AnalysisSpec` is the variant of all kinds; adding a kind is its own header and source (the
+// struct with its descriptor: kind.hpp) plus one line in the variant below. The spec reader's
+// choices, the drive checks, the quick profile, the runner's dispatch, the tables a spec may ask
+// for and the figures it may draw all come from here; the `AnalysisKind` concept is checked for
+// every alternative, and tests/spec/kinds_test.cpp walks them all.
+//
+//   for (const std::string& k : AnalysisKindNames()) ...;
+//   std::vector<TableSchema> t = std::visit([](const auto& a) { return a.Tables(a); }, spec);
+#pragma once
+
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "pipeline/kinds/constant.hpp"
+#include "pipeline/kinds/experiment.hpp"
+#include "pipeline/kinds/forced.hpp"
+#include "pipeline/kinds/sweeps.hpp"
+#include "pipeline/kinds/trajectory.hpp"
+
+namespace magpend {
+
+// One line per kind; the order is the order of `magpend --help` and of the README's list.
+using AnalysisSpec = std::variant<EquilibriaAnalysis,        //
+                                  EquilibriumSweepAnalysis,  //
+                                  PotentialAnalysis,         //
+                                  TrajectoryAnalysis,        //
+                                  ForcedResponseAnalysis,    //
+                                  BifurcationAnalysis,       //
+                                  HarmonicBalanceAnalysis,   //
+                                  PeriodMapAnalysis,         //
+                                  BasinsAnalysis,            //
+                                  RigAnalysis,               //
+                                  FitAnalysis,               //
+                                  LogsAnalysis,              //
+                                  RigViewAnalysis>;
+
+// The descriptor of the kind held.
+const KindInfo& Info(const AnalysisSpec& a);
+// Its spec name, e.g. "period_map".
+const char* AnalysisKindName(const AnalysisSpec& a);
+// The descriptor of the kind named `name`; nullptr when none is.
+const KindInfo* FindKind(const std::string& name);
+// Every kind's name, in registration order.
+std::vector<std::string> AnalysisKindNames();
+// The tables the kind held can write (schemas), in order.
+std::vector<TableSchema> AnalysisTables(const AnalysisSpec& a);
+// The figure kinds the named analysis kind can draw; the first is its default. Empty: no figure.
+std::vector<std::string> FigureKinds(const std::string& analysis_kind);
+
+// Reads analysis kind `name` (a registered one) from its map. Defined in registry.cpp.
+AnalysisSpec ReadKind(const std::string& name, spec_detail::MapReader& m, const ExperimentSpec& s);
+// The quick profile's cut of the kind held.
+void ApplyQuick(AnalysisSpec* a);
+// Runs the kind held.
+AnalysisOutput RunKind(const AnalysisSpec& a, const RunContext& c);
+
+}  // namespace magpend

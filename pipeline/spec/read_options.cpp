@@ -1,0 +1,127 @@
+#include "pipeline/spec/read_options.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+
+namespace magpend::spec_detail {
+
+bool ValidId(const std::string& id) {
+  return !id.empty() && std::all_of(id.begin(), id.end(), [](char c) {
+    return std::islower(static_cast<unsigned char>(c)) ||
+           std::isdigit(static_cast<unsigned char>(c)) || c == '_' || c == '-';
+  });
+}
+
+void ReadEquilibriaOptions(MapReader& m, EquilibriaOptions* o) {
+  if (auto v = m.TakeInteger("grid_points", 3, 100000000)) o->grid_points = static_cast<int>(*v);
+  o->theta_min_rad = m.TakeNumber("theta_min_rad", o->theta_min_rad, Range{-10 * kPi, 10 * kPi});
+  o->theta_max_rad = m.TakeNumber("theta_max_rad", o->theta_max_rad, Range{-10 * kPi, 10 * kPi});
+  o->degenerate_torque_nm =
+      m.TakeNumber("degenerate_torque_nm", o->degenerate_torque_nm, Range{0, 1, true});
+  std::string why;
+  if (!o->IsValid(&why)) m.Error("theta_max_rad", why);
+}
+
+void ReadStrobeOptions(MapReader& m, StrobeOptions* o) {
+  o->transient_periods = m.TakeNumber("transient_periods", o->transient_periods, Range{0, 1e7});
+  if (auto v = m.TakeInteger("sample_periods", 2, 10000000))
+    o->sample_periods = static_cast<int>(*v);
+  o->tolerance_rad = m.TakeNumber("tolerance_rad", o->tolerance_rad, Range{0, 1, true});
+  o->still_threshold_rad =
+      m.TakeNumber("still_threshold_rad", o->still_threshold_rad, Range{0, 1, true});
+  std::string why;
+  if (!o->IsValid(&why)) m.Error("sample_periods", why);
+}
+
+// A grid axis {from, to, count}; from/to may be required.
+void ReadAxis(MapReader m, Range range, long max_count, double* from, double* to, int* count) {
+  *from = m.TakeNumber("from", *from, range);
+  *to = m.TakeNumber("to", *to, range);
+  if (auto c = m.TakeInteger("count", 2, max_count)) *count = static_cast<int>(*c);
+  if (!(*to > *from)) m.Error("to", "to must exceed from");
+  m.Finish();
+}
+
+std::array<double, 2> ReadState(MapReader& m, const std::string& key, std::array<double, 2> v) {
+  if (auto ic = m.TakeNumberList(key, 2)) v = {(*ic)[0], (*ic)[1]};
+  return v;
+}
+
+void ReadInitialStates(MapReader& m, std::vector<std::array<double, 2>>* out) {
+  if (const YAML::Node ics = m.TakeNode("initial_states"); ics.IsDefined()) {
+    out->clear();
+    if (!ics.IsSequence() || ics.size() == 0)
+      m.Error("initial_states", "expected a list of [theta_rad, velocity_rad_per_s]");
+    for (std::size_t k = 0; ics.IsSequence() && k < ics.size(); ++k) {
+      const std::string path = m.path() + ".initial_states[" + std::to_string(k) + "]";
+      if (!ics[k].IsSequence() || ics[k].size() != 2) {
+        m.diagnostics()->Add(ics[k].Mark(), path, "expected [theta_rad, velocity_rad_per_s]");
+        continue;
+      }
+      const auto th = m.NumberFromNode(ics[k][0], path + "[0]", Range{-100, 100});
+      const auto v = m.NumberFromNode(ics[k][1], path + "[1]", Range{-1000, 1000});
+      out->push_back({th.value_or(0), v.value_or(0)});
+    }
+  }
+}
+
+void ReadSpectrumOptions(MapReader sp, SpectrumOptions* o) {
+  if (auto w = sp.TakeChoice("window", {"hann", "rectangular"})) o->window = *w;
+  o->peak_threshold = sp.TakeNumber("peak_threshold", o->peak_threshold, Range{0, 1, true});
+  if (auto v = sp.TakeInteger("max_peaks", 1, 100)) o->max_peaks = static_cast<int>(*v);
+  sp.Finish();
+}
+
+void ReadLogResponseOptions(MapReader& m, LogResponseOptions* o) {
+  o->transient_s = m.TakeNumber("transient_s", o->transient_s, Range{0, 1e6});
+  if (auto v = m.TakeInteger("samples_per_period", 16, 4096))
+    o->samples_per_period = static_cast<int>(*v);
+  o->tolerance_rad = m.TakeNumber("tolerance_rad", o->tolerance_rad, Range{0, 10, true});
+  if (auto v = m.TakeInteger("velocity_half_window", 2, 1000))
+    o->velocity_half_window = static_cast<int>(*v);
+  ReadSpectrumOptions(m.TakeMap("spectrum"), &o->spectrum);
+}
+
+std::vector<LogSource> ReadLogSources(MapReader& m, const ExperimentSpec& s) {
+  std::vector<LogSource> out;
+  const YAML::Node logs = m.TakeNode("logs");
+  if (!logs.IsDefined()) m.Error("logs", "required list of log sources is missing");
+  if (logs.IsDefined() && (!logs.IsSequence() || logs.size() == 0))
+    m.Error("logs", "expected a list of {experiment: id, runs: [...]} or {file: path}");
+  for (std::size_t k = 0; logs.IsSequence() && k < logs.size(); ++k) {
+    MapReader l(logs[k], m.path() + ".logs[" + std::to_string(k) + "]", m.diagnostics());
+    LogSource src;
+    if (auto e = l.TakeString("experiment")) {
+      src.experiment = *e;
+      if (!ValidId(*e)) l.Error("experiment", "'" + *e + "' is not an experiment id");
+    }
+    if (auto runs = l.TakeNumberList("runs", 0))
+      for (double r : *runs) {
+        if (r < 0 || r != std::floor(r)) l.Error("runs", "run numbers are whole numbers >= 0");
+        src.runs.push_back(static_cast<int>(r));
+      }
+    if (auto f = l.TakeString("file")) {
+      src.file = *f;
+      if (src.file.is_relative()) src.file = s.source_file.parent_path() / src.file;
+    }
+    MapReader lvm = l.TakeMap("lvm");
+    if (auto v = lvm.TakeString("time")) src.lvm.time = *v;
+    if (auto v = lvm.TakeString("angle")) src.lvm.angle = *v;
+    if (auto v = lvm.TakeChoice("angle_unit", {"counts", "deg", "rad"})) src.lvm.angle_unit = *v;
+    if (auto v = lvm.TakeString("current_1")) src.lvm.current_1 = *v;
+    if (auto v = lvm.TakeString("current_2")) src.lvm.current_2 = *v;
+    src.lvm.counts_per_rev =
+        lvm.TakeNumber("counts_per_rev", src.lvm.counts_per_rev, Range{0, 1e9, true});
+    lvm.Finish();
+    if (src.experiment.empty() == src.file.empty())
+      l.Error("experiment", "give exactly one of experiment (a rig experiment's id) or file");
+    if (!src.file.empty() && src.file.extension() == ".lvm" && src.lvm.angle.empty())
+      l.Error("lvm", "an LVM log needs lvm.angle (the angle channel's name)");
+    l.Finish();
+    out.push_back(src);
+  }
+  return out;
+}
+
+}  // namespace magpend::spec_detail

@@ -1,0 +1,43 @@
+// read_options.hpp: readers of the option blocks that several analysis kinds share (strobe
+// windows, grid axes, initial states, spectra, log sources), over the strict MapReader.
+//
+// Each records its keys as read, checks ranges and reports problems as diagnostics with
+// file:line:col and key path (yaml_reader.hpp); none throws.
+//
+//   StrobeOptions o;  ReadStrobeOptions(m, &o);
+//   o.initial_state = ReadState(m, "initial_state", o.initial_state);
+#pragma once
+
+#include <array>
+#include <numbers>
+#include <string>
+#include <vector>
+
+#include "core/analysis/equilibria.hpp"
+#include "core/analysis/responses.hpp"
+#include "core/analysis/spectrum.hpp"
+#include "core/analysis/strobe.hpp"
+#include "pipeline/kinds/log_source.hpp"
+#include "pipeline/spec/yaml_reader.hpp"
+
+namespace magpend::spec_detail {
+
+inline constexpr double kPi = std::numbers::pi;
+
+// [a-z0-9_-]+ (an experiment id names a folder).
+bool ValidId(const std::string& id);
+void ReadEquilibriaOptions(MapReader& m, EquilibriaOptions* o);
+void ReadStrobeOptions(MapReader& m, StrobeOptions* o);
+// A grid axis {from, to, count}.
+void ReadAxis(MapReader m, Range range, long max_count, double* from, double* to, int* count);
+// A state [theta_rad, velocity_rad_per_s] under `key`, or v.
+std::array<double, 2> ReadState(MapReader& m, const std::string& key, std::array<double, 2> v);
+// `initial_states: [[θ0, θ̇0], ...]` (unchanged when absent).
+void ReadInitialStates(MapReader& m, std::vector<std::array<double, 2>>* out);
+void ReadSpectrumOptions(MapReader sp, SpectrumOptions* o);
+void ReadLogResponseOptions(MapReader& m, LogResponseOptions* o);
+// `logs: [{experiment: id, runs: [...]} | {file: path, lvm: {...}}, ...]`; file paths relative to
+// the spec's folder.
+std::vector<LogSource> ReadLogSources(MapReader& m, const ExperimentSpec& s);
+
+}  // namespace magpend::spec_detail

@@ -1,0 +1,142 @@
+// One experiment's card of the report (build_report.hpp).
+#include <exception>
+
+#include <nlohmann/json.hpp>
+
+#include "core/io/sha256.hpp"
+#include "renderers/figures/figures.hpp"
+#include "reports/build_report.hpp"
+#include "reports/format.hpp"
+
+namespace magpend::report {
+namespace {
+
+namespace fs = std::filesystem;
+using json = nlohmann::json;
+
+// The evidence cut to `limit` bytes (the page shows more than the PDF's narrow column).
+std::string Cut(std::string evidence, std::size_t limit) {
+  if (evidence.size() > limit) evidence = evidence.substr(0, limit) + " …";
+  return evidence;
+}
+
+Heading EntryHeading(const Entry& e) {
+  Text title;
+  if (e.figure > 0) title.Add("Fig " + e.r.value("paper_figure", "") + ": ");
+  title.Add(e.Title()).Badge(e.Label()).Badge(e.id);
+  return Heading{.level = 3, .title = title};
+}
+
+// The picture and animation on the page; the vector figure in the PDF.
+Figure EntryFigure(const Entry& e, const fs::path& out_dir) {
+  const std::string base = "experiments/" + e.id + "/";
+  const std::string png = FigureFile(e, ".png"), webp = FigureFile(e, ".webp");
+  Figure f{.image = png.empty() ? "" : base + png,
+           .alt = e.Title(),
+           .animation = webp.empty() ? "" : base + webp,
+           .animation_alt = "animation of " + e.id};
+  const std::string caption = e.r.value("caption", "");
+  if (!caption.empty()) f.caption.Bold("Paper's caption:").Add(" " + caption);
+  if (!e.ok()) return f;
+  const RenderSpec render = figures::RenderFromJson(e.r.value("render", json::object()));
+  if (render.enabled && !e.r.value("figures", json::array()).empty())
+    f.vector = [out_dir, result = e.r] { return figures::FigureOfResult(out_dir, result); };
+  return f;
+}
+
+// The claims this experiment computes, with their evidence.
+Table EntryClaims(const json& claims) {
+  Table t{.columns = {{.header = "claim", .width = 0.08},
+                      {.header = "verdict", .width = 0.17},
+                      {.header = "evidence", .width = 0.75}}};
+  for (const auto& c : claims) {
+    const std::string n = std::to_string(c.value("claim", 0));
+    const std::string ev = EvidenceText(c.value("evidence", json::object()));
+    t.rows.push_back({.cells = {{.text = Text().Link("#claim-" + n, n)},
+                                {.text = Text().Verdict(c.value("verdict", ""))},
+                                {.text = Text().HtmlOnly(Cut(ev, 600)).PdfOnly(Cut(ev, 300)),
+                                 .style = "small"}}});
+  }
+  return t;
+}
+
+// Numbers of agreement with the experiment (Figs 17–21).
+Table Agreement(const json& agreement) {
+  Table t{
+      .columns = {{.header = "model", .width = 0.22},
+                  {.header = "parameters", .width = 0.2},
+                  {.header = Text().HtmlOnly("period ").Add("classes agree"), .width = 0.18},
+                  {.header = Text().HtmlOnly("dominant ").Add("frequencies agree"), .width = 0.2},
+                  {.header = Text().HtmlOnly("mean ").Add("portrait distance (rad)"), .width = 0.2},
+                  {.header = "attractors (experiment / model)", .media = Media::kHtml}}};
+  for (const auto& m : agreement.value("models", json::array())) {
+    const std::string id = m.value("id", ""), states = std::to_string(m.value("initial_states", 0));
+    const json da = m.value("distinct_attractors", json::object());
+    t.rows.push_back(
+        {.cells = {
+             {.text = Text().Link("#" + id, id).HtmlOnly(" (" + m.value("model", "") + ")")},
+             {.text = m.value("parameters", "")},
+             {.text = std::to_string(m.value("period_codes_agree", 0)) + " of " + states},
+             {.text = std::to_string(m.value("dominant_frequencies_agree", 0)) + " of " + states},
+             {.text = JsonNum(m.value("mean_portrait_distance_rad", json(nullptr)), 3)},
+             {.text = JsonNum(da.value("experiment", json(nullptr))) + " / " +
+                      JsonNum(da.value("model", json(nullptr)))}}});
+  }
+  return t;
+}
+
+// The page's folded list of the experiment's files and how it ran.
+Group FilesAndProvenance(const Entry& e) {
+  const std::string base = "experiments/" + e.id + "/";
+  Text links;
+  for (const std::string& f : ArtifactsOf(e)) {
+    if (!links.empty()) links.Add(" · ");
+    links.Link(base + f, f);
+  }
+  const json prov = e.r.value("provenance", json::object());
+  Text how = Text("spec ").Code(prov.value("spec_file", ""));
+  how.Add(", SHA-256 ").Code(Sha256Hex(prov.value("spec_text", "")));
+  how.Add("; profile " + e.r.value("profile", "full") + "; run time " +
+          JsonNum(prov.value("run_time_s", json(nullptr)), 3) + " s on " + prov.value("host", "") +
+          "; magpend " + prov.value("git_revision", ""));
+  if (e.r.contains("solver")) how.Add("; solver ").Code(e.r["solver"].dump());
+  if (prov.contains("opengl")) how.Add("; OpenGL " + prov.value("opengl", ""));
+  Group g{.kind = GroupKind::kDetails, .summary = "data, figures and provenance"};
+  g.Add(Paragraph{.text = links, .style = "small"}).Add(Paragraph{.text = how, .style = "small"});
+  return g;
+}
+
+}  // namespace
+
+Group EntryCard(const Entry& e, const fs::path& out_dir) {
+  Group card{.kind = GroupKind::kCard, .id = e.id};
+  card.Add(EntryHeading(e));
+  if (!e.ok()) card.Add(Box{.text = Text().Bold("Not computed.").Add(" " + e.problem)});
+  if (e.r.is_null()) return card;
+  // The PDF shows a failed experiment as its box only; the page shows what the result has.
+  const Media rest = e.ok() ? Media::kBoth : Media::kHtml;
+  if (FigureFile(e, ".png").empty() && e.ok() && e.r.value("figures", json::array()).empty())
+    card.Add(
+        Paragraph{.text = "(no figure: this experiment writes data only)", .style = "muted small"},
+        Media::kHtml);
+  card.Add(EntryFigure(e, out_dir), rest);
+  const std::string note = e.r.value("note", "");
+  if (!note.empty())
+    card.Add(Paragraph{.text = Text().Bold("Reading taken:").Add(" " + note), .style = "small"},
+             rest);
+  const json claims = e.r.value("claims", json::array());
+  if (!claims.empty()) card.Add(EntryClaims(claims), rest);
+  if (e.r.contains("agreement")) {
+    const json& a = e.r["agreement"];
+    card.Add(Paragraph{.text = Text()
+                                   .Bold("Agreement with the experiment")
+                                   .Add(" (" + a.value("method", "") + ")"),
+                       .style = "small"},
+             Media::kHtml);
+    card.Add(Agreement(a), rest);
+  }
+  card.Add(FilesAndProvenance(e), Media::kHtml);
+  return card;
+}
+
+}  // namespace magpend::report

@@ -1,0 +1,345 @@
+#include "reports/build_report.hpp"
+
+#include <set>
+
+#include <nlohmann/json.hpp>
+
+#include "core/analysis/claims.hpp"
+#include "core/io/sha256.hpp"
+#include "core/version.hpp"
+#include "reports/format.hpp"
+#include "reports/paper_text.hpp"
+
+namespace magpend::report {
+namespace {
+
+namespace fs = std::filesystem;
+using json = nlohmann::json;
+
+std::string Cite(const std::string& section) { return std::string(kModelDocument) + " " + section; }
+
+void AddFrontMatter(const std::string& profile, Document* doc) {
+  doc->short_title = "magpend report";
+  doc->Add(Heading{.level = 0, .title = "The two-coil magnetic pendulum: reproduced and checked"});
+  const std::string run = std::string("magpend ") + kVersion + " (" + kGitRevision + "), profile ";
+  Text page = Text(run).Bold(profile);
+  if (profile != "full") page.Add(" (reduced resolution: numbers are coarser than the full run's)");
+  page.Add(
+      ". Every number, figure and verdict below was computed by the pipeline from the specs in ");
+  page.Code("experiments/").Add("; the experimental data come from the ").Bold("virtual rig");
+  page.Add(", a simulator richer than both models that writes logs in the rig's formats. Also as ");
+  page.Link("report.pdf", "PDF").Add("; every file with its SHA-256 in ");
+  page.Link("manifest.json", "manifest.json").Add(".");
+  doc->Add(Paragraph{.text = page, .style = "muted"}, Media::kHtml);
+  Text pdf = Text(run).Bold(profile);
+  pdf.Add(
+      ". Every number, figure and verdict was computed by the pipeline from the specs in "
+      "experiments/; the experimental data come from the virtual rig, a simulator richer than both "
+      "models that writes logs in the rig's formats. The HTML report (index.html) has the same "
+      "content with links to every data table.");
+  doc->Add(Paragraph{.text = pdf}, Media::kPdf);
+  doc->Add(Contents{.title = "Contents"});
+}
+
+// Each experiment's verdict on claim `c`, linked to its card.
+Text ClaimEvidence(const Claims& claims, int c) {
+  Text ev;
+  if (auto it = claims.rows.find(c); it != claims.rows.end())
+    for (const ClaimRow& r : it->second) {
+      if (!ev.empty()) ev.HtmlOnly(Text().Break()).PdfOnly(", ");
+      ev.Link("#" + r.id, r.id).Add(": ").HtmlOnly(Text().Verdict(r.verdict)).PdfOnly(r.verdict);
+    }
+  if (ev.empty()) ev.Quiet("no experiment computes it");
+  return ev;
+}
+
+void AddClaimsChecklist(const Claims& claims, Document* doc) {
+  doc->Add(Heading{.title = "Claims checklist", .id = "claims"});
+  Text page = Text(
+      "Each verdict combines the verdicts the experiments computed (listed under each "
+      "claim): all alike gives that verdict; ");
+  page.Italic("holds").Add(" and ").Italic("does not hold").Add(" mixed give ").Italic("partly");
+  page.Add("; nothing computed gives ").Italic("not computed");
+  page.Add(". Model 1 (with the experiment) and model 2 are combined separately.");
+  doc->Add(Paragraph{.text = page, .style = "small muted"}, Media::kHtml);
+  doc->Add(Paragraph{.text = "Each verdict combines the verdicts the experiments computed: all "
+                             "alike gives that verdict; holds and does-not-hold mixed give partly; "
+                             "nothing computed gives not computed. Model 1 (with the experiment) "
+                             "and model 2 are combined separately.",
+                     .style = "small"},
+           Media::kPdf);
+  Table t{.columns = {{.header = "#", .width = 0.04},
+                      {.header = Text("claim").HtmlOnly(" (" + Cite("§5") + ")"), .width = 0.36},
+                      {.header = "model 1", .width = 0.12},
+                      {.header = "model 2", .width = 0.12},
+                      {.header = "evidence", .width = 0.36}}};
+  for (int c = 1; c <= kClaimCount; ++c)
+    t.rows.push_back({.cells = {{.text = std::to_string(c)},
+                                {.text = ClaimStatement(c)},
+                                {.text = Text().Verdict(claims.Overall(c, false))},
+                                {.text = Text().Verdict(claims.Overall(c, true))},
+                                {.text = ClaimEvidence(claims, c), .style = "small"}},
+                      .id = "claim-" + std::to_string(c)});
+  doc->Add(std::move(t));
+}
+
+// Table 1 as used: symbol, key, value, unit, what (a reading such as eta_reading in its row).
+Table ParameterTable(const json& params) {
+  Table t{.columns = {{.header = "symbol", .width = 0.1},
+                      {.header = "key", .width = 0.25},
+                      {.header = "value", .width = 0.15},
+                      {.header = "unit", .width = 0.15},
+                      {.header = "what", .width = 0.35}}};
+  for (auto it = params.begin(); it != params.end(); ++it) {
+    const json& p = it.value();
+    if (!p.is_object())
+      t.rows.push_back({.cells = {{},
+                                  {.text = Text().Code(it.key())},
+                                  {.text = p.is_string() ? p.get<std::string>() : p.dump()},
+                                  {},
+                                  {.text = "reading taken"}}});
+    else
+      t.rows.push_back({.cells = {{.text = p.value("symbol", it.key())},
+                                  {.text = Text().Code(it.key())},
+                                  {.text = JsonNum(p.value("value", json(nullptr)), 5)},
+                                  {.text = p.value("unit", "")},
+                                  {.text = p.value("description", "")}}});
+  }
+  return t;
+}
+
+void AddTableOne(const Entry& t1, Document* doc) {
+  doc->Add(Heading{
+      .level = 2,
+      .title =
+          Text("Table 1 (as used").HtmlOnly(Text(", from ").Link("#" + t1.id, t1.id)).Add(")")});
+  doc->Add(ParameterTable(t1.r["parameters"]));
+  const json& st = t1.r["stages"][0];
+  Text sigma = Text().Bold("σ as identified").Add(" (model 1 fitted to model 2's torque");
+  sigma.HtmlOnly(", " + Cite("§3.1"));
+  sigma.Add("): σ = " + JsonNum(st.value("sigma_nm_per_a", json(nullptr)), 5) +
+            " N m/A (closed form " +
+            JsonNum(st.value("closed_form_sigma_nm_per_a", json(nullptr)), 5));
+  sigma.HtmlOnly("), relative rms of the torque fit " +
+                 JsonNum(st.value("relative_rms", json(nullptr)), 3) +
+                 ", ε = " + JsonNum(st.value("epsilon", json(nullptr)), 4) + ".");
+  sigma.PdfOnly(").");
+  doc->Add(Paragraph{.text = sigma});
+}
+
+// A fit's free parameters: start, estimate, 95 % interval, the rig's truth and the error.
+Table FitTable(const json& summary) {
+  Table t{.columns = {{.header = "parameter", .width = 0.22},
+                      {.header = "start (Table 1)", .width = 0.14},
+                      {.header = "fitted", .width = 0.14},
+                      {.header = "95 % interval", .width = 0.24},
+                      {.header = "rig truth", .width = 0.14},
+                      {.header = "error", .width = 0.12}}};
+  const json truth = summary.value("against_rig_truth", json::object());
+  const json params = summary.value("parameters", json::object());
+  for (auto it = params.begin(); it != params.end(); ++it) {
+    const json& p = it.value();
+    if (!p.value("free", false)) continue;
+    const json ci = p.value("ci95", json::array());
+    const json tr = truth.value(it.key(), json::object());
+    const std::string error = tr.contains("relative_error")
+                                  ? Num(100.0 * tr["relative_error"].get<double>(), 3) + " %" +
+                                        (tr.value("inside_ci95", false) ? "" : " (outside)")
+                                  : "–";
+    t.rows.push_back(
+        {.cells = {
+             {.text = p.value("symbol", it.key()) + " (" + p.value("unit", "") + ")"},
+             {.text = JsonNum(p.value("start", json(nullptr)))},
+             {.text = JsonNum(p.value("value", json(nullptr)))},
+             {.text = ci.size() == 2 ? "[" + JsonNum(ci[0]) + ", " + JsonNum(ci[1]) + "]" : "–"},
+             {.text = JsonNum(tr.value("truth", json(nullptr)))},
+             {.text = error}}});
+  }
+  return t;
+}
+
+void AddFits(const std::vector<Entry>& entries, Document* doc) {
+  doc->Add(Heading{.level = 2, .title = "Fitted to the virtual rig's logs (95 % intervals)"});
+  const auto fits = FitEntries(entries);
+  if (fits.empty())
+    doc->Add(Box{.kind = BoxKind::kMissing, .text = "No fit experiment ran."}, Media::kHtml);
+  for (const Entry* f : fits) {
+    if (!f->ok()) {
+      doc->Add(Box{.text = Text().Bold(f->id).Add(": " + f->problem)});
+      continue;
+    }
+    const json& sm = f->r["analysis"]["summary"];
+    doc->Add(Paragraph{.text = Text().Link("#" + f->id, f->id, kBold).Add(" (" + f->Label() + ")"),
+                       .style = "small"});
+    doc->Add(FitTable(sm));
+    for (const auto& w : sm.value("warnings", json::array()))
+      doc->Add(Paragraph{.text = "⚠ " + (w.is_string() ? w.get<std::string>() : w.dump()),
+                         .style = "small fails"},
+               Media::kHtml);
+  }
+}
+
+void AddReadings(Document* doc) {
+  doc->Add(Heading{.level = 2,
+                   .title = Text("What the paper leaves open, and the reading taken")
+                                .HtmlOnly(" (" + Cite("§3") + ")")});
+  Table t{.columns = {{.header = "open in the paper", .width = 0.45},
+                      {.header = "reading taken", .width = 0.55},
+                      {.header = "see", .media = Media::kHtml}}};
+  for (const Reading& r : Readings())
+    t.rows.push_back({.cells = {{.text = r.open},
+                                {.text = r.taken},
+                                {.text = Text().Link(std::string("#") + r.where, r.where)}}});
+  doc->Add(std::move(t));
+}
+
+void AddParameters(const std::vector<Entry>& entries, Document* doc) {
+  doc->Add(Heading{.title = "Parameters", .id = "parameters"});
+  if (const Entry* t1 = TableOneSource(entries))
+    AddTableOne(*t1, doc);
+  else
+    doc->Add(Box{.kind = BoxKind::kMissing,
+                 .text = "No finished model-1 experiment with the paper's parameters: Table 1 "
+                         "cannot be shown."},
+             Media::kHtml);
+  AddFits(entries, doc);
+  AddReadings(doc);
+}
+
+// What the paper claims about a figure, with the verdicts of its experiments combined.
+List FigureClaims(const std::vector<GroupClaim>& claims) {
+  List list{.style = "small"};
+  for (const GroupClaim& g : claims) {
+    const std::string n = std::to_string(g.claim);
+    Text item;
+    item.HtmlOnly(Text().Link("#claim-" + n, n).Add(". "));
+    item.PdfOnly(Text().Bold("Claim " + n).Add(" ("));
+    item.Add(ClaimStatement(g.claim)).PdfOnly(")");
+    item.Add(": model 1 ").Verdict(g.model_one).Add(", model 2 ").Verdict(g.model_two);
+    list.items.push_back(std::move(item));
+  }
+  return list;
+}
+
+void AddFigureSection(const std::vector<Entry>& entries, const PaperFigure& figure,
+                      const fs::path& out_dir, Document* doc) {
+  const std::string n = std::to_string(figure.number);
+  doc->Add(Heading{.title = Text("Fig " + n + ": ").Append(Scripted(figure.what)),
+                   .id = "fig-" + n,
+                   .short_title = "Fig " + n});
+  const auto group = FigureGroup(entries, figure.number);
+  if (group.empty()) {
+    doc->Add(Box{.kind = BoxKind::kMissing, .text = "No experiment reproduces this figure."});
+    return;
+  }
+  const std::vector<GroupClaim> claims = GroupClaims(group);
+  if (!claims.empty()) {
+    doc->Add(
+        Paragraph{.text = Text()
+                              .Bold("The paper claims")
+                              .Add(" (" + Cite("§5") + "; verdicts of this figure's experiments):"),
+                  .style = "small"},
+        Media::kHtml);
+    doc->Add(FigureClaims(claims));
+  }
+  Group grid{.kind = GroupKind::kGrid};
+  for (const Entry* e : group) {
+    if (e->panel.empty())
+      doc->Add(EntryCard(*e, out_dir));
+    else
+      grid.Add(EntryCard(*e, out_dir));
+  }
+  if (grid.blocks.empty()) return;
+  Group panels{.kind = GroupKind::kDetails,
+               .summary = "panels, companions and the runs behind them (" +
+                          std::to_string(grid.blocks.size()) + ")",
+               .open = group.size() == grid.blocks.size()};
+  panels.Add(std::move(grid));
+  doc->Add(std::move(panels));
+}
+
+void AddBeyond(const std::vector<Entry>& entries, const fs::path& out_dir, Document* doc) {
+  doc->Add(Heading{.title = "Beyond the paper", .id = "beyond"});
+  doc->Add(Paragraph{.text = "The virtual rig's runs, the fits to them and the 3-D views of the "
+                             "motion.",
+                     .style = "small muted"},
+           Media::kHtml);
+  Group grid{.kind = GroupKind::kGrid};
+  for (const Entry& e : entries)
+    if (e.figure == 0) grid.Add(EntryCard(e, out_dir));
+  doc->Add(std::move(grid));
+}
+
+// The software and machine of every result, each distinct line once (the page's list).
+List SoftwareList(const std::vector<Entry>& entries) {
+  std::set<std::string> software;
+  for (const Entry& e : entries) {
+    if (e.r.is_null()) continue;
+    const json p = e.r.value("provenance", json::object());
+    const auto v = [&p](const char* key, const char* absent) {
+      return p.value(key, std::string(absent));
+    };
+    software.insert("magpend " + v("magpend_version", "?") + " (" + v("git_revision", "?") +
+                    "), SUNDIALS " + v("sundials_version", "?") + ", Ceres " +
+                    v("ceres_version", "?") + ", Eigen " + v("eigen_version", "?") + ", " +
+                    v("cairo_pango", "Cairo/Pango ?") + ", GCC " + v("compiler", "?") + "; host " +
+                    v("host", "?"));
+  }
+  List list{.style = "small"};
+  for (const std::string& s : software) list.items.emplace_back(s);
+  return list;
+}
+
+Table RunTable(const std::vector<Entry>& entries) {
+  Table t{.columns = {{.header = "experiment", .width = 0.2},
+                      {.header = "spec", .width = 0.3},
+                      {.header = "spec SHA-256", .width = 0.22},
+                      {.header = "profile", .media = Media::kHtml},
+                      {.header = "run time (s)", .width = 0.1},
+                      {.header = "status", .width = 0.18}},
+          .size_pt = 7.0};
+  for (const Entry& e : entries) {
+    const json p = e.r.is_null() ? json::object() : e.r.value("provenance", json::object());
+    t.rows.push_back(
+        {.cells = {{.text = Text().Link("#" + e.id, e.id)},
+                   {.text = Text().Code(p.value("spec_file", ""))},
+                   {.text = Text().Code(Sha256Hex(p.value("spec_text", "")).substr(0, 16) + "…")},
+                   {.text = e.r.is_null() ? "" : e.r.value("profile", "full")},
+                   {.text = JsonNum(p.value("run_time_s", json(nullptr)), 3)},
+                   {.text = e.ok() ? Text("ok") : Text().Alert(e.problem)}}});
+  }
+  return t;
+}
+
+void AddProvenance(const std::vector<Entry>& entries, Document* doc) {
+  doc->Add(Heading{.title = "Provenance", .id = "provenance"});
+  doc->Add(Paragraph{.text = Text().Bold("Software and machine").Add(":"), .style = "small"},
+           Media::kHtml);
+  doc->Add(SoftwareList(entries), Media::kHtml);
+  doc->Add(RunTable(entries));
+  if (entries.empty() || entries.front().r.is_null()) return;
+  const json p = entries.front().r.value("provenance", json::object());
+  doc->Add(
+      Paragraph{.text = "Software: magpend " + p.value("git_revision", "") + ", SUNDIALS " +
+                        p.value("sundials_version", "") + ", Ceres " +
+                        p.value("ceres_version", "") + ", Eigen " + p.value("eigen_version", "") +
+                        ", " + p.value("cairo_pango", "") + "; host " + p.value("host", "") + ".",
+                .style = "small"},
+      Media::kPdf);
+}
+
+}  // namespace
+
+Document BuildReport(const std::vector<Entry>& entries, const Claims& claims,
+                     const std::string& profile, const fs::path& out_dir) {
+  Document doc;
+  AddFrontMatter(profile, &doc);
+  AddClaimsChecklist(claims, &doc);
+  AddParameters(entries, &doc);
+  for (const PaperFigure& f : PaperFigures()) AddFigureSection(entries, f, out_dir, &doc);
+  AddBeyond(entries, out_dir, &doc);
+  AddProvenance(entries, &doc);
+  return doc;
+}
+
+}  // namespace magpend::report
