@@ -1,10 +1,13 @@
 #include "core/model/expression.hpp"
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <cstdlib>
 #include <numbers>
 #include <string>
+
+#include "core/io/utf8.hpp"
 
 namespace magpend {
 namespace {
@@ -14,20 +17,50 @@ class Parser {
   explicit Parser(std::string_view text) : s_(text) {}
 
   double Parse() {
+    if (s_.size() > kMaxExpressionLength)
+      throw ExpressionError("an expression of " + std::to_string(s_.size()) +
+                                " bytes is longer than the " +
+                                std::to_string(kMaxExpressionLength) + " allowed",
+                            0);
     double v = Sum();
     Skip();
     if (Accept("deg")) v *= std::numbers::pi / 180.0;
     Skip();
-    if (pos_ != s_.size()) Fail("unexpected '" + std::string(1, s_[pos_]) + "'");
+    if (pos_ != s_.size()) Fail("unexpected '" + Character() + "'");
     if (!std::isfinite(v)) throw ExpressionError("expression is not a finite number", 0);
     return v;
   }
 
  private:
   [[noreturn]] void Fail(const std::string& what) const {
-    throw ExpressionError(
-        what + " at column " + std::to_string(pos_ + 1) + " of '" + std::string(s_) + "'", pos_);
+    // The text is quoted whole when short, else about 60 bytes around the column (not splitting
+    // a UTF-8 character).
+    std::string quoted(s_);
+    if (quoted.size() > 60) {
+      const auto continuation = [&](std::size_t k) {
+        return k < s_.size() && (static_cast<unsigned char>(s_[k]) & 0xC0) == 0x80;
+      };
+      std::size_t from = pos_ > 30 ? pos_ - 30 : 0, to = std::min(s_.size(), from + 60);
+      while (from > 0 && continuation(from)) --from;
+      while (continuation(to)) ++to;
+      quoted = (from > 0 ? "…" : "") + std::string(s_.substr(from, to - from)) +
+               (to < s_.size() ? "…" : "");
+    }
+    throw ExpressionError(what + " at column " + std::to_string(pos_ + 1) + " of '" + quoted + "'",
+                          pos_);
   }
+  // Every nested sub-expression passes through Unary(), which counts its depth.
+  struct DepthGuard {
+    explicit DepthGuard(Parser* p) : parser(p) {
+      if (++parser->depth_ > kMaxExpressionDepth)
+        parser->Fail("expression nested deeper than " + std::to_string(kMaxExpressionDepth) +
+                     " levels (parentheses, signs or powers)");
+    }
+    ~DepthGuard() { --parser->depth_; }
+    DepthGuard(const DepthGuard&) = delete;
+    DepthGuard& operator=(const DepthGuard&) = delete;
+    Parser* parser;
+  };
   void Skip() {
     while (pos_ < s_.size() && std::isspace(static_cast<unsigned char>(s_[pos_]))) ++pos_;
   }
@@ -75,6 +108,7 @@ class Parser {
     }
   }
   double Unary() {
+    const DepthGuard guard(this);
     if (Accept("-")) return -Unary();
     if (Accept("+")) return Unary();
     return Power();
@@ -113,11 +147,17 @@ class Parser {
       return v;
     }
     if (pos_ >= s_.size()) Fail("unexpected end of expression");
-    Fail("unexpected '" + std::string(1, s_[pos_]) + "'");
+    Fail("unexpected '" + Character() + "'");
+  }
+  // The character at pos_: one UTF-8 sequence, or the single byte where none starts.
+  std::string Character() const {
+    const std::size_t n = Utf8SequenceLength(s_, pos_);
+    return std::string(s_.substr(pos_, n == 0 ? 1 : n));
   }
 
   std::string_view s_;
   std::size_t pos_ = 0;
+  int depth_ = 0;
 };
 
 }  // namespace

@@ -39,6 +39,43 @@ TEST(Expression, RejectsMalformedTextWithItsColumn) {
   }
 }
 
+TEST(Expression, DeepNestingAndLongTextStopAtTheLimitsWithoutRecursingFurther) {
+  // Each of these recursed once per character before the limit; 10^5 levels overflowed the stack.
+  const auto nested = [](const std::string& open, const std::string& body, const std::string& close,
+                         int n) {
+    std::string s;
+    for (int k = 0; k < n; ++k) s += open;
+    s += body;
+    for (int k = 0; k < n; ++k) s += close;
+    return s;
+  };
+  const int deep = kMaxExpressionDepth + 1, fine = kMaxExpressionDepth - 1;
+  for (const std::string& bad : {nested("(", "0.5", ")", deep), nested("-", "0.5", "", deep),
+                                 nested("1^", "0.5", "", deep), nested("sqrt(", "2", ")", deep)}) {
+    try {
+      EvaluateExpression(bad);
+      FAIL() << bad;
+    } catch (const ExpressionError& e) {
+      EXPECT_NE(std::string(e.what()).find("nested deeper than 100 levels"), std::string::npos)
+          << e.what();
+      EXPECT_LT(std::string(e.what()).size(), 300u);  // quotes only the part around the column
+    }
+  }
+  EXPECT_DOUBLE_EQ(EvaluateExpression(nested("(", "0.5", ")", fine)), 0.5);
+  EXPECT_DOUBLE_EQ(EvaluateExpression(nested("-", "0.5", "", 98)), 0.5);
+  // Length: the limit itself is fine, one byte more is not.
+  const std::string ones = nested("1+", "0", "", (kMaxExpressionLength - 1) / 2);
+  EXPECT_DOUBLE_EQ(EvaluateExpression(ones), static_cast<double>((kMaxExpressionLength - 1) / 2));
+  EXPECT_THROW(EvaluateExpression(std::string(kMaxExpressionLength + 1, '1')), ExpressionError);
+  // A non-ASCII character is quoted whole.
+  try {
+    EvaluateExpression("2\u00d73");
+    FAIL();
+  } catch (const ExpressionError& e) {
+    EXPECT_NE(std::string(e.what()).find("unexpected '\u00d7'"), std::string::npos) << e.what();
+  }
+}
+
 TEST(Parameters, PaperPresetIsTableOneWithGeometricEpsilon) {
   const PendulumParameters p = PaperParameters();
   EXPECT_DOUBLE_EQ(p.j_kg_m2, 6.787e-4);
