@@ -8,6 +8,7 @@ add_library(magpend_app STATIC ${MAGPEND_KINDS}
   spec/spec.cpp
   spec/profile.cpp
   spec/read_options.cpp
+  spec/limits.cpp
   cli/runner.cpp
   cli/composite.cpp
   cli/probe.cpp

@@ -188,8 +188,9 @@ LogResponses AnalyseLogResponses(const std::vector<EncoderLog>& logs,
   so.still_threshold_rad = 5e-3;
   ResponseTables tables;
   nlohmann::json runs = nlohmann::json::array();
-  auto fail = [&](std::string why) {
+  auto fail = [&](std::string why, bool bad_input = false) {
     out.ok = false;
+    out.bad_input = bad_input;
     out.message = std::move(why);
     return out;
   };
@@ -198,12 +199,14 @@ LogResponses AnalyseLogResponses(const std::vector<EncoderLog>& logs,
     if (sine && log.drive == "sine" &&
         std::abs(log.drive_frequency_hz - f) > 1e-9 * std::max(1.0, f))
       return fail(log.source.string() + ": the log's drive is " +
-                  std::to_string(log.drive_frequency_hz) + " Hz, the spec's " + std::to_string(f) +
-                  " Hz");
+                      std::to_string(log.drive_frequency_hz) + " Hz, the spec's " +
+                      std::to_string(f) + " Hz",
+                  true);
     const LogSignal sig = Signal(log, o);
     if (sig.velocity.empty() || !(log.t_s.back() > o.transient_s + T))
       return fail(log.source.string() + ": too short for the window from transient_s = " +
-                  std::to_string(o.transient_s) + " s");
+                      std::to_string(o.transient_s) + " s",
+                  true);
     const double ic = static_cast<double>(k);
     StrobeResult st;  // what Stroboscope would report, from the log
     nlohmann::json pk = nlohmann::json::array();

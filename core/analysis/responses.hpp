@@ -69,6 +69,7 @@ std::string AttractorLetter(int id);
 
 struct LogResponses {
   bool ok = true;
+  bool bad_input = false;  // not ok because of the logs themselves (another drive, too short)
   std::string message;
   nlohmann::json summary = nlohmann::json::object();
   std::vector<Table> tables;

@@ -116,6 +116,11 @@ EquilibriaAnalysis EquilibriaAnalysis::Read(MapReader& m, const ExperimentSpec&)
   return a;
 }
 
+Cost EquilibriaAnalysis::Estimate(const ExperimentSpec&) const {
+  const double n = options.grid_points;
+  return {.steps = n, .bytes = 32.0 * n, .what = Cost::Num(n) + " torque evaluations"};
+}
+
 void EquilibriaAnalysis::Quick() { options.grid_points = std::min(options.grid_points, 4001); }
 
 std::vector<TableSchema> EquilibriaAnalysis::Tables(const EquilibriaAnalysis&) {
@@ -152,6 +157,13 @@ EquilibriumSweepAnalysis EquilibriumSweepAnalysis::Read(MapReader& m, const Expe
   if (!(a.to_a > a.from_a)) m.Error("to_a", "to_a must exceed from_a");
   spec_detail::ReadEquilibriaOptions(m, &a.options);
   return a;
+}
+
+Cost EquilibriumSweepAnalysis::Estimate(const ExperimentSpec&) const {
+  const double n = options.grid_points;
+  return {.steps = count * n,
+          .bytes = 32.0 * n + Cost::TableBytes(5.0 * count, 14),
+          .what = Cost::Num(count) + " values × " + Cost::Num(n) + " torque evaluations"};
 }
 
 void EquilibriumSweepAnalysis::Quick() {
@@ -232,6 +244,13 @@ PotentialAnalysis PotentialAnalysis::Read(MapReader& m, const ExperimentSpec&) {
   return a;
 }
 
+Cost PotentialAnalysis::Estimate(const ExperimentSpec&) const {
+  const double n = options.points, g = options.equilibria.grid_points;
+  return {.steps = n + g,
+          .bytes = 32.0 * g + 16.0 * n + Cost::TableBytes(n, 2),
+          .what = Cost::Num(n) + " points + " + Cost::Num(g) + " torque evaluations"};
+}
+
 void PotentialAnalysis::Quick() { options.points = std::min(options.points, 1001); }
 
 std::vector<TableSchema> PotentialAnalysis::Tables(const PotentialAnalysis&) {
@@ -278,6 +297,8 @@ RigViewAnalysis RigViewAnalysis::Read(MapReader& m, const ExperimentSpec&) {
   a.theta_rad = m.TakeNumber("theta_rad", a.theta_rad, Range{-3.2, 3.2});
   return a;
 }
+
+Cost RigViewAnalysis::Estimate(const ExperimentSpec&) const { return {.what = "one pose"}; }
 
 std::vector<TableSchema> RigViewAnalysis::Tables(const RigViewAnalysis&) {
   return {tables::kGeometry};

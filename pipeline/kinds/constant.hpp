@@ -30,6 +30,7 @@ struct EquilibriaAnalysis {
   void Quick();
   [[nodiscard]] AnalysisOutput Run(const RunContext& c) const;
   static std::vector<TableSchema> Tables(const EquilibriaAnalysis& a);
+  [[nodiscard]] Cost Estimate(const ExperimentSpec& s) const;
 };
 
 // Equilibria, eigenvalues and the paper's approximate roots along a sweep of one current (Figs 2,
@@ -54,6 +55,7 @@ struct EquilibriumSweepAnalysis {
   void Quick();
   [[nodiscard]] AnalysisOutput Run(const RunContext& c) const;
   static std::vector<TableSchema> Tables(const EquilibriumSweepAnalysis& a);
+  [[nodiscard]] Cost Estimate(const ExperimentSpec& s) const;
 };
 
 // U(θ) and its extrema at the drive's constant currents (Fig 4).
@@ -72,6 +74,7 @@ struct PotentialAnalysis {
   void Quick();
   [[nodiscard]] AnalysisOutput Run(const RunContext& c) const;
   static std::vector<TableSchema> Tables(const PotentialAnalysis& a);
+  [[nodiscard]] Cost Estimate(const ExperimentSpec& s) const;
 };
 
 // The rig at one pose (Figs 1, 16): θ and the drive's constant currents; writes the geometry
@@ -91,6 +94,7 @@ struct RigViewAnalysis {
   void Quick() {}
   [[nodiscard]] AnalysisOutput Run(const RunContext& c) const;
   static std::vector<TableSchema> Tables(const RigViewAnalysis& a);
+  [[nodiscard]] Cost Estimate(const ExperimentSpec& s) const;
 };
 
 // {"equilibria": [...]} entries: theta_rad, stable, type, label, degenerate, residual_nm,

@@ -25,6 +25,7 @@ double DrivenFrequency(const ExperimentSpec& s) {
 AnalysisOutput FromLogResponses(LogResponses r) {
   AnalysisOutput out;
   out.ok = r.ok;
+  out.bad_input = r.bad_input;
   out.message = std::move(r.message);
   out.summary = std::move(r.summary);
   out.tables = std::move(r.tables);
@@ -71,6 +72,16 @@ RigAnalysis RigAnalysis::Read(MapReader& m, const ExperimentSpec& s) {
 }
 
 std::vector<TableSchema> RigAnalysis::Tables(const RigAnalysis&) { return ResponseSchemas(); }
+
+Cost RigAnalysis::Estimate(const ExperimentSpec&) const {
+  const double runs = static_cast<double>(initial_states.size());
+  const double samples = duration_s * RigBuild{}.sample_rate_hz;
+  // CVODE takes a few steps per encoder sample; each sample is kept as numbers, as CSV and LVM
+  // text, and in the portrait table.
+  return {.steps = runs * 3.0 * samples,
+          .bytes = runs * samples * (32.0 + 80.0 + Cost::TableBytes(1, 4)),
+          .what = Cost::Num(runs) + " runs × " + Cost::Num(samples) + " encoder samples"};
+}
 
 AnalysisOutput RigAnalysis::Run(const RunContext& ctx) const {
   const auto& a = *this;
@@ -146,6 +157,28 @@ LogsAnalysis LogsAnalysis::Read(MapReader& m, const ExperimentSpec& s) {
 
 std::vector<TableSchema> LogsAnalysis::Tables(const LogsAnalysis&) { return ResponseSchemas(); }
 
+namespace {
+
+// The bytes of the log files named (rig experiments' logs are not written yet: 0).
+double LogFileBytes(const std::vector<LogSource>& logs) {
+  double bytes = 0.0;
+  for (const LogSource& l : logs) {
+    std::error_code ec;
+    if (l.file.empty() || !std::filesystem::is_regular_file(l.file, ec)) continue;
+    const auto n = std::filesystem::file_size(l.file, ec);
+    if (!ec) bytes += static_cast<double>(n);
+  }
+  return bytes;
+}
+
+}  // namespace
+
+Cost LogsAnalysis::Estimate(const ExperimentSpec&) const {
+  // A CSV row of about 30 bytes becomes four numbers, a portrait row and derivatives.
+  const double bytes = LogFileBytes(logs);
+  return {.bytes = 12.0 * bytes, .what = Cost::Num(bytes) + " bytes of log files"};
+}
+
 AnalysisOutput LogsAnalysis::Run(const RunContext& ctx) const {
   const auto& a = *this;
   const ExperimentSpec& s = ctx.spec;
@@ -154,7 +187,7 @@ AnalysisOutput LogsAnalysis::Run(const RunContext& ctx) const {
   nlohmann::json sources;
   std::string why;
   if (!LoadLogSources(a.logs, ctx.out_root, &logs, &truths, &sources, &why))
-    return AnalysisOutput::Failed(why);
+    return AnalysisOutput::BadInput(why);
   AnalysisOutput out =
       FromLogResponses(AnalyseLogResponses(logs, {}, a.response, DrivenFrequency(s), "logs"));
   out.summary["logs"] = sources;
@@ -195,6 +228,17 @@ void FitAnalysis::Quick() {
   options.max_iterations = std::min(options.max_iterations, 30);
   options.robust_rounds = std::min(options.robust_rounds, 1);
   options.to_s = std::min(options.to_s, options.from_s + 8.0);  // the first 8 s of every log
+}
+
+Cost FitAnalysis::Estimate(const ExperimentSpec&) const {
+  // Per sample of the logs: the data, the model's jets over the substeps, the Jacobian's rows.
+  const double bytes = LogFileBytes(logs);
+  const double samples = bytes / 30.0;
+  const double solves = (1.0 + options.robust_rounds) * options.max_iterations;
+  return {.steps = samples * options.substeps * solves,
+          .bytes = 40.0 * bytes,
+          .what = Cost::Num(samples) + " samples × " + Cost::Num(options.substeps) +
+                  " RK4 substeps × at most " + Cost::Num(solves) + " iterations"};
 }
 
 std::vector<TableSchema> FitAnalysis::Tables(const FitAnalysis&) {

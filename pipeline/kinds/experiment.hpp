@@ -47,6 +47,7 @@ struct RigAnalysis {
   void Quick(){};
   [[nodiscard]] AnalysisOutput Run(const RunContext& c) const;
   static std::vector<TableSchema> Tables(const RigAnalysis& a);
+  [[nodiscard]] Cost Estimate(const ExperimentSpec& s) const;
 };
 
 // A measurement: the user's logs (or a rig experiment's) analysed exactly as the rig's are, one
@@ -69,6 +70,7 @@ struct LogsAnalysis {
   void Quick(){};
   [[nodiscard]] AnalysisOutput Run(const RunContext& c) const;
   static std::vector<TableSchema> Tables(const LogsAnalysis& a);
+  [[nodiscard]] Cost Estimate(const ExperimentSpec& s) const;
 };
 
 // Fits model 1 or 2 (the spec's model; its parameters are the start values) to logs. Writes
@@ -90,6 +92,7 @@ struct FitAnalysis {
   void Quick();
   [[nodiscard]] AnalysisOutput Run(const RunContext& c) const;
   static std::vector<TableSchema> Tables(const FitAnalysis& a);
+  [[nodiscard]] Cost Estimate(const ExperimentSpec& s) const;
 };
 
 // Reads the logs a spec names: rig experiments' runs under out_root (with the rig's

@@ -51,6 +51,30 @@ ForcedResponseAnalysis ForcedResponseAnalysis::Read(MapReader& m, const Experime
   return a;
 }
 
+namespace {
+
+// The drive period of a sine spec, s (1 s when the drive is not a sine: that is an error of its
+// own).
+double DrivePeriod(const ExperimentSpec& s) {
+  return s.drive.kind == DriveSpec::Kind::kSine && s.drive.frequency_hz > 0
+             ? 1.0 / s.drive.frequency_hz
+             : 1.0;
+}
+
+}  // namespace
+
+Cost ForcedResponseAnalysis::Estimate(const ExperimentSpec& s) const {
+  const double T = DrivePeriod(s), n = static_cast<double>(initial_states.size());
+  // The Lyapunov run integrates the variational equations too: about three times the work.
+  const double periods =
+      strobe.transient_periods + strobe.sample_periods + (lyapunov ? 3.0 * lyapunov_periods : 0);
+  const double samples = static_cast<double>(strobe.sample_periods) * strobe.samples_per_period;
+  return {.steps = n * Cost::AdaptiveSteps(periods * T, samples),
+          .bytes = n * (Cost::TableBytes(samples, 4) + 56.0 * samples),
+          .what = Cost::Num(n) + " initial states × " + Cost::Num(periods) + " periods of " +
+                  Cost::Num(T) + " s, " + Cost::Num(samples) + " samples each"};
+}
+
 void ForcedResponseAnalysis::Quick() {
   QuickStrobe(&strobe);
   lyapunov_periods = std::min(lyapunov_periods, 32);
@@ -207,6 +231,24 @@ BifurcationAnalysis BifurcationAnalysis::Read(MapReader& m, const ExperimentSpec
   return a;
 }
 
+Cost BifurcationAnalysis::Estimate(const ExperimentSpec& s) const {
+  const BifurcationOptions& o = options;
+  const double branches = double(o.fixed) + double(o.continued_up) + double(o.continued_down);
+  const double periods = o.strobe.transient_periods + o.strobe.sample_periods +
+                         (o.lyapunov ? 3.0 * o.lyapunov_periods : 0);
+  // Simulated time summed over the values: the period changes along a frequency sweep.
+  double seconds = 0.0;
+  for (int k = 0; k < o.count; ++k) {
+    const double v = o.from + (o.to - o.from) * k / std::max(1, o.count - 1);
+    seconds += periods * (parameter == "frequency_hz" && v > 0 ? 1.0 / v : DrivePeriod(s));
+  }
+  return {.steps = branches * Cost::AdaptiveSteps(seconds, 0),
+          .bytes = branches * o.count * Cost::TableBytes(o.strobe.sample_periods + 1.0, 6),
+          .what = Cost::Num(branches) + " branches × " + Cost::Num(o.count) + " values × " +
+                  Cost::Num(periods) + " periods (" + Cost::Num(branches * seconds) +
+                  " s of simulated time)"};
+}
+
 void BifurcationAnalysis::Quick() {
   options.count = std::min(options.count, 48);
   options.lyapunov_periods = std::min(options.lyapunov_periods, 16);
@@ -355,6 +397,23 @@ HarmonicBalanceAnalysis HarmonicBalanceAnalysis::Read(MapReader& m, const Experi
   a.claim_tolerance = cl.TakeNumber("tolerance", a.claim_tolerance, Range{0, 1, true});
   cl.Finish();
   return a;
+}
+
+Cost HarmonicBalanceAnalysis::Estimate(const ExperimentSpec& s) const {
+  const HarmonicBalanceOptions& b = sweep.balance;
+  const double T = DrivePeriod(s);
+  const double newton =
+      double(b.start_amplitudes) * b.start_phases * b.max_iterations * b.quadrature_points +
+      b.floquet_steps;
+  // The response period is two drive periods (f/2).
+  const double simulated =
+      static_cast<double>(sweep.simulated_models.size()) *
+      (sweep.simulation.transient_drive_periods + 2.0 * sweep.simulation.sample_response_periods) *
+      T;
+  return {.steps = count * (newton + Cost::AdaptiveSteps(simulated, 0)),
+          .bytes = Cost::TableBytes(count * 16.0, 4),
+          .what = Cost::Num(count) + " amplitudes × (" + Cost::Num(newton) +
+                  " balance evaluations + " + Cost::Num(simulated) + " s simulated)"};
 }
 
 void HarmonicBalanceAnalysis::Quick() {

@@ -45,6 +45,7 @@ struct ForcedResponseAnalysis {
   void Quick();
   [[nodiscard]] AnalysisOutput Run(const RunContext& c) const;
   static std::vector<TableSchema> Tables(const ForcedResponseAnalysis& a);
+  [[nodiscard]] Cost Estimate(const ExperimentSpec& s) const;
 };
 
 // Bifurcation diagram over the drive frequency or the current amplitude (Im1 = Im2), with the
@@ -67,6 +68,7 @@ struct BifurcationAnalysis {
   void Quick();
   [[nodiscard]] AnalysisOutput Run(const RunContext& c) const;
   static std::vector<TableSchema> Tables(const BifurcationAnalysis& a);
+  [[nodiscard]] Cost Estimate(const ExperimentSpec& s) const;
 };
 
 // Fig 13: θm against Im1 = Im2 by our harmonic balance and the paper's EQUAT16, beside the f/2
@@ -93,6 +95,7 @@ struct HarmonicBalanceAnalysis {
   void Quick();
   [[nodiscard]] AnalysisOutput Run(const RunContext& c) const;
   static std::vector<TableSchema> Tables(const HarmonicBalanceAnalysis& a);
+  [[nodiscard]] Cost Estimate(const ExperimentSpec& s) const;
 };
 
 }  // namespace magpend

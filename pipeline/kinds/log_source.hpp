@@ -17,4 +17,11 @@ struct LogSource {
   LvmChannels lvm;             // for a .lvm file
 };
 
+// "" when `file` is a regular file with a UTF-8 path (or, with missing_ok, does not exist), else
+// why not: a log is read whole, so a FIFO would wait for a writer and /dev/zero never end, and its
+// path is written into result.json.
+std::string CheckLogFile(const std::filesystem::path& file, bool missing_ok);
+// "directory", "FIFO", "character device", …
+const char* FileTypeName(std::filesystem::file_type t);
+
 }  // namespace magpend

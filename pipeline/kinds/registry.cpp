@@ -67,4 +67,8 @@ AnalysisOutput RunKind(const AnalysisSpec& a, const RunContext& c) {
   return std::visit([&](const auto& k) { return k.Run(c); }, a);
 }
 
+Cost EstimateKind(const AnalysisSpec& a, const ExperimentSpec& s) {
+  return std::visit([&](const auto& k) { return k.Estimate(s); }, a);
+}
+
 }  // namespace magpend

@@ -56,5 +56,7 @@ AnalysisSpec ReadKind(const std::string& name, spec_detail::MapReader& m, const 
 void ApplyQuick(AnalysisSpec* a);
 // Runs the kind held.
 AnalysisOutput RunKind(const AnalysisSpec& a, const RunContext& c);
+// The kind held's estimate of its cost (kind.hpp).
+Cost EstimateKind(const AnalysisSpec& a, const ExperimentSpec& s);
 
 }  // namespace magpend

@@ -82,6 +82,30 @@ PeriodMapAnalysis PeriodMapAnalysis::Read(MapReader& m, const ExperimentSpec&) {
   return a;
 }
 
+Cost PeriodMapAnalysis::Estimate(const ExperimentSpec&) const {
+  const PeriodMapOptions& o = options;
+  const StrobeCellsOptions& e = o.engine;
+  const double periods = static_cast<double>(e.transient_periods) + e.sample_periods;
+  // RK4 steps per cell, summed over the frequency axis: at least steps_per_period per period, and
+  // no step longer than max_step_s (slow drives need many).
+  double per_amplitude = 0.0;
+  for (int k = 0; k < o.frequency_count; ++k) {
+    const double f = o.frequency_from_hz + (o.frequency_to_hz - o.frequency_from_hz) * k /
+                                               std::max(1, o.frequency_count - 1);
+    per_amplitude +=
+        periods * std::max<double>(e.steps_per_period, std::ceil(1.0 / (f * e.max_step_s)));
+  }
+  const double cells = static_cast<double>(o.frequency_count) * o.amplitude_count;
+  const double per_cell = per_amplitude / std::max(1, o.frequency_count);
+  // The sensitivity variants (five, one with a doubled transient) and the SUNDIALS reference.
+  const double checks = o.sensitivity_sample * 6.0 * per_cell +
+                        o.reference_sample * Cost::AdaptiveSteps(periods / o.frequency_from_hz, 0);
+  return {.steps = per_amplitude * o.amplitude_count + checks,
+          .bytes = cells * 40.0 + Cost::TableBytes(cells, 7),
+          .what = Cost::Num(cells) + " cells × " + Cost::Num(periods) + " periods × " +
+                  Cost::Num(per_cell / std::max(1.0, periods)) + " RK4 steps (mean)"};
+}
+
 void PeriodMapAnalysis::Quick() {
   PeriodMapOptions& o = options;
   o.frequency_count = std::min(o.frequency_count, 36);
@@ -254,6 +278,18 @@ BasinsAnalysis BasinsAnalysis::Read(MapReader& m, const ExperimentSpec&) {
       o.theta_max_rad > o.theta_min_rad && o.velocity_max_rad_per_s > o.velocity_min_rad_per_s;
   if (axes && !o.IsValid(&why)) m.Error("step_s", why);
   return a;
+}
+
+Cost BasinsAnalysis::Estimate(const ExperimentSpec& s) const {
+  const BasinOptions& o = options;
+  const double cells = static_cast<double>(o.theta_count) * o.velocity_count;
+  // At most: every cell to max_time_s (the energy exit ends most of them early).
+  const double per_cell = std::ceil(o.max_time_s / o.step_s);
+  const bool times = std::find(s.tables.begin(), s.tables.end(), "capture_times") != s.tables.end();
+  return {.steps = (cells + o.exit_check_sample) * per_cell +
+                   o.reference_sample * Cost::AdaptiveSteps(o.reference_time_s, 0),
+          .bytes = cells * 8.0 + Cost::TableBytes(cells, 3) * (times ? 2 : 1),
+          .what = Cost::Num(cells) + " cells × at most " + Cost::Num(per_cell) + " RK4 steps"};
 }
 
 void BasinsAnalysis::Quick() {

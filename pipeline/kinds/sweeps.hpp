@@ -36,6 +36,7 @@ struct PeriodMapAnalysis {
   void Quick();
   [[nodiscard]] AnalysisOutput Run(const RunContext& c) const;
   static std::vector<TableSchema> Tables(const PeriodMapAnalysis& a);
+  [[nodiscard]] Cost Estimate(const ExperimentSpec& s) const;
 };
 
 // Fig 5: basins of attraction of the stable equilibria at the drive's constant currents.
@@ -55,6 +56,7 @@ struct BasinsAnalysis {
   void Quick();
   [[nodiscard]] AnalysisOutput Run(const RunContext& c) const;
   static std::vector<TableSchema> Tables(const BasinsAnalysis& a);
+  [[nodiscard]] Cost Estimate(const ExperimentSpec& s) const;
 };
 
 }  // namespace magpend

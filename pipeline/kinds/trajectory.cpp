@@ -32,6 +32,15 @@ TrajectoryAnalysis TrajectoryAnalysis::Read(MapReader& m, const ExperimentSpec&)
   return a;
 }
 
+Cost TrajectoryAnalysis::Estimate(const ExperimentSpec&) const {
+  const double samples = std::floor(duration_s * sample_rate_hz) + 1;
+  // Per sample: the table row, the integrator's state and output time.
+  return {
+      .steps = Cost::AdaptiveSteps(duration_s, samples),
+      .bytes = Cost::TableBytes(samples, 6) + 72.0 * samples,
+      .what = Cost::Num(duration_s) + " s of simulated time, " + Cost::Num(samples) + " samples"};
+}
+
 std::vector<TableSchema> TrajectoryAnalysis::Tables(const TrajectoryAnalysis&) {
   return {tables::kTrajectory, tables::kTrajectoryMaxima};
 }

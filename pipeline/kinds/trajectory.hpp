@@ -29,6 +29,7 @@ struct TrajectoryAnalysis {
   void Quick() {}
   [[nodiscard]] AnalysisOutput Run(const RunContext& c) const;
   static std::vector<TableSchema> Tables(const TrajectoryAnalysis& a);
+  [[nodiscard]] Cost Estimate(const ExperimentSpec& s) const;
 };
 
 }  // namespace magpend

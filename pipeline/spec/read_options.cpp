@@ -4,6 +4,8 @@
 #include <cctype>
 #include <cmath>
 
+#include "core/io/utf8.hpp"
+
 namespace magpend::spec_detail {
 
 bool ValidId(const std::string& id) {
@@ -96,14 +98,16 @@ std::vector<LogSource> ReadLogSources(MapReader& m, const ExperimentSpec& s) {
       src.experiment = *e;
       if (!ValidId(*e)) l.Error("experiment", "'" + *e + "' is not an experiment id");
     }
-    if (auto runs = l.TakeNumberList("runs", 0))
-      for (double r : *runs) {
-        if (r < 0 || r != std::floor(r)) l.Error("runs", "run numbers are whole numbers >= 0");
-        src.runs.push_back(static_cast<int>(r));
-      }
+    // Checked as integers in range before any conversion (3e9 is no int).
+    if (auto runs = l.TakeIntegerList("runs", 0, kMaxRunNumber))
+      for (long r : *runs) src.runs.push_back(static_cast<int>(r));
     if (auto f = l.TakeString("file")) {
       src.file = *f;
       if (src.file.is_relative()) src.file = s.source_file.parent_path() / src.file;
+      // A missing file is the run's problem (the log may be copied in before it); one that exists
+      // but is no regular file never becomes one.
+      const std::string why = CheckLogFile(src.file, /*missing_ok=*/true);
+      if (!why.empty()) l.Error("file", why);
     }
     MapReader lvm = l.TakeMap("lvm");
     if (auto v = lvm.TakeString("time")) src.lvm.time = *v;
@@ -119,6 +123,14 @@ std::vector<LogSource> ReadLogSources(MapReader& m, const ExperimentSpec& s) {
     if (!src.file.empty() && src.file.extension() == ".lvm" && src.lvm.angle.empty())
       l.Error("lvm", "an LVM log needs lvm.angle (the angle channel's name)");
     l.Finish();
+    for (const LogSource& o : out)
+      if (o.experiment == src.experiment && o.file == src.file &&
+          (src.runs.empty() || o.runs.empty() ||
+           std::any_of(src.runs.begin(), src.runs.end(), [&](int r) {
+             return std::find(o.runs.begin(), o.runs.end(), r) != o.runs.end();
+           })))
+        m.diagnostics()->Add(logs[k].Mark(), l.path(),
+                             "names a log that an earlier entry of logs names already");
     out.push_back(src);
   }
   return out;

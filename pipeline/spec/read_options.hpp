@@ -23,6 +23,8 @@
 namespace magpend::spec_detail {
 
 inline constexpr double kPi = std::numbers::pi;
+// The largest run number a log source may name (a rig experiment has one run per initial state).
+inline constexpr long kMaxRunNumber = 100000;
 
 // [a-z0-9_-]+ (an experiment id names a folder).
 bool ValidId(const std::string& id);
@@ -38,6 +40,8 @@ void ReadSpectrumOptions(MapReader sp, SpectrumOptions* o);
 void ReadLogResponseOptions(MapReader& m, LogResponseOptions* o);
 // `logs: [{experiment: id, runs: [...]} | {file: path, lvm: {...}}, ...]`; file paths relative to
 // the spec's folder.
+// Entries naming the same log twice are refused, and so is a file that exists but is no regular
+// file (a FIFO, a device, a folder) or whose path is not UTF-8.
 std::vector<LogSource> ReadLogSources(MapReader& m, const ExperimentSpec& s);
 
 }  // namespace magpend::spec_detail

@@ -2,11 +2,16 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
+#include <fstream>
 #include <numbers>
 
 #include "core/io/atomic_file.hpp"
+#include "core/io/format.hpp"
+#include "core/io/utf8.hpp"
 #include "pipeline/spec/read_options.hpp"
 #include "pipeline/spec/yaml_reader.hpp"
+#include "renderers/figures/figures.hpp"
 
 namespace magpend {
 
@@ -86,8 +91,11 @@ void ReadParameters(MapReader m, ExperimentSpec* s) {
     for (std::size_t k = 0; from.IsSequence() && k < from.size(); ++k)
       ids.push_back(from[k].IsScalar() ? from[k].Scalar() : "");
     if (ids.empty()) m.Error("from_fit", "expected a fit experiment's id or a list of them");
-    for (const auto& id : ids)
-      if (!ValidId(id)) m.Error("from_fit", "'" + id + "' is not an experiment id");
+    for (std::size_t k = 0; k < ids.size(); ++k) {
+      if (!ValidId(ids[k])) m.Error("from_fit", "'" + ids[k] + "' is not an experiment id");
+      if (std::find(ids.begin(), ids.begin() + k, ids[k]) != ids.begin() + k)
+        m.Error("from_fit", "'" + ids[k] + "' is listed twice");
+    }
     s->parameters_from_fit = ids;
   }
   for (const ParameterField& f : ParameterFields()) {
@@ -185,6 +193,9 @@ void ReadFigureKinds(MapReader& m, const std::string& analysis_kind, RenderSpec*
       asked.push_back(node.Scalar());
     }
     if (asked.empty()) m.Error("figure", "expected a figure kind or a list of them");
+    for (std::size_t k = 0; k < asked.size(); ++k)
+      if (std::find(asked.begin(), asked.begin() + k, asked[k]) != asked.begin() + k)
+        m.Error("figure", "'" + asked[k] + "' is listed twice");
     for (const auto& f : asked) {
       if (std::find(kinds.begin(), kinds.end(), f) != kinds.end()) continue;
       std::string msg = "'" + f + "' is not a figure of analysis '" + analysis_kind + "'";
@@ -219,7 +230,7 @@ void ReadPage(MapReader& m, RenderSpec* r) {
   r->x_label = m.TakeString("x_label").value_or("");
   r->y_label = m.TakeString("y_label").value_or("");
   r->title = m.TakeString("title").value_or("");
-  if (auto c = m.TakeStringList("colors")) {
+  if (auto c = m.TakeStringList("colors", spec_detail::Repeats::kAllowed)) {
     for (const auto& x : *c) {
       const bool hex =
           x.size() == 7 && x[0] == '#' && std::all_of(x.begin() + 1, x.end(), [](char ch) {
@@ -369,15 +380,155 @@ void ReadExperiment(YAML::Node root, MapReader& top, ExperimentSpec* s) {
 
 }  // namespace
 
+namespace {
+
+// Captions and notes reproduce the paper's text (the longest shipped is about 500 bytes).
+constexpr std::size_t kMaxCaptionBytes = 20000;
+
+YAML::Mark MarkAt(int line, int column) {
+  YAML::Mark m;
+  m.line = line;
+  m.column = column;
+  return m;
+}
+
+// The line of the "---" that starts the document whose first node is at `second` (or `second`).
+YAML::Mark DocumentStart(const std::string& text, const YAML::Mark& second) {
+  std::vector<std::size_t> starts = {0};
+  for (std::size_t i = 0; i < text.size(); ++i)
+    if (text[i] == '\n') starts.push_back(i + 1);
+  const int last = std::min<int>(second.line, static_cast<int>(starts.size()) - 1);
+  for (int line = last; line >= 0; --line)
+    if (text.compare(starts[static_cast<std::size_t>(line)], 3, "---") == 0) return MarkAt(line, 0);
+  return second;
+}
+
+// Every node of the tree within kMaxSpecDepth levels, and at most kMaxSpecNodes of them (an alias
+// is walked each time it is used, so a "billion laughs" of aliases, or an alias inside its own
+// anchor, stops here instead of in the reader).
+bool CheckTree(const YAML::Node& n, int depth, std::size_t* nodes, Diagnostics* diag) {
+  if (++*nodes > kMaxSpecNodes) {
+    diag->Add(n.Mark(), "",
+              "more than " + std::to_string(kMaxSpecNodes) +
+                  " YAML nodes (aliases counted each time they are used)");
+    return false;
+  }
+  if (depth > kMaxSpecDepth) {
+    diag->Add(n.Mark(), "", "nested deeper than " + std::to_string(kMaxSpecDepth) + " levels");
+    return false;
+  }
+  if (n.IsMap()) {
+    for (const auto& kv : n)
+      if (!CheckTree(kv.first, depth + 1, nodes, diag) ||
+          !CheckTree(kv.second, depth + 1, nodes, diag))
+        return false;
+  } else if (n.IsSequence()) {
+    for (const auto& x : n)
+      if (!CheckTree(x, depth + 1, nodes, diag)) return false;
+  }
+  return true;
+}
+
+// The spec's one YAML document, once the text has passed the checks that keep a hostile file
+// from the reader: its size, UTF-8, one document, bounded nesting and node count. Problems are
+// added to *diag (and an undefined node returned).
+YAML::Node LoadOneDocument(const std::string& text, Diagnostics* diag) {
+  if (text.size() > kMaxSpecBytes) {
+    diag->Add(YAML::Mark::null_mark(), "",
+              "a spec of " + std::to_string(text.size()) + " bytes is larger than the " +
+                  std::to_string(kMaxSpecBytes) + " allowed");
+    return {};
+  }
+  if (const auto bad = FindInvalidUtf8(text)) {
+    diag->Add(MarkAt(bad->line - 1, bad->column - 1), "",
+              bad->Describe() + "; a spec is UTF-8 text");
+    return {};
+  }
+  std::vector<YAML::Node> docs;
+  try {
+    docs = YAML::LoadAll(text);
+  } catch (const YAML::DeepRecursion& e) {
+    diag->Add(e.mark, "",
+              "YAML nested too deeply (more than " + std::to_string(kMaxSpecDepth) +
+                  " levels are refused)");
+    return {};
+  } catch (const YAML::Exception& e) {
+    diag->Add(e.mark, "", "YAML syntax error: " + e.msg);
+    return {};
+  }
+  if (docs.size() > 1) {
+    diag->Add(DocumentStart(text, docs[1].Mark()), "",
+              "a second YAML document starts here ('---'); a spec file holds one document: put "
+              "each spec in its own file");
+    return {};
+  }
+  if (docs.empty()) return YAML::Node();
+  std::size_t nodes = 0;
+  if (!CheckTree(docs[0], 1, &nodes, diag)) return {};
+  return docs[0];
+}
+
+// `limits: {max_steps, max_memory_mb, max_pixels}` over the environment's (limits.hpp).
+void ReadLimits(MapReader m, Diagnostics* diag, CostLimits* l) {
+  std::vector<std::string> problems;
+  *l = LimitsFromEnvironment(&problems);
+  for (const auto& p : problems) diag->Add(YAML::Mark::null_mark(), "", p);
+  l->max_steps = m.TakeNumber("max_steps", l->max_steps, Range{0, 1e18, true});
+  l->max_memory_mb = m.TakeNumber("max_memory_mb", l->max_memory_mb, Range{0, 1e9, true});
+  l->max_pixels = m.TakeNumber("max_pixels", l->max_pixels, Range{0, 1e12, true});
+  m.Finish();
+}
+
+// The position of root[a][b]..., or of the deepest of them that exists.
+YAML::Mark MarkOfPath(const YAML::Node& root, std::initializer_list<const char*> keys) {
+  YAML::Node n = root;
+  YAML::Mark mark = root.Mark();
+  for (const char* k : keys) {
+    if (!n.IsMap() || !n[k].IsDefined()) break;
+    n.reset(n[k]);  // rebinds (operator= would overwrite the node in the document)
+    mark = n.Mark();
+  }
+  return mark;
+}
+
+// What the 3-D figures draw must exist in the run: the response they show and the instants of
+// snapshots and filmstrips (the renderer checks the same on the data, after the run).
+void CheckScene(const ExperimentSpec& s, const YAML::Node& root, Diagnostics* diag) {
+  const RenderSpec& r = s.render;
+  if (s.composite || !r.enabled) return;
+  if (std::none_of(r.figures.begin(), r.figures.end(), figures::IsSceneFigure) &&
+      !r.scene.animation)
+    return;
+  double lo = std::numeric_limits<double>::quiet_NaN(), hi = lo;
+  if (const auto* f = std::get_if<ForcedResponseAnalysis>(&s.analysis)) {
+    const int n = static_cast<int>(f->initial_states.size());
+    if (r.scene.response >= n)
+      diag->Add(MarkOfPath(root, {"render", "scene", "response"}), "render.scene.response",
+                std::to_string(r.scene.response) + ": the experiment has " + std::to_string(n) +
+                    " initial states (0 to " + std::to_string(n - 1) + ")");
+    // The drawn window's dense samples (core/analysis/strobe): after the transient, from one
+    // sample interval on.
+    const double T = 1.0 / s.drive.frequency_hz;
+    lo = (f->strobe.transient_periods + 1.0 / std::max(1, f->strobe.samples_per_period)) * T;
+    hi = (f->strobe.transient_periods + f->strobe.sample_periods) * T;
+  } else if (const auto* t = std::get_if<TrajectoryAnalysis>(&s.analysis)) {
+    lo = 0.0;
+    hi = t->duration_s;
+  }
+  if (std::isnan(lo)) return;
+  for (double t : r.scene.times_s)
+    if (t < lo - 1e-9 || t > hi + 1e-9)
+      diag->Add(MarkOfPath(root, {"render", "scene", "times_s"}), "render.scene.times_s",
+                FormatNumber(t, 6) + " s is outside the drawn run [" + FormatNumber(lo, 6) + ", " +
+                    FormatNumber(hi, 6) + "] s");
+}
+
+}  // namespace
+
 ExperimentSpec ParseSpec(const std::string& text, const std::string& file) {
   Diagnostics diag(file);
-  YAML::Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::Exception& e) {
-    diag.Add(e.mark, "", "YAML syntax error: " + e.msg);
-    throw SpecError(diag.Take());
-  }
+  const YAML::Node root = LoadOneDocument(text, &diag);
+  if (!diag.empty()) throw SpecError(diag.Take());
   ExperimentSpec s;
   s.source_file = file;
   s.source_text = text;
@@ -394,15 +545,22 @@ ExperimentSpec ParseSpec(const std::string& text, const std::string& file) {
       top.Error("id",
                 "'" + *id + "' must be lowercase letters, digits, '_' or '-' (it names a folder)");
   }
-  s.title = top.TakeString("title").value_or(s.id);
-  s.paper_figure = top.TakeString("paper_figure").value_or("");
-  s.caption = top.TakeString("caption").value_or("");
-  s.note = top.TakeString("note").value_or("");
+  s.title = top.TakeString("title", 500).value_or(s.id);
+  s.paper_figure = top.TakeString("paper_figure", 100).value_or("");
+  s.caption = top.TakeString("caption", kMaxCaptionBytes).value_or("");
+  s.note = top.TakeString("note", kMaxCaptionBytes).value_or("");
   if (top.Has("compose"))
     ReadComposite(top, &s);
   else
     ReadExperiment(root, top, &s);
+  ReadLimits(top.TakeMap("limits"), &diag, &s.limits);
   top.Finish();
+  if (!diag.empty()) throw SpecError(diag.Take());
+  // The scene and the cost are checked on valid options only.
+  CheckScene(s, root, &diag);
+  std::string part;
+  const std::string why = CheckCost(EstimateSpecCost(s), s.limits, &part);
+  if (!why.empty()) top.Error(part == "pixels" ? "render" : "analysis", why);
   if (!diag.empty()) throw SpecError(diag.Take());
   return s;
 }
@@ -473,7 +631,46 @@ std::vector<ExperimentSpec> OrderByDependencies(std::vector<ExperimentSpec> spec
 }
 
 ExperimentSpec LoadSpec(const std::filesystem::path& file) {
-  return ParseSpec(ReadFile(file), file.string());
+  const std::string name = file.string();
+  const auto refuse = [&](const std::string& why) {
+    Diagnostic d;
+    d.file = name;
+    d.message = why;
+    return SpecError({d});
+  };
+  if (!IsValidUtf8(name))
+    throw refuse("the file name is not valid UTF-8 (it is written into result.json)");
+  // stat before open: opening a FIFO would wait for a writer, and a device never ends.
+  std::error_code ec;
+  const auto st = std::filesystem::status(file, ec);
+  if (st.type() == std::filesystem::file_type::not_found)
+    throw FileError("cannot open '" + name + "': no such file");
+  if (st.type() != std::filesystem::file_type::regular)
+    throw refuse(std::string("not a regular file (a spec is a YAML file, not a ") +
+                 FileTypeName(st.type()) + ")");
+  const auto size = std::filesystem::file_size(file, ec);
+  if (!ec && size > kMaxSpecBytes)
+    throw refuse("a spec of " + std::to_string(size) + " bytes is larger than the " +
+                 std::to_string(kMaxSpecBytes) + " allowed");
+  // Read at most one byte more than allowed, whatever the file does meanwhile.
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw FileError("cannot open '" + name + "'");
+  std::string text(kMaxSpecBytes + 1, '\0');
+  in.read(text.data(), static_cast<std::streamsize>(text.size()));
+  if (in.bad()) throw FileError("cannot read '" + name + "'");
+  text.resize(static_cast<std::size_t>(in.gcount()));
+  if (text.size() > kMaxSpecBytes)
+    throw refuse("the spec is larger than the " + std::to_string(kMaxSpecBytes) + " bytes allowed");
+  return ParseSpec(text, name);
+}
+
+Cost EstimateSpecCost(const ExperimentSpec& spec) {
+  const Cost render = RenderCost(spec.render);
+  if (spec.composite) return render;
+  Cost c = EstimateKind(spec.analysis, spec);
+  c.bytes += render.bytes;
+  c.pixels = render.pixels;
+  return c;
 }
 
 }  // namespace magpend

@@ -7,7 +7,9 @@
 // and an unknown or misspelt key, a wrong type, an out-of-range value or a duplicated key is a
 // Diagnostic with file:line:col, the key path and a did-you-mean where one fits. All diagnostics of
 // a file are collected, then thrown together as SpecError: nothing runs until the whole spec is
-// valid.
+// valid. Hostile files are refused the same way: bytes that are not UTF-8, several YAML
+// documents, nesting or aliases beyond the limits below, null or empty sections, and analyses
+// whose estimated cost is above the limits (limits.hpp).
 //
 //   ExperimentSpec s = LoadSpec("experiments/fig02a.yaml");   // throws SpecError
 //   std::visit([](const auto& a) { ... }, s.analysis);
@@ -28,6 +30,7 @@
 #include "core/model/pendulum.hpp"
 #include "core/solve/integrator.hpp"
 #include "pipeline/kinds/registry.hpp"
+#include "pipeline/spec/limits.hpp"
 #include "renderers/figures/render_spec.hpp"
 
 namespace magpend {
@@ -97,7 +100,18 @@ struct ExperimentSpec {
   RenderSpec render;
   std::optional<CompositeSpec> composite;  // set: a composite figure, no model/drive/analysis
   std::string profile = "full";            // the run profile applied (spec/profile.hpp)
+  CostLimits limits;  // the environment's, then the spec's `limits:` (spec/limits.hpp)
 };
+
+// A spec file may have at most this many bytes (the largest shipped spec has about 2000).
+inline constexpr std::size_t kMaxSpecBytes = 1 << 20;
+// YAML nesting deeper than this, or more nodes than kMaxSpecNodes (aliases counted each time they
+// are used), is refused before anything reads the tree.
+inline constexpr int kMaxSpecDepth = 32;
+inline constexpr std::size_t kMaxSpecNodes = 200000;
+
+// What running the spec will cost: its analysis kind's estimate and its figure's (limits.hpp).
+Cost EstimateSpecCost(const ExperimentSpec& spec);
 
 // The experiments whose outputs a spec reads: composite panels, a fit's rig experiments and its
 // parameters' fits (ids, in order, without repeats). What make dependencies are built from.
@@ -109,9 +123,13 @@ std::vector<std::filesystem::path> SpecInputFiles(const ExperimentSpec& spec);
 std::vector<ExperimentSpec> OrderByDependencies(std::vector<ExperimentSpec> specs,
                                                 std::string* cycle);
 
-// Reads and validates one spec file. Throws SpecError (all diagnostics) or FileError.
+// Reads and validates one spec file. Throws SpecError (all diagnostics) or FileError. Only a
+// regular file of at most kMaxSpecBytes is read, and its path must be UTF-8 (it is written into
+// result.json).
 ExperimentSpec LoadSpec(const std::filesystem::path& file);
-// Same from text; `file` is only used in diagnostics.
+// Same from text; `file` is only used in diagnostics. The text must be one YAML document of valid
+// UTF-8 within the limits above; the estimated cost of the run must be within the limits of the
+// environment and the spec's `limits:` section (limits.hpp).
 ExperimentSpec ParseSpec(const std::string& text, const std::string& file);
 
 // The closest of `candidates` to `word` by edit distance, or "" when none is close.

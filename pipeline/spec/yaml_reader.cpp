@@ -1,5 +1,6 @@
 #include "pipeline/spec/yaml_reader.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -9,6 +10,10 @@ namespace magpend::spec_detail {
 
 void Diagnostics::Add(const YAML::Mark& mark, const std::string& key_path,
                       const std::string& message) {
+  if (list_.size() >= kMaxDiagnostics) {
+    ++dropped_;
+    return;
+  }
   Diagnostic d;
   d.file = file_;
   d.line = mark.line >= 0 ? mark.line + 1 : 0;
@@ -18,23 +23,71 @@ void Diagnostics::Add(const YAML::Mark& mark, const std::string& key_path,
   list_.push_back(std::move(d));
 }
 
-MapReader::MapReader(YAML::Node node, std::string path, Diagnostics* diag)
+std::vector<Diagnostic> Diagnostics::Take() {
+  if (dropped_ > 0) {
+    Diagnostic d;
+    d.file = file_;
+    d.message = "and " + std::to_string(dropped_) + " more problems (only the first " +
+                std::to_string(kMaxDiagnostics) + " are listed)";
+    list_.push_back(std::move(d));
+    dropped_ = 0;
+  }
+  return std::move(list_);
+}
+
+namespace {
+
+// What a node is, for "expected a number, got …".
+std::string Got(const YAML::Node& n) {
+  if (n.IsNull()) return "an empty value (null)";
+  if (n.IsSequence()) return "a list";
+  if (n.IsMap()) return "a mapping";
+  const std::string& v = n.Scalar();
+  return "'" + (v.size() > 60 ? v.substr(0, 60) + "…" : v) + "'";
+}
+
+}  // namespace
+
+MapReader::MapReader(YAML::Node node, std::string path, Diagnostics* diag, YAML::Mark null_mark)
     : node_(std::move(node)), path_(std::move(path)), diag_(diag) {
-  if (!node_.IsDefined() || node_.IsNull()) {
-    node_ = YAML::Node(YAML::NodeType::Undefined);
+  if (!node_.IsDefined()) {
+    // An absent section: its problems (a required key missing) are reported at the parent's
+    // position, which TakeMap passes.
+    if (!null_mark.is_null()) mark_ = null_mark;
+    node_.reset(YAML::Node(YAML::NodeType::Undefined));
+    return;
+  }
+  if (node_.IsNull()) {
+    diag_->Add(!null_mark.is_null() ? null_mark : node_.Mark(), path_,
+               "expected a mapping of keys to values, got an empty value (null); remove the key "
+               "for the defaults");
+    node_.reset(YAML::Node(YAML::NodeType::Undefined));
     return;
   }
   mark_ = node_.Mark();
   if (!node_.IsMap()) {
-    diag_->Add(mark_, path_, "expected a mapping of keys to values");
-    node_ = YAML::Node(YAML::NodeType::Undefined);
+    diag_->Add(mark_, path_, "expected a mapping of keys to values, got " + Got(node_));
+    node_.reset(YAML::Node(YAML::NodeType::Undefined));
     return;
   }
   std::set<std::string> seen;
   for (const auto& kv : node_) {
+    if (!kv.first.IsScalar()) {
+      diag_->Add(kv.first.Mark(), path_, "a key must be a plain name, got " + Got(kv.first));
+      continue;
+    }
     const std::string key = kv.first.Scalar();
     if (!seen.insert(key).second) diag_->Add(kv.first.Mark(), KeyPath(key), "duplicate key");
   }
+}
+
+YAML::Mark MapReader::MarkOf(const std::string& key) const {
+  if (!node_.IsDefined()) return mark_;
+  for (const auto& kv : node_) {
+    if (!kv.first.IsScalar() || kv.first.Scalar() != key) continue;
+    return kv.second.IsNull() ? kv.first.Mark() : kv.second.Mark();
+  }
+  return mark_;
 }
 
 bool MapReader::Has(const std::string& key) const {
@@ -50,9 +103,7 @@ YAML::Node MapReader::TakeNode(const std::string& key) {
 }
 
 void MapReader::Error(const std::string& key, const std::string& message) {
-  YAML::Mark m = mark_;
-  if (node_.IsDefined() && node_[key].IsDefined()) m = node_[key].Mark();
-  diag_->Add(m, KeyPath(key), message);
+  diag_->Add(MarkOf(key), KeyPath(key), message);
 }
 
 static std::string FormatRange(const std::string& key, double v, const Range& r) {
@@ -66,9 +117,9 @@ static std::string FormatRange(const std::string& key, double v, const Range& r)
 }
 
 std::optional<double> MapReader::NumberFromNode(const YAML::Node& n, const std::string& key_path,
-                                                Range range) {
+                                                Range range, std::optional<YAML::Mark> at) {
   if (!n.IsScalar()) {
-    diag_->Add(n.Mark(), key_path, "expected a number");
+    diag_->Add(n.IsNull() && at ? *at : n.Mark(), key_path, "expected a number, got " + Got(n));
     return std::nullopt;
   }
   double v = 0;
@@ -90,7 +141,7 @@ std::optional<double> MapReader::NumberFromNode(const YAML::Node& n, const std::
 std::optional<double> MapReader::TakeNumber(const std::string& key, Range range) {
   const YAML::Node n = TakeNode(key);
   if (!n.IsDefined()) return std::nullopt;
-  return NumberFromNode(n, KeyPath(key), range);
+  return NumberFromNode(n, KeyPath(key), range, MarkOf(key));
 }
 
 double MapReader::TakeNumber(const std::string& key, double fallback, Range range) {
@@ -106,24 +157,36 @@ std::optional<double> MapReader::RequireNumber(const std::string& key, Range ran
   return TakeNumber(key, range);
 }
 
-std::optional<long> MapReader::TakeInteger(const std::string& key, long min, long max) {
-  const YAML::Node n = TakeNode(key);
-  if (!n.IsDefined()) return std::nullopt;
+// An integer in [min, max]: the range is checked on the double before the conversion, so no
+// value outside `long` (or the caller's int) is ever converted.
+std::optional<long> MapReader::IntegerFromNode(const YAML::Node& n, const std::string& key_path,
+                                               long min, long max, std::optional<YAML::Mark> at) {
   const auto v =
-      NumberFromNode(n, KeyPath(key), {static_cast<double>(min), static_cast<double>(max)});
+      NumberFromNode(n, key_path, {static_cast<double>(min), static_cast<double>(max)}, at);
   if (!v) return std::nullopt;
   if (*v != std::floor(*v)) {
-    diag_->Add(n.Mark(), KeyPath(key), "expected an integer, got " + n.Scalar());
+    diag_->Add(n.Mark(), key_path, "expected an integer, got " + n.Scalar());
     return std::nullopt;
   }
   return static_cast<long>(*v);
 }
 
-std::optional<std::string> MapReader::TakeString(const std::string& key) {
+std::optional<long> MapReader::TakeInteger(const std::string& key, long min, long max) {
+  const YAML::Node n = TakeNode(key);
+  if (!n.IsDefined()) return std::nullopt;
+  return IntegerFromNode(n, KeyPath(key), min, max, MarkOf(key));
+}
+
+std::optional<std::string> MapReader::TakeString(const std::string& key, std::size_t max_bytes) {
   const YAML::Node n = TakeNode(key);
   if (!n.IsDefined()) return std::nullopt;
   if (!n.IsScalar()) {
-    diag_->Add(n.Mark(), KeyPath(key), "expected a string");
+    Error(key, "expected a string, got " + Got(n));
+    return std::nullopt;
+  }
+  if (n.Scalar().size() > max_bytes) {
+    Error(key, "a text of " + std::to_string(n.Scalar().size()) + " bytes is longer than the " +
+                   std::to_string(max_bytes) + " allowed");
     return std::nullopt;
   }
   return n.Scalar();
@@ -162,16 +225,31 @@ std::optional<std::string> MapReader::TakeChoice(const std::string& key,
   return std::nullopt;
 }
 
+// A list node under `key`, non-empty (and of `size` elements when size > 0); reports otherwise.
+YAML::Node MapReader::TakeList(const std::string& key, std::size_t size, const std::string& of) {
+  const YAML::Node n = TakeNode(key);
+  if (!n.IsDefined()) return n;
+  const std::string want =
+      size ? "expected a list of " + std::to_string(size) + " " + of : "expected a list of " + of;
+  if (!n.IsSequence()) {
+    Error(key, want + ", got " + Got(n));
+    return YAML::Node(YAML::NodeType::Undefined);
+  }
+  if (n.size() == 0) {
+    Error(key, want + ", got an empty list");
+    return YAML::Node(YAML::NodeType::Undefined);
+  }
+  if (size && n.size() != size) {
+    Error(key, want + ", got " + std::to_string(n.size()));
+    return YAML::Node(YAML::NodeType::Undefined);
+  }
+  return n;
+}
+
 std::optional<std::vector<double>> MapReader::TakeNumberList(const std::string& key,
                                                              std::size_t size) {
-  const YAML::Node n = TakeNode(key);
+  const YAML::Node n = TakeList(key, size, "numbers");
   if (!n.IsDefined()) return std::nullopt;
-  if (!n.IsSequence() || (size && n.size() != size)) {
-    diag_->Add(n.Mark(), KeyPath(key),
-               size ? "expected a list of " + std::to_string(size) + " numbers"
-                    : "expected a list of numbers");
-    return std::nullopt;
-  }
   std::vector<double> out;
   bool ok = true;
   for (std::size_t k = 0; k < n.size(); ++k) {
@@ -183,17 +261,40 @@ std::optional<std::vector<double>> MapReader::TakeNumberList(const std::string& 
   return out;
 }
 
-std::optional<std::vector<std::string>> MapReader::TakeStringList(const std::string& key) {
-  const YAML::Node n = TakeNode(key);
+std::optional<std::vector<long>> MapReader::TakeIntegerList(const std::string& key, long min,
+                                                            long max, Repeats repeats) {
+  const YAML::Node n = TakeList(key, 0, "integers");
   if (!n.IsDefined()) return std::nullopt;
-  if (!n.IsSequence()) {
-    diag_->Add(n.Mark(), KeyPath(key), "expected a list of strings");
-    return std::nullopt;
+  std::vector<long> out;
+  bool ok = true;
+  for (std::size_t k = 0; k < n.size(); ++k) {
+    const std::string path = KeyPath(key) + "[" + std::to_string(k) + "]";
+    const auto v = IntegerFromNode(n[k], path, min, max, std::nullopt);
+    if (v && repeats == Repeats::kRefused && std::find(out.begin(), out.end(), *v) != out.end()) {
+      diag_->Add(n[k].Mark(), path, std::to_string(*v) + " is listed twice");
+      ok = false;
+    }
+    ok = ok && v.has_value();
+    out.push_back(v.value_or(0));
   }
+  if (!ok) return std::nullopt;
+  return out;
+}
+
+std::optional<std::vector<std::string>> MapReader::TakeStringList(const std::string& key,
+                                                                  Repeats repeats) {
+  const YAML::Node n = TakeList(key, 0, "strings");
+  if (!n.IsDefined()) return std::nullopt;
   std::vector<std::string> out;
   for (std::size_t k = 0; k < n.size(); ++k) {
+    const std::string path = KeyPath(key) + "[" + std::to_string(k) + "]";
     if (!n[k].IsScalar()) {
-      diag_->Add(n[k].Mark(), KeyPath(key) + "[" + std::to_string(k) + "]", "expected a string");
+      diag_->Add(n[k].Mark(), path, "expected a string, got " + Got(n[k]));
+      return std::nullopt;
+    }
+    if (repeats == Repeats::kRefused &&
+        std::find(out.begin(), out.end(), n[k].Scalar()) != out.end()) {
+      diag_->Add(n[k].Mark(), path, "'" + n[k].Scalar() + "' is listed twice");
       return std::nullopt;
     }
     out.push_back(n[k].Scalar());
@@ -202,13 +303,14 @@ std::optional<std::vector<std::string>> MapReader::TakeStringList(const std::str
 }
 
 MapReader MapReader::TakeMap(const std::string& key) {
-  return MapReader(TakeNode(key), KeyPath(key), diag_);
+  return MapReader(TakeNode(key), KeyPath(key), diag_, MarkOf(key));
 }
 
 void MapReader::Finish() {
   if (!node_.IsDefined()) return;
   const std::vector<std::string> known(known_.begin(), known_.end());
   for (const auto& kv : node_) {
+    if (!kv.first.IsScalar()) continue;  // reported by the constructor
     const std::string key = kv.first.Scalar();
     if (consumed_.count(key)) continue;
     std::string msg = "unknown key '" + key + "'";
