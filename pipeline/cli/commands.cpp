@@ -9,6 +9,7 @@
 
 #include "core/io/atomic_file.hpp"
 #include "core/io/encoder_log.hpp"
+#include "core/io/utf8.hpp"
 #include "core/model/expression.hpp"
 #include "pipeline/cli/make_rules.hpp"
 #include "pipeline/cli/runner.hpp"
@@ -27,7 +28,15 @@ struct RunArgs {
   std::string profile = "full";
 };
 
+// Runs estimated above these say so before they start.
+constexpr double kAnnouncedSteps = 1e10, kAnnouncedBytes = 1024.0 * 1024.0 * 1024.0;
+
 int RunSpecs(const RunArgs& o) {
+  if (!IsValidUtf8(o.out_dir)) {
+    std::cerr << "magpend run: --out: the folder name is not valid UTF-8 (it is written into "
+                 "result.json)\n";
+    return kBadInput;
+  }
   std::vector<ExperimentSpec> specs;
   if (!LoadAll(o.files, &specs)) return kBadInput;
   for (auto& s : specs) ApplyProfile(o.profile, &s, nullptr);
@@ -39,16 +48,32 @@ int RunSpecs(const RunArgs& o) {
     std::cerr << "magpend: specs depend on each other in a cycle: " << cycle << "\n";
     return kBadInput;
   }
-  int failed = 0;
+  // Each spec fails alone: whatever goes wrong in one (a bad log, an exception, an output that
+  // cannot be written) is its failure, reported, and the others still run. The exit status is 2
+  // when any failed for an input, else 1 when any failed.
+  int failed = 0, bad_input = 0;
   for (const auto& s : specs) {
-    const RunOutcome outcome = RunExperiment(s, o.out_dir);
-    if (!outcome.ok) ++failed;
+    const Cost cost = EstimateSpecCost(s);
+    if (!o.quiet && (cost.steps > kAnnouncedSteps || cost.bytes > kAnnouncedBytes))
+      std::cerr << s.id << ": estimated " << DescribeCost(cost) << std::endl;
+    RunOutcome outcome;
+    try {
+      outcome = RunExperiment(s, o.out_dir);
+    } catch (const std::exception& e) {  // not even the failed result.json could be written
+      outcome.ok = false;
+      outcome.message = e.what();
+      outcome.directory = std::filesystem::path(o.out_dir) / s.id;
+    }
+    if (!outcome.ok) ++failed, bad_input += outcome.bad_input;
     if (!outcome.ok)
-      std::cerr << s.id << ": FAILED: " << outcome.message << "\n";
+      std::cerr << s.id << ": FAILED" << (outcome.bad_input ? " (bad input)" : "") << ": "
+                << outcome.message << "\n";
     else if (!o.quiet)  // flushed per spec: a long run (minutes of sweeps) shows its progress
       std::cout << s.id << ": ok -> " << (outcome.directory / "result.json").string() << std::endl;
   }
-  return failed ? kComputationFailed : kOk;
+  if (failed > 1 || (failed == 1 && specs.size() > 1))
+    std::cerr << "magpend run: " << failed << " of " << specs.size() << " specs failed\n";
+  return bad_input ? kBadInput : failed ? kComputationFailed : kOk;
 }
 
 struct DepsArgs {
@@ -128,7 +153,8 @@ Command AddValidateCommand(CLI::App& app) {
             std::vector<ExperimentSpec> specs;
             if (!LoadAll(*files, &specs)) return kBadInput;
             for (const auto& s : specs)
-              std::cout << s.source_file.string() << ": ok (" << s.id << ")\n";
+              std::cout << s.source_file.string() << ": ok (" << s.id << "; estimated "
+                        << DescribeCost(EstimateSpecCost(s)) << ")\n";
             return kOk;
           }};
 }

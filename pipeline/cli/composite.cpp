@@ -35,14 +35,16 @@ nlohmann::json CompositeHeader(const ExperimentSpec& spec) {
 
 // The panels' folders and figure kinds ("" = the panel's first); "" or why a panel is not ready.
 std::string PanelDirs(const CompositeSpec& c, const fs::path& out_root, std::vector<fs::path>* dirs,
-                      std::vector<std::string>* kinds) {
+                      std::vector<std::string>* kinds, bool* missing) {
   for (const std::string& panel : c.panels) {
     const std::size_t colon = panel.find(':');
     const std::string id = panel.substr(0, colon);
     kinds->push_back(colon == std::string::npos ? "" : panel.substr(colon + 1));
     const auto dir = out_root / id;
-    if (!fs::exists(dir / "result.json"))
+    if (!fs::exists(dir / "result.json")) {
+      *missing = true;
       return "panel '" + id + "' has no result in " + out_root.string() + "; run its spec first";
+    }
     const nlohmann::json panel_result = nlohmann::json::parse(ReadFile(dir / "result.json"));
     if (panel_result.value("status", "") != "ok")
       return "panel '" + id + "' failed: " + panel_result.value("message", "");
@@ -52,12 +54,15 @@ std::string PanelDirs(const CompositeSpec& c, const fs::path& out_root, std::vec
 }
 
 // Claim 5's second half compares two in-phase maps' summaries; "" or why it cannot.
-std::string AddGrowsClaim(const CompositeSpec& c, const fs::path& out_root, nlohmann::json* j) {
+std::string AddGrowsClaim(const CompositeSpec& c, const fs::path& out_root, nlohmann::json* j,
+                          bool* missing) {
   std::vector<nlohmann::json> summaries;
   for (const std::string& id : c.no_oscillation_grows_with_alpha) {
     const auto file = out_root / id / "result.json";
-    if (!fs::exists(file))
+    if (!fs::exists(file)) {
+      *missing = true;
       return "claim 5 needs '" + id + "', which has no result; run its spec first";
+    }
     summaries.push_back(nlohmann::json::parse(ReadFile(file))["analysis"]["summary"]);
   }
   Claim claim = NoOscillationGrowsClaim(summaries[0], summaries[1]);
@@ -147,9 +152,10 @@ RunOutcome RunComposite(const ExperimentSpec& spec, const fs::path& out_root,
   o.result = CompositeHeader(spec);
   std::vector<fs::path> dirs;
   std::vector<std::string> kinds;
-  o.message = PanelDirs(c, out_root, &dirs, &kinds);
+  // A panel that has not run is a missing input (exit status 2); one that failed is not.
+  o.message = PanelDirs(c, out_root, &dirs, &kinds, &o.bad_input);
   if (o.message.empty() && c.no_oscillation_grows_with_alpha.size() == 2)
-    o.message = AddGrowsClaim(c, out_root, &o.result);
+    o.message = AddGrowsClaim(c, out_root, &o.result, &o.bad_input);
   if (o.message.empty() && !c.agreement_experiment.empty()) {
     try {
       AddAgreement(c, out_root, o.directory, &o.result);

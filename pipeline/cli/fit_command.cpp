@@ -19,10 +19,36 @@ EncoderLog ReadAnyLog(const std::filesystem::path& file, const LvmChannels& lvm)
   return ext == ".lvm" ? ReadLvm(file, lvm) : ReadEncoderLog(file);
 }
 
+namespace {
+
+// "" when every log has enough samples in the fitted window for the fit to start (as
+// fits/trajectory_fit asks: a Savitzky–Golay window of them), else which log has not: a window
+// outside the data is an input problem, found before the fit.
+std::string CheckFitWindow(const std::vector<EncoderLog>& logs, const TrajectoryFitOptions& o) {
+  const long need = std::max(2L * o.velocity_half_window + 1, 4L);
+  for (const EncoderLog& log : logs) {
+    const long n = std::count_if(log.t_s.begin(), log.t_s.end(),
+                                 [&](double t) { return t >= o.from_s && t <= o.to_s; });
+    if (n < need)
+      return log.source.string() + ": only " + std::to_string(n) +
+             " samples in the fitted window [" + FormatNumber(o.from_s, 6) + ", " +
+             FormatNumber(o.to_s, 6) + "] s (the log spans " +
+             (log.t_s.empty() ? std::string("nothing")
+                              : FormatNumber(log.t_s.front(), 6) + " to " +
+                                    FormatNumber(log.t_s.back(), 6) + " s") +
+             "), at least " + std::to_string(need) + " are needed";
+  }
+  return "";
+}
+
+}  // namespace
+
 TrajectoryFitResult FitLogs(const FitLogRequest& q) {
   if (q.logs.empty()) throw std::invalid_argument("no log given (--log FILE)");
   std::vector<EncoderLog> logs;
   for (const auto& f : q.logs) logs.push_back(ReadAnyLog(f, q.lvm));
+  if (const std::string why = CheckFitWindow(logs, q.options); !why.empty())
+    throw std::invalid_argument(why);
   const PendulumParameters start =
       ResolveCliParameters(q.model, q.overrides, std::nullopt, q.sigma_nm_per_a, nullptr);
   return FitTrajectories(q.model, start, logs, q.options);
@@ -68,6 +94,8 @@ bool LoadLogSources(const std::vector<LogSource>& list, const std::filesystem::p
           sources->push_back({{"experiment", src.experiment}, {"run", k}, {"file", file.string()}});
         }
       } else {
+        if (const std::string bad = CheckLogFile(src.file, false); !bad.empty())
+          throw LogError(bad);
         logs->push_back(ReadAnyLog(src.file, src.lvm));
         truths->emplace_back(nullptr);
         sources->push_back({{"file", src.file.string()}});
@@ -87,11 +115,10 @@ AnalysisOutput RunFit(const FitAnalysis& a, const PendulumParameters& start,
   std::vector<nlohmann::json> truths;  // the rig's model-equivalent values per log, or null
   nlohmann::json sources;
   std::string why;
-  if (!LoadLogSources(a.logs, out_root, &logs, &truths, &sources, &why)) {
-    out.ok = false;
-    out.message = why;
-    return out;
-  }
+  if (!LoadLogSources(a.logs, out_root, &logs, &truths, &sources, &why))
+    return AnalysisOutput::BadInput(why);
+  if (const std::string w = CheckFitWindow(logs, a.options); !w.empty())
+    return AnalysisOutput::BadInput("analysis.window_s: " + w);
   const TrajectoryFitResult r = FitTrajectories(s.model, start, logs, a.options);
   nlohmann::json fit = r.ToJson();
   fit["id"] = s.id;

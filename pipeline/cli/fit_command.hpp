@@ -36,7 +36,8 @@ struct FitLogRequest {
 EncoderLog ReadAnyLog(const std::filesystem::path& file, const LvmChannels& lvm);
 
 // Reads the logs and fits. Throws LogError or FileError for an unreadable log and
-// std::invalid_argument for bad parameters; a failed fit returns ok = false with its message.
+// std::invalid_argument for bad parameters or a fitted window with too few samples of a log; a
+// failed fit returns ok = false with its message.
 TrajectoryFitResult FitLogs(const FitLogRequest& request);
 
 // The fitted model over the data, every stride-th sample of each log: columns log, t_s,

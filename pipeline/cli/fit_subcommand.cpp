@@ -1,10 +1,13 @@
 // `magpend fit`: model 1 or 2 fitted to encoder logs from the command line (FitLogs,
 // fit_command.hpp).
+#include <cmath>
 #include <iostream>
 #include <memory>
 #include <sstream>
 
 #include "core/io/csv.hpp"
+#include "core/io/format.hpp"
+#include "core/model/fit_parameters.hpp"
 #include "pipeline/cli/commands.hpp"
 #include "pipeline/cli/fit_command.hpp"
 
@@ -19,24 +22,46 @@ struct FitArgs {
   LvmChannels lvm;
 };
 
+// A positive finite number, or a ValidationError naming the option.
+double Positive(const std::string& option, double v) {
+  if (!std::isfinite(v) || v <= 0)
+    throw CLI::ValidationError(option, FormatNumber(v, 6) + " is not a positive finite number");
+  return v;
+}
+
 FitLogRequest ParseFitRequest(const FitArgs& o) {
   FitLogRequest q;
   ParseModel(o.model, &q.model);
-  for (const auto& f : o.logs) q.logs.emplace_back(f);
+  // Every input is checked here, before a log is read or a fit starts: a problem with one is
+  // bad input (exit 2), not a failed fit.
+  for (const auto& f : o.logs) {
+    if (const std::string why = CheckLogFile(f, false); !why.empty())
+      throw CLI::ValidationError("--log", why);
+    q.logs.emplace_back(f);
+  }
   q.lvm = o.lvm;
+  Positive("--lvm-counts-per-rev", q.lvm.counts_per_rev);
   std::stringstream names(o.free);
   for (std::string name; std::getline(names, name, ',');)
     if (!name.empty()) q.options.free.push_back(name);
   ParseOverrides(o.sets, &q.overrides);
-  if (!o.sigma.empty()) q.sigma_nm_per_a = ParseNumber("--sigma", o.sigma);
-  q.options.segment_s = o.segment_s;
+  if (!o.sigma.empty()) q.sigma_nm_per_a = Positive("--sigma", ParseNumber("--sigma", o.sigma));
+  q.options.segment_s = Positive("--segment", o.segment_s);
   if (!o.window.empty()) {
     const auto comma = o.window.find(',');
     if (comma == std::string::npos)
       throw CLI::ValidationError("--window", "expected from,to in s, e.g. 2,20");
     q.options.from_s = ParseNumber("--window", o.window.substr(0, comma));
     q.options.to_s = ParseNumber("--window", o.window.substr(comma + 1));
+    if (!(q.options.from_s >= 0 && q.options.to_s > q.options.from_s))
+      throw CLI::ValidationError("--window", "expected 0 <= from < to, got " + o.window);
   }
+  std::string why;
+  if (!q.options.IsValid(&why)) throw CLI::ValidationError("--free", why);
+  for (const auto& f : q.options.free)
+    if (!FitParameterUsedBy(q.model, FitParameterIndex(f)))
+      throw CLI::ValidationError("--free",
+                                 "'" + f + "' is not a parameter of model " + ModelName(q.model));
   return q;
 }
 

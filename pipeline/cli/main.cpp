@@ -1,4 +1,5 @@
-// magpend: the command-line entry point. Exit codes: 0 ok, 1 a computation failed, 2 bad input.
+// magpend: the command-line entry point. Exit codes: 0 ok, 1 a computation failed on valid input,
+// 2 bad input (the footer of --help says which is which).
 // Each subcommand declares its options and its action in commands.hpp; main builds the app, parses
 // and runs the chosen subcommand's action.
 #include <string>
@@ -12,8 +13,18 @@
 int main(int argc, char** argv) {
   using namespace magpend::cli;
   CLI::App app{
-      "magpend: the two-coil magnetic pendulum study, from YAML experiment specs to data.\n"
-      "Exit codes: 0 ok, 1 a computation failed, 2 bad input (spec, option or file)."};
+      "magpend: the two-coil magnetic pendulum study, from YAML experiment specs to data."};
+  app.footer(R"(Exit codes:
+  0  ok
+  1  a computation failed on valid input (its result.json says why, with the solver's flag)
+  2  bad input: a spec, option, log or other file that is malformed, missing, not a regular
+     file, or whose estimated cost is above the limits; nothing of it is run.
+  `magpend run` runs every valid spec even when one of them fails, and exits 2 when any failed
+  for an input, else 1 when any failed.
+Limits, checked against each spec's estimated cost before it runs: MAGPEND_MAX_STEPS (default
+  2e11 integration steps), MAGPEND_MAX_MEMORY_MB (4096), MAGPEND_MAX_PIXELS (5e7); a spec may
+  set its own in a `limits:` section.
+)");
   app.set_version_flag("--version", std::string("magpend ") + magpend::kVersion + " (" +
                                         magpend::kGitRevision + ")");
   app.require_subcommand(1);

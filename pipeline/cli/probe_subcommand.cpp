@@ -1,10 +1,13 @@
 // `magpend probe`: one parameter point from the command line (Probe, probe.hpp).
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <iostream>
 #include <memory>
 
 #include "pipeline/cli/commands.hpp"
 #include "pipeline/cli/probe.hpp"
+#include "pipeline/spec/limits.hpp"
 
 namespace magpend::cli {
 namespace {
@@ -68,6 +71,22 @@ void ParseAc(const ProbeArgs& o, ProbeRequest* q) {
   s.lyapunov_periods = ParseWhole("--lyapunov-periods", o.lyapunov_periods);
   s.rtol = ParseNumber("--rtol", o.rtol);
   ParseMethod(o.method, &s.method);
+  // The run's estimated cost against the environment's limits (pipeline/spec/limits.hpp), so that
+  // 10^8 transient periods of a slow drive are refused instead of running for days.
+  if (d.frequency_hz > 0 && std::isfinite(d.frequency_hz)) {
+    const double periods =
+        double(s.transient_periods) + s.sample_periods + 3.0 * s.lyapunov_periods;
+    const double samples = double(s.sample_periods) * s.samples_per_period;
+    Cost cost{.steps = Cost::AdaptiveSteps(periods / d.frequency_hz, samples),
+              .bytes = 200.0 * std::max(samples, 0.0),
+              .what = Cost::Num(periods) + " periods of " + Cost::Num(1.0 / d.frequency_hz) + " s"};
+    std::vector<std::string> problems;
+    const CostLimits limits = LimitsFromEnvironment(&problems);
+    if (!problems.empty()) throw CLI::ValidationError("--frequency", problems.front());
+    std::string part;
+    if (const std::string why = CheckCost(cost, limits, &part); !why.empty())
+      throw CLI::ValidationError("--transient-periods", why);
+  }
 }
 
 int RunProbe(const ProbeArgs& o) {

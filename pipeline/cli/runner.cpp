@@ -16,6 +16,7 @@
 #include "core/analysis/tables.hpp"
 #include "core/io/atomic_file.hpp"
 #include "core/io/csv.hpp"
+#include "core/io/encoder_log.hpp"
 #include "core/solve/integrator.hpp"
 #include "core/version.hpp"
 #include "fits/sigma_fit.hpp"
@@ -30,7 +31,8 @@ namespace {
 // The spec's parameters with its fit sources applied: each fit.json's values over the preset, in
 // order, then the spec's own keys again (they win). *sources lists what was read.
 bool ApplyFitSources(const ExperimentSpec& spec, const std::filesystem::path& out_root,
-                     ExperimentSpec* resolved, nlohmann::json* sources, std::string* why) {
+                     ExperimentSpec* resolved, nlohmann::json* sources, std::string* why,
+                     bool* missing) {
   *resolved = spec;
   *sources = nlohmann::json::array();
   if (spec.parameters_from_fit.empty()) return true;
@@ -41,6 +43,7 @@ bool ApplyFitSources(const ExperimentSpec& spec, const std::filesystem::path& ou
     std::error_code ec;
     if (!std::filesystem::exists(file, ec)) {
       *why = "parameters.from_fit: fit '" + id + "' has not run (no " + file.string() + ")";
+      *missing = true;
       return false;
     }
     try {
@@ -183,9 +186,10 @@ AnalysisOutput RunAnalysis(const ExperimentSpec& spec, const std::filesystem::pa
   std::string why;
   AnalysisOutput out;
   ExperimentSpec resolved;
-  if (!ApplyFitSources(spec, out_root, &resolved, &sources, &why) ||
+  bool missing = false;  // an experiment it reads has not run: an input problem
+  if (!ApplyFitSources(spec, out_root, &resolved, &sources, &why, &missing) ||
       !ResolveSigma(resolved, &params, &stage, &why))
-    out = AnalysisOutput::Failed(why);
+    out = missing ? AnalysisOutput::BadInput(why) : AnalysisOutput::Failed(why);
   if (!stage.is_null()) (*j)["stages"].push_back(stage);
   if (!sources.empty()) (*j)["parameter_sources"] = sources;
   (*j)["parameters"] = ParametersToJson(params);
@@ -193,8 +197,8 @@ AnalysisOutput RunAnalysis(const ExperimentSpec& spec, const std::filesystem::pa
   try {
     const Pendulum pendulum(spec.model, params, spec.drive.Make());
     return RunKind(spec.analysis, RunContext{pendulum, params, spec, out_root});
-  } catch (const std::invalid_argument& e) {
-    return AnalysisOutput::Failed(e.what());
+  } catch (const std::invalid_argument& e) {  // parameters the model refuses
+    return AnalysisOutput::BadInput(e.what());
   }
 }
 
@@ -216,8 +220,10 @@ void WriteAnalysis(const ExperimentSpec& spec, const AnalysisOutput& out,
 
 }  // namespace
 
-RunOutcome RunExperiment(const ExperimentSpec& spec, const std::filesystem::path& out_root) {
-  const auto start = std::chrono::steady_clock::now();
+namespace {
+
+RunOutcome RunOrThrow(const ExperimentSpec& spec, const std::filesystem::path& out_root,
+                      std::chrono::steady_clock::time_point start) {
   RunOutcome o;
   o.directory = out_root / spec.id;
   std::error_code ec;
@@ -231,9 +237,56 @@ RunOutcome RunExperiment(const ExperimentSpec& spec, const std::filesystem::path
   o.result["figures"] = nlohmann::json::array();
   if (out.ok && spec.render.enabled) RenderInto(o.directory, spec.render, &o.result, &out);
   o.ok = out.ok;
+  o.bad_input = out.bad_input;
   o.message = out.message;
   FinishResult(spec, start, &o);
   return o;
+}
+
+// The result.json of a run that ended in an exception: what the spec is and why it failed. Text
+// that is not UTF-8 is replaced (U+FFFD) rather than failing again in the JSON writer.
+RunOutcome FailedRun(const ExperimentSpec& spec, const std::filesystem::path& out_root,
+                     std::chrono::steady_clock::time_point start, const std::string& why,
+                     bool bad_input) {
+  RunOutcome o;
+  o.directory = out_root / spec.id;
+  o.ok = false;
+  o.bad_input = bad_input;
+  o.message = why;
+  o.result = {{"schema", "magpend-result/1"},
+              {"id", spec.id},
+              {"profile", spec.profile},
+              {"title", spec.title},
+              {"paper_figure", spec.paper_figure},
+              {"caption", spec.caption},
+              {"note", spec.note},
+              {"status", "failed"},
+              {"message", why},
+              {"stages", nlohmann::json::array()},
+              {"claims", nlohmann::json::array()},
+              {"tables", nlohmann::json::array()},
+              {"figures", nlohmann::json::array()}};
+  if (spec.composite) o.result["kind"] = "composite";
+  AddProvenance(spec, start, &o.result);
+  WriteFileAtomically(
+      o.directory / "result.json",
+      o.result.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
+  return o;
+}
+
+}  // namespace
+
+RunOutcome RunExperiment(const ExperimentSpec& spec, const std::filesystem::path& out_root) {
+  const auto start = std::chrono::steady_clock::now();
+  try {
+    return RunOrThrow(spec, out_root, start);
+  } catch (const LogError& e) {  // an input the spec names
+    return FailedRun(spec, out_root, start, e.what(), true);
+  } catch (const std::invalid_argument& e) {
+    return FailedRun(spec, out_root, start, e.what(), true);
+  } catch (const std::exception& e) {  // FileError of an output, JSON, bad_alloc, …
+    return FailedRun(spec, out_root, start, std::string("the run stopped: ") + e.what(), false);
+  }
 }
 
 }  // namespace magpend

@@ -20,13 +20,15 @@ namespace magpend {
 
 struct RunOutcome {
   bool ok = false;
+  bool bad_input = false;           // not ok because an input is bad or missing (exit status 2)
   std::string message;              // why not ok
   std::filesystem::path directory;  // <out>/<id>
   nlohmann::json result;            // what result.json holds
 };
 
-// Never throws for a computation failure (ok = false with a message); throws FileError when the
-// outputs cannot be written.
+// Never throws for a failure of the run (ok = false with a message, and a result.json saying so):
+// an exception anywhere in the run (a bad log, an unexpected error) becomes the run's failure.
+// Throws FileError only when not even the failed result.json can be written.
 RunOutcome RunExperiment(const ExperimentSpec& spec, const std::filesystem::path& out_root);
 
 // The parameters with σ resolved: from the spec, or from the σ fit when the model needs it.

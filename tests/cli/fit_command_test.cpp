@@ -103,10 +103,11 @@ TEST_F(FitCommand, TheBinaryPrintsJsonAndExitsNonZeroOnFailure) {
   EXPECT_TRUE(j["converged"].get<bool>());
   EXPECT_EQ(j["parameters"]["beta"]["ci95"].size(), 2u);
   EXPECT_FALSE(j["parameters"]["Ms"]["free"].get<bool>());
+  // A parameter the model does not have is bad input, refused before the log is fitted.
   EXPECT_EQ(
-      RunMagpend("fit --model 2 --log " + (dir_ / "decay.csv").string() + " --free sigma", &out), 1)
+      RunMagpend("fit --model 2 --log " + (dir_ / "decay.csv").string() + " --free sigma", &out), 2)
       << out;
-  EXPECT_NE(out.find("not part of model 2"), std::string::npos) << out;
+  EXPECT_NE(out.find("'sigma' is not a parameter of model 2"), std::string::npos) << out;
   WriteFileAtomically(dir_ / "bad.csv", "# magpend-log: 2\n");
   EXPECT_EQ(RunMagpend("fit --log " + (dir_ / "bad.csv").string() + " --free beta", &out), 2)
       << out;
