@@ -62,19 +62,19 @@ std::string CheckCost(const Cost& cost, const CostLimits& limits, std::string* p
            "; make the grid, sweep or window smaller, or raise the limit with limits.max_steps in "
            "the spec or MAGPEND_MAX_STEPS in the environment";
   }
-  if (cost.bytes > limits.max_memory_mb * 1024.0 * 1024.0) {
-    *part = "memory";
-    return "estimated to need about " + Megabytes(cost.bytes) + " of memory" + how +
-           ", more than the limit of " + Cost::Num(limits.max_memory_mb) +
-           " MB; make it smaller, or raise the limit with limits.max_memory_mb in the spec or "
-           "MAGPEND_MAX_MEMORY_MB in the environment";
-  }
   if (cost.pixels > limits.max_pixels) {
     *part = "pixels";
     return "the figure would be drawn on about " + Cost::Num(cost.pixels) +
            " pixels, more than the limit of " + Cost::Num(limits.max_pixels) +
            "; lower width_mm, height_mm or dpi, or raise the limit with limits.max_pixels in the "
            "spec or MAGPEND_MAX_PIXELS in the environment";
+  }
+  if (cost.bytes > limits.max_memory_mb * 1024.0 * 1024.0) {
+    *part = "memory";
+    return "estimated to need about " + Megabytes(cost.bytes) + " of memory" + how +
+           ", more than the limit of " + Cost::Num(limits.max_memory_mb) +
+           " MB; make it smaller, or raise the limit with limits.max_memory_mb in the spec or "
+           "MAGPEND_MAX_MEMORY_MB in the environment";
   }
   return "";
 }

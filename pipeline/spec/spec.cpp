@@ -444,6 +444,25 @@ YAML::Node LoadOneDocument(const std::string& text, Diagnostics* diag) {
               bad->Describe() + "; a spec is UTF-8 text");
     return {};
   }
+  // YAML's printable characters exclude the C0 controls but tab, line feed and carriage return
+  // (a NUL inside a quoted string would reach the figures and result.json).
+  int line = 0, column = 0;
+  for (const char ch : text) {
+    const auto c = static_cast<unsigned char>(ch);
+    if ((c < 0x20 && c != '\t' && c != '\n' && c != '\r') || c == 0x7F) {
+      static const char* kHex = "0123456789ABCDEF";
+      diag->Add(MarkAt(line, column), "",
+                std::string("control character U+00") + kHex[c >> 4] + kHex[c & 15] +
+                    " is not allowed in a YAML file");
+      return {};
+    }
+    if (c == '\n') {
+      ++line;
+      column = 0;
+    } else if ((c & 0xC0) != 0x80) {  // columns count characters, as for UTF-8 problems
+      ++column;
+    }
+  }
   std::vector<YAML::Node> docs;
   try {
     docs = YAML::LoadAll(text);
@@ -560,7 +579,11 @@ ExperimentSpec ParseSpec(const std::string& text, const std::string& file) {
   CheckScene(s, root, &diag);
   std::string part;
   const std::string why = CheckCost(EstimateSpecCost(s), s.limits, &part);
-  if (!why.empty()) top.Error(part == "pixels" ? "render" : "analysis", why);
+  // Reported at what asks for it: the analysis, or the figure (a composite's is its panels').
+  const std::string at = s.composite        ? (top.Has("render") ? "render" : "compose")
+                         : part == "pixels" ? "render"
+                                            : "analysis";
+  if (!why.empty()) top.Error(at, why);
   if (!diag.empty()) throw SpecError(diag.Take());
   return s;
 }
