@@ -21,3 +21,12 @@ magpend_test(figures magpend_app)
 magpend_test(cli magpend_app)
 target_compile_definitions(test_cli PRIVATE MAGPEND_BINARY="$<TARGET_FILE:magpend>")
 add_dependencies(test_cli magpend)
+# The bad-input corpus: one test per line of tests/corpus/cases.txt, listed when ctest runs (so an
+# edited cases.txt needs no rebuild).
+add_executable(test_corpus corpus/corpus_test.cpp)
+target_link_libraries(test_corpus PRIVATE GTest::gtest_main)
+target_include_directories(test_corpus PRIVATE ${CMAKE_SOURCE_DIR})
+target_compile_definitions(test_corpus PRIVATE MAGPEND_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+                           MAGPEND_BINARY="$<TARGET_FILE:magpend>")
+add_dependencies(test_corpus magpend)
+gtest_discover_tests(test_corpus DISCOVERY_MODE PRE_TEST PROPERTIES TIMEOUT 120)

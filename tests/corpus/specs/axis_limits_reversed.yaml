@@ -1,0 +1,6 @@
+id: axis-limits-reversed
+model: 1
+parameters: {sigma_nm_per_a: 1.5e-3}
+drive: {kind: constant, current_1_a: 1, current_2_a: 1}
+analysis: {kind: equilibria}
+render: {x_min: 2, x_max: 1}

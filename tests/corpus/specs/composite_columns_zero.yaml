@@ -1,0 +1,2 @@
+id: composite-columns-zero
+compose: {panels: [a], columns: 0}

@@ -1,0 +1,3 @@
+id: composite-with-analysis
+compose: {panels: [a]}
+analysis: {kind: equilibria}

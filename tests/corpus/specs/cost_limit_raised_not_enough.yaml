@@ -1,0 +1,6 @@
+id: cost-limit-raised-not-enough
+model: 1
+parameters: {sigma_nm_per_a: 1.5e-3}
+drive: {kind: constant, current_1_a: 1, current_2_a: 1}
+analysis: {kind: basins, theta_rad: {from: -3, to: 3, count: 100000}, velocity_rad_per_s: {from: -1, to: 1, count: 100000}}
+limits: {max_steps: 1e16}

@@ -1,0 +1,2 @@
+id: cycle-a
+compose: {panels: [cycle-b]}

@@ -1,0 +1,2 @@
+id: cycle-b
+compose: {panels: [cycle-a]}

@@ -1,0 +1,3 @@
+id: dup-free
+model: 2
+analysis: {kind: fit, logs: [{experiment: rig-decay}], free: [beta, C, beta]}

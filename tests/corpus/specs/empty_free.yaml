@@ -1,0 +1,3 @@
+id: empty-free
+model: 2
+analysis: {kind: fit, logs: [{experiment: rig-decay}], free: []}

@@ -1,0 +1,2 @@
+id: empty-panels
+compose: {panels: []}

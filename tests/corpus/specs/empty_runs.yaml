@@ -1,0 +1,3 @@
+id: empty-runs
+model: 2
+analysis: {kind: fit, logs: [{experiment: rig, runs: []}], free: [beta]}

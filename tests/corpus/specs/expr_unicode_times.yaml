@@ -1,0 +1,5 @@
+id: expr-unicode-times
+model: 1
+parameters: {alpha_rad: "2×0.1"}
+drive: {kind: constant, current_1_a: 1, current_2_a: 1}
+analysis: {kind: equilibria}

@@ -1,0 +1,3 @@
+id: fit-free-wrong-model
+model: 2
+analysis: {kind: fit, logs: [{experiment: rig-decay}], free: [sigma]}

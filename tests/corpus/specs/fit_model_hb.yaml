@@ -1,0 +1,3 @@
+id: fit-model-hb
+model: hb
+analysis: {kind: fit, logs: [{experiment: rig}], free: [beta]}

@@ -1,0 +1,3 @@
+id: fit-window-reversed
+model: 2
+analysis: {kind: fit, logs: [{experiment: rig-decay}], free: [beta], window_s: [5, 2]}

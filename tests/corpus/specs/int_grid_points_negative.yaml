@@ -1,0 +1,5 @@
+id: int-grid-points-negative
+model: 1
+parameters: {sigma_nm_per_a: 1.5e-3}
+drive: {kind: constant, current_1_a: 1, current_2_a: 1}
+analysis: {kind: equilibria, grid_points: -5}

@@ -1,0 +1,5 @@
+id: int-seed-huge
+model: 1
+parameters: {sigma_nm_per_a: 1.5e-3}
+drive: {kind: constant}
+analysis: {kind: rig, seed: 1e20}

@@ -1,0 +1,3 @@
+id: logs-file-dev-null
+model: 2
+analysis: {kind: fit, logs: [{file: /dev/null}], free: [beta]}

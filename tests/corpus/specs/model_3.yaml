@@ -1,0 +1,4 @@
+id: model-3
+model: 3
+drive: {kind: constant, current_1_a: 1, current_2_a: 1}
+analysis: {kind: equilibria}

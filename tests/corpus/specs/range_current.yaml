@@ -1,0 +1,5 @@
+id: range-current
+model: 1
+parameters: {sigma_nm_per_a: 1.5e-3}
+drive: {kind: constant, current_1_a: 1e6}
+analysis: {kind: equilibria}

@@ -1,0 +1,5 @@
+id: run-fails-alone
+model: 1
+drive: {kind: constant}
+analysis: {kind: logs, logs: [{file: nothere.csv}]}
+render: {enabled: false}

@@ -1,0 +1,2 @@
+id: run-panel-not-run
+compose: {panels: [no-such-panel]}

@@ -1,0 +1,9 @@
+id: yaml-two-documents
+model: 1
+parameters: {sigma_nm_per_a: 1.5e-3}
+drive: {kind: constant, current_1_a: 1, current_2_a: 1}
+analysis: {kind: equilibria}
+---
+id: other
+model: 1
+parameters: {sigma_nm_per_a: 1.5e-3}
