@@ -5,6 +5,8 @@
 #include <cmath>
 #include <fstream>
 #include <numbers>
+#include <optional>
+#include <sstream>
 
 #include "core/io/atomic_file.hpp"
 #include "core/io/format.hpp"
@@ -392,15 +394,54 @@ YAML::Mark MarkAt(int line, int column) {
   return m;
 }
 
-// The line of the "---" that starts the document whose first node is at `second` (or `second`).
-YAML::Mark DocumentStart(const std::string& text, const YAML::Mark& second) {
+// The byte offset where 0-based `line` of `text` starts.
+std::size_t LineStart(const std::string& text, int line) {
+  std::size_t at = 0;
+  for (int k = 0; k < line && at < text.size(); ++k) {
+    const auto nl = text.find('\n', at);
+    if (nl == std::string::npos) return text.size();
+    at = nl + 1;
+  }
+  return at;
+}
+
+// The line of the "---" (or "...") marker before the document that starts at `second`, if any.
+std::optional<YAML::Mark> DocumentMarker(const std::string& text, const YAML::Mark& second) {
   std::vector<std::size_t> starts = {0};
   for (std::size_t i = 0; i < text.size(); ++i)
     if (text[i] == '\n') starts.push_back(i + 1);
   const int last = std::min<int>(second.line, static_cast<int>(starts.size()) - 1);
-  for (int line = last; line >= 0; --line)
-    if (text.compare(starts[static_cast<std::size_t>(line)], 3, "---") == 0) return MarkAt(line, 0);
-  return second;
+  for (int line = last; line >= 0; --line) {
+    const std::size_t at = starts[static_cast<std::size_t>(line)];
+    if (text.compare(at, 3, "---") == 0 || text.compare(at, 3, "...") == 0) return MarkAt(line, 0);
+  }
+  return std::nullopt;
+}
+
+// The start of each document of a YAML stream, asking for at most `most` documents. Documents are
+// counted with the parser's events rather than loaded one after the other: yaml-cpp 0.7 can keep
+// reporting empty documents at the same place of a malformed stream, so "all of them" never ends.
+std::vector<YAML::Mark> DocumentStarts(const std::string& text, int most) {
+  struct Starts : YAML::EventHandler {
+    std::vector<YAML::Mark> marks;
+    void OnDocumentStart(const YAML::Mark& m) override { marks.push_back(m); }
+    void OnDocumentEnd() override {}
+    void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
+    void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
+    void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                  const std::string&) override {}
+    void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                         YAML::EmitterStyle::value) override {}
+    void OnSequenceEnd() override {}
+    void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                    YAML::EmitterStyle::value) override {}
+    void OnMapEnd() override {}
+  } handler;
+  std::istringstream in(text);
+  YAML::Parser parser(in);
+  for (int k = 0; k < most && parser.HandleNextDocument(handler); ++k) {
+  }
+  return handler.marks;
 }
 
 // Every node of the tree within kMaxSpecDepth levels, and at most kMaxSpecNodes of them (an alias
@@ -463,9 +504,11 @@ YAML::Node LoadOneDocument(const std::string& text, Diagnostics* diag) {
       ++column;
     }
   }
-  std::vector<YAML::Node> docs;
+  YAML::Node root;
+  std::vector<YAML::Mark> starts;
   try {
-    docs = YAML::LoadAll(text);
+    root = YAML::Load(text);
+    starts = DocumentStarts(text, 2);
   } catch (const YAML::DeepRecursion& e) {
     diag->Add(e.mark, "",
               "YAML nested too deeply (more than " + std::to_string(kMaxSpecDepth) +
@@ -475,16 +518,19 @@ YAML::Node LoadOneDocument(const std::string& text, Diagnostics* diag) {
     diag->Add(e.mark, "", "YAML syntax error: " + e.msg);
     return {};
   }
-  if (docs.size() > 1) {
-    diag->Add(DocumentStart(text, docs[1].Mark()), "",
-              "a second YAML document starts here ('---'); a spec file holds one document: put "
-              "each spec in its own file");
+  if (starts.size() > 1) {
+    if (const auto marker = DocumentMarker(text, starts[1]))
+      diag->Add(*marker, "",
+                "a second YAML document starts here ('" +
+                    text.substr(LineStart(text, marker->line), 3) +
+                    "'); a spec file holds one document: put each spec in its own file");
+    else
+      diag->Add(starts[1], "", "YAML syntax error: text after the end of the document");
     return {};
   }
-  if (docs.empty()) return YAML::Node();
   std::size_t nodes = 0;
-  if (!CheckTree(docs[0], 1, &nodes, diag)) return {};
-  return docs[0];
+  if (!CheckTree(root, 1, &nodes, diag)) return {};
+  return root;
 }
 
 // `limits: {max_steps, max_memory_mb, max_pixels}` over the environment's (limits.hpp).

@@ -1,0 +1,7 @@
+id: yaml-document-end-then-more
+model: 1
+parameters: {sigma_nm_per_a: 1.5e-3}
+drive: {kind: constant, current_1_a: 1, current_2_a: 1}
+analysis: {kind: equilibria}
+...
+id: again
