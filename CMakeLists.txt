@@ -29,6 +29,14 @@ if(GIT_FOUND AND EXISTS "${CMAKE_SOURCE_DIR}/.git")
 endif()
 configure_file(core/version.hpp.in ${CMAKE_BINARY_DIR}/generated/core/version.hpp @ONLY)
 
+# libFuzzer targets (fuzz/): a build of its own, with clang, that `make fuzz` configures; it
+# builds nothing else.
+option(MAGPEND_FUZZ "Build only the libFuzzer targets under fuzz/ (clang)" OFF)
+if(MAGPEND_FUZZ)
+  add_subdirectory(fuzz)
+  return()
+endif()
+
 add_subdirectory(core)
 add_subdirectory(fits)
 add_subdirectory(renderers)

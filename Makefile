@@ -8,6 +8,8 @@
 #   make fig-ID     run one spec, e.g. make fig-fig04d
 #   make bench      run the benchmarks under bench/
 #   make asan-test  the test suite under AddressSanitizer + UndefinedBehaviorSanitizer (build-asan/)
+#   make fuzz       libFuzzer on the expression parser, the spec reader and the CSV and LVM log
+#                   readers, FUZZ_SECONDS (300) each (build-fuzz/, clang; scripts/fuzz)
 #   make format     clang-format every source file
 BUILD_DIR  ?= build
 BUILD_TYPE ?= Release
@@ -19,7 +21,7 @@ MAGPEND    := $(BUILD_DIR)/magpend
 SPECS      := $(sort $(wildcard experiments/*.yaml))
 SOURCES     = $(shell git ls-files '*.cpp' '*.hpp' 2>/dev/null)
 
-.PHONY: all deps build report test fig-% bench asan-test format clean
+.PHONY: all deps build report test fig-% bench asan-test fuzz format clean
 
 all: build
 
@@ -60,8 +62,12 @@ asan-test: deps
 	cmake --build build-asan -j $(JOBS)
 	ctest --test-dir build-asan --output-on-failure -j $(JOBS)
 
+FUZZ_SECONDS ?= 300
+fuzz: deps
+	scripts/fuzz --install $(FUZZ_SECONDS)
+
 format:
 	clang-format -i $(SOURCES)
 
 clean:
-	rm -rf $(BUILD_DIR) build-asan
+	rm -rf $(BUILD_DIR) build-asan build-fuzz
