@@ -50,6 +50,10 @@ Text ClaimEvidence(const Claims& claims, int c) {
       ev.Link("#" + r.id, r.id).Add(": ").HtmlOnly(Text().Verdict(r.verdict)).PdfOnly(r.verdict);
     }
   if (ev.empty()) ev.Quiet("no experiment computes it");
+  if (*ClaimNotApplicableToModel2(c) != '\0')
+    ev.HtmlOnly(Text().Break())
+        .PdfOnly("; ")
+        .Quiet(std::string("model 2: not applicable (") + ClaimNotApplicableToModel2(c) + ")");
   return ev;
 }
 
@@ -60,12 +64,14 @@ void AddClaimsChecklist(const Claims& claims, Document* doc) {
       "claim): all alike gives that verdict; ");
   page.Italic("holds").Add(" and ").Italic("does not hold").Add(" mixed give ").Italic("partly");
   page.Add("; nothing computed gives ").Italic("not computed");
-  page.Add(". Model 1 (with the experiment) and model 2 are combined separately.");
+  page.Add("; a claim about model 1's approximations is ").Italic("not applicable");
+  page.Add(" to model 2. Model 1 (with the experiment) and model 2 are combined separately.");
   doc->Add(Paragraph{.text = page, .style = "small muted"}, Media::kHtml);
   doc->Add(Paragraph{.text = "Each verdict combines the verdicts the experiments computed: all "
                              "alike gives that verdict; holds and does-not-hold mixed give partly; "
-                             "nothing computed gives not computed. Model 1 (with the experiment) "
-                             "and model 2 are combined separately.",
+                             "nothing computed gives not computed; a claim about model 1's "
+                             "approximations is not applicable to model 2. Model 1 (with the "
+                             "experiment) and model 2 are combined separately.",
                      .style = "small"},
            Media::kPdf);
   Table t{.columns = {{.header = "#", .width = 0.04},

@@ -134,7 +134,10 @@ std::string Claims::Overall(int claim, bool model_two) const {
   if (auto it = rows.find(claim); it != rows.end())
     for (const auto& r : it->second)
       if (r.model_two == model_two) v.push_back(r.verdict);
-  return Combine(v);
+  const std::string combined = Combine(v);
+  if (model_two && combined == "not computed" && *ClaimNotApplicableToModel2(claim) != '\0')
+    return "not applicable";
+  return combined;
 }
 
 Claims CollectClaims(const std::vector<Entry>& entries) {

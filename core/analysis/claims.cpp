@@ -28,6 +28,14 @@ const char* ClaimStatement(int number) {
   return number >= 1 && number <= kClaimCount ? kStatements[number - 1] : "";
 }
 
+const char* ClaimNotApplicableToModel2(int number) {
+  if (number == 4) return "claim 4 is about EQUAT13, an approximation of model 1";
+  if (number == 11)
+    return "claim 11 is about EQUAT16, the harmonic balance of the approximate model built from "
+           "model 1 (EQUAT13ABC)";
+  return "";
+}
+
 nlohmann::json Claim::ToJson() const {
   return {{"claim", number},
           {"statement", ClaimStatement(number)},

@@ -27,6 +27,9 @@ namespace magpend {
 inline constexpr int kClaimCount = 12;
 // The statement of claim `number` (1..12); "" for any other number.
 const char* ClaimStatement(int number);
+// Why claim `number` does not apply to model 2, or "" when it does: claims 4 and 11 are about
+// the paper's approximations of model 1 (EQUAT13; the approximate model behind EQUAT16).
+const char* ClaimNotApplicableToModel2(int number);
 
 struct Claim {
   int number = 0;  // docs/model.md §5 numbering
