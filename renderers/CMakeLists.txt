@@ -3,6 +3,7 @@ add_library(magpend_plot STATIC
   plot/color.cpp
   plot/figure.cpp
   plot/layout.cpp
+  plot/lint.cpp
   plot/document.cpp
   plot/output.cpp
   plot/renderer.cpp

@@ -120,6 +120,20 @@ Group EntryCard(const Entry& e, const fs::path& out_dir) {
         Paragraph{.text = "(no figure: this experiment writes data only)", .style = "muted small"},
         Media::kHtml);
   card.Add(EntryFigure(e, out_dir), rest);
+  // The figure lint's findings (renderers/plot/lint.hpp), written by the run that drew it.
+  const json lint = e.r.value("figure_lint", json::array());
+  if (!lint.empty()) {
+    card.Add(Paragraph{.text = Text()
+                                   .Bold("Figure lint:")
+                                   .Add(" " + std::to_string(lint.size()) + " finding" +
+                                        (lint.size() == 1 ? "" : "s")),
+                       .style = "small"},
+             rest);
+    List l{.style = "small"};
+    for (const json& f : lint)
+      l.items.push_back(Text().Code(f.value("rule", "")).Add(" " + f.value("message", "")));
+    card.Add(std::move(l), rest);
+  }
   const std::string note = e.r.value("note", "");
   if (!note.empty())
     card.Add(Paragraph{.text = Text().Bold("Reading taken:").Add(" " + note), .style = "small"},

@@ -159,9 +159,11 @@ RunOutcome RunComposite(const ExperimentSpec& spec, const fs::path& out_root,
   }
   if (o.message.empty() && spec.render.enabled) {
     try {
-      for (const std::string& f :
-           figures::RenderComposite(dirs, kinds, c.columns, spec.render, o.directory, spec.id))
+      nlohmann::json lint;
+      for (const std::string& f : figures::RenderComposite(dirs, kinds, c.columns, spec.render,
+                                                           o.directory, spec.id, &lint))
         o.result["figures"].push_back(f);
+      o.result["figure_lint"] = lint;
     } catch (const std::exception& e) {
       o.message = std::string("rendering the composite failed: ") + e.what();
     }

@@ -86,8 +86,10 @@ template <class Output>
 void RenderInto(const std::filesystem::path& dir, const RenderSpec& render, nlohmann::json* j,
                 Output* out) {
   try {
-    for (const std::string& f : figures::RenderExperiment(dir, *j, render))
+    nlohmann::json lint;
+    for (const std::string& f : figures::RenderExperiment(dir, *j, render, &lint))
       (*j)["figures"].push_back(f);
+    (*j)["figure_lint"] = lint;
   } catch (const std::exception& e) {  // PlotError, FileError, invalid_argument
     out->ok = false;
     out->message = std::string("rendering the figure failed: ") + e.what();

@@ -12,6 +12,7 @@
 #include "core/io/csv.hpp"
 #include "core/io/format.hpp"
 #include "renderers/figures/panels.hpp"
+#include "renderers/plot/lint.hpp"
 #include "renderers/plot/output.hpp"
 
 namespace magpend::figures {
@@ -91,19 +92,6 @@ void ApplyAxes(const RenderSpec& r, const std::string& x_label, const std::strin
   if (!r.title.empty()) ax->title = r.title;
 }
 
-// Room above the data for the legend: the top `share` of the plot is kept free.
-void LegendHeadroom(const std::vector<double>& y, double share, const RenderSpec& r,
-                    plot::Axes* ax) {
-  if (!std::isnan(r.y_min) || !std::isnan(r.y_max)) return;
-  double lo = INFINITY, hi = -INFINITY;
-  for (double v : y)
-    if (std::isfinite(v)) lo = std::min(lo, v), hi = std::max(hi, v);
-  if (!(hi > lo)) return;
-  const double span = hi - lo;
-  ax->y.min = lo - 0.05 * span;
-  ax->y.max = hi + span * (0.05 + share) / (1.0 - share);
-}
-
 std::string SweepLabel(const std::string& column) {
   return column == "i1_a" ? "I<sub>1</sub> (A)" : "I<sub>2</sub> (A)";
 }
@@ -171,8 +159,7 @@ void EquilibriaPanel(const std::filesystem::path& dir, const nlohmann::json& res
   ax->Add(st);
   ax->Add(un);
   for (auto& l : approximations) ax->Add(std::move(l));  // on top: θb = −α, θc = α lie on the roots
-  ax->legend = plot::LegendLocation::kUpperRight;
-  LegendHeadroom(all_y, eigenvalues ? 0.25 : 0.35, r, ax);
+  ax->legend = plot::LegendLocation::kBest;
   ax->x.margin = 0.02;
   ax->title = CurrentsTitle(result, true);
   ApplyAxes(r, SweepLabel(column), eigenvalues ? "Re λ (s<sup>−1</sup>)" : "θ (rad)", ax);
@@ -208,8 +195,7 @@ void PotentialPanel(const std::filesystem::path& dir, const nlohmann::json& resu
     ax->Add(maxs);
   }
   ax->x.margin = 0.0;
-  ax->legend = plot::LegendLocation::kUpperRight;
-  LegendHeadroom(u, 0.3, r, ax);
+  ax->legend = plot::LegendLocation::kBest;
   ax->title = CurrentsTitle(result, false);
   ApplyAxes(r, "θ (rad)", "U (mJ)", ax);
 }
@@ -307,7 +293,13 @@ void ForcedPanel(const std::filesystem::path& dir, const nlohmann::json& result,
                            {"frequency_hz", "amplitude_rad", "numerator", "denominator"});
     double top = 0;
     for (double a : y) top = std::max(top, a);
-    for (std::size_t j = 0; j < pc[0].size(); ++j) {
+    // Labels by prominence: the tallest peak first; PlaceLabels keeps those that fit (the peaks
+    // table lists them all).
+    std::vector<std::size_t> order(pc[0].size());
+    for (std::size_t j = 0; j < order.size(); ++j) order[j] = j;
+    std::stable_sort(order.begin(), order.end(),
+                     [&](std::size_t a, std::size_t b) { return pc[1][a] > pc[1][b]; });
+    for (std::size_t j : order) {
       if (pc[0][j] > 4.05 * f || pc[1][j] < 0.05 * top) continue;
       const int num = static_cast<int>(pc[2][j]), den = static_cast<int>(pc[3][j]);
       std::string name = num == 0 && den == 1 && pc[0][j] > 0.5 * f / 6 ? Num(pc[0][j]) : "";
@@ -321,7 +313,8 @@ void ForcedPanel(const std::filesystem::path& dir, const nlohmann::json& result,
                      .x = pc[0][j],
                      .y = pc[1][j] + 0.03 * top,
                      .h_align = pc[0][j] < 0.02 * f ? plot::HAlign::kLeft : plot::HAlign::kCenter,
-                     .v_align = plot::VAlign::kBottom});
+                     .v_align = plot::VAlign::kBottom,
+                     .placement = plot::Placement::kOptional});
     }
     ax->x.min = 0;
     ax->x.max = 4 * f;
@@ -366,8 +359,7 @@ void ForcedPanel(const std::filesystem::path& dir, const nlohmann::json& result,
                             .label = k == 0 ? "strobe points t = kT" : ""});
     }
   }
-  ax->legend = plot::LegendLocation::kUpperRight;
-  LegendHeadroom(all_v, std::min(0.45, 0.12 * (ics.size() + 1)), r, ax);
+  ax->legend = plot::LegendLocation::kBest;
   ax->title = ForcedTitle(result);
   if (kind == "time_series") {
     ax->x.margin = 0;
@@ -405,8 +397,7 @@ void FitPanel(const std::filesystem::path& dir, const nlohmann::json& result, co
     }
     std::vector<double> all;
     for (const auto& row : tr.rows) all.push_back(1e3 * (row[3] - row[2]));
-    ax->legend = plot::LegendLocation::kUpperRight;
-    LegendHeadroom(all, 0.25, r, ax);
+    ax->legend = plot::LegendLocation::kBest;
     ax->x.margin = 0;
     ApplyAxes(r, "t (s)", "model − encoder (mrad)", ax);
     return;
@@ -427,10 +418,9 @@ void FitPanel(const std::filesystem::path& dir, const nlohmann::json& result, co
                         .size_pt = 1.0,
                         .color = SeriesColor(r, 0, plot::FromHex(0x555555)),
                         .label = "encoder, log 1 (every 5th sample)"});
-  ax->legend = plot::LegendLocation::kUpperRight;
+  ax->legend = plot::LegendLocation::kBest;
   std::vector<double> all = data;
   all.insert(all.end(), model.begin(), model.end());
-  LegendHeadroom(all, 0.3, r, ax);
   ax->x.margin = 0;
   ApplyAxes(r, "t (s)", "θ (rad)", ax);
 }
@@ -457,8 +447,7 @@ void BifurcationPanel(const std::filesystem::path& dir, const nlohmann::json& re
                             .color = colors[b],
                             .label = names[b]});
     }
-    ax->legend = plot::LegendLocation::kUpperRight;
-    LegendHeadroom(Column(mx, "theta_max_rad"), 0.25, r, ax);
+    ax->legend = plot::LegendLocation::kBest;
     ApplyAxes(r, xlabel, "θ<sub>max</sub> (rad)", ax);
   } else {
     const Table pts = ReadTable(dir, result, "points");
@@ -483,8 +472,7 @@ void BifurcationPanel(const std::filesystem::path& dir, const nlohmann::json& re
       ax->Add(plot::Line{
           .x = {*lo, *hi}, .y = {0.0, 0.0}, .color = plot::colors::kGrey, .width_pt = 0.5});
     }
-    ax->legend = plot::LegendLocation::kUpperRight;
-    LegendHeadroom(Column(pts, col), 0.25, r, ax);
+    ax->legend = plot::LegendLocation::kBest;
     ApplyAxes(r, xlabel, kind == "lyapunov" ? "λ<sub>1</sub> (s<sup>−1</sup>)" : "period code", ax);
   }
   ax->x.margin = 0.0;
@@ -544,8 +532,7 @@ void BalancePanel(const std::filesystem::path& dir, const nlohmann::json& result
   }
   ax->Add(st);
   ax->Add(un);
-  ax->legend = plot::LegendLocation::kUpperLeft;
-  LegendHeadroom(ys, 0.4, r, ax);
+  ax->legend = plot::LegendLocation::kBest;
   const nlohmann::json& d = result.value("drive", nlohmann::json::object());
   ax->title = "f = " + Num(d.value("frequency_hz", 0.0)) +
               " Hz, α = " + AngleText(result["parameters"]["alpha_rad"].value("value", 0.0));
@@ -718,8 +705,7 @@ void EigenvaluePlanePanel(const std::filesystem::path& dir, const nlohmann::json
   }
   ax->Add(st);
   ax->Add(un);
-  ax->legend = plot::LegendLocation::kUpperRight;
-  LegendHeadroom(all_y, 0.3, r, ax);
+  ax->legend = plot::LegendLocation::kBest;
   ax->title = CurrentsTitle(result, false);
   ApplyAxes(r, "Re λ (s<sup>−1</sup>)", "Im λ (s<sup>−1</sup>)", ax);
 }
@@ -833,12 +819,15 @@ plot::Figure ExperimentFigure(const std::filesystem::path& dir, const nlohmann::
   plot::Figure fig(Options(r), 1, static_cast<int>(r.figures.size()));
   for (std::size_t k = 0; k < r.figures.size(); ++k)
     BuildPanel(dir, result, r, r.figures[k], &fig.At(0, static_cast<int>(k)));
+  plot::PlaceLabels(fig);
   return fig;
 }
 
 std::vector<std::string> RenderExperiment(const std::filesystem::path& dir,
-                                          const nlohmann::json& result, const RenderSpec& r) {
+                                          const nlohmann::json& result, const RenderSpec& r,
+                                          nlohmann::json* lint) {
   const plot::Figure fig = ExperimentFigure(dir, result, r);
+  if (lint != nullptr) *lint = FigureLint(fig);
   std::vector<std::string> files = SaveAll(fig, dir, result.value("id", std::string("figure")), r);
   if (r.scene.animation) files.push_back(WriteSceneAnimation(dir, result, r));
   return files;
@@ -859,14 +848,17 @@ plot::Figure CompositeFigure(const std::vector<std::filesystem::path>& panel_dir
     BuildPanel(panel_dirs[k], result, own, kind, &fig.At(k / cols, k % cols));
   }
   for (int k = n; k < rows * cols; ++k) fig.At(k / cols, k % cols).visible = false;
+  plot::PlaceLabels(fig);
   return fig;
 }
 
 std::vector<std::string> RenderComposite(const std::vector<std::filesystem::path>& panel_dirs,
                                          const std::vector<std::string>& panel_kinds, int columns,
                                          const RenderSpec& r, const std::filesystem::path& out_dir,
-                                         const std::string& id) {
-  return SaveAll(CompositeFigure(panel_dirs, panel_kinds, columns, r), out_dir, id, r);
+                                         const std::string& id, nlohmann::json* lint) {
+  const plot::Figure fig = CompositeFigure(panel_dirs, panel_kinds, columns, r);
+  if (lint != nullptr) *lint = FigureLint(fig);
+  return SaveAll(fig, out_dir, id, r);
 }
 
 plot::Figure FigureOfResult(const std::filesystem::path& out_root, const nlohmann::json& result) {
@@ -881,6 +873,20 @@ plot::Figure FigureOfResult(const std::filesystem::path& out_root, const nlohman
     kinds.push_back(colon == std::string::npos ? "" : panel.substr(colon + 1));
   }
   return CompositeFigure(dirs, kinds, result.value("columns", 2), r);
+}
+
+nlohmann::json FigureLint(const plot::Figure& fig) {
+  nlohmann::json out = nlohmann::json::array();
+  auto box = [](const plot::Rect& r) {
+    return nlohmann::json::array({r.x_pt, r.y_pt, r.width_pt, r.height_pt});
+  };
+  for (const plot::LintFinding& f : plot::LintFigure(fig, plot::ComputeLayout(fig)))
+    out.push_back({{"rule", f.rule},
+                   {"panel", f.panel},
+                   {"message", f.message},
+                   {"a", box(f.a)},
+                   {"b", box(f.b)}});
+  return out;
 }
 
 nlohmann::json RenderToJson(const RenderSpec& r) {

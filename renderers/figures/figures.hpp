@@ -31,19 +31,21 @@ void BuildPanel(const std::filesystem::path& dir, const nlohmann::json& result,
 
 // Draws the experiment's figure (one panel per kind in render.figures, side by side) to
 // dir/<id>.<format> for each format. Returns the file names written (relative to dir). Throws
-// plot::PlotError, FileError or std::invalid_argument.
+// plot::PlotError, FileError or std::invalid_argument. `lint` (optional): the figure's
+// FigureLint.
 std::vector<std::string> RenderExperiment(const std::filesystem::path& dir,
-                                          const nlohmann::json& result, const RenderSpec& render);
+                                          const nlohmann::json& result, const RenderSpec& render,
+                                          nlohmann::json* lint = nullptr);
 
 // One figure whose panels are figures of other experiments, row-major with `columns` per row and
 // panel labels (a), (b)…; panel k draws kind panel_kinds[k] ("" = that experiment's first kind)
 // with its own experiment's render settings (read back from its result.json "render"). Writes
-// out_dir/<id>.<format>; returns the file names.
+// out_dir/<id>.<format>; returns the file names. `lint` (optional): the figure's FigureLint.
 std::vector<std::string> RenderComposite(const std::vector<std::filesystem::path>& panel_dirs,
                                          const std::vector<std::string>& panel_kinds, int columns,
                                          const RenderSpec& render,
                                          const std::filesystem::path& out_dir,
-                                         const std::string& id);
+                                         const std::string& id, nlohmann::json* lint = nullptr);
 
 // True when figure kind `figure_kind` can draw an experiment of analysis kind `analysis_kind`.
 bool HasFigure(const std::string& analysis_kind, const std::string& figure_kind);
@@ -63,6 +65,10 @@ plot::Figure CompositeFigure(const std::vector<std::filesystem::path>& panel_dir
                              const std::vector<std::string>& panel_kinds, int columns,
                              const RenderSpec& render);
 plot::Figure FigureOfResult(const std::filesystem::path& out_root, const nlohmann::json& result);
+
+// The figure lint (plot/lint.hpp) of `fig` as result.json's "figure_lint": one object per finding,
+// {"rule", "panel", "message", "a": [x, y, w, h], "b": [x, y, w, h]} in pt; [] when clean.
+nlohmann::json FigureLint(const plot::Figure& fig);
 
 // The RenderSpec as JSON for result.json (so a composite can rebuild the panel), and back.
 nlohmann::json RenderToJson(const RenderSpec& render);

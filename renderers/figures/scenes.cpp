@@ -91,14 +91,16 @@ void Label(plot::Axes* ax, const scene::Camera& cam, const Vec3& p, int w, int h
            const std::string& markup, double dx_px, double dy_px, plot::HAlign ha, plot::VAlign va,
            double size_pt = 0.0) {
   const Vec3 q = scene::Project(cam, p, w, h);
-  if (!q.allFinite()) return;
+  // A point out of the picture (a close-up) gets no label: it would name nothing drawn.
+  if (!q.allFinite() || q.x() < 0 || q.x() > w || q.y() < 0 || q.y() > h) return;
   ax->Add(plot::Text{.markup = markup,
                      .x = q.x() + dx_px,
                      .y = h - q.y() + dy_px,
                      .h_align = ha,
                      .v_align = va,
                      .size_pt = size_pt,
-                     .color = kLabel});
+                     .color = kLabel,
+                     .placement = plot::Placement::kShift});
 }
 
 // The rig's camera: the whole rig, or (focus) the coils and the magnet's reach; the same for
@@ -433,7 +435,12 @@ void AttractorPanel(const std::filesystem::path& dir, const nlohmann::json& resu
         plot::VAlign::kBottom, 6.5);
   Label(ax, cam, at.phase_arrow_tip, w, h, "ωt", -off, off, plot::HAlign::kRight,
         plot::VAlign::kBottom);
-  double y = 0.01 + 0.06 * static_cast<double>(resp.rows.size() - 1);
+  // The key goes in a band under the picture (data y < 0), off the torus: one line of 6 pt type
+  // per initial state, in picture pixels.
+  const double line_px = 6.0 * 1.3 * r.dpi / 72.0;
+  const double rows = static_cast<double>(resp.rows.size());
+  ax->y.min = -(rows + 0.3) * line_px;
+  double y = ax->y.min + 0.15 * line_px + (rows - 1) * line_px;
   for (std::size_t k = 0; k < resp.rows.size(); ++k) {
     const auto& row = resp.rows[k];
     const plot::Rgba c = ResponseColor(r, k);
@@ -444,13 +451,12 @@ void AttractorPanel(const std::filesystem::path& dir, const nlohmann::json& resu
     ax->Add(plot::Text{.markup = "<span foreground='" + std::string(hex) + "'>━</span> (" +
                                  Num(row[1]) + ", " + Num(row[2]) +
                                  "): " + PeriodCodeName(static_cast<int>(row[3])),
-                       .x = 0.01,
+                       .x = 0.01 * w,
                        .y = y,
-                       .coords = plot::Coords::kAxes,
                        .v_align = plot::VAlign::kBottom,
                        .size_pt = 6.0,
                        .color = kLabel});
-    y -= 0.06;
+    y -= line_px;
   }
   ax->title = (r.title.empty() ? ForcedTitle(result) : r.title) + "\n<small>last " +
               std::to_string(r.scene.periods) +

@@ -92,6 +92,14 @@ struct Heatmap {
   std::string label{};                               // colorbar label (markup)
 };
 
+// How PlaceLabels (layout.hpp) treats a Text before drawing.
+enum class Placement {
+  kFixed,     // stays where it is
+  kShift,     // moved the least into the plot area when cut at its edge, and off texts before it
+  kOptional,  // kept only inside the plot area, off every text before it and off the data
+              // (peak labels, added most prominent first)
+};
+
 // A piece of text at a point.
 struct Text {
   std::string markup{};              // Pango markup
@@ -101,6 +109,7 @@ struct Text {
   VAlign v_align = VAlign::kBottom;  // which side of the text sits at y
   double size_pt = 0.0;              // font size, pt; 0: the figure's font size
   Rgba color = colors::kBlack;       // text colour
+  Placement placement = Placement::kFixed;
 };
 
 // A picture (e.g. a rendered 3-D scene) of width × height straight-alpha ARGB32 pixels, row 0
@@ -124,7 +133,10 @@ struct AxisOptions {
   bool tick_labels = true;       // draw tick labels
 };
 
-enum class LegendLocation { kNone, kUpperRight, kUpperLeft, kLowerLeft, kLowerRight };
+// kBest: the first corner (upper right, upper left, lower left, lower right) whose frame covers no
+// data point, line segment, image or text; where none is free, right of the plot area (the plot
+// narrows to make room), as matplotlib's loc="best" and bbox_to_anchor outside.
+enum class LegendLocation { kNone, kUpperRight, kUpperLeft, kLowerLeft, kLowerRight, kBest };
 
 struct ColorbarOptions {
   bool show = false;      // a colorbar right of the plot for the last Heatmap of the Axes
@@ -142,12 +154,14 @@ class Axes {
   bool grid = false;          // light lines at the major ticks
   bool visible = true;        // false: an empty cell of the grid (nothing drawn, no label)
   bool frame = true;          // false: no frame, ticks or tick labels (a picture panel)
-  LegendLocation legend = LegendLocation::kNone;  // legend of the labelled artists, inside
+  LegendLocation legend = LegendLocation::kNone;  // legend of the labelled artists
   ColorbarOptions colorbar;                       // colorbar for the Heatmap
 
   // Adds an artist; drawn in the order added. Returns *this to chain.
   Axes& Add(Artist artist);
   const std::vector<Artist>& artists() const { return artists_; }
+  Artist& artist(std::size_t i) { return artists_.at(i); }
+  void Erase(std::size_t i) { artists_.erase(artists_.begin() + static_cast<std::ptrdiff_t>(i)); }
 
  private:
   std::vector<Artist> artists_;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <tuple>
 #include <type_traits>
@@ -40,6 +41,239 @@ double AxesLayout::YToFigure(double y) const {
 }
 
 Point AxesLayout::ToFigure(double x, double y) const { return Point{XToFigure(x), YToFigure(y)}; }
+
+Rect TextArtistBox(const Text& t, const AxesLayout& lay, const FigureOptions& fo) {
+  const FontSpec font{t.size_pt > 0 ? t.size_pt : fo.font_size_pt, false};
+  const TextExtent e = MeasureText(t.markup, fo.font_family, font);
+  const Point anchor = t.coords == Coords::kData
+                           ? lay.ToFigure(t.x, t.y)
+                           : Point{lay.plot.x_pt + t.x * lay.plot.width_pt,
+                                   lay.plot.bottom() - t.y * lay.plot.height_pt};
+  return AnchorBox(anchor, e, t.h_align, t.v_align);
+}
+
+namespace {
+
+bool Inside(const Rect& r, Point p) {
+  return p.x_pt > r.x_pt && p.x_pt < r.right() && p.y_pt > r.y_pt && p.y_pt < r.bottom();
+}
+
+// Liang–Barsky: does the segment a→b pass through the interior of r?
+bool Crosses(const Rect& r, Point a, Point b) {
+  if (!std::isfinite(a.x_pt) || !std::isfinite(a.y_pt) || !std::isfinite(b.x_pt) ||
+      !std::isfinite(b.y_pt))
+    return false;
+  double t0 = 0.0, t1 = 1.0;
+  const double dx = b.x_pt - a.x_pt, dy = b.y_pt - a.y_pt;
+  const double p[4] = {-dx, dx, -dy, dy};
+  const double q[4] = {a.x_pt - r.x_pt, r.right() - a.x_pt, a.y_pt - r.y_pt, r.bottom() - a.y_pt};
+  for (int i = 0; i < 4; ++i) {
+    if (p[i] == 0.0) {
+      if (q[i] <= 0.0) return false;
+      continue;
+    }
+    const double t = q[i] / p[i];
+    if (p[i] < 0.0) {
+      t0 = std::max(t0, t);
+    } else {
+      t1 = std::min(t1, t);
+    }
+    if (t0 >= t1) return false;
+  }
+  return true;
+}
+
+Rect Intersection(const Rect& a, const Rect& b) {
+  const double x0 = std::max(a.x_pt, b.x_pt), y0 = std::max(a.y_pt, b.y_pt);
+  const double x1 = std::min(a.right(), b.right()), y1 = std::min(a.bottom(), b.bottom());
+  return Rect{x0, y0, std::max(0.0, x1 - x0), std::max(0.0, y1 - y0)};
+}
+
+}  // namespace
+
+namespace {
+
+constexpr double kInkFree = 0.02;  // a label over less of a picture's drawing than this is off it
+
+// The share of the box, over the panel's pictures, that is drawn (differs from the picture's
+// top-left pixel, taken as its background); 0 where no picture lies under it.
+double InkUnder(const Axes& ax, const AxesLayout& lay, const Rect& box) {
+  std::size_t n = 0, ink = 0;
+  for (const Artist& art : ax.artists()) {
+    const auto* im = std::get_if<Image>(&art);
+    if (im == nullptr || im->width <= 0 || im->height <= 0 || im->argb.empty()) continue;
+    const Point tl = lay.ToFigure(im->x_min, im->y_max), br = lay.ToFigure(im->x_max, im->y_min);
+    const double w = br.x_pt - tl.x_pt, h = br.y_pt - tl.y_pt;
+    if (!(w > 0.0) || !(h > 0.0)) continue;
+    const std::uint32_t bg = im->argb.front();
+    constexpr int kSamples = 24;
+    for (int sy = 0; sy < kSamples; ++sy) {
+      for (int sx = 0; sx < kSamples; ++sx) {
+        const double px = box.x_pt + (sx + 0.5) / kSamples * box.width_pt;
+        const double py = box.y_pt + (sy + 0.5) / kSamples * box.height_pt;
+        const int i = static_cast<int>((px - tl.x_pt) / w * im->width);
+        const int j = static_cast<int>((py - tl.y_pt) / h * im->height);
+        if (i < 0 || j < 0 || i >= im->width || j >= im->height) continue;
+        const std::uint32_t p = im->argb[static_cast<std::size_t>(j) * im->width + i];
+        ++n;
+        int diff = 0;
+        for (int sh = 0; sh < 32; sh += 8)
+          diff = std::max(diff, std::abs(static_cast<int>((p >> sh) & 0xFF) -
+                                         static_cast<int>((bg >> sh) & 0xFF)));
+        if (diff > 24) ++ink;
+      }
+    }
+  }
+  return n == 0 ? 0.0 : static_cast<double>(ink) / static_cast<double>(n);
+}
+
+}  // namespace
+
+void PlaceLabels(Figure& fig) {
+  const FigureLayout lay = ComputeLayout(fig);
+  const FigureOptions& fo = fig.options();
+  for (int r = 0; r < fig.rows(); ++r) {
+    for (int c = 0; c < fig.cols(); ++c) {
+      Axes& ax = fig.At(r, c);
+      const AxesLayout& a = lay.axes[static_cast<std::size_t>(r) * fig.cols() + c];
+      std::vector<Rect> taken;
+      for (const PlacedText& t : a.texts) taken.push_back(t.box);
+      for (const LegendEntry& e : a.legend_entries) taken.push_back(e.text.box);
+      if (a.has_legend) taken.push_back(a.legend);
+      auto free = [&](const Rect& b) {
+        return std::none_of(taken.begin(), taken.end(),
+                            [&](const Rect& o) { return o.Intersects(b); });
+      };
+      std::vector<Line> leaders;
+      const double fx = a.plot.width_pt / (a.x_hi - a.x_lo);  // pt per data unit (linear)
+      const double fy = a.plot.height_pt / (a.y_hi - a.y_lo);
+      for (std::size_t i = 0; i < ax.artists().size();) {
+        auto* t = std::get_if<Text>(&ax.artist(i));
+        if (t == nullptr) {
+          ++i;
+          continue;
+        }
+        Rect b = TextArtistBox(*t, a, fo);
+        if (t->placement == Placement::kOptional && (!a.plot.Contains(b) || !free(b) || [&] {
+              const Coverage c = CoverageOf(ax, a, fo, b);
+              return c.points + c.segments + c.images > 0;
+            }())) {
+          ax.Erase(i);
+          continue;
+        }
+        const bool linear = a.x_scale == Scale::kLinear && a.y_scale == Scale::kLinear;
+        if (t->placement == Placement::kShift && linear && b.width_pt < a.plot.width_pt &&
+            b.height_pt < a.plot.height_pt) {
+          // Inside the plot area, then the nearest place (in steps of half a line, in eight
+          // directions) that is off every text before it and off a picture's drawing; where none
+          // is off the drawing, the one that covers least of it, with a leader line when far.
+          double dx = 0.0, dy = 0.0;
+          if (b.x_pt < a.plot.x_pt) dx = a.plot.x_pt - b.x_pt;
+          if (b.right() > a.plot.right()) dx = a.plot.right() - b.right();
+          if (b.y_pt < a.plot.y_pt) dy = a.plot.y_pt - b.y_pt;
+          if (b.bottom() > a.plot.bottom()) dy = a.plot.bottom() - b.bottom();
+          const Rect inside{b.x_pt + dx, b.y_pt + dy, b.width_pt, b.height_pt};
+          Rect moved = inside;
+          double best = 2.0;
+          const double step = 0.5 * b.height_pt;
+          constexpr int kDirs[8][2] = {{0, -1}, {0, 1},   {1, 0}, {-1, 0},
+                                       {1, -1}, {-1, -1}, {1, 1}, {-1, 1}};
+          for (int k = 0; k <= 10 && best > kInkFree; ++k) {
+            for (const auto& d : kDirs) {
+              const Rect m{inside.x_pt + d[0] * k * step, inside.y_pt + d[1] * k * step, b.width_pt,
+                           b.height_pt};
+              if (!a.plot.Contains(m) || !free(m)) continue;
+              const double ink = InkUnder(ax, a, m);
+              if (ink < best - 1e-9) best = ink, moved = m;
+              if (k == 0 || best <= kInkFree) break;
+            }
+          }
+          if (std::hypot(moved.x_pt - b.x_pt, moved.y_pt - b.y_pt) > 3.0 * b.height_pt) {
+            // From the point the text named to the nearest point of its box.
+            const Point from = t->coords == Coords::kData
+                                   ? a.ToFigure(t->x, t->y)
+                                   : Point{a.plot.x_pt + t->x * a.plot.width_pt,
+                                           a.plot.bottom() - t->y * a.plot.height_pt};
+            const double nx = std::clamp(from.x_pt, moved.x_pt, moved.right());
+            const double ny = std::clamp(from.y_pt, moved.y_pt, moved.bottom());
+            auto data = [&](double px, double py) {
+              return std::pair{a.x_lo + (px - a.plot.x_pt) / fx,
+                               a.y_lo + (a.plot.bottom() - py) / fy};
+            };
+            const auto [x0, y0] = data(from.x_pt, from.y_pt);
+            const auto [x1, y1] = data(nx, ny);
+            leaders.push_back(
+                Line{.x = {x0, x1}, .y = {y0, y1}, .color = t->color, .width_pt = 0.5});
+          }
+          const double ddx = moved.x_pt - b.x_pt, ddy = moved.y_pt - b.y_pt;
+          if (t->coords == Coords::kData) {
+            t->x += ddx / fx;
+            t->y -= ddy / fy;
+          } else {
+            t->x += ddx / a.plot.width_pt;
+            t->y -= ddy / a.plot.height_pt;
+          }
+          b = moved;
+        }
+        taken.push_back(b);
+        ++i;
+      }
+      for (Line& l : leaders) ax.Add(std::move(l));
+    }
+  }
+}
+
+Coverage CoverageOf(const Axes& ax, const AxesLayout& lay, const FigureOptions& fo, const Rect& r) {
+  Coverage c;
+  const Rect rr = Intersection(r, lay.plot);
+  if (rr.width_pt <= 0.0 || rr.height_pt <= 0.0) return c;
+  auto polyline = [&](const std::vector<double>& x, const std::vector<double>& y) {
+    Point prev{NAN, NAN};
+    for (std::size_t i = 0; i < x.size() && i < y.size(); ++i) {
+      const Point p = lay.ToFigure(x[i], y[i]);
+      if (Inside(rr, p)) {
+        ++c.points;
+      } else if (Crosses(rr, prev, p)) {
+        ++c.segments;
+      }
+      prev = p;
+    }
+  };
+  auto points = [&](const std::vector<double>& x, const std::vector<double>& y) {
+    for (std::size_t i = 0; i < x.size() && i < y.size(); ++i)
+      if (Inside(rr, lay.ToFigure(x[i], y[i]))) ++c.points;
+  };
+  auto area = [&](double x0, double x1, double y0, double y1) {
+    const Point a = lay.ToFigure(x0, y1), b = lay.ToFigure(x1, y0);
+    if (Rect{a.x_pt, a.y_pt, b.x_pt - a.x_pt, b.y_pt - a.y_pt}.Intersects(rr)) ++c.images;
+  };
+  for (const Artist& art : ax.artists()) {
+    if (const auto* l = std::get_if<Line>(&art)) polyline(l->x, l->y);
+    if (const auto* s = std::get_if<Scatter>(&art)) points(s->x, s->y);
+    if (const auto* s = std::get_if<Stem>(&art)) {
+      for (std::size_t i = 0; i < s->x.size() && i < s->y.size(); ++i) {
+        const Point top = lay.ToFigure(s->x[i], s->y[i]);
+        if (Inside(rr, top)) {
+          ++c.points;
+        } else if (Crosses(rr, lay.ToFigure(s->x[i], s->baseline), top)) {
+          ++c.segments;
+        }
+      }
+    }
+    if (const auto* b = std::get_if<FilledBand>(&art)) {
+      polyline(b->x, b->y_low);
+      polyline(b->x, b->y_high);
+      for (std::size_t i = 0; i < b->x.size(); ++i)
+        if (Crosses(rr, lay.ToFigure(b->x[i], b->y_low[i]), lay.ToFigure(b->x[i], b->y_high[i])))
+          ++c.segments;
+    }
+    if (const auto* h = std::get_if<Heatmap>(&art)) area(h->x_min, h->x_max, h->y_min, h->y_max);
+    if (const auto* im = std::get_if<Image>(&art)) area(im->x_min, im->x_max, im->y_min, im->y_max);
+    if (const auto* t = std::get_if<Text>(&art))
+      if (TextArtistBox(*t, lay, fo).Intersects(rr)) ++c.texts;
+  }
+  return c;
+}
 
 namespace {
 
@@ -198,57 +432,129 @@ struct Fonts {
   FontSpec tick, label, title, panel, legend;
 };
 
-void LayoutLegend(const Axes& ax, const Fonts& f, AxesLayout& out) {
-  if (ax.legend == LegendLocation::kNone) return;
+struct LegendItems {
+  std::vector<std::pair<std::size_t, std::string>> items;  // (artist index, markup)
+  std::vector<TextExtent> extents;
+  double width = 0.0, height = 0.0;  // frame, pt
+  FontSpec font;                     // the entries' (wrapped where the frame is narrowed)
+};
+
+// max_width: the widest frame allowed; entries wrap (at words) to fit it.
+LegendItems MeasureLegend(const Axes& ax, const Fonts& f,
+                          double max_width = std::numeric_limits<double>::infinity()) {
+  LegendItems L;
+  if (ax.legend == LegendLocation::kNone) return L;
   const double fs = f.legend.size_pt;
   const double pad = 0.45 * fs, sample_w = 2.2 * fs, sep = 0.5 * fs, row_gap = 0.15 * fs;
-  std::vector<std::pair<std::size_t, std::string>> items;
   for (std::size_t i = 0; i < ax.artists().size(); ++i) {
     std::visit(
         [&](const auto& a) {
           if constexpr (requires { a.label; }) {
             using T = std::decay_t<decltype(a)>;
-            if (!std::is_same_v<T, Heatmap> && !a.label.empty()) items.emplace_back(i, a.label);
+            if (!std::is_same_v<T, Heatmap> && !a.label.empty()) L.items.emplace_back(i, a.label);
           }
         },
         ax.artists()[i]);
   }
-  if (items.empty()) return;
-  std::vector<TextExtent> ext;
+  if (L.items.empty()) return L;
   double text_w = 0.0, height = pad;
-  for (const auto& it : items) {
-    ext.push_back(MeasureText(it.second, f.family, f.legend));
-    text_w = std::max(text_w, ext.back().width_pt);
-    height += ext.back().height_pt + row_gap;
+  for (const auto& it : L.items) {
+    L.extents.push_back(MeasureText(it.second, f.family, f.legend));
+    text_w = std::max(text_w, L.extents.back().width_pt);
+    height += L.extents.back().height_pt + row_gap;
   }
-  height += pad - row_gap;
-  const double width = pad + sample_w + sep + text_w + pad;
+  L.height = height + pad - row_gap;
+  L.width = pad + sample_w + sep + text_w + pad;
+  L.font = f.legend;
+  if (L.width > max_width && std::isfinite(max_width)) {
+    L.font.wrap_width_pt = std::max(max_width - (pad + sample_w + sep + pad), 4.0 * fs);
+    text_w = 0.0, height = pad;
+    for (std::size_t k = 0; k < L.items.size(); ++k) {
+      L.extents[k] = MeasureText(L.items[k].second, f.family, L.font);
+      text_w = std::max(text_w, L.extents[k].width_pt);
+      height += L.extents[k].height_pt + row_gap;
+    }
+    L.height = height + pad - row_gap;
+    L.width = pad + sample_w + sep + text_w + pad;
+  }
+  return L;
+}
+
+// Where a kBest legend goes: the first free corner, right of the plot area, below it (under the
+// x label), or (where neither leaves the plot enough room) the corner that covers the least.
+enum class LegendSide { kCorner, kRight, kBelow, kLeastCovered };
+
+// Places the legend; returns false when kBest found no free corner (side kCorner): the caller lays
+// the panel out again with room on the right or below.
+bool LayoutLegend(const Axes& ax, const Fonts& f, const FigureOptions& fo, LegendSide side,
+                  AxesLayout& out) {
+  const LegendItems L = side == LegendSide::kBelow && ax.legend == LegendLocation::kBest
+                            ? MeasureLegend(ax, f, out.cell.width_pt)
+                            : MeasureLegend(ax, f);
+  if (L.items.empty()) return true;
+  const double fs = f.legend.size_pt;
+  const double pad = 0.45 * fs, sample_w = 2.2 * fs, sep = 0.5 * fs, row_gap = 0.15 * fs;
   const double inset = 0.5 * fs;
-  Rect box{0, 0, width, height};
-  const bool right =
-      ax.legend == LegendLocation::kUpperRight || ax.legend == LegendLocation::kLowerRight;
-  const bool upper =
-      ax.legend == LegendLocation::kUpperRight || ax.legend == LegendLocation::kUpperLeft;
-  box.x_pt = right ? out.plot.right() - inset - width : out.plot.x_pt + inset;
-  box.y_pt = upper ? out.plot.y_pt + inset : out.plot.bottom() - inset - height;
+  auto corner = [&](LegendLocation loc) {
+    const bool right = loc == LegendLocation::kUpperRight || loc == LegendLocation::kLowerRight;
+    const bool upper = loc == LegendLocation::kUpperRight || loc == LegendLocation::kUpperLeft;
+    return Rect{right ? out.plot.right() - inset - L.width : out.plot.x_pt + inset,
+                upper ? out.plot.y_pt + inset : out.plot.bottom() - inset - L.height, L.width,
+                L.height};
+  };
+  Rect box;
+  if (ax.legend != LegendLocation::kBest) {
+    box = corner(ax.legend);
+  } else if (side == LegendSide::kRight) {
+    box = Rect{out.cell.right() - L.width, out.plot.y_pt, L.width, L.height};
+    out.legend_outside = true;
+  } else if (side == LegendSide::kBelow) {
+    const double x = std::clamp(out.plot.x_pt + (out.plot.width_pt - L.width) / 2.0, out.cell.x_pt,
+                                std::max(out.cell.x_pt, out.cell.right() - L.width));
+    box = Rect{x, out.cell.bottom() - L.height, L.width, L.height};
+    out.legend_outside = true;
+  } else {
+    std::size_t least = std::numeric_limits<std::size_t>::max();
+    for (LegendLocation loc : {LegendLocation::kUpperRight, LegendLocation::kUpperLeft,
+                               LegendLocation::kLowerLeft, LegendLocation::kLowerRight}) {
+      const Rect c = corner(loc);
+      std::size_t n = CoverageOf(ax, out, fo, c).total();
+      for (const PlacedText& t : out.texts) n += t.box.Intersects(c) ? 1000 : 0;
+      if (!out.plot.Contains(c)) n += 1000;
+      if (n < least) least = n, box = c;
+      if (n == 0) break;
+    }
+    if (least > 0 && side == LegendSide::kCorner) return false;
+  }
   out.has_legend = true;
   out.legend = box;
   double y = box.y_pt + pad;
-  for (std::size_t k = 0; k < items.size(); ++k) {
+  for (std::size_t k = 0; k < L.items.size(); ++k) {
     LegendEntry e;
-    e.artist = items[k].first;
-    e.sample = Rect{box.x_pt + pad, y, sample_w, ext[k].height_pt};
-    e.text.markup = items[k].second;
-    e.text.font = f.legend;
-    e.text.box = Rect{box.x_pt + pad + sample_w + sep, y, ext[k].width_pt, ext[k].height_pt};
+    e.artist = L.items[k].first;
+    e.sample = Rect{box.x_pt + pad, y, sample_w, L.extents[k].height_pt};
+    e.text.markup = L.items[k].second;
+    e.text.font = L.font;
+    e.text.box =
+        Rect{box.x_pt + pad + sample_w + sep, y, L.extents[k].width_pt, L.extents[k].height_pt};
     e.text.role = "legend";
     out.legend_entries.push_back(std::move(e));
-    y += ext[k].height_pt + row_gap;
+    y += L.extents[k].height_pt + row_gap;
   }
+  return true;
 }
 
+// The plot area's distances from its cell's edges, pt.
+struct Margins {
+  double left = 0.0, top = 0.0, right = 0.0, bottom = 0.0;
+};
+
+// `floor`: the least margins (those of the panel's row and column); `side`: where a kBest legend
+// goes (room for it right of or below the plot). `natural`: the margins this panel needs by itself.
+// `legend_fits`: false when a kBest legend found no free corner.
 AxesLayout LayoutAxes(const Figure& fig, const Axes& ax, std::size_t index, const Rect& cell,
-                      const Fonts& f) {
+                      const Fonts& f, const Margins& floor, LegendSide side, Margins* natural,
+                      bool* legend_fits) {
   AxesLayout out;
   out.cell = cell;
   out.tick_length_pt = kTickMajorPt;
@@ -330,6 +636,15 @@ AxesLayout LayoutAxes(const Figure& fig, const Axes& ax, std::size_t index, cons
       top = std::max(top, cbm.max_h / 2.0);
       bottom = std::max(bottom, cbm.max_h / 2.0);
     }
+    if (ax.legend == LegendLocation::kBest && side == LegendSide::kRight)
+      right += MeasureLegend(ax, f).width + 0.6 * f.legend.size_pt;
+    if (ax.legend == LegendLocation::kBest && side == LegendSide::kBelow)
+      bottom += MeasureLegend(ax, f, cell.width_pt).height + 0.6 * f.legend.size_pt;
+    *natural = Margins{left, top, right, bottom};
+    left = std::max(left, floor.left);
+    top = std::max(top, floor.top);
+    right = std::max(right, floor.right);
+    bottom = std::max(bottom, floor.bottom);
     plot = Rect{cell.x_pt + left, cell.y_pt + top, std::max(cell.width_pt - left - right, 1.0),
                 std::max(cell.height_pt - top - bottom, 1.0)};
   }
@@ -454,7 +769,7 @@ AxesLayout LayoutAxes(const Figure& fig, const Axes& ax, std::size_t index, cons
           90.0, "cblabel"});
     }
   }
-  LayoutLegend(ax, f, out);
+  *legend_fits = LayoutLegend(ax, f, fig.options(), side, out);
   return out;
 }
 
@@ -472,12 +787,80 @@ FigureLayout ComputeLayout(const Figure& fig) {
   const double pad = o.padding_mm * kPointsPerMm;
   const double cw = (lay.width_pt - 2 * pad - (fig.cols() - 1) * pad) / fig.cols();
   const double ch = (lay.height_pt - 2 * pad - (fig.rows() - 1) * pad) / fig.rows();
-  for (int r = 0; r < fig.rows(); ++r) {
-    for (int c = 0; c < fig.cols(); ++c) {
-      const Rect cell{pad + c * (cw + pad), pad + r * (ch + pad), cw, ch};
-      lay.axes.push_back(
-          LayoutAxes(fig, fig.At(r, c), static_cast<std::size_t>(r) * fig.cols() + c, cell, f));
+  const std::size_t n = static_cast<std::size_t>(fig.rows()) * fig.cols();
+  std::vector<Margins> floor(n), natural(n);
+  std::vector<LegendSide> side(n, LegendSide::kCorner);
+  auto aligned = [&](int r, int c) {
+    const Axes& ax = fig.At(r, c);
+    return ax.visible && ax.frame && !ax.equal_aspect;
+  };
+  // Lay out, widen every margin to its row's and column's, again until nothing changes: a legend
+  // that leaves its corner for the right side changes the column's margin once.
+  for (int round = 0; round < 4; ++round) {
+    lay.axes.clear();
+    bool changed = false;
+    for (int r = 0; r < fig.rows(); ++r) {
+      for (int c = 0; c < fig.cols(); ++c) {
+        const std::size_t i = static_cast<std::size_t>(r) * fig.cols() + c;
+        const Rect cell{pad + c * (cw + pad), pad + r * (ch + pad), cw, ch};
+        bool fits = true;
+        AxesLayout a =
+            LayoutAxes(fig, fig.At(r, c), i, cell, f, floor[i], side[i], &natural[i], &fits);
+        if (!fits) {
+          // Right of or below the plot, whichever leaves the larger plot area; the least covered
+          // corner where that area is under a third of the plot's with the legend inside.
+          changed = true;
+          Margins m_right, m_below;
+          const AxesLayout right = LayoutAxes(fig, fig.At(r, c), i, cell, f, floor[i],
+                                              LegendSide::kRight, &m_right, &fits);
+          const AxesLayout below = LayoutAxes(fig, fig.At(r, c), i, cell, f, floor[i],
+                                              LegendSide::kBelow, &m_below, &fits);
+          const double a_right = right.plot.width_pt * right.plot.height_pt;
+          const double a_below = below.plot.width_pt * below.plot.height_pt;
+          if (std::max(a_right, a_below) < a.plot.width_pt * a.plot.height_pt / 3.0) {
+            side[i] = LegendSide::kLeastCovered;
+            a = LayoutAxes(fig, fig.At(r, c), i, cell, f, floor[i], side[i], &natural[i], &fits);
+          } else if (a_right >= a_below) {
+            side[i] = LegendSide::kRight;
+            a = right;
+            natural[i] = m_right;
+          } else {
+            side[i] = LegendSide::kBelow;
+            a = below;
+            natural[i] = m_below;
+          }
+        }
+        lay.axes.push_back(std::move(a));
+      }
     }
+    std::vector<Margins> next(n);
+    for (int r = 0; r < fig.rows(); ++r) {
+      for (int c = 0; c < fig.cols(); ++c) {
+        if (!aligned(r, c)) continue;
+        const std::size_t i = static_cast<std::size_t>(r) * fig.cols() + c;
+        for (int k = 0; k < fig.cols(); ++k) {
+          if (!aligned(r, k)) continue;
+          const Margins& m = natural[static_cast<std::size_t>(r) * fig.cols() + k];
+          next[i].top = std::max(next[i].top, m.top);
+          next[i].bottom = std::max(next[i].bottom, m.bottom);
+        }
+        for (int k = 0; k < fig.rows(); ++k) {
+          if (!aligned(k, c)) continue;
+          const Margins& m = natural[static_cast<std::size_t>(k) * fig.cols() + c];
+          next[i].left = std::max(next[i].left, m.left);
+          next[i].right = std::max(next[i].right, m.right);
+        }
+      }
+    }
+    for (std::size_t i = 0; i < n; ++i) {
+      const Margins &a = next[i], &b = floor[i];
+      if (std::abs(a.left - b.left) + std::abs(a.top - b.top) + std::abs(a.right - b.right) +
+              std::abs(a.bottom - b.bottom) >
+          1e-9)
+        changed = true;
+    }
+    floor = std::move(next);
+    if (!changed) break;
   }
   return lay;
 }

@@ -77,7 +77,8 @@ struct AxesLayout {
   TickSet colorbar_ticks;  // continuous: value ticks; categorical: category indices
   double colorbar_lo = 0, colorbar_hi = 1;  // continuous colour range
   bool has_legend = false;
-  Rect legend;  // legend frame
+  Rect legend;                  // legend frame
+  bool legend_outside = false;  // kBest found no free corner: the legend is right of the plot
   std::vector<LegendEntry> legend_entries;
   double tick_length_pt = 3.5;  // major tick length (outwards)
 
@@ -93,7 +94,29 @@ struct FigureLayout {
   std::vector<AxesLayout> axes;   // row-major, as Figure::At
 };
 
-// Requires fig.IsValid().
+// Requires fig.IsValid(). The plot areas of framed panels line up: one row shares top and bottom,
+// one column shares left and right (the widest tick labels of a row or column set its margin, as
+// matplotlib's constrained layout does); pictures (frame = false) and equal-aspect panels keep
+// their own.
 FigureLayout ComputeLayout(const Figure& fig);
+
+// The box of a Text artist of `fig` drawn in the panel laid out as `lay` (the renderer clips it to
+// lay.plot).
+Rect TextArtistBox(const Text& t, const AxesLayout& lay, const FigureOptions& fo);
+
+// Places the Text artists of every panel by their Placement (figure.hpp), in the order added,
+// against the layout's texts (tick labels, titles, legend) and the texts placed before: kShift
+// texts move inside the plot area and, where they overlap, up or down to the nearest free place;
+// kOptional texts that do not fit are removed. Call once the figure is complete.
+void PlaceLabels(Figure& fig);
+
+// What of a panel's drawing lies under `r` (clipped to the plot area, where the data are drawn):
+// data points (markers, stem heads, line vertices), segments (lines, stems, band edges) that cross
+// it, heatmaps and images it overlaps, Text artists it overlaps.
+struct Coverage {
+  std::size_t points = 0, segments = 0, images = 0, texts = 0;
+  std::size_t total() const { return points + segments + images + texts; }
+};
+Coverage CoverageOf(const Axes& ax, const AxesLayout& lay, const FigureOptions& fo, const Rect& r);
 
 }  // namespace magpend::plot
