@@ -154,6 +154,27 @@ void PlaceLabels(Figure& fig) {
           continue;
         }
         Rect b = TextArtistBox(*t, a, fo);
+        const bool linear = a.x_scale == Scale::kLinear && a.y_scale == Scale::kLinear;
+        auto move_by = [&](double ddx, double ddy) {
+          if (t->coords == Coords::kData) {
+            t->x += ddx / fx;
+            t->y -= ddy / fy;
+          } else {
+            t->x += ddx / a.plot.width_pt;
+            t->y -= ddy / a.plot.height_pt;
+          }
+          b.x_pt += ddx;
+          b.y_pt += ddy;
+        };
+        if (t->placement == Placement::kOptional && linear) {
+          // Cut at the plot's edge by less than half its size: moved inside.
+          double dx = 0.0, dy = 0.0;
+          if (b.x_pt < a.plot.x_pt) dx = a.plot.x_pt - b.x_pt;
+          if (b.right() > a.plot.right()) dx = a.plot.right() - b.right();
+          if (b.y_pt < a.plot.y_pt) dy = a.plot.y_pt - b.y_pt;
+          if (b.bottom() > a.plot.bottom()) dy = a.plot.bottom() - b.bottom();
+          if (std::abs(dx) < 0.5 * b.width_pt && std::abs(dy) < 0.5 * b.height_pt) move_by(dx, dy);
+        }
         if (t->placement == Placement::kOptional && (!a.plot.Contains(b) || !free(b) || [&] {
               const Coverage c = CoverageOf(ax, a, fo, b);
               return c.points + c.segments + c.images > 0;
@@ -161,7 +182,6 @@ void PlaceLabels(Figure& fig) {
           ax.Erase(i);
           continue;
         }
-        const bool linear = a.x_scale == Scale::kLinear && a.y_scale == Scale::kLinear;
         if (t->placement == Placement::kShift && linear && b.width_pt < a.plot.width_pt &&
             b.height_pt < a.plot.height_pt) {
           // Inside the plot area, then the nearest place (in steps of half a line, in eight
@@ -205,15 +225,7 @@ void PlaceLabels(Figure& fig) {
             leaders.push_back(
                 Line{.x = {x0, x1}, .y = {y0, y1}, .color = t->color, .width_pt = 0.5});
           }
-          const double ddx = moved.x_pt - b.x_pt, ddy = moved.y_pt - b.y_pt;
-          if (t->coords == Coords::kData) {
-            t->x += ddx / fx;
-            t->y -= ddy / fy;
-          } else {
-            t->x += ddx / a.plot.width_pt;
-            t->y -= ddy / a.plot.height_pt;
-          }
-          b = moved;
+          move_by(moved.x_pt - b.x_pt, moved.y_pt - b.y_pt);
         }
         taken.push_back(b);
         ++i;

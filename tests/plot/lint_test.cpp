@@ -149,7 +149,7 @@ TEST(PlaceLabels, OptionalLabelsThatCollideAreDroppedInTheOrderAdded) {
   ax.Add(Text{.markup = "tall", .x = 0.5, .y = 0.5, .placement = Placement::kOptional});
   ax.Add(Text{.markup = "small", .x = 0.51, .y = 0.5, .placement = Placement::kOptional});
   ax.Add(Text{.markup = "far", .x = 0.1, .y = 0.8, .placement = Placement::kOptional});
-  ax.Add(Text{.markup = "cut", .x = 1.0, .y = 0.6, .placement = Placement::kOptional});
+  ax.Add(Text{.markup = "cut", .x = 1.04, .y = 0.6, .placement = Placement::kOptional});
   ax.Add(Text{.markup = "low", .x = 0.2, .y = 0.15, .placement = Placement::kOptional});
   PlaceLabels(fig);
   std::vector<std::string> kept;
