@@ -21,6 +21,8 @@ jobs:
         run: make report
       - name: Check the full report
         run: scripts/check-report build/report
+      - name: The figure lint over the full report's figures
+        run: scripts/lint-figures build/out
       - uses: actions/upload-artifact@v4
         if: always()
         with:
