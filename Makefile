@@ -1,7 +1,8 @@
 # magpend: the user's entry point.
 #   make report     install missing Debian packages, build, (re)run every spec in experiments/
 #                   whose spec, inputs or binary changed (build/out/<id>/), then write the report:
-#                   build/report/{index.html,report.pdf,manifest.json}. make -j is safe.
+#                   build/report/{index.html,report.pdf,manifest.json}, and print which files
+#                   changed against the previous report (manifest.previous.json). make -j is safe.
 #   make report QUICK=1   the same at reduced resolution (a few minutes), in build/out-quick/ and
 #                   build/report-quick/; every figure says "quick profile"
 #   make test       install missing packages, build, run the test suite (ctest)
@@ -41,7 +42,12 @@ report: build
 	  --makefile $(OUT)/rules.mk $(SPECS)
 	@status=0; $(MAKE) --no-print-directory -k -f $(OUT)/rules.mk all || status=1; \
 	  $(MAGPEND) index $(OUT) >/dev/null || true; \
-	  $(MAGPEND) report --out $(OUT) --report $(REPORT_DIR) || status=1; exit $$status
+	  $(MAGPEND) report --out $(OUT) --report $(REPORT_DIR) || status=1; \
+	  if [ -f $(REPORT_DIR)/manifest.previous.json ]; then \
+	    echo "against the previous report:"; \
+	    $(MAGPEND) compare $(REPORT_DIR)/manifest.previous.json $(REPORT_DIR)/manifest.json; \
+	    [ $$? -le 1 ] || status=1; \
+	  fi; exit $$status
 
 test: build
 	ctest --test-dir $(BUILD_DIR) --output-on-failure -j $(JOBS)

@@ -19,6 +19,7 @@ target_link_libraries(magpend_app PUBLIC magpend_core magpend_fits magpend_repor
 add_executable(magpend cli/main.cpp
   cli/commands.cpp
   cli/probe_subcommand.cpp
-  cli/fit_subcommand.cpp)
+  cli/fit_subcommand.cpp
+  cli/compare_subcommand.cpp)
 target_link_libraries(magpend PRIVATE magpend_app CLI11::CLI11)
 set_target_properties(magpend PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

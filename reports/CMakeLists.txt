@@ -4,6 +4,7 @@
 add_library(magpend_reports STATIC
   build_entry.cpp
   build_report.cpp
+  compare.cpp
   document.cpp
   format.cpp
   html_writer.cpp

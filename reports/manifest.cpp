@@ -2,6 +2,7 @@
 
 #include "core/io/atomic_file.hpp"
 #include "core/io/sha256.hpp"
+#include "reports/compare.hpp"
 
 namespace magpend::report {
 
@@ -9,12 +10,13 @@ namespace fs = std::filesystem;
 using json = nlohmann::json;
 
 void Manifest::Add(const std::string& path, const std::string& bytes, const std::string& producer,
-                   json inputs) {
+                   json inputs, const std::string& content_sha256) {
   files_.push_back({{"path", path},
                     {"sha256", Sha256Hex(bytes)},
                     {"bytes", bytes.size()},
                     {"producer", producer},
                     {"inputs", std::move(inputs)}});
+  if (!content_sha256.empty()) files_.back()["content_sha256"] = content_sha256;
 }
 
 std::string Manifest::Json(json header) const {
@@ -39,7 +41,12 @@ void CopyArtifacts(const std::vector<Entry>& entries, const fs::path& report_dir
       const std::string bytes = ReadFile(e.dir / f);
       const std::string rel = "experiments/" + e.id + "/" + f;
       WriteFileAtomically(report_dir / rel, bytes);
-      manifest->Add(rel, bytes, "magpend run " + e.id, inputs);
+      std::string content;
+      if (f == "result.json") {
+        const json r = json::parse(bytes, nullptr, false);
+        if (!r.is_discarded()) content = Sha256Hex(StableResult(r));
+      }
+      manifest->Add(rel, bytes, "magpend run " + e.id, inputs, content);
     }
   }
 }

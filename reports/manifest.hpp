@@ -19,8 +19,11 @@ namespace magpend::report {
 
 class Manifest {
  public:
+  // `content_sha256`, when given, is also written: for a result.json, the SHA-256 of its
+  // content without the per-run provenance (StableResult), so that a rerun that computed the
+  // same numbers reads as unchanged.
   void Add(const std::string& path, const std::string& bytes, const std::string& producer,
-           nlohmann::json inputs);
+           nlohmann::json inputs, const std::string& content_sha256 = "");
   // `header` ({"schema": …, "profile": …}) with the files added as "files", as written.
   [[nodiscard]] std::string Json(nlohmann::json header) const;
 

@@ -48,6 +48,10 @@ ReportSummary WriteReport(const ReportOptions& o) {
   const report::Claims claims = report::CollectClaims(entries);
   const std::string profile = Count(entries, claims, &s);
 
+  // The previous report's manifest stays beside the new one (`magpend compare` reads both).
+  if (fs::is_regular_file(o.report_dir / "manifest.json"))
+    WriteFileAtomically(o.report_dir / "manifest.previous.json",
+                        ReadFile(o.report_dir / "manifest.json"));
   report::Manifest manifest;
   report::CopyArtifacts(entries, o.report_dir, &manifest);
   const report::Document doc = report::BuildReport(entries, claims, profile, o.out_dir);

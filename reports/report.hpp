@@ -10,7 +10,8 @@
 //                  goes beyond the paper, and provenance; a failed or missing computation is a
 //                  visible box with its reason;
 //   report.pdf     the same as a paginated document with vector figures (Cairo and Pango);
-//   manifest.json  every file of the folder with its SHA-256, producer and inputs;
+//   manifest.json  every file of the folder with its SHA-256, producer and inputs (the one it
+//                  replaces is kept as manifest.previous.json, not listed in the new one);
 //   experiments/<id>/  the figures, data tables and result.json the pages link to.
 // Every verdict is the one an experiment computed (result.json "claims"); the checklist only
 // combines them (rules in README). All files are written atomically.

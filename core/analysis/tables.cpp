@@ -3,12 +3,27 @@
 #include "core/analysis/equilibria.hpp"
 
 namespace magpend::tables {
+namespace {
+
+// Columns compared exactly (codes, labels, indices, flags), then any other per-column tolerance.
+std::vector<std::pair<std::string, Tolerance>> Exact(
+    std::initializer_list<const char*> columns,
+    std::vector<std::pair<std::string, Tolerance>> others = {}) {
+  std::vector<std::pair<std::string, Tolerance>> out;
+  for (const char* c : columns) out.emplace_back(c, kExactTolerance);
+  for (auto& o : others) out.push_back(std::move(o));
+  return out;
+}
+
+}  // namespace
 
 const TableSchema kEquilibria{"equilibria",
                               {"index", "theta_rad", "stable", "degenerate", "eig1_re_per_s",
                                "eig1_im_per_s", "eig2_re_per_s", "eig2_im_per_s"},
                               true,
-                              "one equilibrium: θ, stability, degeneracy, Jacobian eigenvalues"};
+                              "one equilibrium: θ, stability, degeneracy, Jacobian eigenvalues",
+                              kNumericTolerance,
+                              Exact({"index", "stable", "degenerate"})};
 
 TableSchema SweptEquilibria(const std::string& swept_column) {
   return kEquilibria.WithLeadingColumn(swept_column);
@@ -20,6 +35,8 @@ TableSchema ApproximateRoots(const std::string& swept_column) {
                 true,
                 "one sweep value: EQUAT13's roots, the expected ones, their deviation"};
   for (const char* l : magpend::ApproximateRoots::kLabels)
+    s.column_tolerances.emplace_back(std::string("expected_") + l, kExactTolerance);
+  for (const char* l : magpend::ApproximateRoots::kLabels)
     s.columns.push_back(std::string("theta_") + l + "_rad");
   for (const char* l : magpend::ApproximateRoots::kLabels)
     s.columns.push_back(std::string("expected_") + l);
@@ -29,8 +46,12 @@ TableSchema ApproximateRoots(const std::string& swept_column) {
 }
 
 const TableSchema kPotential{"potential", {"theta_rad", "potential_j"}, true, "U(θ) on a grid"};
-const TableSchema kExtrema{
-    "extrema", {"theta_rad", "potential_j", "minimum"}, true, "one extremum of U"};
+const TableSchema kExtrema{"extrema",
+                           {"theta_rad", "potential_j", "minimum"},
+                           true,
+                           "one extremum of U",
+                           kNumericTolerance,
+                           Exact({"minimum"})};
 const TableSchema kTrajectory{
     "trajectory",
     {"t_s", "theta_rad", "velocity_rad_per_s", "i1_a", "i2_a", "energy_j"},
@@ -40,88 +61,159 @@ const TableSchema kTrajectoryMaxima{"maxima", {"t_s", "theta_rad"}, true, "one l
 const TableSchema kPortrait{"portrait",
                             {"ic", "t_s", "theta_rad", "velocity_rad_per_s"},
                             true,
-                            "one sample of the sampled window, per initial state"};
+                            "one sample of the sampled window, per initial state",
+                            kNumericTolerance,
+                            Exact({"ic"})};
 const TableSchema kStrobe{"strobe",
                           {"ic", "k", "t_s", "theta_rad", "velocity_rad_per_s"},
                           true,
-                          "one stroboscopic point (t = kT), per initial state"};
+                          "one stroboscopic point (t = kT), per initial state",
+                          kNumericTolerance,
+                          Exact({"ic", "k"})};
 const TableSchema kSpectrum{"spectrum",
                             {"ic", "frequency_hz", "amplitude_rad"},
                             true,
-                            "one bin of the amplitude spectrum of θ, per initial state"};
+                            "one bin of the amplitude spectrum of θ, per initial state",
+                            kNumericTolerance,
+                            Exact({"ic"})};
 const TableSchema kPeaks{"peaks",
                          {"ic", "frequency_hz", "amplitude_rad", "numerator", "denominator"},
                          true,
-                         "one spectral peak as a fraction of f, per initial state"};
+                         "one spectral peak as a fraction of f, per initial state",
+                         kNumericTolerance,
+                         Exact({"ic", "numerator", "denominator"})};
 const TableSchema kResponses{"responses",
                              {"ic", "theta0_rad", "velocity0_rad_per_s", "period_code",
                               "amplitude_rad", "lyapunov_per_s", "attractor"},
                              true,
-                             "one response: initial state, period code, amplitude, λ, attractor"};
+                             "one response: initial state, period code, amplitude, λ, attractor",
+                             kNumericTolerance,
+                             Exact({"ic", "period_code", "attractor"})};
 
 TableSchema BifurcationMaxima(const std::string& parameter_column) {
   return {"maxima",
           {"branch", parameter_column, "theta_max_rad"},
           true,
-          "one local maximum of θ at one parameter value of one branch"};
+          "one local maximum of θ at one parameter value of one branch",
+          kNumericTolerance,
+          Exact({"branch"})};
 }
 
 TableSchema BifurcationPoints(const std::string& parameter_column) {
   return {"points",
           {"branch", parameter_column, "period_code", "amplitude_rad", "lyapunov_per_s", "ok"},
           true,
-          "one parameter value of one branch"};
+          "one parameter value of one branch",
+          kNumericTolerance,
+          Exact({"branch", "period_code", "ok"})};
 }
 
 const TableSchema kBalance{"balance",
                            {"amplitude_a", "kind", "theta_m_rad", "stable"},
                            true,
-                           "kind 0: a branch of our balance (stable 0/1); 1: a root of EQUAT16"};
+                           "kind 0: a branch of our balance (stable 0/1); 1: a root of EQUAT16",
+                           kNumericTolerance,
+                           Exact({"kind", "stable"})};
 const TableSchema kSimulated{
     "simulated",
     {"amplitude_a", "model", "theta_m_rad", "escaped"},
     true,
-    "model 0 approximate, 1 model 1, 2 model 2: simulated f/2 amplitude (NaN when escaped)"};
+    "model 0 approximate, 1 model 1, 2 model 2: simulated f/2 amplitude (NaN when escaped)",
+    kNumericTolerance,
+    Exact({"model", "escaped"})};
 const TableSchema kPeriodMap{"map",
                              {"frequency_hz", "amplitude_a", "period_code", "amplitude_rad",
                               "closure_rad", "periods_integrated", "exit_period"},
                              true,
-                             "one cell of the period map"};
+                             "one cell of the period map",
+                             kNumericTolerance,
+                             Exact({"period_code", "periods_integrated", "exit_period"})};
 const TableSchema kPeriodMapReference{"reference",
                                       {"frequency_hz", "amplitude_a", "map_code", "reference_code"},
                                       true,
-                                      "one cell checked by SUNDIALS"};
+                                      "one cell checked by SUNDIALS",
+                                      kNumericTolerance,
+                                      Exact({"map_code", "reference_code"})};
 const TableSchema kBasins{"basins",
                           {"theta_index", "velocity_index", "label"},
                           true,
-                          "one cell: the label of the stable equilibrium it settles to (-1 none)"};
+                          "one cell: the label of the stable equilibrium it settles to (-1 none)",
+                          kNumericTolerance,
+                          Exact({"theta_index", "velocity_index", "label"})};
 const TableSchema kBasinEquilibria{
     "equilibria",
     {"theta_rad", "stable", "label", "potential_j", "basin_fraction"},
     true,
-    "one equilibrium, its basin label and fraction"};
+    "one equilibrium, its basin label and fraction",
+    kNumericTolerance,
+    Exact({"stable", "label"}, {{"basin_fraction", {1e-12, 0}}})};
 const TableSchema kCaptureTimes{"capture_times",
                                 {"theta_index", "velocity_index", "capture_time_s"},
                                 false,
-                                "one cell: the time it was captured"};
+                                "one cell: the time it was captured",
+                                kNumericTolerance,
+                                Exact({"theta_index", "velocity_index"})};
 const TableSchema kGeometry{"geometry",
                             {"point", "x_m", "y_m", "z_m"},
                             true,
-                            "0 pivot, 1 magnet, 2 coil 1 face, 3 coil 2 face"};
+                            "0 pivot, 1 magnet, 2 coil 1 face, 3 coil 2 face",
+                            kNumericTolerance,
+                            Exact({"point"})};
 const TableSchema kFitTrace{"fit_trace",
                             {"log", "t_s", "theta_data_rad", "theta_model_rad"},
                             true,
-                            "one sample of a fitted log: data and the fitted model"};
+                            "one sample of a fitted log: data and the fitted model",
+                            kNumericTolerance,
+                            Exact({"log"})};
 const TableSchema kEstimates{"estimates",
                              {"index", "start", "value", "ci95_lo", "ci95_hi", "truth"},
                              true,
-                             "one fitted parameter: start, estimate, 95 % interval, truth"};
+                             "one fitted parameter: start, estimate, 95 % interval, truth",
+                             kNumericTolerance,
+                             Exact({"index"})};
 const TableSchema kAgreement{
     "agreement",
     {"model_index", "ic", "code_experiment", "code_model", "dominant_hz_experiment",
      "dominant_hz_model", "amplitude_experiment_rad", "amplitude_model_rad",
      "portrait_distance_rad"},
     true,
-    "one model and initial state against the experiment"};
+    "one model and initial state against the experiment",
+    kNumericTolerance,
+    Exact({"model_index", "ic", "code_experiment", "code_model"})};
+
+Tolerance ToleranceOf(const std::string& table, const std::string& column) {
+  static const std::vector<TableSchema> all = {kEquilibria,
+                                               ApproximateRoots(""),
+                                               kPotential,
+                                               kExtrema,
+                                               kTrajectory,
+                                               kTrajectoryMaxima,
+                                               kPortrait,
+                                               kStrobe,
+                                               kSpectrum,
+                                               kPeaks,
+                                               kResponses,
+                                               BifurcationMaxima(""),
+                                               BifurcationPoints(""),
+                                               kBalance,
+                                               kSimulated,
+                                               kPeriodMap,
+                                               kPeriodMapReference,
+                                               kBasins,
+                                               kBasinEquilibria,
+                                               kCaptureTimes,
+                                               kGeometry,
+                                               kFitTrace,
+                                               kEstimates,
+                                               kAgreement};
+  const TableSchema* first = nullptr;
+  for (const TableSchema& s : all) {
+    if (s.name != table) continue;
+    if (first == nullptr) first = &s;
+    for (const auto& [name, t] : s.column_tolerances)
+      if (name == column) return t;
+  }
+  return first != nullptr ? first->tolerance : kNumericTolerance;
+}
 
 }  // namespace magpend::tables

@@ -1,5 +1,6 @@
 // tables.hpp: every data table the analyses write, declared once (name, columns in order with
-// their units, whether it is written by default, what a row is).
+// their units, whether it is written by default, what a row is, and how far two runs' values of
+// each column may differ and still count as the same result).
 //
 // The analysis kinds (pipeline/kinds) build their tables from these schemas and declare which
 // they write; the figures (renderers/figures), composites and the report read them back through
@@ -48,5 +49,9 @@ extern const TableSchema kFitTrace;
 extern const TableSchema kEstimates;
 // A composite's agreement of models with an experiment (Figs 17–21).
 extern const TableSchema kAgreement;
+
+// The tolerance of `column` in the table named `table` (data/<table>.csv), from the schemas of
+// that name (`magpend compare`); kNumericTolerance for a table no schema declares.
+Tolerance ToleranceOf(const std::string& table, const std::string& column);
 
 }  // namespace magpend::tables

@@ -1,10 +1,23 @@
 #include "core/io/table_schema.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include "core/io/atomic_file.hpp"
 
 namespace magpend {
+
+bool Tolerance::Within(double a, double b) const {
+  if (std::isnan(a) || std::isnan(b)) return std::isnan(a) && std::isnan(b);
+  if (a == b) return true;  // also equal infinities
+  return std::abs(a - b) <= absolute + relative * std::max(std::abs(a), std::abs(b));
+}
+
+Tolerance TableSchema::ToleranceOf(const std::string& column) const {
+  for (const auto& [name, t] : column_tolerances)
+    if (name == column) return t;
+  return tolerance;
+}
 
 TableSchema TableSchema::WithLeadingColumn(const std::string& column) const {
   TableSchema s = *this;

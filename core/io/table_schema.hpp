@@ -12,17 +12,34 @@
 
 #include <filesystem>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/io/csv.hpp"
 
 namespace magpend {
 
+// How far two values of one column may differ and still be the same result (`magpend compare`):
+// |a − b| ≤ absolute + relative · max(|a|, |b|). Both zero: exact (classes, codes, labels,
+// indices, flags). NaN equals NaN.
+struct Tolerance {
+  double absolute = 0;
+  double relative = 0;
+  [[nodiscard]] bool Exact() const { return absolute == 0 && relative == 0; }
+  [[nodiscard]] bool Within(double a, double b) const;
+};
+
+// Deterministic floating-point results: differences beyond rounding are real changes.
+constexpr Tolerance kNumericTolerance{1e-12, 1e-9};
+constexpr Tolerance kExactTolerance{};
+
 struct TableSchema {
   std::string name;                  // file stem: data/<name>.csv
   std::vector<std::string> columns;  // in order; each name ends in its unit (_rad, _hz, _a, …)
   bool by_default = true;            // written unless the spec's outputs.tables says otherwise
   std::string description;           // one line: what a row is
+  Tolerance tolerance = kNumericTolerance;  // for every column not named below
+  std::vector<std::pair<std::string, Tolerance>> column_tolerances{};  // per column
 
   // An empty table with these columns.
   [[nodiscard]] Table Make() const {
@@ -31,6 +48,8 @@ struct TableSchema {
     t.columns = columns;
     return t;
   }
+  // The tolerance of `column`: its own, else the table's.
+  [[nodiscard]] Tolerance ToleranceOf(const std::string& column) const;
   // The same schema with `column` put first (a swept quantity, e.g. "i2_a").
   [[nodiscard]] TableSchema WithLeadingColumn(const std::string& column) const;
 };

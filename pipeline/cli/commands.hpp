@@ -45,6 +45,8 @@ Command AddReportCommand(CLI::App& app);
 Command AddProbeCommand(CLI::App& app);
 // `magpend fit --log FILE… --free NAMES …` (fit_subcommand.cpp).
 Command AddFitCommand(CLI::App& app);
+// `magpend compare OLD NEW [--diff DIR] [--json]` (compare_subcommand.cpp).
+Command AddCompareCommand(CLI::App& app);
 
 // Runs an action: its exit code, or for an exception "magpend: <what>" on stderr and kBadInput
 // (CLI::ValidationError, std::invalid_argument, LogError, FileError) or kComputationFailed (any

@@ -22,7 +22,7 @@ int main(int argc, char** argv) {
   const std::vector<Command> commands = {AddRunCommand(app),      AddDepsCommand(app, self),
                                          AddValidateCommand(app), AddIndexCommand(app),
                                          AddReportCommand(app),   AddProbeCommand(app),
-                                         AddFitCommand(app)};
+                                         AddFitCommand(app),      AddCompareCommand(app)};
 
   try {
     app.parse(argc, argv);

@@ -581,4 +581,32 @@ RasterImage DecodePng(const std::string& bytes) {
                      "(in memory)");
 }
 
+std::string EncodePng(const RasterImage& image) {
+  cairo_surface_t* s = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, image.width, image.height);
+  if (cairo_surface_status(s) != CAIRO_STATUS_SUCCESS) {
+    cairo_surface_destroy(s);
+    throw std::runtime_error("cannot encode PNG: no image surface");
+  }
+  cairo_surface_flush(s);
+  unsigned char* data = cairo_image_surface_get_data(s);
+  const int stride = cairo_image_surface_get_stride(s);
+  for (int y = 0; y < image.height; ++y) {
+    auto* row = reinterpret_cast<std::uint32_t*>(data + static_cast<std::ptrdiff_t>(y) * stride);
+    for (int x = 0; x < image.width; ++x) {
+      const std::uint32_t p = image.At(x, y);
+      const std::uint32_t a = p >> 24;
+      auto premultiply = [a](std::uint32_t c) { return (c * a + 127) / 255; };
+      row[x] = (a << 24) | (premultiply((p >> 16) & 0xff) << 16) |
+               (premultiply((p >> 8) & 0xff) << 8) | premultiply(p & 0xff);
+    }
+  }
+  cairo_surface_mark_dirty(s);
+  std::string out;
+  const cairo_status_t status = cairo_surface_write_to_png_stream(s, AppendToString, &out);
+  cairo_surface_destroy(s);
+  if (status != CAIRO_STATUS_SUCCESS)
+    throw std::runtime_error(std::string("cannot encode PNG: ") + cairo_status_to_string(status));
+  return out;
+}
+
 }  // namespace magpend::plot

@@ -90,5 +90,8 @@ std::string LibraryVersions();
 RasterImage ReadPng(const std::string& path);
 // Decodes PNG bytes. Throws std::runtime_error.
 RasterImage DecodePng(const std::string& bytes);
+// Encodes an image (unpremultiplied ARGB, as ReadPng returns) as PNG bytes. Throws
+// std::runtime_error.
+std::string EncodePng(const RasterImage& image);
 
 }  // namespace magpend::plot
