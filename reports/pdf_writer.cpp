@@ -1,7 +1,11 @@
 #include "reports/pdf_writer.hpp"
 
+#include <cctype>
 #include <cstdio>
 #include <exception>
+#include <functional>
+#include <map>
+#include <set>
 
 #include "renderers/plot/document.hpp"
 #include "reports/html.hpp"
@@ -45,22 +49,61 @@ void Failed(const std::string& markup, plot::Document* d) {
   d->Box(markup, plot::FromHex(0xFDECEA), plot::FromHex(0xB42318));
 }
 
+// A destination name from a heading's id ("" when it has none or one with other characters).
+std::string AnchorOf(const Heading& h) {
+  if (h.id.empty()) return "";
+  for (char c : h.id)
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' || c == '.'))
+      return "";
+  return "sec-" + h.id;
+}
+
+std::string PlainTitle(const Heading& h) {
+  std::string t = h.title.Plain(Media::kPdf);
+  for (char& c : t)
+    if (c == '\n') c = ' ';
+  return t;
+}
+
+// `pages`: the page of every destination (from a first pass that only laid out), for the table
+// of contents; empty in that first pass.
 class Writer {
  public:
-  Writer(const Document& doc, plot::Document* d) : doc_(doc), d_(d) {}
+  Writer(const Document& doc, plot::Document* d, const std::map<std::string, int>& pages)
+      : doc_(doc), d_(d), pages_(pages) {
+    // Headings without an id get "h<N>" in document order, the same in both passes.
+    int n = 0;
+    std::function<void(const std::vector<Block>&)> walk = [&](const std::vector<Block>& blocks) {
+      for (const Block& b : blocks) {
+        if (!Shown(b.media, Media::kPdf)) continue;
+        if (const auto* h = std::get_if<Heading>(&b.content)) {
+          const std::string a = AnchorOf(*h);
+          anchors_[h] = a.empty() || used_.count(a) ? "h" + std::to_string(++n) : a;
+          used_.insert(anchors_[h]);
+        } else if (const auto* g = std::get_if<Group>(&b.content)) {
+          walk(g->blocks);
+        }
+      }
+    };
+    walk(doc.blocks);
+  }
 
   void Blocks(const std::vector<Block>& blocks) {
     for (const Block& b : blocks)
       if (Shown(b.media, Media::kPdf)) std::visit(*this, b.content);
   }
 
-  void operator()(const Heading& h) { d_->Heading(PdfText(h.title), h.level); }
+  void operator()(const Heading& h) {
+    d_->Heading(PdfText(h.title), h.level, PlainTitle(h), anchors_.at(&h));
+    section_ = PlainTitle(h);
+  }
   void operator()(const Paragraph& p) { d_->Paragraph(PdfText(p.text), SizeOf(p.style)); }
   void operator()(const Table& t);
   void operator()(const Figure& f) {
     if (!f.vector) return;
     try {
-      d_->AddFigure(f.vector(), PdfText(f.caption));
+      d_->AddFigure(f.vector(), PdfText(f.caption),
+                    "Figure: " + (f.alt.empty() ? section_ : f.alt));
     } catch (const std::exception& ex) {
       Failed("<b>The figure could not be drawn:</b> " + Escape(ex.what()), d_);
     }
@@ -80,6 +123,10 @@ class Writer {
  private:
   const Document& doc_;
   plot::Document* d_;
+  const std::map<std::string, int>& pages_;
+  std::map<const Heading*, std::string> anchors_;
+  std::set<std::string> used_;
+  std::string section_;  // the last heading's title
 };
 
 void Writer::operator()(const Table& t) {
@@ -95,20 +142,23 @@ void Writer::operator()(const Table& t) {
     for (std::size_t c = 0; c < row.cells.size() && c < t.columns.size(); ++c)
       if (Shown(t.columns[c].media, Media::kPdf)) rows.back().push_back(PdfText(row.cells[c].text));
   }
-  d_->Table(rows, widths, true, t.size_pt);
+  d_->Table(rows, widths, true, t.size_pt, "Table: " + section_);
 }
 
-// The contents as one line of the level-1 headings' short titles.
+// The contents: every section and subsection of the document's top level with its page, each
+// line a link to it.
 void Writer::operator()(const Contents& c) {
   d_->Heading(PdfText(c.title), 2);
-  std::string line;
   for (const Block& b : doc_.blocks) {
     const auto* h = std::get_if<Heading>(&b.content);
-    if (h == nullptr || h->level != 1 || !Shown(b.media, Media::kPdf)) continue;
-    line += (line.empty() ? "" : " · ") +
-            Escape(h->short_title.empty() ? h->title.Plain(Media::kPdf) : h->short_title);
+    if (h == nullptr || h->level < 1 || h->level > 2 || !Shown(b.media, Media::kPdf)) continue;
+    const std::string& anchor = anchors_.at(h);
+    const auto page = pages_.find(anchor);
+    d_->ContentsLine(
+        h->level == 1 && !h->short_title.empty() ? Escape(h->short_title) : PdfText(h->title),
+        h->level, page == pages_.end() ? "" : std::to_string(page->second), anchor);
   }
-  d_->Paragraph(line);
+  d_->Space(6);
 }
 
 }  // namespace
@@ -130,8 +180,32 @@ std::string PdfText(const Text& text) {
 }
 
 std::string WritePdf(const Document& document, int* pages) {
-  plot::Document d;
-  Writer w(document, &d);
+  plot::DocumentOptions o;
+  o.title = document.short_title;
+  for (const Block& b : document.blocks)
+    if (const auto* h = std::get_if<Heading>(&b.content); h != nullptr && h->level == 0) {
+      o.title = PlainTitle(*h);
+      break;
+    }
+  o.author = "The magpend developers";
+  o.subject =
+      "Reproduction and check of Nana, Polczyński, Woafo, Awrejcewicz: Nonlinear dynamics of a "
+      "vertical pendulum driven by magnetic field provided by two coils magnets (arXiv:2602.17836)";
+  o.keywords =
+      "magnetic pendulum, two coils, nonlinear dynamics, multistability, bifurcation, "
+      "basins of attraction, reproduction";
+  // First pass: laid out only, for the pages of the contents; the second draws.
+  std::map<std::string, int> at;
+  {
+    plot::DocumentOptions measure = o;
+    measure.draw = false;
+    plot::Document d(measure);
+    Writer w(document, &d, at);
+    w.Blocks(document.blocks);
+    for (const plot::Anchor& a : d.anchors()) at[a.name] = a.page;
+  }
+  plot::Document d(o);
+  Writer w(document, &d, at);
   w.Blocks(document.blocks);
   if (pages != nullptr) *pages = d.pages();
   return d.Finish();

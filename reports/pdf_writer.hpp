@@ -5,7 +5,12 @@
 // one block after the other. Links, code and tones are their plain text, verdicts bold in their
 // colour, a heading's badges a small grey tail joined by " · ". A figure's vector figure is built
 // when it is drawn; a figure that cannot be drawn is a box with the reason. Blocks and columns
-// meant for the page only are left out. Same document in, same bytes out.
+// meant for the page only are left out. Every heading, figure and table has an outline entry
+// (bookmark; headings nest by level, figures and tables under their heading) and a named
+// destination ("sec-<id>" for a heading with an id, else "h<N>", "f<N>", "t<N>"); the contents
+// list the sections and subsections with their pages as links (the pages from a first pass that
+// only lays out); every page has its number; the metadata has title, author, subject and
+// keywords. Same document in, same bytes out.
 //
 //   int pages = 0;
 //   WriteFileAtomically(dir / "report.pdf", WritePdf(BuildReport(…), &pages));

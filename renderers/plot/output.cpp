@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
+#include <string_view>
 
 #include "core/io/atomic_file.hpp"
 
@@ -275,13 +277,60 @@ std::string Render(const Figure& fig, OutputFormat format, const RenderOptions& 
     return {};
   }
   try {
-    return r.Finish();
+    const std::string bytes = r.Finish();
+    return format == OutputFormat::kPng ? WithPngDpi(bytes, fig.options().dpi) : bytes;
   } catch (const std::runtime_error& e) {
     throw PlotError(e.what());
   }
 }
 
+std::uint32_t Crc32(std::string_view bytes) {
+  std::uint32_t c = 0xffffffffu;
+  for (unsigned char b : bytes) {
+    c ^= b;
+    for (int k = 0; k < 8; ++k) c = (c >> 1) ^ (0xedb88320u & (0u - (c & 1u)));
+  }
+  return c ^ 0xffffffffu;
+}
+
+void PutU32(std::string* s, std::uint32_t v) {
+  for (int shift = 24; shift >= 0; shift -= 8) s->push_back(static_cast<char>((v >> shift) & 0xff));
+}
+
+std::uint32_t GetU32(const std::string& s, std::size_t at) {
+  std::uint32_t v = 0;
+  for (std::size_t i = 0; i < 4; ++i) v = (v << 8) | static_cast<unsigned char>(s[at + i]);
+  return v;
+}
+
 }  // namespace
+
+std::string WithPngDpi(const std::string& png, double dpi) {
+  static const std::string kSignature = "\x89PNG\r\n\x1a\n";
+  // Signature, then IHDR: length (13), type, data, CRC.
+  constexpr std::size_t kIhdrEnd = 8 + 4 + 4 + 13 + 4;
+  if (png.size() < kIhdrEnd || png.compare(0, 8, kSignature) != 0 ||
+      png.compare(12, 4, "IHDR") != 0)
+    throw PlotError("not a PNG (no signature and IHDR)");
+  std::string out = png.substr(0, kIhdrEnd);
+  std::string chunk = "pHYs";
+  const auto ppm = static_cast<std::uint32_t>(std::lround(dpi / 0.0254));
+  PutU32(&chunk, ppm);
+  PutU32(&chunk, ppm);
+  chunk.push_back('\x01');  // unit: metre
+  PutU32(&out, 9);
+  out += chunk;
+  PutU32(&out, Crc32(chunk));
+  // The other chunks, without an earlier pHYs.
+  std::size_t at = kIhdrEnd;
+  while (at + 12 <= png.size()) {
+    const std::size_t len = GetU32(png, at);
+    if (at + 12 + len > png.size()) throw PlotError("truncated PNG chunk");
+    if (png.compare(at + 4, 4, "pHYs") != 0) out.append(png, at, 12 + len);
+    at += 12 + len;
+  }
+  return out;
+}
 
 void DrawFigure(const Figure& fig, const FigureLayout& layout, Renderer& renderer,
                 const RenderOptions& options) {

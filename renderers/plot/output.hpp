@@ -32,6 +32,11 @@ struct RenderOptions {
 // The format of ".png", ".svg", ".pdf" (case-insensitive). Throws PlotError otherwise.
 OutputFormat FormatFromExtension(const std::filesystem::path& path);
 
+// PNG bytes with their resolution: a pHYs chunk of `dpi` (in pixels per metre, as PNG stores it)
+// right after IHDR, replacing one that is there. Throws PlotError for bytes that are not a PNG.
+std::string WithPngDpi(const std::string& png, double dpi);
+
+// PNG bytes carry the figure's dpi (WithPngDpi).
 std::string RenderToBytes(const Figure& fig, OutputFormat format,
                           const RenderOptions& options = {});
 RasterImage RenderToRaster(const Figure& fig, const RenderOptions& options = {});

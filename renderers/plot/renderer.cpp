@@ -8,6 +8,9 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <ctime>
 #include <numbers>
 #include <stdexcept>
 #include <string_view>
@@ -203,11 +206,11 @@ Renderer::Renderer(OutputFormat format, double width_pt, double height_pt, doubl
     case OutputFormat::kPdf:
       impl_->surface =
           cairo_pdf_surface_create_for_stream(AppendToString, &impl_->bytes, width_pt, height_pt);
-      // Fixed metadata: the bytes must not depend on the clock.
+      // Dates from SOURCE_DATE_EPOCH or fixed: the bytes must not depend on the clock.
       cairo_pdf_surface_set_metadata(impl_->surface, CAIRO_PDF_METADATA_CREATE_DATE,
-                                     "2026-01-01T00:00:00Z");
+                                     SourceDate().c_str());
       cairo_pdf_surface_set_metadata(impl_->surface, CAIRO_PDF_METADATA_MOD_DATE,
-                                     "2026-01-01T00:00:00Z");
+                                     SourceDate().c_str());
       cairo_pdf_surface_set_metadata(impl_->surface, CAIRO_PDF_METADATA_CREATOR, "magpend");
       break;
   }
@@ -510,6 +513,58 @@ void Renderer::PopTransform() {
 void Renderer::NewPage() {
   if (impl_->format != OutputFormat::kPdf) throw std::logic_error("Renderer::NewPage: PDF only");
   cairo_show_page(impl_->cr);
+}
+
+void Renderer::Destination(const std::string& name, double x_pt, double y_pt) {
+  if (impl_->format != OutputFormat::kPdf) return;
+  char attrs[256];
+  std::snprintf(attrs, sizeof attrs, "name='%s' x=%.2f y=%.2f", name.c_str(), x_pt, y_pt);
+  cairo_tag_begin(impl_->cr, CAIRO_TAG_DEST, attrs);
+  cairo_tag_end(impl_->cr, CAIRO_TAG_DEST);
+}
+
+void Renderer::Link(const Rect& rect, const std::string& destination) {
+  if (impl_->format != OutputFormat::kPdf) return;
+  char attrs[320];
+  std::snprintf(attrs, sizeof attrs, "dest='%s' rect=[%.2f %.2f %.2f %.2f]", destination.c_str(),
+                rect.x_pt, rect.y_pt, rect.width_pt, rect.height_pt);
+  cairo_tag_begin(impl_->cr, CAIRO_TAG_LINK, attrs);
+  cairo_tag_end(impl_->cr, CAIRO_TAG_LINK);
+}
+
+int Renderer::Outline(int parent, const std::string& title, const std::string& destination,
+                      bool open) {
+  if (impl_->format != OutputFormat::kPdf) return 0;
+  const std::string attrs = "dest='" + destination + "'";
+  return cairo_pdf_surface_add_outline(
+      impl_->surface, parent, title.c_str(), attrs.c_str(),
+      open ? CAIRO_PDF_OUTLINE_FLAG_OPEN : static_cast<cairo_pdf_outline_flags_t>(0));
+}
+
+void Renderer::Metadata(const std::string& title, const std::string& author,
+                        const std::string& subject, const std::string& keywords) {
+  if (impl_->format != OutputFormat::kPdf) return;
+  cairo_pdf_surface_set_metadata(impl_->surface, CAIRO_PDF_METADATA_TITLE, title.c_str());
+  cairo_pdf_surface_set_metadata(impl_->surface, CAIRO_PDF_METADATA_AUTHOR, author.c_str());
+  cairo_pdf_surface_set_metadata(impl_->surface, CAIRO_PDF_METADATA_SUBJECT, subject.c_str());
+  cairo_pdf_surface_set_metadata(impl_->surface, CAIRO_PDF_METADATA_KEYWORDS, keywords.c_str());
+}
+
+std::string SourceDate() {
+  const char* env = std::getenv("SOURCE_DATE_EPOCH");
+  if (env != nullptr && *env != '\0') {
+    char* end = nullptr;
+    const long long t = std::strtoll(env, &end, 10);
+    if (end != nullptr && *end == '\0' && t >= 0) {
+      const std::time_t tt = static_cast<std::time_t>(t);
+      std::tm tm{};
+      gmtime_r(&tt, &tm);
+      char buf[32];
+      std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
+      return buf;
+    }
+  }
+  return "2026-01-01T00:00:00Z";
 }
 
 std::string LibraryVersions() {

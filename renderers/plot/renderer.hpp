@@ -71,6 +71,18 @@ class Renderer {
   // PDF: ends the page; the next drawing is on a new page of the same size.
   void NewPage();
 
+  // PDF navigation and metadata; no effect on PNG and SVG. Names are [A-Za-z0-9_.-]+.
+  // A named destination at (x, y) points of the current page (a link's or a bookmark's target).
+  void Destination(const std::string& name, double x_pt, double y_pt);
+  // A link over `rect` of the current page to a named destination.
+  void Link(const Rect& rect, const std::string& destination);
+  // An outline entry (bookmark) under `parent` (0: the top level) going to a destination,
+  // shown open or closed; returns its id, the parent of entries below it.
+  int Outline(int parent, const std::string& title, const std::string& destination, bool open);
+  // The document's title, author, subject and keywords (comma-separated).
+  void Metadata(const std::string& title, const std::string& author, const std::string& subject,
+                const std::string& keywords);
+
   [[nodiscard]] OutputFormat format() const;
 
   // Ends the drawing and returns the bytes of the PNG/SVG/PDF file. Call once.
@@ -82,6 +94,10 @@ class Renderer {
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };
+
+// The date written into files, ISO 8601 in UTC: SOURCE_DATE_EPOCH (seconds since 1970) when set
+// to a number, else a fixed date, so that the bytes never depend on the clock.
+std::string SourceDate();
 
 // "Cairo 1.16.0, Pango 1.50.12": the libraries that draw every figure, for provenance.
 std::string LibraryVersions();

@@ -83,6 +83,17 @@ render: {formats: [png], width_mm: 80, height_mm: 60, dpi: 100}
 
   const std::string pdf = ReadFile(dir_ / "report" / "report.pdf");
   EXPECT_EQ(pdf.substr(0, 5), "%PDF-");
+  // Navigable: bookmarks, named destinations of the sections and figures, links, metadata.
+  EXPECT_NE(pdf.find("/Outlines"), std::string::npos);
+  EXPECT_NE(pdf.find("(Claims checklist)"), std::string::npos);
+  EXPECT_NE(pdf.find("(Figure: "), std::string::npos);
+  EXPECT_NE(pdf.find("/Subtype /Link"), std::string::npos);
+  EXPECT_NE(pdf.find("/Author (The magpend developers)"), std::string::npos);
+  if (std::system("command -v pdfinfo >/dev/null 2>&1") == 0) {
+    const std::string dests = "pdfinfo -dests " + (dir_ / "report" / "report.pdf").string() +
+                              " | grep -q '\"sec-claims\"'";
+    EXPECT_EQ(std::system(dests.c_str()), 0);
+  }
   const std::string cmd = "pdfinfo " + (dir_ / "report" / "report.pdf").string() + " >/dev/null";
   EXPECT_EQ(std::system(cmd.c_str()), 0);
 
