@@ -27,6 +27,8 @@ if(GIT_FOUND AND EXISTS "${CMAKE_SOURCE_DIR}/.git")
                   WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
                   OUTPUT_VARIABLE MAGPEND_GIT_REVISION OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
 endif()
+include(GNUInstallDirs)
+set(MAGPEND_DATA_DIR "${CMAKE_INSTALL_FULL_DATADIR}/magpend")
 configure_file(core/version.hpp.in ${CMAKE_BINARY_DIR}/generated/core/version.hpp @ONLY)
 
 add_subdirectory(core)
@@ -34,6 +36,16 @@ add_subdirectory(fits)
 add_subdirectory(renderers)
 add_subdirectory(reports)
 add_subdirectory(pipeline)
+
+# `cmake --install build [--prefix P]` (DESTDIR honoured): the binary, the bash completion, the
+# example specs, the model's documentation, the licence and the citation.
+install(TARGETS magpend RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY experiments/ DESTINATION ${CMAKE_INSTALL_DATADIR}/magpend/experiments
+        FILES_MATCHING PATTERN "*.yaml")
+install(FILES docs/model.md DESTINATION ${CMAKE_INSTALL_DATADIR}/magpend/docs)
+install(FILES README.md LICENSE CITATION.cff DESTINATION ${CMAKE_INSTALL_DOCDIR})
+install(FILES scripts/magpend-completion.bash DESTINATION ${CMAKE_INSTALL_DATADIR}/bash-completion/completions
+        RENAME magpend)
 
 include(CTest)
 if(BUILD_TESTING)

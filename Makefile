@@ -10,22 +10,31 @@
 #   make bench      run the benchmarks under bench/
 #   make asan-test  the test suite under AddressSanitizer + UndefinedBehaviorSanitizer (build-asan/)
 #   make format     clang-format every source file
+#   make install    build, then install under PREFIX (default /usr/local; DESTDIR honoured)
+#   make clean      remove the build's binaries (the results in build/out*, build/report* stay)
+#   make clean-results   remove the results: build/out*, build/report*
+# NO_DEPS=1 (or a system without dpkg-query) skips scripts/install-deps.
 BUILD_DIR  ?= build
 BUILD_TYPE ?= Release
 JOBS       ?= $(shell nproc 2>/dev/null || echo 2)
 PROFILE    := $(if $(QUICK),quick,full)
 OUT        ?= $(BUILD_DIR)/$(if $(QUICK),out-quick,out)
 REPORT_DIR ?= $(BUILD_DIR)/$(if $(QUICK),report-quick,report)
+PREFIX     ?= /usr/local
 MAGPEND    := $(BUILD_DIR)/magpend
 SPECS      := $(sort $(wildcard experiments/*.yaml))
 SOURCES     = $(shell git ls-files '*.cpp' '*.hpp' 2>/dev/null)
 
-.PHONY: all deps build report test fig-% bench asan-test format clean
+.PHONY: all deps build report test fig-% bench asan-test format clean clean-results install
 
 all: build
 
 deps:
-	@scripts/install-deps
+	@if [ -n "$(NO_DEPS)" ] && [ "$(NO_DEPS)" != 0 ]; then \
+	  echo "NO_DEPS=$(NO_DEPS): not checking Debian packages"; \
+	elif ! command -v dpkg-query >/dev/null 2>&1; then \
+	  echo "no dpkg-query (not Debian): not checking packages; see README, Dependencies"; \
+	else scripts/install-deps; fi
 
 $(BUILD_DIR)/CMakeCache.txt: | deps
 	cmake -S . -B $(BUILD_DIR) -DCMAKE_BUILD_TYPE=$(BUILD_TYPE)
@@ -69,5 +78,15 @@ asan-test: deps
 format:
 	clang-format -i $(SOURCES)
 
+install: build
+	cmake -S . -B $(BUILD_DIR) -DCMAKE_INSTALL_PREFIX=$(PREFIX)
+	cmake --build $(BUILD_DIR) -j $(JOBS) --target magpend
+	DESTDIR="$(DESTDIR)" cmake --install $(BUILD_DIR)
+
+# Binaries and objects only: the runs' results and the reports are kept.
 clean:
-	rm -rf $(BUILD_DIR) build-asan
+	@if [ -f $(BUILD_DIR)/CMakeCache.txt ]; then cmake --build $(BUILD_DIR) --target clean; fi
+	rm -rf build-asan
+
+clean-results:
+	rm -rf $(BUILD_DIR)/out $(BUILD_DIR)/out-quick $(BUILD_DIR)/report $(BUILD_DIR)/report-quick

@@ -13,7 +13,11 @@ int main(int argc, char** argv) {
   using namespace magpend::cli;
   CLI::App app{
       "magpend: the two-coil magnetic pendulum study, from YAML experiment specs to data.\n"
-      "Exit codes: 0 ok, 1 a computation failed, 2 bad input (spec, option or file)."};
+      "Exit codes: 0 ok, 1 a computation failed, 2 bad input (spec, option or file).\n"
+      "Example specs: " +
+      std::string(magpend::kDataDir) +
+      "/experiments (installed) or experiments/ of a checkout; `magpend run` writes to "
+      "./build/out unless --out names a folder."};
   app.set_version_flag("--version", std::string("magpend ") + magpend::kVersion + " (" +
                                         magpend::kGitRevision + ")");
   app.require_subcommand(1);
