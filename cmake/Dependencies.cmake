@@ -34,6 +34,8 @@ pkg_check_modules(CAIRO QUIET IMPORTED_TARGET cairo)
 magpend_require(CAIRO_FOUND "Cairo" libcairo2-dev)
 pkg_check_modules(PANGOCAIRO QUIET IMPORTED_TARGET pangocairo)
 magpend_require(PANGOCAIRO_FOUND "Pango (pangocairo)" libpango1.0-dev)
+pkg_check_modules(GLIB QUIET IMPORTED_TARGET glib-2.0)  # with Pango; SHA-256 of the manifest
+magpend_require(GLIB_FOUND "GLib" libglib2.0-dev)
 pkg_check_modules(OSMESA QUIET IMPORTED_TARGET osmesa)
 magpend_require(OSMESA_FOUND "OSMesa" libosmesa6-dev)
 pkg_check_modules(WEBPMUX QUIET IMPORTED_TARGET libwebpmux)

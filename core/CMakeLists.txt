@@ -2,7 +2,6 @@
 # rig, io). It includes nothing of fits/, renderers/, reports/ or pipeline/.
 add_library(magpend_core STATIC
   io/atomic_file.cpp
-  io/sha256.cpp
   io/csv.cpp
   io/progress.cpp
   io/encoder_log.cpp

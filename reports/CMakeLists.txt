@@ -13,5 +13,6 @@ add_library(magpend_reports STATIC
   paper_text.cpp
   pdf_writer.cpp
   report.cpp
-  results.cpp)
-target_link_libraries(magpend_reports PUBLIC magpend_core magpend_figures)
+  results.cpp
+  sha256.cpp)
+target_link_libraries(magpend_reports PUBLIC magpend_core magpend_figures PRIVATE PkgConfig::GLIB)

@@ -3,10 +3,10 @@
 
 #include <nlohmann/json.hpp>
 
-#include "core/io/sha256.hpp"
 #include "renderers/figures/figures.hpp"
 #include "reports/build_report.hpp"
 #include "reports/format.hpp"
+#include "reports/sha256.hpp"
 
 namespace magpend::report {
 namespace {

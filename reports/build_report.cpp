@@ -5,10 +5,10 @@
 #include <nlohmann/json.hpp>
 
 #include "core/analysis/claims.hpp"
-#include "core/io/sha256.hpp"
 #include "core/version.hpp"
 #include "reports/format.hpp"
 #include "reports/paper_text.hpp"
+#include "reports/sha256.hpp"
 
 namespace magpend::report {
 namespace {

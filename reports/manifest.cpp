@@ -1,8 +1,8 @@
 #include "reports/manifest.hpp"
 
 #include "core/io/atomic_file.hpp"
-#include "core/io/sha256.hpp"
 #include "reports/compare.hpp"
+#include "reports/sha256.hpp"
 
 namespace magpend::report {
 

@@ -10,12 +10,12 @@
 #include <nlohmann/json.hpp>
 
 #include "core/io/atomic_file.hpp"
-#include "core/io/sha256.hpp"
 #include "pipeline/cli/make_rules.hpp"
 #include "pipeline/cli/runner.hpp"
 #include "pipeline/spec/profile.hpp"
 #include "pipeline/spec/spec.hpp"
 #include "reports/report.hpp"
+#include "reports/sha256.hpp"
 #include "tests/testing/scratch_dir.hpp"
 
 namespace magpend {

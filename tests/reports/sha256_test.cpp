@@ -3,7 +3,7 @@
 
 #include <gtest/gtest.h>
 
-#include "core/io/sha256.hpp"
+#include "reports/sha256.hpp"
 
 namespace magpend {
 namespace {
