@@ -6,7 +6,7 @@
 #   make report QUICK=1   the same at reduced resolution (a few minutes), in build/out-quick/ and
 #                   build/report-quick/; every figure says "quick profile"
 #   make test       install missing packages, build, run the test suite (ctest)
-#   make fig-ID     run one spec, e.g. make fig-fig04d
+#   make fig-ID     run one spec and what it reads (a composite's panels…), e.g. make fig-fig04
 #   make bench      run the benchmarks under bench/
 #   make asan-test  the test suite under AddressSanitizer + UndefinedBehaviorSanitizer (build-asan/)
 #   make format     clang-format every source file
@@ -61,8 +61,14 @@ report: build
 test: build
 	ctest --test-dir $(BUILD_DIR) --output-on-failure -j $(JOBS)
 
+# One spec through the same rules as the report: the results it reads (a composite's panels, a
+# fit's rig runs, from_fit sources) are (re)made first when missing or out of date.
 fig-%: build
-	$(MAGPEND) run --out $(OUT) --profile $(PROFILE) experiments/$*.yaml
+	@test -f experiments/$*.yaml || { echo "no spec experiments/$*.yaml"; exit 2; }
+	@mkdir -p $(OUT)
+	@$(MAGPEND) deps --out $(OUT) --profile $(PROFILE) --magpend $(MAGPEND) \
+	  --makefile $(OUT)/rules.mk $(SPECS)
+	@$(MAKE) --no-print-directory -f $(OUT)/rules.mk $(OUT)/$*/result.json
 
 bench: build
 	$(BUILD_DIR)/bench/bench_equilibria
