@@ -8,6 +8,9 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <ctime>
 #include <numbers>
 #include <stdexcept>
 #include <string_view>
@@ -203,11 +206,11 @@ Renderer::Renderer(OutputFormat format, double width_pt, double height_pt, doubl
     case OutputFormat::kPdf:
       impl_->surface =
           cairo_pdf_surface_create_for_stream(AppendToString, &impl_->bytes, width_pt, height_pt);
-      // Fixed metadata: the bytes must not depend on the clock.
+      // Dates from SOURCE_DATE_EPOCH or fixed: the bytes must not depend on the clock.
       cairo_pdf_surface_set_metadata(impl_->surface, CAIRO_PDF_METADATA_CREATE_DATE,
-                                     "2026-01-01T00:00:00Z");
+                                     SourceDate().c_str());
       cairo_pdf_surface_set_metadata(impl_->surface, CAIRO_PDF_METADATA_MOD_DATE,
-                                     "2026-01-01T00:00:00Z");
+                                     SourceDate().c_str());
       cairo_pdf_surface_set_metadata(impl_->surface, CAIRO_PDF_METADATA_CREATOR, "magpend");
       break;
   }
@@ -512,6 +515,58 @@ void Renderer::NewPage() {
   cairo_show_page(impl_->cr);
 }
 
+void Renderer::Destination(const std::string& name, double x_pt, double y_pt) {
+  if (impl_->format != OutputFormat::kPdf) return;
+  char attrs[256];
+  std::snprintf(attrs, sizeof attrs, "name='%s' x=%.2f y=%.2f", name.c_str(), x_pt, y_pt);
+  cairo_tag_begin(impl_->cr, CAIRO_TAG_DEST, attrs);
+  cairo_tag_end(impl_->cr, CAIRO_TAG_DEST);
+}
+
+void Renderer::Link(const Rect& rect, const std::string& destination) {
+  if (impl_->format != OutputFormat::kPdf) return;
+  char attrs[320];
+  std::snprintf(attrs, sizeof attrs, "dest='%s' rect=[%.2f %.2f %.2f %.2f]", destination.c_str(),
+                rect.x_pt, rect.y_pt, rect.width_pt, rect.height_pt);
+  cairo_tag_begin(impl_->cr, CAIRO_TAG_LINK, attrs);
+  cairo_tag_end(impl_->cr, CAIRO_TAG_LINK);
+}
+
+int Renderer::Outline(int parent, const std::string& title, const std::string& destination,
+                      bool open) {
+  if (impl_->format != OutputFormat::kPdf) return 0;
+  const std::string attrs = "dest='" + destination + "'";
+  return cairo_pdf_surface_add_outline(
+      impl_->surface, parent, title.c_str(), attrs.c_str(),
+      open ? CAIRO_PDF_OUTLINE_FLAG_OPEN : static_cast<cairo_pdf_outline_flags_t>(0));
+}
+
+void Renderer::Metadata(const std::string& title, const std::string& author,
+                        const std::string& subject, const std::string& keywords) {
+  if (impl_->format != OutputFormat::kPdf) return;
+  cairo_pdf_surface_set_metadata(impl_->surface, CAIRO_PDF_METADATA_TITLE, title.c_str());
+  cairo_pdf_surface_set_metadata(impl_->surface, CAIRO_PDF_METADATA_AUTHOR, author.c_str());
+  cairo_pdf_surface_set_metadata(impl_->surface, CAIRO_PDF_METADATA_SUBJECT, subject.c_str());
+  cairo_pdf_surface_set_metadata(impl_->surface, CAIRO_PDF_METADATA_KEYWORDS, keywords.c_str());
+}
+
+std::string SourceDate() {
+  const char* env = std::getenv("SOURCE_DATE_EPOCH");
+  if (env != nullptr && *env != '\0') {
+    char* end = nullptr;
+    const long long t = std::strtoll(env, &end, 10);
+    if (end != nullptr && *end == '\0' && t >= 0) {
+      const std::time_t tt = static_cast<std::time_t>(t);
+      std::tm tm{};
+      gmtime_r(&tt, &tm);
+      char buf[32];
+      std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
+      return buf;
+    }
+  }
+  return "2026-01-01T00:00:00Z";
+}
+
 std::string LibraryVersions() {
   return std::string("Cairo ") + cairo_version_string() + ", Pango " + pango_version_string();
 }
@@ -579,6 +634,34 @@ RasterImage DecodePng(const std::string& bytes) {
   PngReader reader{&bytes};
   return TakeSurface(cairo_image_surface_create_from_png_stream(ReadFromString, &reader),
                      "(in memory)");
+}
+
+std::string EncodePng(const RasterImage& image) {
+  cairo_surface_t* s = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, image.width, image.height);
+  if (cairo_surface_status(s) != CAIRO_STATUS_SUCCESS) {
+    cairo_surface_destroy(s);
+    throw std::runtime_error("cannot encode PNG: no image surface");
+  }
+  cairo_surface_flush(s);
+  unsigned char* data = cairo_image_surface_get_data(s);
+  const int stride = cairo_image_surface_get_stride(s);
+  for (int y = 0; y < image.height; ++y) {
+    auto* row = reinterpret_cast<std::uint32_t*>(data + static_cast<std::ptrdiff_t>(y) * stride);
+    for (int x = 0; x < image.width; ++x) {
+      const std::uint32_t p = image.At(x, y);
+      const std::uint32_t a = p >> 24;
+      auto premultiply = [a](std::uint32_t c) { return (c * a + 127) / 255; };
+      row[x] = (a << 24) | (premultiply((p >> 16) & 0xff) << 16) |
+               (premultiply((p >> 8) & 0xff) << 8) | premultiply(p & 0xff);
+    }
+  }
+  cairo_surface_mark_dirty(s);
+  std::string out;
+  const cairo_status_t status = cairo_surface_write_to_png_stream(s, AppendToString, &out);
+  cairo_surface_destroy(s);
+  if (status != CAIRO_STATUS_SUCCESS)
+    throw std::runtime_error(std::string("cannot encode PNG: ") + cairo_status_to_string(status));
+  return out;
 }
 
 }  // namespace magpend::plot
