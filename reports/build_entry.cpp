@@ -131,7 +131,8 @@ Group EntryCard(const Entry& e, const fs::path& out_dir) {
              rest);
     List l{.style = "small"};
     for (const json& f : lint)
-      l.items.push_back(Text().Code(f.value("rule", "")).Add(" " + f.value("message", "")));
+      l.items.push_back(
+          Text().Code(f.value("rule", "")).Add(std::string(" ").append(f.value("message", ""))));
     card.Add(std::move(l), rest);
   }
   const std::string note = e.r.value("note", "");

@@ -78,7 +78,8 @@ class Writer {
         if (!Shown(b.media, Media::kPdf)) continue;
         if (const auto* h = std::get_if<Heading>(&b.content)) {
           const std::string a = AnchorOf(*h);
-          anchors_[h] = a.empty() || used_.count(a) ? "h" + std::to_string(++n) : a;
+          anchors_[h] =
+              a.empty() || used_.count(a) ? std::string("h").append(std::to_string(++n)) : a;
           used_.insert(anchors_[h]);
         } else if (const auto* g = std::get_if<Group>(&b.content)) {
           walk(g->blocks);

@@ -86,7 +86,9 @@ void Document::Heading(const std::string& markup, int level, const std::string& 
   y_ += level == 0 ? 0.0 : 0.4 * size;
   if (!outline.empty()) {
     const int l = std::clamp(level, 0, 3);
-    Mark(anchor.empty() ? "h" + std::to_string(anchors_.size() + 1) : anchor, outline, l);
+    // Appends instead of "literal" + string: GCC 12 warns falsely (-Wrestrict) on that.
+    Mark(anchor.empty() ? std::string("h").append(std::to_string(anchors_.size() + 1)) : anchor,
+         outline, l);
     heading_level_ = l;
   }
   DrawTextAt(markup, size, true, colors::kBlack, o_.margin_pt, y_, TextWidth());
@@ -149,7 +151,8 @@ void Document::Table(const std::vector<std::vector<std::string>>& rows,
   if (header) {
     Ensure(row_height(rows[0], true) + row_height(rows.size() > 1 ? rows[1] : rows[0], false));
     if (!outline.empty())
-      Mark("t" + std::to_string(anchors_.size() + 1), outline, heading_level_ + 1);
+      Mark(std::string("t").append(std::to_string(anchors_.size() + 1)), outline,
+           heading_level_ + 1);
     draw_row(rows[0], true);
     first = 1;
   }
@@ -174,7 +177,7 @@ void Document::AddFigure(const Figure& figure, const std::string& caption,
   const double w = lay.width_pt * scale, h = lay.height_pt * scale;
   Ensure(h + cap_h + cap_size);
   if (!outline.empty())
-    Mark("f" + std::to_string(anchors_.size() + 1), outline, heading_level_ + 1);
+    Mark(std::string("f").append(std::to_string(anchors_.size() + 1)), outline, heading_level_ + 1);
   if (o_.draw) {
     r_->PushTransform(o_.margin_pt + (TextWidth() - w) / 2.0, y_, scale);
     RenderOptions ro;
