@@ -197,8 +197,10 @@ render:
   EXPECT_EQ(webp.substr(0, 4), "RIFF");
   const auto files = o.result["figures"];
   EXPECT_NE(std::find(files.begin(), files.end(), "m.webp"), files.end()) << files.dump();
-  // A snapshot time outside the run is an error that names it, not a blank picture.
-  const RunOutcome bad = Run(R"(id: m2
+  // A snapshot time outside the run is refused when the spec is read, naming the key and the
+  // drawn run, not drawn as a blank picture.
+  try {
+    ParseSpec(R"(id: m2
 model: 1
 parameters: {alpha_rad: pi/10}
 drive: {kind: sine, amplitude_1_a: 0.05, amplitude_2_a: 0.05, frequency_hz: 1, phase_rad: pi}
@@ -210,9 +212,13 @@ analysis:
   samples_per_period: 32
   lyapunov: false
 render: {figure: snapshot, formats: [png], scene: {times_s: [1]}}
-)");
-  EXPECT_FALSE(bad.ok);
-  EXPECT_NE(bad.message.find("times_s"), std::string::npos) << bad.message;
+)",
+              "t.yaml");
+    ADD_FAILURE() << "a snapshot time outside the run was accepted";
+  } catch (const SpecError& e) {
+    EXPECT_NE(std::string(e.what()).find("render.scene.times_s"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("outside the drawn run"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace
