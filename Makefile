@@ -1,32 +1,42 @@
 # magpend: the user's entry point.
 #   make report     install missing Debian packages, build, (re)run every spec in experiments/
 #                   whose spec, inputs or binary changed (build/out/<id>/), then write the report:
-#                   build/report/{index.html,report.pdf,manifest.json}. make -j is safe.
+#                   build/report/{index.html,report.pdf,manifest.json}, and print which files
+#                   changed against the previous report (manifest.previous.json). make -j is safe.
 #   make report QUICK=1   the same at reduced resolution (a few minutes), in build/out-quick/ and
 #                   build/report-quick/; every figure says "quick profile"
 #   make test       install missing packages, build, run the test suite (ctest)
-#   make fig-ID     run one spec, e.g. make fig-fig04d
+#   make fig-ID     run one spec and what it reads (a composite's panels…), e.g. make fig-fig04
 #   make bench      run the benchmarks under bench/
 #   make asan-test  the test suite under AddressSanitizer + UndefinedBehaviorSanitizer (build-asan/)
 #   make fuzz       libFuzzer on the expression parser, the spec reader and the CSV and LVM log
 #                   readers, FUZZ_SECONDS (300) each (build-fuzz/, clang; scripts/fuzz)
 #   make format     clang-format every source file
+#   make install    build, then install under PREFIX (default /usr/local; DESTDIR honoured)
+#   make clean      remove the build's binaries (the results in build/out*, build/report* stay)
+#   make clean-results   remove the results: build/out*, build/report*
+# NO_DEPS=1 (or a system without dpkg-query) skips scripts/install-deps.
 BUILD_DIR  ?= build
 BUILD_TYPE ?= Release
 JOBS       ?= $(shell nproc 2>/dev/null || echo 2)
 PROFILE    := $(if $(QUICK),quick,full)
 OUT        ?= $(BUILD_DIR)/$(if $(QUICK),out-quick,out)
 REPORT_DIR ?= $(BUILD_DIR)/$(if $(QUICK),report-quick,report)
+PREFIX     ?= /usr/local
 MAGPEND    := $(BUILD_DIR)/magpend
 SPECS      := $(sort $(wildcard experiments/*.yaml))
 SOURCES     = $(shell git ls-files '*.cpp' '*.hpp' 2>/dev/null)
 
-.PHONY: all deps build report test fig-% bench asan-test fuzz format clean
+.PHONY: all deps build report test fig-% bench asan-test fuzz format clean clean-results install
 
 all: build
 
 deps:
-	@scripts/install-deps
+	@if [ -n "$(NO_DEPS)" ] && [ "$(NO_DEPS)" != 0 ]; then \
+	  echo "NO_DEPS=$(NO_DEPS): not checking Debian packages"; \
+	elif ! command -v dpkg-query >/dev/null 2>&1; then \
+	  echo "no dpkg-query (not Debian): not checking packages; see README, Dependencies"; \
+	else scripts/install-deps; fi
 
 $(BUILD_DIR)/CMakeCache.txt: | deps
 	cmake -S . -B $(BUILD_DIR) -DCMAKE_BUILD_TYPE=$(BUILD_TYPE)
@@ -43,13 +53,24 @@ report: build
 	  --makefile $(OUT)/rules.mk $(SPECS)
 	@status=0; $(MAKE) --no-print-directory -k -f $(OUT)/rules.mk all || status=1; \
 	  $(MAGPEND) index $(OUT) >/dev/null || true; \
-	  $(MAGPEND) report --out $(OUT) --report $(REPORT_DIR) || status=1; exit $$status
+	  $(MAGPEND) report --out $(OUT) --report $(REPORT_DIR) || status=1; \
+	  if [ -f $(REPORT_DIR)/manifest.previous.json ]; then \
+	    echo "against the previous report:"; \
+	    $(MAGPEND) compare $(REPORT_DIR)/manifest.previous.json $(REPORT_DIR)/manifest.json; \
+	    [ $$? -le 1 ] || status=1; \
+	  fi; exit $$status
 
 test: build
 	ctest --test-dir $(BUILD_DIR) --output-on-failure -j $(JOBS)
 
+# One spec through the same rules as the report: the results it reads (a composite's panels, a
+# fit's rig runs, from_fit sources) are (re)made first when missing or out of date.
 fig-%: build
-	$(MAGPEND) run --out $(OUT) --profile $(PROFILE) experiments/$*.yaml
+	@test -f experiments/$*.yaml || { echo "no spec experiments/$*.yaml"; exit 2; }
+	@mkdir -p $(OUT)
+	@$(MAGPEND) deps --out $(OUT) --profile $(PROFILE) --magpend $(MAGPEND) \
+	  --makefile $(OUT)/rules.mk $(SPECS)
+	@$(MAKE) --no-print-directory -f $(OUT)/rules.mk $(OUT)/$*/result.json
 
 bench: build
 	$(BUILD_DIR)/bench/bench_equilibria
@@ -69,5 +90,15 @@ fuzz: deps
 format:
 	clang-format -i $(SOURCES)
 
+install: build
+	cmake -S . -B $(BUILD_DIR) -DCMAKE_INSTALL_PREFIX=$(PREFIX)
+	cmake --build $(BUILD_DIR) -j $(JOBS) --target magpend
+	DESTDIR="$(DESTDIR)" cmake --install $(BUILD_DIR)
+
+# Binaries and objects only: the runs' results and the reports are kept.
 clean:
-	rm -rf $(BUILD_DIR) build-asan build-fuzz
+	@if [ -f $(BUILD_DIR)/CMakeCache.txt ]; then cmake --build $(BUILD_DIR) --target clean; fi
+	rm -rf build-asan build-fuzz
+
+clean-results:
+	rm -rf $(BUILD_DIR)/out $(BUILD_DIR)/out-quick $(BUILD_DIR)/report $(BUILD_DIR)/report-quick

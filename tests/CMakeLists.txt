@@ -19,6 +19,7 @@ magpend_test(plot magpend_plot magpend_core)
 magpend_test(scene magpend_scene)
 magpend_test(figures magpend_app)
 magpend_test(cli magpend_app)
+magpend_test(reports magpend_reports)
 target_compile_definitions(test_cli PRIVATE MAGPEND_BINARY="$<TARGET_FILE:magpend>")
 add_dependencies(test_cli magpend)
 # The bad-input corpus: one test per line of tests/corpus/cases.txt, listed when ctest runs (so an

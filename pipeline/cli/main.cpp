@@ -13,7 +13,11 @@
 int main(int argc, char** argv) {
   using namespace magpend::cli;
   CLI::App app{
-      "magpend: the two-coil magnetic pendulum study, from YAML experiment specs to data."};
+      "magpend: the two-coil magnetic pendulum study, from YAML experiment specs to data.\n"
+      "Example specs: " +
+      std::string(magpend::kDataDir) +
+      "/experiments (installed) or experiments/ of a checkout; `magpend run` writes to "
+      "./build/out unless --out names a folder."};
   app.footer(R"(Exit codes:
   0  ok
   1  a computation failed on valid input (its result.json says why, with the solver's flag)
@@ -33,7 +37,7 @@ Limits, checked against each spec's estimated cost before it runs: MAGPEND_MAX_S
   const std::vector<Command> commands = {AddRunCommand(app),      AddDepsCommand(app, self),
                                          AddValidateCommand(app), AddIndexCommand(app),
                                          AddReportCommand(app),   AddProbeCommand(app),
-                                         AddFitCommand(app)};
+                                         AddFitCommand(app),      AddCompareCommand(app)};
 
   try {
     app.parse(argc, argv);
