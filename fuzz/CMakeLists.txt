@@ -43,7 +43,8 @@ magpend_fuzzer(spec_fuzzer spec_fuzzer.cpp
   ${S}/core/analysis/potential.cpp ${S}/core/analysis/bifurcation.cpp
   ${S}/core/analysis/harmonic_balance.cpp ${S}/core/analysis/period_map.cpp
   ${S}/core/analysis/basins.cpp ${S}/core/analysis/spectrum.cpp ${S}/core/analysis/lyapunov.cpp
-  ${S}/core/ensemble/strobe_cells.cpp ${S}/renderers/figures/scenes.cpp ${S}/renderers/plot/color.cpp)
+  ${S}/core/ensemble/strobe_cells.cpp ${S}/renderers/figures/scenes.cpp ${S}/renderers/plot/color.cpp
+  ${S}/renderers/plot/renderer.cpp)
 target_link_options(spec_fuzzer PRIVATE -Wl,--unresolved-symbols=ignore-all)
 target_link_libraries(spec_fuzzer PRIVATE yaml-cpp SUNDIALS::cvode_shared SUNDIALS::arkode_shared
                       SUNDIALS::nvecserial_shared Ceres::ceres

@@ -14,6 +14,7 @@
 #include "pipeline/spec/read_options.hpp"
 #include "pipeline/spec/yaml_reader.hpp"
 #include "renderers/figures/figures.hpp"
+#include "renderers/plot/renderer.hpp"
 
 namespace magpend {
 
@@ -229,9 +230,15 @@ void ReadPage(MapReader& m, RenderSpec* r) {
     if (auto v = m.TakeNumber(key)) r->*field = *v;
   if (r->x_min >= r->x_max) m.Error("x_max", "x_max must exceed x_min");
   if (r->y_min >= r->y_max) m.Error("y_max", "y_max must exceed y_min");
-  r->x_label = m.TakeString("x_label").value_or("");
-  r->y_label = m.TakeString("y_label").value_or("");
-  r->title = m.TakeString("title").value_or("");
+  // Labels and the title are Pango markup: one that Pango refuses would fail the run after it
+  // computed everything.
+  for (auto [key, field] : {std::pair{"x_label", &RenderSpec::x_label},
+                            std::pair{"y_label", &RenderSpec::y_label},
+                            std::pair{"title", &RenderSpec::title}}) {
+    r->*field = m.TakeString(key).value_or("");
+    if (const std::string why = plot::MarkupProblem(r->*field); !why.empty())
+      m.Error(key, "not valid Pango markup (write &lt; &gt; &amp; for < > &): " + why);
+  }
   if (auto c = m.TakeStringList("colors", spec_detail::Repeats::kAllowed)) {
     for (const auto& x : *c) {
       const bool hex =

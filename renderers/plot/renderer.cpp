@@ -48,13 +48,11 @@ void ConfigureContext(PangoContext* ctx) {
 
 void ConfigureLayout(PangoLayout* layout, const std::string& markup, const std::string& family,
                      const FontSpec& font) {
-  GError* error = nullptr;
-  if (!pango_parse_markup(markup.c_str(), -1, 0, nullptr, nullptr, nullptr, &error)) {
+  if (const std::string why = MarkupProblem(markup); !why.empty()) {
     std::string msg = "malformed Pango markup \"";
     msg.append(markup);
     msg.append("\": ");
-    msg.append(error != nullptr ? error->message : "?");
-    if (error != nullptr) g_error_free(error);
+    msg.append(why);
     throw std::invalid_argument(msg);
   }
   PangoFontDescription* desc = pango_font_description_new();
@@ -565,6 +563,16 @@ std::string SourceDate() {
     }
   }
   return "2026-01-01T00:00:00Z";
+}
+
+std::string MarkupProblem(const std::string& markup) {
+  GError* error = nullptr;
+  if (pango_parse_markup(markup.c_str(), static_cast<int>(markup.size()), 0, nullptr, nullptr,
+                         nullptr, &error))
+    return "";
+  std::string why = error != nullptr ? error->message : "not valid markup";
+  if (error != nullptr) g_error_free(error);
+  return why;
 }
 
 std::string LibraryVersions() {

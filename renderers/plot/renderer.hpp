@@ -102,6 +102,10 @@ std::string SourceDate();
 // "Cairo 1.16.0, Pango 1.50.12": the libraries that draw every figure, for provenance.
 std::string LibraryVersions();
 
+// "" when `markup` is valid Pango markup (every label and title is), else Pango's reason; the
+// spec reader checks a spec's labels with it before anything is drawn.
+std::string MarkupProblem(const std::string& markup);
+
 // Reads a PNG file (e.g. one written by pdftoppm). Throws std::runtime_error.
 RasterImage ReadPng(const std::string& path);
 // Decodes PNG bytes. Throws std::runtime_error.
