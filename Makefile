@@ -9,6 +9,8 @@
 #   make fig-ID     run one spec and what it reads (a composite's panels…), e.g. make fig-fig04
 #   make bench      run the benchmarks under bench/
 #   make asan-test  the test suite under AddressSanitizer + UndefinedBehaviorSanitizer (build-asan/)
+#   make fuzz       libFuzzer on the expression parser, the spec reader and the CSV and LVM log
+#                   readers, FUZZ_SECONDS (300) each (build-fuzz/, clang; scripts/fuzz)
 #   make format     clang-format every source file
 #   make install    build, then install under PREFIX (default /usr/local; DESTDIR honoured)
 #   make clean      remove the build's binaries (the results in build/out*, build/report* stay)
@@ -25,7 +27,7 @@ MAGPEND    := $(BUILD_DIR)/magpend
 SPECS      := $(sort $(wildcard experiments/*.yaml))
 SOURCES     = $(shell git ls-files '*.cpp' '*.hpp' 2>/dev/null)
 
-.PHONY: all deps build report test fig-% bench asan-test format clean clean-results install
+.PHONY: all deps build report test fig-% bench asan-test fuzz format clean clean-results install
 
 all: build
 
@@ -81,6 +83,10 @@ asan-test: deps
 	cmake --build build-asan -j $(JOBS)
 	ctest --test-dir build-asan --output-on-failure -j $(JOBS)
 
+FUZZ_SECONDS ?= 300
+fuzz: deps
+	scripts/fuzz --install $(FUZZ_SECONDS)
+
 format:
 	clang-format -i $(SOURCES)
 
@@ -92,7 +98,7 @@ install: build
 # Binaries and objects only: the runs' results and the reports are kept.
 clean:
 	@if [ -f $(BUILD_DIR)/CMakeCache.txt ]; then cmake --build $(BUILD_DIR) --target clean; fi
-	rm -rf build-asan
+	rm -rf build-asan build-fuzz
 
 clean-results:
 	rm -rf $(BUILD_DIR)/out $(BUILD_DIR)/out-quick $(BUILD_DIR)/report $(BUILD_DIR)/report-quick
