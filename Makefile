@@ -5,6 +5,8 @@
 #                   changed against the previous report (manifest.previous.json). make -j is safe.
 #   make report QUICK=1   the same at reduced resolution (a few minutes), in build/out-quick/ and
 #                   build/report-quick/; every figure says "quick profile"
+#   make report MPI=N   the same with the tiled specs (period maps, basins) under
+#                   `$(MPIEXEC) -n N` (MPIEXEC: mpirun); the outputs are the same bytes
 #   make test       install missing packages, build, run the test suite (ctest)
 #   make fig-ID     run one spec and what it reads (a composite's panels…), e.g. make fig-fig04
 #   make bench      run the benchmarks under bench/
@@ -24,6 +26,8 @@ OUT        ?= $(BUILD_DIR)/$(if $(QUICK),out-quick,out)
 REPORT_DIR ?= $(BUILD_DIR)/$(if $(QUICK),report-quick,report)
 PREFIX     ?= /usr/local
 MAGPEND    := $(BUILD_DIR)/magpend
+MPIEXEC    ?= mpirun
+MPIRUN     := $(if $(MPI),$(MPIEXEC) -n $(MPI))
 SPECS      := $(sort $(wildcard experiments/*.yaml))
 SOURCES     = $(shell git ls-files '*.cpp' '*.hpp' 2>/dev/null)
 
@@ -51,7 +55,7 @@ report: build
 	@mkdir -p $(OUT)
 	$(MAGPEND) deps --out $(OUT) --profile $(PROFILE) --magpend $(MAGPEND) \
 	  --makefile $(OUT)/rules.mk $(SPECS)
-	@status=0; $(MAKE) --no-print-directory -k -f $(OUT)/rules.mk all || status=1; \
+	@status=0; $(MAKE) --no-print-directory -k -f $(OUT)/rules.mk MPIRUN="$(MPIRUN)" all || status=1; \
 	  $(MAGPEND) index $(OUT) >/dev/null || true; \
 	  $(MAGPEND) report --out $(OUT) --report $(REPORT_DIR) || status=1; \
 	  if [ -f $(REPORT_DIR)/manifest.previous.json ]; then \
@@ -70,7 +74,7 @@ fig-%: build
 	@mkdir -p $(OUT)
 	@$(MAGPEND) deps --out $(OUT) --profile $(PROFILE) --magpend $(MAGPEND) \
 	  --makefile $(OUT)/rules.mk $(SPECS)
-	@$(MAKE) --no-print-directory -f $(OUT)/rules.mk $(OUT)/$*/result.json
+	@$(MAKE) --no-print-directory -f $(OUT)/rules.mk MPIRUN="$(MPIRUN)" $(OUT)/$*/result.json
 
 bench: build
 	$(BUILD_DIR)/bench/bench_equilibria

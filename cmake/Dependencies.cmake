@@ -43,6 +43,24 @@ magpend_require(WEBPMUX_FOUND "libwebp (animated WebP encoder)" libwebp-dev)
 pkg_check_modules(FFTW3 QUIET IMPORTED_TARGET fftw3)
 magpend_require(FFTW3_FOUND "FFTW 3" libfftw3-dev)
 
+# MPI (Open MPI on Debian: libopenmpi-dev, openmpi-bin) spreads the tiles of sweeps over the ranks
+# of an mpirun / srun job. AUTO: used when CMake finds it; ON: required; OFF: not used. The same
+# binary runs without mpirun either way.
+set(MAGPEND_MPI AUTO CACHE STRING "Build with MPI: AUTO, ON or OFF")
+set_property(CACHE MAGPEND_MPI PROPERTY STRINGS AUTO ON OFF)
+set(MAGPEND_HAVE_MPI OFF)
+if(NOT MAGPEND_MPI STREQUAL "OFF")
+  # The C API, called from C++ (the deprecated C++ bindings are not needed).
+  set(MPI_CXX_SKIP_MPICXX ON)
+  find_package(MPI QUIET COMPONENTS CXX)
+  if(MPI_CXX_FOUND)
+    set(MAGPEND_HAVE_MPI ON)
+  elseif(MAGPEND_MPI STREQUAL "ON")
+    magpend_require(MPI_CXX_FOUND "MPI (MAGPEND_MPI=ON)" "libopenmpi-dev openmpi-bin")
+  endif()
+endif()
+message(STATUS "magpend: MPI ${MAGPEND_HAVE_MPI} (MAGPEND_MPI=${MAGPEND_MPI})")
+
 if(BUILD_TESTING OR NOT DEFINED BUILD_TESTING)
   find_package(GTest QUIET)
   magpend_require(GTest_FOUND "GoogleTest" libgtest-dev)

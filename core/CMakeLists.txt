@@ -19,6 +19,7 @@ add_library(magpend_core STATIC
   ensemble/strobe_cells.cpp
   ensemble/thread_pool.cpp
   ensemble/tiles.cpp
+  ensemble/distributed.cpp
   analysis/equilibria.cpp
   analysis/potential.cpp
   analysis/claims.cpp
@@ -43,3 +44,7 @@ target_link_libraries(magpend_core
   PRIVATE SUNDIALS::cvode_shared SUNDIALS::arkode_shared SUNDIALS::nvecserial_shared
           SUNDIALS::sunmatrixdense_shared SUNDIALS::sunlinsoldense_shared
           SUNDIALS::sunnonlinsolfixedpoint_shared)
+if(MAGPEND_HAVE_MPI)
+  target_link_libraries(magpend_core PRIVATE MPI::MPI_CXX)
+  target_compile_definitions(magpend_core PRIVATE MAGPEND_HAVE_MPI)
+endif()

@@ -31,3 +31,14 @@ target_compile_definitions(test_corpus PRIVATE MAGPEND_SOURCE_DIR="${CMAKE_SOURC
                            MAGPEND_BINARY="$<TARGET_FILE:magpend>")
 add_dependencies(test_corpus magpend)
 gtest_discover_tests(test_corpus DISCOVERY_MODE PRE_TEST PROPERTIES TIMEOUT 120)
+
+# MPI (where magpend is built with it): a period map and a basin map under mpirun, byte for byte
+# the serial run's; a rank that stalls or leaves ends the run with an error.
+if(MAGPEND_HAVE_MPI AND MPIEXEC_EXECUTABLE)
+  foreach(t identical_bytes rank_fault)
+    add_test(NAME Mpi.${t}
+             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/mpi/${t}.sh $<TARGET_FILE:magpend>
+                     ${MPIEXEC_EXECUTABLE} ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/mpi-${t})
+    set_tests_properties(Mpi.${t} PROPERTIES TIMEOUT 600)
+  endforeach()
+endif()

@@ -9,6 +9,7 @@
 #include <numbers>
 #include <sstream>
 
+#include "core/ensemble/distributed.hpp"
 #include "core/ensemble/kernel.hpp"
 #include "core/ensemble/tiles.hpp"
 #include "core/io/progress.hpp"
@@ -218,7 +219,7 @@ BasinResult ComputeBasins(const Pendulum& pendulum, const BasinOptions& o) {
   if (!b.equilibria.ok) throw std::invalid_argument("equilibria: " + b.equilibria.message);
   const Wells wells(pendulum, c, b.equilibria, &b.stable);
   const KernelCoefficients k = KernelCoefficientsFor(pendulum);
-  b.threads = o.threads > 0 ? o.threads : HardwareThreads();
+  b.threads = TileThreads(o.threads);
   b.target = o.scalar ? "scalar (std::)" : EnsembleTarget();
   b.lanes = o.scalar ? 1 : EnsembleLanes();
 
@@ -233,17 +234,27 @@ BasinResult ComputeBasins(const Pendulum& pendulum, const BasinOptions& o) {
     b.mirrored = o.use_symmetry && Symmetric(c, o, b);
     // With the mirror symmetry only the rows θ̇0 < 0 (and a middle row) are integrated.
     const std::size_t rows = b.mirrored ? (nv + 1) / 2 : nv;
-    RunTiles(rows, o.threads, [&](std::size_t vi) {
-      std::vector<CellStart> cells(nt);
-      for (std::size_t ti = 0; ti < nt; ++ti)
-        cells[ti] = {b.thetas_rad[ti], b.velocities_rad_per_s[vi]};
-      std::vector<int> labels;
-      std::vector<float> times;
-      RunCells(k, wells, o, c, cells, &labels, &times);
-      std::copy(labels.begin(), labels.end(), b.labels.begin() + static_cast<long>(vi * nt));
-      std::copy(times.begin(), times.end(), b.capture_time_s.begin() + static_cast<long>(vi * nt));
-      if (bar) bar->Add(b.mirrored && vi != nv - 1 - vi ? 2 * nt : nt);
-    });
+    // Rows may run in other processes (MPI): each travels back as its labels and times.
+    RunDistributedTiles(
+        rows, o.threads,
+        [&](std::size_t vi, TileBuffer* result) {
+          std::vector<CellStart> cells(nt);
+          for (std::size_t ti = 0; ti < nt; ++ti)
+            cells[ti] = {b.thetas_rad[ti], b.velocities_rad_per_s[vi]};
+          std::vector<int> labels;
+          std::vector<float> times;
+          RunCells(k, wells, o, c, cells, &labels, &times);
+          result->PutVector(labels);
+          result->PutVector(times);
+        },
+        [&](std::size_t vi, TileBuffer* result) {
+          const auto labels = result->GetVector<int>();
+          const auto times = result->GetVector<float>();
+          std::copy(labels.begin(), labels.end(), b.labels.begin() + static_cast<long>(vi * nt));
+          std::copy(times.begin(), times.end(),
+                    b.capture_time_s.begin() + static_cast<long>(vi * nt));
+          if (bar) bar->Add(b.mirrored && vi != nv - 1 - vi ? 2 * nt : nt);
+        });
     if (b.mirrored) {
       // (θ, θ̇) → (−θ, −θ̇) maps the system onto itself and stable equilibrium l onto S − 1 − l.
       const int last = static_cast<int>(b.stable.size()) - 1;
@@ -299,15 +310,19 @@ BasinResult ComputeBasins(const Pendulum& pendulum, const BasinOptions& o) {
     const auto chosen =
         ChooseIndices(b.labels.size(), static_cast<std::size_t>(o.reference_sample), &state);
     std::vector<int> ref(chosen.size(), kBasinNone);
-    RunTiles(chosen.size(), o.threads, [&](std::size_t j) {
-      const std::size_t i = chosen[j];
-      TrajectoryRequest req;
-      req.y0 = {b.thetas_rad[i % nt], b.velocities_rad_per_s[i / nt]};
-      req.t_end = o.reference_time_s;
-      const TrajectoryResult tr = Integrate(pendulum, req, o.reference_solver);
-      ref[j] = tr.ok() && tr.y_final.size() == 2 ? wells.Captured(tr.y_final[0], tr.y_final[1])
-                                                 : kBasinDiverged;
-    });
+    RunDistributedTiles(
+        chosen.size(), o.threads,
+        [&](std::size_t j, TileBuffer* result) {
+          const std::size_t i = chosen[j];
+          TrajectoryRequest req;
+          req.y0 = {b.thetas_rad[i % nt], b.velocities_rad_per_s[i / nt]};
+          req.t_end = o.reference_time_s;
+          const TrajectoryResult tr = Integrate(pendulum, req, o.reference_solver);
+          result->Put<int>(tr.ok() && tr.y_final.size() == 2
+                               ? wells.Captured(tr.y_final[0], tr.y_final[1])
+                               : kBasinDiverged);
+        },
+        [&](std::size_t j, TileBuffer* result) { ref[j] = result->Get<int>(); });
     b.reference_compared = static_cast<int>(chosen.size());
     for (std::size_t j = 0; j < chosen.size(); ++j)
       b.reference_agree += ref[j] == b.labels[chosen[j]];

@@ -7,6 +7,7 @@
 #include <mutex>
 #include <sstream>
 
+#include "core/ensemble/distributed.hpp"
 #include "core/ensemble/tiles.hpp"
 #include "core/io/progress.hpp"
 
@@ -125,7 +126,7 @@ PeriodMapResult ComputePeriodMap(const Pendulum& pendulum, double phase_rad,
   m.periods_integrated.assign(cells, 0);
   m.exit_period.assign(cells, 0);
   std::vector<std::array<double, 2>> last(cells, {0.0, 0.0});
-  m.threads = o.threads > 0 ? o.threads : HardwareThreads();
+  m.threads = TileThreads(o.threads);
   m.target = o.engine.scalar ? "scalar (std::)" : EnsembleTarget();
   m.lanes = o.engine.scalar ? 1 : EnsembleLanes();
   const KernelCoefficients k = KernelCoefficientsFor(pendulum);
@@ -145,23 +146,30 @@ PeriodMapResult ComputePeriodMap(const Pendulum& pendulum, double phase_rad,
     std::unique_ptr<Progress> bar;
     if (!o.progress_label.empty())
       bar = std::make_unique<Progress>(o.progress_label, cells, "cells");
-    RunTiles(tiles.size(), o.threads, [&](std::size_t t) {
-      const Tile& tile = tiles[t];
-      const std::vector<double> amps(m.amplitudes_a.begin() + static_cast<long>(tile.a0),
-                                     m.amplitudes_a.begin() + static_cast<long>(tile.a1));
-      const auto out = RunRow(k, m.frequencies_hz[tile.fi], phase_rad, amps, o.initial_state,
-                              o.engine, o.classify);
-      for (std::size_t i = 0; i < out.size(); ++i) {
-        const std::size_t c = m.Index(tile.fi, tile.a0 + i);
-        m.codes[c] = out[i].code;
-        m.amplitude_rad[c] = out[i].amplitude;
-        m.closure_rad[c] = out[i].closure;
-        m.periods_integrated[c] = out[i].periods;
-        m.exit_period[c] = out[i].exit_period;
-        last[c] = out[i].last;
-      }
-      if (bar) bar->Add(out.size());
-    });
+    // Tiles may run in other processes (MPI): each travels back as its cells' outcomes.
+    RunDistributedTiles(
+        tiles.size(), o.threads,
+        [&](std::size_t t, TileBuffer* result) {
+          const Tile& tile = tiles[t];
+          const std::vector<double> amps(m.amplitudes_a.begin() + static_cast<long>(tile.a0),
+                                         m.amplitudes_a.begin() + static_cast<long>(tile.a1));
+          result->PutVector(RunRow(k, m.frequencies_hz[tile.fi], phase_rad, amps, o.initial_state,
+                                   o.engine, o.classify));
+        },
+        [&](std::size_t t, TileBuffer* result) {
+          const Tile& tile = tiles[t];
+          const auto out = result->GetVector<CellOutcome>();
+          for (std::size_t i = 0; i < out.size(); ++i) {
+            const std::size_t c = m.Index(tile.fi, tile.a0 + i);
+            m.codes[c] = out[i].code;
+            m.amplitude_rad[c] = out[i].amplitude;
+            m.closure_rad[c] = out[i].closure;
+            m.periods_integrated[c] = out[i].periods;
+            m.exit_period[c] = out[i].exit_period;
+            last[c] = out[i].last;
+          }
+          if (bar) bar->Add(out.size());
+        });
   }
   m.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
@@ -192,21 +200,29 @@ PeriodMapResult ComputePeriodMap(const Pendulum& pendulum, double phase_rad,
     add("early exit off")->engine.early_exit = false;
     std::vector<SensitivityVariant> results(variants.size());
     std::mutex mutex;
-    RunTiles(variants.size() * sample.rows.size(), o.threads, [&](std::size_t t) {
-      const std::size_t vi = t / sample.rows.size(), ri = t % sample.rows.size();
-      const Variant& v = variants[vi];
-      const std::size_t fi = sample.rows[ri];
-      std::vector<double> amps;
-      for (std::size_t ai : sample.columns[ri]) amps.push_back(m.amplitudes_a[ai]);
-      const auto out =
-          RunRow(k, m.frequencies_hz[fi], phase_rad, amps, v.initial_state, v.engine, v.classify);
-      int kept = 0;
-      for (std::size_t i = 0; i < out.size(); ++i)
-        kept += out[i].code == m.codes[m.Index(fi, sample.columns[ri][i])];
-      std::lock_guard lock(mutex);
-      results[vi].compared += static_cast<int>(out.size());
-      results[vi].kept += kept;
-    });
+    RunDistributedTiles(
+        variants.size() * sample.rows.size(), o.threads,
+        [&](std::size_t t, TileBuffer* result) {
+          const std::size_t vi = t / sample.rows.size(), ri = t % sample.rows.size();
+          const Variant& v = variants[vi];
+          const std::size_t fi = sample.rows[ri];
+          std::vector<double> amps;
+          for (std::size_t ai : sample.columns[ri]) amps.push_back(m.amplitudes_a[ai]);
+          const auto out = RunRow(k, m.frequencies_hz[fi], phase_rad, amps, v.initial_state,
+                                  v.engine, v.classify);
+          int kept = 0;
+          for (std::size_t i = 0; i < out.size(); ++i)
+            kept += out[i].code == m.codes[m.Index(fi, sample.columns[ri][i])];
+          result->Put(static_cast<int>(out.size()));
+          result->Put(kept);
+        },
+        [&](std::size_t t, TileBuffer* result) {
+          const std::size_t vi = t / sample.rows.size();
+          const int compared = result->Get<int>(), kept = result->Get<int>();
+          std::lock_guard lock(mutex);
+          results[vi].compared += compared;
+          results[vi].kept += kept;
+        });
     for (std::size_t vi = 0; vi < variants.size(); ++vi) results[vi].name = variants[vi].name;
     m.sensitivity = std::move(results);
   }
@@ -224,28 +240,36 @@ PeriodMapResult ComputePeriodMap(const Pendulum& pendulum, double phase_rad,
     so.sample_periods = o.engine.sample_periods;
     so.samples_per_period = 0;
     so.solver = o.reference_solver;
-    RunTiles(chosen.size(), o.threads, [&](std::size_t t) {
-      const std::size_t c = chosen[t];
-      const double f = m.frequencies_hz[c / na], a = m.amplitudes_a[c % na];
-      const Pendulum p(pendulum.kind(), pendulum.parameters(),
-                       std::make_shared<SineDrive>(a, a, f, phase_rad));
-      const StrobeResult r = Stroboscope(p, 1.0 / f, 0.0, o.initial_state, so);
-      m.reference_codes[t] = r.ok ? r.period_code : kPeriodFailed;
-      const int n = m.codes[c];
-      if (n >= 1 && n <= 10) {
-        // The map's cycle under the reference: n periods from its last strobe point. A strobe
-        // time is a whole number of periods, where the drive's phase is that of t = 0.
-        TrajectoryRequest req;
-        req.y0 = {last[c][0], last[c][1]};
-        req.t_end = n / f;
-        const TrajectoryResult tr = Integrate(p, req, o.reference_solver);
-        if (tr.ok() && tr.y_final.size() == 2)
-          closure[t] = std::hypot(tr.y_final[0] - last[c][0],
+    RunDistributedTiles(
+        chosen.size(), o.threads,
+        [&](std::size_t t, TileBuffer* result) {
+          const std::size_t c = chosen[t];
+          const double f = m.frequencies_hz[c / na], a = m.amplitudes_a[c % na];
+          const Pendulum p(pendulum.kind(), pendulum.parameters(),
+                           std::make_shared<SineDrive>(a, a, f, phase_rad));
+          const StrobeResult r = Stroboscope(p, 1.0 / f, 0.0, o.initial_state, so);
+          result->Put<int>(r.ok ? r.period_code : kPeriodFailed);
+          double closed = -1.0;
+          const int n = m.codes[c];
+          if (n >= 1 && n <= 10) {
+            // The map's cycle under the reference: n periods from its last strobe point. A strobe
+            // time is a whole number of periods, where the drive's phase is that of t = 0.
+            TrajectoryRequest req;
+            req.y0 = {last[c][0], last[c][1]};
+            req.t_end = n / f;
+            const TrajectoryResult tr = Integrate(p, req, o.reference_solver);
+            if (tr.ok() && tr.y_final.size() == 2)
+              closed = std::hypot(tr.y_final[0] - last[c][0],
                                   o.classify.velocity_scale_s * (tr.y_final[1] - last[c][1]));
-        else
-          closure[t] = std::numeric_limits<double>::infinity();
-      }
-    });
+            else
+              closed = std::numeric_limits<double>::infinity();
+          }
+          result->Put(closed);
+        },
+        [&](std::size_t t, TileBuffer* result) {
+          m.reference_codes[t] = result->Get<int>();
+          closure[t] = result->Get<double>();
+        });
     for (std::size_t t = 0; t < chosen.size(); ++t) {
       ++m.reference_compared;
       m.reference_same_class += m.reference_codes[t] == m.codes[chosen[t]];

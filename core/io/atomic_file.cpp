@@ -16,9 +16,15 @@ namespace {
   throw FileError(what + " '" + path.string() + "': " + std::strerror(errno));
 }
 
+bool outputs_written = true;
+
 }  // namespace
 
+void SetOutputsWritten(bool on) { outputs_written = on; }
+bool OutputsWritten() { return outputs_written; }
+
 void WriteFileAtomically(const std::filesystem::path& path, std::string_view content) {
+  if (!outputs_written) return;
   std::error_code ec;
   if (path.has_parent_path()) {
     std::filesystem::create_directories(path.parent_path(), ec);

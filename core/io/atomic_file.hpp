@@ -22,6 +22,11 @@ class FileError : public std::runtime_error {
 // Creates parent directories as needed. Throws FileError on any failure (the target is untouched).
 void WriteFileAtomically(const std::filesystem::path& path, std::string_view content);
 
+// Whether WriteFileAtomically writes (default) or does nothing: the ranks of an MPI job other
+// than rank 0 compute what rank 0 writes and write nothing themselves.
+void SetOutputsWritten(bool on);
+bool OutputsWritten();
+
 // Reads a whole file. Throws FileError when it cannot be opened or read.
 std::string ReadFile(const std::filesystem::path& path);
 

@@ -7,6 +7,7 @@
 #include <set>
 #include <stdexcept>
 
+#include "core/ensemble/distributed.hpp"
 #include "core/io/atomic_file.hpp"
 #include "core/io/encoder_log.hpp"
 #include "core/io/utf8.hpp"
@@ -52,6 +53,9 @@ int RunSpecs(const RunArgs& o) {
   // cannot be written) is its failure, reported, and the others still run. The exit status is 2
   // when any failed for an input, else 1 when any failed.
   int failed = 0, bad_input = 0;
+  // Under MPI every rank runs every spec in step (core/ensemble/distributed.hpp): the tiles of
+  // sweeps are spread over the ranks; only rank 0 writes.
+  cluster::SetDistributing(true);
   for (const auto& s : specs) {
     const Cost cost = EstimateSpecCost(s);
     if (!o.quiet && (cost.steps > kAnnouncedSteps || cost.bytes > kAnnouncedBytes))
@@ -64,6 +68,12 @@ int RunSpecs(const RunArgs& o) {
       outcome.message = e.what();
       outcome.directory = std::filesystem::path(o.out_dir) / s.id;
     }
+    // Rank 0's outcome is the spec's (its files are what later specs read), and no rank starts
+    // the next spec before rank 0 has written this one's.
+    const int code = cluster::FromRankZero(outcome.ok ? 0 : outcome.bad_input ? 2 : 1);
+    outcome.ok = code == 0;
+    outcome.bad_input = code == 2;
+    cluster::Barrier();
     if (!outcome.ok) ++failed, bad_input += outcome.bad_input;
     if (!outcome.ok)
       std::cerr << s.id << ": FAILED" << (outcome.bad_input ? " (bad input)" : "") << ": "

@@ -2,16 +2,38 @@
 // 2 bad input (the footer of --help says which is which).
 // Each subcommand declares its options and its action in commands.hpp; main builds the app, parses
 // and runs the chosen subcommand's action.
+#include <cstdio>
 #include <string>
 #include <vector>
 
 #include <CLI/CLI.hpp>
 
+#include "core/ensemble/distributed.hpp"
+#include "core/io/atomic_file.hpp"
 #include "core/version.hpp"
 #include "pipeline/cli/commands.hpp"
 
+namespace {
+
+// Under mpirun / srun every rank runs the command; only rank 0 writes files and prints. The
+// others compute tiles of `magpend run` and do nothing for the other commands.
+struct ClusterSession {
+  ClusterSession(int* argc, char*** argv) {
+    magpend::cluster::Init(argc, argv);
+    if (magpend::cluster::Rank() == 0) return;
+    magpend::SetOutputsWritten(false);
+    if (std::freopen("/dev/null", "w", stdout) == nullptr ||
+        std::freopen("/dev/null", "w", stderr) == nullptr)
+      magpend::cluster::Abort("magpend: a rank cannot silence its output", 1);
+  }
+  ~ClusterSession() { magpend::cluster::Finalize(); }
+};
+
+}  // namespace
+
 int main(int argc, char** argv) {
   using namespace magpend::cli;
+  const ClusterSession session(&argc, &argv);
   CLI::App app{
       "magpend: the two-coil magnetic pendulum study, from YAML experiment specs to data.\n"
       "Example specs: " +
@@ -51,7 +73,10 @@ Limits, checked against each spec's estimated cost before it runs: MAGPEND_MAX_S
     app.exit(e);
     return kBadInput;
   }
-  for (const Command& c : commands)
-    if (*c.subcommand) return RunAction(c.action);
+  for (const Command& c : commands) {
+    if (!*c.subcommand) continue;
+    if (magpend::cluster::Rank() != 0 && c.subcommand->get_name() != "run") return kOk;
+    return RunAction(c.action);
+  }
   return kOk;
 }

@@ -14,6 +14,7 @@
 #include "core/analysis/equilibria.hpp"
 #include "core/analysis/potential.hpp"
 #include "core/analysis/tables.hpp"
+#include "core/ensemble/distributed.hpp"
 #include "core/io/atomic_file.hpp"
 #include "core/io/csv.hpp"
 #include "core/io/encoder_log.hpp"
@@ -83,6 +84,13 @@ std::string Hostname() {
   return buf;
 }
 
+// The ranks of an MPI job and their hosts (one rank on this host without MPI).
+nlohmann::json ClusterProvenance() {
+  nlohmann::json c = {{"ranks", cluster::Size()}, {"hosts", cluster::Hosts()}};
+  if (const std::string lib = cluster::Library(); !lib.empty()) c["mpi"] = lib;
+  return c;
+}
+
 // Draws the figure of an experiment whose data files are written; a rendering failure fails the
 // run.
 template <class Output>
@@ -108,6 +116,9 @@ void AddProvenance(const ExperimentSpec& spec, std::chrono::steady_clock::time_p
   prov["spec_text"] = spec.source_text;
   prov["run_time_s"] =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  prov["processes"] = ClusterProvenance();
+  if (const auto counts = cluster::TakeTileCounts(); !counts.empty())
+    prov["processes"]["tiles_per_rank"] = counts;
   if (spec.render.enabled &&
       std::any_of(spec.render.figures.begin(), spec.render.figures.end(), figures::IsSceneFigure)) {
     try {
@@ -229,7 +240,7 @@ RunOutcome RunOrThrow(const ExperimentSpec& spec, const std::filesystem::path& o
   RunOutcome o;
   o.directory = out_root / spec.id;
   std::error_code ec;
-  std::filesystem::remove(o.directory / "result.json", ec);
+  if (OutputsWritten()) std::filesystem::remove(o.directory / "result.json", ec);
   if (spec.composite) return RunComposite(spec, out_root, start, std::move(o));
 
   o.result = ResultHeader(spec);
@@ -237,7 +248,9 @@ RunOutcome RunOrThrow(const ExperimentSpec& spec, const std::filesystem::path& o
   WriteAnalysis(spec, out, o.directory, &o.result);
   o.result["render"] = figures::RenderToJson(spec.render);
   o.result["figures"] = nlohmann::json::array();
-  if (out.ok && spec.render.enabled) RenderInto(o.directory, spec.render, &o.result, &out);
+  // Figures are drawn where they are written (rank 0 of an MPI job).
+  if (out.ok && spec.render.enabled && OutputsWritten())
+    RenderInto(o.directory, spec.render, &o.result, &out);
   o.ok = out.ok;
   o.bad_input = out.bad_input;
   o.message = out.message;

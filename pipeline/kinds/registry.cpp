@@ -45,6 +45,17 @@ std::vector<std::string> AnalysisKindNames() {
   return out;
 }
 
+bool SpreadsTiles(const AnalysisSpec& a) {
+  return std::visit(
+      []<class K>(const K&) {
+        if constexpr (requires { K::kTiled; })
+          return K::kTiled;
+        else
+          return false;
+      },
+      a);
+}
+
 std::vector<TableSchema> AnalysisTables(const AnalysisSpec& a) {
   return std::visit([](const auto& k) { return k.Tables(k); }, a);
 }

@@ -56,6 +56,9 @@ AnalysisSpec ReadKind(const std::string& name, spec_detail::MapReader& m, const 
 void ApplyQuick(AnalysisSpec* a);
 // Runs the kind held.
 AnalysisOutput RunKind(const AnalysisSpec& a, const RunContext& c);
+// Whether the kind held spreads its tiles over the ranks of an MPI job (a kind says so with
+// `static constexpr bool kTiled = true;`): `make report MPI=N` runs those under mpirun.
+bool SpreadsTiles(const AnalysisSpec& a);
 // The kind held's estimate of its cost (kind.hpp).
 Cost EstimateKind(const AnalysisSpec& a, const ExperimentSpec& s);
 
