@@ -51,6 +51,8 @@ install(TARGETS magpend RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY experiments/ DESTINATION ${CMAKE_INSTALL_DATADIR}/magpend/experiments
         FILES_MATCHING PATTERN "*.yaml")
 install(FILES docs/model.md DESTINATION ${CMAKE_INSTALL_DATADIR}/magpend/docs)
+install(DIRECTORY schemas/ DESTINATION ${CMAKE_INSTALL_DATADIR}/magpend/schemas
+        FILES_MATCHING PATTERN "*.json")
 install(FILES README.md LICENSE CITATION.cff DESTINATION ${CMAKE_INSTALL_DOCDIR})
 install(FILES scripts/magpend-completion.bash DESTINATION ${CMAKE_INSTALL_DATADIR}/bash-completion/completions
         RENAME magpend)

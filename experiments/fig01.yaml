@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../schemas/spec.schema.json
 id: fig01
 title: "The pendulum and its two coils (rendered from the parameters)"
 paper_figure: "1"

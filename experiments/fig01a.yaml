@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../schemas/spec.schema.json
 id: fig01a
 title: "The rig drawn from its parameters: the whole pendulum and both coils"
 paper_figure: "1a"

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../schemas/spec.schema.json
 id: fig01b
 title: "The rig drawn from its parameters: close-up of the magnet between the coils"
 paper_figure: "1b"

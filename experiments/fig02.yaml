@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../schemas/spec.schema.json
 id: fig02
 title: "Equilibrium positions versus I2: Newton-Raphson and the approximate roots"
 paper_figure: "2"

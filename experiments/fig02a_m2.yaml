@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../schemas/spec.schema.json
 id: fig02a_m2
 title: "Equilibrium positions versus I2, I1 = -1 A (model 2 companion)"
 paper_figure: "2a"

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../schemas/spec.schema.json
 id: fig02b
 title: "Equilibrium positions versus I2, I1 = +1 A"
 paper_figure: "2b"

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../schemas/spec.schema.json
 id: fig03
 title: "Real parts of the Jacobian eigenvalues versus I2"
 paper_figure: "3"

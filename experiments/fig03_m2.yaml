@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../schemas/spec.schema.json
 id: fig03_m2
 title: "Real parts of the Jacobian eigenvalues versus I2 (model 2 companion)"
 paper_figure: "3"

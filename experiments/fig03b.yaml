@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../schemas/spec.schema.json
 id: fig03b
 title: "Real parts of the Jacobian eigenvalues versus I2, I1 = +1.5 A"
 paper_figure: "3b"

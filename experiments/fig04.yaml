@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../schemas/spec.schema.json
 id: fig04
 title: "Potential U(theta) for the four current pairs"
 paper_figure: "4"

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../schemas/spec.schema.json
 id: fig04_m2
 title: "Potential U(theta) for the four current pairs (model 2 companion)"
 paper_figure: "4"

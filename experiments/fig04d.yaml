@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../schemas/spec.schema.json
 id: fig04d
 title: "Potential U(theta), I1 = 1 A, I2 = 1 A"
 paper_figure: "4d"

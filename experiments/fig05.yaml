@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../schemas/spec.schema.json
 id: fig05
 title: "Basins of attraction for the four current pairs"
 paper_figure: "5"

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../schemas/spec.schema.json
 id: fig05_m2
 title: "Basins of attraction for the four current pairs (model 2 companion)"
 paper_figure: "5"

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../schemas/spec.schema.json
 id: fig05b_m2
 title: "Basins of attraction, I1 = -1 A, I2 = 1 A (model 2 companion)"
 paper_figure: "5b"

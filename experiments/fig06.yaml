@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../schemas/spec.schema.json
 id: fig06
 title: "Period maps, in and out of phase, alpha = pi/10"
 paper_figure: "6"

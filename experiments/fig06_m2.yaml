@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../schemas/spec.schema.json
 id: fig06_m2
 title: "Period maps, in and out of phase, alpha = pi/10 (model 2 companion)"
 paper_figure: "6"

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../schemas/spec.schema.json
 id: fig06a_m2
 title: "Period map over (Im1 = Im2, f), in phase, alpha = pi/10 (model 2 companion)"
 paper_figure: "6a"

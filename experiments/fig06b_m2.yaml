@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../schemas/spec.schema.json
 id: fig06b_m2
 title: "Period map over (Im1 = Im2, f), out of phase, alpha = pi/10 (model 2 companion)"
 paper_figure: "6b"

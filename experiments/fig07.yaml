@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../schemas/spec.schema.json
 id: fig07
 title: "Period maps, in and out of phase, alpha = pi/6"
 paper_figure: "7"

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../schemas/spec.schema.json
 id: fig07_m2
 title: "Period maps, in and out of phase, alpha = pi/6 (model 2 companion)"
 paper_figure: "7"

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../schemas/spec.schema.json
 id: fig08_m2
 title: "Bifurcation diagrams and Lyapunov exponents versus f, in phase (a, c) and out of phase (b, d) (model 2 companion)"
 paper_figure: "8 (model 2)"

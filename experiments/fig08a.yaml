@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../schemas/spec.schema.json
 id: fig08a
 title: "Bifurcation diagram and Lyapunov exponent versus f, in phase"
 paper_figure: "8a,c"

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../schemas/spec.schema.json
 id: fig08a_m2
 title: "Bifurcation diagram and Lyapunov exponent versus f, in phase (model 2 companion)"
 paper_figure: "8a,c (model 2)"

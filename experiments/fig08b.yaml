@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../schemas/spec.schema.json
 id: fig08b
 title: "Bifurcation diagram and Lyapunov exponent versus f, out of phase"
 paper_figure: "8b,d"

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../schemas/spec.schema.json
 id: fig08b_m2
 title: "Bifurcation diagram and Lyapunov exponent versus f, out of phase (model 2 companion)"
 paper_figure: "8b,d (model 2)"

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../schemas/spec.schema.json
 id: fig09
 title: "Coexisting attractors at f = 1.35 Hz: in phase (a) and out of phase (b)"
 paper_figure: "9"

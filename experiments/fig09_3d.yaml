@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../schemas/spec.schema.json
 id: fig09_3d
 title: "Fig 9's attractors lifted onto the drive phase: in phase (a) and out of phase (b)"
 paper_figure: "9"

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../schemas/spec.schema.json
 id: fig09_m2
 title: "Coexisting attractors at f = 1.35 Hz: in phase (a) and out of phase (b) (model 2 companion)"
 paper_figure: "9 (model 2)"

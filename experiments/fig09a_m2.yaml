@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../schemas/spec.schema.json
 id: fig09a_m2
 title: "Four initial states at f = 1.35 Hz, Im = 1 A, in phase, alpha = pi/10 (model 2 companion)"
 paper_figure: "9a (model 2)"

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../schemas/spec.schema.json
 id: fig09b
 title: "Four initial states at f = 1.35 Hz, Im = 1 A, out of phase, alpha = pi/10"
 paper_figure: "9b"

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../schemas/spec.schema.json
 id: fig09b_m2
 title: "Four initial states at f = 1.35 Hz, Im = 1 A, out of phase, alpha = pi/10 (model 2 companion)"
 paper_figure: "9b (model 2)"

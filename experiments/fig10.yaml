@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../schemas/spec.schema.json
 id: fig10
 title: "Phase portrait and spectrum, f = 1.8 Hz, Im = 1 A, in phase, alpha = pi/10"
 paper_figure: "10"

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../schemas/spec.schema.json
 id: fig10_m2
 title: "Phase portrait and spectrum, f = 1.8 Hz, Im = 1 A, in phase, alpha = pi/10 (model 2 companion)"
 paper_figure: "10 (model 2)"

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../schemas/spec.schema.json
 id: fig11
 title: "Phase portrait and spectrum, f = 2 Hz, Im = 1 A, out of phase, alpha = pi/10 (caption)"
 paper_figure: "11"

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../schemas/spec.schema.json
 id: fig11_m2
 title: "Phase portrait and spectrum, f = 2 Hz, Im = 1 A, out of phase, alpha = pi/10 (caption) (model 2 companion)"
 paper_figure: "11 (model 2)"

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../schemas/spec.schema.json
 id: fig12
 title: "Phase portrait and spectrum, f = 2 Hz, Im = 0.4 A, out of phase, alpha = pi/10"
 paper_figure: "12"

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../schemas/spec.schema.json
 id: fig13
 title: "Amplitude theta_m versus Im at f = 1.8 Hz: alpha = pi/10 (a), pi/8 (b)"
 paper_figure: "13"

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../schemas/spec.schema.json
 id: fig13b
 title: "Amplitude theta_m versus Im: harmonic balance and simulation, f = 1.8 Hz, alpha = pi/8"
 paper_figure: "13b"

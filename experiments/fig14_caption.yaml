@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../schemas/spec.schema.json
 id: fig14_caption
 title: "Bifurcation diagrams versus Im at f = 1.8 Hz (caption reading of Figs 14 and 15)"
 paper_figure: "14, 15 (caption)"

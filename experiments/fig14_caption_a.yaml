@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../schemas/spec.schema.json
 id: fig14_caption_a
 title: "Bifurcation diagram versus Im at f = 1.8 Hz, alpha = pi/10 (caption reading)"
 paper_figure: "14a (caption)"

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../schemas/spec.schema.json
 id: fig14_text_m2
 title: "Phase portrait and spectrum, f = 1.8 Hz, Im = 0.2 A, in phase, alpha = pi/10 (text reading) (model 2 companion)"
 paper_figure: "14 (model 2)"

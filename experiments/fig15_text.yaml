@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../schemas/spec.schema.json
 id: fig15_text
 title: "Phase portrait and spectrum, f = 1.8 Hz, Im = 0.2 A, in phase, alpha = pi/8 (text reading)"
 paper_figure: "15"

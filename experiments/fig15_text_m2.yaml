@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../schemas/spec.schema.json
 id: fig15_text_m2
 title: "Phase portrait and spectrum, f = 1.8 Hz, Im = 0.2 A, in phase, alpha = pi/8 (text reading) (model 2 companion)"
 paper_figure: "15 (model 2)"

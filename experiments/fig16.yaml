@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../schemas/spec.schema.json
 id: fig16
 title: "The experimental rig and its measurement chain"
 paper_figure: "16"

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../schemas/spec.schema.json
 id: fig17
 title: "Model 1, experiment and model 2: Im = 1.5 A, f = 3.5 Hz, in phase"
 paper_figure: "17"

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../schemas/spec.schema.json
 id: fig17a_fit
 title: "Model 1, parameters fitted to the rig: Im = 1.5 A, f = 3.5 Hz, in phase"
 paper_figure: "17a"

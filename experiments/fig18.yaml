@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../schemas/spec.schema.json
 id: fig18
 title: "Model 1, experiment and model 2: Im = 0.5 A, f = 3.0 Hz, in phase"
 paper_figure: "18"

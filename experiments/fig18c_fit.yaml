@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../schemas/spec.schema.json
 id: fig18c_fit
 title: "Model 2, parameters fitted to the rig: Im = 0.5 A, f = 3.0 Hz, in phase"
 paper_figure: "18c"

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../schemas/spec.schema.json
 id: fig19
 title: "Model 1, experiment and model 2: Im = 1.5 A, f = 4.0 Hz, in phase"
 paper_figure: "19"

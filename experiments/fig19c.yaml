@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../schemas/spec.schema.json
 id: fig19c
 title: "Model 2, paper parameters: Im = 1.5 A, f = 4.0 Hz, in phase"
 paper_figure: "19c"

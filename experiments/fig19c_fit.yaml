@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../schemas/spec.schema.json
 id: fig19c_fit
 title: "Model 2, parameters fitted to the rig: Im = 1.5 A, f = 4.0 Hz, in phase"
 paper_figure: "19c"

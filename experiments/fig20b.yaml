@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../schemas/spec.schema.json
 id: fig20b
 title: "Experiment (virtual rig): Im = 1.0 A, f = 3.5 Hz, out of phase"
 paper_figure: "20b"

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../schemas/spec.schema.json
 id: fig20c
 title: "Model 2, paper parameters: Im = 1.0 A, f = 3.5 Hz, out of phase"
 paper_figure: "20c"

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../schemas/spec.schema.json
 id: fig21
 title: "Model 1, experiment and model 2: Im = 0.5 A, f = 4.5 Hz, out of phase"
 paper_figure: "21"

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../schemas/spec.schema.json
 id: fit_ac_m1
 title: "The coil torque of model 1 (sigma, epsilon) from two AC runs of the rig"
 note: "Mechanics from fit_decay. The rig's magnet is model 1's charge law averaged over its width, with coils off their nominal angles: neither model is the rig."

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../schemas/spec.schema.json
 id: fit_decay
 title: "Mechanics from the rig's free decays"
 note: "Zero current: models 1 and 2 coincide; model 2 is fitted. J is fixed at the table's value (with J free every torque scales with it)."

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../schemas/spec.schema.json
 id: fit_ramp_m2
 title: "The coil torque of model 2 (a, b) from the rig's quasi-static ramp of coil 1"
 note: "Mechanics from fit_decay. The rig's magnet is model 1's charge law averaged over its width, with coils off their nominal angles: neither model is the rig."

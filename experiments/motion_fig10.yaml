@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../schemas/spec.schema.json
 id: motion_fig10
 title: "The motion of Fig 10 (f = 1.8 Hz, Im = 1 A, in phase, alpha = pi/10): multi-exposure and a snapshot"
 caption: "The pendulum of Fig 10 seen in 3-D: (a) ghosted at evenly spaced instants of its orbit (two drive periods for a period-2 response), the stroboscopic poses opaque and the magnet's path drawn; (b) one snapshot with the coil currents at that instant. An animated WebP of one orbit is written beside the figure."

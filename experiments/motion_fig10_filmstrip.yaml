@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../schemas/spec.schema.json
 id: motion_fig10_filmstrip
 title: "Filmstrip of Fig 10's orbit: six instants over two drive periods"
 caption: "The pendulum of Fig 10 at six evenly spaced instants of its period-2 orbit, with the coil currents (rings and arrows) at each instant."

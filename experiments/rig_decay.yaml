@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../schemas/spec.schema.json
 id: rig_decay
 title: "Virtual rig: free decays from three angles"
 note: "Simulated logs (docs/model.md §6): the data the mechanical parameters are fitted to. Bearing friction 1.15 x the table's Stribeck levels."

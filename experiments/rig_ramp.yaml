@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../schemas/spec.schema.json
 id: rig_ramp
 title: "Virtual rig: coil 1 ramped from 0 to 2.5 A in 20 s, from rest"
 note: "Simulated log (docs/model.md §6): the quasi-static equilibrium moves away from coil 1; data for the torque fits."

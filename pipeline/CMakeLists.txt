@@ -9,6 +9,7 @@ add_library(magpend_app STATIC ${MAGPEND_KINDS}
   spec/profile.cpp
   spec/read_options.cpp
   spec/limits.cpp
+  spec/schema.cpp
   cli/runner.cpp
   cli/composite.cpp
   cli/probe.cpp

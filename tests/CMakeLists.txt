@@ -42,3 +42,10 @@ if(MAGPEND_HAVE_MPI AND MPIEXEC_EXECUTABLE)
     set_tests_properties(Mpi.${t} PROPERTIES TIMEOUT 600)
   endforeach()
 endif()
+
+# The JSON Schemas (schemas/, `magpend schema`) against python3-jsonschema: no drift, every shipped
+# spec valid, refused specs and unknown keys refused.
+add_test(NAME Schema.IndependentValidator
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/spec/schema_test.py $<TARGET_FILE:magpend>
+                 ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/schema-test)
+set_tests_properties(Schema.IndependentValidator PROPERTIES TIMEOUT 300)

@@ -15,6 +15,7 @@
 #include "pipeline/cli/make_rules.hpp"
 #include "pipeline/cli/runner.hpp"
 #include "pipeline/spec/profile.hpp"
+#include "pipeline/spec/schema.hpp"
 #include "reports/index.hpp"
 #include "reports/report.hpp"
 
@@ -165,6 +166,29 @@ Command AddValidateCommand(CLI::App& app) {
             for (const auto& s : specs)
               std::cout << s.source_file.string() << ": ok (" << s.id << "; estimated "
                         << DescribeCost(EstimateSpecCost(s)) << ")\n";
+            return kOk;
+          }};
+}
+
+Command AddSchemaCommand(CLI::App& app) {
+  auto dir = std::make_shared<std::string>();
+  CLI::App* schema = app.add_subcommand(
+      "schema",
+      "Print the JSON Schema of specs, or write it with those of result.json and "
+      "manifest.json into a folder");
+  schema->add_option("--out", *dir,
+                     "folder for spec.schema.json, result.schema.json and manifest.schema.json "
+                     "(the repository keeps them in schemas/)");
+  return {schema, [dir] {
+            if (dir->empty()) {
+              std::cout << SpecSchema().dump(2) << "\n";
+              return kOk;
+            }
+            const std::filesystem::path d(*dir);
+            WriteFileAtomically(d / "spec.schema.json", SpecSchema().dump(2) + "\n");
+            WriteFileAtomically(d / "result.schema.json", ResultSchema().dump(2) + "\n");
+            WriteFileAtomically(d / "manifest.schema.json", ManifestSchema().dump(2) + "\n");
+            std::cout << *dir << ": spec.schema.json, result.schema.json, manifest.schema.json\n";
             return kOk;
           }};
 }

@@ -37,6 +37,8 @@ Command AddRunCommand(CLI::App& app);
 Command AddDepsCommand(CLI::App& app, const std::string& self);
 // `magpend validate specs…`.
 Command AddValidateCommand(CLI::App& app);
+// `magpend schema [--out DIR]`: JSON Schemas of specs, result.json and manifest.json.
+Command AddSchemaCommand(CLI::App& app);
 // `magpend index [DIR]`.
 Command AddIndexCommand(CLI::App& app);
 // `magpend report [--out DIR] [--report DIR] [--no-pdf]`.

@@ -56,10 +56,10 @@ Limits, checked against each spec's estimated cost before it runs: MAGPEND_MAX_S
   app.require_subcommand(1);
   const std::string self = argc > 0 && argv[0] ? argv[0] : "magpend";
   // In the order `magpend --help` lists them.
-  const std::vector<Command> commands = {AddRunCommand(app),      AddDepsCommand(app, self),
-                                         AddValidateCommand(app), AddIndexCommand(app),
-                                         AddReportCommand(app),   AddProbeCommand(app),
-                                         AddFitCommand(app),      AddCompareCommand(app)};
+  const std::vector<Command> commands = {
+      AddRunCommand(app),    AddDepsCommand(app, self), AddValidateCommand(app),
+      AddSchemaCommand(app), AddIndexCommand(app),      AddReportCommand(app),
+      AddProbeCommand(app),  AddFitCommand(app),        AddCompareCommand(app)};
 
   try {
     app.parse(argc, argv);

@@ -46,7 +46,32 @@ std::string Got(const YAML::Node& n) {
   return "'" + (v.size() > 60 ? v.substr(0, 60) + "…" : v) + "'";
 }
 
+thread_local KeyRecords* recording = nullptr;
+
 }  // namespace
+
+SchemaRecording::SchemaRecording(KeyRecords* into) { recording = into; }
+SchemaRecording::~SchemaRecording() { recording = nullptr; }
+
+void MapReader::Record(const std::string& key, KeyRecord r) const {
+  if (recording == nullptr) return;
+  // List items by their place in the list: "logs[3]" is "logs[]".
+  std::string path;
+  const std::string full = KeyPath(key);
+  for (std::size_t i = 0; i < full.size(); ++i) {
+    if (full[i] == '[') {
+      path += "[]";
+      i = full.find(']', i);
+      if (i == std::string::npos) break;
+    } else {
+      path += full[i];
+    }
+  }
+  KeyRecord& slot = (*recording)[path];
+  if (r.type == "any" && !slot.type.empty()) return;  // a typed Take said more
+  r.required = r.required || slot.required;
+  slot = std::move(r);
+}
 
 MapReader::MapReader(YAML::Node node, std::string path, Diagnostics* diag, YAML::Mark null_mark)
     : node_(std::move(node)), path_(std::move(path)), diag_(diag) {
@@ -96,6 +121,7 @@ bool MapReader::Has(const std::string& key) const {
 
 YAML::Node MapReader::TakeNode(const std::string& key) {
   known_.insert(key);
+  Record(key, {.type = "any"});
   if (!node_.IsDefined()) return YAML::Node(YAML::NodeType::Undefined);
   YAML::Node n = node_[key];
   if (n.IsDefined()) consumed_.insert(key);
@@ -140,6 +166,9 @@ std::optional<double> MapReader::NumberFromNode(const YAML::Node& n, const std::
 
 std::optional<double> MapReader::TakeNumber(const std::string& key, Range range) {
   const YAML::Node n = TakeNode(key);
+  Record(
+      key,
+      {.type = "number", .min = range.min, .max = range.max, .min_exclusive = range.min_exclusive});
   if (!n.IsDefined()) return std::nullopt;
   return NumberFromNode(n, KeyPath(key), range, MarkOf(key));
 }
@@ -149,6 +178,11 @@ double MapReader::TakeNumber(const std::string& key, double fallback, Range rang
 }
 
 std::optional<double> MapReader::RequireNumber(const std::string& key, Range range) {
+  Record(key, {.type = "number",
+               .min = range.min,
+               .max = range.max,
+               .min_exclusive = range.min_exclusive,
+               .required = true});
   if (!Has(key)) {
     TakeNode(key);
     Error(key, "required number is missing");
@@ -173,12 +207,15 @@ std::optional<long> MapReader::IntegerFromNode(const YAML::Node& n, const std::s
 
 std::optional<long> MapReader::TakeInteger(const std::string& key, long min, long max) {
   const YAML::Node n = TakeNode(key);
+  Record(key,
+         {.type = "integer", .min = static_cast<double>(min), .max = static_cast<double>(max)});
   if (!n.IsDefined()) return std::nullopt;
   return IntegerFromNode(n, KeyPath(key), min, max, MarkOf(key));
 }
 
 std::optional<std::string> MapReader::TakeString(const std::string& key, std::size_t max_bytes) {
   const YAML::Node n = TakeNode(key);
+  Record(key, {.type = "string", .max = static_cast<double>(max_bytes)});
   if (!n.IsDefined()) return std::nullopt;
   if (!n.IsScalar()) {
     Error(key, "expected a string, got " + Got(n));
@@ -193,6 +230,7 @@ std::optional<std::string> MapReader::TakeString(const std::string& key, std::si
 }
 
 std::optional<std::string> MapReader::RequireString(const std::string& key) {
+  Record(key, {.type = "string", .max = 1000, .required = true});
   if (!Has(key)) {
     TakeNode(key);
     Error(key, "required string is missing");
@@ -203,6 +241,7 @@ std::optional<std::string> MapReader::RequireString(const std::string& key) {
 
 std::optional<bool> MapReader::TakeBool(const std::string& key) {
   const auto s = TakeString(key);
+  Record(key, {.type = "boolean"});
   if (!s) return std::nullopt;
   if (*s == "true") return true;
   if (*s == "false") return false;
@@ -213,6 +252,7 @@ std::optional<bool> MapReader::TakeBool(const std::string& key) {
 std::optional<std::string> MapReader::TakeChoice(const std::string& key,
                                                  const std::vector<std::string>& choices) {
   const auto s = TakeString(key);
+  Record(key, {.type = "choice", .choices = choices});
   if (!s) return std::nullopt;
   for (const auto& c : choices)
     if (c == *s) return s;
@@ -249,6 +289,7 @@ YAML::Node MapReader::TakeList(const std::string& key, std::size_t size, const s
 std::optional<std::vector<double>> MapReader::TakeNumberList(const std::string& key,
                                                              std::size_t size) {
   const YAML::Node n = TakeList(key, size, "numbers");
+  Record(key, {.type = "numbers", .size = size});
   if (!n.IsDefined()) return std::nullopt;
   std::vector<double> out;
   bool ok = true;
@@ -264,6 +305,8 @@ std::optional<std::vector<double>> MapReader::TakeNumberList(const std::string& 
 std::optional<std::vector<long>> MapReader::TakeIntegerList(const std::string& key, long min,
                                                             long max, Repeats repeats) {
   const YAML::Node n = TakeList(key, 0, "integers");
+  Record(key,
+         {.type = "integers", .min = static_cast<double>(min), .max = static_cast<double>(max)});
   if (!n.IsDefined()) return std::nullopt;
   std::vector<long> out;
   bool ok = true;
@@ -284,6 +327,7 @@ std::optional<std::vector<long>> MapReader::TakeIntegerList(const std::string& k
 std::optional<std::vector<std::string>> MapReader::TakeStringList(const std::string& key,
                                                                   Repeats repeats) {
   const YAML::Node n = TakeList(key, 0, "strings");
+  Record(key, {.type = "strings"});
   if (!n.IsDefined()) return std::nullopt;
   std::vector<std::string> out;
   for (std::size_t k = 0; k < n.size(); ++k) {
@@ -303,6 +347,7 @@ std::optional<std::vector<std::string>> MapReader::TakeStringList(const std::str
 }
 
 MapReader MapReader::TakeMap(const std::string& key) {
+  Record(key, {.type = "map"});
   return MapReader(TakeNode(key), KeyPath(key), diag_, MarkOf(key));
 }
 

@@ -11,6 +11,7 @@
 // tables, formats, …) never name a thing twice.
 #pragma once
 
+#include <map>
 #include <optional>
 #include <set>
 #include <string>
@@ -48,6 +49,29 @@ struct Range {
   double min = -1e300;
   double max = 1e300;
   bool min_exclusive = false;
+};
+
+// What the reader asks of each key, recorded while a SchemaRecording is alive: `magpend schema`
+// reads sample specs with one and turns the keys, types, bounds and choices into a JSON Schema,
+// so the schema is the reader's own tables, never a second list that can drift.
+struct KeyRecord {
+  std::string type = "";  // number (an expression), integer, string, boolean, choice, numbers,
+                     // integers, strings, map, any
+  double min = -1e300, max = 1e300;
+  bool min_exclusive = false;
+  std::size_t size = 0;  // numbers: the list's length (0: any)
+  std::vector<std::string> choices = {};
+  bool required = false;
+};
+// Key paths ("analysis.frequency_hz.from", list items as "analysis.logs[].file") to what they are.
+using KeyRecords = std::map<std::string, KeyRecord>;
+
+class SchemaRecording {
+ public:
+  explicit SchemaRecording(KeyRecords* into);
+  ~SchemaRecording();
+  SchemaRecording(const SchemaRecording&) = delete;
+  SchemaRecording& operator=(const SchemaRecording&) = delete;
 };
 
 class MapReader {
@@ -109,6 +133,7 @@ class MapReader {
   std::optional<long> IntegerFromNode(const YAML::Node& n, const std::string& key_path, long min,
                                       long max, std::optional<YAML::Mark> at);
   YAML::Node TakeList(const std::string& key, std::size_t size, const std::string& of);
+  void Record(const std::string& key, KeyRecord r) const;
 
   YAML::Node node_;
   std::string path_;
