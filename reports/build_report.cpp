@@ -1,6 +1,8 @@
 #include "reports/build_report.hpp"
 
+#include <map>
 #include <set>
+#include <utility>
 
 #include <nlohmann/json.hpp>
 
@@ -38,7 +40,116 @@ void AddFrontMatter(const std::string& profile, Document* doc) {
       "models that writes logs in the rig's formats. The HTML report (index.html) has the same "
       "content with links to every data table.");
   doc->Add(Paragraph{.text = pdf}, Media::kPdf);
-  doc->Add(Contents{.title = "Contents"});
+}
+
+// "4 hold, 3 partly, 1 does not hold, 2 not computed" of the twelve claims for one model.
+std::string VerdictCounts(const Claims& claims, bool model_two) {
+  std::map<std::string, int> n;
+  for (int c = 1; c <= kClaimCount; ++c) ++n[claims.Overall(c, model_two)];
+  std::string out;
+  for (const char* v : {"holds", "partly", "does not hold", "not computed", "not applicable"}) {
+    if (n[v] == 0) continue;
+    if (!out.empty()) out += ", ";
+    const std::string w = v;
+    out += std::to_string(n[v]) + " " +
+           (n[v] == 1              ? w
+            : w == "holds"         ? "hold"
+            : w == "does not hold" ? "do not hold"
+                                   : w);
+  }
+  return out;
+}
+
+// The claims whose verdict for a model is `verdict`, as links to the checklist's rows.
+Text ClaimsWith(const Claims& claims, bool model_two, const std::string& verdict) {
+  Text t;
+  for (int c = 1; c <= kClaimCount; ++c) {
+    if (claims.Overall(c, model_two) != verdict) continue;
+    if (!t.empty()) t.Add("; ");
+    const std::string n = std::to_string(c);
+    t.HtmlOnly(Text().Link("#claim-" + n, n))
+        .PdfOnly(n)
+        .Add(std::string(" (").append(ClaimStatement(c)).append(")"));
+  }
+  return t;
+}
+
+// Of the fits' parameters compared with the rig's truth: how many lie inside their intervals.
+std::pair<int, int> FitsCoverTruth(const std::vector<Entry>& entries) {
+  int inside = 0, compared = 0;
+  for (const Entry* f : FitEntries(entries)) {
+    if (!f->ok()) continue;
+    const json truth = f->r["analysis"]["summary"].value("against_rig_truth", json::object());
+    for (const auto& [key, t] : truth.items()) {
+      if (!t.is_object() || !t.contains("inside_ci95")) continue;
+      ++compared;
+      inside += t["inside_ci95"].get<bool>();
+    }
+  }
+  return {inside, compared};
+}
+
+// Page 1: what a reader can quote without turning a page (the claims' verdicts and the ones that
+// fail, σ, the fits against the rig's truth), and on the web page thumbnails of the key figures.
+void AddSummary(const std::vector<Entry>& entries, const Claims& claims, Document* doc) {
+  doc->Add(Heading{.level = 2, .title = "At a glance", .id = "summary"});
+  List list;
+  list.items.push_back(Text()
+                           .Bold("The paper's 12 claims")
+                           .Add(": model 1 with the experiment: " + VerdictCounts(claims, false) +
+                                "; model 2: " + VerdictCounts(claims, true) + "."));
+  for (const bool two : {false, true}) {
+    const Text no = ClaimsWith(claims, two, "does not hold");
+    if (!no.empty())
+      list.items.push_back(Text()
+                               .Bold(std::string("Do not hold for model ") + (two ? "2" : "1"))
+                               .Add(": ")
+                               .Append(no));
+    const Text partly = ClaimsWith(claims, two, "partly");
+    if (!partly.empty())
+      list.items.push_back(Text()
+                               .Bold(std::string("Hold in part for model ") + (two ? "2" : "1"))
+                               .Add(": ")
+                               .Append(partly));
+  }
+  if (const Entry* t1 = TableOneSource(entries); t1 != nullptr && !t1->r["stages"].empty()) {
+    const json& st = t1->r["stages"][0];
+    list.items.push_back(Text()
+                             .Bold("σ identified")
+                             .Add(" (model 1's coil torque fitted to model 2's): σ = " +
+                                  JsonNum(st.value("sigma_nm_per_a", json(nullptr)), 4) +
+                                  " N m/A, relative rms " +
+                                  JsonNum(st.value("relative_rms", json(nullptr)), 2) + "."));
+  }
+  if (const auto [inside, compared] = FitsCoverTruth(entries); compared > 0)
+    list.items.push_back(Text()
+                             .Bold("Fits to the virtual rig's logs")
+                             .Add(": " + std::to_string(inside) + " of " +
+                                  std::to_string(compared) +
+                                  " fitted parameters lie inside their 95 % intervals of the "
+                                  "rig's truth (")
+                             .HtmlOnly(Text().Link("#parameters", "Parameters"))
+                             .PdfOnly("Parameters")
+                             .Add(")."));
+  doc->Add(std::move(list));
+  // Thumbnails of the key figures, each a link to its section (the page only: the PDF's
+  // contents follow).
+  Group grid{.kind = GroupKind::kGrid};
+  for (const int n : {4, 6, 8, 13, 17}) {
+    for (const Entry* e : FigureGroup(entries, n)) {
+      const std::string png = FigureFile(*e, ".png");
+      if (!e->ok() || png.empty()) continue;
+      Group card{.kind = GroupKind::kCard, .id = "summary-fig-" + std::to_string(n)};
+      card.Add(Figure{.image = "experiments/" + e->id + "/" + png,
+                      .alt = "Fig " + std::to_string(n) + ": " + e->Title(),
+                      .caption = Text()
+                                     .Link("#fig-" + std::to_string(n), "Fig " + std::to_string(n))
+                                     .Add(": " + e->Title())});
+      grid.Add(std::move(card));
+      break;
+    }
+  }
+  if (!grid.blocks.empty()) doc->Add(std::move(grid), Media::kHtml);
 }
 
 // Each experiment's verdict on claim `c`, linked to its card.
@@ -340,6 +451,8 @@ Document BuildReport(const std::vector<Entry>& entries, const Claims& claims,
                      const std::string& profile, const fs::path& out_dir) {
   Document doc;
   AddFrontMatter(profile, &doc);
+  AddSummary(entries, claims, &doc);
+  doc.Add(Contents{.title = "Contents"});
   AddClaimsChecklist(claims, &doc);
   AddParameters(entries, &doc);
   for (const PaperFigure& f : PaperFigures()) AddFigureSection(entries, f, out_dir, &doc);
