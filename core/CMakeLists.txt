@@ -27,6 +27,7 @@ add_library(magpend_core STATIC
   analysis/harmonic_balance.cpp
   analysis/spectrum.cpp
   analysis/bifurcation.cpp
+  analysis/periodic_orbit.cpp
   analysis/period_map.cpp
   analysis/basins.cpp
   analysis/differentiate.cpp

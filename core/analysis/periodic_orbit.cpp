@@ -1,0 +1,639 @@
+#include "core/analysis/periodic_orbit.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include <Eigen/Dense>
+#include <Eigen/Eigenvalues>
+
+namespace magpend {
+
+namespace {
+
+// (y, Φ) ↦ (f(t, y), J(t, y) Φ), Φ row-major. The scratch Jacobian makes Rhs non-reentrant; each
+// Flow call owns its instance.
+class VariationalSystem final : public OdeSystem {
+ public:
+  explicit VariationalSystem(const OdeSystem& base)
+      : base_(base), n_(base.Dimension()), jac_(n_ * n_), a_(n_), b_(n_), y_(n_) {}
+  [[nodiscard]] std::size_t Dimension() const override { return n_ + n_ * n_; }
+  void Rhs(double t, const double* y, double* dydt) const override {
+    base_.Rhs(t, y, dydt);
+    Jacobian(t, y);
+    const double* phi = y + n_;
+    double* dphi = dydt + n_;
+    for (std::size_t i = 0; i < n_; ++i)
+      for (std::size_t j = 0; j < n_; ++j) {
+        double s = 0.0;
+        for (std::size_t k = 0; k < n_; ++k) s += jac_[i * n_ + k] * phi[k * n_ + j];
+        dphi[i * n_ + j] = s;
+      }
+  }
+
+ private:
+  void Jacobian(double t, const double* y) const {
+    if (base_.HasJacobian()) {
+      base_.Jacobian(t, y, jac_.data());
+      return;
+    }
+    // Central differences of Rhs, column by column.
+    for (std::size_t j = 0; j < n_; ++j) {
+      std::copy(y, y + n_, y_.begin());
+      const double h = 1e-7 * (1.0 + std::abs(y[j]));
+      y_[j] = y[j] + h;
+      base_.Rhs(t, y_.data(), a_.data());
+      y_[j] = y[j] - h;
+      base_.Rhs(t, y_.data(), b_.data());
+      for (std::size_t i = 0; i < n_; ++i) jac_[i * n_ + j] = (a_[i] - b_[i]) / (2 * h);
+    }
+  }
+  const OdeSystem& base_;
+  std::size_t n_;
+  mutable std::vector<double> jac_, a_, b_, y_;
+};
+
+double Norm(const std::vector<double>& v) {
+  double s = 0.0;
+  for (double x : v) s += x * x;
+  return std::sqrt(s);
+}
+
+double Distance(const std::vector<double>& a, const std::vector<double>& b) {
+  double s = 0.0;
+  for (std::size_t i = 0; i < a.size(); ++i) s += (a[i] - b[i]) * (a[i] - b[i]);
+  return std::sqrt(s);
+}
+
+Eigen::VectorXd ToEigen(const std::vector<double>& v) {
+  return Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size()));
+}
+
+std::vector<double> ToStd(const Eigen::VectorXd& v) { return {v.data(), v.data() + v.size()}; }
+
+// Fills the multipliers, stability and the sampled period of a converged orbit.
+void Finish(const OdeSystem& system, const ShootingOptions& o, PeriodicOrbit* orbit) {
+  orbit->multipliers = FloquetMultipliers(orbit->monodromy);
+  orbit->stable = !orbit->multipliers.empty() &&
+                  std::abs(orbit->multipliers.front()) < 1.0 - o.stability_margin;
+  const int samples = o.samples_per_period * orbit->period;
+  const double span = orbit->period * orbit->drive_period_s;
+  TrajectoryRequest req;
+  req.t0 = orbit->t0_s;
+  req.y0 = orbit->state;
+  req.t_end = orbit->t0_s + span;
+  for (int k = 1; k <= samples; ++k) req.output_times.push_back(req.t0 + span * k / samples);
+  if (system.Dimension() >= 2) {
+    Event max;
+    max.g = [](double, const double* y) { return y[1]; };
+    max.direction = -1;
+    req.events.push_back(max);
+  }
+  const TrajectoryResult r = Integrate(system, req, o.solver);
+  orbit->times_s = {orbit->t0_s};
+  orbit->states = {orbit->state};
+  if (r.ok()) {
+    orbit->times_s.insert(orbit->times_s.end(), r.times.begin(), r.times.end());
+    orbit->states.insert(orbit->states.end(), r.states.begin(), r.states.end());
+    for (const EventHit& e : r.events)
+      if (!e.y.empty()) orbit->maxima.push_back(e.y[0]);
+  }
+  orbit->max_component0 = orbit->min_component0 = orbit->state[0];
+  for (const auto& s : orbit->states) {
+    orbit->max_component0 = std::max(orbit->max_component0, s[0]);
+    orbit->min_component0 = std::min(orbit->min_component0, s[0]);
+  }
+  for (double m : orbit->maxima) orbit->max_component0 = std::max(orbit->max_component0, m);
+}
+
+}  // namespace
+
+bool ShootingOptions::IsValid(std::string* why) const {
+  std::string w;
+  if (max_iterations < 1)
+    w = "max_iterations must be >= 1";
+  else if (!(tolerance > 0))
+    w = "tolerance must be > 0";
+  else if (!(max_newton_step > 0))
+    w = "max_newton_step must be > 0";
+  else if (samples_per_period < 2)
+    w = "samples_per_period must be >= 2";
+  else if (!(stability_margin >= 0))
+    w = "stability_margin must be >= 0";
+  else if (!solver.IsValid(&w))
+    w = "solver: " + w;
+  if (w.empty()) return true;
+  if (why) *why = w;
+  return false;
+}
+
+FlowWithMonodromy Flow(const OdeSystem& system, double t0_s, const std::vector<double>& y0,
+                       double duration_s, const IntegratorOptions& solver, int periods) {
+  FlowWithMonodromy f;
+  const std::size_t n = system.Dimension();
+  VariationalSystem v(system);
+  TrajectoryRequest req;
+  req.t0 = t0_s;
+  req.t_end = t0_s + duration_s;
+  req.y0.assign(n + n * n, 0.0);
+  std::copy(y0.begin(), y0.end(), req.y0.begin());
+  for (std::size_t i = 0; i < n; ++i) req.y0[n + i * n + i] = 1.0;
+  for (int k = 1; k < periods; ++k) req.output_times.push_back(t0_s + duration_s * k / periods);
+  const TrajectoryResult r = Integrate(v, req, solver);
+  if (!r.ok() || r.y_final.size() != n + n * n) {
+    f.message = r.message.empty() ? "integration failed" : r.message;
+    return f;
+  }
+  f.ok = true;
+  f.y.assign(r.y_final.begin(), r.y_final.begin() + static_cast<long>(n));
+  f.phi.resize(static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(n));
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t j = 0; j < n; ++j)
+      f.phi(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) = r.y_final[n + i * n + j];
+  for (const auto& s : r.states) f.at_periods.emplace_back(s.begin(), s.begin() + long(n));
+  if (periods >= 1) f.at_periods.push_back(f.y);
+  return f;
+}
+
+std::vector<std::complex<double>> FloquetMultipliers(const Eigen::MatrixXd& m) {
+  if (m.size() == 0) return {};
+  Eigen::EigenSolver<Eigen::MatrixXd> es(m, /*computeEigenvectors=*/false);
+  const Eigen::VectorXcd ev = es.eigenvalues();
+  std::vector<std::complex<double>> mu(ev.data(), ev.data() + ev.size());
+  std::sort(mu.begin(), mu.end(), [](std::complex<double> a, std::complex<double> b) {
+    const double da = std::abs(a), db = std::abs(b);
+    if (std::abs(da - db) > 1e-12 * std::max(1.0, std::max(da, db))) return da > db;
+    return a.imag() > b.imag();
+  });
+  return mu;
+}
+
+PeriodicOrbit ShootPeriodicOrbit(const OdeSystem& system, double drive_period_s, double t0_s, int n,
+                                 const std::vector<double>& guess, const ShootingOptions& o) {
+  PeriodicOrbit orbit;
+  orbit.period = n;
+  orbit.drive_period_s = drive_period_s;
+  orbit.t0_s = t0_s;
+  std::string why;
+  const std::size_t dim = system.Dimension();
+  if (!o.IsValid(&why)) {
+    orbit.message = "invalid shooting options: " + why;
+    return orbit;
+  }
+  if (n < 1 || n > kMaxOrbitPeriod || !(drive_period_s > 0) || guess.size() != dim) {
+    orbit.message = "shooting needs 1 <= n <= 10, T > 0 and a guess of the system's dimension";
+    return orbit;
+  }
+  std::vector<double> x = guess;
+  const Eigen::MatrixXd eye = Eigen::MatrixXd::Identity(long(dim), long(dim));
+  for (int it = 0; it <= o.max_iterations; ++it) {
+    FlowWithMonodromy f = Flow(system, t0_s, x, n * drive_period_s, o.solver, n);
+    if (!f.ok) {
+      orbit.message =
+          "integration failed at Newton iteration " + std::to_string(it) + ": " + f.message;
+      orbit.state = x;
+      return orbit;
+    }
+    Eigen::VectorXd r = ToEigen(f.y) - ToEigen(x);
+    orbit.residual = r.norm();
+    orbit.iterations = it;
+    if (orbit.residual < o.tolerance * (1.0 + Norm(x))) {
+      orbit.ok = true;
+      orbit.state = x;
+      orbit.monodromy = f.phi;
+      orbit.strobe = {x};
+      for (int k = 0; k + 1 < n; ++k) orbit.strobe.push_back(f.at_periods[std::size_t(k)]);
+      // Minimal period: the first d | n whose strobe point returns to x.
+      for (int d = 1; d < n; ++d) {
+        if (n % d != 0) continue;
+        if (Distance(orbit.strobe[std::size_t(d)], x) < 1e3 * o.tolerance * (1.0 + Norm(x))) {
+          PeriodicOrbit shorter = ShootPeriodicOrbit(system, drive_period_s, t0_s, d, x, o);
+          if (shorter.ok) {
+            shorter.iterations += it;
+            return shorter;
+          }
+          break;
+        }
+      }
+      Finish(system, o, &orbit);
+      return orbit;
+    }
+    if (it == o.max_iterations) break;
+    const Eigen::FullPivLU<Eigen::MatrixXd> lu(f.phi - eye);
+    if (lu.rank() < long(dim)) {
+      orbit.message = "M − I is singular at Newton iteration " + std::to_string(it);
+      orbit.state = x;
+      return orbit;
+    }
+    Eigen::VectorXd dx = -lu.solve(r);
+    const double len = dx.norm();
+    if (!std::isfinite(len)) {
+      orbit.message = "non-finite Newton step";
+      orbit.state = x;
+      return orbit;
+    }
+    if (len > o.max_newton_step) dx *= o.max_newton_step / len;
+    for (std::size_t i = 0; i < dim; ++i) x[i] += dx[long(i)];
+  }
+  std::ostringstream ss;
+  ss << "Newton did not converge in " << o.max_iterations << " iterations (residual "
+     << orbit.residual << ")";
+  orbit.message = ss.str();
+  orbit.state = x;
+  return orbit;
+}
+
+std::vector<OrbitGuess> CloseReturns(const std::vector<std::vector<double>>& strobe, int max_period,
+                                     double radius, int max_guesses) {
+  std::vector<std::vector<OrbitGuess>> per_n;
+  const int count = static_cast<int>(strobe.size());
+  for (int n = 1; n <= std::min(max_period, kMaxOrbitPeriod); ++n) {
+    std::vector<double> d;
+    for (int k = 0; k + n < count; ++k)
+      d.push_back(Distance(strobe[std::size_t(k)], strobe[std::size_t(k + n)]));
+    std::vector<OrbitGuess> g;
+    for (int k = 0; k < static_cast<int>(d.size()); ++k) {
+      const bool left = k == 0 || d[std::size_t(k)] <= d[std::size_t(k - 1)];
+      const bool right = k + 1 == int(d.size()) || d[std::size_t(k)] <= d[std::size_t(k + 1)];
+      if (left && right && d[std::size_t(k)] < radius)
+        g.push_back({n, strobe[std::size_t(k)], d[std::size_t(k)], k});
+    }
+    std::sort(g.begin(), g.end(),
+              [](const OrbitGuess& a, const OrbitGuess& b) { return a.closure < b.closure; });
+    per_n.push_back(std::move(g));
+  }
+  std::vector<OrbitGuess> out;
+  // Round robin over the periods, best first within each.
+  for (std::size_t round = 0; static_cast<int>(out.size()) < max_guesses; ++round) {
+    bool any = false;
+    for (auto& g : per_n) {
+      if (round < g.size() && static_cast<int>(out.size()) < max_guesses) {
+        out.push_back(g[round]);
+        any = true;
+      }
+    }
+    if (!any) break;
+  }
+  return out;
+}
+
+std::vector<std::vector<double>> StrobeSequence(const OdeSystem& system, double drive_period_s,
+                                                double t0_s, const std::vector<double>& y0,
+                                                int transient_periods, int count,
+                                                const IntegratorOptions& solver,
+                                                std::string* error) {
+  TrajectoryRequest req;
+  req.t0 = t0_s;
+  req.y0 = y0;
+  req.t_end = t0_s + (transient_periods + count) * drive_period_s;
+  for (int k = 1; k <= count; ++k)
+    req.output_times.push_back(t0_s + (transient_periods + k) * drive_period_s);
+  const TrajectoryResult r = Integrate(system, req, solver);
+  if (!r.ok()) {
+    if (error) *error = r.message;
+    return {};
+  }
+  return r.states;
+}
+
+std::vector<PeriodicOrbit> OrbitsFromGuesses(const OdeSystem& system, double drive_period_s,
+                                             double t0_s, const std::vector<OrbitGuess>& guesses,
+                                             const ShootingOptions& options) {
+  std::vector<PeriodicOrbit> found;
+  for (const OrbitGuess& g : guesses) {
+    PeriodicOrbit o = ShootPeriodicOrbit(system, drive_period_s, t0_s, g.period, g.state, options);
+    if (!o.ok) continue;
+    const bool known = std::any_of(found.begin(), found.end(), [&](const PeriodicOrbit& f) {
+      if (f.period != o.period) return false;
+      for (const auto& s : f.strobe)
+        if (Distance(s, o.state) < 1e-6 * (1.0 + Norm(s))) return true;
+      return false;
+    });
+    if (!known) found.push_back(std::move(o));
+  }
+  return found;
+}
+
+// --- continuation ------------------------------------------------------------------------------
+
+bool ContinuationOptions::IsValid(std::string* why) const {
+  std::string w;
+  if (!(to > from))
+    w = "to must exceed from";
+  else if (direction != 1 && direction != -1)
+    w = "direction must be +1 or -1";
+  else if (!(initial_step > 0) || !(min_step > 0) || !(max_step >= initial_step) ||
+           !(min_step <= initial_step))
+    w = "steps must satisfy 0 < min_step <= initial_step <= max_step";
+  else if (max_points < 2)
+    w = "max_points must be >= 2";
+  else if (max_corrector_iterations < 1)
+    w = "max_corrector_iterations must be >= 1";
+  else if (!(max_turn_rad > 0))
+    w = "max_turn_rad must be > 0";
+  else if (!(parameter_fd_step > 0))
+    w = "parameter_fd_step must be > 0";
+  else if (!shooting.IsValid(&w))
+    w = "shooting: " + w;
+  if (w.empty()) return true;
+  if (why) *why = w;
+  return false;
+}
+
+namespace {
+
+// The residual F(x, p) = Pⁿ(x) − x, its Jacobian [M − I | ∂F/∂p] and the monodromy.
+struct Linearised {
+  bool ok = false;
+  std::string message;
+  Eigen::VectorXd f;
+  Eigen::MatrixXd g;  // d × (d + 1)
+  Eigen::MatrixXd monodromy;
+  std::vector<std::vector<double>> strobe;
+  double drive_period_s = 0.0;
+};
+
+class Continuer {
+ public:
+  Continuer(const SystemAt& at, int period, const ContinuationOptions& o)
+      : at_(at), n_(period), o_(o) {}
+
+  long shots = 0;
+
+  Linearised Evaluate(const Eigen::VectorXd& z) {
+    Linearised l;
+    const long d = z.size() - 1;
+    const double p = z[d];
+    const SweptSystem s = at_(p);
+    const std::vector<double> x(z.data(), z.data() + d);
+    ++shots;
+    FlowWithMonodromy f = Flow(*s.system, 0.0, x, n_ * s.drive_period_s, o_.shooting.solver, n_);
+    if (!f.ok) {
+      l.message = f.message;
+      return l;
+    }
+    const double h = o_.parameter_fd_step * (1.0 + std::abs(p));
+    const SweptSystem s2 = at_(p + h);
+    TrajectoryRequest req;
+    req.t0 = 0.0;
+    req.y0 = x;
+    req.t_end = n_ * s2.drive_period_s;
+    const TrajectoryResult r2 = Integrate(*s2.system, req, o_.shooting.solver);
+    if (!r2.ok()) {
+      l.message = r2.message;
+      return l;
+    }
+    l.ok = true;
+    l.f = ToEigen(f.y) - ToEigen(x);
+    l.g.resize(d, d + 1);
+    l.g.leftCols(d) = f.phi - Eigen::MatrixXd::Identity(d, d);
+    l.g.col(d) = (ToEigen(r2.y_final) - ToEigen(f.y)) / h;
+    l.monodromy = f.phi;
+    l.strobe = {x};
+    for (int k = 0; k + 1 < n_; ++k) l.strobe.push_back(f.at_periods[std::size_t(k)]);
+    l.drive_period_s = s.drive_period_s;
+    return l;
+  }
+
+  // The unit tangent: null vector of g, oriented along `previous` (or by the sign of τ_p).
+  static Eigen::VectorXd Tangent(const Eigen::MatrixXd& g, const Eigen::VectorXd& previous) {
+    const long d = g.rows();
+    Eigen::MatrixXd a(d + 1, d + 1);
+    a.topRows(d) = g;
+    a.row(d) = previous.transpose();
+    Eigen::VectorXd rhs = Eigen::VectorXd::Zero(d + 1);
+    rhs[d] = 1.0;
+    Eigen::VectorXd t = a.fullPivLu().solve(rhs);
+    t.normalize();
+    if (t.dot(previous) < 0) t = -t;
+    return t;
+  }
+
+  // Newton on F(z) = 0, τ·(z − anchor) = s from anchor + s τ. On success *lin is at the result.
+  bool Correct(const Eigen::VectorXd& anchor, const Eigen::VectorXd& tau, double s,
+               Eigen::VectorXd* z, Linearised* lin, int* iterations) {
+    const long d = anchor.size() - 1;
+    *z = anchor + s * tau;
+    for (int it = 0; it < o_.max_corrector_iterations; ++it) {
+      *lin = Evaluate(*z);
+      if (!lin->ok) return false;
+      const double scale = 1.0 + z->head(d).norm();
+      const double arc = tau.dot(*z - anchor) - s;
+      if (lin->f.norm() < o_.shooting.tolerance * scale && std::abs(arc) < 1e-10) {
+        *iterations = it;
+        return true;
+      }
+      Eigen::MatrixXd a(d + 1, d + 1);
+      a.topRows(d) = lin->g;
+      a.row(d) = tau.transpose();
+      Eigen::VectorXd rhs(d + 1);
+      rhs.head(d) = -lin->f;
+      rhs[d] = -arc;
+      const Eigen::FullPivLU<Eigen::MatrixXd> lu(a);
+      if (lu.rank() < d + 1) return false;
+      Eigen::VectorXd dz = lu.solve(rhs);
+      if (!dz.allFinite()) return false;
+      *z += dz;
+      if (z->size() > 0 && !std::isfinite((*z)[d])) return false;
+    }
+    *lin = Evaluate(*z);
+    if (!lin->ok) return false;
+    *iterations = o_.max_corrector_iterations;
+    return lin->f.norm() < o_.shooting.tolerance * (1.0 + z->head(d).norm());
+  }
+
+  BranchPoint MakePoint(const Eigen::VectorXd& z, const Linearised& lin, const Eigen::VectorXd& tau,
+                        double arclength) {
+    const long d = z.size() - 1;
+    const SweptSystem s = at_(z[d]);
+    BranchPoint b;
+    b.parameter = z[d];
+    b.tangent_parameter = tau[d];
+    b.arclength = arclength;
+    PeriodicOrbit& o = b.orbit;
+    o.ok = true;
+    o.period = n_;
+    o.drive_period_s = lin.drive_period_s;
+    o.state = ToStd(z.head(d));
+    o.strobe = lin.strobe;
+    o.monodromy = lin.monodromy;
+    o.residual = lin.f.norm();
+    Finish(*s.system, o_.shooting, &o);
+    Tests(lin.monodromy, o.multipliers, &b);
+    return b;
+  }
+
+  static void Tests(const Eigen::MatrixXd& m, const std::vector<std::complex<double>>& mu,
+                    BranchPoint* b) {
+    const long d = m.rows();
+    const Eigen::MatrixXd eye = Eigen::MatrixXd::Identity(d, d);
+    b->test_fold = (m - eye).determinant();
+    b->test_period_doubling = (m + eye).determinant();
+    std::complex<double> ns = 1.0;
+    for (std::size_t i = 0; i < mu.size(); ++i)
+      for (std::size_t j = i + 1; j < mu.size(); ++j) ns *= mu[i] * mu[j] - 1.0;
+    b->test_neimark_sacker = ns.real();
+  }
+
+  const SystemAt& at_;
+  int n_;
+  const ContinuationOptions& o_;
+};
+
+double TestOf(const BranchPoint& b, int which) {
+  return which == 0 ? b.test_fold : which == 1 ? b.test_period_doubling : b.test_neimark_sacker;
+}
+
+bool HasComplexPairNearCircle(const std::vector<std::complex<double>>& mu) {
+  for (const auto& m : mu)
+    if (std::abs(m.imag()) > 1e-6 && std::abs(std::abs(m) - 1.0) < 1e-2) return true;
+  return false;
+}
+
+}  // namespace
+
+ContinuationResult ContinueOrbit(const SystemAt& at, double p0, const PeriodicOrbit& start,
+                                 const ContinuationOptions& o) {
+  ContinuationResult res;
+  res.period = start.period;
+  std::string why;
+  if (!o.IsValid(&why)) {
+    res.message = "invalid continuation options: " + why;
+    return res;
+  }
+  const SweptSystem s0 = at(p0);
+  const PeriodicOrbit first =
+      ShootPeriodicOrbit(*s0.system, s0.drive_period_s, 0.0, start.period, start.state, o.shooting);
+  if (!first.ok) {
+    res.message = "the starting orbit did not converge: " + first.message;
+    return res;
+  }
+  res.period = first.period;
+  Continuer c(at, first.period, o);
+  const long d = static_cast<long>(first.state.size());
+  Eigen::VectorXd z(d + 1);
+  z.head(d) = ToEigen(first.state);
+  z[d] = p0;
+  Linearised lin = c.Evaluate(z);
+  if (!lin.ok) {
+    res.message = "the starting orbit's linearisation failed: " + lin.message;
+    return res;
+  }
+  Eigen::VectorXd guide = Eigen::VectorXd::Zero(d + 1);
+  guide[d] = o.direction;
+  Eigen::VectorXd tau = Continuer::Tangent(lin.g, guide);
+  double arclength = 0.0;
+  const Eigen::VectorXd z_start = z;
+  res.points.push_back(c.MakePoint(z, lin, tau, arclength));
+  double ds = o.initial_step;
+  res.end_reason = "max points";
+  while (static_cast<int>(res.points.size()) < o.max_points) {
+    Eigen::VectorXd zn;
+    Linearised ln;
+    int iterations = 0;
+    bool accepted = false;
+    Eigen::VectorXd taun;
+    while (ds >= o.min_step) {
+      if (c.Correct(z, tau, ds, &zn, &ln, &iterations)) {
+        taun = Continuer::Tangent(ln.g, tau);
+        const double turn = std::acos(std::clamp(taun.dot(tau), -1.0, 1.0));
+        if (turn <= o.max_turn_rad || ds <= 2 * o.min_step) {
+          accepted = true;
+          break;
+        }
+      }
+      ds *= 0.5;
+    }
+    if (!accepted) {
+      res.end_reason = "step below min_step";
+      break;
+    }
+    const double step_taken = ds;
+    arclength += step_taken;
+    BranchPoint b = c.MakePoint(zn, ln, taun, arclength);
+    const BranchPoint& a = res.points.back();
+    // Test functions: a sign change between a and b is an event, located on this step.
+    for (int which = 0; which < 3; ++which) {
+      const double ta = TestOf(a, which), tb = TestOf(b, which);
+      if (!(ta * tb < 0)) continue;
+      if (std::abs(ta) < o.noise_floor && std::abs(tb) < o.noise_floor) continue;
+      BranchEvent e;
+      e.after_point = static_cast<int>(res.points.size()) - 1;
+      // Illinois regula falsi on the arclength s in [0, step_taken] from a along τ_a.
+      double s_lo = 0.0, s_hi = step_taken, f_lo = ta, f_hi = tb;
+      int side = 0;
+      BranchPoint best = std::abs(ta) < std::abs(tb) ? a : b;
+      double best_s = std::abs(ta) < std::abs(tb) ? 0.0 : step_taken;
+      bool failed = false;
+      Eigen::VectorXd za(d + 1);
+      za.head(d) = ToEigen(a.orbit.state);
+      za[d] = a.parameter;
+      for (int k = 0; k < 60 && o.locate && s_hi - s_lo > o.locate_tolerance; ++k) {
+        const double sm = (s_lo * f_hi - s_hi * f_lo) / (f_hi - f_lo);
+        Eigen::VectorXd zm;
+        Linearised lm;
+        int its = 0;
+        if (!c.Correct(za, tau, sm, &zm, &lm, &its)) {
+          failed = true;
+          break;
+        }
+        BranchPoint m = c.MakePoint(zm, lm, Continuer::Tangent(lm.g, tau), a.arclength + sm);
+        const double fm = TestOf(m, which);
+        best = m;
+        best_s = sm;
+        if (fm == 0.0) break;
+        if (fm * f_lo < 0) {
+          s_hi = sm, f_hi = fm;
+          if (side == -1) f_lo *= 0.5;
+          side = -1;
+        } else {
+          s_lo = sm, f_lo = fm;
+          if (side == +1) f_hi *= 0.5;
+          side = +1;
+        }
+        if (std::abs(fm) < 1e-13) break;
+      }
+      (void)best_s;
+      e.located = o.locate && !failed;
+      e.parameter = best.parameter;
+      e.orbit = best.orbit;
+      e.test_value = TestOf(best, which);
+      if (which == 0)
+        e.kind = (a.tangent_parameter * b.tangent_parameter < 0) ? "fold" : "branch_point";
+      else if (which == 1)
+        e.kind = "period_doubling";
+      else
+        e.kind = "neimark_sacker";
+      if (which == 2 && !HasComplexPairNearCircle(best.orbit.multipliers)) continue;
+      res.events.push_back(std::move(e));
+    }
+    res.points.push_back(std::move(b));
+    z = zn;
+    tau = taun;
+    if (z[d] < o.from || z[d] > o.to) {
+      res.end_reason = "parameter bound";
+      break;
+    }
+    if (res.points.size() > 10 && (z - z_start).norm() < 0.5 * ds) {
+      res.end_reason = "closed loop";
+      break;
+    }
+    if (iterations <= 2)
+      ds = std::min(o.max_step, ds * 1.5);
+    else if (iterations >= 5)
+      ds = std::max(o.min_step, ds * 0.7);
+  }
+  res.shots = c.shots;
+  res.ok = true;
+  return res;
+}
+
+std::string BranchEventName(const std::string& kind) {
+  if (kind == "fold") return "fold";
+  if (kind == "branch_point") return "branch point";
+  if (kind == "period_doubling") return "period doubling";
+  if (kind == "neimark_sacker") return "Neimark–Sacker";
+  return kind;
+}
+
+}  // namespace magpend

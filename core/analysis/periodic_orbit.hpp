@@ -1,0 +1,183 @@
+// periodic_orbit.hpp: periodic orbits of a periodically forced system by Newton shooting, their
+// Floquet multipliers, and their continuation in one parameter with bifurcation points located.
+//
+// Shooting. An orbit of period n·T (T the drive period, n = 1..10) starting at the strobe time t0
+// is a root of F(x) = Pⁿ(x) − x, P the stroboscopic map x(t0) ↦ x(t0 + T). The flow is integrated
+// together with its variational equation Φ̇ = J(t, y) Φ, Φ(t0) = I (OdeSystem::Jacobian; central
+// differences of Rhs when the system has none), so each Newton step x ← x − (M − I)⁻¹ F(x) has
+// the monodromy matrix M = Φ(t0 + nT) = DPⁿ(x) at hand; steps longer than max_newton_step are
+// shortened. At convergence the eigenvalues of M are the orbit's Floquet multipliers: the orbit is
+// stable when every |μ| < 1. An orbit that closes after fewer periods d | n is reported with its
+// minimal period d (shot again at d). Starting guesses are close returns of a strobe sequence
+// (‖x_{k+n} − x_k‖ small): after a transient they are the brute-force attractor's strobe points,
+// in a chaotic window they are the approximate unstable orbits a trajectory passes near.
+//
+// Continuation (Keller's pseudo-arclength; Seydel, "Practical Bifurcation and Stability Analysis",
+// 3rd ed., Springer 2010, §4; Kuznetsov, "Elements of Applied Bifurcation Theory", §10.2): the
+// branch z = (x, p) of F(x, p) = 0 is followed with the tangent τ (the null vector of
+// [M − I | ∂F/∂p], ∂F/∂p by a forward difference in p), a predictor z + Δs τ and a Newton
+// corrector on F = 0 with τ·(z − z_pred) = 0, so folds in p pass without a singular matrix. The
+// step grows after easy corrections and is halved after failed ones or a tangent that turns by
+// more than max_turn_rad. Test functions at every point: det(M − I) (a multiplier crossing +1:
+// fold when τ_p changes sign too, branch point otherwise), det(M + I) (a multiplier crossing −1:
+// period doubling) and Π_{i<j}(μ_i μ_j − 1) (a complex pair crossing |μ| = 1: Neimark–Sacker,
+// kept only when the pair is complex there). A sign change between two points is located by
+// the Illinois variant of regula falsi on the arclength of the step, each evaluation a corrected
+// point.
+//
+//   const SystemAt at = [](double w) { return SweptSystem{MakeDuffing(w), 2 * kPi / w}; };
+//   PeriodicOrbit o = ShootPeriodicOrbit(*at(1.0).system, 2 * kPi, 0.0, 1, {0.1, 0}, {});
+//   ContinuationResult c = ContinueOrbit(at, 1.0, o, ContinuationOptions{.to = 3.0});
+//   for (const BranchEvent& e : c.events) use(e.kind, e.parameter);
+#pragma once
+
+#include <complex>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "core/analysis/bifurcation.hpp"
+#include "core/solve/integrator.hpp"
+#include "core/solve/ode.hpp"
+
+namespace magpend {
+
+inline constexpr int kMaxOrbitPeriod = 10;
+
+struct ShootingOptions {
+  int max_iterations = 40;  // Newton iterations, >= 1
+  double tolerance = 1e-8;  // converged when ‖Pⁿ(x) − x‖ < tolerance·(1 + ‖x‖), > 0
+  double max_newton_step = 0.5;    // longest Newton step in state units, > 0
+  int samples_per_period = 256;    // samples of one orbit period per drive period, >= 2
+  double stability_margin = 1e-6;  // stable when every |μ| < 1 − margin, >= 0
+  IntegratorOptions solver{.method = Method::kArkodeErk, .rtol = 1e-10, .atol = 1e-12};
+  bool IsValid(std::string* why) const;
+};
+
+struct PeriodicOrbit {
+  bool ok = false;
+  std::string message;  // why not ok: Newton did not converge, the integration failed
+  int period = 1;       // n: the orbit closes after n drive periods (minimal)
+  double drive_period_s = 0.0;
+  double t0_s = 0.0;                              // the strobe phase: x = state at t0 + kT
+  std::vector<double> state;                      // x at t0
+  std::vector<std::vector<double>> strobe;        // the n strobe points x, P(x), …, Pⁿ⁻¹(x)
+  Eigen::MatrixXd monodromy;                      // DPⁿ at x
+  std::vector<std::complex<double>> multipliers;  // eigenvalues of the monodromy, |μ| descending
+  bool stable = false;                            // every |μ| < 1 − stability_margin
+  double residual = 0.0;                          // ‖Pⁿ(x) − x‖ at the returned x
+  int iterations = 0;                             // Newton iterations taken
+  std::vector<double> times_s;                    // one orbit period n·T from t0, sampled
+  std::vector<std::vector<double>> states;        // the state at times_s
+  double max_component0 = 0.0;                    // max of state component 0 (θ) over the period
+  double min_component0 = 0.0;                    // min of it
+  std::vector<double> maxima;                     // local maxima of component 0 (component 1
+                                                  // crossing zero downwards), one period
+};
+
+// y(t0 + duration) and Φ = ∂y(t0 + duration)/∂y0 from (t0, y0).
+struct FlowWithMonodromy {
+  bool ok = false;
+  std::string message;
+  std::vector<double> y;
+  Eigen::MatrixXd phi;
+  std::vector<std::vector<double>> at_periods;  // y at t0 + k·period_s, k = 1..periods (if asked)
+};
+FlowWithMonodromy Flow(const OdeSystem& system, double t0_s, const std::vector<double>& y0,
+                       double duration_s, const IntegratorOptions& solver, int periods = 0);
+
+// Newton shooting for an orbit of period n·T from `guess` (Dimension() values).
+PeriodicOrbit ShootPeriodicOrbit(const OdeSystem& system, double drive_period_s, double t0_s, int n,
+                                 const std::vector<double>& guess, const ShootingOptions& options);
+
+// The Floquet multipliers of a monodromy matrix, |μ| descending (ties: larger imaginary part
+// first, so a conjugate pair is listed +, −).
+std::vector<std::complex<double>> FloquetMultipliers(const Eigen::MatrixXd& monodromy);
+
+// A starting guess for shooting: a point of a strobe sequence that returns close to itself.
+struct OrbitGuess {
+  int period = 1;
+  std::vector<double> state;
+  double closure = 0.0;  // ‖x_{k+n} − x_k‖
+  int index = 0;         // k in the strobe sequence
+};
+// Close returns of `strobe` for n = 1..max_period: for each n every k whose return distance is a
+// local minimum in k and below `radius`, best first, at most `max_guesses` in all (one per n
+// first, so every period is tried).
+std::vector<OrbitGuess> CloseReturns(const std::vector<std::vector<double>>& strobe, int max_period,
+                                     double radius, int max_guesses);
+// The strobe sequence of one trajectory from (t0, y0): `count` points after `transient_periods`.
+std::vector<std::vector<double>> StrobeSequence(const OdeSystem& system, double drive_period_s,
+                                                double t0_s, const std::vector<double>& y0,
+                                                int transient_periods, int count,
+                                                const IntegratorOptions& solver,
+                                                std::string* error);
+
+// Shoots every guess (its own period) and keeps the distinct converged orbits (two orbits are one
+// when they have the same period and a strobe point within 1e-6 (1 + ‖x‖) of each other), in the
+// order of the guesses.
+std::vector<PeriodicOrbit> OrbitsFromGuesses(const OdeSystem& system, double drive_period_s,
+                                             double t0_s, const std::vector<OrbitGuess>& guesses,
+                                             const ShootingOptions& options);
+
+// --- continuation ------------------------------------------------------------------------------
+
+struct ContinuationOptions {
+  double from = 0.0;           // the branch ends when p leaves [from, to]
+  double to = 1.0;             // > from
+  int direction = +1;          // initial direction of p: +1 or −1
+  double initial_step = 0.01;  // first arclength step, > 0
+  double min_step = 1e-6;      // the branch ends when the step falls below this, > 0
+  double max_step = 0.1;       // longest step, >= initial_step
+  int max_points = 400;        // points on the branch, >= 2
+  int max_corrector_iterations = 8;
+  double max_turn_rad = 0.5;        // a step whose tangent turns more is redone shorter
+  double parameter_fd_step = 1e-6;  // ∂F/∂p by a forward difference of this · (1 + |p|)
+  bool locate = true;               // locate bifurcation points between branch points
+  double locate_tolerance = 1e-8;   // stop locating when the arclength bracket is below this
+  double noise_floor = 1e-7;        // |test function| below this at both ends is not a crossing
+  ShootingOptions shooting;         // tolerance, solver, samples, stability margin
+  bool IsValid(std::string* why) const;
+};
+
+struct BranchPoint {
+  double parameter = 0.0;
+  PeriodicOrbit orbit;             // converged orbit at the parameter (its multipliers, stability)
+  double tangent_parameter = 0.0;  // τ_p: its sign changes at a fold
+  double test_fold = 0.0;          // det(M − I)
+  double test_period_doubling = 0.0;  // det(M + I)
+  double test_neimark_sacker = 0.0;   // Π_{i<j}(μ_i μ_j − 1)
+  double arclength = 0.0;             // along the branch from its start
+};
+
+struct BranchEvent {
+  std::string kind;  // "fold", "branch_point", "period_doubling", "neimark_sacker"
+  double parameter = 0.0;
+  PeriodicOrbit orbit;      // at the located point
+  int after_point = 0;      // between points[after_point] and points[after_point + 1]
+  double test_value = 0.0;  // the test function there (≈ 0)
+  bool located = false;     // refined to the tolerance (else the linear estimate)
+};
+
+struct ContinuationResult {
+  bool ok = false;
+  std::string message;  // why not ok (the start did not converge)
+  int period = 1;
+  std::vector<BranchPoint> points;  // in order along the branch
+  std::vector<BranchEvent> events;  // in order along the branch
+  std::string end_reason;           // "parameter bound", "max points", "step below min_step",
+                                    // "closed loop"
+  long shots = 0;                   // integrations with the variational equation
+};
+
+// Follows the orbit of period `start.period` through (p0, start.state) in p; `at(p)` is the
+// system and its drive period at p (bifurcation.hpp). `start` needs not be converged: it is shot
+// at p0 first.
+ContinuationResult ContinueOrbit(const SystemAt& at, double p0, const PeriodicOrbit& start,
+                                 const ContinuationOptions& options);
+
+// "fold", "period doubling", ... for an event kind, as the figures name them.
+std::string BranchEventName(const std::string& kind);
+
+}  // namespace magpend

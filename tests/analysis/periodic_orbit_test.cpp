@@ -1,0 +1,207 @@
+// Periodic orbits by shooting and their continuation: Floquet multipliers of a damped linear
+// oscillator against the closed form, the first period-doubling tongue of the Mathieu equation
+// against its expansion, and the folds of a hardening Duffing oscillator against the jumps of
+// brute-force sweeps up and down.
+#include "core/analysis/periodic_orbit.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <complex>
+#include <memory>
+#include <numbers>
+
+#include <gtest/gtest.h>
+
+#include "core/analysis/bifurcation.hpp"
+
+namespace magpend {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+
+// x'' + c x' + k x + b x³ = F cos(ω t) (b = 0: linear).
+class Forced final : public OdeSystem {
+ public:
+  Forced(double c, double k, double b, double force, double omega)
+      : c_(c), k_(k), b_(b), f_(force), w_(omega) {}
+  std::size_t Dimension() const override { return 2; }
+  void Rhs(double t, const double* y, double* d) const override {
+    d[0] = y[1];
+    d[1] = f_ * std::cos(w_ * t) - c_ * y[1] - k_ * y[0] - b_ * y[0] * y[0] * y[0];
+  }
+  bool HasJacobian() const override { return true; }
+  void Jacobian(double, const double* y, double* j) const override {
+    j[0] = 0, j[1] = 1, j[2] = -k_ - 3 * b_ * y[0] * y[0], j[3] = -c_;
+  }
+
+ private:
+  double c_, k_, b_, f_, w_;
+};
+
+// Mathieu: x'' + (δ + ε cos(ν t)) x = 0.
+class Mathieu final : public OdeSystem {
+ public:
+  Mathieu(double delta, double eps, double nu) : d_(delta), e_(eps), nu_(nu) {}
+  std::size_t Dimension() const override { return 2; }
+  void Rhs(double t, const double* y, double* d) const override {
+    d[0] = y[1];
+    d[1] = -(d_ + e_ * std::cos(nu_ * t)) * y[0];
+  }
+  bool HasJacobian() const override { return true; }
+  void Jacobian(double t, const double*, double* j) const override {
+    j[0] = 0, j[1] = 1, j[2] = -(d_ + e_ * std::cos(nu_ * t)), j[3] = 0;
+  }
+
+ private:
+  double d_, e_, nu_;
+};
+
+TEST(PeriodicOrbit, FloquetMultipliersOfADampedLinearOscillatorMatchTheClosedForm) {
+  // x'' + 2ζω0 x' + ω0² x = A cos Ωt: M = exp(A_lin T), μ = exp(λ T), λ = −ζω0 ± iω0√(1 − ζ²);
+  // the orbit is the steady response X cos(Ωt − φ).
+  const double zeta = 0.1, w0 = 2.0, omega = 3.0, amp = 1.0, period = 2 * kPi / omega;
+  const Forced sys(2 * zeta * w0, w0 * w0, 0.0, amp, omega);
+  const PeriodicOrbit o = ShootPeriodicOrbit(sys, period, 0.0, 1, {0.3, -0.2}, ShootingOptions{});
+  ASSERT_TRUE(o.ok) << o.message;
+  const double x_amp = amp / std::hypot(w0 * w0 - omega * omega, 2 * zeta * w0 * omega);
+  const double phi = std::atan2(2 * zeta * w0 * omega, w0 * w0 - omega * omega);
+  EXPECT_NEAR(o.state[0], x_amp * std::cos(phi), 1e-8);
+  EXPECT_NEAR(o.state[1], x_amp * omega * std::sin(phi), 1e-8);
+  ASSERT_EQ(o.multipliers.size(), 2u);
+  const double wd = w0 * std::sqrt(1 - zeta * zeta);
+  std::vector<std::complex<double>> expect = {
+      std::exp(std::complex<double>(-zeta * w0, wd) * period),
+      std::exp(std::complex<double>(-zeta * w0, -wd) * period)};
+  std::sort(expect.begin(), expect.end(), [](auto a, auto b) { return a.imag() > b.imag(); });
+  double err = 0.0;
+  for (int i = 0; i < 2; ++i) err = std::max(err, std::abs(o.multipliers[i] - expect[i]));
+  EXPECT_LT(err, 1e-8) << "μ = " << o.multipliers[0] << ", " << o.multipliers[1];
+  EXPECT_TRUE(o.stable);
+  EXPECT_LT(o.residual, 1e-8);
+  EXPECT_LE(o.iterations, 3) << "a linear map: one Newton step, one check";
+  EXPECT_EQ(o.period, 1);
+  ASSERT_FALSE(o.times_s.empty());
+  EXPECT_NEAR(o.max_component0, x_amp, 1e-6);
+}
+
+TEST(PeriodicOrbit, APeriodTwoRequestOnAPeriodOneOrbitReportsPeriodOne) {
+  const Forced sys(0.2, 1.0, 0.0, 1.0, 1.5);
+  const PeriodicOrbit o =
+      ShootPeriodicOrbit(sys, 2 * kPi / 1.5, 0.0, 2, {0.0, 0.0}, ShootingOptions{});
+  ASSERT_TRUE(o.ok) << o.message;
+  EXPECT_EQ(o.period, 1);
+}
+
+// The two period-doubling points of the trivial orbit along δ from 0.15 to 0.35 (cos t form) or
+// from 0.8 to 1.2 (cos 2t form).
+std::vector<double> MathieuPdPoints(double eps, double nu, double from, double to) {
+  const SystemAt at = [=](double delta) {
+    return SweptSystem{std::make_shared<Mathieu>(delta, eps, nu), 2 * kPi / nu};
+  };
+  ContinuationOptions o;
+  o.from = from, o.to = to;
+  o.initial_step = 0.005, o.max_step = 0.01;
+  o.locate_tolerance = 1e-11;
+  PeriodicOrbit start;
+  start.state = {0.0, 0.0};
+  const ContinuationResult r = ContinueOrbit(at, from, start, o);
+  EXPECT_TRUE(r.ok) << r.message;
+  EXPECT_EQ(r.end_reason, "parameter bound");
+  std::vector<double> pd;
+  for (const BranchEvent& e : r.events) {
+    EXPECT_EQ(e.kind, "period_doubling") << "at δ = " << e.parameter;
+    EXPECT_TRUE(e.located);
+    if (e.kind == "period_doubling") pd.push_back(e.parameter);
+  }
+  // Inside the tongue the trivial orbit is unstable, outside it is neutrally stable.
+  for (const BranchPoint& b : r.points) {
+    if (pd.size() == 2 && b.parameter > pd[0] + 1e-3 && b.parameter < pd[1] - 1e-3) {
+      EXPECT_GT(std::abs(b.orbit.multipliers[0]), 1.0 + 1e-6) << b.parameter;
+    }
+  }
+  return pd;
+}
+
+TEST(Continuation, MathieuFirstPeriodDoublingTongueMatchesItsExpansion) {
+  // x'' + (δ + ε cos t) x = 0: from Mathieu's a = 1 + q − q²/8 − q³/64, b1 = 1 − q − q²/8 + q³/64
+  // (y'' + (a − 2q cos 2z) y = 0) with t = 2z, δ = a/4, q = 2ε: δ = 1/4 ± ε/2 − ε²/8 ∓ ε³/32.
+  for (double eps : {0.05, 0.1, 0.2}) {
+    const std::vector<double> pd = MathieuPdPoints(eps, 1.0, 0.19 - eps / 2, 0.3 + eps / 2);
+    ASSERT_EQ(pd.size(), 2u) << "ε = " << eps;
+    std::printf("Mathieu ε = %g: PD at δ = %.10f, %.10f; second-order errors %.3g, %.3g\n", eps,
+                pd[0], pd[1], pd[0] - (0.25 - eps / 2 - eps * eps / 8),
+                pd[1] - (0.25 + eps / 2 - eps * eps / 8));
+    const double lo2 = 0.25 - eps / 2 - eps * eps / 8, hi2 = 0.25 + eps / 2 - eps * eps / 8;
+    // Second order: the error is the ε³/32 term.
+    EXPECT_NEAR(pd[0], lo2, 1.2 * eps * eps * eps / 32) << "ε = " << eps;
+    EXPECT_NEAR(pd[1], hi2, 1.2 * eps * eps * eps / 32) << "ε = " << eps;
+    // Third order: the error is the ε⁴/384 term and the shooting tolerance.
+    EXPECT_NEAR(pd[0], lo2 + eps * eps * eps / 32, 2 * std::pow(eps, 4) / 384 + 1e-8);
+    EXPECT_NEAR(pd[1], hi2 - eps * eps * eps / 32, 2 * std::pow(eps, 4) / 384 + 1e-8);
+  }
+}
+
+TEST(Continuation, MathieuCosTwoTTongueMatchesTheTextbookOneMinusEpsSquaredOver32) {
+  // x'' + (δ + ε cos 2t) x = 0 (Nayfeh & Mook, Nonlinear Oscillations, §5.2): the tongue at δ = 1
+  // is δ = 1 ± ε/2 − ε²/32 ∓ ε³/512.
+  const double eps = 0.2;
+  const std::vector<double> pd = MathieuPdPoints(eps, 2.0, 0.8, 1.2);
+  ASSERT_EQ(pd.size(), 2u);
+  EXPECT_NEAR(pd[0], 1 - eps / 2 - eps * eps / 32, 1.2 * std::pow(eps, 3) / 512);
+  EXPECT_NEAR(pd[1], 1 + eps / 2 - eps * eps / 32, 1.2 * std::pow(eps, 3) / 512);
+}
+
+TEST(Continuation, DuffingFoldsMatchTheJumpsOfUpAndDownSweeps) {
+  // x'' + 0.1 x' + x + x³ = 0.5 cos ωt: the continued branch folds twice; the up sweep jumps down
+  // past the upper fold, the down sweep jumps up past the lower one.
+  const auto make = [](double w) {
+    return SweptSystem{std::make_shared<Forced>(0.1, 1.0, 1.0, 0.5, w), 2 * kPi / w};
+  };
+  const SystemAt at = make;
+  ContinuationOptions o;
+  o.from = 1.0, o.to = 3.0;
+  o.initial_step = 0.02, o.max_step = 0.1;
+  PeriodicOrbit start;
+  start.state = {0.0, 0.0};
+  const ContinuationResult r = ContinueOrbit(at, 1.0, start, o);
+  ASSERT_TRUE(r.ok) << r.message;
+  EXPECT_EQ(r.end_reason, "parameter bound");
+  std::vector<double> folds;
+  for (const BranchEvent& e : r.events)
+    if (e.kind == "fold") folds.push_back(e.parameter);
+  ASSERT_EQ(folds.size(), 2u);
+  std::sort(folds.begin(), folds.end());
+  // Between the folds the middle branch is unstable: some point there has |μ| > 1.
+  int unstable = 0;
+  for (const BranchPoint& b : r.points) unstable += !b.orbit.stable;
+  EXPECT_GT(unstable, 0);
+
+  BifurcationOptions bo;
+  bo.from = 1.0, bo.to = 3.0, bo.count = 101;  // step 0.02 rad/s
+  bo.fixed = false, bo.lyapunov = false;
+  bo.initial_state = {0.0, 0.0};
+  bo.strobe.transient_periods = 300;
+  bo.strobe.sample_periods = 16;
+  bo.strobe.solver.rtol = 1e-10, bo.strobe.solver.atol = 1e-12;
+  const BifurcationResult sweep = Bifurcation(at, bo);
+  ASSERT_TRUE(sweep.ok) << sweep.message;
+  const double step = (bo.to - bo.from) / (bo.count - 1);
+  // In increasing order both jumps read large at k, small at k + 1.
+  const auto jump = [&](const BifurcationBranch& br) {
+    for (std::size_t k = 0; k + 1 < br.points.size(); ++k)
+      if (br.points[k].amplitude_rad > 1.6 * br.points[k + 1].amplitude_rad)
+        return 0.5 * (br.points[k].value + br.points[k + 1].value);
+    return -1.0;
+  };
+  const double up = jump(sweep.branches[0]), down = jump(sweep.branches[1]);
+  EXPECT_EQ(sweep.branches[0].mode, "up");
+  EXPECT_NEAR(folds[1], up, step) << "upper fold vs the up sweep's jump";
+  EXPECT_NEAR(folds[0], down, step) << "lower fold vs the down sweep's jump";
+  RecordProperty("upper_fold", std::to_string(folds[1]));
+  RecordProperty("lower_fold", std::to_string(folds[0]));
+  std::printf("folds %.6f %.6f, jumps up %.4f down %.4f, step %.3f, shots %ld\n", folds[0],
+              folds[1], up, down, step, r.shots);
+}
+
+}  // namespace
+}  // namespace magpend
