@@ -53,6 +53,10 @@ class VariationalSystem final : public OdeSystem {
   mutable std::vector<double> jac_, a_, b_, y_;
 };
 
+// The residual tolerance at a monodromy m: the integration error of Pⁿ(x) is amplified by up to
+// ‖M‖, so an unstable orbit's residual cannot fall below noise·‖M‖; the tolerance grows with it.
+double Amplification(const Eigen::MatrixXd& m) { return std::max(1.0, m.norm()); }
+
 double Norm(const std::vector<double>& v) {
   double s = 0.0;
   for (double x : v) s += x * x;
@@ -197,7 +201,7 @@ PeriodicOrbit ShootPeriodicOrbit(const OdeSystem& system, double drive_period_s,
     Eigen::VectorXd r = ToEigen(f.y) - ToEigen(x);
     orbit.residual = r.norm();
     orbit.iterations = it;
-    if (orbit.residual < o.tolerance * (1.0 + Norm(x))) {
+    if (orbit.residual < o.tolerance * (1.0 + Norm(x)) * Amplification(f.phi)) {
       orbit.ok = true;
       orbit.state = x;
       orbit.monodromy = f.phi;
@@ -227,6 +231,17 @@ PeriodicOrbit ShootPeriodicOrbit(const OdeSystem& system, double drive_period_s,
     }
     Eigen::VectorXd dx = -lu.solve(r);
     const double len = dx.norm();
+    // The step criterion of the corrector (unstable orbits: the residual is noise times |μ|).
+    if (len < o.tolerance * (1.0 + Norm(x)) &&
+        orbit.residual < 1e3 * o.tolerance * (1.0 + Norm(x))) {
+      orbit.ok = true;
+      orbit.state = x;
+      orbit.monodromy = f.phi;
+      orbit.strobe = {x};
+      for (int k = 0; k + 1 < n; ++k) orbit.strobe.push_back(f.at_periods[std::size_t(k)]);
+      Finish(system, o, &orbit);
+      return orbit;
+    }
     if (!std::isfinite(len)) {
       orbit.message = "non-finite Newton step";
       orbit.state = x;
@@ -312,6 +327,54 @@ std::vector<PeriodicOrbit> OrbitsFromGuesses(const OdeSystem& system, double dri
     if (!known) found.push_back(std::move(o));
   }
   return found;
+}
+
+bool OrbitSearchOptions::IsValid(std::string* why) const {
+  std::string w;
+  if (transient_periods < 0)
+    w = "transient_periods must be >= 0";
+  else if (max_period < 1 || max_period > kMaxOrbitPeriod)
+    w = "max_period must be in 1..10";
+  else if (search_periods <= max_period)
+    w = "search_periods must exceed max_period";
+  else if (!(radius > 0))
+    w = "radius must be > 0";
+  else if (max_guesses < 1)
+    w = "max_guesses must be >= 1";
+  else if (only_period < 0 || only_period > kMaxOrbitPeriod)
+    w = "period must be in 1..10";
+  else if (!shooting.IsValid(&w))
+    w = "shooting: " + w;
+  if (w.empty()) return true;
+  if (why) *why = w;
+  return false;
+}
+
+OrbitSearchResult FindOrbits(const OdeSystem& system, double drive_period_s, double t0_s,
+                             const std::vector<double>& y0, const OrbitSearchOptions& o) {
+  OrbitSearchResult r;
+  std::string why;
+  if (!o.IsValid(&why)) {
+    r.message = "invalid orbit search options: " + why;
+    return r;
+  }
+  r.strobe = StrobeSequence(system, drive_period_s, t0_s, y0, o.transient_periods, o.search_periods,
+                            o.shooting.solver, &why);
+  if (r.strobe.empty()) {
+    r.message = "the strobe sequence failed: " + why;
+    return r;
+  }
+  std::vector<OrbitGuess> all =
+      CloseReturns(r.strobe, o.only_period > 0 ? o.only_period : o.max_period, o.radius,
+                   o.only_period > 0 ? 1000 : o.max_guesses);
+  for (const OrbitGuess& g : all)
+    if ((o.only_period == 0 || g.period == o.only_period) &&
+        static_cast<int>(r.guesses.size()) < o.max_guesses)
+      r.guesses.push_back(g);
+  // The strobe points are at t0 + kT for every k, and the drive has period T: shoot from t0.
+  r.orbits = OrbitsFromGuesses(system, drive_period_s, t0_s, r.guesses, o.shooting);
+  r.ok = true;
+  return r;
 }
 
 // --- continuation ------------------------------------------------------------------------------
@@ -417,7 +480,7 @@ class Continuer {
     for (int it = 0; it < o_.max_corrector_iterations; ++it) {
       *lin = Evaluate(*z);
       if (!lin->ok) return false;
-      const double scale = 1.0 + z->head(d).norm();
+      const double scale = (1.0 + z->head(d).norm()) * Amplification(lin->monodromy);
       const double arc = tau.dot(*z - anchor) - s;
       if (lin->f.norm() < o_.shooting.tolerance * scale && std::abs(arc) < 1e-10) {
         *iterations = it;
@@ -433,13 +496,22 @@ class Continuer {
       if (lu.rank() < d + 1) return false;
       Eigen::VectorXd dz = lu.solve(rhs);
       if (!dz.allFinite()) return false;
+      // An unstable orbit amplifies the integration error of F by |μ|: where the residual
+      // cannot fall below the tolerance, a Newton step below it is convergence (at z, where lin
+      // was evaluated), provided the residual is within 10³ of the tolerance.
+      if (dz.norm() < o_.shooting.tolerance * scale &&
+          lin->f.norm() < 1e3 * o_.shooting.tolerance * scale && std::abs(arc) < 1e-8) {
+        *iterations = it;
+        return true;
+      }
       *z += dz;
       if (z->size() > 0 && !std::isfinite((*z)[d])) return false;
     }
     *lin = Evaluate(*z);
     if (!lin->ok) return false;
     *iterations = o_.max_corrector_iterations;
-    return lin->f.norm() < o_.shooting.tolerance * (1.0 + z->head(d).norm());
+    return lin->f.norm() <
+           o_.shooting.tolerance * (1.0 + z->head(d).norm()) * Amplification(lin->monodromy);
   }
 
   BranchPoint MakePoint(const Eigen::VectorXd& z, const Linearised& lin, const Eigen::VectorXd& tau,
@@ -487,6 +559,12 @@ double TestOf(const BranchPoint& b, int which) {
 bool HasComplexPairNearCircle(const std::vector<std::complex<double>>& mu) {
   for (const auto& m : mu)
     if (std::abs(m.imag()) > 1e-6 && std::abs(std::abs(m) - 1.0) < 1e-2) return true;
+  return false;
+}
+
+bool HasMultiplierNear(const std::vector<std::complex<double>>& mu, double target) {
+  for (const auto& m : mu)
+    if (std::abs(m - target) < 0.05) return true;
   return false;
 }
 
@@ -605,11 +683,20 @@ ContinuationResult ContinueOrbit(const SystemAt& at, double p0, const PeriodicOr
       else
         e.kind = "neimark_sacker";
       if (which == 2 && !HasComplexPairNearCircle(best.orbit.multipliers)) continue;
+      // A sign change that is not a multiplier at ±1 (a jump of the test function through a
+      // multiplier at infinity, or a bracket spanning two sheets) is no bifurcation.
+      if (which < 2 && !HasMultiplierNear(best.orbit.multipliers, which == 0 ? 1.0 : -1.0))
+        continue;
       res.events.push_back(std::move(e));
     }
     res.points.push_back(std::move(b));
     z = zn;
     tau = taun;
+    const PeriodicOrbit& last = res.points.back().orbit;
+    if (!last.multipliers.empty() && std::abs(last.multipliers.front()) > o.max_multiplier) {
+      res.end_reason = "multiplier above max_multiplier";
+      break;
+    }
     if (z[d] < o.from || z[d] > o.to) {
       res.end_reason = "parameter bound";
       break;
@@ -618,9 +705,10 @@ ContinuationResult ContinueOrbit(const SystemAt& at, double p0, const PeriodicOr
       res.end_reason = "closed loop";
       break;
     }
-    if (iterations <= 2)
+    // Newton from the predictor typically needs 2–3 iterations; more means the step is long.
+    if (iterations <= 3)
       ds = std::min(o.max_step, ds * 1.5);
-    else if (iterations >= 5)
+    else if (iterations >= 6)
       ds = std::max(o.min_step, ds * 0.7);
   }
   res.shots = c.shots;

@@ -21,9 +21,10 @@
 // more than max_turn_rad. Test functions at every point: det(M − I) (a multiplier crossing +1:
 // fold when τ_p changes sign too, branch point otherwise), det(M + I) (a multiplier crossing −1:
 // period doubling) and Π_{i<j}(μ_i μ_j − 1) (a complex pair crossing |μ| = 1: Neimark–Sacker,
-// kept only when the pair is complex there). A sign change between two points is located by
-// the Illinois variant of regula falsi on the arclength of the step, each evaluation a corrected
-// point.
+// kept only when the pair is complex there); a fold or period doubling is kept only when the
+// located orbit has a multiplier within 0.05 of +1 or −1. A sign change between two points is
+// located by the Illinois variant of regula falsi on the arclength of the step, each evaluation a
+// corrected point.
 //
 //   const SystemAt at = [](double w) { return SweptSystem{MakeDuffing(w), 2 * kPi / w}; };
 //   PeriodicOrbit o = ShootPeriodicOrbit(*at(1.0).system, 2 * kPi, 0.0, 1, {0.1, 0}, {});
@@ -47,7 +48,8 @@ inline constexpr int kMaxOrbitPeriod = 10;
 
 struct ShootingOptions {
   int max_iterations = 40;  // Newton iterations, >= 1
-  double tolerance = 1e-8;  // converged when ‖Pⁿ(x) − x‖ < tolerance·(1 + ‖x‖), > 0
+  double tolerance = 1e-8;  // converged when ‖Pⁿ(x) − x‖ < tolerance·(1 + ‖x‖)·max(1, ‖M‖_F)
+                            // (the integration error is amplified by the monodromy), > 0
   double max_newton_step = 0.5;    // longest Newton step in state units, > 0
   int samples_per_period = 256;    // samples of one orbit period per drive period, >= 2
   double stability_margin = 1e-6;  // stable when every |μ| < 1 − margin, >= 0
@@ -121,6 +123,28 @@ std::vector<PeriodicOrbit> OrbitsFromGuesses(const OdeSystem& system, double dri
                                              double t0_s, const std::vector<OrbitGuess>& guesses,
                                              const ShootingOptions& options);
 
+// Orbits from one trajectory: the strobe sequence after a transient, its close returns as guesses,
+// each shot at its period.
+struct OrbitSearchOptions {
+  int transient_periods = 200;  // drive periods before the strobe sequence, >= 0
+  int search_periods = 64;      // strobe points searched for close returns, > max_period
+  int max_period = 10;          // periods tried, 1..10
+  double radius = 0.2;   // close return: ‖x_{k+n} − x_k‖ below this (θ rad, θ̇ rad/s)
+  int max_guesses = 20;  // guesses shot at most, >= 1
+  int only_period = 0;   // > 0: guesses of this period only
+  ShootingOptions shooting;
+  bool IsValid(std::string* why) const;
+};
+struct OrbitSearchResult {
+  bool ok = false;
+  std::string message;
+  std::vector<PeriodicOrbit> orbits;        // distinct converged orbits, in the guesses' order
+  std::vector<OrbitGuess> guesses;          // the guesses shot
+  std::vector<std::vector<double>> strobe;  // the strobe sequence searched
+};
+OrbitSearchResult FindOrbits(const OdeSystem& system, double drive_period_s, double t0_s,
+                             const std::vector<double>& y0, const OrbitSearchOptions& options);
+
 // --- continuation ------------------------------------------------------------------------------
 
 struct ContinuationOptions {
@@ -136,6 +160,8 @@ struct ContinuationOptions {
   double parameter_fd_step = 1e-6;  // ∂F/∂p by a forward difference of this · (1 + |p|)
   bool locate = true;               // locate bifurcation points between branch points
   double locate_tolerance = 1e-8;   // stop locating when the arclength bracket is below this
+  double max_multiplier = 1e3;      // the branch ends where |μ| exceeds this: single shooting of
+                                    // so unstable an orbit loses its accuracy
   double noise_floor = 1e-7;        // |test function| below this at both ends is not a crossing
   ShootingOptions shooting;         // tolerance, solver, samples, stability margin
   bool IsValid(std::string* why) const;
@@ -167,7 +193,7 @@ struct ContinuationResult {
   std::vector<BranchPoint> points;  // in order along the branch
   std::vector<BranchEvent> events;  // in order along the branch
   std::string end_reason;           // "parameter bound", "max points", "step below min_step",
-                                    // "closed loop"
+                                    // "closed loop", "multiplier above max_multiplier"
   long shots = 0;                   // integrations with the variational equation
 };
 

@@ -181,6 +181,50 @@ const TableSchema kAgreement{
     kNumericTolerance,
     Exact({"model_index", "ic", "code_experiment", "code_model"})};
 
+const TableSchema kOrbits{
+    "orbits",
+    {"orbit", "period", "stable", "theta0_rad", "velocity0_rad_per_s", "theta_max_rad",
+     "theta_min_rad", "max_abs_multiplier", "residual", "iterations"},
+    true,
+    "one periodic orbit found by shooting: its strobe point at t0, extent, "
+    "largest |μ|, residual ‖Pⁿ(x) − x‖",
+    kNumericTolerance,
+    Exact({"orbit", "period", "stable", "iterations"}, {{"residual", {1e-6, 0}}})};
+const TableSchema kOrbitMultipliers{"multipliers",
+                                    {"orbit", "index", "real", "imag", "modulus"},
+                                    true,
+                                    "one Floquet multiplier of one orbit",
+                                    kNumericTolerance,
+                                    Exact({"orbit", "index"})};
+const TableSchema kOrbitSamples{"orbit_samples",
+                                {"orbit", "t_s", "theta_rad", "velocity_rad_per_s", "strobe"},
+                                true,
+                                "one sample of one period of an orbit (strobe 1 at t0 + kT)",
+                                kNumericTolerance,
+                                Exact({"orbit", "strobe"})};
+
+TableSchema ContinuationBranch(const std::string& parameter_column) {
+  return {"branch",
+          {"point", parameter_column, "period", "stable", "theta_max_rad", "theta_min_rad",
+           "theta0_rad", "velocity0_rad_per_s", "mu1_real", "mu1_imag", "mu2_real", "mu2_imag",
+           "max_abs_multiplier", "test_fold", "test_period_doubling", "residual"},
+          true,
+          "one point of the continued branch (the orbit's strobe point, extent and multipliers)",
+          kNumericTolerance,
+          Exact({"point", "period", "stable"}, {{"residual", {1e-6, 0}}})};
+}
+
+TableSchema ContinuationEvents(const std::string& parameter_column) {
+  return {"branch_events",
+          {"event", "kind", parameter_column, "period", "theta_max_rad", "theta0_rad",
+           "velocity0_rad_per_s", "mu1_real", "mu1_imag", "mu2_real", "mu2_imag", "located"},
+          true,
+          "one bifurcation point: kind 0 fold, 1 branch point, 2 period doubling, 3 "
+          "Neimark–Sacker",
+          kNumericTolerance,
+          Exact({"event", "kind", "period", "located"})};
+}
+
 Tolerance ToleranceOf(const std::string& table, const std::string& column) {
   static const std::vector<TableSchema> all = {kEquilibria,
                                                ApproximateRoots(""),
@@ -205,7 +249,12 @@ Tolerance ToleranceOf(const std::string& table, const std::string& column) {
                                                kGeometry,
                                                kFitTrace,
                                                kEstimates,
-                                               kAgreement};
+                                               kAgreement,
+                                               kOrbits,
+                                               kOrbitMultipliers,
+                                               kOrbitSamples,
+                                               ContinuationBranch(""),
+                                               ContinuationEvents("")};
   const TableSchema* first = nullptr;
   for (const TableSchema& s : all) {
     if (s.name != table) continue;

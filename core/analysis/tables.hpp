@@ -47,6 +47,15 @@ extern const TableSchema kCaptureTimes;
 extern const TableSchema kGeometry;
 extern const TableSchema kFitTrace;
 extern const TableSchema kEstimates;
+// Periodic orbits by shooting: one row per orbit, its multipliers, one period of each orbit.
+extern const TableSchema kOrbits;
+extern const TableSchema kOrbitMultipliers;
+extern const TableSchema kOrbitSamples;
+// A continued branch over `parameter_column` ("frequency_hz", "amplitude_a", "phase_rad",
+// "alpha_rad"): its points and its bifurcation points (kind 0 fold, 1 branch point, 2 period
+// doubling, 3 Neimark–Sacker).
+TableSchema ContinuationBranch(const std::string& parameter_column);
+TableSchema ContinuationEvents(const std::string& parameter_column);
 // A composite's agreement of models with an experiment (Figs 17–21).
 extern const TableSchema kAgreement;
 

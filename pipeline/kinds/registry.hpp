@@ -17,6 +17,7 @@
 #include "pipeline/kinds/constant.hpp"
 #include "pipeline/kinds/experiment.hpp"
 #include "pipeline/kinds/forced.hpp"
+#include "pipeline/kinds/orbits.hpp"
 #include "pipeline/kinds/sweeps.hpp"
 #include "pipeline/kinds/trajectory.hpp"
 
@@ -30,6 +31,8 @@ using AnalysisSpec = std::variant<EquilibriaAnalysis,        //
                                   ForcedResponseAnalysis,    //
                                   BifurcationAnalysis,       //
                                   HarmonicBalanceAnalysis,   //
+                                  PeriodicOrbitAnalysis,     //
+                                  ContinuationAnalysis,      //
                                   PeriodMapAnalysis,         //
                                   BasinsAnalysis,            //
                                   RigAnalysis,               //

@@ -605,6 +605,8 @@ std::vector<std::string> SpecDependencies(const ExperimentSpec& spec) {
   if (const auto* logs = std::get_if<LogsAnalysis>(&spec.analysis)) sources = &logs->logs;
   for (std::size_t k = 0; sources && k < sources->size(); ++k)
     if (!(*sources)[k].experiment.empty()) add((*sources)[k].experiment);
+  if (const auto* c = std::get_if<ContinuationAnalysis>(&spec.analysis))
+    if (!c->over.empty()) add(c->over);
   return out;
 }
 

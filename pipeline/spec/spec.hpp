@@ -114,7 +114,8 @@ inline constexpr std::size_t kMaxSpecNodes = 200000;
 Cost EstimateSpecCost(const ExperimentSpec& spec);
 
 // The experiments whose outputs a spec reads: composite panels, a fit's rig experiments and its
-// parameters' fits (ids, in order, without repeats). What make dependencies are built from.
+// parameters' fits, a continuation's `over` diagram (ids, in order, without repeats). What make
+// dependencies are built from.
 std::vector<std::string> SpecDependencies(const ExperimentSpec& spec);
 // The files a spec reads besides itself and other experiments' outputs: its log files.
 std::vector<std::filesystem::path> SpecInputFiles(const ExperimentSpec& spec);

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <fstream>
 #include <limits>
 #include <stdexcept>
 
@@ -710,6 +711,277 @@ void EigenvaluePlanePanel(const std::filesystem::path& dir, const nlohmann::json
   ApplyAxes(r, "Re λ (s<sup>−1</sup>)", "Im λ (s<sup>−1</sup>)", ax);
 }
 
+// --- periodic orbits and continuation ---------------------------------------------------------
+
+std::string ParameterLabel(const std::string& p) {
+  if (p == "frequency_hz") return "f (Hz)";
+  if (p == "amplitude_a") return "I<sub>m</sub> (A)";
+  if (p == "phase_rad") return "φ (rad)";
+  return "α (rad)";
+}
+
+// Marker, short name and legend name of a bifurcation point kind (0 fold, 1 branch point, 2
+// period doubling, 3 Neimark–Sacker).
+struct EventStyle {
+  plot::MarkerShape shape;
+  const char* tag;
+  const char* name;
+  plot::Rgba color;
+};
+EventStyle EventStyleOf(int kind) {
+  switch (kind) {
+    case 0:
+      return {plot::MarkerShape::kTriangle, "F", "fold", plot::FromHex(0x009E73)};
+    case 1:
+      return {plot::MarkerShape::kSquare, "BP", "branch point", plot::FromHex(0xCC79A7)};
+    case 2:
+      return {plot::MarkerShape::kDiamond, "PD", "period doubling", plot::FromHex(0xD55E00)};
+    default:
+      return {plot::MarkerShape::kCircle, "NS", "Neimark–Sacker", plot::FromHex(0x56B4E9)};
+  }
+}
+
+std::string DriveTitle(const nlohmann::json& result, const std::string& swept) {
+  const nlohmann::json& d = result.value("drive", nlohmann::json::object());
+  std::vector<std::string> parts;
+  if (swept != "amplitude_a")
+    parts.push_back("I<sub>m</sub> = " + Num(d.value("amplitude_1_a", 0.0)) + " A");
+  if (swept != "frequency_hz") parts.push_back("f = " + Num(d.value("frequency_hz", 0.0)) + " Hz");
+  if (swept != "alpha_rad")
+    parts.push_back("α = " + AngleText(result["parameters"]["alpha_rad"].value("value", 0.0)));
+  if (swept != "phase_rad") parts.push_back("φ = " + AngleText(d.value("phase_rad", 0.0)));
+  std::string t;
+  for (const auto& x : parts) t += (t.empty() ? "" : ", ") + x;
+  return t;
+}
+
+// The continued branch: max θ over the orbit's period against the parameter, stable solid and
+// unstable dashed, bifurcation points marked and named; beneath it, when the spec names one with
+// `over`, the brute-force maxima of that bifurcation experiment over the branch's range.
+void BranchPanel(const std::filesystem::path& dir, const nlohmann::json& result,
+                 const RenderSpec& r, const std::string&, plot::Axes* ax) {
+  const nlohmann::json& sum = result["analysis"]["summary"];
+  const std::string param = sum.value("parameter", "frequency_hz");
+  const Table br = ReadTable(dir, result, tables::ContinuationBranch(param));
+  const auto x = Column(br, param), y = Column(br, "theta_max_rad"), st = Column(br, "stable");
+  if (x.empty())
+    throw FileError("experiment '" + result.value("id", std::string("?")) +
+                    "': the branch has no points");
+  const auto [lo_it, hi_it] = std::minmax_element(x.begin(), x.end());
+  const double lo = *lo_it, hi = *hi_it, pad = 0.02 * std::max(hi - lo, 1e-9);
+  const std::string over = sum.value("over", std::string());
+  if (!over.empty()) {
+    const std::filesystem::path odir = dir.parent_path() / over;
+    std::ifstream in(odir / "result.json");
+    if (in) {
+      const nlohmann::json o = nlohmann::json::parse(in, nullptr, false);
+      if (!o.is_discarded() && HasTable(o, "maxima")) {
+        const Table mx = ReadTable(odir, o, tables::BifurcationMaxima(param));
+        const char* names[] = {"brute force, fixed initial state", "brute force, increasing"};
+        const plot::Rgba colors[] = {plot::FromHex(0xA0A0A0), plot::FromHex(0x8FB8DE)};
+        for (int b : {1, 0}) {
+          auto c = Select(mx, "branch", b, {param, "theta_max_rad"});
+          plot::Scatter s{.shape = plot::MarkerShape::kCircle,
+                          .size_pt = 0.9,
+                          .color = colors[b],
+                          .label = std::string(names[b]) + " (" + over + ")"};
+          for (std::size_t k = 0; k < c[0].size(); ++k)
+            if (c[0][k] >= lo - pad && c[0][k] <= hi + pad) {
+              s.x.push_back(c[0][k]);
+              s.y.push_back(c[1][k]);
+            }
+          if (!s.x.empty()) ax->Add(s);
+        }
+      }
+    }
+  }
+  const int period = static_cast<int>(sum.value("period", 1));
+  const plot::Rgba ink = SeriesColor(r, 0, plot::colors::kBlack);
+  bool stable_named = false, unstable_named = false;
+  for (std::size_t k = 0; k < x.size();) {
+    std::size_t e = k;
+    while (e + 1 < x.size() && st[e + 1] == st[k]) ++e;
+    // Runs share their end points so the curve is unbroken.
+    plot::Line line{.color = ink, .width_pt = 1.0};
+    for (std::size_t i = k; i <= std::min(e + 1, x.size() - 1); ++i) {
+      line.x.push_back(x[i]);
+      line.y.push_back(y[i]);
+    }
+    const bool stable = st[k] > 0.5;
+    line.dash = stable ? plot::Dash::kSolid : plot::Dash::kDashed;
+    if (stable && !stable_named) {
+      line.label = "period " + std::to_string(period) + " orbit, stable";
+      stable_named = true;
+    } else if (!stable && !unstable_named) {
+      line.label = "period " + std::to_string(period) + " orbit, unstable";
+      unstable_named = true;
+    }
+    if (line.x.size() >= 2) ax->Add(line);
+    k = e + 1;
+  }
+  if (HasTable(result, "branch_events")) {
+    const Table ev = ReadTable(dir, result, tables::ContinuationEvents(param));
+    const auto kind = Column(ev, "kind"), ex = Column(ev, param), ey = Column(ev, "theta_max_rad");
+    for (int kd = 0; kd < 4; ++kd) {
+      const EventStyle es = EventStyleOf(kd);
+      plot::Scatter s{.shape = es.shape, .size_pt = 4.5, .color = es.color, .label = es.name};
+      for (std::size_t k = 0; k < kind.size(); ++k)
+        if (int(kind[k]) == kd) {
+          s.x.push_back(ex[k]);
+          s.y.push_back(ey[k]);
+          ax->Add(plot::Text{.markup = std::string(es.tag) + " " + Num(ex[k], 4),
+                             .x = ex[k],
+                             .y = ey[k],
+                             .h_align = plot::HAlign::kLeft,
+                             .v_align = plot::VAlign::kBottom,
+                             .size_pt = 6.5,
+                             .color = es.color,
+                             .placement = plot::Placement::kOptional});
+        }
+      if (!s.x.empty()) ax->Add(s);
+    }
+  }
+  ax->legend = plot::LegendLocation::kBest;
+  ax->x.margin = 0.0;
+  ax->title = DriveTitle(result, param);
+  ApplyAxes(r, ParameterLabel(param), "θ<sub>max</sub> (rad)", ax);
+}
+
+constexpr double kMultiplierView = 3.0;
+
+// The unit circle of the complex plane.
+void UnitCircle(plot::Axes* ax) {
+  plot::Line c{.color = plot::colors::kGrey, .width_pt = 0.6, .label = "|μ| = 1"};
+  for (int k = 0; k <= 256; ++k) {
+    c.x.push_back(std::cos(2 * 3.141592653589793 * k / 256));
+    c.y.push_back(std::sin(2 * 3.141592653589793 * k / 256));
+  }
+  ax->Add(c);
+  ax->equal_aspect = true;
+}
+
+// Floquet multipliers in the complex plane with the unit circle: every point of a continued
+// branch (stable, unstable) and its bifurcation points; or every orbit found by shooting.
+void MultipliersPanel(const std::filesystem::path& dir, const nlohmann::json& result,
+                      const RenderSpec& r, const std::string&, plot::Axes* ax) {
+  UnitCircle(ax);
+  const std::string kind = result["analysis"].value("kind", std::string());
+  const nlohmann::json& sum = result["analysis"]["summary"];
+  if (kind == "continuation") {
+    const std::string param = sum.value("parameter", "frequency_hz");
+    const Table br = ReadTable(dir, result, tables::ContinuationBranch(param));
+    const auto st = Column(br, "stable");
+    plot::Scatter s{.shape = plot::MarkerShape::kCircle,
+                    .size_pt = 1.6,
+                    .color = SeriesColor(r, 0, plot::colors::kBlack),
+                    .label = "μ of a stable orbit"};
+    plot::Scatter u{.shape = plot::MarkerShape::kCross,
+                    .size_pt = 2.2,
+                    .color = SeriesColor(r, 1, kUnstable),
+                    .stroke_pt = 0.5,
+                    .label = "μ of an unstable orbit"};
+    // Strongly unstable orbits have |μ| in the hundreds: the plane is drawn to |μ| = 3 and the
+    // rest is counted in the legend.
+    int beyond = 0;
+    for (const char* m : {"mu1", "mu2"}) {
+      const auto re = Column(br, std::string(m) + "_real");
+      const auto im = Column(br, std::string(m) + "_imag");
+      for (std::size_t k = 0; k < re.size(); ++k) {
+        if (std::hypot(re[k], im[k]) > kMultiplierView) {
+          ++beyond;
+          continue;
+        }
+        plot::Scatter& t = st[k] > 0.5 ? s : u;
+        t.x.push_back(re[k]);
+        t.y.push_back(im[k]);
+      }
+    }
+    if (beyond > 0) u.label += " (" + std::to_string(beyond) + " with |μ| > 3 not shown)";
+    if (!s.x.empty()) ax->Add(s);
+    if (!u.x.empty()) ax->Add(u);
+    if (HasTable(result, "branch_events")) {
+      const Table ev = ReadTable(dir, result, tables::ContinuationEvents(param));
+      const auto ek = Column(ev, "kind");
+      for (int kd = 0; kd < 4; ++kd) {
+        const EventStyle es = EventStyleOf(kd);
+        plot::Scatter e{.shape = es.shape,
+                        .size_pt = 4.5,
+                        .color = es.color,
+                        .label = std::string("at a ") + es.name};
+        for (const char* m : {"mu1", "mu2"}) {
+          const auto re = Column(ev, std::string(m) + "_real"),
+                     im = Column(ev, std::string(m) + "_imag");
+          for (std::size_t k = 0; k < re.size(); ++k)
+            if (int(ek[k]) == kd && std::hypot(re[k], im[k]) <= kMultiplierView) {
+              e.x.push_back(re[k]);
+              e.y.push_back(im[k]);
+            }
+        }
+        if (!e.x.empty()) ax->Add(e);
+      }
+    }
+    ax->title = DriveTitle(result, param) + ", " + ParameterLabel(param) + " " +
+                Num(sum["covered"][0].get<double>(), 4) + "–" +
+                Num(sum["covered"][1].get<double>(), 4);
+  } else {
+    const Table orbits = ReadTable(dir, result, tables::kOrbits);
+    const Table mu = ReadTable(dir, result, tables::kOrbitMultipliers);
+    const auto id = Column(orbits, "orbit"), per = Column(orbits, "period"),
+               st = Column(orbits, "stable");
+    for (std::size_t k = 0; k < id.size(); ++k) {
+      auto c = Select(mu, "orbit", id[k], {"real", "imag"});
+      for (std::size_t i = c[0].size(); i-- > 0;)
+        if (std::hypot(c[0][i], c[1][i]) > kMultiplierView) {
+          c[0].erase(c[0].begin() + long(i));
+          c[1].erase(c[1].begin() + long(i));
+        }
+      const plot::CycleEntry style = plot::CycleStyle(static_cast<int>(k));
+      ax->Add(plot::Scatter{
+          .x = c[0],
+          .y = c[1],
+          .shape = st[k] > 0.5 ? plot::MarkerShape::kCircle : plot::MarkerShape::kCross,
+          .size_pt = 4.0,
+          .color = SeriesColor(r, k, style.color),
+          .stroke_pt = 0.8,
+          .label =
+              "period " + std::to_string(int(per[k])) + (st[k] > 0.5 ? ", stable" : ", unstable")});
+    }
+    ax->title = DriveTitle(result, "");
+  }
+  ax->legend = plot::LegendLocation::kBest;
+  ApplyAxes(r, "Re μ", "Im μ", ax);
+}
+
+// The orbits found by shooting in the phase plane, their strobe points marked.
+void OrbitPanel(const std::filesystem::path& dir, const nlohmann::json& result, const RenderSpec& r,
+                const std::string&, plot::Axes* ax) {
+  const Table orbits = ReadTable(dir, result, tables::kOrbits);
+  const Table samples = ReadTable(dir, result, tables::kOrbitSamples);
+  const auto id = Column(orbits, "orbit"), per = Column(orbits, "period"),
+             st = Column(orbits, "stable");
+  for (std::size_t k = 0; k < id.size(); ++k) {
+    const auto c = Select(samples, "orbit", id[k], {"theta_rad", "velocity_rad_per_s", "strobe"});
+    const plot::Rgba color = SeriesColor(r, k, plot::CycleStyle(static_cast<int>(k)).color);
+    ax->Add(plot::Line{.x = c[0],
+                       .y = c[1],
+                       .color = color,
+                       .width_pt = 0.8,
+                       .dash = st[k] > 0.5 ? plot::Dash::kSolid : plot::Dash::kDashed,
+                       .label = "period " + std::to_string(int(per[k])) +
+                                (st[k] > 0.5 ? ", stable" : ", unstable")});
+    plot::Scatter s{.shape = plot::MarkerShape::kCircle, .size_pt = 3.5, .color = color};
+    for (std::size_t i = 0; i < c[2].size(); ++i)
+      if (c[2][i] > 0.5) {
+        s.x.push_back(c[0][i]);
+        s.y.push_back(c[1][i]);
+      }
+    ax->Add(s);
+  }
+  ax->legend = plot::LegendLocation::kBest;
+  ax->title = DriveTitle(result, "");
+  ApplyAxes(r, "θ (rad)", "θ̇ (rad/s)", ax);
+}
+
 // Each (analysis kind, figure kind) pair that can be drawn, and the builder that draws it. The
 // analysis kinds' descriptors (pipeline/kinds) list their figure kinds; a test checks that every
 // listed pair is here.
@@ -780,6 +1052,10 @@ constexpr PanelEntry kPanels[] = {
     {"bifurcation", "lyapunov", BifurcationPanel},
     {"bifurcation", "period", BifurcationPanel},
     {"harmonic_balance", "amplitude", Balance},
+    {"periodic_orbit", "multipliers", MultipliersPanel},
+    {"periodic_orbit", "orbit", OrbitPanel},
+    {"continuation", "branch", BranchPanel},
+    {"continuation", "multipliers", MultipliersPanel},
     {"period_map", "period_map", PeriodMap},
     {"basins", "basins", Basins},
     {"rig_view", "rig_view", ScenePanel},

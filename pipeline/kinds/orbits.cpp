@@ -1,0 +1,450 @@
+// The periodic-orbit kinds: shooting from close returns, and continuation with bifurcation points.
+#include "pipeline/kinds/orbits.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <limits>
+#include <memory>
+
+#include "core/analysis/tables.hpp"
+#include "core/io/csv.hpp"
+#include "core/model/pendulum.hpp"
+#include "pipeline/spec/read_options.hpp"
+#include "pipeline/spec/spec.hpp"
+
+namespace magpend {
+
+using spec_detail::MapReader;
+using spec_detail::Range;
+
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+double Seconds(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+// The orbit-search keys shared by both kinds.
+void ReadSearch(MapReader& m, OrbitSearchOptions* o) {
+  if (auto v = m.TakeInteger("transient_periods", 0, 1000000)) o->transient_periods = int(*v);
+  if (auto v = m.TakeInteger("search_periods", 2, 100000)) o->search_periods = int(*v);
+  if (auto v = m.TakeInteger("max_period", 1, kMaxOrbitPeriod)) o->max_period = int(*v);
+  o->radius = m.TakeNumber("radius", o->radius, Range{0, 100, true});
+  if (auto v = m.TakeInteger("max_guesses", 1, 1000)) o->max_guesses = int(*v);
+  if (auto v = m.TakeInteger("period", 1, kMaxOrbitPeriod)) o->only_period = int(*v);
+  ShootingOptions& s = o->shooting;
+  s.tolerance = m.TakeNumber("tolerance", s.tolerance, Range{0, 1e-2, true});
+  if (auto v = m.TakeInteger("max_iterations", 1, 1000)) s.max_iterations = int(*v);
+  if (auto v = m.TakeInteger("samples_per_period", 2, 4096)) s.samples_per_period = int(*v);
+  if (o->search_periods <= o->max_period)
+    m.Error("search_periods", "search_periods must exceed max_period");
+}
+
+double Simulated(const OrbitSearchOptions& o, double period_s) {
+  // The search trajectory, then each guess: about 4 Newton iterations of its period with the
+  // variational equation (about 3 times the work of the state alone).
+  return (o.transient_periods + o.search_periods) * period_s +
+         o.max_guesses * 4.0 * 3.0 * o.max_period * period_s;
+}
+
+nlohmann::json MultipliersJson(const std::vector<std::complex<double>>& mu) {
+  nlohmann::json a = nlohmann::json::array();
+  for (const auto& m : mu)
+    a.push_back({{"real", m.real()}, {"imag", m.imag()}, {"abs", std::abs(m)}});
+  return a;
+}
+
+std::complex<double> Mu(const PeriodicOrbit& o, std::size_t k) {
+  return k < o.multipliers.size() ? o.multipliers[k] : std::complex<double>(kNaN, kNaN);
+}
+
+int EventCode(const std::string& kind) {
+  return kind == "fold" ? 0 : kind == "branch_point" ? 1 : kind == "period_doubling" ? 2 : 3;
+}
+
+}  // namespace
+
+SystemAt PendulumFamily(const Pendulum& p, const std::string& parameter) {
+  const auto& d = dynamic_cast<const SineDrive&>(p.drive());
+  const ModelKind kind = p.kind();
+  const PendulumParameters params = p.parameters();
+  const double im1 = d.amplitude_1_a(), im2 = d.amplitude_2_a(), f0 = d.frequency_hz(),
+               phase = d.phase_rad();
+  return [=](double v) {
+    double a1 = im1, a2 = im2, f = f0, ph = phase;
+    PendulumParameters q = params;
+    if (parameter == "frequency_hz")
+      f = v;
+    else if (parameter == "amplitude_a")
+      a1 = a2 = v;
+    else if (parameter == "phase_rad")
+      ph = v;
+    else
+      q.alpha_rad = v;
+    auto drive = std::make_shared<SineDrive>(a1, a2, f, ph);
+    return SweptSystem{std::make_shared<Pendulum>(kind, q, drive), 1.0 / f};
+  };
+}
+
+double PendulumParameterValue(const Pendulum& p, const std::string& parameter) {
+  const auto& d = dynamic_cast<const SineDrive&>(p.drive());
+  if (parameter == "frequency_hz") return d.frequency_hz();
+  if (parameter == "amplitude_a") return d.amplitude_1_a();
+  if (parameter == "phase_rad") return d.phase_rad();
+  return p.parameters().alpha_rad;
+}
+
+IntegratorOptions ShootingSolver(const IntegratorOptions& spec_solver) {
+  IntegratorOptions s = spec_solver;
+  s.rtol = std::min(s.rtol, 1e-10);
+  s.atol = std::min(s.atol, 1e-12);
+  return s;
+}
+
+// --- periodic_orbit ----------------------------------------------------------------------------
+
+PeriodicOrbitAnalysis PeriodicOrbitAnalysis::Read(MapReader& m, const ExperimentSpec&) {
+  PeriodicOrbitAnalysis a;
+  if (auto ic = m.TakeNumberList("initial_state", 2)) a.initial_state = {(*ic)[0], (*ic)[1]};
+  ReadSearch(m, &a.search);
+  return a;
+}
+
+void PeriodicOrbitAnalysis::Quick() {
+  search.transient_periods = std::min(search.transient_periods, 100);
+  search.max_guesses = std::min(search.max_guesses, 10);
+  search.shooting.samples_per_period = std::min(search.shooting.samples_per_period, 128);
+}
+
+std::vector<TableSchema> PeriodicOrbitAnalysis::Tables(const PeriodicOrbitAnalysis&) {
+  return {tables::kOrbits, tables::kOrbitMultipliers, tables::kOrbitSamples};
+}
+
+Cost PeriodicOrbitAnalysis::Estimate(const ExperimentSpec& s) const {
+  const double period = s.drive.frequency_hz > 0 ? 1.0 / s.drive.frequency_hz : 1.0;
+  const double samples =
+      double(search.max_guesses) * search.max_period * search.shooting.samples_per_period;
+  return {.steps = Cost::AdaptiveSteps(Simulated(search, period), samples),
+          .bytes = Cost::TableBytes(samples, 5),
+          .what = Cost::Num(search.max_guesses) + " Newton shootings of up to " +
+                  Cost::Num(search.max_period) + " periods"};
+}
+
+AnalysisOutput PeriodicOrbitAnalysis::Run(const RunContext& ctx) const {
+  const auto start = std::chrono::steady_clock::now();
+  const Pendulum& p = ctx.pendulum;
+  const auto& d = dynamic_cast<const SineDrive&>(p.drive());
+  const double period = 1.0 / d.frequency_hz();
+  OrbitSearchOptions o = search;
+  o.shooting.solver = ShootingSolver(ctx.spec.solver);
+  const OrbitSearchResult r = FindOrbits(p, period, 0.0, {initial_state[0], initial_state[1]}, o);
+  if (!r.ok) return AnalysisOutput::Failed(r.message);
+  AnalysisOutput out;
+  Table orbits = tables::kOrbits.Make();
+  Table mult = tables::kOrbitMultipliers.Make();
+  Table samples = tables::kOrbitSamples.Make();
+  nlohmann::json list = nlohmann::json::array();
+  for (std::size_t k = 0; k < r.orbits.size(); ++k) {
+    const PeriodicOrbit& q = r.orbits[k];
+    const double mu_max = q.multipliers.empty() ? kNaN : std::abs(q.multipliers.front());
+    orbits.AddRow({double(k), double(q.period), q.stable ? 1.0 : 0.0, q.state[0], q.state[1],
+                   q.max_component0, q.min_component0, mu_max, q.residual, double(q.iterations)});
+    for (std::size_t i = 0; i < q.multipliers.size(); ++i)
+      mult.AddRow({double(k), double(i), q.multipliers[i].real(), q.multipliers[i].imag(),
+                   std::abs(q.multipliers[i])});
+    const int per = std::max(1, o.shooting.samples_per_period);
+    for (std::size_t i = 0; i < q.times_s.size(); ++i)
+      samples.AddRow({double(k), q.times_s[i], q.states[i][0], q.states[i][1],
+                      i % std::size_t(per) == 0 ? 1.0 : 0.0});
+    nlohmann::json strobe = nlohmann::json::array();
+    for (const auto& s : q.strobe) strobe.push_back({s[0], s[1]});
+    list.push_back({{"period", q.period},
+                    {"stable", q.stable},
+                    {"strobe", strobe},
+                    {"multipliers", MultipliersJson(q.multipliers)},
+                    {"residual", q.residual},
+                    {"iterations", q.iterations},
+                    {"theta_max_rad", q.max_component0}});
+  }
+  int stable = 0;
+  for (const auto& q : r.orbits) stable += q.stable;
+  out.summary = {{"orbits", list},
+                 {"orbits_found", r.orbits.size()},
+                 {"stable_orbits", stable},
+                 {"guesses", r.guesses.size()},
+                 {"initial_state", initial_state},
+                 {"run_time_s", Seconds(start)},
+                 {"method",
+                  {{"transient_periods", o.transient_periods},
+                   {"search_periods", o.search_periods},
+                   {"max_period", o.max_period},
+                   {"radius", o.radius},
+                   {"tolerance", o.shooting.tolerance},
+                   {"solver", std::string(MethodName(o.shooting.solver.method)) + ", rtol " +
+                                  std::to_string(o.shooting.solver.rtol)},
+                   {"shooting",
+                    "Newton on P^n(x) - x with the monodromy from the variational "
+                    "equations"}}}};
+  out.tables = {std::move(orbits), std::move(mult), std::move(samples)};
+  return out;
+}
+
+// --- continuation ------------------------------------------------------------------------------
+
+ContinuationAnalysis ContinuationAnalysis::Read(MapReader& m, const ExperimentSpec& s) {
+  ContinuationAnalysis a;
+  if (auto v = m.TakeChoice("parameter", {"frequency_hz", "amplitude_a", "phase_rad", "alpha_rad"}))
+    a.parameter = *v;
+  const Range r = a.parameter == "frequency_hz"  ? Range{0, 1e3, true}
+                  : a.parameter == "amplitude_a" ? Range{0, 10}
+                                                 : Range{-100, 100};
+  if (auto v = m.TakeNumber("start", r)) {
+    a.start = *v;
+    a.start_set = true;
+  }
+  ContinuationOptions& o = a.options;
+  o.from = m.RequireNumber("from", r).value_or(o.from);
+  o.to = m.RequireNumber("to", r).value_or(o.to);
+  if (!(o.to > o.from)) m.Error("to", "to must exceed from");
+  if (a.start_set && !(a.start >= o.from && a.start <= o.to))
+    m.Error("start", "start must lie in [from, to]");
+  if (!a.start_set && s.drive.kind == DriveSpec::Kind::kSine) {
+    const double v = a.parameter == "frequency_hz"  ? s.drive.frequency_hz
+                     : a.parameter == "amplitude_a" ? s.drive.amplitude_1_a
+                     : a.parameter == "phase_rad"   ? s.drive.phase_rad
+                                                    : s.parameters.alpha_rad;
+    if (!(v >= o.from && v <= o.to))
+      m.Error("from", "the drive's value of the parameter lies outside [from, to]: give start");
+  }
+  if (auto ic = m.TakeNumberList("initial_state", 2)) a.initial_state = {(*ic)[0], (*ic)[1]};
+  a.search.max_period = 1;
+  a.search.search_periods = 24;
+  ReadSearch(m, &a.search);
+  o.initial_step = m.TakeNumber("initial_step", o.initial_step, Range{0, 10, true});
+  o.min_step = m.TakeNumber("min_step", o.min_step, Range{0, 1, true});
+  o.max_step = m.TakeNumber("max_step", o.max_step, Range{0, 10, true});
+  if (!(o.min_step <= o.initial_step && o.initial_step <= o.max_step))
+    m.Error("initial_step", "steps must satisfy min_step <= initial_step <= max_step");
+  if (auto v = m.TakeInteger("max_points", 2, 100000)) o.max_points = int(*v);
+  if (auto v = m.TakeBool("both_directions")) a.both_directions = *v;
+  if (auto v = m.TakeString("over", 100)) {
+    if (!spec_detail::ValidId(*v))
+      m.Error("over", "'" + *v + "' is not an experiment id");
+    else
+      a.over = *v;
+  }
+  o.shooting = a.search.shooting;
+  return a;
+}
+
+void ContinuationAnalysis::Quick() {
+  search.transient_periods = std::min(search.transient_periods, 100);
+  options.max_points = std::min(options.max_points, 60);
+  options.shooting.samples_per_period = std::min(options.shooting.samples_per_period, 64);
+  search.shooting.samples_per_period = options.shooting.samples_per_period;
+}
+
+std::vector<TableSchema> ContinuationAnalysis::Tables(const ContinuationAnalysis& a) {
+  return {tables::ContinuationBranch(a.parameter), tables::ContinuationEvents(a.parameter)};
+}
+
+Cost ContinuationAnalysis::Estimate(const ExperimentSpec& s) const {
+  const double f = s.drive.kind == DriveSpec::Kind::kSine ? s.drive.frequency_hz : 1.0;
+  // The slowest drive on the branch when f is continued.
+  const double period = parameter == "frequency_hz" ? 1.0 / std::max(options.from, 1e-3) : 1.0 / f;
+  const int directions = both_directions ? 2 : 1;
+  // Per point: about 4 corrector iterations, each with the variational equation (≈ 3 times the
+  // state's work) and one more integration for ∂F/∂p, plus the sampled period.
+  const double per_point = (4.0 * 4.0 + 1.0) * search.max_period * period;
+  const double points = double(directions) * options.max_points;
+  return {.steps = Cost::AdaptiveSteps(Simulated(search, period) + points * per_point,
+                                       points * options.shooting.samples_per_period),
+          .bytes = Cost::TableBytes(points, 16),
+          .what = Cost::Num(points) + " branch points × ~5 shootings of " +
+                  Cost::Num(search.max_period) + " periods"};
+}
+
+namespace {
+
+// The brute-force diagram's doublings: parameter values (midpoints of the sweep step) where the
+// period code goes from n to 2n along a branch, with the sweep step.
+struct Doubling {
+  double value = 0.0;
+  int from_period = 0;
+  std::string branch;
+};
+
+std::vector<Doubling> BruteForceDoublings(const Table& points, const std::string& column,
+                                          double* step) {
+  std::vector<Doubling> out;
+  const auto b = Column(points, "branch");
+  const auto v = Column(points, column);
+  const auto code = Column(points, "period_code");
+  *step = kNaN;
+  for (std::size_t k = 0; k + 1 < v.size(); ++k) {
+    if (b[k] != b[k + 1]) continue;
+    if (std::isnan(*step)) *step = v[k + 1] - v[k];
+    const int c0 = int(code[k]), c1 = int(code[k + 1]);
+    if (c0 >= 1 && c0 <= 5 && c1 == 2 * c0)
+      out.push_back({0.5 * (v[k] + v[k + 1]), c0, b[k] == 0 ? "fixed" : b[k] == 1 ? "up" : "down"});
+    if (c1 >= 1 && c1 <= 5 && c0 == 2 * c1)
+      out.push_back({0.5 * (v[k] + v[k + 1]), c1, b[k] == 0 ? "fixed" : b[k] == 1 ? "up" : "down"});
+  }
+  return out;
+}
+
+}  // namespace
+
+AnalysisOutput ContinuationAnalysis::Run(const RunContext& ctx) const {
+  const auto t_start = std::chrono::steady_clock::now();
+  const Pendulum& p = ctx.pendulum;
+  const SystemAt at = PendulumFamily(p, parameter);
+  const double p0 = start_set ? start : PendulumParameterValue(p, parameter);
+  OrbitSearchOptions so = search;
+  so.shooting.solver = ShootingSolver(ctx.spec.solver);
+  const SweptSystem s0 = at(p0);
+  const OrbitSearchResult found =
+      FindOrbits(*s0.system, s0.drive_period_s, 0.0, {initial_state[0], initial_state[1]}, so);
+  if (!found.ok) return AnalysisOutput::Failed(found.message);
+  if (found.orbits.empty())
+    return AnalysisOutput::Failed(
+        "no periodic orbit of period up to " +
+        std::to_string(so.only_period > 0 ? so.only_period : so.max_period) +
+        " found at the start (" + std::to_string(found.guesses.size()) + " close returns shot)");
+  // The first stable orbit, else the first.
+  const PeriodicOrbit* first = &found.orbits.front();
+  for (const auto& q : found.orbits)
+    if (q.stable) {
+      first = &q;
+      break;
+    }
+  ContinuationOptions o = options;
+  o.shooting = so.shooting;
+  o.shooting.samples_per_period = options.shooting.samples_per_period;
+  o.direction = +1;
+  const ContinuationResult up = ContinueOrbit(at, p0, *first, o);
+  if (!up.ok) return AnalysisOutput::Failed(up.message);
+  ContinuationResult down;
+  if (both_directions) {
+    o.direction = -1;
+    down = ContinueOrbit(at, p0, *first, o);
+    if (!down.ok) return AnalysisOutput::Failed(down.message);
+  }
+  // One branch in increasing arclength: the down run reversed, then the up run.
+  std::vector<const BranchPoint*> pts;
+  for (auto it = down.points.rbegin(); it != down.points.rend(); ++it)
+    if (std::next(it) != down.points.rend()) pts.push_back(&*it);
+  for (const auto& b : up.points) pts.push_back(&b);
+  std::vector<const BranchEvent*> events;
+  for (auto it = down.events.rbegin(); it != down.events.rend(); ++it) events.push_back(&*it);
+  for (const auto& e : up.events) events.push_back(&e);
+
+  const std::string column = parameter;
+  Table branch = tables::ContinuationBranch(column).Make();
+  for (std::size_t k = 0; k < pts.size(); ++k) {
+    const BranchPoint& b = *pts[k];
+    const PeriodicOrbit& q = b.orbit;
+    branch.AddRow({double(k), b.parameter, double(q.period), q.stable ? 1.0 : 0.0, q.max_component0,
+                   q.min_component0, q.state[0], q.state[1], Mu(q, 0).real(), Mu(q, 0).imag(),
+                   Mu(q, 1).real(), Mu(q, 1).imag(),
+                   q.multipliers.empty() ? kNaN : std::abs(q.multipliers.front()), b.test_fold,
+                   b.test_period_doubling, q.residual});
+  }
+  Table ev = tables::ContinuationEvents(column).Make();
+  nlohmann::json ev_json = nlohmann::json::array();
+  for (std::size_t k = 0; k < events.size(); ++k) {
+    const BranchEvent& e = *events[k];
+    const PeriodicOrbit& q = e.orbit;
+    ev.AddRow({double(k), double(EventCode(e.kind)), e.parameter, double(q.period),
+               q.max_component0, q.state[0], q.state[1], Mu(q, 0).real(), Mu(q, 0).imag(),
+               Mu(q, 1).real(), Mu(q, 1).imag(), e.located ? 1.0 : 0.0});
+    ev_json.push_back({{"kind", e.kind},
+                       {"name", BranchEventName(e.kind)},
+                       {parameter, e.parameter},
+                       {"period", q.period},
+                       {"theta_max_rad", q.max_component0},
+                       {"state", q.state},
+                       {"multipliers", MultipliersJson(q.multipliers)},
+                       {"located", e.located}});
+  }
+  int stable = 0;
+  double lo = pts.front()->parameter, hi = lo;
+  for (const BranchPoint* b : pts) {
+    stable += b->orbit.stable;
+    lo = std::min(lo, b->parameter);
+    hi = std::max(hi, b->parameter);
+  }
+  AnalysisOutput out;
+  out.summary = {{"parameter", parameter},
+                 {"start", p0},
+                 {"from", options.from},
+                 {"to", options.to},
+                 {"period", first->period},
+                 {"start_state", first->state},
+                 {"start_stable", first->stable},
+                 {"start_multipliers", MultipliersJson(first->multipliers)},
+                 {"orbits_at_start", found.orbits.size()},
+                 {"points", pts.size()},
+                 {"stable_points", stable},
+                 {"covered", {lo, hi}},
+                 {"events", ev_json},
+                 {"end_up", up.end_reason},
+                 {"end_down", both_directions ? down.end_reason : std::string("not run")},
+                 {"shots", up.shots + down.shots},
+                 {"run_time_s", Seconds(t_start)},
+                 {"method",
+                  {{"continuation", "pseudo-arclength, tangent from the bordered Jacobian"},
+                   {"shooting", "Newton on P^n(x) - x, monodromy from the variational equations"},
+                   {"tolerance", o.shooting.tolerance},
+                   {"steps", {o.min_step, o.initial_step, o.max_step}},
+                   {"max_points", o.max_points},
+                   {"solver", std::string(MethodName(o.shooting.solver.method)) + ", rtol " +
+                                  std::to_string(o.shooting.solver.rtol)},
+                   {"test_functions",
+                    "det(M - I) fold/branch point, det(M + I) period "
+                    "doubling, prod(mu_i mu_j - 1) Neimark-Sacker"}}}};
+  // Against the brute-force diagram named by `over`: each period doubling found here and the
+  // nearest doubling of the diagram's period codes.
+  if (!over.empty()) {
+    out.summary["over"] = over;
+    const std::filesystem::path file = ctx.out_root / over / "data" / "points.csv";
+    nlohmann::json check = nlohmann::json::array();
+    if (std::filesystem::exists(file)) {
+      try {
+        const Table pts_bf = ReadTable(file, tables::BifurcationPoints(column));
+        double step = kNaN;
+        const std::vector<Doubling> bf = BruteForceDoublings(pts_bf, column, &step);
+        for (const BranchEvent* e : events) {
+          if (e->kind != "period_doubling") continue;
+          const Doubling* best = nullptr;
+          for (const Doubling& d : bf)
+            if (d.from_period == e->orbit.period &&
+                (!best || std::abs(d.value - e->parameter) < std::abs(best->value - e->parameter)))
+              best = &d;
+          nlohmann::json c = {{"continuation", e->parameter}, {"period", e->orbit.period}};
+          if (best) {
+            c["brute_force"] = best->value;
+            c["brute_force_branch"] = best->branch;
+            c["difference"] = e->parameter - best->value;
+            c["sweep_step"] = step;
+            c["within_step"] = std::abs(e->parameter - best->value) <= step;
+          }
+          check.push_back(c);
+        }
+        out.summary["brute_force_doublings"] = bf.size();
+      } catch (const std::exception& ex) {
+        out.summary["over_error"] = ex.what();
+      }
+    } else {
+      out.summary["over_error"] = "no " + file.string() + " (run " + over + " first)";
+    }
+    out.summary["period_doubling_check"] = check;
+  }
+  out.tables = {std::move(branch), std::move(ev)};
+  return out;
+}
+
+}  // namespace magpend
