@@ -7,6 +7,7 @@
 
 #include "core/analysis/equilibria.hpp"
 #include "core/analysis/lyapunov.hpp"
+#include "core/analysis/periodic_orbit.hpp"
 #include "core/analysis/spectrum.hpp"
 #include "core/analysis/strobe.hpp"
 #include "core/io/format.hpp"
@@ -148,8 +149,43 @@ nlohmann::json ProbeAc(const ProbeRequest& q) {
   const LyapunovResult ly = LyapunovAfterStrobe(p, st, period_s, s.lyapunov_periods, solver);
   if (!ly.ok) throw std::runtime_error("lyapunov exponent: " + ly.message);
 
+  nlohmann::json orbit;
+  if (s.orbit) {
+    // Close returns of the window's strobe points, shot at their periods; the orbit with a
+    // strobe point nearest the last one of the window.
+    std::vector<std::vector<double>> seq;
+    for (const auto& y : st.strobe) seq.push_back({y[0], y[1]});
+    ShootingOptions sh;
+    sh.solver.method = solver.method;
+    sh.solver.rtol = std::min(solver.rtol, 1e-10);
+    sh.solver.atol = std::min(solver.atol, 1e-12);
+    sh.samples_per_period = 2;
+    const std::vector<OrbitGuess> guesses =
+        CloseReturns(seq, std::min(kMaxOrbitPeriod, int(seq.size()) - 1), 0.5, 20);
+    const std::vector<PeriodicOrbit> found = OrbitsFromGuesses(p, period_s, 0.0, guesses, sh);
+    const PeriodicOrbit* best = nullptr;
+    double best_d = 0.0;
+    for (const PeriodicOrbit& o : found)
+      for (const auto& x : o.strobe) {
+        const double dist = std::hypot(x[0] - seq.back()[0], x[1] - seq.back()[1]);
+        if (!best || dist < best_d) best = &o, best_d = dist;
+      }
+    orbit = {{"found", best != nullptr}, {"guesses", guesses.size()}, {"orbits", found.size()}};
+    if (best) {
+      orbit["period"] = best->period;
+      orbit["stable"] = best->stable;
+      orbit["residual"] = best->residual;
+      orbit["distance"] = best_d;
+      orbit["multipliers"] = nlohmann::json::array();
+      for (const auto& m : best->multipliers) orbit["multipliers"].push_back({m.real(), m.imag()});
+      orbit["strobe"] = nlohmann::json::array();
+      for (const auto& x : best->strobe) orbit["strobe"].push_back({x[0], x[1]});
+    }
+  }
+
   nlohmann::json j;
   AddCommon(q, r, &j);
+  if (s.orbit) j["orbit"] = orbit;
   j["drive"] = {{"kind", "sine"},
                 {"amplitudes_a", {d.amplitude_1_a, d.amplitude_2_a}},
                 {"frequency_hz", d.frequency_hz},
@@ -265,6 +301,25 @@ std::string FormatAc(const nlohmann::json& j) {
   for (std::size_t k = 0; k < shown; ++k)
     out += "             (" + SignedFixed(strobe[k][0], 6) + ", " + SignedFixed(strobe[k][1], 6) +
            ")\n";
+  if (j.contains("orbit")) {
+    const auto& o = j["orbit"];
+    if (!o["found"].get<bool>()) {
+      out += "  orbit      none converged from " + std::to_string(o["guesses"].get<int>()) +
+             " close returns of the window\n";
+    } else {
+      const int n = o["period"].get<int>();
+      std::string mu;
+      for (const auto& m : o["multipliers"])
+        mu += (mu.empty() ? "" : ", ") + Num(m[0], 4) + (m[1].get<double>() < 0 ? " - " : " + ") +
+              Num(std::abs(m[1].get<double>()), 4) + "i";
+      out += "  orbit      period " + std::to_string(n) + ", " +
+             (o["stable"].get<bool>() ? "stable" : "unstable") + ", multipliers " + mu +
+             "; residual " + Num(o["residual"], 2) + ", " + Num(o["distance"], 2) +
+             " from the last strobe point; strobe:\n";
+      for (const auto& x : o["strobe"])
+        out += "             (" + SignedFixed(x[0], 6) + ", " + SignedFixed(x[1], 6) + ")\n";
+    }
+  }
   out += "  solver     " + s["method"].get<std::string>() + ", rtol " + Num(s["rtol"]) +
          "; sigma " + (j["sigma_nm_per_a"].is_null() ? "-" : Num(j["sigma_nm_per_a"])) +
          " N m/A (" + j["sigma_source"].get<std::string>() + ")\n";

@@ -13,7 +13,10 @@
 // "period" (0 none, 1..10, 11 longer or chaotic), "period_name", "strobe" ([[θ, θ̇], …]),
 // "amplitude_rad", "lyapunov_per_s", "lyapunov_convergence_per_s", "spectrum_peaks_hz",
 // "spectrum_peaks" ([{frequency_hz, amplitude_rad, label}]), "model", "alpha_rad", "drive",
-// "initial_state", "sigma_nm_per_a", "sigma_source", "settings".
+// "initial_state", "sigma_nm_per_a", "sigma_source", "settings"; with ac_settings.orbit, "orbit":
+// the periodic orbit (period 1–10, Newton shooting from the window's close returns,
+// core/analysis/periodic_orbit) nearest the last strobe point, {"found", "period", "stable",
+// "multipliers" ([[re, im], …]), "residual", "strobe", "distance"}.
 //
 //   ProbeRequest q;  q.model = ModelKind::kCharges;  q.currents = {1, 1};
 //   nlohmann::json j = Probe(q);   // throws std::invalid_argument for bad input
@@ -50,6 +53,7 @@ struct AcSettings {
   int lyapunov_periods = 128;   // accumulation of the Lyapunov exponent, periods, >= 1
   double rtol = 1e-8;           // relative tolerance (absolute: rtol·1e-2), (0, 1e-2]
   Method method = Method::kArkodeErk;
+  bool orbit = false;  // also find the periodic orbit nearest the window's last strobe point
 };
 
 struct ProbeRequest {

@@ -18,6 +18,7 @@ struct ProbeArgs {
   std::string model = "1", alpha, currents = "0,0", sigma;
   std::vector<std::string> sets;
   bool json = false;
+  bool orbit = false;
   std::string amplitude, amplitudes, frequency, phase = "0", ic = "0.57,5.0";
   std::string transient_periods = "300", sample_periods = "64", samples_per_period = "64",
               tolerance = "1e-3", lyapunov_periods = "128", rtol = "1e-8", method = "arkode-erk";
@@ -71,6 +72,7 @@ void ParseAc(const ProbeArgs& o, ProbeRequest* q) {
   s.lyapunov_periods = ParseWhole("--lyapunov-periods", o.lyapunov_periods);
   s.rtol = ParseNumber("--rtol", o.rtol);
   ParseMethod(o.method, &s.method);
+  s.orbit = o.orbit;
   // The run's estimated cost against the environment's limits (pipeline/spec/limits.hpp), so that
   // 10^8 transient periods of a slow drive are refused instead of running for days.
   if (d.frequency_hz > 0 && std::isfinite(d.frequency_hz)) {
@@ -157,6 +159,11 @@ Command AddProbeCommand(CLI::App& app) {
   ac_setting("--lyapunov-periods", o->lyapunov_periods,
              "periods of the Lyapunov exponent, after the window");
   ac_setting("--rtol", o->rtol, "relative tolerance (absolute: rtol*1e-2)");
+  ac_opts.push_back(probe
+                        ->add_flag("--orbit", o->orbit,
+                                   "also find the periodic orbit (period 1-10, Newton shooting) "
+                                   "nearest the window's last strobe point")
+                        ->group(ac));
   ac_setting("--method", o->method, "integrator")
       ->check(CLI::IsMember({"arkode-erk", "cvode-adams", "cvode-bdf"}));
   return {probe, [o] { return RunProbe(*o); }};

@@ -777,9 +777,11 @@ void BranchPanel(const std::filesystem::path& dir, const nlohmann::json& result,
       const nlohmann::json o = nlohmann::json::parse(in, nullptr, false);
       if (!o.is_discarded() && HasTable(o, "maxima")) {
         const Table mx = ReadTable(odir, o, tables::BifurcationMaxima(param));
-        const char* names[] = {"brute force, fixed initial state", "brute force, increasing"};
-        const plot::Rgba colors[] = {plot::FromHex(0xA0A0A0), plot::FromHex(0x8FB8DE)};
-        for (int b : {1, 0}) {
+        const char* names[] = {"brute force, fixed initial state", "brute force, increasing",
+                               "brute force, decreasing"};
+        const plot::Rgba colors[] = {plot::FromHex(0xA0A0A0), plot::FromHex(0x8FB8DE),
+                                     plot::FromHex(0xE8B48F)};
+        for (int b : {2, 1, 0}) {
           auto c = Select(mx, "branch", b, {param, "theta_max_rad"});
           plot::Scatter s{.shape = plot::MarkerShape::kCircle,
                           .size_pt = 0.9,
@@ -819,6 +821,24 @@ void BranchPanel(const std::filesystem::path& dir, const nlohmann::json& result,
     if (line.x.size() >= 2) ax->Add(line);
     k = e + 1;
   }
+  // In phase with equal amplitudes the equation is unchanged by (θ, θ̇) → (−θ, −θ̇)
+  // (docs/model.md §1): the orbit's mirror image is an orbit too, with the same multipliers, and
+  // its θ_max is this one's −θ_min.
+  const nlohmann::json& drive = result.value("drive", nlohmann::json::object());
+  const bool equal =
+      std::abs(drive.value("amplitude_1_a", 0.0) - drive.value("amplitude_2_a", 1.0)) < 1e-12;
+  if (param != "phase_rad" && equal && std::abs(drive.value("phase_rad", 1.0)) < 1e-12) {
+    const auto ymin = Column(br, "theta_min_rad");
+    plot::Line mirror{.color = plot::colors::kGrey,
+                      .width_pt = 0.7,
+                      .dash = plot::Dash::kDotted,
+                      .label = "its mirror orbit (θ, θ̇) → (−θ, −θ̇): −θ<sub>min</sub>"};
+    for (std::size_t k = 0; k < x.size(); ++k) {
+      mirror.x.push_back(x[k]);
+      mirror.y.push_back(-ymin[k]);
+    }
+    ax->Add(mirror);
+  }
   if (HasTable(result, "branch_events")) {
     const Table ev = ReadTable(dir, result, tables::ContinuationEvents(param));
     const auto kind = Column(ev, "kind"), ex = Column(ev, param), ey = Column(ev, "theta_max_rad");
@@ -842,7 +862,6 @@ void BranchPanel(const std::filesystem::path& dir, const nlohmann::json& result,
     }
   }
   ax->legend = plot::LegendLocation::kBest;
-  ax->x.margin = 0.0;
   ax->title = DriveTitle(result, param);
   ApplyAxes(r, ParameterLabel(param), "θ<sub>max</sub> (rad)", ax);
 }
