@@ -5,6 +5,7 @@
 #include <sys/wait.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <stdexcept>
 #include <string>
@@ -129,6 +130,28 @@ TEST(ProbeAc, OutOfPhaseSmallCurrentsGiveARobustPeriodOneDominatedByTheDrive) {
       });
   EXPECT_EQ((*largest)["label"], "f");
   EXPECT_NEAR((*largest)["frequency_hz"].get<double>(), 1.0, 1e-6);
+}
+
+TEST(ProbeAc, OrbitFindsTheStablePeriodFourOrbitAtFivePointEightFiveHertz) {
+  // Issue 18's point (1 A, 5.85 Hz, 0, π/10) from (0.37, 0): a period-4 orbit whose multipliers
+  // are a complex pair of modulus ≈ 0.90 (2.6 % contraction per drive period).
+  ProbeRequest q = Short(1.0, 0.0);
+  q.ac->frequency_hz = 5.85;
+  q.ac->initial_state = {0.37, 0.0};
+  q.ac_settings.transient_periods = 300;
+  q.ac_settings.orbit = true;
+  const nlohmann::json j = Probe(q);
+  const auto& o = j["orbit"];
+  ASSERT_TRUE(o["found"].get<bool>()) << j.dump();
+  EXPECT_EQ(o["period"], 4);
+  EXPECT_TRUE(o["stable"].get<bool>());
+  ASSERT_EQ(o["multipliers"].size(), 2u);
+  const double mod =
+      std::hypot(o["multipliers"][0][0].get<double>(), o["multipliers"][0][1].get<double>());
+  EXPECT_NEAR(mod, 0.899, 0.01);
+  EXPECT_NEAR(std::pow(mod, 0.25), 0.974, 0.003);
+  EXPECT_LT(o["distance"].get<double>(), 0.01);
+  EXPECT_EQ(RunProbe("--orbit").exit_code, 2) << "--orbit is an AC option";
 }
 
 TEST(ProbeAc, TheBinaryRejectsConstantCurrentsTogetherWithAFrequency) {
