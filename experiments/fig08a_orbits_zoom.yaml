@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../schemas/spec.schema.json
 id: fig08a_orbits_zoom
 title: "The period-2 orbit of Fig 8a continued in f, over a fine brute-force sweep"
 paper_figure: ""

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../schemas/spec.schema.json
 id: fig08a_pd_sweep
 title: "Fig 8a's setup swept finely around the period doublings of its period-2 orbit"
 paper_figure: ""
