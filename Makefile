@@ -17,6 +17,14 @@
 BUILD_DIR  ?= build
 BUILD_TYPE ?= Release
 JOBS       ?= $(shell nproc 2>/dev/null || echo 2)
+NPROC      := $(shell nproc 2>/dev/null || echo 2)
+# Threads of each run under `make report`: the cores divided among make's parallel jobs (-jN: N
+# jobs; -j without N: unlimited, 1 thread each; no -j: every core), so `make -j2 report` on 2
+# cores runs 2 jobs of 1 thread, not 2 of 2. Read in the recipe, where MAKEFLAGS holds -jN. A
+# MAGPEND_THREADS set by the caller wins.
+JOBS_FLAG   = $(lastword $(filter -j%,$(MAKEFLAGS)))
+MAKE_JOBS   = $(if $(JOBS_FLAG),$(or $(patsubst -j%,%,$(JOBS_FLAG)),$(NPROC)),1)
+RUN_THREADS = $(shell t=$$(( $(NPROC) / $(MAKE_JOBS) )); [ $$t -ge 1 ] || t=1; echo $$t)
 PROFILE    := $(if $(QUICK),quick,full)
 OUT        ?= $(BUILD_DIR)/$(if $(QUICK),out-quick,out)
 REPORT_DIR ?= $(BUILD_DIR)/$(if $(QUICK),report-quick,report)
@@ -49,7 +57,9 @@ report: build
 	@mkdir -p $(OUT)
 	$(MAGPEND) deps --out $(OUT) --profile $(PROFILE) --magpend $(MAGPEND) \
 	  --makefile $(OUT)/rules.mk $(SPECS)
-	@status=0; $(MAKE) --no-print-directory -k -f $(OUT)/rules.mk all || status=1; \
+	@echo "runs: $${MAGPEND_THREADS:-$(RUN_THREADS)} thread(s) each (MAGPEND_THREADS)"
+	@status=0; MAGPEND_THREADS=$${MAGPEND_THREADS:-$(RUN_THREADS)} \
+	  $(MAKE) --no-print-directory -k -f $(OUT)/rules.mk all || status=1; \
 	  $(MAGPEND) index $(OUT) >/dev/null || true; \
 	  $(MAGPEND) report --out $(OUT) --report $(REPORT_DIR) || status=1; \
 	  if [ -f $(REPORT_DIR)/manifest.previous.json ]; then \
@@ -68,7 +78,8 @@ fig-%: build
 	@mkdir -p $(OUT)
 	@$(MAGPEND) deps --out $(OUT) --profile $(PROFILE) --magpend $(MAGPEND) \
 	  --makefile $(OUT)/rules.mk $(SPECS)
-	@$(MAKE) --no-print-directory -f $(OUT)/rules.mk $(OUT)/$*/result.json
+	@MAGPEND_THREADS=$${MAGPEND_THREADS:-$(RUN_THREADS)} \
+	  $(MAKE) --no-print-directory -f $(OUT)/rules.mk $(OUT)/$*/result.json
 
 bench: build
 	$(BUILD_DIR)/bench/bench_equilibria

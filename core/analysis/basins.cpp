@@ -218,7 +218,7 @@ BasinResult ComputeBasins(const Pendulum& pendulum, const BasinOptions& o) {
   if (!b.equilibria.ok) throw std::invalid_argument("equilibria: " + b.equilibria.message);
   const Wells wells(pendulum, c, b.equilibria, &b.stable);
   const KernelCoefficients k = KernelCoefficientsFor(pendulum);
-  b.threads = o.threads > 0 ? o.threads : HardwareThreads();
+  b.threads = o.threads > 0 ? o.threads : DefaultThreads();
   b.target = o.scalar ? "scalar (std::)" : EnsembleTarget();
   b.lanes = o.scalar ? 1 : EnsembleLanes();
 

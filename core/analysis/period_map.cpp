@@ -125,7 +125,7 @@ PeriodMapResult ComputePeriodMap(const Pendulum& pendulum, double phase_rad,
   m.periods_integrated.assign(cells, 0);
   m.exit_period.assign(cells, 0);
   std::vector<std::array<double, 2>> last(cells, {0.0, 0.0});
-  m.threads = o.threads > 0 ? o.threads : HardwareThreads();
+  m.threads = o.threads > 0 ? o.threads : DefaultThreads();
   m.target = o.engine.scalar ? "scalar (std::)" : EnsembleTarget();
   m.lanes = o.engine.scalar ? 1 : EnsembleLanes();
   const KernelCoefficients k = KernelCoefficientsFor(pendulum);

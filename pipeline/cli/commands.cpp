@@ -2,11 +2,13 @@
 // subcommand shares.
 #include "pipeline/cli/commands.hpp"
 
+#include <cstdlib>
 #include <iostream>
 #include <memory>
 #include <set>
 #include <stdexcept>
 
+#include "core/ensemble/thread_pool.hpp"
 #include "core/io/atomic_file.hpp"
 #include "core/io/encoder_log.hpp"
 #include "core/io/utf8.hpp"
@@ -26,12 +28,19 @@ struct RunArgs {
   std::string out_dir = "build/out";
   bool quiet = false;
   std::string profile = "full";
+  int threads = 0;
 };
 
 // Runs estimated above these say so before they start.
 constexpr double kAnnouncedSteps = 1e10, kAnnouncedBytes = 1024.0 * 1024.0 * 1024.0;
 
 int RunSpecs(const RunArgs& o) {
+  if (o.threads == 0 && ThreadsFromEnvironment() < 0) {
+    std::cerr << "magpend run: MAGPEND_THREADS must be a positive integer (got '"
+              << std::getenv("MAGPEND_THREADS") << "')\n";
+    return kBadInput;
+  }
+  SetDefaultThreads(o.threads);
   if (!IsValidUtf8(o.out_dir)) {
     std::cerr << "magpend run: --out: the folder name is not valid UTF-8 (it is written into "
                  "result.json)\n";
@@ -126,6 +135,10 @@ Command AddRunCommand(CLI::App& app) {
   run->add_flag("-q,--quiet", o->quiet, "print only failures");
   run->add_option("--profile", o->profile, "full, or quick: every spec at reduced resolution")
       ->check(CLI::IsMember(ProfileNames()))
+      ->capture_default_str();
+  run->add_option("--threads", o->threads,
+                  "worker threads of each run (default 0: MAGPEND_THREADS, else every core)")
+      ->check(CLI::Range(0, 4096))
       ->capture_default_str();
   return {run, [o] { return RunSpecs(*o); }};
 }

@@ -4,6 +4,7 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <memory>
 #include <numbers>
 #include <stdexcept>
@@ -149,6 +150,39 @@ TEST(ThreadPool, ABifurcationValueThatThrowsReachesTheCaller) {
     o.threads = threads;
     EXPECT_THROW(Bifurcation(at, o), std::runtime_error) << "threads " << threads;
   }
+}
+
+// The default worker count: --threads (SetDefaultThreads) over MAGPEND_THREADS over the hardware;
+// a malformed MAGPEND_THREADS is reported (-1) and not used.
+TEST(ThreadPool, DefaultThreadsFollowTheSettingThenTheEnvironment) {
+  const char* saved = std::getenv("MAGPEND_THREADS");
+  const std::string old = saved ? saved : "";
+  setenv("MAGPEND_THREADS", "3", 1);
+  EXPECT_EQ(ThreadsFromEnvironment(), 3);
+  EXPECT_EQ(DefaultThreads(), 3);
+  SetDefaultThreads(5);
+  EXPECT_EQ(DefaultThreads(), 5);
+  SetDefaultThreads(0);
+  for (const char* bad : {"0", "-2", "two", "3x", "99999"}) {
+    setenv("MAGPEND_THREADS", bad, 1);
+    EXPECT_EQ(ThreadsFromEnvironment(), -1) << bad;
+    EXPECT_EQ(DefaultThreads(), HardwareThreads()) << bad;
+  }
+  unsetenv("MAGPEND_THREADS");
+  EXPECT_EQ(ThreadsFromEnvironment(), 0);
+  EXPECT_EQ(DefaultThreads(), HardwareThreads());
+  // RunParallel with threads 0 uses that many workers (distinct thread ids seen by the tasks).
+  setenv("MAGPEND_THREADS", "1", 1);
+  std::atomic<int> off_caller{0};
+  const auto caller = std::this_thread::get_id();
+  RunParallel(64, 0, [&](std::size_t) {
+    if (std::this_thread::get_id() != caller) ++off_caller;
+  });
+  EXPECT_EQ(off_caller.load(), 0);
+  if (saved)
+    setenv("MAGPEND_THREADS", old.c_str(), 1);
+  else
+    unsetenv("MAGPEND_THREADS");
 }
 
 }  // namespace
