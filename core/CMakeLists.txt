@@ -17,6 +17,7 @@ add_library(magpend_core STATIC
   solve/versions.cpp
   ensemble/kernel.cpp
   ensemble/strobe_cells.cpp
+  ensemble/tangent.cpp
   ensemble/thread_pool.cpp
   ensemble/tiles.cpp
   analysis/equilibria.cpp
@@ -27,6 +28,7 @@ add_library(magpend_core STATIC
   analysis/harmonic_balance.cpp
   analysis/spectrum.cpp
   analysis/bifurcation.cpp
+  analysis/bifurcation_ensemble.cpp
   analysis/period_map.cpp
   analysis/basins.cpp
   analysis/differentiate.cpp

@@ -1,5 +1,6 @@
 #include "core/analysis/bifurcation.hpp"
 
+#include <chrono>
 #include <cmath>
 
 #include "core/ensemble/thread_pool.hpp"
@@ -20,6 +21,14 @@ bool BifurcationOptions::IsValid(std::string* why) const {
     w = "threads must be >= 0";
   else if (!strobe.IsValid(&w))
     w = "strobe: " + w;
+  else if (reference_sample < 0)
+    w = "reference_sample must be >= 0";
+  else if (!(maxima_tolerance_rad > 0))
+    w = "maxima_tolerance_rad must be > 0";
+  else if (!(lyapunov_tolerance_per_s >= 0) || lyapunov_max_periods < lyapunov_periods)
+    w = "lyapunov_tolerance_per_s must be >= 0 and lyapunov_max_periods >= lyapunov_periods";
+  else if (!engine.IsValid(&w))
+    w = "engine: " + w;
   if (w.empty()) return true;
   if (why) *why = w;
   return false;
@@ -92,7 +101,10 @@ BifurcationResult Bifurcation(const SystemAt& at, const BifurcationOptions& o) {
     for (std::size_t k = 0; k < n; ++k)
       tasks.push_back([&, k] { fixed.points[k] = Compute(at, values[k], o.initial_state, o); });
 
+  const auto start = std::chrono::steady_clock::now();
   RunParallel(tasks.size(), o.threads, [&](std::size_t t) { tasks[t](); });
+  r.sweep_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  r.threads = o.threads > 0 ? o.threads : DefaultThreads();
 
   for (BifurcationBranch* b : {&fixed, &up, &down}) {
     if (b->points.empty()) continue;

@@ -18,6 +18,7 @@
 #pragma once
 
 #include <array>
+#include <cstdint>
 #include <functional>
 #include <limits>
 #include <memory>
@@ -26,6 +27,8 @@
 
 #include "core/analysis/lyapunov.hpp"
 #include "core/analysis/strobe.hpp"
+#include "core/ensemble/strobe_cells.hpp"
+#include "core/model/pendulum.hpp"
 #include "core/solve/ode.hpp"
 
 namespace magpend {
@@ -50,6 +53,21 @@ struct BifurcationOptions {
   int lyapunov_periods = 64;   // accumulation periods after the window, >= 1
   StrobeOptions strobe;        // transient, window, tolerances, solver
   int threads = 0;             // worker threads, 0 = hardware concurrency
+  // The ensemble engine (EnsembleBifurcation): steps per period, step bound, early exit, scalar
+  // baseline; its transient and window are strobe's (transient rounded up to whole periods).
+  StrobeCellsOptions engine = DefaultSweepEngine();
+  // Its check: this many values per branch (seeded) rerun through SUNDIALS from the same state.
+  int reference_sample = 12;
+  IntegratorOptions reference_solver;  // rtol 1e-10, atol 1e-12 (integrator.hpp defaults)
+  double maxima_tolerance_rad = 1e-3;  // periodic values: maxima agree within this, rad
+  // λ of the ensemble engine: on the sweep's RK4 steps with the tangent from the equation of
+  // motion's derivatives (LaneLyapunov), or through SUNDIALS (LyapunovAfterStrobe) when false;
+  // with a tolerance > 0 the accumulation is extended until it converges (up to the cap).
+  bool lyapunov_on_kernel = true;
+  double lyapunov_tolerance_per_s = 0.0;
+  int lyapunov_max_periods = 4096;
+  std::uint64_t seed = 1;
+  static StrobeCellsOptions DefaultSweepEngine();
   bool IsValid(std::string* why) const;
 };
 
@@ -69,16 +87,60 @@ struct BifurcationBranch {
   std::vector<BifurcationPoint> points;  // in increasing parameter order for every mode
 };
 
+// The ensemble sweep against SUNDIALS on a seeded sample of values (EnsembleBifurcation).
+struct SweepReferenceRow {
+  std::string mode;  // branch
+  double value = 0.0;
+  int code = -1, reference_code = -1;
+  double maxima_difference_rad = -1;  // both periodic of one class: max distance between the two
+                                      // sets of maxima (each to the nearest of the other); else -1
+  double closure_rad = -1;  // periodic: n SUNDIALS periods from the ensemble's final state; else -1
+};
+struct SweepReference {
+  int compared = 0, same_class = 0;
+  int periodic_compared = 0, maxima_agree = 0;  // same periodic class; maxima within tolerance
+  double max_maxima_difference_rad = 0.0;
+  int cycles_checked = 0, cycles_closed = 0;  // closure within the classification tolerance
+  double max_closure_rad = 0.0;
+  double seconds = 0.0;
+  std::vector<SweepReferenceRow> rows;
+};
+
 struct BifurcationResult {
   bool ok = true;
   std::string message;  // why not ok; individual failed points do not fail the diagram
   std::vector<BifurcationBranch> branches;
   int failed_points = 0;
+  // How it was computed.
+  std::string engine = "sundials";  // "sundials" or "ensemble"
+  std::string target;               // ensemble: SIMD target
+  int lanes = 1, threads = 1;
+  double sweep_seconds = 0.0, lyapunov_seconds = 0.0;
+  SweepReference reference;  // ensemble only
+};
+
+// A sweep of the sinusoidally driven pendulum: the value is the frequency (i1 = A1 sin ωt, i2 =
+// A2 sin(ωt − φ)) or the amplitude Im1 = Im2 at the fixed frequency.
+struct PendulumSweep {
+  ModelKind kind = ModelKind::kCharges;
+  PendulumParameters parameters;
+  bool by_frequency = true;
+  double amplitude_1_a = 1.0, amplitude_2_a = 1.0, frequency_hz = 1.0, phase_rad = 0.0;
+  // (A1, A2, f) at a value.
+  [[nodiscard]] std::array<double, 3> At(double value) const;
 };
 
 // The parameter values of a sweep, evenly spaced from `from` to `to`.
 std::vector<double> SweepValues(const BifurcationOptions& options);
 
 BifurcationResult Bifurcation(const SystemAt& at, const BifurcationOptions& options);
+
+// The same diagram on the ensemble integrator (RunSweptLanes): the fixed branch's values as
+// lanes, the continued chains advanced beside them (each value of a chain starts from the chain's
+// previous final state, one value per round), maxima from the steps' Hermite interpolants, the
+// maps' early exit and classification; λ from each value's final state (LaneLyapunov, or
+// SUNDIALS' LyapunovAfterStrobe); then the reference check (result.reference).
+BifurcationResult EnsembleBifurcation(const PendulumSweep& sweep,
+                                      const BifurcationOptions& options);
 
 }  // namespace magpend

@@ -6,6 +6,7 @@
 
 #include <hwy/highway.h>
 
+#include "core/ensemble/hermite.hpp"
 #include "core/ensemble/kernel.hpp"
 
 HWY_BEFORE_NAMESPACE();
@@ -248,6 +249,162 @@ void AccelerationsImpl(const KernelCoefficients& k, std::size_t n, const double*
   }
 }
 
+// RunSweptLanes: lanes with their own drive (see kernel.hpp). Steps run in lockstep until some
+// lane ends a period; then every vector is stored, those lanes are reported (and reloaded when
+// finished), and the run goes on.
+void RunSweptLanesImpl(const KernelCoefficients& k, SweptLaneSource* source) {
+  const hn::ScalableTag<double> d;
+  using V = hn::Vec<decltype(d)>;
+  const int w = static_cast<int>(hn::Lanes(d));
+  const int lanes = kUnroll * w;
+  constexpr int kFields = 13;
+  std::vector<double> buf(static_cast<std::size_t>(lanes) * kFields);
+  double* const th_a = buf.data();
+  double* const v_a = th_a + lanes;
+  double* const a1_a = v_a + lanes;
+  double* const a2_a = a1_a + lanes;
+  double* const n_a = a2_a + lanes;   // steps per period
+  double* const j_a = n_a + lanes;    // steps done in the current period
+  double* const h_a = j_a + lanes;    // step, s
+  double* const cp_a = h_a + lanes;   // cos φ
+  double* const sp_a = cp_a + lanes;  // sin φ
+  double* const s0_a = sp_a + lanes;  // sin and cos of the drive phase at the step's start
+  double* const c0_a = s0_a + lanes;
+  double* const lo_a = c0_a + lanes;
+  double* const hi_a = lo_a + lanes;
+  std::vector<double> old_th(static_cast<std::size_t>(w)), old_v(old_th.size()),
+      new_th(old_th.size()), new_v(old_th.size()), step(old_th.size());
+  std::vector<char> active(static_cast<std::size_t>(lanes), 0);
+  int running = 0;
+  const auto reset_period = [&](int lane) {
+    j_a[lane] = 0.0;
+    s0_a[lane] = 0.0;
+    c0_a[lane] = 1.0;
+    lo_a[lane] = hi_a[lane] = th_a[lane];
+  };
+  const auto load = [&](int lane) {
+    SweptLaneStart s;
+    if (source->Load(lane, &s)) {
+      th_a[lane] = s.theta;
+      v_a[lane] = s.velocity;
+      a1_a[lane] = s.amplitude_1;
+      a2_a[lane] = s.amplitude_2;
+      n_a[lane] = static_cast<double>(std::max(1, s.steps_per_period));
+      h_a[lane] = 1.0 / (s.frequency_hz * n_a[lane]);
+      cp_a[lane] = std::cos(s.phase_rad);
+      sp_a[lane] = std::sin(s.phase_rad);
+      if (!active[lane]) ++running;
+      active[lane] = 1;
+    } else {
+      // An idle lane integrates the pendulum at rest under no drive; its results are unused.
+      th_a[lane] = v_a[lane] = a1_a[lane] = a2_a[lane] = 0.0;
+      n_a[lane] = 64.0;
+      h_a[lane] = 1.0 / 64.0;
+      cp_a[lane] = 1.0;
+      sp_a[lane] = 0.0;
+      if (active[lane]) --running;
+      active[lane] = 0;
+    }
+    reset_period(lane);
+  };
+  for (int lane = 0; lane < lanes; ++lane) load(lane);
+
+  const V zero = hn::Zero(d), one = hn::Set(d, 1.0), two = hn::Set(d, 2.0);
+  const V half_c = hn::Set(d, 0.5), sixth_c = hn::Set(d, 1.0 / 6.0);
+  const V two_pi = hn::Set(d, 2.0 * 3.14159265358979323846);
+  while (running > 0) {
+    V th[kUnroll], v[kUnroll], a1[kUnroll], a2[kUnroll], nn[kUnroll], jj[kUnroll], h[kUnroll],
+        cp[kUnroll], sp[kUnroll], s0[kUnroll], c0[kUnroll], lo[kUnroll], hi[kUnroll];
+    for (int u = 0; u < kUnroll; ++u) {
+      const int o = u * w;
+      th[u] = hn::LoadU(d, th_a + o);
+      v[u] = hn::LoadU(d, v_a + o);
+      a1[u] = hn::LoadU(d, a1_a + o);
+      a2[u] = hn::LoadU(d, a2_a + o);
+      nn[u] = hn::LoadU(d, n_a + o);
+      jj[u] = hn::LoadU(d, j_a + o);
+      h[u] = hn::LoadU(d, h_a + o);
+      cp[u] = hn::LoadU(d, cp_a + o);
+      sp[u] = hn::LoadU(d, sp_a + o);
+      s0[u] = hn::LoadU(d, s0_a + o);
+      c0[u] = hn::LoadU(d, c0_a + o);
+      lo[u] = hn::LoadU(d, lo_a + o);
+      hi[u] = hn::LoadU(d, hi_a + o);
+    }
+    for (bool period_end = false; !period_end;) {
+      for (int u = 0; u < kUnroll; ++u) {
+        const V half = hn::Mul(half_c, h[u]);
+        V sh, ch, s1, c1;
+        SinCos(d, hn::Div(hn::Mul(two_pi, hn::Add(jj[u], half_c)), nn[u]), &sh, &ch);
+        SinCos(d, hn::Div(hn::Mul(two_pi, hn::Add(jj[u], one)), nn[u]), &s1, &c1);
+        // sin(x − φ) = sin x cos φ − cos x sin φ.
+        const V i10 = hn::Mul(a1[u], s0[u]);
+        const V i20 = hn::Mul(a2[u], hn::MulSub(s0[u], cp[u], hn::Mul(c0[u], sp[u])));
+        const V i1m = hn::Mul(a1[u], sh);
+        const V i2m = hn::Mul(a2[u], hn::MulSub(sh, cp[u], hn::Mul(ch, sp[u])));
+        const V i11 = hn::Mul(a1[u], s1);
+        const V i21 = hn::Mul(a2[u], hn::MulSub(s1, cp[u], hn::Mul(c1, sp[u])));
+        const V k1 = Acceleration(d, k, th[u], v[u], i10, i20);
+        const V th2 = hn::MulAdd(half, v[u], th[u]);
+        const V v2 = hn::MulAdd(half, k1, v[u]);
+        const V k2 = Acceleration(d, k, th2, v2, i1m, i2m);
+        const V th3 = hn::MulAdd(half, v2, th[u]);
+        const V v3 = hn::MulAdd(half, k2, v[u]);
+        const V k3 = Acceleration(d, k, th3, v3, i1m, i2m);
+        const V th4 = hn::MulAdd(h[u], v3, th[u]);
+        const V v4 = hn::MulAdd(h[u], k3, v[u]);
+        const V k4 = Acceleration(d, k, th4, v4, i11, i21);
+        const V sixth = hn::Mul(sixth_c, h[u]);
+        const V th_new =
+            hn::MulAdd(sixth, hn::Add(hn::MulAdd(two, hn::Add(v2, v3), v[u]), v4), th[u]);
+        const V v_new = hn::MulAdd(sixth, hn::Add(hn::MulAdd(two, hn::Add(k2, k3), k1), k4), v[u]);
+        const auto turns = hn::Or(hn::And(hn::Gt(v[u], zero), hn::Le(v_new, zero)),
+                                  hn::And(hn::Lt(v[u], zero), hn::Ge(v_new, zero)));
+        if (!hn::AllFalse(d, turns)) {
+          hn::StoreU(th[u], d, old_th.data());
+          hn::StoreU(v[u], d, old_v.data());
+          hn::StoreU(th_new, d, new_th.data());
+          hn::StoreU(v_new, d, new_v.data());
+          hn::StoreU(h[u], d, step.data());
+          for (int l = 0; l < w; ++l) {
+            double extremum = 0.0;
+            if (active[u * w + l] && HermiteExtremum(old_th[l], old_v[l], new_th[l], new_v[l],
+                                                     step[l], &extremum, nullptr))
+              source->OnExtremum(u * w + l, extremum, old_v[l] > 0);
+          }
+        }
+        th[u] = th_new;
+        v[u] = v_new;
+        lo[u] = hn::Min(lo[u], th_new);
+        hi[u] = hn::Max(hi[u], th_new);
+        s0[u] = s1;
+        c0[u] = c1;
+        jj[u] = hn::Add(jj[u], one);
+        period_end = period_end || !hn::AllFalse(d, hn::Ge(jj[u], nn[u]));
+      }
+    }
+    for (int u = 0; u < kUnroll; ++u) {
+      const int o = u * w;
+      hn::StoreU(th[u], d, th_a + o);
+      hn::StoreU(v[u], d, v_a + o);
+      hn::StoreU(jj[u], d, j_a + o);
+      hn::StoreU(s0[u], d, s0_a + o);
+      hn::StoreU(c0[u], d, c0_a + o);
+      hn::StoreU(lo[u], d, lo_a + o);
+      hn::StoreU(hi[u], d, hi_a + o);
+    }
+    for (int lane = 0; lane < lanes; ++lane) {
+      if (j_a[lane] < n_a[lane]) continue;
+      if (active[lane] &&
+          source->AfterPeriod(lane, th_a[lane], v_a[lane], lo_a[lane], hi_a[lane])) {
+        load(lane);
+      } else {
+        reset_period(lane);
+      }
+    }
+  }
+}
+
 int LanesImpl() { return kUnroll * static_cast<int>(hn::Lanes(hn::ScalableTag<double>())); }
 
 }  // namespace HWY_NAMESPACE
@@ -264,6 +421,7 @@ namespace magpend {
 HWY_EXPORT(RunLanesImpl);
 HWY_EXPORT(LanesImpl);
 HWY_EXPORT(AccelerationsImpl);
+HWY_EXPORT(RunSweptLanesImpl);
 
 KernelCoefficients KernelCoefficientsFor(const Pendulum& pendulum) {
   const PendulumParameters& p = pendulum.parameters();
@@ -368,6 +526,47 @@ void RunLanesScalar(const KernelCoefficients& k, const ChunkPlan& plan, LaneSour
       done = source->AfterChunk(0, th, v, lo, hi);
     }
   }
+}
+
+void RunSweptLanesScalar(const KernelCoefficients& k, SweptLaneSource* source) {
+  SweptLaneStart s;
+  while (source->Load(0, &s)) {
+    const int n = std::max(1, s.steps_per_period);
+    const double h = 1.0 / (s.frequency_hz * n);
+    double th = s.theta, v = s.velocity;
+    for (bool done = false; !done;) {
+      double lo = th, hi = th;
+      for (int j = 0; j < n; ++j) {
+        double i1[3], i2[3];
+        for (int st = 0; st < 3; ++st) {
+          const double phase = 2.0 * std::numbers::pi * (j + 0.5 * st) / n;
+          i1[st] = s.amplitude_1 * std::sin(phase);
+          i2[st] = s.amplitude_2 * std::sin(phase - s.phase_rad);
+        }
+        const double k1 = ScalarAcceleration(k, th, v, i1[0], i2[0]);
+        const double th2 = th + 0.5 * h * v, v2 = v + 0.5 * h * k1;
+        const double k2 = ScalarAcceleration(k, th2, v2, i1[1], i2[1]);
+        const double th3 = th + 0.5 * h * v2, v3 = v + 0.5 * h * k2;
+        const double k3 = ScalarAcceleration(k, th3, v3, i1[1], i2[1]);
+        const double th4 = th + h * v3, v4 = v + h * k3;
+        const double k4 = ScalarAcceleration(k, th4, v4, i1[2], i2[2]);
+        const double th_new = th + h / 6.0 * (v + 2.0 * (v2 + v3) + v4);
+        const double v_new = v + h / 6.0 * (k1 + 2.0 * (k2 + k3) + k4);
+        double extremum = 0.0;
+        if (HermiteExtremum(th, v, th_new, v_new, h, &extremum, nullptr))
+          source->OnExtremum(0, extremum, v > 0);
+        th = th_new;
+        v = v_new;
+        lo = std::min(lo, th);
+        hi = std::max(hi, th);
+      }
+      done = source->AfterPeriod(0, th, v, lo, hi);
+    }
+  }
+}
+
+void RunSweptLanes(const KernelCoefficients& k, SweptLaneSource* source) {
+  HWY_DYNAMIC_DISPATCH(RunSweptLanesImpl)(k, source);
 }
 
 void RunLanes(const KernelCoefficients& k, const ChunkPlan& plan, LaneSource* source) {

@@ -80,6 +80,38 @@ void RunLanes(const KernelCoefficients& k, const ChunkPlan& plan, LaneSource* so
 // side is eom::Acceleration, the same as Pendulum::Rhs bit for bit.
 void RunLanesScalar(const KernelCoefficients& k, const ChunkPlan& plan, LaneSource* source);
 
+// --- per-lane drives: sweeps ----------------------------------------------------------------
+//
+// The same RK4 with every lane under its own sinusoidal drive: i1 = A1 sin(ωt), i2 = A2 sin(ωt −
+// φ) with the lane's own f, φ and steps per period N (h = 1/(f N)). The drive is evaluated from the
+// lane's step index (phase 2π (j + s/2)/N, the same formula as ChunkPlan::Periodic) with the
+// kernel's sine, not from a table, so lanes with different frequencies run side by side; each lane
+// reports after each of its own periods (t = kT exactly), and the local extrema of θ inside each
+// step are located on the step's cubic Hermite interpolant (hermite.hpp) and reported as they
+// occur. A lane's arithmetic depends only on its own trajectory, as in RunLanes.
+struct SweptLaneStart {
+  double amplitude_1 = 0, amplitude_2 = 0;  // A
+  double frequency_hz = 1, phase_rad = 0;   // f, φ
+  int steps_per_period = 64;                // N >= 1
+  double theta = 0, velocity = 0;           // rad, rad/s
+};
+
+class SweptLaneSource {
+ public:
+  virtual ~SweptLaneSource() = default;
+  virtual bool Load(int lane, SweptLaneStart* start) = 0;
+  // A local maximum (maximum = true) or minimum of θ inside the lane's current period.
+  virtual void OnExtremum(int lane, double theta, bool maximum) = 0;
+  // After each of the lane's periods: its state and min/max θ over the period's step points.
+  // Returns true when the lane's trajectory is finished (the lane is then loaded again).
+  virtual bool AfterPeriod(int lane, double theta, double velocity, double theta_min,
+                           double theta_max) = 0;
+};
+
+void RunSweptLanes(const KernelCoefficients& k, SweptLaneSource* source);
+// The scalar baseline of RunSweptLanes (eom::Acceleration, std::sin), one trajectory at a time.
+void RunSweptLanesScalar(const KernelCoefficients& k, SweptLaneSource* source);
+
 // θ̈ of the vector kernel's right-hand side, as RunLanes evaluates it on the dispatched target, at
 // n states (θ, θ̇) with coil currents (i1, i2): out[j] for state j. For the tests that hold the
 // vector form to eom::Acceleration.

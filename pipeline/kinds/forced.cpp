@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <memory>
 
@@ -227,7 +228,26 @@ BifurcationAnalysis BifurcationAnalysis::Read(MapReader& m, const ExperimentSpec
   if (auto v = m.TakeInteger("lyapunov_periods", 1, 1000000))
     o.lyapunov_periods = static_cast<int>(*v);
   if (auto v = m.TakeInteger("threads", 0, 1024)) o.threads = static_cast<int>(*v);
+  if (auto e = m.TakeChoice("engine", {"ensemble", "sundials"})) a.engine = *e;
+  StrobeCellsOptions& e = o.engine;
+  if (auto v = m.TakeInteger("steps_per_period", 8, 1000000)) e.steps_per_period = int(*v);
+  e.max_step_s = m.TakeNumber("max_step_s", e.max_step_s, Range{0, 1, true});
+  if (auto v = m.TakeBool("early_exit")) e.early_exit = *v;
+  e.exit_tolerance_rad =
+      m.TakeNumber("exit_tolerance_rad", e.exit_tolerance_rad, Range{0, 1e-3, true});
+  if (auto v = m.TakeInteger("exit_repeats", 2, 1000)) e.exit_repeats = int(*v);
+  if (auto v = m.TakeInteger("reference_sample", 0, 100000)) o.reference_sample = int(*v);
+  o.lyapunov_tolerance_per_s =
+      m.TakeNumber("lyapunov_tolerance_per_s", o.lyapunov_tolerance_per_s, Range{0, 100});
+  if (auto v = m.TakeInteger("lyapunov_max_periods", 1, 10000000))
+    o.lyapunov_max_periods = static_cast<int>(*v);
+  if (auto v = m.TakeChoice("lyapunov_engine", {"kernel", "sundials"}))
+    o.lyapunov_on_kernel = *v == "kernel";
+  o.maxima_tolerance_rad =
+      m.TakeNumber("maxima_tolerance_rad", o.maxima_tolerance_rad, Range{0, 1, true});
   ReadStrobeOptions(m, &o.strobe);
+  e.velocity_scale_s = o.strobe.velocity_scale_s;
+  e.max_period = o.strobe.max_period;
   return a;
 }
 
@@ -242,6 +262,22 @@ Cost BifurcationAnalysis::Estimate(const ExperimentSpec& s) const {
     const double v = o.from + (o.to - o.from) * k / std::max(1, o.count - 1);
     seconds += periods * (parameter == "frequency_hz" && v > 0 ? 1.0 / v : DrivePeriod(s));
   }
+  if (engine == "ensemble") {
+    // RK4 steps of the sweep (at most: no early exit) plus λ and the reference sample on SUNDIALS.
+    double rk4 = 0.0, lyapunov_s = 0.0;
+    const double window = o.strobe.transient_periods + o.strobe.sample_periods;
+    for (int k = 0; k < o.count; ++k) {
+      const double v = o.from + (o.to - o.from) * k / std::max(1, o.count - 1);
+      const double f = parameter == "frequency_hz" && v > 0 ? v : 1.0 / DrivePeriod(s);
+      rk4 += window * StepsPerPeriod(f, o.engine);
+      lyapunov_s += (o.lyapunov ? o.lyapunov_periods : 0) / f;
+    }
+    const double reference = 3.0 * o.reference_sample * Cost::AdaptiveSteps(seconds / o.count, 0);
+    return {.steps = branches * (rk4 + Cost::AdaptiveSteps(2.0 * lyapunov_s, 0)) + reference,
+            .bytes = branches * o.count * Cost::TableBytes(o.strobe.sample_periods + 1.0, 6),
+            .what = Cost::Num(branches) + " branches × " + Cost::Num(o.count) + " values × " +
+                    Cost::Num(window) + " periods of RK4 lanes (ensemble)"};
+  }
   return {.steps = branches * Cost::AdaptiveSteps(seconds, 0),
           .bytes = branches * o.count * Cost::TableBytes(o.strobe.sample_periods + 1.0, 6),
           .what = Cost::Num(branches) + " branches × " + Cost::Num(o.count) + " values × " +
@@ -251,6 +287,7 @@ Cost BifurcationAnalysis::Estimate(const ExperimentSpec& s) const {
 
 void BifurcationAnalysis::Quick() {
   options.count = std::min(options.count, 48);
+  options.reference_sample = std::min(options.reference_sample, 4);
   options.lyapunov_periods = std::min(options.lyapunov_periods, 16);
   QuickStrobe(&options.strobe);
 }
@@ -309,6 +346,72 @@ BranchTables TabulateBranches(const BifurcationResult& r, const std::string& col
   return t;
 }
 
+nlohmann::json SweepEngineJson(const std::string& engine, const BifurcationOptions& o,
+                               const BifurcationResult& r) {
+  char solver[96];
+  std::snprintf(solver, sizeof solver, "SUNDIALS %s, rtol %g, atol %g",
+                MethodName(o.strobe.solver.method), o.strobe.solver.rtol, o.strobe.solver.atol);
+  const bool kernel_lyapunov = engine == "ensemble" && o.lyapunov_on_kernel;
+  nlohmann::json j = {
+      {"engine", engine},
+      {"threads", r.threads},
+      {"sweep_seconds", r.sweep_seconds},
+      {"lyapunov_seconds", r.lyapunov_seconds},
+      {"lyapunov_integrator",
+       kernel_lyapunov ? "RK4 on the sweep's steps, tangent by forward-mode derivatives of the "
+                         "equation of motion, renormalised every period"
+                       : solver},
+      {"lyapunov_tolerance_per_s", o.lyapunov_tolerance_per_s}};
+  if (engine == "ensemble") {
+    const StrobeCellsOptions& e = o.engine;
+    j["integrator"] =
+        "fixed-step RK4, SIMD across values (ensemble kernel, per-lane drive); continued branches "
+        "as chains advanced beside the fixed branch";
+    j["simd_target"] = r.target;
+    j["lanes"] = r.lanes;
+    j["steps_per_period_min"] = e.steps_per_period;
+    j["max_step_s"] = e.max_step_s;
+    j["early_exit"] = {{"enabled", e.early_exit},
+                       {"tolerance_rad", e.exit_tolerance_rad},
+                       {"repeats", e.exit_repeats}};
+  } else {
+    j["integrator"] = solver;
+  }
+  return j;
+}
+
+nlohmann::json SweepReferenceJson(const BifurcationOptions& o, const SweepReference& ref) {
+  char solver[96];
+  std::snprintf(solver, sizeof solver, "SUNDIALS %s, rtol %g, atol %g",
+                MethodName(o.reference_solver.method), o.reference_solver.rtol,
+                o.reference_solver.atol);
+  nlohmann::json rows = nlohmann::json::array();
+  for (const SweepReferenceRow& row : ref.rows)
+    rows.push_back({{"branch", row.mode},
+                    {"value", row.value},
+                    {"code", row.code},
+                    {"reference_code", row.reference_code},
+                    {"maxima_difference_rad", row.maxima_difference_rad},
+                    {"closure_rad", row.closure_rad}});
+  return {{"what",
+           "a seeded sample of values of every branch rerun through SUNDIALS (Stroboscope, "
+           "maxima as events) from the state the ensemble started that value from"},
+          {"solver", solver},
+          {"values_per_branch", o.reference_sample},
+          {"compared", ref.compared},
+          {"same_class", ref.same_class},
+          {"same_class_share", ref.compared > 0 ? double(ref.same_class) / ref.compared : 0.0},
+          {"periodic_compared", ref.periodic_compared},
+          {"maxima_within_tolerance", ref.maxima_agree},
+          {"maxima_tolerance_rad", o.maxima_tolerance_rad},
+          {"max_maxima_difference_rad", ref.max_maxima_difference_rad},
+          {"periodic_cycles_checked", ref.cycles_checked},
+          {"periodic_cycles_closed", ref.cycles_closed},
+          {"max_closure_rad", ref.max_closure_rad},
+          {"seconds", ref.seconds},
+          {"rows", rows}};
+}
+
 }  // namespace
 
 AnalysisOutput BifurcationAnalysis::Run(const RunContext& ctx) const {
@@ -332,30 +435,45 @@ AnalysisOutput BifurcationAnalysis::Run(const RunContext& ctx) const {
   BifurcationOptions o = a.options;
   o.strobe.solver = s.solver;
   o.strobe.samples_per_period = 0;
-  const BifurcationResult r = Bifurcation(at, o);
+  if (a.engine == "ensemble") o.strobe.transient_periods = std::ceil(o.strobe.transient_periods);
+  PendulumSweep sweep;
+  sweep.kind = kind;
+  sweep.parameters = params;
+  sweep.by_frequency = by_frequency;
+  sweep.amplitude_1_a = im1;
+  sweep.amplitude_2_a = im2;
+  sweep.frequency_hz = f0;
+  sweep.phase_rad = phase;
+  const BifurcationResult r =
+      a.engine == "ensemble" ? EnsembleBifurcation(sweep, o) : Bifurcation(at, o);
   if (!r.ok) return AnalysisOutput::Failed(r.message);
   BranchTables t = TabulateBranches(r, by_frequency ? "frequency_hz" : "amplitude_a");
   int differ = 0, both = 0;
   if (t.fixed && t.up) CompareBranches(*t.fixed, *t.up, &differ, &both);
-  out.summary = {{"parameter", a.parameter},
-                 {"from", o.from},
-                 {"to", o.to},
-                 {"count", o.count},
-                 {"branches", t.branches},
-                 {"failed_points", r.failed_points},
-                 {"values_where_fixed_and_continued_differ", differ},
-                 {"values_compared", both},
-                 {"lyapunov_agrees_with_period", t.agree},
-                 {"lyapunov_compared", t.compared},
-                 {"lyapunov_zero_per_s", kLyapunovZero},
-                 {"run_time_s",
-                  std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()},
-                 {"method",
-                  {{"transient_periods", o.strobe.transient_periods},
-                   {"sample_periods", o.strobe.sample_periods},
-                   {"tolerance_rad", o.strobe.tolerance_rad},
-                   {"lyapunov_periods", o.lyapunov ? o.lyapunov_periods : 0},
-                   {"maxima", "events of the integrator: theta-dot crossing zero downwards"}}}};
+  out.summary = {
+      {"parameter", a.parameter},
+      {"from", o.from},
+      {"to", o.to},
+      {"count", o.count},
+      {"branches", t.branches},
+      {"failed_points", r.failed_points},
+      {"values_where_fixed_and_continued_differ", differ},
+      {"values_compared", both},
+      {"lyapunov_agrees_with_period", t.agree},
+      {"lyapunov_compared", t.compared},
+      {"lyapunov_zero_per_s", kLyapunovZero},
+      {"run_time_s",
+       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()},
+      {"method",
+       {{"transient_periods", o.strobe.transient_periods},
+        {"sample_periods", o.strobe.sample_periods},
+        {"tolerance_rad", o.strobe.tolerance_rad},
+        {"lyapunov_periods", o.lyapunov ? o.lyapunov_periods : 0},
+        {"maxima", a.engine == "ensemble"
+                       ? "theta-dot = 0 on each RK4 step's cubic Hermite interpolant"
+                       : "events of the integrator: theta-dot crossing zero downwards"}}},
+      {"engine", SweepEngineJson(a.engine, o, r)}};
+  if (a.engine == "ensemble") out.summary["reference"] = SweepReferenceJson(o, r.reference);
   if (t.fixed && t.up && o.lyapunov && t.compared > 0)
     out.claims.push_back(MultistabilityClaim(differ, both, t.agree, t.compared).ToJson());
   out.tables = {std::move(t.maxima), std::move(t.points)};

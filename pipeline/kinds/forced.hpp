@@ -62,6 +62,7 @@ struct BifurcationAnalysis {
       "drive: {kind: sine, amplitude_1_a: 1, amplitude_2_a: 1, frequency_hz: 1.8}\n"
       "analysis: {kind: bifurcation, from: 1, to: 2}\n"};
   std::string parameter = "frequency_hz";  // "frequency_hz" or "amplitude_a"
+  std::string engine = "ensemble";         // "ensemble" (EnsembleBifurcation) or "sundials"
   BifurcationOptions options;
 
   static BifurcationAnalysis Read(spec_detail::MapReader& m, const ExperimentSpec& s);
