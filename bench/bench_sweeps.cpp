@@ -10,6 +10,10 @@
 //     the ensemble.
 //  3. The full-size sweeps of the report: a 200 × 200 period map (Fig 6a) and 1000 × 1000 basins
 //     (Fig 5a, 5d), on all cores, in cells per second.
+//  4. A bifurcation diagram of Fig 8a's settings (1000 values, 0.2–7 Hz, fixed + up + down
+//     branches, 200 + 32 periods, λ over 32 periods at every value) on the ensemble engine and
+//     through SUNDIALS (arkode-erk, rtol 1e-8: the previous engine), all cores, in the same run;
+//     ratio to SUNDIALS, and the ensemble's own SUNDIALS sample check.
 //
 // Options: --quick skips part 3; --no-scipy skips SciPy.
 #include <algorithm>
@@ -28,6 +32,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/analysis/basins.hpp"
+#include "core/analysis/bifurcation.hpp"
 #include "core/analysis/period_map.hpp"
 #include "core/analysis/strobe.hpp"
 #include "core/ensemble/kernel.hpp"
@@ -126,7 +131,7 @@ int main(int argc, char** argv) {
               EnsembleTarget().c_str(), EnsembleLanes());
   const std::vector<std::string> targets = EnsembleTargets();
   for (const auto& t : targets) std::printf(" %s", t.c_str());
-  std::printf("; %d hardware threads\n\n", HardwareThreads());
+  std::printf("; %d hardware threads, %d used\n\n", HardwareThreads(), DefaultThreads());
 
   // 1. Right-hand sides per second per core.
   {
@@ -268,7 +273,7 @@ int main(int argc, char** argv) {
 
   // 3. The report's full-size sweeps on every core.
   {
-    std::printf("\n3. full-size sweeps, %d threads\n", HardwareThreads());
+    std::printf("\n3. full-size sweeps, %d threads\n", DefaultThreads());
     const Pendulum proto(ModelKind::kCharges, p, std::make_shared<ConstantDrive>(Currents{}));
     PeriodMapOptions mo;  // Fig 6a: 200 x 200, 300 + 64 periods, early exit on
     mo.sensitivity_sample = mo.reference_sample = 0;
@@ -295,5 +300,41 @@ int main(int argc, char** argv) {
           b.mean_capture_time_s);
     }
   }
+  // 4. A bifurcation diagram of Fig 8a's settings, ensemble against SUNDIALS.
+  {
+    std::printf(
+        "\n4. bifurcation diagram, 1000 values 0.2..7 Hz, fixed + up + down, 200 + 32 "
+        "periods, lambda over 32 periods, %d threads\n",
+        DefaultThreads());
+    PendulumSweep sweep;
+    sweep.parameters = p;
+    BifurcationOptions o;
+    o.strobe.transient_periods = 200;
+    o.strobe.sample_periods = 32;
+    o.lyapunov_periods = 32;
+    o.strobe.solver.rtol = 1e-8;
+    o.strobe.solver.atol = 1e-10;
+    const BifurcationResult e = EnsembleBifurcation(sweep, o);
+    const SystemAt at = [&](double f) {
+      return SweptSystem{std::make_shared<Pendulum>(ModelKind::kCharges, p,
+                                                    std::make_shared<SineDrive>(1, 1, f, 0.0)),
+                         1.0 / f};
+    };
+    const BifurcationResult s = Bifurcation(at, o);
+    std::printf("   %-58s %8s %8s\n", "engine", "s", "ratio");
+    std::printf("   %-58s %8.1f %8.2f\n", "SUNDIALS arkode-erk rtol 1e-8, lambda by SUNDIALS",
+                s.sweep_seconds, 1.0);
+    std::printf("   %-58s %8.1f %8.2f\n", "ensemble (RK4 lanes + chains, lambda on the kernel)",
+                e.sweep_seconds, e.sweep_seconds / s.sweep_seconds);
+    const SweepReference& ref = e.reference;
+    std::printf(
+        "   ensemble check (%d values, SUNDIALS rtol 1e-10, same start): %d same class; %d of %d "
+        "periodic with maxima within %.0e rad (worst %.2g rad); %d of %d cycles closed (worst "
+        "%.2g rad)\n",
+        ref.compared, ref.same_class, ref.maxima_agree, ref.periodic_compared,
+        o.maxima_tolerance_rad, ref.max_maxima_difference_rad, ref.cycles_closed,
+        ref.cycles_checked, ref.max_closure_rad);
+  }
+
   return 0;
 }

@@ -115,8 +115,9 @@ struct BifurcationResult {
   std::string engine = "sundials";  // "sundials" or "ensemble"
   std::string target;               // ensemble: SIMD target
   int lanes = 1, threads = 1;
-  double sweep_seconds = 0.0, lyapunov_seconds = 0.0;
-  SweepReference reference;  // ensemble only
+  double sweep_seconds = 0.0;     // wall time of the sweep (ensemble: λ included, overlapped)
+  double lyapunov_seconds = 0.0;  // ensemble: thread seconds spent on λ
+  SweepReference reference;       // ensemble only
 };
 
 // A sweep of the sinusoidally driven pendulum: the value is the frequency (i1 = A1 sin ωt, i2 =

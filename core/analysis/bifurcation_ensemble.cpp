@@ -14,6 +14,7 @@
 #include <limits>
 #include <memory>
 #include <mutex>
+#include <thread>
 
 #include "core/analysis/bifurcation.hpp"
 #include "core/ensemble/kernel.hpp"
@@ -53,6 +54,17 @@ struct Chain {
 };
 
 struct Shared {
+  Shared(const PendulumSweep& sweep_in, const BifurcationOptions& o_in,
+         const std::vector<double>& values_in, int transient_in,
+         std::vector<BifurcationBranch>* branches_in,
+         std::vector<std::vector<std::array<double, 2>>>* starts_in)
+      : sweep(sweep_in),
+        o(o_in),
+        values(values_in),
+        transient(transient_in),
+        branches(branches_in),
+        starts(starts_in),
+        lyapunov(o_in.lyapunov) {}
   const PendulumSweep& sweep;
   const BifurcationOptions& o;
   const std::vector<double>& values;
@@ -62,6 +74,12 @@ struct Shared {
   std::vector<std::size_t> fixed_order;                     // heavy (low frequency) values first
   int fixed_branch = -1;
   std::atomic<std::size_t> fixed_next{0};
+  // Finished values waiting for their λ: workers whose lanes ran dry compute them while the
+  // chains still run.
+  std::mutex pending_mutex;
+  std::vector<Item> pending;
+  std::atomic<int> sweeping{0};  // workers still in RunSweptLanes
+  bool lyapunov = false;
 };
 
 class SweepSource final : public SweptLaneSource {
@@ -238,6 +256,10 @@ class SweepSource final : public SweptLaneSource {
       l.chain->state = p.final_state;
       l.chain->in_flight = false;
     }
+    if (ok && s_.lyapunov) {
+      const std::lock_guard lock(s_.pending_mutex);
+      s_.pending.push_back(l.item);
+    }
   }
 
   Shared& s_;
@@ -285,10 +307,8 @@ BifurcationResult EnsembleBifurcation(const PendulumSweep& sweep, const Bifurcat
                                                    sweep.frequency_hz, sweep.phase_rad));
   const KernelCoefficients k = KernelCoefficientsFor(model);
 
-  Shared shared{
-      sweep,     o,       values, static_cast<int>(std::ceil(o.strobe.transient_periods - 1e-9)),
-      &branches, &starts, {},     -1,
-      {0}};
+  Shared shared(sweep, o, values, static_cast<int>(std::ceil(o.strobe.transient_periods - 1e-9)),
+                &branches, &starts);
   std::vector<Chain> chains;
   for (std::size_t b = 0; b < branches.size(); ++b) {
     if (branches[b].mode == "fixed") {
@@ -315,66 +335,92 @@ BifurcationResult EnsembleBifurcation(const PendulumSweep& sweep, const Bifurcat
   for (std::size_t c = 0; c < chains.size(); ++c)
     owned[c % static_cast<std::size_t>(workers)].push_back(&chains[c]);
 
-  const auto start = std::chrono::steady_clock::now();
-  RunParallel(static_cast<std::size_t>(workers), workers, [&](std::size_t w) {
-    SweepSource source(&shared, owned[w]);
-    if (o.engine.scalar)
-      RunSweptLanesScalar(k, &source);
-    else
-      RunSweptLanes(k, &source);
-  });
-  const auto swept = std::chrono::steady_clock::now();
-  r.sweep_seconds = std::chrono::duration<double>(swept - start).count();
-
-  // λ from each value's final state, as LyapunovAfterStrobe does after a Stroboscope run.
   const auto system_at = [&](double value) {
     const auto [a1, a2, f] = sweep.At(value);
     return Pendulum(sweep.kind, sweep.parameters,
                     std::make_shared<SineDrive>(a1, a2, f, sweep.phase_rad));
   };
   const double window = shared.transient + o.strobe.sample_periods;
-  if (o.lyapunov) {
-    RunParallel(branches.size() * n, o.threads, [&](std::size_t t) {
-      BifurcationPoint& p = branches[t / n].points[t % n];
-      if (!p.ok) return;
-      const auto [a1, a2, f] = sweep.At(p.value);
-      const double period = 1.0 / f;
-      if (o.lyapunov_on_kernel) {
-        // The sweep's own steps, the tangent from the equation of motion's derivatives.
-        TangentOptions to;
-        to.periods = o.lyapunov_periods;
-        to.tolerance_per_s = o.lyapunov_tolerance_per_s;
-        to.max_periods = o.lyapunov_max_periods;
-        const TangentResult ly =
-            LaneLyapunov(k,
-                         SweptLaneStart{a1, a2, f, sweep.phase_rad, StepsPerPeriod(f, o.engine),
-                                        p.final_state[0], p.final_state[1]},
-                         to);
-        if (ly.ok) {
-          p.lyapunov_per_s = ly.exponent_per_s;
-        } else {
-          p.ok = false;
-          p.message = "Lyapunov: the tangent or the state became non-finite";
-        }
-        return;
-      }
-      const Pendulum system = system_at(p.value);
-      StrobeResult st;
-      st.ok = true;
-      st.final_state = p.final_state;
-      st.t_final_s = window * period;
-      const LyapunovResult ly =
-          LyapunovAfterStrobe(system, st, period, o.lyapunov_periods, o.strobe.solver);
+  // λ of one finished value from its final state, as LyapunovAfterStrobe does after a
+  // Stroboscope run (on the kernel's steps by default).
+  std::atomic<long long> lyapunov_ns{0};
+  const auto lyapunov_of = [&](const Item& item) {
+    BifurcationPoint& p = branches[static_cast<std::size_t>(item.branch)].points[item.index];
+    if (!p.ok) return;
+    const auto [a1, a2, f] = sweep.At(p.value);
+    const double period = 1.0 / f;
+    if (o.lyapunov_on_kernel) {
+      TangentOptions to;
+      to.periods = o.lyapunov_periods;
+      to.tolerance_per_s = o.lyapunov_tolerance_per_s;
+      to.max_periods = o.lyapunov_max_periods;
+      const TangentResult ly =
+          LaneLyapunov(k,
+                       SweptLaneStart{a1, a2, f, sweep.phase_rad, StepsPerPeriod(f, o.engine),
+                                      p.final_state[0], p.final_state[1]},
+                       to);
       if (ly.ok) {
         p.lyapunov_per_s = ly.exponent_per_s;
       } else {
         p.ok = false;
-        p.message = "Lyapunov: " + ly.message;
+        p.message = "Lyapunov: the tangent or the state became non-finite";
       }
-    });
-  }
-  const auto lyapunov_done = std::chrono::steady_clock::now();
-  r.lyapunov_seconds = std::chrono::duration<double>(lyapunov_done - swept).count();
+      return;
+    }
+    const Pendulum system = system_at(p.value);
+    StrobeResult st;
+    st.ok = true;
+    st.final_state = p.final_state;
+    st.t_final_s = window * period;
+    const LyapunovResult ly =
+        LyapunovAfterStrobe(system, st, period, o.lyapunov_periods, o.strobe.solver);
+    if (ly.ok) {
+      p.lyapunov_per_s = ly.exponent_per_s;
+    } else {
+      p.ok = false;
+      p.message = "Lyapunov: " + ly.message;
+    }
+  };
+  const auto take_pending = [&](Item* item) {
+    const std::lock_guard lock(shared.pending_mutex);
+    if (shared.pending.empty()) return false;
+    *item = shared.pending.back();
+    shared.pending.pop_back();
+    return true;
+  };
+
+  const auto start = std::chrono::steady_clock::now();
+  shared.sweeping = workers;
+  RunParallel(static_cast<std::size_t>(workers), workers, [&](std::size_t w) {
+    {
+      SweepSource source(&shared, owned[w]);
+      if (o.engine.scalar)
+        RunSweptLanesScalar(k, &source);
+      else
+        RunSweptLanes(k, &source);
+    }
+    --shared.sweeping;
+    // Then the λ of finished values, while other workers' chains still run.
+    for (Item item;;) {
+      // Read before taking: when no worker sweeps any more, an empty queue stays empty.
+      const bool last = shared.sweeping.load() == 0;
+      if (take_pending(&item)) {
+        const auto t0 = std::chrono::steady_clock::now();
+        lyapunov_of(item);
+        lyapunov_ns += std::chrono::duration_cast<std::chrono::nanoseconds>(
+                           std::chrono::steady_clock::now() - t0)
+                           .count();
+      } else if (last) {
+        break;
+      } else {
+        std::this_thread::sleep_for(std::chrono::milliseconds(2));
+      }
+    }
+  });
+  const auto swept = std::chrono::steady_clock::now();
+  r.sweep_seconds = std::chrono::duration<double>(swept - start).count();
+  r.lyapunov_seconds = 1e-9 * static_cast<double>(lyapunov_ns.load());
+  const auto lyapunov_done = swept;
 
   // Reference: a seeded sample of values of every branch through SUNDIALS from the same start.
   if (o.reference_sample > 0) {

@@ -331,8 +331,16 @@ void RunSweptLanesImpl(const KernelCoefficients& k, SweptLaneSource* source) {
       lo[u] = hn::LoadU(d, lo_a + o);
       hi[u] = hn::LoadU(d, hi_a + o);
     }
+    // Vectors without an active lane are not stepped (a chain left alone on its worker then
+    // runs at the speed of one vector; active lanes' arithmetic is unchanged).
+    bool live[kUnroll];
+    for (int u = 0; u < kUnroll; ++u) {
+      live[u] = false;
+      for (int l = 0; l < w; ++l) live[u] = live[u] || active[u * w + l];
+    }
     for (bool period_end = false; !period_end;) {
       for (int u = 0; u < kUnroll; ++u) {
+        if (!live[u]) continue;
         const V half = hn::Mul(half_c, h[u]);
         V sh, ch, s1, c1;
         SinCos(d, hn::Div(hn::Mul(two_pi, hn::Add(jj[u], half_c)), nn[u]), &sh, &ch);

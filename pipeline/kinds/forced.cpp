@@ -355,8 +355,8 @@ nlohmann::json SweepEngineJson(const std::string& engine, const BifurcationOptio
   nlohmann::json j = {
       {"engine", engine},
       {"threads", r.threads},
-      {"sweep_seconds", r.sweep_seconds},
-      {"lyapunov_seconds", r.lyapunov_seconds},
+      {"sweep_seconds", r.sweep_seconds},  // wall time; the ensemble's λ run inside it
+      {"lyapunov_thread_seconds", r.lyapunov_seconds},
       {"lyapunov_integrator",
        kernel_lyapunov ? "RK4 on the sweep's steps, tangent by forward-mode derivatives of the "
                          "equation of motion, renormalised every period"
