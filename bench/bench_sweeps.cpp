@@ -15,7 +15,7 @@
 //     through SUNDIALS (arkode-erk, rtol 1e-8: the previous engine), all cores, in the same run;
 //     ratio to SUNDIALS, and the ensemble's own SUNDIALS sample check.
 //
-// Options: --quick skips part 3; --no-scipy skips SciPy.
+// Options: --quick skips parts 3 and 4; --no-scipy skips SciPy; --bifurcation runs part 4 only.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -119,8 +119,9 @@ double EigenArraysSeconds(const KernelCoefficients& k, const ChunkPlan& plan, in
 }  // namespace
 
 int main(int argc, char** argv) {
-  bool quick = false, scipy = true;
+  bool quick = false, scipy = true, only_bifurcation = false;
   for (int i = 1; i < argc; ++i) {
+    only_bifurcation = only_bifurcation || std::strcmp(argv[i], "--bifurcation") == 0;
     quick = quick || std::strcmp(argv[i], "--quick") == 0;
     scipy = scipy && std::strcmp(argv[i], "--no-scipy") != 0;
   }
@@ -134,7 +135,7 @@ int main(int argc, char** argv) {
   std::printf("; %d hardware threads, %d used\n\n", HardwareThreads(), DefaultThreads());
 
   // 1. Right-hand sides per second per core.
-  {
+  if (!only_bifurcation) {
     const Pendulum pend(ModelKind::kCharges, p, std::make_shared<SineDrive>(1.0, 1.0, 1.8, 0.0));
     const KernelCoefficients k = KernelCoefficientsFor(pend);
     std::vector<StrobeCell> cells;
@@ -165,7 +166,7 @@ int main(int argc, char** argv) {
   }
 
   // 2. One 8 × 8 grid through every method.
-  {
+  if (!only_bifurcation) {
     std::printf("\n2. an 8 x 8 grid of Fig 6a (f 0.5..8 Hz, Im 0.25..3 A, 300 + 64 periods)\n");
     std::vector<double> fs, ims;
     for (int i = 0; i < 8; ++i)
@@ -272,7 +273,7 @@ int main(int argc, char** argv) {
   if (quick) return 0;
 
   // 3. The report's full-size sweeps on every core.
-  {
+  if (!only_bifurcation) {
     std::printf("\n3. full-size sweeps, %d threads\n", DefaultThreads());
     const Pendulum proto(ModelKind::kCharges, p, std::make_shared<ConstantDrive>(Currents{}));
     PeriodMapOptions mo;  // Fig 6a: 200 x 200, 300 + 64 periods, early exit on
