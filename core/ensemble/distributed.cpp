@@ -94,7 +94,7 @@ void Abort(const std::string& message, int code) {
 }
 }  // namespace cluster
 
-int TileThreads(int threads) { return threads > 0 ? threads : HardwareThreads(); }
+int TileThreads(int threads) { return threads > 0 ? threads : DefaultThreads(); }
 
 void RunDistributedTiles(std::size_t count, int threads, const TileCompute& compute,
                          const TileStore& store) {
@@ -191,8 +191,11 @@ int RanksOnThisHost() {
       std::count(hosts.begin(), hosts.end(), hosts[static_cast<std::size_t>(rank)]));
 }
 
+// A count the user gave (the spec, --threads, MAGPEND_THREADS) is each rank's; without one, the
+// host's cores are shared among its ranks.
 int ThreadsPerRank(int threads) {
   if (threads > 0) return threads;
+  if (const int d = DefaultThreads(); d != HardwareThreads()) return d;
   return std::max(1, HardwareThreads() / std::max(1, RanksOnThisHost()));
 }
 
@@ -541,7 +544,7 @@ void Abort(const std::string& message, int code) {
 
 int TileThreads(int threads) {
   if (distributing && size > 1) return ThreadsPerRank(threads);
-  return threads > 0 ? threads : HardwareThreads();
+  return threads > 0 ? threads : DefaultThreads();
 }
 
 void RunDistributedTiles(std::size_t count, int threads, const TileCompute& compute,

@@ -95,8 +95,9 @@ using TileStore = std::function<void(std::size_t, TileBuffer*)>;
 void RunDistributedTiles(std::size_t count, int threads, const TileCompute& compute,
                          const TileStore& store);
 
-// The worker threads each process gives RunDistributedTiles for `threads` (0: the hardware
-// threads, shared among the ranks of the job on this host while tiles are distributed).
+// The worker threads each process gives RunDistributedTiles for `threads` (0: DefaultThreads(),
+// i.e. --threads or MAGPEND_THREADS where given, else the hardware threads, shared among the
+// ranks of the job on this host while tiles are distributed).
 int TileThreads(int threads);
 
 namespace cluster {
