@@ -6,6 +6,8 @@ add_library(magpend_core STATIC
   io/csv.cpp
   io/progress.cpp
   io/encoder_log.cpp
+  io/lvm.cpp
+  io/text_encoding.cpp
   io/table_schema.cpp
   io/format.cpp
   model/expression.cpp

@@ -1,12 +1,19 @@
 #include "core/io/encoder_log.hpp"
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <algorithm>
+#include <cerrno>
 #include <charconv>
 #include <cmath>
+#include <cstring>
 #include <numbers>
 #include <sstream>
 
 #include "core/io/atomic_file.hpp"
+#include "core/io/text_encoding.hpp"
 
 namespace magpend {
 
@@ -17,19 +24,24 @@ std::vector<double> EncoderLog::ThetaRad() const {
   return th;
 }
 
+void ThrowLogError(const std::string& file, int line, const std::string& message) {
+  throw LogError(file + ":" + std::to_string(line) + ": " + message);
+}
+
 namespace {
+
+std::string Str(double v, int precision = 6) {
+  std::ostringstream s;
+  s.precision(precision);
+  s << v;
+  return s.str();
+}
 
 std::string Trim(const std::string& s) {
   const auto a = s.find_first_not_of(" \t\r");
   if (a == std::string::npos) return "";
   const auto b = s.find_last_not_of(" \t\r");
   return s.substr(a, b - a + 1);
-}
-
-[[noreturn]] void Fail(const std::string& file, int line, const std::string& message) {
-  std::ostringstream ss;
-  ss << file << ":" << line << ": " << message;
-  throw LogError(ss.str());
 }
 
 std::vector<std::string> Split(const std::string& line, char sep) {
@@ -41,15 +53,31 @@ std::vector<std::string> Split(const std::string& line, char sep) {
   return out;
 }
 
-// A finite number, or a LogError naming the line and the column.
+bool ParsesAsNumber(const std::string& cell) {
+  double v = 0.0;
+  const char* end = cell.data() + cell.size();
+  const auto r = std::from_chars(cell.data(), end, v);
+  return !cell.empty() && r.ec == std::errc() && r.ptr == end;
+}
+
+// A finite number, or a LogError naming the line and the column (with a hint when the cell would
+// be a number with '.' for its ',').
 double Number(const std::string& cell, const std::string& file, int line,
               const std::string& column) {
   double v = 0.0;
   const char* end = cell.data() + cell.size();
   const auto r = std::from_chars(cell.data(), end, v);
-  if (cell.empty() || r.ec != std::errc() || r.ptr != end)
-    Fail(file, line, "column '" + column + "': '" + cell + "' is not a number");
-  if (!std::isfinite(v)) Fail(file, line, "column '" + column + "': " + cell + " is not finite");
+  if (cell.empty() || r.ec != std::errc() || r.ptr != end) {
+    std::string comma = cell;
+    std::replace(comma.begin(), comma.end(), ',', '.');
+    const std::string hint = comma != cell && ParsesAsNumber(comma)
+                                 ? " (a decimal comma: magpend logs write '.' as the decimal point)"
+                                 : "";
+    ThrowLogError(file, line,
+                  "column '" + column + "': '" + PrintableUtf8(cell) + "' is not a number" + hint);
+  }
+  if (!std::isfinite(v))
+    ThrowLogError(file, line, "column '" + column + "': " + cell + " is not finite");
   return v;
 }
 
@@ -57,54 +85,125 @@ double HeaderNumber(const std::map<std::string, std::string>& meta,
                     const std::map<std::string, int>& lines, const std::string& key,
                     const std::string& file, double min_exclusive) {
   const auto it = meta.find(key);
-  if (it == meta.end()) Fail(file, 1, "required header key '" + key + "' is missing");
+  if (it == meta.end()) ThrowLogError(file, 1, "required header key '" + key + "' is missing");
   const double v = Number(it->second, file, lines.at(key), key);
-  if (!(v > min_exclusive)) {
-    std::ostringstream ss;
-    ss << "header key '" << key << "' = " << v << " must be > " << min_exclusive;
-    Fail(file, lines.at(key), ss.str());
-  }
+  if (!(v > min_exclusive))
+    ThrowLogError(file, lines.at(key),
+                  "header key '" + key + "' = " + Str(v) + " must be > " + Str(min_exclusive));
   return v;
 }
 
-// Checks time and unwraps the counter; `row_lines[k]` is the file line of sample k.
-void Validate(EncoderLog* log, const std::vector<int>& row_lines, const std::string& file) {
-  if (log->t_s.size() < 2)
-    Fail(file, row_lines.empty() ? 1 : row_lines.back(), "fewer than 2 samples");
-  const double dt = 1.0 / log->sample_rate_hz;
-  for (std::size_t k = 1; k < log->t_s.size(); ++k) {
-    const double step = log->t_s[k] - log->t_s[k - 1];
-    if (!(step > 0)) {
-      std::ostringstream ss;
-      ss << "time does not increase: t = " << log->t_s[k] << " s after " << log->t_s[k - 1] << " s";
-      Fail(file, row_lines[k], ss.str());
-    }
-    if (step > 3.0 * dt) {
-      std::ostringstream ss;
-      ss << "gap in time: " << step << " s between samples, more than 3 sample intervals ("
-         << 3.0 * dt << " s at " << log->sample_rate_hz << " Hz)";
-      Fail(file, row_lines[k], ss.str());
-    }
+double Median(std::vector<double> v) {
+  const auto mid = v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2);
+  std::nth_element(v.begin(), mid, v.end());
+  return *mid;
+}
+
+// The header's sample interval against the time column (see the header).
+void CheckRate(const EncoderLog& log, const SampleCheck& c) {
+  std::vector<double> steps(log.t_s.size() - 1);
+  for (std::size_t k = 1; k < log.t_s.size(); ++k) steps[k - 1] = log.t_s[k] - log.t_s[k - 1];
+  const double median = Median(steps);
+  std::vector<double> dev(steps.size());
+  for (std::size_t k = 0; k < steps.size(); ++k) dev[k] = std::abs(steps[k] - median);
+  const double jitter = 1.4826 * Median(dev);
+  const double header = 1.0 / log.sample_rate_hz;
+  if (std::abs(header - median) <= std::max(3.0 * jitter, 1e-3 * median)) return;
+  ThrowLogError(c.file, c.rate_line,
+                "the header's " + c.rate_source + " (an interval of " + Str(header) +
+                    " s) disagrees with the time column, whose samples are " + Str(median) +
+                    " s apart (" + Str(1.0 / median) + " Hz: the median of " +
+                    std::to_string(steps.size()) + " intervals, jitter " + Str(jitter, 3) +
+                    " s, lines " + std::to_string(c.lines.front()) + "-" +
+                    std::to_string(c.lines.back()) + "); correct the header or the time column");
+}
+
+// Wraps, glitches and faults of the counter (see the header). A sample's step is compared with
+// the step before it (the motion changes its step by a fraction of a count a sample; quantisation
+// by a count or two), so J bounds the second differences of the counts.
+void CheckJumps(EncoderLog* log, const SampleCheck& c) {
+  std::vector<double>& n = log->counts;
+  const std::size_t size = n.size();
+  const std::vector<double> raw = n;
+  std::vector<double> second;
+  for (std::size_t k = 2; k < size; ++k)
+    second.push_back(std::abs(raw[k] - 2 * raw[k - 1] + raw[k - 2]));
+  double q75 = 0.0;  // the upper quartile: robust to glitches up to a tenth of the samples
+  if (!second.empty()) {
+    std::sort(second.begin(), second.end());
+    q75 = second[static_cast<std::size_t>(0.75 * static_cast<double>(second.size() - 1))];
   }
-  // Counter wrap: a step near ±2^bits between two samples (8 revolutions of a 4000-count encoder
-  // in one sample for 16 bits: never physical).
+  const double limit = std::max(16.0, 10.0 * q75);
+  constexpr std::size_t kMaxGlitch = 10;
   int wraps16 = 0, wraps32 = 0;
-  double offset = 0.0;
-  double previous = log->counts[0];
-  for (std::size_t k = 1; k < log->counts.size(); ++k) {
-    const double raw = log->counts[k];
-    const double step = raw - previous;
-    previous = raw;
-    for (const auto& [range, count] :
-         {std::pair{4294967296.0, &wraps32}, std::pair{65536.0, &wraps16}}) {
-      if (std::abs(std::abs(step) - range) < range / 4) {
-        offset -= std::copysign(range, step);
-        ++*count;
+  double shift = 0.0;     // what the unwrapped wraps add from here on
+  double previous = 0.0;  // the last accepted step
+  std::size_t glitched = 0;
+  for (std::size_t k = 1; k < size; ++k) {
+    const double step = raw[k] - raw[k - 1];
+    if (std::abs(step - previous) <= limit) {
+      n[k] = raw[k] + shift;
+      previous = step;
+      continue;
+    }
+    bool wrapped = false;
+    if (log->counter)
+      for (const auto& [range, count] :
+           {std::pair{65536.0, &wraps16}, std::pair{4294967296.0, &wraps32}}) {
+        const double unwrapped = step - std::copysign(range, step);
+        if (std::abs(unwrapped - previous) <= limit) {
+          shift -= std::copysign(range, step);
+          ++*count;
+          wrapped = true;
+          previous = unwrapped;
+          break;
+        }
+      }
+    if (wrapped) {
+      n[k] = raw[k] + shift;
+      continue;
+    }
+    // A glitch when the count returns to the motion's course within kMaxGlitch samples.
+    std::size_t back = 0;
+    for (std::size_t m = 1; m <= kMaxGlitch && k + m < size; ++m) {
+      const double course = raw[k - 1] + static_cast<double>(m + 1) * previous;
+      if (std::abs(raw[k + m] - course) <= limit * static_cast<double>(m + 1)) {
+        back = k + m;
         break;
       }
     }
-    log->counts[k] = raw + offset;
+    if (back == 0)
+      ThrowLogError(
+          c.file, c.lines[k],
+          "the encoder count jumps by " + Str(step, 10) + " (from " + Str(raw[k - 1], 12) +
+              " on line " + std::to_string(c.lines[k - 1]) + " to " + Str(raw[k], 12) +
+              ") and does not come back: not a counter wrap (a 16-bit counter wraps by 65536, a "
+              "32-bit one by 4294967296) and faster than the motion allows (its step changes "
+              "by at most " +
+              Str(limit) +
+              " counts a sample elsewhere), so a lost or miscounted "
+              "encoder signal; the log is refused: cut it before this line or repair the jump");
+    const double a = raw[k - 1] + shift, b = raw[back] + shift;
+    for (std::size_t j = k; j < back; ++j) {
+      const double u = static_cast<double>(j - k + 1) / static_cast<double>(back - k + 1);
+      n[j] = a + u * (b - a);
+      log->excluded.push_back(j);
+    }
+    glitched += back - k;
+    log->notes.push_back(c.file + ":" + std::to_string(c.lines[k]) + ": a glitch of " +
+                         Str(std::round(step - previous), 10) + " counts off the motion over " +
+                         std::to_string(back - k) + " sample(s) (lines " +
+                         std::to_string(c.lines[k]) + "-" + std::to_string(c.lines[back - 1]) +
+                         ") excluded from fits and interpolated");
+    n[back] = b;
+    previous = (raw[back] - raw[k - 1]) / static_cast<double>(back - k + 1);
+    k = back;
   }
+  if (static_cast<double>(glitched) > 0.01 * static_cast<double>(size))
+    ThrowLogError(c.file, c.lines[log->excluded.front()],
+                  std::to_string(glitched) + " of " + std::to_string(size) +
+                      " samples are glitches (jumps of the count that come back; more than 1 %, "
+                      "the first here): the encoder signal is not usable as it is");
   if (wraps16 > 0)
     log->notes.push_back("the 16-bit encoder counter wrapped " + std::to_string(wraps16) +
                          " times; unwrapped");
@@ -113,13 +212,96 @@ void Validate(EncoderLog* log, const std::vector<int>& row_lines, const std::str
                          " times; unwrapped");
 }
 
+// Which spreadsheet dialect a CSV header row is in, or "" for magpend's own.
+std::string CsvDialect(const std::string& header_row, const std::string& first_row) {
+  if (header_row.find(';') != std::string::npos)
+    return first_row.find(',') != std::string::npos
+               ? "semicolon-separated with decimal commas (a spreadsheet's export on a system "
+                 "that writes ',' as the decimal point)"
+               : "semicolon-separated";
+  if (header_row.find('\t') != std::string::npos) return "tab-separated";
+  return "";
+}
+
 }  // namespace
 
-EncoderLog ParseEncoderLog(const std::string& text, const std::string& file) {
+void CheckSamples(EncoderLog* log, const SampleCheck& c) {
+  if (log->t_s.size() < 2)
+    ThrowLogError(c.file, c.lines.empty() ? 1 : c.lines.back(), "fewer than 2 samples");
+  for (std::size_t k = 1; k < log->t_s.size(); ++k) {
+    if (!(log->t_s[k] > log->t_s[k - 1]))
+      ThrowLogError(c.file, c.lines[k],
+                    "time does not increase: t = " + Str(log->t_s[k]) + " s after " +
+                        Str(log->t_s[k - 1]) + " s");
+  }
+  if (c.check_rate) CheckRate(*log, c);
+  const double dt = 1.0 / log->sample_rate_hz;
+  for (std::size_t k = 1; k < log->t_s.size(); ++k) {
+    const double step = log->t_s[k] - log->t_s[k - 1];
+    if (step > 3.0 * dt)
+      ThrowLogError(c.file, c.lines[k],
+                    "gap in time: " + Str(step) +
+                        " s between samples, more than 3 sample intervals (" + Str(3.0 * dt) +
+                        " s at " + Str(log->sample_rate_hz) + " Hz)");
+  }
+  CheckJumps(log, c);
+}
+
+std::string ReadLogText(const std::filesystem::path& file, std::size_t max_bytes) {
+  const std::string name = file.string();
+  // O_NONBLOCK: opening a FIFO must not wait for a writer; the type is checked on the open file.
+  const int fd = ::open(name.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+  if (fd < 0) ThrowLogError(name, 1, std::string("cannot open: ") + std::strerror(errno));
+  struct stat st {};
+  if (::fstat(fd, &st) != 0) {
+    const int e = errno;
+    ::close(fd);
+    ThrowLogError(name, 1, std::string("cannot read: ") + std::strerror(e));
+  }
+  if (!S_ISREG(st.st_mode)) {
+    ::close(fd);
+    const char* what = S_ISDIR(st.st_mode)    ? "a directory"
+                       : S_ISFIFO(st.st_mode) ? "a FIFO (named pipe)"
+                       : S_ISCHR(st.st_mode)  ? "a character device"
+                       : S_ISBLK(st.st_mode)  ? "a block device"
+                       : S_ISSOCK(st.st_mode) ? "a socket"
+                                              : "not a regular file";
+    ThrowLogError(name, 1,
+                  std::string("is ") + what +
+                      ": logs are read from regular files only (copy the data to a file first)");
+  }
+  if (static_cast<std::uint64_t>(st.st_size) > max_bytes) {
+    ::close(fd);
+    ThrowLogError(name, 1,
+                  "the file has " + std::to_string(st.st_size) + " bytes, more than the " +
+                      std::to_string(max_bytes) + " a log may have (" +
+                      std::to_string(max_bytes >> 20) +
+                      " MiB): split it, or cut it to the runs you analyse");
+  }
+  std::string text(static_cast<std::size_t>(st.st_size), '\0');
+  std::size_t got = 0;
+  while (got < text.size()) {
+    const ssize_t r = ::read(fd, text.data() + got, text.size() - got);
+    if (r < 0 && errno == EINTR) continue;
+    if (r < 0) {
+      const int e = errno;
+      ::close(fd);
+      ThrowLogError(name, 1, std::string("cannot read: ") + std::strerror(e));
+    }
+    if (r == 0) break;
+    got += static_cast<std::size_t>(r);
+  }
+  ::close(fd);
+  text.resize(got);
+  return text;
+}
+
+EncoderLog ParseEncoderLog(const std::string& input, const std::string& file) {
   EncoderLog log;
   log.source = file;
   std::map<std::string, int> key_lines;
-  std::istringstream in(text);
+  const bool bom = input.rfind("\xEF\xBB\xBF", 0) == 0;
+  std::istringstream in(bom ? input.substr(3) : input);
   std::string line;
   int number = 0;
   std::vector<std::string> columns;
@@ -132,7 +314,7 @@ EncoderLog ParseEncoderLog(const std::string& text, const std::string& file) {
     const std::string t = Trim(line);
     if (t.empty()) continue;
     if (t[0] == '#') {
-      if (!columns.empty()) Fail(file, number, "header line after the column names");
+      if (!columns.empty()) ThrowLogError(file, number, "header line after the column names");
       const std::string body = Trim(t.substr(1));
       const auto colon = body.find(':');
       if (colon == std::string::npos) continue;  // a plain comment
@@ -141,18 +323,38 @@ EncoderLog ParseEncoderLog(const std::string& text, const std::string& file) {
       if (const auto paren = value.find("  ("); paren != std::string::npos)
         value = Trim(value.substr(0, paren));
       const std::string key = Trim(body.substr(0, colon));
-      if (log.metadata.count(key)) Fail(file, number, "header key '" + key + "' appears twice");
+      if (log.metadata.count(key))
+        ThrowLogError(file, number, "header key '" + key + "' appears twice");
       log.metadata[key] = value;
       key_lines[key] = number;
       continue;
     }
     if (columns.empty()) {
-      columns = Split(t, ',');
       header_line = number;
+      columns = Split(t, ',');
+      for (std::size_t a = 0; a < columns.size(); ++a)
+        for (std::size_t b = a + 1; b < columns.size(); ++b)
+          if (columns[a] == columns[b])
+            ThrowLogError(file, number,
+                          "column '" + PrintableUtf8(columns[a]) + "' appears twice (columns " +
+                              std::to_string(a + 1) + " and " + std::to_string(b + 1) +
+                              "): every column name may appear once");
       const auto find = [&](const std::string& name, bool required, std::size_t* at) {
         const auto pos = std::find(columns.begin(), columns.end(), name);
         if (pos == columns.end()) {
-          if (required) Fail(file, number, "required column '" + name + "' is missing");
+          if (required) {
+            // Say which dialect the file is in when it is not magpend's own.
+            std::string next;
+            while (std::getline(in, next) && Trim(next).empty()) {
+            }
+            const std::string dialect = CsvDialect(t, next);
+            ThrowLogError(file, number,
+                          dialect.empty()
+                              ? "required column '" + name + "' is missing"
+                              : "the file is " + dialect +
+                                    ": magpend logs separate columns by ',' and write '.' as "
+                                    "the decimal point (export with those settings)");
+          }
           return false;
         }
         *at = static_cast<std::size_t>(pos - columns.begin());
@@ -166,10 +368,14 @@ EncoderLog ParseEncoderLog(const std::string& text, const std::string& file) {
     }
     const auto cells = Split(t, ',');
     if (cells.size() != columns.size()) {
-      std::ostringstream ss;
-      ss << "row has " << cells.size() << " cells, the header (line " << header_line << ") "
-         << columns.size();
-      Fail(file, number, ss.str());
+      std::string hint;
+      if (cells.size() > columns.size())
+        hint =
+            ": this looks like decimal commas in a comma-separated file (a spreadsheet's export "
+            "on a system that writes ',' as the decimal point); magpend logs write '.'";
+      ThrowLogError(file, number,
+                    "row has " + std::to_string(cells.size()) + " cells, the header (line " +
+                        std::to_string(header_line) + ") " + std::to_string(columns.size()) + hint);
     }
     log.t_s.push_back(Number(cells[it], file, number, "t_s"));
     log.counts.push_back(Number(cells[ic], file, number, "encoder_counts"));
@@ -178,20 +384,21 @@ EncoderLog ParseEncoderLog(const std::string& text, const std::string& file) {
     row_lines.push_back(number);
   }
   if (!log.metadata.count("magpend-log"))
-    Fail(file, 1, "not a magpend log: the header key 'magpend-log' is missing");
+    ThrowLogError(file, 1, "not a magpend log: the header key 'magpend-log' is missing");
   if (log.metadata["magpend-log"] != "1")
-    Fail(file, key_lines["magpend-log"],
-         "magpend-log version '" + log.metadata["magpend-log"] +
-             "' is not supported (this reader knows version 1)");
-  if (columns.empty()) Fail(file, number, "no column names (t_s,encoder_counts,...)");
+    ThrowLogError(file, key_lines["magpend-log"],
+                  "magpend-log version '" + log.metadata["magpend-log"] +
+                      "' is not supported (this reader knows version 1)");
+  if (columns.empty()) ThrowLogError(file, number, "no column names (t_s,encoder_counts,...)");
   log.counts_per_rev = HeaderNumber(log.metadata, key_lines, "encoder_counts_per_rev", file, 0);
   log.sample_rate_hz = HeaderNumber(log.metadata, key_lines, "sample_rate_hz", file, 0);
-  if (!log.metadata.count("drive")) Fail(file, 1, "required header key 'drive' is missing");
+  if (!log.metadata.count("drive"))
+    ThrowLogError(file, 1, "required header key 'drive' is missing");
   log.drive = log.metadata["drive"];
   if (log.drive != "none" && log.drive != "constant" && log.drive != "sine" &&
       log.drive != "recorded")
-    Fail(file, key_lines["drive"],
-         "drive '" + log.drive + "' is not one of: none, constant, sine, recorded");
+    ThrowLogError(file, key_lines["drive"],
+                  "drive '" + log.drive + "' is not one of: none, constant, sine, recorded");
   if (log.drive == "sine") {
     log.drive_frequency_hz = HeaderNumber(log.metadata, key_lines, "drive_frequency_hz", file, 0);
     log.drive_amplitude_1_a =
@@ -200,12 +407,16 @@ EncoderLog ParseEncoderLog(const std::string& text, const std::string& file) {
         HeaderNumber(log.metadata, key_lines, "drive_amplitude_2_A", file, -1e9);
     log.drive_phase_rad = HeaderNumber(log.metadata, key_lines, "drive_phase_rad", file, -1e9);
   }
-  Validate(&log, row_lines, file);
+  CheckSamples(&log, SampleCheck{.file = file,
+                                 .lines = row_lines,
+                                 .rate_line = key_lines["sample_rate_hz"],
+                                 .rate_source =
+                                     "sample_rate_hz = " + log.metadata["sample_rate_hz"] + " Hz"});
   return log;
 }
 
 EncoderLog ReadEncoderLog(const std::filesystem::path& file) {
-  return ParseEncoderLog(ReadFile(file), file.string());
+  return ParseEncoderLog(ReadLogText(file), file.string());
 }
 
 std::string FormatEncoderLog(const EncoderLog& log) {
@@ -247,144 +458,6 @@ std::string FormatEncoderLog(const EncoderLog& log) {
 
 void WriteEncoderLog(const EncoderLog& log, const std::filesystem::path& file) {
   WriteFileAtomically(file, FormatEncoderLog(log));
-}
-
-EncoderLog ParseLvm(const std::string& text, const std::string& file, const LvmChannels& ch) {
-  if (ch.angle.empty()) throw LogError(file + ": no LVM channel named as the angle");
-  if (ch.angle_unit != "counts" && ch.angle_unit != "deg" && ch.angle_unit != "rad")
-    throw LogError(file + ": angle unit '" + ch.angle_unit + "' is not one of: counts, deg, rad");
-  EncoderLog log;
-  log.source = file;
-  log.counts_per_rev = ch.counts_per_rev;
-  log.drive = "recorded";
-  std::istringstream in(text);
-  std::string line;
-  int number = 0;
-  char sep = '\t';
-  int headers_done = 0;
-  bool first = true;
-  double delta_x = 0.0;
-  std::vector<std::string> columns;
-  std::vector<int> row_lines;
-  std::size_t it = 0, ia = 0, i1 = 0, i2 = 0;
-  bool has_i1 = false, has_i2 = false;
-  double angle_to_counts = 1.0;
-  if (ch.angle_unit == "deg") angle_to_counts = ch.counts_per_rev / 360.0;
-  if (ch.angle_unit == "rad") angle_to_counts = ch.counts_per_rev / (2.0 * std::numbers::pi);
-  // The header ends at the last "***End_of_Header***" before the channel names; LabVIEW writes one
-  // for the file and one per segment.
-  std::vector<std::string> lines;
-  while (std::getline(in, line)) lines.push_back(line);
-  int last_end = -1;
-  for (std::size_t k = 0; k < lines.size(); ++k)
-    if (Trim(lines[k]).rfind("***End_of_Header***", 0) == 0) last_end = static_cast<int>(k);
-  for (std::size_t k = 0; k < lines.size(); ++k) {
-    number = static_cast<int>(k) + 1;
-    const std::string t = Trim(lines[k]);
-    if (first) {
-      first = false;
-      if (t.rfind("LabVIEW Measurement", 0) != 0)
-        Fail(file, number, "not an LVM file: the first line is not 'LabVIEW Measurement'");
-      continue;
-    }
-    if (static_cast<int>(k) <= last_end) {
-      if (t.rfind("***End_of_Header***", 0) == 0) {
-        ++headers_done;
-        continue;
-      }
-      const auto kv = Split(t, t.find('\t') != std::string::npos ? '\t' : ',');
-      if (kv.size() >= 2 && kv[0] == "Separator") sep = kv[1] == "Comma" ? ',' : '\t';
-      if (kv.size() >= 2 && kv[0] == "Delta_X" && !kv[1].empty())
-        delta_x = Number(kv[1], file, number, "Delta_X");
-      if (kv.size() >= 2) log.metadata["lvm:" + kv[0]] = kv[1];
-      continue;
-    }
-    if (t.empty()) continue;
-    if (columns.empty()) {
-      if (headers_done == 0) Fail(file, number, "no '***End_of_Header***' line");
-      columns = Split(t, sep);
-      const auto find = [&](const std::string& name, bool required, std::size_t* at) {
-        if (name.empty()) return false;
-        const auto pos = std::find(columns.begin(), columns.end(), name);
-        if (pos == columns.end()) {
-          if (required) Fail(file, number, "channel '" + name + "' is not among the LVM columns");
-          return false;
-        }
-        *at = static_cast<std::size_t>(pos - columns.begin());
-        return true;
-      };
-      find(ch.time, true, &it);
-      find(ch.angle, true, &ia);
-      has_i1 = find(ch.current_1, true, &i1);
-      has_i2 = find(ch.current_2, true, &i2);
-      continue;
-    }
-    const auto cells = Split(t, sep);
-    // LabVIEW appends an empty "Comment" cell; only the named columns must be there.
-    const std::size_t need = std::max({it, ia, has_i1 ? i1 : 0, has_i2 ? i2 : 0}) + 1;
-    if (cells.size() < need) Fail(file, number, "row has too few cells");
-    log.t_s.push_back(Number(cells[it], file, number, ch.time));
-    log.counts.push_back(Number(cells[ia], file, number, ch.angle) * angle_to_counts);
-    log.i1_a.push_back(has_i1 ? Number(cells[i1], file, number, ch.current_1) : NAN);
-    log.i2_a.push_back(has_i2 ? Number(cells[i2], file, number, ch.current_2) : NAN);
-    row_lines.push_back(number);
-  }
-  if (columns.empty()) Fail(file, number, "no channel names after the header");
-  if (delta_x > 0) {
-    log.sample_rate_hz = 1.0 / delta_x;
-  } else if (log.t_s.size() >= 2) {
-    log.sample_rate_hz = (log.t_s.size() - 1) / (log.t_s.back() - log.t_s.front());
-  }
-  if (ch.angle_unit == "counts") {
-    Validate(&log, row_lines, file);
-  } else {
-    // Angles in degrees or radians do not wrap like a counter; only time is checked.
-    const auto counts = log.counts;
-    Validate(&log, row_lines, file);
-    log.counts = counts;
-    log.notes.clear();
-  }
-  return log;
-}
-
-std::string FormatLvm(const EncoderLog& log) {
-  std::ostringstream out;
-  out.precision(17);
-  const LvmChannels ch = WrittenLvmChannels(log.counts_per_rev);
-  out << "LabVIEW Measurement\t\nWriter_Version\t2\nReader_Version\t2\nSeparator\tTab\n"
-         "Decimal_Separator\t.\nMultiple_Headers\tNo\nX_Columns\tOne\nTime_Pref\tRelative\n"
-         "Operator\tmagpend\n";
-  for (const auto& [k, v] : log.metadata) out << "Description\t" << k << ": " << v << "\n";
-  out << "***End_of_Header***\t\n\nChannels\t3\nSamples\t" << log.t_s.size() << "\t"
-      << log.t_s.size() << "\t" << log.t_s.size() << "\nDelta_X\t" << 1.0 / log.sample_rate_hz
-      << "\t" << 1.0 / log.sample_rate_hz << "\t" << 1.0 / log.sample_rate_hz
-      << "\n***End_of_Header***\t\n"
-      << ch.time << "\t" << ch.angle << "\t" << ch.current_1 << "\t" << ch.current_2
-      << "\tComment\n";
-  for (std::size_t k = 0; k < log.t_s.size(); ++k) {
-    out << log.t_s[k] << "\t" << log.counts[k];
-    for (const auto* col : {&log.i1_a, &log.i2_a})
-      out << "\t" << (k < col->size() && std::isfinite((*col)[k]) ? (*col)[k] : 0.0);
-    out << "\n";
-  }
-  return out.str();
-}
-
-void WriteLvm(const EncoderLog& log, const std::filesystem::path& file) {
-  WriteFileAtomically(file, FormatLvm(log));
-}
-
-LvmChannels WrittenLvmChannels(double counts_per_rev) {
-  return LvmChannels{.time = "X_Value",
-                     .angle = "Encoder",
-                     .angle_unit = "counts",
-                     .current_1 = "I1",
-                     .current_2 = "I2",
-                     .counts_per_rev = counts_per_rev};
-}
-
-EncoderLog ReadLvm(const std::filesystem::path& file, const LvmChannels& channels) {
-  return ParseLvm(ReadFile(file), file.string(), channels);
 }
 
 }  // namespace magpend

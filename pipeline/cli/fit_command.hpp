@@ -18,7 +18,7 @@
 #include <vector>
 
 #include "core/io/csv.hpp"
-#include "core/io/encoder_log.hpp"
+#include "core/io/lvm.hpp"
 #include "fits/trajectory_fit.hpp"
 
 namespace magpend {
@@ -29,6 +29,7 @@ struct FitLogRequest {
   LvmChannels lvm;                          // for .lvm logs
   std::map<std::string, double> overrides;  // ParameterFields() keys
   std::optional<double> sigma_nm_per_a;     // model 1 start; default: the σ fit
+  std::optional<double> angle_offset_rad;   // every log's known offset; default: fitted
   TrajectoryFitOptions options;             // options.free: the freed parameters
 };
 

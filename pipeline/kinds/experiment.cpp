@@ -6,6 +6,7 @@
 #include "core/analysis/tables.hpp"
 #include "core/model/fit_parameters.hpp"
 #include "core/model/pendulum.hpp"
+#include "core/io/lvm.hpp"
 #include "core/rig/virtual_rig.hpp"
 #include "pipeline/spec/read_options.hpp"
 #include "pipeline/spec/spec.hpp"

@@ -1,12 +1,14 @@
 // log_source.hpp: a log named by a spec: a rig experiment's runs, or a file (CSV, or LVM with a
-// channel map). Read by spec/read_options, loaded by pipeline/cli/fit_command (LoadLogSources).
+// channel map), with its angle offset when known. Read by spec/read_options, loaded by
+// pipeline/cli/fit_command (LoadLogSources).
 #pragma once
 
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
-#include "core/io/encoder_log.hpp"
+#include "core/io/lvm.hpp"
 
 namespace magpend {
 
@@ -15,6 +17,9 @@ struct LogSource {
   std::vector<int> runs;       // ... and which of its runs (empty: all)
   std::filesystem::path file;  // or a log file (relative to the spec's folder)
   LvmChannels lvm;             // for a .lvm file
+  // The log's known angle offset (θ_measured − θ), rad: fits hold it fixed, analyses subtract
+  // it; without it fits identify the offset and analyses take θ_measured as it is.
+  std::optional<double> angle_offset_rad;
 };
 
 }  // namespace magpend

@@ -105,19 +105,34 @@ std::vector<LogSource> ReadLogSources(MapReader& m, const ExperimentSpec& s) {
       src.file = *f;
       if (src.file.is_relative()) src.file = s.source_file.parent_path() / src.file;
     }
+    if (l.Has("angle_offset_rad"))
+      src.angle_offset_rad = l.TakeNumber("angle_offset_rad", 0.0, Range{-1e6, 1e6});
     MapReader lvm = l.TakeMap("lvm");
-    if (auto v = lvm.TakeString("time")) src.lvm.time = *v;
-    if (auto v = lvm.TakeString("angle")) src.lvm.angle = *v;
+    // A channel by name, or by index: "#2", or a plain YAML integer (2); "2" quoted is a name.
+    const auto channel = [&](const std::string& key, std::string* out) {
+      const YAML::Node n = lvm.TakeNode(key);
+      if (!n.IsDefined()) return;
+      if (!n.IsScalar()) {
+        lvm.Error(key, "expected a channel name or index (#2, or 2)");
+        return;
+      }
+      const std::string v = n.Scalar();
+      const bool digits = !v.empty() && v.find_first_not_of("0123456789") == std::string::npos;
+      *out = n.Tag() == "?" && digits ? "#" + v : v;
+      if (out->empty()) lvm.Error(key, "an empty channel name");
+    };
+    channel("angle", &src.lvm.angle);
     if (auto v = lvm.TakeChoice("angle_unit", {"counts", "deg", "rad"})) src.lvm.angle_unit = *v;
-    if (auto v = lvm.TakeString("current_1")) src.lvm.current_1 = *v;
-    if (auto v = lvm.TakeString("current_2")) src.lvm.current_2 = *v;
+    channel("current_1", &src.lvm.current_1);
+    channel("current_2", &src.lvm.current_2);
     src.lvm.counts_per_rev =
         lvm.TakeNumber("counts_per_rev", src.lvm.counts_per_rev, Range{0, 1e9, true});
+    if (auto v = lvm.TakeChoice("encoding", {"utf-8", "windows-1250", "windows-1252"}))
+      src.lvm.encoding = *v;
+    if (auto v = lvm.TakeInteger("segment", 0, 1000000)) src.lvm.segment = static_cast<int>(*v);
     lvm.Finish();
     if (src.experiment.empty() == src.file.empty())
       l.Error("experiment", "give exactly one of experiment (a rig experiment's id) or file");
-    if (!src.file.empty() && src.file.extension() == ".lvm" && src.lvm.angle.empty())
-      l.Error("lvm", "an LVM log needs lvm.angle (the angle channel's name)");
     l.Finish();
     out.push_back(src);
   }

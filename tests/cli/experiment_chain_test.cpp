@@ -7,7 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/io/atomic_file.hpp"
-#include "core/io/encoder_log.hpp"
+#include "core/io/lvm.hpp"
 #include "pipeline/cli/runner.hpp"
 #include "tests/testing/scratch_dir.hpp"
 
