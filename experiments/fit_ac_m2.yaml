@@ -6,5 +6,5 @@ parameters: {preset: paper, from_fit: fit_decay}
 analysis:
   kind: fit
   logs: [{experiment: fig18b, runs: [0]}, {experiment: fig21b}]
-  free: [a, b]
+  free: [a, b, alpha_1, alpha_2]
 render: {figure: [fit_trace, fit_residual], width_mm: 170, height_mm: 60}

@@ -3,137 +3,42 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <memory>
 #include <numbers>
 #include <sstream>
-#include <thread>
 
 #include <ceres/ceres.h>
-#include <ceres/manifold.h>
 
 #include "core/analysis/differentiate.hpp"
+#include "fits/profile.hpp"
+#include "fits/shooting.hpp"
 
 namespace magpend {
 
 namespace {
 
-using namespace fit_slot;  // NOLINT: the slots name the parameters in the equation below
+using namespace fit_slot;  // NOLINT: the slots name the parameters
+using shooting::Freedom;
+using shooting::LogData;
+using shooting::Shared;
+using shooting::Shooting;
 constexpr int kNumParams = kCount;
+constexpr double kPi = std::numbers::pi;
+constexpr double kChiSquare95 = 3.841458820694124;  // the χ² quantile of 1 degree at 0.95
+constexpr double kExplainsRatio = 1.2;  // residual / noise above which the data are not explained
+constexpr int kLongRunWindow = 100;     // samples of the Newey–West window of the profiles
 double Get(const PendulumParameters& p, int slot) { return GetFitParameter(p, slot); }
 void Set(PendulumParameters* p, int slot, double v) { SetFitParameter(p, slot, v); }
 bool UsedBy(ModelKind m, int slot) { return FitParameterUsedBy(m, slot); }
 
-// The equation's coefficients from parameter values P[slot] (models 1 and 2: η, μ are unused).
-template <class T>
-ModelCoefficients<T> CoefficientsFromSlots(const T* P) {
-  ModelCoefficients<T> m;
-  m.j = P[kJ];
-  m.beta = P[kBeta];
-  m.c = P[kC];
-  m.gamma = P[kGamma];
-  m.mc = P[kMc];
-  m.ms = P[kMs];
-  m.vs = P[kVs];
-  m.chi = P[kChi];
-  m.alpha = P[kAlpha];
-  m.sigma = P[kSigma];
-  m.epsilon = P[kEpsilon];
-  m.a = P[kA];
-  m.b = P[kB];
-  return m;
-}
-
-// One log's fitted window, ready for the integrator.
-struct LogData {
-  std::string source;
-  std::vector<double> t, theta, i1, i2, velocity, weight;
-  std::string currents;        // how the drive was obtained
-  double current_rms_a = 0.0;  // logged currents minus their fitted series (sine runs)
-};
-
-struct Segment {
-  const LogData* data;
-  int first, last;  // sample indices; residuals at first..last-1 (and last for the final one)
-  bool final;
-};
-
-struct Shared {
-  ModelKind model;
-  double scale[kNumParams];
-  double inv_sigma;
-  int substeps;
-};
-
-// Integrates one segment from state s0, writing θ residuals and returning the end state.
-template <class T>
-void IntegrateSegment(const Shared& sh, const Segment& seg, bool weighted, const T* x, const T* s0,
-                      T* r, T* end) {
-  T P[kNumParams];
-  for (int k = 0; k < kNumParams; ++k) P[k] = x[k] * sh.scale[k];
-  const ModelCoefficients<T> m = CoefficientsFromSlots(P);
-  const LogData& d = *seg.data;
-  T th = s0[0], om = s0[1];
-  int n = 0;
-  for (int k = seg.first;; ++k) {
-    if (k < seg.last || seg.final)
-      r[n++] = (th - d.theta[static_cast<std::size_t>(k)]) *
-               (weighted ? sh.inv_sigma * d.weight[static_cast<std::size_t>(k)] : sh.inv_sigma);
-    if (k == seg.last) break;
-    const auto kk = static_cast<std::size_t>(k);
-    const double dt = d.t[kk + 1] - d.t[kk], h = dt / sh.substeps;
-    const double di1 = (d.i1[kk + 1] - d.i1[kk]) / sh.substeps;
-    const double di2 = (d.i2[kk + 1] - d.i2[kk]) / sh.substeps;
-    for (int s = 0; s < sh.substeps; ++s) {
-      const double a1 = d.i1[kk] + s * di1, a2 = d.i2[kk] + s * di2;
-      const double m1 = a1 + 0.5 * di1, m2 = a2 + 0.5 * di2, e1 = a1 + di1, e2 = a2 + di2;
-      const T k1t = om, k1o = eom::Acceleration(sh.model, m, th, om, a1, a2);
-      const T k2t = om + 0.5 * h * k1o,
-              k2o = eom::Acceleration(sh.model, m, T(th + 0.5 * h * k1t), k2t, m1, m2);
-      const T k3t = om + 0.5 * h * k2o,
-              k3o = eom::Acceleration(sh.model, m, T(th + 0.5 * h * k2t), k3t, m1, m2);
-      const T k4t = om + h * k3o,
-              k4o = eom::Acceleration(sh.model, m, T(th + h * k3t), k4t, e1, e2);
-      th = th + (h / 6.0) * (k1t + 2.0 * k2t + 2.0 * k3t + k4t);
-      om = om + (h / 6.0) * (k1o + 2.0 * k2o + 2.0 * k3o + k4o);
-    }
-  }
-  end[0] = th;
-  end[1] = om;
-}
-
-// Data residuals plus continuity with the next segment's start state.
-struct JoinedSegmentCost {
-  const Shared* sh;
-  Segment seg;
-  double inv_c_theta, inv_c_velocity;
-  template <class T>
-  bool operator()(const T* x, const T* s0, const T* s1, T* r) const {
-    T end[2];
-    IntegrateSegment(*sh, seg, true, x, s0, r, end);
-    const int n = seg.last - seg.first;
-    r[n] = (end[0] - s1[0]) * inv_c_theta;
-    r[n + 1] = (end[1] - s1[1]) * inv_c_velocity;
-    return true;
-  }
-};
-
-// The last segment of a log: data residuals only.
-struct FinalSegmentCost {
-  const Shared* sh;
-  Segment seg;
-  template <class T>
-  bool operator()(const T* x, const T* s0, T* r) const {
-    T end[2];
-    IntegrateSegment(*sh, seg, true, x, s0, r, end);
-    return true;
-  }
-};
-
-// 1.4826 × the median absolute residual (a standard deviation for Gaussian residuals).
-double RobustSpread(const std::vector<std::vector<double>>& r) {
+// 1.4826 × the median absolute residual of the samples that count (a standard deviation for
+// Gaussian residuals).
+double RobustSpread(const std::vector<std::vector<double>>& r, const std::vector<LogData>& data) {
   std::vector<double> a;
-  for (const auto& rl : r)
-    for (double v : rl) a.push_back(std::abs(v));
+  for (std::size_t l = 0; l < r.size(); ++l)
+    for (std::size_t k = 0; k < r[l].size(); ++k)
+      if (data[l].mask[k] > 0) a.push_back(std::abs(r[l][k]));
   if (a.empty()) return 0.0;
   std::nth_element(a.begin(), a.begin() + static_cast<std::ptrdiff_t>(a.size() / 2), a.end());
   return 1.4826 * a[a.size() / 2];
@@ -144,6 +49,13 @@ std::string Fmt(double v) {
   s.precision(4);
   s << v;
   return s.str();
+}
+
+// x in (−π, π].
+double WrapAngle(double x) {
+  double w = std::remainder(x, 2 * kPi);
+  if (w <= -kPi) w += 2 * kPi;
+  return w;
 }
 
 // Least-squares fit of a DC term and the odd harmonics 1, 3, …, harmonics of the drive frequency
@@ -213,9 +125,9 @@ bool FillCurrents(const EncoderLog& log, const TrajectoryFitOptions& opt, LogDat
 }
 
 // Why `model`, `start`, the options and the logs cannot be fitted, or "" when they can; then
-// *is_free holds the freed slots.
+// *is_free holds the freed slots and *tied whether α₂ follows α₁.
 std::string CheckRequest(ModelKind model, const PendulumParameters& start, std::size_t log_count,
-                         const TrajectoryFitOptions& opt, std::vector<bool>* is_free) {
+                         const TrajectoryFitOptions& opt, std::vector<bool>* is_free, bool* tied) {
   std::string why;
   if (model != ModelKind::kCharges && model != ModelKind::kFitted)
     return "only models 1 and 2 can be fitted";
@@ -225,7 +137,13 @@ std::string CheckRequest(ModelKind model, const PendulumParameters& start, std::
   if (!start.IsValid(&why)) return "invalid start parameters: " + why;
   if (log_count == 0) return "no log to fit";
   is_free->assign(kNumParams, false);
+  *tied = false;
   for (const auto& f : opt.free) {
+    if (IsTiedAlpha(f)) {
+      *tied = true;
+      (*is_free)[kAlpha1] = true;
+      continue;
+    }
     const int k = FitParameterIndex(f);
     if (!UsedBy(model, k))
       return std::string("parameter '") + FitParameters()[static_cast<std::size_t>(k)].name +
@@ -235,20 +153,24 @@ std::string CheckRequest(ModelKind model, const PendulumParameters& start, std::
   return "";
 }
 
-// One log's fitted window: θ at the centre of the counts' interval, the model's currents
-// (FillCurrents) and the start velocities. False, with *why, when the window is too short or the
-// drive needs currents the log lacks.
+// One log's fitted window: θ as counted (counts · 2π/N, whole revolutions removed), the model's
+// currents (FillCurrents), the start velocities, the glitch mask and the offset's start. False,
+// with *why, when the window is too short or the drive needs currents the log lacks.
 bool PrepareLog(const EncoderLog& log, const TrajectoryFitOptions& opt, LogData* d,
                 std::string* why) {
-  const double q = 2 * std::numbers::pi / log.counts_per_rev;
+  const double q = 2 * kPi / log.counts_per_rev;
   d->source = log.source.string();
+  std::size_t next_excluded = 0;
   for (std::size_t k = 0; k < log.t_s.size(); ++k) {
+    while (next_excluded < log.excluded.size() && log.excluded[next_excluded] < k) ++next_excluded;
     if (log.t_s[k] < opt.from_s || log.t_s[k] > opt.to_s) continue;
     d->t.push_back(log.t_s[k]);
-    d->theta.push_back((log.counts[k] + 0.5) * q);
+    d->theta.push_back(log.counts[k] * q);
     const bool has = k < log.i1_a.size() && k < log.i2_a.size();
     d->i1.push_back(has ? log.i1_a[k] : 0.0);
     d->i2.push_back(has ? log.i2_a[k] : 0.0);
+    const bool excluded = next_excluded < log.excluded.size() && log.excluded[next_excluded] == k;
+    d->mask.push_back(excluded ? 0.0 : 1.0);
   }
   const int need = 2 * opt.velocity_half_window + 1;
   if (static_cast<int>(d->t.size()) < std::max(need, 4)) {
@@ -259,22 +181,35 @@ bool PrepareLog(const EncoderLog& log, const TrajectoryFitOptions& opt, LogData*
   }
   std::string how;
   if (!FillCurrents(log, opt, d, &how, why)) return false;
+  // Whole revolutions between the counter's zero and the data (the median sample).
+  std::vector<double> sorted = d->theta;
+  std::nth_element(sorted.begin(), sorted.begin() + static_cast<std::ptrdiff_t>(sorted.size() / 2),
+                   sorted.end());
+  d->revolutions = std::lround(sorted[sorted.size() / 2] / (2 * kPi));
+  for (double& th : d->theta) th -= 2 * kPi * static_cast<double>(d->revolutions);
   d->velocity =
       SavitzkyGolayDerivative(d->theta, 1.0 / log.sample_rate_hz, opt.velocity_half_window, 3);
-  d->weight.assign(d->t.size(), 1.0);
+  d->acceleration =
+      SavitzkyGolayDerivative(d->velocity, 1.0 / log.sample_rate_hz, opt.velocity_half_window, 3);
+  if (log.known_offset_rad) {
+    d->offset_known = true;
+    d->offset_start = *log.known_offset_rad - 2 * kPi * static_cast<double>(d->revolutions);
+  }
+  d->weight = d->mask;
   d->currents = how;
   return true;
 }
 
 // Every log's window (PrepareLog) and σ_θ (the option, or q/√12 of the first log's encoder) into
-// *noise; notes on the currents go to *warnings. False, with *why, at the first log that cannot be
-// fitted.
+// *noise; notes on the currents and the glitches go to *warnings. False, with *why, at the first
+// log that cannot be fitted.
 bool PrepareLogs(const std::vector<EncoderLog>& logs, const TrajectoryFitOptions& opt,
                  std::vector<LogData>* data, double* noise, std::vector<std::string>* warnings,
                  std::string* why) {
   *noise = opt.theta_noise_rad;
+  data->reserve(logs.size());  // the segments keep pointers to the elements
   for (const EncoderLog& log : logs) {
-    const double q = 2 * std::numbers::pi / log.counts_per_rev;
+    const double q = 2 * kPi / log.counts_per_rev;
     if (*noise == 0.0) *noise = q / std::sqrt(12.0);
     LogData d;
     if (!PrepareLog(log, opt, &d, why)) return false;
@@ -283,21 +218,167 @@ bool PrepareLogs(const std::vector<EncoderLog>& logs, const TrajectoryFitOptions
       warnings->push_back(d.source + ": the logged currents deviate from their fitted series by " +
                           Fmt(d.current_rms_a * 1e3) +
                           " mA rms (clipping?): raise current_harmonics");
+    const auto excluded = std::count(d.mask.begin(), d.mask.end(), 0.0);
+    if (excluded > 0)
+      warnings->push_back(d.source + ": " + std::to_string(excluded) +
+                          " sample(s) of the window excluded as glitches (the reader's notes "
+                          "name their lines)");
     data->push_back(std::move(d));
   }
   return true;
 }
 
-// The settings every segment shares: the model, the scale of each parameter (|start|, or 1 where
-// the start is 0 or not finite), 1/σ_θ and the RK4 substeps.
-Shared MakeShared(ModelKind model, const PendulumParameters& start, double noise, int substeps) {
+// The offset's start for a log whose offset is not known: the value that best lets the start
+// model explain the measured acceleration, θ̈ ≈ a(θ_measured − offset, θ̇, i) with θ̇ and θ̈ from
+// Savitzky–Golay derivatives (an equation error: no integration, so it can scan every offset in
+// a revolution about the data's median, by 0.01 rad, then refine to 1e-4 rad). The L1 norm keeps
+// the coil passages, which the derivatives smooth, from pulling it.
+void StartOffsets(const Shared& sh, const std::vector<double>& x, int half_window,
+                  std::vector<LogData>* data) {
+  for (LogData& d : *data) {
+    if (d.offset_known) continue;
+    std::vector<std::size_t> use;
+    const std::size_t m = static_cast<std::size_t>(half_window);
+    for (std::size_t k = m; k + m < d.t.size(); k += 2)
+      if (d.mask[k] > 0) use.push_back(k);
+    const auto cost = [&](double offset) {
+      double sum = 0;
+      for (std::size_t k : use)
+        sum +=
+            std::abs(d.acceleration[k] - shooting::Acceleration(sh, x.data(), d.theta[k] - offset,
+                                                                d.velocity[k], d.i1[k], d.i2[k]));
+      return sum;
+    };
+    double best = 0.0, best_cost = std::numeric_limits<double>::infinity();
+    for (double o = -kPi; o < kPi; o += 0.01) {
+      const double c = cost(o);
+      if (c < best_cost) best_cost = c, best = o;
+    }
+    double lo = best - 0.01, hi = best + 0.01;  // golden section on the bracket
+    constexpr double kGolden = 0.6180339887498949;
+    while (hi - lo > 1e-4) {
+      const double a = hi - kGolden * (hi - lo), b = lo + kGolden * (hi - lo);
+      if (cost(a) < cost(b))
+        hi = b;
+      else
+        lo = a;
+    }
+    d.offset_start = 0.5 * (lo + hi);
+  }
+}
+
+// The equation error of one sample: the measured acceleration against the model's at
+// (θ_measured − offset, θ̇), scaled.
+struct EquationErrorCost {
+  const Shared* sh;
+  double theta, velocity, acceleration, i1, i2, inv_scale;
+  template <class T>
+  bool operator()(const T* x, const T* offset, T* r) const {
+    T P[kNumParams];
+    for (int k = 0; k < kNumParams; ++k) P[k] = x[k] * sh->scale[k];
+    ModelCoefficients<T> m;
+    m.j = P[kJ];
+    m.beta = P[kBeta];
+    m.c = P[kC];
+    m.gamma = P[kGamma];
+    m.mc = P[kMc];
+    m.ms = P[kMs];
+    m.vs = P[kVs];
+    m.chi = P[kChi];
+    m.alpha_1 = P[kAlpha1];
+    m.alpha_2 = sh->tied_alpha ? P[kAlpha1] : P[kAlpha2];
+    m.sigma = P[kSigma];
+    m.epsilon = P[kEpsilon];
+    m.a = P[kA];
+    m.b = P[kB];
+    r[0] = (T(acceleration) -
+            eom::Acceleration(sh->model, m, T(theta - offset[0]), T(velocity), i1, i2)) *
+           inv_scale;
+    return true;
+  }
+};
+
+// Joint equation-error estimates of the offsets and the free parameters (a Cauchy loss on the
+// scaled accelerations), started from the scanned offsets and the start parameters: the offsets'
+// start in the shooting fit (with the parameters at their start values, an offset scanned alone
+// can be off by several mrad on a chaotic run, enough to lead the shooting fit astray). *x
+// receives the parameters' estimates.
+void EquationErrorStart(const Shared& sh, const Freedom& f, int half_window, int threads,
+                        std::vector<double>* x, std::vector<LogData>* data) {
+  ceres::Problem problem;
+  std::vector<double> offsets;
+  for (const LogData& d : *data) offsets.push_back(d.offset_start);
+  problem.AddParameterBlock(x->data(), kNumParams);
+  std::vector<int> fixed;
+  for (int k = 0; k < kNumParams; ++k)
+    if (!f.slot[static_cast<std::size_t>(k)]) fixed.push_back(k);
+  if (static_cast<int>(fixed.size()) == kNumParams)
+    problem.SetParameterBlockConstant(x->data());
+  else if (!fixed.empty())
+    problem.SetManifold(x->data(), new ceres::SubsetManifold(kNumParams, fixed));
+  for (int k = 0; k < kNumParams; ++k)
+    if (f.slot[static_cast<std::size_t>(k)]) {
+      problem.SetParameterLowerBound(x->data(), k, sh.lower[k]);
+      if (std::isfinite(sh.upper[k])) problem.SetParameterUpperBound(x->data(), k, sh.upper[k]);
+    }
+  for (std::size_t l = 0; l < data->size(); ++l) {
+    const LogData& d = (*data)[l];
+    problem.AddParameterBlock(&offsets[l], 1);
+    if (!f.offset[l]) problem.SetParameterBlockConstant(&offsets[l]);
+    // The residuals' scale: the spread of the measured accelerations' second differences.
+    std::vector<double> a;
+    for (std::size_t k = 1; k + 1 < d.t.size(); ++k)
+      a.push_back(std::abs(d.acceleration[k + 1] - 2 * d.acceleration[k] + d.acceleration[k - 1]));
+    std::nth_element(a.begin(), a.begin() + static_cast<std::ptrdiff_t>(a.size() / 2), a.end());
+    const double scale = std::max(1e-3, a.empty() ? 1.0 : a[a.size() / 2]);
+    const auto m = static_cast<std::size_t>(half_window);
+    for (std::size_t k = m; k + m < d.t.size(); k += 2) {
+      if (d.mask[k] == 0) continue;
+      problem.AddResidualBlock(
+          new ceres::AutoDiffCostFunction<EquationErrorCost, 1, kNumParams, 1>(
+              new EquationErrorCost{&sh, d.theta[k], d.velocity[k], d.acceleration[k], d.i1[k],
+                                    d.i2[k], 1.0 / scale}),
+          new ceres::CauchyLoss(3.0), x->data(), &offsets[l]);
+    }
+  }
+  ceres::Solver::Options so;
+  so.linear_solver_type = ceres::DENSE_QR;
+  so.max_num_iterations = 50;
+  so.num_threads = threads;
+  so.logging_type = ceres::SILENT;
+  ceres::Solver::Summary summary;
+  ceres::Solve(so, &problem, &summary);
+  if (!summary.IsSolutionUsable()) return;
+  for (std::size_t l = 0; l < data->size(); ++l) (*data)[l].offset_start = offsets[l];
+}
+
+// The settings every segment shares (see shooting.hpp): scales |start| (1 where 0 or not
+// finite) and bounds: α₁, α₂ in (0, π/2), the others within start ×/÷ bound_factor (a
+// trust-region step that shrinks ε or σ tenfold makes the torque too sharp to integrate), ≥ 0
+// when the start is 0.
+Shared MakeShared(ModelKind model, const PendulumParameters& start, double noise,
+                  const TrajectoryFitOptions& opt, bool tied) {
   Shared sh{};
   sh.model = model;
   sh.inv_sigma = 1.0 / noise;
-  sh.substeps = substeps;
+  sh.substeps = opt.substeps;
+  sh.tied_alpha = tied;
+  sh.inv_c_theta = opt.continuity_weight / noise;
+  sh.inv_c_velocity = opt.continuity_weight / (noise * 10.0);
   for (int k = 0; k < kNumParams; ++k) {
     const double v = Get(start, k);
     sh.scale[k] = v != 0.0 && std::isfinite(v) ? std::abs(v) : 1.0;
+    const double x = std::isfinite(v) ? v / sh.scale[k] : 0.0;
+    if (k == kAlpha1 || k == kAlpha2) {
+      sh.lower[k] = 1e-6;
+      sh.upper[k] = kPi / 2 / sh.scale[k];
+    } else if (x > 0) {
+      sh.lower[k] = x / opt.bound_factor;
+      sh.upper[k] = x * opt.bound_factor;
+    } else {
+      sh.lower[k] = 0.0;
+      sh.upper[k] = std::numeric_limits<double>::infinity();
+    }
   }
   return sh;
 }
@@ -312,149 +393,6 @@ std::vector<double> StartBlock(const Shared& sh, const PendulumParameters& start
   return x;
 }
 
-// The shooting segments of all logs and the parameter blocks: the model parameters x and each
-// segment's start state (θ, θ̇). The blocks share one array, x first: ceres::Covariance orders its
-// columns by the blocks' addresses, so this keeps the covariance's last bits independent of where
-// the heap happens to place them.
-struct Shooting {
-  std::vector<Segment> segments;
-  std::vector<int> log_of_segment;
-  int samples = 0;             // data residuals over all segments
-  std::vector<double> blocks;  // x (kNumParams), then (θ, θ̇) of segment 0, 1, …
-  double* x() { return blocks.data(); }
-  [[nodiscard]] const double* x() const { return blocks.data(); }
-  double* state(std::size_t s) { return blocks.data() + kNumParams + 2 * s; }
-  [[nodiscard]] const double* state(std::size_t s) const {
-    return blocks.data() + kNumParams + 2 * s;
-  }
-};
-
-// Cuts every log into segments of about segment_s (at least 2 samples; a short tail joins the
-// last segment), started at the logged θ and the smoothed velocity; x0 is the parameter block.
-Shooting CutSegments(const std::vector<LogData>& data, double segment_s,
-                     const std::vector<double>& x0) {
-  Shooting s;
-  s.blocks = x0;
-  for (std::size_t l = 0; l < data.size(); ++l) {
-    const LogData& d = data[l];
-    const int n = static_cast<int>(d.t.size());
-    const double dt = (d.t.back() - d.t.front()) / (n - 1);
-    const int len = std::max(2, static_cast<int>(std::lround(segment_s / dt)));
-    for (int a = 0; a < n - 1; a += len) {
-      int b = std::min(a + len, n - 1);
-      if (n - 1 - b < len / 2) b = n - 1;  // no short tail segment
-      s.segments.push_back({&d, a, b, b == n - 1});
-      s.blocks.push_back(d.theta[static_cast<std::size_t>(a)]);
-      s.blocks.push_back(d.velocity[static_cast<std::size_t>(a)]);
-      s.log_of_segment.push_back(static_cast<int>(l));
-      s.samples += b - a + (b == n - 1 ? 1 : 0);
-      if (b == n - 1) break;
-    }
-  }
-  return s;
-}
-
-// The parameter block x in the problem: the fixed slots held by a SubsetManifold; bounds α in
-// (0, π/2), the others within a factor `bound_factor` of their start values (a trust-region step
-// that shrinks ε or σ tenfold makes the torque too sharp to integrate).
-void AddParameters(const Shared& sh, const std::vector<bool>& is_free, double bound_factor,
-                   double* b, ceres::Problem* problem) {
-  problem->AddParameterBlock(b, kNumParams);
-  std::vector<int> fixed;
-  for (int k = 0; k < kNumParams; ++k)
-    if (!is_free[static_cast<std::size_t>(k)]) fixed.push_back(k);
-  if (!fixed.empty()) problem->SetManifold(b, new ceres::SubsetManifold(kNumParams, fixed));
-  for (int k = 0; k < kNumParams; ++k) {
-    if (!is_free[static_cast<std::size_t>(k)]) continue;
-    if (k == kAlpha) {
-      problem->SetParameterLowerBound(b, k, 1e-6);
-      problem->SetParameterUpperBound(b, k, std::numbers::pi / 2 / sh.scale[k]);
-    } else if (b[k] > 0) {
-      problem->SetParameterLowerBound(b, k, b[k] / bound_factor);
-      problem->SetParameterUpperBound(b, k, b[k] * bound_factor);
-    } else {
-      problem->SetParameterLowerBound(b, k, 0.0);
-    }
-  }
-}
-
-// One residual block per segment: data and continuity with the next segment's start state
-// (JoinedSegmentCost), or data alone for a log's last segment (FinalSegmentCost).
-void AddSegments(const Shared& sh, const TrajectoryFitOptions& opt, double noise,
-                 Shooting* shooting, ceres::Problem* problem) {
-  const double inv_c_theta = opt.continuity_weight / noise;
-  const double inv_c_velocity = opt.continuity_weight / (noise * 10.0);
-  double* const x = shooting->x();
-  for (std::size_t s = 0; s < shooting->segments.size(); ++s) {
-    const Segment& seg = shooting->segments[s];
-    const int n = seg.last - seg.first + (seg.final ? 1 : 0);
-    if (seg.final) {
-      problem->AddResidualBlock(
-          new ceres::AutoDiffCostFunction<FinalSegmentCost, ceres::DYNAMIC, kNumParams, 2>(
-              new FinalSegmentCost{&sh, seg}, n),
-          nullptr, x, shooting->state(s));
-    } else {
-      problem->AddResidualBlock(
-          new ceres::AutoDiffCostFunction<JoinedSegmentCost, ceres::DYNAMIC, kNumParams, 2, 2>(
-              new JoinedSegmentCost{&sh, seg, inv_c_theta, inv_c_velocity}, n + 2),
-          nullptr, x, shooting->state(s), shooting->state(s + 1));
-    }
-  }
-}
-
-ceres::Solver::Options SolverOptions(const TrajectoryFitOptions& opt) {
-  ceres::Solver::Options so;
-  so.linear_solver_type = ceres::SPARSE_NORMAL_CHOLESKY;
-  so.max_num_iterations = opt.max_iterations;
-  so.num_threads = opt.threads > 0
-                       ? opt.threads
-                       : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
-  so.function_tolerance = 1e-10;
-  so.parameter_tolerance = 1e-10;
-  so.logging_type = ceres::SILENT;
-  return so;
-}
-
-// The residuals in noise units, unweighted (θ_model − θ at every sample), per log, from the
-// current parameter blocks; *rms_continuity receives the RMS θ mismatch at the segment joins, and
-// *traces, when given, the model over every log.
-std::vector<std::vector<double>> EvaluateResiduals(const Shared& sh, const Shooting& shooting,
-                                                   std::size_t logs, double noise,
-                                                   double* rms_continuity,
-                                                   std::vector<FittedTrace>* traces) {
-  std::vector<std::vector<double>> r(logs);
-  if (traces != nullptr) traces->assign(logs, {});
-  double join = 0;
-  int joins = 0;
-  for (std::size_t s = 0; s < shooting.segments.size(); ++s) {
-    const Segment& seg = shooting.segments[s];
-    const LogData& d = *seg.data;
-    const auto l = static_cast<std::size_t>(shooting.log_of_segment[s]);
-    const int n = seg.last - seg.first + (seg.final ? 1 : 0);
-    std::vector<double> rr(static_cast<std::size_t>(n)), end(2);
-    IntegrateSegment(sh, seg, false, shooting.x(), shooting.state(s), rr.data(), end.data());
-    r[l].insert(r[l].end(), rr.begin(), rr.end());
-    if (!seg.final) {
-      const double* next = shooting.state(s + 1);
-      join += (end[0] - next[0]) * (end[0] - next[0]);
-      ++joins;
-    }
-    if (traces != nullptr) {
-      FittedTrace& tr = (*traces)[l];
-      tr.source = d.source;
-      tr.currents = d.currents;
-      for (int k = 0; k < n; ++k) {
-        const auto kk = static_cast<std::size_t>(seg.first + k);
-        tr.t_s.push_back(d.t[kk]);
-        tr.theta_data_rad.push_back(d.theta[kk]);
-        tr.theta_model_rad.push_back(d.theta[kk] + rr[static_cast<std::size_t>(k)] * noise);
-      }
-    }
-  }
-  *rms_continuity = joins ? std::sqrt(join / joins) : 0.0;
-  return r;
-}
-
 struct RobustSolution {
   ceres::Solver::Summary summary;  // of the last solve
   double initial_cost = 0.0;       // at the start of the first solve of the parameters
@@ -462,193 +400,378 @@ struct RobustSolution {
   int iterations = 0;              // over all solves
 };
 
-// Stage 0 solves the segments' start states alone, the parameters held at their start values
-// (the velocities estimated from counts are too rough at the coil passages to start the full
-// fit); then the full problem is solved, and re-solved robust_rounds times with Huber weights
-// from the residuals of the previous solve (iteratively reweighted least squares), the threshold
-// in units of their robust spread (1.4826 MAD, at least the noise): a model that misses the data
-// everywhere is not made of outliers. Stops early when a solve fails.
+// Stage 0 solves the segments' start states and the free offsets alone, the parameters held at
+// their start values (the velocities estimated from counts are too rough at the coil passages to
+// start the full fit); then the full problem is solved, and re-solved robust_rounds times with
+// Huber weights from the residuals of the previous solve (iteratively reweighted least squares),
+// the threshold in units of their robust spread (1.4826 MAD, at least the noise): a model that
+// misses the data everywhere is not made of outliers. Glitches keep weight 0. Stops early when a
+// solve fails.
 RobustSolution RobustSolve(const ceres::Solver::Options& so, const TrajectoryFitOptions& opt,
                            const Shared& sh, Shooting* shooting, std::vector<LogData>* data,
-                           double noise, ceres::Problem* problem, double* rms_continuity) {
+                           ceres::Problem* problem, double* rms_continuity) {
   RobustSolution out;
   ceres::Solver::Summary& summary = out.summary;
   out.threshold = opt.huber_scale;
   problem->SetParameterBlockConstant(shooting->x());
+  for (std::size_t l = 0; l < data->size(); ++l)
+    problem->SetParameterBlockConstant(shooting->offset(l));
   ceres::Solve(so, problem, &summary);
   out.iterations += static_cast<int>(summary.iterations.size());
   problem->SetParameterBlockVariable(shooting->x());
+  for (std::size_t l = 0; l < data->size(); ++l)
+    if (!(*data)[l].offset_known) problem->SetParameterBlockVariable(shooting->offset(l));
   for (int round = 0; round <= opt.robust_rounds; ++round) {
     ceres::Solve(so, problem, &summary);
     if (round == 0) out.initial_cost = summary.initial_cost;
     out.iterations += static_cast<int>(summary.iterations.size());
     if (summary.termination_type == ceres::FAILURE || !summary.IsSolutionUsable()) break;
     if (round == opt.robust_rounds) break;
-    const auto r = EvaluateResiduals(sh, *shooting, data->size(), noise, rms_continuity, nullptr);
-    out.threshold = opt.huber_scale * std::max(1.0, RobustSpread(r));
+    const auto r = shooting::EvaluateResiduals(sh, *shooting, rms_continuity, nullptr);
+    out.threshold = opt.huber_scale * std::max(1.0, RobustSpread(r, *data));
     for (std::size_t l = 0; l < data->size(); ++l)
       for (std::size_t k = 0; k < r[l].size(); ++k) {
         const double a = std::abs(r[l][k]);
-        (*data)[l].weight[k] = a <= out.threshold ? 1.0 : std::sqrt(out.threshold / a);
+        (*data)[l].weight[k] =
+            (*data)[l].mask[k] * (a <= out.threshold ? 1.0 : std::sqrt(out.threshold / a));
       }
   }
   return out;
 }
 
-// From the final residuals r (noise units) and res->cost: each trace's and the overall RMS, the
-// lag-1 autocorrelation ρ and the AR(1) factor √((1+ρ)/(1−ρ)) that widens the intervals
-// (quantisation of slow motion and model mismatch make neighbouring residuals alike), the
-// residual scale s = √(2 cost/(m − p)) for p free parameters and states, and a note on the samples
-// beyond the Huber threshold.
-void ResidualStatistics(const std::vector<std::vector<double>>& r, double threshold,
-                        int free_parameters, TrajectoryFitResult* res) {
+// From the final residuals r (noise units; glitches left out) and res->cost: each trace's and the
+// overall RMS, the residual-to-noise ratio (the RMS of the samples within the Huber threshold over
+// the noise: outliers are counted apart), the lag-1 autocorrelation ρ and the AR(1) factor
+// √((1+ρ)/(1−ρ)), the residual scale s = √(2 cost/(m − p)) for p free values and states, and
+// notes on the samples beyond the Huber threshold and on a residual above the noise.
+void ResidualStatistics(const std::vector<std::vector<double>>& r, const std::vector<LogData>& data,
+                        double threshold, int free_values, TrajectoryFitResult* res) {
   const double noise = res->noise_rad;
-  double ss = 0;
-  int m = 0, outliers = 0;
+  double ss = 0, num = 0, den = 0, ss_in = 0;
+  int m = 0, outliers = 0, inliers = 0;
   for (std::size_t l = 0; l < r.size(); ++l) {
     double sl = 0;
-    for (double v : r[l]) {
+    int ml = 0;
+    for (std::size_t k = 0; k < r[l].size(); ++k) {
+      if (data[l].mask[k] == 0) continue;
+      const double v = r[l][k];
       sl += v * v;
-      if (std::abs(v) > threshold) ++outliers;
+      ++ml;
+      if (std::abs(v) > threshold) {
+        ++outliers;
+      } else {
+        ss_in += v * v;
+        ++inliers;
+      }
+      den += v * v;
+      if (k > 0 && data[l].mask[k - 1] > 0) num += v * r[l][k - 1];
     }
     ss += sl;
-    m += static_cast<int>(r[l].size());
-    res->traces[l].rms_residual_rad = std::sqrt(sl / static_cast<double>(r[l].size())) * noise;
+    m += ml;
+    res->traces[l].rms_residual_rad = std::sqrt(sl / std::max(1, ml)) * noise;
   }
-  res->rms_residual_rad = std::sqrt(ss / m) * noise;
-  double num = 0, den = 0;
-  for (const auto& rl : r)
-    for (std::size_t k = 0; k < rl.size(); ++k) {
-      den += rl[k] * rl[k];
-      if (k > 0) num += rl[k] * rl[k - 1];
-    }
+  res->rms_residual_rad = std::sqrt(ss / std::max(1, m)) * noise;
+  res->residual_to_noise = std::sqrt(ss_in / std::max(1, inliers));
   res->residual_lag1_correlation = den > 0 ? std::clamp(num / den, 0.0, 0.99) : 0.0;
   const double rho = res->residual_lag1_correlation;
   res->interval_inflation = std::sqrt((1 + rho) / (1 - rho));
-  const int p = free_parameters + 2 * res->segments;
+  const int p = free_values + 2 * res->segments;
   res->residual_scale = std::sqrt(2.0 * res->cost / std::max(1, m - p));
   if (outliers > 0)
     res->warnings.push_back(std::to_string(outliers) + " of " + std::to_string(m) +
                             " samples lie beyond " + Fmt(threshold) +
                             " noise units and were down-weighted (Huber)");
+  res->explains_data = res->residual_to_noise <= kExplainsRatio;
+  if (!res->explains_data)
+    res->warnings.push_back(
+        "the model does not explain the data to the noise level: the residual is " +
+        Fmt(res->residual_to_noise * noise * 1e3) + " mrad rms (outliers apart), " +
+        Fmt(res->residual_to_noise) + " times the encoder's noise (" + Fmt(noise * 1e3) +
+        " mrad), so the intervals carry the mismatch only roughly. Try freeing more parameters "
+        "(the coil angles alpha_1 and alpha_2, epsilon or b, the friction), the other model, "
+        "shorter segments (segment_s), a window without clipping, and check the current channels "
+        "and the log's glitches");
 }
 
-// The covariance of the free parameters (in free_slots order, in their own units) from
-// ceres::Covariance (SPARSE_QR), scaled by s² and the AR(1) factor of *res. False when the
-// Jacobian is rank deficient; *cov is then left as it was.
-bool FreeCovariance(const Shared& sh, const std::vector<int>& free_slots, int threads,
-                    const TrajectoryFitResult& res, double* x, ceres::Problem* problem,
-                    Eigen::MatrixXd* cov) {
+// One free value of the problem: a slot of x or a log's offset.
+struct FreeValue {
+  std::size_t index;  // into Shooting::blocks
+  double scale;       // its own units per block unit
+  int slot = -1;      // or -1 for an offset
+  int log = -1;       // the offset's log, or -1
+  std::string name;
+};
+
+std::vector<FreeValue> FreeValues(const Freedom& f, const Shared& sh,
+                                  const std::vector<LogData>& data) {
+  std::vector<FreeValue> out;
+  for (int k = 0; k < kNumParams; ++k)
+    if (f.slot[static_cast<std::size_t>(k)])
+      out.push_back({static_cast<std::size_t>(k), sh.scale[k], k, -1,
+                     FitParameters()[static_cast<std::size_t>(k)].name});
+  for (std::size_t l = 0; l < data.size(); ++l)
+    if (f.offset[l])
+      out.push_back(
+          {kNumParams + l, 1.0, -1, static_cast<int>(l),
+           data.size() == 1 ? std::string("offset") : "offset[" + std::to_string(l) + "]"});
+  return out;
+}
+
+// The covariance of the free values in block units from ceres::Covariance (SPARSE_QR), scaled by
+// s² and the AR(1) factor of *res. False when the Jacobian is rank deficient.
+bool FreeCovariance(const std::vector<FreeValue>& free, int threads, const TrajectoryFitResult& res,
+                    Shooting* s, ceres::Problem* problem, Eigen::MatrixXd* cov) {
   ceres::Covariance::Options co;
   co.algorithm_type = ceres::SPARSE_QR;
   co.num_threads = threads;
   co.apply_loss_function = false;
   ceres::Covariance covariance(co);
-  std::vector<std::pair<const double*, const double*>> blocks = {{x, x}};
-  if (!covariance.Compute(blocks, problem)) return false;
-  Eigen::Matrix<double, kNumParams, kNumParams, Eigen::RowMajor> c;
-  covariance.GetCovarianceBlock(x, x, c.data());
-  for (std::size_t i = 0; i < free_slots.size(); ++i)
-    for (std::size_t j = 0; j < free_slots.size(); ++j)
-      (*cov)(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) =
-          c(free_slots[i], free_slots[j]) * sh.scale[free_slots[i]] * sh.scale[free_slots[j]] *
-          res.residual_scale * res.residual_scale * res.interval_inflation * res.interval_inflation;
+  std::vector<const double*> blocks = {s->x()};
+  for (const FreeValue& v : free)
+    if (v.log >= 0) blocks.push_back(s->offset(static_cast<std::size_t>(v.log)));
+  std::vector<std::pair<const double*, const double*>> pairs;
+  for (std::size_t a = 0; a < blocks.size(); ++a)
+    for (std::size_t b = a; b < blocks.size(); ++b) pairs.emplace_back(blocks[a], blocks[b]);
+  if (!covariance.Compute(pairs, problem)) return false;
+  const auto block_of = [&](const FreeValue& v) {
+    return v.log >= 0 ? static_cast<const double*>(s->offset(static_cast<std::size_t>(v.log)))
+                      : static_cast<const double*>(s->x());
+  };
+  const auto size_of = [](const FreeValue& v) { return v.log >= 0 ? 1 : kNumParams; };
+  const auto pos_of = [](const FreeValue& v) { return v.log >= 0 ? 0 : v.slot; };
+  const double factor =
+      res.residual_scale * res.residual_scale * res.interval_inflation * res.interval_inflation;
+  const auto n = static_cast<Eigen::Index>(free.size());
+  cov->resize(n, n);
+  std::vector<double> c;
+  for (Eigen::Index i = 0; i < n; ++i)
+    for (Eigen::Index j = 0; j < n; ++j) {
+      const FreeValue& a = free[static_cast<std::size_t>(i)];
+      const FreeValue& b = free[static_cast<std::size_t>(j)];
+      c.assign(static_cast<std::size_t>(size_of(a) * size_of(b)), 0.0);
+      covariance.GetCovarianceBlock(block_of(a), block_of(b), c.data());
+      (*cov)(i, j) = c[static_cast<std::size_t>(pos_of(a) * size_of(b) + pos_of(b))] * factor;
+    }
   return true;
 }
 
-// res->parameters: every parameter `model` uses, with start, value and (free ones, when the
-// covariance exists) standard error and 95 % interval ±1.96 σ; warnings for a value at its bound
-// and an interval wider than the value (not identifiable).
-void ReportParameters(ModelKind model, const PendulumParameters& start,
-                      const std::vector<bool>& is_free, const std::vector<int>& free_slots,
-                      const Eigen::MatrixXd& cov, bool have_cov, double bound_factor,
-                      TrajectoryFitResult* res) {
+// The parameters of `model` (free ones with their linearised intervals), the offsets, the
+// correlations (NaN without a covariance) and the warnings on bounds and correlations.
+void ReportValues(ModelKind model, const PendulumParameters& start,
+                  const std::vector<bool>& is_free, bool tied, const std::vector<FreeValue>& free,
+                  const Eigen::MatrixXd& cov, bool have_cov, const Shooting& s,
+                  const std::vector<LogData>& data, const Shared& sh, double bound_factor,
+                  TrajectoryFitResult* res) {
+  const auto position = [&](int slot, int log) -> Eigen::Index {
+    for (std::size_t i = 0; i < free.size(); ++i)
+      if ((slot >= 0 && free[i].slot == slot) || (log >= 0 && free[i].log == log))
+        return static_cast<Eigen::Index>(i);
+    return -1;
+  };
+  const auto linear = [&](FittedParameter* fp, Eigen::Index i, double scale) {
+    if (i < 0 || !have_cov) return;
+    fp->std_error = std::sqrt(std::max(0.0, cov(i, i))) * scale;
+    fp->linear_lo = fp->value - 1.96 * fp->std_error;
+    fp->linear_hi = fp->value + 1.96 * fp->std_error;
+    fp->ci95_lo = fp->linear_lo;
+    fp->ci95_hi = fp->linear_hi;
+    fp->interval = "linearised";
+  };
   for (int k = 0; k < kNumParams; ++k) {
     if (!UsedBy(model, k)) continue;
     const FitParameterInfo& info = FitParameters()[static_cast<std::size_t>(k)];
-    FittedParameter fp{.name = info.name,
-                       .key = info.key,
-                       .symbol = info.symbol,
-                       .unit = info.unit,
-                       .free = is_free[static_cast<std::size_t>(k)],
-                       .start = Get(start, k),
-                       .value = Get(res->fitted, k)};
-    if (fp.free && fp.start > 0 &&
+    const bool follows = tied && k == kAlpha2;
+    FittedParameter fp;
+    fp.name = info.name;
+    fp.key = info.key;
+    fp.symbol = info.symbol;
+    fp.unit = info.unit;
+    fp.free = is_free[static_cast<std::size_t>(k)];
+    fp.start = Get(start, k);
+    fp.value = follows ? s.x()[kAlpha1] * sh.scale[kAlpha1] : s.x()[k] * sh.scale[k];
+    if (follows) fp.interval = "tied to alpha_1";
+    if (fp.free && fp.start > 0 && k != kAlpha1 && k != kAlpha2 &&
         (fp.value <= fp.start / bound_factor * (1 + 1e-6) ||
          fp.value >= fp.start * bound_factor * (1 - 1e-6)))
       res->warnings.push_back(std::string(info.name) + " ended at its bound (start ×/÷ " +
                               Fmt(bound_factor) + "): the fit did not find an interior optimum");
-    const auto it = std::find(free_slots.begin(), free_slots.end(), k);
-    if (it != free_slots.end() && have_cov) {
-      const auto i = static_cast<Eigen::Index>(it - free_slots.begin());
-      fp.std_error = std::sqrt(std::max(0.0, cov(i, i)));
-      fp.ci95_lo = fp.value - 1.96 * fp.std_error;
-      fp.ci95_hi = fp.value + 1.96 * fp.std_error;
-      if (1.96 * fp.std_error > std::abs(fp.value)) {
-        res->identifiable = false;
-        res->warnings.push_back(
-            std::string(info.name) + " is not identifiable: its 95 % interval (±" +
-            Fmt(1.96 * fp.std_error) + ") is wider than its value (" + Fmt(fp.value) + ")");
-      }
-    }
+    if (fp.free) linear(&fp, position(k, -1), sh.scale[k]);
     res->parameters.push_back(fp);
   }
-}
-
-// res->free_names and res->correlation of the free parameters (NaN without a covariance), with a
-// warning for every pair correlated above 0.99.
-void ReportCorrelations(const std::vector<int>& free_slots, const Eigen::MatrixXd& cov,
-                        bool have_cov, TrajectoryFitResult* res) {
-  const auto nf = free_slots.size();
-  res->correlation = Eigen::MatrixXd::Constant(static_cast<Eigen::Index>(nf),
-                                               static_cast<Eigen::Index>(nf), std::nan(""));
-  for (int k : free_slots)
-    res->free_names.push_back(FitParameters()[static_cast<std::size_t>(k)].name);
+  for (std::size_t l = 0; l < data.size(); ++l) {
+    FittedOffset o;
+    o.source = data[l].source;
+    o.revolutions = data[l].revolutions;
+    const double raw = *s.offset(l);
+    o.offset.name = "offset";
+    o.offset.key = "angle_offset_rad";
+    o.offset.symbol = "offset";
+    o.offset.unit = "rad";
+    o.offset.free = !data[l].offset_known;
+    o.offset.start = data[l].offset_start;
+    o.offset.value = WrapAngle(raw);
+    if (o.offset.free) linear(&o.offset, position(-1, static_cast<int>(l)), 1.0);
+    if (!o.offset.free) o.offset.interval = "known (fixed)";
+    res->offsets.push_back(o);
+  }
+  const auto nf = static_cast<Eigen::Index>(free.size());
+  res->correlation = Eigen::MatrixXd::Constant(nf, nf, std::nan(""));
+  for (const FreeValue& v : free) res->free_names.push_back(v.name);
   if (!have_cov) return;
-  for (std::size_t i = 0; i < nf; ++i)
-    for (std::size_t j = 0; j < nf; ++j) {
-      const auto a = static_cast<Eigen::Index>(i), b = static_cast<Eigen::Index>(j);
-      res->correlation(a, b) = cov(a, b) / std::sqrt(cov(a, a) * cov(b, b));
-    }
-  for (std::size_t i = 0; i < nf; ++i)
-    for (std::size_t j = i + 1; j < nf; ++j) {
-      const double c = res->correlation(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j));
+  for (Eigen::Index i = 0; i < nf; ++i)
+    for (Eigen::Index j = 0; j < nf; ++j)
+      res->correlation(i, j) = cov(i, j) / std::sqrt(cov(i, i) * cov(j, j));
+  for (Eigen::Index i = 0; i < nf; ++i)
+    for (Eigen::Index j = i + 1; j < nf; ++j) {
+      const double c = res->correlation(i, j);
       if (std::abs(c) > 0.99) {
         res->identifiable = false;
-        res->warnings.push_back(res->free_names[i] + " and " + res->free_names[j] +
+        res->warnings.push_back(res->free_names[static_cast<std::size_t>(i)] + " and " +
+                                res->free_names[static_cast<std::size_t>(j)] +
                                 " are correlated at " + Fmt(c) +
                                 ": the logs hardly tell them apart");
       }
     }
 }
 
-// After a usable solve: traces and residual statistics, the fitted parameters, their covariance,
-// intervals and correlations (see the header).
-void Summarise(ModelKind model, const PendulumParameters& start, const TrajectoryFitOptions& opt,
-               const std::vector<bool>& is_free, const Shared& sh, Shooting* shooting,
-               std::size_t logs, int threads, double threshold, ceres::Problem* problem,
-               TrajectoryFitResult* res) {
-  const auto r = EvaluateResiduals(sh, *shooting, logs, res->noise_rad, &res->rms_continuity_rad,
-                                   &res->traces);
-  ResidualStatistics(r, threshold,
-                     static_cast<int>(std::count(is_free.begin(), is_free.end(), true)), res);
-  for (int k = 0; k < kNumParams; ++k) Set(&res->fitted, k, shooting->x()[k] * sh.scale[k]);
-  if (!is_free[kEpsilon]) res->fitted.epsilon_override = start.epsilon_override;
+// The FittedParameter of free value v in *res.
+FittedParameter* ReportedOf(const FreeValue& v, TrajectoryFitResult* res) {
+  if (v.log >= 0) return &res->offsets[static_cast<std::size_t>(v.log)].offset;
+  for (auto& p : res->parameters)
+    if (p.name == FitParameters()[static_cast<std::size_t>(v.slot)].name) return &p;
+  return nullptr;
+}
 
-  std::vector<int> free_slots;
-  for (int k = 0; k < kNumParams; ++k)
-    if (is_free[static_cast<std::size_t>(k)]) free_slots.push_back(k);
-  const auto nf = static_cast<Eigen::Index>(free_slots.size());
-  Eigen::MatrixXd cov = Eigen::MatrixXd::Constant(nf, nf, std::nan(""));
-  const bool have_cov = FreeCovariance(sh, free_slots, threads, *res, shooting->x(), problem, &cov);
+// The profile-likelihood interval of every free value (see the header), replacing the linearised
+// ones as the reported intervals.
+void ProfileIntervals(const Shared& sh, const Freedom& freedom, const TrajectoryFitOptions& opt,
+                      const std::vector<LogData>& data, const ceres::Solver::Options& so,
+                      const std::vector<FreeValue>& free, const Eigen::MatrixXd& cov,
+                      const Shooting& optimum, double final_cost, TrajectoryFitResult* res) {
+  shooting::ProfileProblem p;
+  p.sh = &sh;
+  p.freedom = freedom;
+  p.optimum = &optimum;
+  p.options = so;
+  p.options.max_num_iterations = std::min(opt.max_iterations, 50);
+  p.options.function_tolerance = 1e-9;
+  p.cost = 2.0 * final_cost;
+  for (const LogData& d : data) p.logs.push_back(&d);
+  p.chi_square = kChiSquare95;
+  p.window = kLongRunWindow;
+  {
+    double join = 0.0;
+    p.residuals = shooting::EvaluateResiduals(sh, optimum, &join, nullptr);
+    for (std::size_t l = 0; l < data.size(); ++l)
+      for (std::size_t k = 0; k < p.residuals[l].size(); ++k)
+        p.residuals[l][k] *= data[l].weight[k];
+  }
+  // The variance scale of the linearised intervals, s² × (1+ρ)/(1−ρ): the profile's threshold is
+  // at least χ² times it, so that the two kinds differ where the cost is not quadratic (and
+  // where the residuals' long-run variance along the profile is larger), not by a thinner noise
+  // estimate.
+  p.min_variance =
+      res->residual_scale * res->residual_scale * res->interval_inflation * res->interval_inflation;
+  p.covariance = cov;
+  for (const FreeValue& v : free) {
+    p.free_indices.push_back(v.index);
+    p.lower.push_back(v.slot >= 0 ? sh.lower[v.slot] : -std::numeric_limits<double>::infinity());
+    p.upper.push_back(v.slot >= 0 ? sh.upper[v.slot] : std::numeric_limits<double>::infinity());
+  }
+  double lowest = p.cost;
+  for (std::size_t i = 0; i < free.size(); ++i) {
+    FittedParameter* fp = ReportedOf(free[i], res);
+    const shooting::ProfileInterval iv = shooting::Profile(p, i);
+    res->profile_solves += iv.solves;
+    fp->profile_solves = iv.solves;
+    lowest = std::min(lowest, iv.lowest_cost);
+    if (!iv.ok) {
+      fp->interval = "linearised (the profile failed: " + iv.why + ")";
+      continue;
+    }
+    // Offsets are reported modulo a revolution: the interval moves with the value.
+    const double shift = free[i].log >= 0 ? fp->value - optimum.blocks[free[i].index] : 0.0;
+    fp->ci95_lo = iv.lo * free[i].scale + shift;
+    fp->ci95_hi = iv.hi * free[i].scale + shift;
+    fp->open_lo = iv.open_lo;
+    fp->open_hi = iv.open_hi;
+    fp->interval = "profile";
+    if (iv.open_lo || iv.open_hi) {
+      res->identifiable = false;
+      res->warnings.push_back(free[i].name + " is not bounded by the data " +
+                              (iv.open_lo && iv.open_hi ? std::string("on either side")
+                               : iv.open_lo             ? std::string("below")
+                                                        : std::string("above")) +
+                              " within its bounds (its profile stays below the 95 % rise): not "
+                              "identifiable from these logs");
+    }
+  }
+  if (lowest < p.cost - 0.5 * p.chi_square * p.min_variance)
+    res->warnings.push_back("a profile re-solve reached a cost " + Fmt(0.5 * (p.cost - lowest)) +
+                            " below the fit's end: the fit had not converged (raise "
+                            "max_iterations); its intervals are approximate");
+}
+
+// After a usable solve: traces and residual statistics, the fitted parameters and offsets,
+// their covariance, intervals (linearised, then profile) and correlations (see the header).
+void Summarise(ModelKind model, const PendulumParameters& start, const TrajectoryFitOptions& opt,
+               const std::vector<bool>& is_free, bool tied, const Freedom& freedom,
+               const Shared& sh, Shooting* s, const std::vector<LogData>& data,
+               const ceres::Solver::Options& so, double threshold, ceres::Problem* problem,
+               TrajectoryFitResult* res) {
+  std::vector<std::vector<double>> model_theta;
+  const auto r = shooting::EvaluateResiduals(sh, *s, &res->rms_continuity_rad, &model_theta);
+  res->traces.assign(data.size(), {});
+  for (std::size_t l = 0; l < data.size(); ++l) {
+    FittedTrace& tr = res->traces[l];
+    tr.source = data[l].source;
+    tr.currents = data[l].currents;
+    tr.t_s = data[l].t;
+    tr.theta_model_rad = model_theta[l];
+    for (double th : data[l].theta) tr.theta_data_rad.push_back(th - *s->offset(l));
+  }
+  const std::vector<FreeValue> free = FreeValues(freedom, sh, data);
+  ResidualStatistics(r, data, threshold, static_cast<int>(free.size()), res);
+  if (tied) s->x()[kAlpha2] = s->x()[kAlpha1] * sh.scale[kAlpha1] / sh.scale[kAlpha2];
+  for (int k = 0; k < kNumParams; ++k) Set(&res->fitted, k, s->x()[k] * sh.scale[k]);
+  if (!is_free[kEpsilon]) res->fitted.epsilon_override = start.epsilon_override;
+  const double alpha_1 = s->x()[kAlpha1] * sh.scale[kAlpha1];
+  const double alpha_2 = s->x()[kAlpha2] * sh.scale[kAlpha2];
+  res->fitted.alpha_rad = 0.5 * (alpha_1 + alpha_2);
+  if ((is_free[kAlpha1] || is_free[kAlpha2]) && !tied)
+    res->warnings.push_back(
+        "the models have one coil angle: a spec that takes this fit's "
+        "parameters (from_fit) gets alpha = (alpha_1 + alpha_2)/2 = " +
+        Fmt(res->fitted.alpha_rad) + " rad (alpha_1 - alpha_2 = " + Fmt(alpha_1 - alpha_2) +
+        " rad)");
+
+  Eigen::MatrixXd cov;  // block units
+  const bool have_cov = FreeCovariance(free, so.num_threads, *res, s, problem, &cov);
   if (!have_cov) {
     res->identifiable = false;
     res->warnings.push_back(
         "the covariance could not be computed: the Jacobian is rank deficient, so the free "
         "parameters are not identifiable together from these logs (free fewer, e.g. fix J)");
   }
-  ReportParameters(model, start, is_free, free_slots, cov, have_cov, opt.bound_factor, res);
-  ReportCorrelations(free_slots, cov, have_cov, res);
+  ReportValues(model, start, is_free, tied, free, cov, have_cov, *s, data, sh, opt.bound_factor,
+               res);
+  res->interval_method = "linearised (covariance x s^2 x AR(1) factor, +-1.96 sigma)";
+  if (have_cov && opt.intervals == "profile") {
+    ProfileIntervals(sh, freedom, opt, data, so, free, cov, *s, res->cost, res);
+    res->interval_method =
+        "profile likelihood (rise of chi2_1(0.95) x the larger of s^2 x AR(1) factor and the "
+        "long-run variance along the profile); linearised beside";
+  }
+  for (const FreeValue& v : free) {
+    const FittedParameter* fp = ReportedOf(v, res);
+    if (v.log < 0 && fp != nullptr && std::isfinite(fp->ci95_lo) &&
+        0.5 * (fp->ci95_hi - fp->ci95_lo) > std::abs(fp->value)) {
+      res->identifiable = false;
+      res->warnings.push_back(v.name + " is not identifiable: its 95 % interval [" +
+                              Fmt(fp->ci95_lo) + ", " + Fmt(fp->ci95_hi) +
+                              "] is wider than its value (" + Fmt(fp->value) + ")");
+    }
+  }
   res->ok = have_cov;
 }
 
@@ -656,9 +779,14 @@ void Summarise(ModelKind model, const PendulumParameters& start, const Trajector
 
 double FitModelAcceleration(ModelKind model, const PendulumParameters& p, double theta,
                             double velocity, double i1, double i2) {
-  double P[kNumParams];
-  for (int k = 0; k < kNumParams; ++k) P[k] = Get(p, k);
-  return eom::Acceleration(model, CoefficientsFromSlots(P), theta, velocity, i1, i2);
+  Shared sh{};
+  sh.model = model;
+  double x[kNumParams];
+  for (int k = 0; k < kNumParams; ++k) {
+    sh.scale[k] = 1.0;
+    x[k] = Get(p, k);
+  }
+  return shooting::Acceleration(sh, x, theta, velocity, i1, i2);
 }
 
 TrajectoryFitResult FitTrajectories(ModelKind model, const PendulumParameters& start,
@@ -670,25 +798,33 @@ TrajectoryFitResult FitTrajectories(ModelKind model, const PendulumParameters& s
   res.options = opt;
   res.fitted = start;
   std::vector<bool> is_free;
-  res.message = CheckRequest(model, start, logs.size(), opt, &is_free);
+  bool tied = false;
+  res.message = CheckRequest(model, start, logs.size(), opt, &is_free, &tied);
   if (!res.message.empty()) return res;
   std::vector<LogData> data;
   double noise = 0.0;
   if (!PrepareLogs(logs, opt, &data, &noise, &res.warnings, &res.message)) return res;
   res.noise_rad = noise;
 
-  const Shared sh = MakeShared(model, start, noise, opt.substeps);
-  Shooting shooting = CutSegments(data, opt.segment_s, StartBlock(sh, start));
-  res.samples = shooting.samples;
-  res.segments = static_cast<int>(shooting.segments.size());
-  ceres::Problem::Options po;
-  ceres::Problem problem(po);
-  AddParameters(sh, is_free, opt.bound_factor, shooting.x(), &problem);
-  AddSegments(sh, opt, noise, &shooting, &problem);
+  const Shared sh = MakeShared(model, start, noise, opt, tied);
+  const std::vector<double> x0 = StartBlock(sh, start);
+  StartOffsets(sh, x0, opt.velocity_half_window, &data);
+  Freedom freedom{is_free, {}};
+  for (const LogData& d : data) freedom.offset.push_back(!d.offset_known);
+  {
+    std::vector<double> x = x0;  // the parameters' estimates are not kept: only the offsets'
+    EquationErrorStart(sh, freedom, opt.velocity_half_window,
+                       shooting::SolverOptions(opt).num_threads, &x, &data);
+  }
+  Shooting s = shooting::CutSegments(data, opt.segment_s, x0);
+  res.samples = s.samples;
+  res.segments = static_cast<int>(s.segments.size());
+  ceres::Problem problem;
+  shooting::BuildProblem(sh, freedom, &s, &problem);
 
-  const ceres::Solver::Options so = SolverOptions(opt);
+  const ceres::Solver::Options so = shooting::SolverOptions(opt);
   const RobustSolution solution =
-      RobustSolve(so, opt, sh, &shooting, &data, noise, &problem, &res.rms_continuity_rad);
+      RobustSolve(so, opt, sh, &s, &data, &problem, &res.rms_continuity_rad);
   const ceres::Solver::Summary& summary = solution.summary;
   res.initial_cost = solution.initial_cost;
   res.iterations = solution.iterations;
@@ -699,8 +835,8 @@ TrajectoryFitResult FitTrajectories(ModelKind model, const PendulumParameters& s
     res.message = "the fit failed: " + summary.message;
     return res;
   }
-  Summarise(model, start, opt, is_free, sh, &shooting, data.size(), so.num_threads,
-            solution.threshold, &problem, &res);
+  Summarise(model, start, opt, is_free, tied, freedom, sh, &s, data, so, solution.threshold,
+            &problem, &res);
   if (!res.converged)
     res.warnings.push_back("Ceres stopped without convergence: " + summary.message);
   res.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -710,17 +846,32 @@ TrajectoryFitResult FitTrajectories(ModelKind model, const PendulumParameters& s
 nlohmann::json TrajectoryFitResult::ToJson() const {
   using nlohmann::json;
   auto num = [](double v) { return std::isfinite(v) ? json(v) : json(nullptr); };
+  const auto entry = [&](const FittedParameter& p) {
+    return json{{"key", p.key},
+                {"symbol", p.symbol},
+                {"unit", p.unit},
+                {"free", p.free},
+                {"start", p.start},
+                {"value", p.value},
+                {"std_error", num(p.std_error)},
+                {"ci95", json::array({num(p.ci95_lo), num(p.ci95_hi)})},
+                {"ci95_linearised", json::array({num(p.linear_lo), num(p.linear_hi)})},
+                {"interval", p.interval},
+                {"open", json::array({p.open_lo, p.open_hi})},
+                {"profile_solves", p.profile_solves}};
+  };
   json params = json::object(), values = json::object();
   for (const auto& p : parameters) {
-    params[p.name] = {{"key", p.key},
-                      {"symbol", p.symbol},
-                      {"unit", p.unit},
-                      {"free", p.free},
-                      {"start", p.start},
-                      {"value", p.value},
-                      {"std_error", num(p.std_error)},
-                      {"ci95", json::array({num(p.ci95_lo), num(p.ci95_hi)})}};
-    values[p.key] = p.value;
+    params[p.name] = entry(p);
+    if (p.key != "alpha_1_rad" && p.key != "alpha_2_rad") values[p.key] = p.value;
+  }
+  values["alpha_rad"] = fitted.alpha_rad;
+  json offsets_json = json::array();
+  for (const auto& o : offsets) {
+    json e = entry(o.offset);
+    e["source"] = o.source;
+    e["revolutions_removed"] = o.revolutions;
+    offsets_json.push_back(e);
   }
   json corr = json::array();
   for (Eigen::Index i = 0; i < correlation.rows(); ++i) {
@@ -740,6 +891,7 @@ nlohmann::json TrajectoryFitResult::ToJson() const {
           {"message", message},
           {"parameters", params},
           {"parameter_values", values},
+          {"offsets", offsets_json},
           {"free", free_names},
           {"correlation", corr},
           {"identifiable", identifiable},
@@ -749,9 +901,13 @@ nlohmann::json TrajectoryFitResult::ToJson() const {
           {"rms_residual_rad", rms_residual_rad},
           {"rms_continuity_rad", rms_continuity_rad},
           {"noise_rad", noise_rad},
+          {"residual_to_noise", residual_to_noise},
+          {"explains_data_to_noise", explains_data},
           {"residual_scale", residual_scale},
           {"residual_lag1_correlation", residual_lag1_correlation},
           {"interval_inflation", interval_inflation},
+          {"interval_method", interval_method},
+          {"profile_solves", profile_solves},
           {"samples", samples},
           {"segments", segments},
           {"iterations", iterations},
@@ -768,16 +924,21 @@ nlohmann::json TrajectoryFitResult::ToJson() const {
             {"robust_rounds", options.robust_rounds},
             {"velocity_half_window", options.velocity_half_window},
             {"current_half_window", options.current_half_window},
-            {"current_harmonics", options.current_harmonics}}}};
+            {"current_harmonics", options.current_harmonics},
+            {"intervals", options.intervals}}}};
 }
 
 PendulumParameters ParametersFromFitJson(const nlohmann::json& fit, PendulumParameters base) {
   if (!fit.is_object() || !fit.contains("parameter_values") || !fit["parameter_values"].is_object())
     throw std::runtime_error("fit result has no object 'parameter_values'");
   for (const auto& [key, v] : fit["parameter_values"].items()) {
+    if (!v.is_number()) throw std::runtime_error("fit result: '" + key + "' is not a number");
+    if (key == "alpha_rad") {
+      base.alpha_rad = v.get<double>();
+      continue;
+    }
     const int k = FitParameterIndex(key);
     if (k < 0) throw std::runtime_error("fit result: unknown parameter '" + key + "'");
-    if (!v.is_number()) throw std::runtime_error("fit result: '" + key + "' is not a number");
     Set(&base, k, v.get<double>());
   }
   return base;

@@ -2,16 +2,25 @@
 //
 // Each log is cut into segments of `segment_s`. A segment's initial state (θ, θ̇) is a parameter
 // block of its own; the model parameters being fitted form one more block (scaled by their start
-// values, the fixed ones held by a SubsetManifold). A segment's residuals are
-//   (θ_model(t_k) − θ_k) / σ_θ                  at every sample of the segment, and
+// values, the fixed ones held by a SubsetManifold), and each log has its angle offset as a block
+// of one. A segment's residuals are
+//   (θ_model(t_k) + offset − θ_k) / σ_θ         at every sample of the segment, and
 //   (y_model(t_end) − y_next(t_end)) / σ_c     continuity with the next segment's state,
 // where θ_model integrates the model (RK4 on the logged sample times, `substeps` steps per sample
-// interval, currents interpolated linearly between samples) and θ_k = (counts + ½) q is the
-// centre of the encoder's quantisation interval.
-// σ_θ = q/√12 (uniform quantisation) unless set; σ_c is σ_θ / continuity
-// weight (θ) and σ_θ · 10 s⁻¹ / continuity weight (θ̇). Segments shorter than the inverse of the
-// largest Lyapunov exponent keep the fit well-posed on chaotic records. Derivatives are Ceres'
-// automatic differentiation (jets through the integrator).
+// interval, currents interpolated linearly between samples) and θ_k = counts · 2π/N is the angle
+// as the encoder counts it, from wherever its zero is (docs/model.md §6): the offset absorbs the
+// zero and any quantisation convention (floor, round), so none is assumed. Whole revolutions
+// between the counter's zero and the data are removed first (the offset is taken modulo a
+// revolution and reported in (−π, π]); the offset starts where the model best explains the
+// measured acceleration (Savitzky–Golay θ̈ against the equation: scanned over a revolution with
+// the start parameters, then refined jointly with the free parameters, no integration); the
+// segment states are solved first with the offsets and parameters held, then everything. A log's
+// known offset (EncoderLog::known_offset_rad) is held fixed. Glitches the reader excluded
+// (EncoderLog::excluded) carry no weight. σ_θ = q/√12 (uniform quantisation) unless set; σ_c is σ_θ
+// / continuity weight (θ) and σ_θ · 10 s⁻¹ / continuity weight (θ̇). Segments shorter than the
+// inverse of the largest Lyapunov exponent keep the fit well-posed on chaotic records. Derivatives
+// are Ceres' automatic differentiation (jets through the integrator). The coil angles are α₁ and α₂
+// (coil 1 at +α₁, coil 2 at −α₂; "alpha" frees them as one).
 //
 // The drive: logged currents carry measurement noise, and used raw as the model's input they are
 // errors in the variables in the pendulum's own band (2 mA moved a by 0.5 % on a 0.5 A run, far
@@ -30,13 +39,23 @@
 // (1.4826 MAD, at least the noise): a model that misses the data everywhere is not made of
 // outliers, and with c in noise units such a fit let the continuity residuals override the data.
 //
-// Uncertainty: ceres::Covariance (SPARSE_QR) of the final problem, scaled by the residual variance
-// s² = 2·cost/(m − p) so that model mismatch widens the intervals, and by the AR(1) factor
-// (1+ρ)/(1−ρ) of the residuals' lag-1 autocorrelation ρ (quantisation of slow motion and model
-// mismatch make neighbouring residuals alike); 95 % intervals are ±1.96 σ.
+// Uncertainty. The residual variance s² = 2·cost/(m − p) (so that model mismatch widens the
+// intervals) and the AR(1) factor (1+ρ)/(1−ρ) of the residuals' lag-1 autocorrelation ρ
+// (quantisation of slow motion and model mismatch make neighbouring residuals alike) scale both
+// kinds of interval. Linearised: ceres::Covariance (SPARSE_QR) of the final problem, ±1.96 σ.
+// Profile likelihood (the default, `intervals`): for every free parameter and offset, the value
+// is fixed at trial points on each side and everything else re-solved (warm-started from the
+// optimum moved along the linearised regression); the bound is where 2·cost rises by
+// χ²₁(0.95) · k = 3.841 · k, k = max(s² · (1+ρ)/(1−ρ), the residuals' long-run variance along the
+// profile's direction (Newey–West, fits/profile.hpp)), found by the secant method on the
+// square root of the rise (linear in the value for a quadratic profile), to 5 % of the rise, in at
+// most 6 solves a side. A bound the profile does not reach inside the parameter's bounds is
+// reported as the bound and flagged open. The report shows the profile interval and the
+// linearised one beside it; the coverage of both is measured in bench/bench_coverage.cpp.
 // A rank-deficient Jacobian (e.g. J free together with every torque: only ratios are seen), a
-// correlation above 0.99 or an interval wider than the estimate is reported as an identifiability
-// warning.
+// correlation above 0.99, an interval wider than the estimate or an open profile bound is
+// reported as an identifiability warning; a residual above 1.2 × the noise level, as a model that
+// does not explain the data (with what to try).
 //
 // The equation of motion is the one definition of core/model/equation_of_motion.hpp, evaluated
 // with jets; FitModelAcceleration evaluates it in double (equal to Pendulum::Rhs).
@@ -64,8 +83,23 @@ struct FittedParameter {
   bool free = false;
   double start = 0.0, value = 0.0;
   double std_error = std::numeric_limits<double>::quiet_NaN();  // NaN when fixed or not computed
+  // The 95 % interval reported: the profile-likelihood one, or the linearised one where the
+  // profile was not computed (`interval` says which).
   double ci95_lo = std::numeric_limits<double>::quiet_NaN();
   double ci95_hi = std::numeric_limits<double>::quiet_NaN();
+  double linear_lo = std::numeric_limits<double>::quiet_NaN();  // value ∓ 1.96 std_error
+  double linear_hi = std::numeric_limits<double>::quiet_NaN();
+  std::string interval;                   // "profile", "linearised", or why there is none
+  bool open_lo = false, open_hi = false;  // the profile reached the bound without the rise
+  int profile_solves = 0;
+};
+
+// One log's angle offset θ_measured − θ (modulo a revolution, in (−π, π]), as FittedParameter
+// (name "offset", unit rad), with the whole revolutions removed before the fit.
+struct FittedOffset {
+  std::string source;
+  FittedParameter offset;
+  long revolutions = 0;
 };
 
 // The fitted model over one log: samples of the window, data and model (segment by segment).
@@ -83,7 +117,8 @@ struct TrajectoryFitResult {
   ModelKind model = ModelKind::kFitted;
   PendulumParameters fitted;                // start parameters with the free ones replaced
   std::vector<FittedParameter> parameters;  // every parameter the model uses, free or fixed
-  std::vector<std::string> free_names;      // in the order of `correlation`
+  std::vector<FittedOffset> offsets;        // one per log
+  std::vector<std::string> free_names;      // in the order of `correlation` (offsets last)
   Eigen::MatrixXd correlation;              // of the free parameters
   bool identifiable = true;
   std::vector<std::string> warnings;       // identifiability and data notes
@@ -94,6 +129,10 @@ struct TrajectoryFitResult {
   double residual_scale = 1.0;             // s = √(2 cost/(m − p)), in noise units
   double residual_lag1_correlation = 0.0;  // ρ of the residuals, clamped to [0, 0.99]
   double interval_inflation = 1.0;         // √((1+ρ)/(1−ρ)), applied to the intervals
+  double residual_to_noise = 0.0;          // RMS within the Huber threshold / noise_rad
+  bool explains_data = true;               // residual_to_noise <= 1.2
+  std::string interval_method;             // how ci95 was computed, in words
+  int profile_solves = 0;                  // re-solves of the profiles, all parameters
   int samples = 0, segments = 0, iterations = 0;
   double seconds = 0.0;
   TrajectoryFitOptions options;

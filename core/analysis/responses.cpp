@@ -52,7 +52,7 @@ double Interpolate(const std::vector<double>& t, const std::vector<double>& y, d
   return y[k] + std::clamp(u, 0.0, 1.0) * (y[k + 1] - y[k]);
 }
 
-// One log's θ (at the centre of each count) and θ̇ (Savitzky–Golay).
+// One log's θ (counts · 2π/N, less the log's known offset) and θ̇ (Savitzky–Golay).
 struct LogSignal {
   std::vector<double> theta, velocity;
 };
@@ -61,7 +61,8 @@ LogSignal Signal(const EncoderLog& log, const LogResponseOptions& o) {
   LogSignal s;
   const double q = 2 * std::numbers::pi / log.counts_per_rev;
   s.theta.resize(log.counts.size());
-  for (std::size_t j = 0; j < s.theta.size(); ++j) s.theta[j] = (log.counts[j] + 0.5) * q;
+  const double offset = log.known_offset_rad.value_or(0.0);
+  for (std::size_t j = 0; j < s.theta.size(); ++j) s.theta[j] = log.counts[j] * q - offset;
   if (static_cast<int>(s.theta.size()) >= 2 * o.velocity_half_window + 2)
     s.velocity =
         SavitzkyGolayDerivative(s.theta, 1.0 / log.sample_rate_hz, o.velocity_half_window, 3);
@@ -118,7 +119,7 @@ void UndrivenResponse(const EncoderLog& log, const LogSignal& sig, double ic,
 
 nlohmann::json LogMethod(const LogResponseOptions& o, const StrobeOptions& so) {
   return {{"transient_s", o.transient_s},
-          {"theta", "(counts + 1/2) 2 pi / counts_per_rev"},
+          {"theta", "counts 2 pi / counts_per_rev - the log's known angle offset (0 if none)"},
           {"velocity", "Savitzky-Golay derivative, order 3, " +
                            std::to_string(2 * o.velocity_half_window + 1) + " samples"},
           {"samples_per_period", o.samples_per_period},

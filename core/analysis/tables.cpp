@@ -112,10 +112,12 @@ const TableSchema kFitTrace{"fit_trace",
                             {"log", "t_s", "theta_data_rad", "theta_model_rad"},
                             true,
                             "one sample of a fitted log: data and the fitted model"};
-const TableSchema kEstimates{"estimates",
-                             {"index", "start", "value", "ci95_lo", "ci95_hi", "truth"},
-                             true,
-                             "one fitted parameter: start, estimate, 95 % interval, truth"};
+const TableSchema kEstimates{
+    "estimates",
+    {"index", "start", "value", "ci95_lo", "ci95_hi", "linear_lo", "linear_hi", "truth"},
+    true,
+    "one fitted value (free parameters, then the logs' offsets): start, "
+    "estimate, 95 % interval (profile), linearised interval, truth"};
 const TableSchema kAgreement{
     "agreement",
     {"model_index", "ic", "code_experiment", "code_model", "dominant_hz_experiment",

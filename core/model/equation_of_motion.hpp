@@ -1,7 +1,8 @@
 // equation_of_motion.hpp: the equation of motion of the two-coil pendulum, written once for any
 // scalar type (docs/model.md §1, parameters §2).
 //
-//   J θ̈ = Γ(θ, t) − R(θ) − F(θ̇),   Γ = i1 g(θ − α) + i2 g(θ + α)
+//   J θ̈ = Γ(θ, t) − R(θ) − F(θ̇),   Γ = i1 g(θ − α₁) + i2 g(θ + α₂)   (α₁ = α₂ = α in the models;
+//                                                                 fits may tell them apart)
 //   model "1"  (charges):     g = σ sin x / (1+ε−cos x)^{3/2},  R = Cθ + γ sin θ,
 //                             F = βθ̇ + [Mc + (Ms − Mc) exp(−θ̇²/vs²)] tanh(χθ̇)
 //   model "2"  (fitted):      g = (2a x/b) exp(−x²/b),          R and F as model 1
@@ -39,7 +40,8 @@ struct ModelCoefficients {
   T ms{};                // static friction Ms, N m
   T vs{};                // Stribeck velocity vs, rad/s
   T chi{};               // Stribeck regularisation χ, s/rad
-  T alpha{};             // coil angle α, rad
+  T alpha_1{};           // coil 1's angle α₁ (at +α₁), rad
+  T alpha_2{};           // coil 2's angle α₂ (at −α₂), rad
   T sigma{}, epsilon{};  // model 1: strength σ, N m/A, and ε
   T a{}, b{};            // model 2: amplitude a, N m rad/A, and width b, rad²
   T eta{}, mu{};         // model hb: numerator η, N m rad/A, and peak offset μ, rad
@@ -82,12 +84,12 @@ T CoilTorque(ModelKind kind, const ModelCoefficients<T>& m, const T& x) {
   return RationalTorque(m.eta, m.mu, x);
 }
 
-// Γ(θ) = i1 g(θ − α) + i2 g(θ + α), N m.
+// Γ(θ) = i1 g(θ − α₁) + i2 g(θ + α₂), N m.
 template <class T>
 T MagneticTorque(ModelKind kind, const ModelCoefficients<T>& m, const T& theta, double i1,
                  double i2) {
-  return i1 * CoilTorque(kind, m, T(theta - m.alpha)) +
-         i2 * CoilTorque(kind, m, T(theta + m.alpha));
+  return i1 * CoilTorque(kind, m, T(theta - m.alpha_1)) +
+         i2 * CoilTorque(kind, m, T(theta + m.alpha_2));
 }
 
 // R(θ) = Cθ + γ sin θ, or Cθ + γ(θ − θ³/6) for the approximate model, N m.

@@ -38,7 +38,8 @@ double GetFitParameter(const PendulumParameters& p, int slot) {
       return p.vs_rad_per_s;
     case kChi:
       return p.chi_s_per_rad;
-    case kAlpha:
+    case kAlpha1:
+    case kAlpha2:
       return p.alpha_rad;
     case kSigma:
       return p.sigma_nm_per_a;
@@ -77,7 +78,8 @@ void SetFitParameter(PendulumParameters* p, int slot, double v) {
     case kChi:
       p->chi_s_per_rad = v;
       break;
-    case kAlpha:
+    case kAlpha1:
+    case kAlpha2:
       p->alpha_rad = v;
       break;
     case kSigma:
@@ -110,7 +112,8 @@ const std::vector<FitParameterInfo>& FitParameters() {
       {"Ms", "ms_nm", "Ms", "N m", true, true},
       {"vs", "vs_rad_per_s", "vs", "rad/s", true, true},
       {"chi", "chi_s_per_rad", "χ", "s/rad", true, true},
-      {"alpha", "alpha_rad", "α", "rad", true, true},
+      {"alpha_1", "alpha_1_rad", "α₁", "rad", true, true},
+      {"alpha_2", "alpha_2_rad", "α₂", "rad", true, true},
       {"sigma", "sigma_nm_per_a", "σ", "N m/A", true, false},
       {"epsilon", "epsilon", "ε", "1", true, false},
       {"a", "a_nm_rad_per_a", "a", "N m rad/A", false, true},
@@ -129,6 +132,8 @@ int FitParameterIndex(const std::string& s) {
   }
   return -1;
 }
+
+bool IsTiedAlpha(const std::string& s) { return s == "alpha" || s == "alpha_rad"; }
 
 double FitParameterValue(const PendulumParameters& p, const std::string& name_or_key) {
   const int k = FitParameterIndex(name_or_key);
@@ -160,13 +165,24 @@ bool TrajectoryFitOptions::IsValid(std::string* why) const {
   if (current_half_window < 0 || current_half_window == 1)
     return fail("current_half_window violates current_half_window = 0 or >= 2");
   if (free.empty()) return fail("no parameter is free");
-  for (const auto& f : free)
-    if (FitParameterIndex(f) < 0) {
-      std::string names;
-      for (const auto& p : FitParameters())
-        names += std::string(names.empty() ? "" : ", ") + p.name;
+  if (intervals != "profile" && intervals != "linearised")
+    return fail("intervals '" + intervals + "' is not one of: profile, linearised");
+  bool tied = false, separate = false;
+  for (const auto& f : free) {
+    if (IsTiedAlpha(f)) {
+      tied = true;
+      continue;
+    }
+    const int k = FitParameterIndex(f);
+    if (k < 0) {
+      std::string names = "alpha";
+      for (const auto& p : FitParameters()) names += std::string(", ") + p.name;
       return fail("unknown parameter '" + f + "' (one of: " + names + ")");
     }
+    separate = separate || k == fit_slot::kAlpha1 || k == fit_slot::kAlpha2;
+  }
+  if (tied && separate)
+    return fail("free either alpha (both coil angles as one) or alpha_1 / alpha_2, not both");
   return true;
 }
 

@@ -2,6 +2,11 @@
 //
 // The table FitParameters() names every model parameter a fit can identify (short name as on the
 // command line, spec key, symbol, unit, which models use it); its rows are indexed by fit_slot.
+// The coil angles are two parameters, α₁ (coil 1 at +α₁) and α₂ (coil 2 at −α₂), so that a
+// mounting error is identified instead of biasing the torque's strength; the name "alpha" frees
+// them tied together (one angle, as the models have). Besides these, a fit identifies one angle
+// offset per log (θ_measured = θ + offset, docs/model.md §6), free unless the log's offset is
+// known.
 // TrajectoryFitOptions are the settings of one fit, read by specs and the CLI; the fit itself,
 // which needs Ceres, lives in fits/. Here so that the spec reader can validate a fit without
 // linking Ceres.
@@ -20,7 +25,23 @@
 namespace magpend {
 
 namespace fit_slot {
-enum : int { kJ, kBeta, kC, kGamma, kMc, kMs, kVs, kChi, kAlpha, kSigma, kEpsilon, kA, kB, kCount };
+enum : int {
+  kJ,
+  kBeta,
+  kC,
+  kGamma,
+  kMc,
+  kMs,
+  kVs,
+  kChi,
+  kAlpha1,
+  kAlpha2,
+  kSigma,
+  kEpsilon,
+  kA,
+  kB,
+  kCount
+};
 }  // namespace fit_slot
 
 // The parameters a trajectory fit can free: short name (as on the command line), the spec key of
@@ -33,8 +54,11 @@ struct FitParameterInfo {
   bool model_1, model_2;  // used by model 1 / model 2
 };
 const std::vector<FitParameterInfo>& FitParameters();
-// Index into FitParameters() of a short name or a spec key; -1 when unknown.
+// Index into FitParameters() of a short name or a spec key; -1 when unknown (also for "alpha",
+// which IsTiedAlpha names).
 int FitParameterIndex(const std::string& name_or_key);
+// Whether the name frees α₁ and α₂ tied together ("alpha", "alpha_rad").
+bool IsTiedAlpha(const std::string& name_or_key);
 // The value of a fit parameter in p (ε derived or overridden). Throws std::invalid_argument when
 // the name is unknown.
 double FitParameterValue(const PendulumParameters& p, const std::string& name_or_key);
@@ -57,11 +81,15 @@ struct TrajectoryFitOptions {
   int current_half_window = 12;     // logged currents smoothed (Savitzky–Golay, order 2) over
                                     // 2·this + 1 samples before they drive the model; 0: raw
   int threads = 0;                  // Ceres threads; 0: hardware
+  // How the 95 % intervals are computed: "profile" (profile likelihood: each free parameter
+  // fixed on a search and the others re-solved, the bounds where the cost rises by the χ²₁
+  // quantile; the linearised ones beside them) or "linearised" (the covariance alone).
+  std::string intervals = "profile";
   bool IsValid(std::string* why) const;
 };
 
-// The value in slot k of FitParameters() (ε derived or overridden), and setting it (ε sets the
-// override).
+// The value in slot k of FitParameters() (ε derived or overridden; α₁ and α₂ both read α), and
+// setting it (ε sets the override; α₁ or α₂ sets the one α of the models).
 double GetFitParameter(const PendulumParameters& p, int slot);
 void SetFitParameter(PendulumParameters* p, int slot, double value);
 // Whether model 1 (charges) or model 2 (fitted) has the parameter of slot k.

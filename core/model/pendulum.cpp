@@ -41,7 +41,8 @@ ModelCoefficients<double> ModelCoefficientsFor(ModelKind kind, const PendulumPar
   m.ms = p.ms_nm;
   m.vs = p.vs_rad_per_s;
   m.chi = p.chi_s_per_rad;
-  m.alpha = p.alpha_rad;
+  m.alpha_1 = p.alpha_rad;
+  m.alpha_2 = p.alpha_rad;
   m.sigma = p.sigma_nm_per_a;
   m.epsilon = p.Epsilon();
   m.a = p.a_nm_rad_per_a;

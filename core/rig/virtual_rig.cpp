@@ -156,12 +156,19 @@ EncoderLog SimulateRig(const RigBuild& b, const RigRun& r, nlohmann::json* truth
   if (truth != nullptr) {
     const PendulumParameters& q = b.pendulum;
     const double fs = b.bearing_friction_scale;
-    const nlohmann::json equivalent = {{"J", q.j_kg_m2},        {"beta", q.beta_nm_s_per_rad},
-                                       {"C", q.c_nm_per_rad},   {"gamma", q.gamma_nm},
-                                       {"Mc", q.mc_nm * fs},    {"Ms", q.ms_nm * fs},
-                                       {"vs", q.vs_rad_per_s},  {"chi", q.chi_s_per_rad},
-                                       {"alpha", q.alpha_rad},  {"sigma", q.sigma_nm_per_a},
-                                       {"epsilon", q.Epsilon()}};
+    const nlohmann::json equivalent = {{"J", q.j_kg_m2},
+                                       {"beta", q.beta_nm_s_per_rad},
+                                       {"C", q.c_nm_per_rad},
+                                       {"gamma", q.gamma_nm},
+                                       {"Mc", q.mc_nm * fs},
+                                       {"Ms", q.ms_nm * fs},
+                                       {"vs", q.vs_rad_per_s},
+                                       {"chi", q.chi_s_per_rad},
+                                       {"alpha_1", q.alpha_rad + b.coil_1_angle_error_rad},
+                                       {"alpha_2", q.alpha_rad - b.coil_2_angle_error_rad},
+                                       {"sigma", q.sigma_nm_per_a},
+                                       {"epsilon", q.Epsilon()},
+                                       {"offset", -0.5 * 2.0 * kPi / b.counts_per_rev}};
     *truth = {{"source", "virtual rig"},
               {"model_equivalent", equivalent},
               {"pendulum", ParametersToJson(b.pendulum)},

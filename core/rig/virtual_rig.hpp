@@ -59,8 +59,9 @@ struct RigRun {
 // Simulates one run. Throws std::invalid_argument for an invalid build or run, std::runtime_error
 // when the integration fails. *truth (when not null) receives the build, the run, the seed and
 // "model_equivalent": the values a fitted model 1 or 2 should approach where the rig has a direct
-// counterpart (J, β, C, γ, vs, χ as built; Mc, Ms scaled by the bearing; α, σ, ε nominal, while
-// the rig's coils are offset and its magnet is not a point).
+// counterpart (J, β, C, γ, vs, χ as built; Mc, Ms scaled by the bearing; α₁, α₂ the coils' actual
+// angles; σ, ε nominal, while the rig's magnet is not a point; the angle offset −q/2, the mean
+// error of the encoder's floor, as the counter's zero is the vertical).
 EncoderLog SimulateRig(const RigBuild& rig, const RigRun& run, nlohmann::json* truth);
 
 }  // namespace magpend

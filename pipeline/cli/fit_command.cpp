@@ -22,7 +22,10 @@ EncoderLog ReadAnyLog(const std::filesystem::path& file, const LvmChannels& lvm)
 TrajectoryFitResult FitLogs(const FitLogRequest& q) {
   if (q.logs.empty()) throw std::invalid_argument("no log given (--log FILE)");
   std::vector<EncoderLog> logs;
-  for (const auto& f : q.logs) logs.push_back(ReadAnyLog(f, q.lvm));
+  for (const auto& f : q.logs) {
+    logs.push_back(ReadAnyLog(f, q.lvm));
+    logs.back().known_offset_rad = q.angle_offset_rad;
+  }
   const PendulumParameters start =
       ResolveCliParameters(q.model, q.overrides, std::nullopt, q.sigma_nm_per_a, nullptr);
   return FitTrajectories(q.model, start, logs, q.options);
@@ -64,11 +67,13 @@ bool LoadLogSources(const std::vector<LogSource>& list, const std::filesystem::p
                                      std::to_string(n - 1) + ", not " + std::to_string(k));
           const std::filesystem::path file = dir / ("logs/run_" + std::to_string(k) + ".csv");
           logs->push_back(ReadEncoderLog(file));
+          logs->back().known_offset_rad = src.angle_offset_rad;
           truths->push_back(truth["runs"][static_cast<std::size_t>(k)]["model_equivalent"]);
           sources->push_back({{"experiment", src.experiment}, {"run", k}, {"file", file.string()}});
         }
       } else {
         logs->push_back(ReadAnyLog(src.file, src.lvm));
+        logs->back().known_offset_rad = src.angle_offset_rad;
         truths->emplace_back(nullptr);
         sources->push_back({{"file", src.file.string()}});
       }
@@ -96,27 +101,44 @@ AnalysisOutput RunFit(const FitAnalysis& a, const PendulumParameters& start,
   nlohmann::json fit = r.ToJson();
   fit["id"] = s.id;
   fit["sources"] = sources;
-  // Against the rig's truth, where every log comes from the rig and they agree.
+  // Against the rig's truth, where every log comes from the rig and they agree (each log's offset
+  // against its own).
   Table estimates = tables::kEstimates.Make();
   nlohmann::json truth_cmp = nlohmann::json::object();
-  const bool all_rig = std::all_of(truths.begin(), truths.end(),
-                                   [](const nlohmann::json& t) { return t.is_object(); });
+  const bool all_rig =
+      !truths.empty() && std::all_of(truths.begin(), truths.end(),
+                                     [](const nlohmann::json& t) { return t.is_object(); });
+  const auto compare = [&](const FittedParameter& p, double truth, const std::string& name) {
+    if (!std::isfinite(truth)) return;
+    const double scale = std::abs(truth) > 0 ? std::abs(truth) : 1.0;
+    truth_cmp[name] = {{"truth", truth},
+                       {"value", p.value},
+                       {"relative_error", (p.value - truth) / scale},
+                       {"inside_ci95", truth >= p.ci95_lo && truth <= p.ci95_hi}};
+  };
   int index = 0;
   for (const auto& p : r.parameters) {
     if (!p.free) continue;
     double truth = NAN;
-    if (all_rig && !truths.empty() && truths.front().contains(p.name)) {
+    if (all_rig && truths.front().contains(p.name)) {
       truth = truths.front()[p.name].get<double>();
       bool same = true;
       for (const auto& t : truths) same = same && t.contains(p.name) && t[p.name] == truth;
       if (!same) truth = NAN;
     }
-    estimates.AddRow({static_cast<double>(index++), p.start, p.value, p.ci95_lo, p.ci95_hi, truth});
-    if (std::isfinite(truth))
-      truth_cmp[p.name] = {{"truth", truth},
-                           {"value", p.value},
-                           {"relative_error", (p.value - truth) / truth},
-                           {"inside_ci95", truth >= p.ci95_lo && truth <= p.ci95_hi}};
+    estimates.AddRow({static_cast<double>(index++), p.start, p.value, p.ci95_lo, p.ci95_hi,
+                      p.linear_lo, p.linear_hi, truth});
+    compare(p, truth, p.name);
+  }
+  for (std::size_t l = 0; l < r.offsets.size(); ++l) {
+    const FittedParameter& p = r.offsets[l].offset;
+    if (!p.free) continue;
+    const double truth = all_rig && l < truths.size() && truths[l].contains("offset")
+                             ? truths[l]["offset"].get<double>()
+                             : NAN;
+    estimates.AddRow({static_cast<double>(index++), p.start, p.value, p.ci95_lo, p.ci95_hi,
+                      p.linear_lo, p.linear_hi, truth});
+    compare(p, truth, r.offsets.size() == 1 ? "offset" : "offset[" + std::to_string(l) + "]");
   }
   fit["against_rig_truth"] = truth_cmp;
   out.files.emplace_back("fit.json", fit.dump(2) + "\n");
@@ -143,20 +165,38 @@ std::string FormatFit(const TrajectoryFitResult& r) {
   // Columns: name and unit left-aligned, numbers right-aligned as %.6g.
   const auto g6 = [](double v, std::size_t width) { return PadLeft(FormatNumber(v, 6), width); };
   const auto g3 = [](double v) { return FormatNumber(v, 3); };
-  out << "  " << PadRight("name", 8) << " " << PadRight("unit", 12) << " " << PadLeft("start", 14)
-      << " " << PadLeft("value", 14) << " " << PadLeft("95 % interval", 29) << "\n";
-  for (const auto& p : r.parameters) {
-    out << "  " << PadRight(p.name, 8) << " " << PadRight(p.unit, 12) << " " << g6(p.start, 14);
+  const auto interval = [&](double lo, double hi, bool open_lo, bool open_hi) {
+    return std::string(open_lo ? "(" : "[") + g6(lo, 12) + ", " + g6(hi, 12) +
+           (open_hi ? ")" : "]");
+  };
+  out << "  " << PadRight("name", 10) << " " << PadRight("unit", 12) << " " << PadLeft("start", 14)
+      << " " << PadLeft("value", 14) << "  " << PadLeft("95 % interval", 28) << "  "
+      << PadLeft("linearised", 28) << "\n";
+  const auto row = [&](const std::string& name, const FittedParameter& p) {
+    out << "  " << PadRight(name, 10) << " " << PadRight(p.unit, 12) << " " << g6(p.start, 14);
     if (p.free)
-      out << " " << g6(p.value, 14) << "  [" << g6(p.ci95_lo, 12) << ", " << g6(p.ci95_hi, 12)
-          << "]\n";
+      out << " " << g6(p.value, 14) << "  " << interval(p.ci95_lo, p.ci95_hi, p.open_lo, p.open_hi)
+          << "  " << interval(p.linear_lo, p.linear_hi, false, false) << "\n";
+    else if (!p.interval.empty())
+      out << " " << g6(p.value, 14) << "  (" << p.interval << ")\n";
     else
       out << " " << PadLeft("", 14) << "  (fixed)\n";
-  }
-  out << "  residual " << g3(r.rms_residual_rad) << " rad rms (noise " << g3(r.noise_rad)
-      << " rad; scale " << g3(r.residual_scale) << ", AR(1) widening " << g3(r.interval_inflation)
-      << "); cost " << FormatNumber(r.initial_cost, 6) << " -> " << FormatNumber(r.cost, 6)
-      << " in " << r.iterations << " iterations, " << FormatFixed(r.seconds, 1) << " s\n";
+  };
+  for (const auto& p : r.parameters) row(p.name, p);
+  for (std::size_t l = 0; l < r.offsets.size(); ++l)
+    row(r.offsets.size() == 1 ? "offset" : "offset[" + std::to_string(l) + "]",
+        r.offsets[l].offset);
+  out << "  intervals: " << r.interval_method << "\n";
+  out << "  residual " << g3(r.rms_residual_rad) << " rad rms = " << g3(r.residual_to_noise)
+      << " x the noise (" << g3(r.noise_rad) << " rad; scale " << g3(r.residual_scale)
+      << ", AR(1) widening " << g3(r.interval_inflation) << "); cost "
+      << FormatNumber(r.initial_cost, 6) << " -> " << FormatNumber(r.cost, 6) << " in "
+      << r.iterations << " iterations, " << r.profile_solves << " profile re-solves, "
+      << FormatFixed(r.seconds, 1) << " s\n";
+  for (std::size_t l = 0; l < r.offsets.size(); ++l)
+    if (r.offsets[l].revolutions != 0)
+      out << "  " << r.offsets[l].source << ": the counter's zero is " << r.offsets[l].revolutions
+          << " revolution(s) from the data; the offset is taken modulo a revolution\n";
   for (const auto& w : r.warnings) out << "  warning: " << w << "\n";
   if (!r.ok) out << "  " << r.message << "\n";
   return out.str();

@@ -12,7 +12,7 @@ namespace magpend::cli {
 namespace {
 
 struct FitArgs {
-  std::string model = "2", free, sigma, window, trace;
+  std::string model = "2", free, sigma, window, trace, offset, intervals = "profile";
   std::vector<std::string> logs, sets;
   double segment_s = TrajectoryFitOptions{}.segment_s;
   bool json = false;
@@ -30,6 +30,8 @@ FitLogRequest ParseFitRequest(const FitArgs& o) {
   ParseOverrides(o.sets, &q.overrides);
   if (!o.sigma.empty()) q.sigma_nm_per_a = ParseNumber("--sigma", o.sigma);
   q.options.segment_s = o.segment_s;
+  q.options.intervals = o.intervals;
+  if (!o.offset.empty()) q.angle_offset_rad = ParseNumber("--angle-offset", o.offset);
   if (!o.window.empty()) {
     const auto comma = o.window.find(',');
     if (comma == std::string::npos)
@@ -57,9 +59,7 @@ Command AddFitCommand(CLI::App& app) {
   fit->add_option("--model", o->model, "1 or 2")
       ->check(CLI::IsMember({"1", "2"}))
       ->capture_default_str();
-  fit->add_option("--log", o->logs, "log file(s): .csv (magpend log v1) or .lvm")
-      ->required()
-      ->check(CLI::ExistingFile);
+  fit->add_option("--log", o->logs, "log file(s): .csv (magpend log v1) or .lvm")->required();
   fit->add_option("--free", o->free,
                   "parameters to fit, comma-separated: J, beta, C, gamma, Mc, Ms, vs, chi, alpha, "
                   "and a, b (model 2) or sigma, epsilon (model 1)")
@@ -70,12 +70,29 @@ Command AddFitCommand(CLI::App& app) {
   fit->add_option("--window", o->window, "fitted time window from,to in s (default: all)");
   fit->add_option("--trace", o->trace, "write data and fitted theta to this CSV");
   fit->add_flag("--json", o->json, "print JSON");
-  fit->add_option("--lvm-angle", o->lvm.angle, "LVM: the angle channel's name");
+  fit->add_option("--angle-offset", o->offset,
+                  "the logs' known angle offset (theta_measured - theta), rad: held fixed "
+                  "(default: fitted for every log)");
+  fit->add_option("--intervals", o->intervals, "profile (profile likelihood) or linearised")
+      ->check(CLI::IsMember({"profile", "linearised"}))
+      ->capture_default_str();
+  fit->add_option("--lvm-angle", o->lvm.angle,
+                  "LVM: the angle channel, by name or as #k (the k-th channel, from 1)");
   fit->add_option("--lvm-angle-unit", o->lvm.angle_unit, "LVM: counts, deg or rad")
       ->check(CLI::IsMember({"counts", "deg", "rad"}))
       ->capture_default_str();
-  fit->add_option("--lvm-current-1", o->lvm.current_1, "LVM: coil 1 current channel (A)");
-  fit->add_option("--lvm-current-2", o->lvm.current_2, "LVM: coil 2 current channel (A)");
+  fit->add_option("--lvm-current-1", o->lvm.current_1,
+                  "LVM: coil 1 current channel (A), by name or as #k");
+  fit->add_option("--lvm-current-2", o->lvm.current_2,
+                  "LVM: coil 2 current channel (A), by name or as #k");
+  fit->add_option("--lvm-encoding", o->lvm.encoding,
+                  "LVM: the channel names' encoding: utf-8, windows-1250 (Central Europe) or "
+                  "windows-1252 (Western Europe)")
+      ->check(CLI::IsMember({"utf-8", "windows-1250", "windows-1252"}))
+      ->capture_default_str();
+  fit->add_option("--lvm-segment", o->lvm.segment,
+                  "LVM: the data segment to read (1, 2, ...; 0: all, concatenated)")
+      ->capture_default_str();
   fit->add_option("--lvm-counts-per-rev", o->lvm.counts_per_rev,
                   "LVM: encoder counts per revolution")
       ->capture_default_str();

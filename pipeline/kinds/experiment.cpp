@@ -4,9 +4,9 @@
 #include <cmath>
 
 #include "core/analysis/tables.hpp"
+#include "core/io/lvm.hpp"
 #include "core/model/fit_parameters.hpp"
 #include "core/model/pendulum.hpp"
-#include "core/io/lvm.hpp"
 #include "core/rig/virtual_rig.hpp"
 #include "pipeline/spec/read_options.hpp"
 #include "pipeline/spec/spec.hpp"
@@ -181,9 +181,11 @@ FitAnalysis FitAnalysis::Read(MapReader& m, const ExperimentSpec& s) {
   o.continuity_weight = m.TakeNumber("continuity_weight", o.continuity_weight, Range{0, 1e6, true});
   if (auto v = m.TakeInteger("current_harmonics", 1, 15)) o.current_harmonics = int(*v);
   if (auto v = m.TakeInteger("max_iterations", 1, 10000)) o.max_iterations = int(*v);
+  if (auto v = m.TakeChoice("intervals", {"profile", "linearised"})) o.intervals = *v;
   std::string why;
   if (!o.free.empty() && !o.IsValid(&why)) m.Error("free", why);
   for (const auto& f : o.free) {
+    if (IsTiedAlpha(f)) continue;
     const int k = FitParameterIndex(f);
     if (k >= 0 && (s.model == ModelKind::kCharges || s.model == ModelKind::kFitted) &&
         !FitParameterUsedBy(s.model, k))

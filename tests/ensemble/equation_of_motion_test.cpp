@@ -159,8 +159,8 @@ double TermScale(ModelKind kind, const ModelCoefficients<double>& m, const State
   const double gravity = kind == ModelKind::kApproximate ? th - th * th * th / 6.0 : std::sin(th);
   const double friction =
       std::abs(m.beta * v) + std::abs(eom::FrictionTorque(kind, m, v) - m.beta * v);
-  return (std::abs(s.i1 * eom::CoilTorque(kind, m, th - m.alpha)) +
-          std::abs(s.i2 * eom::CoilTorque(kind, m, th + m.alpha)) + std::abs(m.c * th) +
+  return (std::abs(s.i1 * eom::CoilTorque(kind, m, th - m.alpha_1)) +
+          std::abs(s.i2 * eom::CoilTorque(kind, m, th + m.alpha_2)) + std::abs(m.c * th) +
           std::abs(m.gamma * gravity) + friction) /
          m.j;
 }
@@ -257,7 +257,8 @@ T AccelerationOf(ModelKind kind, const T* x, double i1, double i2) {
   m.ms = x[7];
   m.vs = x[8];
   m.chi = x[9];
-  m.alpha = x[10];
+  m.alpha_1 = x[10];
+  m.alpha_2 = x[10];
   m.sigma = x[11];
   m.epsilon = x[12];
   m.a = x[13];
@@ -275,8 +276,8 @@ TEST(EquationOfMotion, JetDerivativesMatchFiniteDifferences) {
     for (ModelKind kind : kModels) {
       const ModelCoefficients<double> m = ModelCoefficientsFor(kind, p);
       for (const State& s : RandomStates(rng, p.alpha_rad, 20)) {
-        const double x[kInputs] = {s.theta,   s.velocity, m.j,  m.beta, m.c,     m.gamma,
-                                   m.mc,      m.ms,       m.vs, m.chi,  m.alpha, m.sigma,
+        const double x[kInputs] = {s.theta,   s.velocity, m.j,  m.beta, m.c,       m.gamma,
+                                   m.mc,      m.ms,       m.vs, m.chi,  m.alpha_1, m.sigma,
                                    m.epsilon, m.a,        m.b,  m.eta,  m.mu};
         Jet xj[kInputs];
         for (int k = 0; k < kInputs; ++k) xj[k] = Jet(x[k], k);

@@ -243,17 +243,29 @@ model: 2
 parameters: {preset: paper, from_fit: [decay], alpha_rad: pi/6}
 analysis:
   kind: fit
-  logs: [{experiment: rig, runs: [1]}, {file: logs/run.lvm, lvm: {angle: Theta, angle_unit: deg}}]
-  free: [a, b]
+  logs:
+    - {experiment: rig, runs: [1], angle_offset_rad: 0.25}
+    - {file: logs/run.lvm, lvm: {angle: Theta, angle_unit: deg, encoding: windows-1250}}
+    - {file: logs/b.lvm, lvm: {angle: 2, current_1: "3", segment: 2}}
+  free: [a, b, alpha_1, alpha_2]
   segment_s: 0.5
+  intervals: linearised
 )",
                                        "dir/fit.yaml");
   const auto& f = std::get<FitAnalysis>(fit.analysis);
-  ASSERT_EQ(f.logs.size(), 2u);
+  ASSERT_EQ(f.logs.size(), 3u);
   EXPECT_EQ(f.logs[0].experiment, "rig");
   EXPECT_EQ(f.logs[0].runs, std::vector<int>{1});
+  EXPECT_EQ(f.logs[0].angle_offset_rad, 0.25);
   EXPECT_EQ(f.logs[1].file, std::filesystem::path("dir/logs/run.lvm"));  // beside the spec
   EXPECT_EQ(f.logs[1].lvm.angle_unit, "deg");
+  EXPECT_EQ(f.logs[1].lvm.encoding, "windows-1250");
+  EXPECT_FALSE(f.logs[1].angle_offset_rad.has_value());
+  // A plain integer is a channel's index, a quoted one its name.
+  EXPECT_EQ(f.logs[2].lvm.angle, "#2");
+  EXPECT_EQ(f.logs[2].lvm.current_1, "3");
+  EXPECT_EQ(f.logs[2].lvm.segment, 2);
+  EXPECT_EQ(f.options.intervals, "linearised");
   EXPECT_EQ(fit.parameters_from_fit, std::vector<std::string>{"decay"});
   EXPECT_EQ(fit.parameter_keys_set, std::vector<std::string>{"alpha_rad"});
   EXPECT_EQ(SpecDependencies(fit), (std::vector<std::string>{"decay", "rig"}));
@@ -282,11 +294,18 @@ model: 2
 analysis: {kind: fit, logs: [{experiment: r, file: x.csv}], free: [a]}
 )"),
                        "exactly one of experiment"));
+  // LVM options: an encoding that is not one of the three, and the time channel (LVM files say
+  // where time is) is no option.
   EXPECT_TRUE(Mentions(Diagnose(R"(id: f
 model: 2
-analysis: {kind: fit, logs: [{file: x.lvm}], free: [a]}
+analysis: {kind: fit, logs: [{file: x.lvm, lvm: {angle: 2, encoding: latin-2}}], free: [a]}
 )"),
-                       "lvm.angle"));
+                       "encoding"));
+  EXPECT_TRUE(Mentions(Diagnose(R"(id: f
+model: 2
+analysis: {kind: fit, logs: [{file: x.lvm, lvm: {angle: Theta, time: X_Value}}], free: [a]}
+)"),
+                       "unknown key 'time'"));
   const auto d = Diagnose(R"(id: f
 model: 2
 parameters: {from_fit: Bad_Id}
