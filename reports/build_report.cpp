@@ -1,5 +1,7 @@
 #include "reports/build_report.hpp"
 
+#include <cmath>
+#include <filesystem>
 #include <set>
 
 #include <nlohmann/json.hpp>
@@ -127,35 +129,74 @@ void AddTableOne(const Entry& t1, Document* doc) {
   doc->Add(Paragraph{.text = sigma});
 }
 
-// A fit's free parameters: start, estimate, 95 % interval, the rig's truth and the error.
+// A fit's free parameters, then the coil angles α₁ and α₂ where they were held, then each log's
+// angle offset: start, estimate, the reported 95 % interval (profile likelihood where computed),
+// the linearised one, the rig's truth and the error.
 Table FitTable(const json& summary) {
-  Table t{.columns = {{.header = "parameter", .width = 0.22},
-                      {.header = "start (Table 1)", .width = 0.14},
-                      {.header = "fitted", .width = 0.14},
-                      {.header = "95 % interval", .width = 0.24},
-                      {.header = "rig truth", .width = 0.14},
-                      {.header = "error", .width = 0.12}}};
+  Table t{.columns = {{.header = "parameter", .width = 0.16},
+                      {.header = "start (Table 1)", .width = 0.11},
+                      {.header = "fitted", .width = 0.12},
+                      {.header = "95 % interval", .width = 0.2},
+                      {.header = "linearised", .width = 0.19},
+                      {.header = "rig truth", .width = 0.11},
+                      {.header = "error", .width = 0.11}}};
   const json truth = summary.value("against_rig_truth", json::object());
-  const json params = summary.value("parameters", json::object());
-  for (auto it = params.begin(); it != params.end(); ++it) {
-    const json& p = it.value();
-    if (!p.value("free", false)) continue;
-    const json ci = p.value("ci95", json::array());
-    const json tr = truth.value(it.key(), json::object());
-    const std::string error = tr.contains("relative_error")
-                                  ? Num(100.0 * tr["relative_error"].get<double>(), 3) + " %" +
-                                        (tr.value("inside_ci95", false) ? "" : " (outside)")
-                                  : "–";
+  const auto interval = [](const json& ci) {
+    return ci.is_array() && ci.size() == 2 && !ci[0].is_null()
+               ? "[" + JsonNum(ci[0]) + ", " + JsonNum(ci[1]) + "]"
+               : std::string("–");
+  };
+  const auto row = [&](const std::string& label, const json& p, const json& tr) {
+    const bool free = p.value("free", false);
+    std::string error = "–";
+    if (tr.contains("relative_error")) {
+      // Offsets (truth near 0 possible) as absolute errors.
+      error = label.rfind("offset", 0) == 0
+                  ? Num(tr["value"].get<double>() - tr["truth"].get<double>(), 3) + " rad"
+                  : Num(100.0 * tr["relative_error"].get<double>(), 3) + " %";
+      if (!tr.value("inside_ci95", false)) error += " (outside)";
+    }
+    std::string held = p.value("interval", std::string());
+    if (held.empty()) held = "fixed";
     t.rows.push_back(
-        {.cells = {
-             {.text = p.value("symbol", it.key()) + " (" + p.value("unit", "") + ")"},
-             {.text = JsonNum(p.value("start", json(nullptr)))},
-             {.text = JsonNum(p.value("value", json(nullptr)))},
-             {.text = ci.size() == 2 ? "[" + JsonNum(ci[0]) + ", " + JsonNum(ci[1]) + "]" : "–"},
-             {.text = JsonNum(tr.value("truth", json(nullptr)))},
-             {.text = error}}});
+        {.cells = {{.text = label + " (" + p.value("unit", "") + ")"},
+                   {.text = JsonNum(p.value("start", json(nullptr)))},
+                   {.text = JsonNum(p.value("value", json(nullptr)))},
+                   {.text = free ? interval(p.value("ci95", json())) : "(" + held + ")"},
+                   {.text = free ? interval(p.value("ci95_linearised", json())) : "–"},
+                   {.text = JsonNum(tr.value("truth", json(nullptr)))},
+                   {.text = error}}});
+  };
+  const json params = summary.value("parameters", json::object());
+  for (auto it = params.begin(); it != params.end(); ++it)
+    if (it.value().value("free", false))
+      row(it.value().value("symbol", it.key()), it.value(), truth.value(it.key(), json::object()));
+  for (const char* key : {"alpha_1", "alpha_2"})
+    if (params.contains(key) && !params[key].value("free", false))
+      row(params[key].value("symbol", key), params[key], json::object());
+  const json offsets = summary.value("offsets", json::array());
+  for (std::size_t l = 0; l < offsets.size(); ++l) {
+    const std::string name = offsets.size() == 1 ? "offset" : "offset[" + std::to_string(l) + "]";
+    const std::string source = offsets[l].value("source", std::string());
+    const std::string file = std::filesystem::path(source).filename().string();
+    row(offsets.size() == 1 ? name : name + " " + file, offsets[l],
+        truth.value(name, json::object()));
   }
   return t;
+}
+
+// How the intervals were computed and how the residual compares with the encoder's noise.
+Text FitQuality(const json& summary) {
+  const double ratio = summary.value("residual_to_noise", NAN);
+  const double noise = summary.value("noise_rad", NAN);
+  Text q = Text("Intervals: " + summary.value("interval_method", std::string("–")) +
+                ". Residual " + Num(1e3 * summary.value("rms_residual_rad", NAN), 3) +
+                " mrad rms, " + Num(ratio, 3) + " × the encoder's noise (" +
+                Num(1e3 * noise, 3) + " mrad)");
+  q.Add(summary.value("explains_data_to_noise", true)
+            ? std::string(".")
+            : std::string(": the model does not explain the data to the noise level."));
+  return q;
 }
 
 void AddFits(const std::vector<Entry>& entries, Document* doc) {
@@ -172,6 +213,7 @@ void AddFits(const std::vector<Entry>& entries, Document* doc) {
     doc->Add(Paragraph{.text = Text().Link("#" + f->id, f->id, kBold).Add(" (" + f->Label() + ")"),
                        .style = "small"});
     doc->Add(FitTable(sm));
+    doc->Add(Paragraph{.text = FitQuality(sm), .style = "small"});
     for (const auto& w : sm.value("warnings", json::array()))
       doc->Add(Paragraph{.text = "⚠ " + (w.is_string() ? w.get<std::string>() : w.dump()),
                          .style = "small fails"},

@@ -15,8 +15,12 @@
 #include "pipeline/cli/runner.hpp"
 #include "pipeline/spec/profile.hpp"
 #include "pipeline/spec/spec.hpp"
+#include "fits/trajectory_fit.hpp"
+#include "reports/build_report.hpp"
+#include "reports/html_writer.hpp"
 #include "reports/report.hpp"
 #include "tests/testing/scratch_dir.hpp"
+#include "tests/testing/synthetic_log.hpp"
 
 namespace magpend {
 namespace {
@@ -131,6 +135,36 @@ compose: {panels: ["fig04a:potential"], columns: 1}
   EXPECT_NE(why.find("fig04a"), std::string::npos);
   EXPECT_TRUE(MakeRules({a}, {"my specs/fig04a.yaml"}, dir_ / "out", "full", "m", &why).empty());
   EXPECT_NE(why.find("spaces"), std::string::npos);
+}
+
+// The fit tables of the report, from a real fit's summary: the free parameters with both kinds of
+// interval, the coil angles (held here), the log's offset, the interval method and the residual
+// against the noise.
+TEST(ReportFits, TheFitTableShowsOffsetCoilAnglesIntervalMethodAndResidualToNoise) {
+  test::SyntheticRun run;
+  run.offset_rad = 9.0;
+  run.duration_s = 3.0;
+  TrajectoryFitOptions o;
+  o.free = {"beta"};
+  o.segment_s = 1.0;
+  o.intervals = "linearised";
+  const TrajectoryFitResult r =
+      FitTrajectories(ModelKind::kFitted, PaperParameters(), {test::MakeSyntheticLog(run)}, o);
+  ASSERT_TRUE(r.ok) << r.message;
+  report::Entry e;
+  e.id = "fit_x";
+  e.r = {{"status", "ok"}, {"model", "2"}, {"analysis", {{"kind", "fit"}, {"summary", r.ToJson()}}}};
+  const std::vector<report::Entry> entries = {e};
+  const std::string html = report::WriteHtml(
+      report::BuildReport(entries, report::CollectClaims(entries), "quick", "unused"));
+  const auto at = html.find("fit_x");
+  ASSERT_NE(at, std::string::npos);
+  const std::string part = html.substr(at);
+  for (const char* s : {"linearised", "α₁", "α₂", "(fixed)", "offset (rad)", "Intervals: linearised",
+                        "× the encoder's noise"})
+    EXPECT_NE(part.find(s), std::string::npos) << s;
+  // The offset's value, 9 rad less a revolution and half a count (a flooring encoder).
+  EXPECT_NEAR(r.offsets.at(0).offset.value, test::ExpectedOffset(run), 2e-4);
 }
 
 TEST(Profile, QuickCutsEverySweepAndKeepsTheSpecValid) {
