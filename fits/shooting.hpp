@@ -25,9 +25,12 @@ struct LogData {
   std::vector<double> weight;        // mask × the Huber weight of the last robust round
   std::string currents;              // how the drive was obtained
   double current_rms_a = 0.0;        // logged currents minus their fitted series (sine runs)
-  long revolutions = 0;              // whole revolutions removed from θ before the fit
-  double offset_start = 0.0;         // the offset's start value (or its known value), rad
-  bool offset_known = false;         // held fixed
+  // Sine runs with logged currents: each coefficient of a coil's fitted series, its standard
+  // error times its basis function at the samples (empty otherwise).
+  std::vector<std::vector<double>> current_modes_1, current_modes_2;
+  long revolutions = 0;       // whole revolutions removed from θ before the fit
+  double offset_start = 0.0;  // the offset's start value (or its known value), rad
+  bool offset_known = false;  // held fixed
 };
 
 struct Segment {

@@ -60,9 +60,12 @@ double WrapAngle(double x) {
 
 // Least-squares fit of a DC term and the odd harmonics 1, 3, …, harmonics of the drive frequency
 // to y(t): the currents of a sine run, with the amplifier's lag (and with more harmonics its
-// symmetric clipping), from noisy samples. *rms receives the RMS of y minus the series.
+// symmetric clipping), from noisy samples. *rms receives the RMS of y minus the series; *modes
+// (appended) each coefficient's standard error (rms · √((AᵀA)⁻¹)ₖₖ) times its basis function at
+// the samples: how far the series is uncertain in each of its terms.
 std::vector<double> FourierSmooth(const std::vector<double>& t, const std::vector<double>& y,
-                                  double frequency_hz, int harmonics, double* rms) {
+                                  double frequency_hz, int harmonics, double* rms,
+                                  std::vector<std::vector<double>>* modes) {
   const auto n = static_cast<Eigen::Index>(t.size());
   Eigen::MatrixXd a(n, 1 + 2 * ((harmonics + 1) / 2));
   const double w = 2 * std::numbers::pi * frequency_hz;
@@ -78,6 +81,13 @@ std::vector<double> FourierSmooth(const std::vector<double>& t, const std::vecto
   const Eigen::VectorXd fit = a * c;
   *rms = std::sqrt((Eigen::Map<const Eigen::VectorXd>(y.data(), n) - fit).squaredNorm() /
                    static_cast<double>(n));
+  const Eigen::MatrixXd inv =
+      (a.transpose() * a).inverse();  // a few columns, well conditioned over whole periods
+  for (Eigen::Index col = 0; col < a.cols(); ++col) {
+    const double se = *rms * std::sqrt(std::max(0.0, inv(col, col)));
+    const Eigen::VectorXd m = se * a.col(col);
+    modes->emplace_back(m.data(), m.data() + n);
+  }
   return {fit.data(), fit.data() + n};
 }
 
@@ -96,8 +106,10 @@ bool FillCurrents(const EncoderLog& log, const TrajectoryFitOptions& opt, LogDat
     *how = "none (zero currents)";
   } else if (log.drive == "sine" && logged) {
     double rms1 = 0, rms2 = 0;
-    d->i1 = FourierSmooth(d->t, d->i1, log.drive_frequency_hz, opt.current_harmonics, &rms1);
-    d->i2 = FourierSmooth(d->t, d->i2, log.drive_frequency_hz, opt.current_harmonics, &rms2);
+    d->i1 = FourierSmooth(d->t, d->i1, log.drive_frequency_hz, opt.current_harmonics, &rms1,
+                          &d->current_modes_1);
+    d->i2 = FourierSmooth(d->t, d->i2, log.drive_frequency_hz, opt.current_harmonics, &rms2,
+                          &d->current_modes_2);
     d->current_rms_a = std::max(rms1, rms2);
     *how = "logged currents, DC and odd harmonics to " + std::to_string(opt.current_harmonics) +
            " (residual " + Fmt(d->current_rms_a * 1e3) + " mA rms)";
@@ -712,6 +724,64 @@ void ProfileIntervals(const Shared& sh, const Freedom& freedom, const Trajectory
                             "max_iterations); its intervals are approximate");
 }
 
+// The fit takes the currents' fitted series as exact, but their coefficients carry the channels'
+// noise, and the torque's strength (a, σ), the coil angles and the offsets inherit it: on a long
+// AC run that error was 2–3 times a's own standard error (a missed its interval in 6 of 10 runs
+// with 2 mA of channel noise, and hit the truth with noiseless channels). Propagated to first
+// order: the fit is re-solved from its optimum with each coefficient of each driven log's series
+// moved by its standard error (FourierSmooth's modes), and the squared moves of every free value
+// are added to both kinds of interval (each side, in quadrature); the interval method says so.
+void PropagateDriveUncertainty(const Shared& sh, const Freedom& freedom,
+                               const std::vector<LogData>& data, const ceres::Solver::Options& so,
+                               const std::vector<FreeValue>& free, const Shooting& optimum,
+                               TrajectoryFitResult* res) {
+  std::vector<double> extra(free.size(), 0.0);
+  int solves = 0;
+  for (std::size_t l = 0; l < data.size(); ++l)
+    for (int coil = 0; coil < 2; ++coil)
+      for (const auto& mode : coil == 0 ? data[l].current_modes_1 : data[l].current_modes_2) {
+        std::vector<LogData> moved = data;
+        std::vector<double>& i = coil == 0 ? moved[l].i1 : moved[l].i2;
+        for (std::size_t k = 0; k < i.size(); ++k) i[k] += mode[k];
+        Shooting s = optimum;
+        for (shooting::Segment& seg : s.segments)
+          seg.data = &moved[static_cast<std::size_t>(seg.log)];
+        ceres::Problem problem;
+        shooting::BuildProblem(sh, freedom, &s, &problem);
+        ceres::Solver::Summary summary;
+        ceres::Solve(so, &problem, &summary);
+        ++solves;
+        if (!summary.IsSolutionUsable()) continue;
+        for (std::size_t j = 0; j < free.size(); ++j) {
+          const double d =
+              (s.blocks[free[j].index] - optimum.blocks[free[j].index]) * free[j].scale;
+          extra[j] += d * d;
+        }
+      }
+  if (solves == 0) return;
+  for (std::size_t j = 0; j < free.size(); ++j) {
+    FittedParameter* p = ReportedOf(free[j], res);
+    if (p == nullptr) continue;
+    const double e = 1.96 * std::sqrt(extra[j]);
+    const auto widen = [&](double* lo, double* hi) {
+      if (!std::isfinite(*lo) || !std::isfinite(*hi)) return;
+      *lo = p->value - std::hypot(p->value - *lo, e);
+      *hi = p->value + std::hypot(*hi - p->value, e);
+    };
+    widen(&p->linear_lo, &p->linear_hi);
+    if (p->interval == "profile") {
+      widen(&p->ci95_lo, &p->ci95_hi);
+    } else {
+      p->ci95_lo = p->linear_lo;
+      p->ci95_hi = p->linear_hi;
+    }
+    if (std::isfinite(p->std_error)) p->std_error = std::hypot(p->std_error, std::sqrt(extra[j]));
+  }
+  res->interval_method += "; with the drive currents' uncertainty (their fitted series' " +
+                          std::to_string(solves) +
+                          " coefficients, from the current channels' noise) propagated";
+}
+
 // After a usable solve: traces and residual statistics, the fitted parameters and offsets,
 // their covariance, intervals (linearised, then profile) and correlations (see the header).
 void Summarise(ModelKind model, const PendulumParameters& start, const TrajectoryFitOptions& opt,
@@ -762,6 +832,7 @@ void Summarise(ModelKind model, const PendulumParameters& start, const Trajector
         "profile likelihood (rise of chi2_1(0.95) x the larger of s^2 x AR(1) factor and the "
         "long-run variance along the profile); linearised beside";
   }
+  if (have_cov) PropagateDriveUncertainty(sh, freedom, data, so, free, *s, res);
   for (const FreeValue& v : free) {
     const FittedParameter* fp = ReportedOf(v, res);
     if (v.log < 0 && fp != nullptr && std::isfinite(fp->ci95_lo) &&
