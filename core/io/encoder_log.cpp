@@ -8,6 +8,7 @@
 #include <cerrno>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <numbers>
 #include <sstream>
@@ -318,6 +319,18 @@ EncoderLog ParseEncoderLog(const std::string& input, const std::string& file) {
       const std::string body = Trim(t.substr(1));
       const auto colon = body.find(':');
       if (colon == std::string::npos) continue;  // a plain comment
+      // Header values are kept (metadata) and printed: they must be text in UTF-8.
+      if (std::size_t bad = 0; !IsValidUtf8(body, &bad)) {
+        char hex[8];
+        std::snprintf(hex, sizeof hex, "0x%02X", static_cast<unsigned char>(body[bad]));
+        ThrowLogError(file, number,
+                      std::string("the header line '")
+                          .append(PrintableUtf8(body))
+                          .append("' is not valid UTF-8 (byte ")
+                          .append(hex)
+                          .append("): save the log as UTF-8 (it was written in another encoding, "
+                                  "e.g. a Windows code page)"));
+      }
       std::string value = Trim(body.substr(colon + 1));
       // "value   (comment)": an annotation in parentheses after the value is not part of it.
       if (const auto paren = value.find("  ("); paren != std::string::npos)

@@ -132,6 +132,10 @@ TEST(EncoderLog, BadInputNamesFileLineAndProblem) {
        "run.csv:11: column 't_s' appears twice (columns 1 and 4)"},
       {"# sample_rate_hz: 1000", "# sample_rate_hz: 1000,0",
        "run.csv:4: column 'sample_rate_hz': '1000,0' is not a number (a decimal comma"},
+      // A header value in Latin-1 (kept as metadata and printed: it must be UTF-8).
+      {"# magpend-log: 1\n", "# magpend-log: 1\n# operator: M\xFCller\n",
+       "run.csv:2: the header line 'operator: M\\xFCller' is not valid UTF-8 (byte 0xFC): save the "
+       "log as UTF-8"},
   };
   for (const Case& c : cases) {
     const std::string error = ErrorOf(Replace(kLog, c.from, c.to));
