@@ -21,3 +21,11 @@ magpend_test(figures magpend_app)
 magpend_test(cli magpend_app)
 target_compile_definitions(test_cli PRIVATE MAGPEND_BINARY="$<TARGET_FILE:magpend>")
 add_dependencies(test_cli magpend)
+# Logs written by an independent generator (Python + SciPy, not magpend's code: rounded counts, a
+# zero many revolutions away, CSV and a Polish LabVIEW's LVM), fitted by `magpend fit`; skipped
+# (exit 77) with a message when SciPy is missing.
+add_test(NAME Independent.LogsOfOtherSoftwareAreFittedWithinTheirIntervals
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/independent/run.sh $<TARGET_FILE:magpend>
+                 ${CMAKE_CURRENT_BINARY_DIR}/independent)
+set_tests_properties(Independent.LogsOfOtherSoftwareAreFittedWithinTheirIntervals
+                     PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
