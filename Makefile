@@ -19,7 +19,7 @@ MAGPEND    := $(BUILD_DIR)/magpend
 SPECS      := $(sort $(wildcard experiments/*.yaml))
 SOURCES     = $(shell git ls-files '*.cpp' '*.hpp' 2>/dev/null)
 
-.PHONY: all deps build report test fig-% bench asan-test format clean
+.PHONY: all deps build report test fig-% bench bench-coverage asan-test format clean
 
 all: build
 
@@ -54,6 +54,10 @@ bench: build
 	$(BUILD_DIR)/bench/bench_integrators
 	$(BUILD_DIR)/bench/bench_plot
 	$(BUILD_DIR)/bench/bench_sweeps
+
+# The coverage of the fits' 95 % intervals over 60 synthetic logs (README *Benchmarks*; ~15 min).
+bench-coverage: build
+	$(BUILD_DIR)/bench/bench_coverage --logs 60
 
 asan-test: deps
 	cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Asan -DMAGPEND_BENCH=OFF

@@ -9,3 +9,10 @@ target_link_libraries(bench_plot PRIVATE magpend_app)
 add_executable(bench_sweeps bench_sweeps.cpp)
 target_link_libraries(bench_sweeps PRIVATE magpend_app)
 target_compile_definitions(bench_sweeps PRIVATE MAGPEND_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+add_executable(bench_coverage bench_coverage.cpp)
+target_link_libraries(bench_coverage PRIVATE magpend_app)
+# The small version of the coverage study: its first three logs (the full one: `make
+# bench-coverage`, README *Benchmarks*).
+add_test(NAME Coverage.ASmallStudysProfileIntervalsContainTheTruth
+         COMMAND bench_coverage --logs 3 --min-coverage 0.8)
+set_tests_properties(Coverage.ASmallStudysProfileIntervalsContainTheTruth PROPERTIES TIMEOUT 300)
