@@ -50,8 +50,11 @@
 // profile's direction (Newey–West, fits/profile.hpp)), found by the secant method on the
 // square root of the rise (linear in the value for a quadratic profile), to 5 % of the rise, in at
 // most 6 solves a side. A bound the profile does not reach inside the parameter's bounds is
-// reported as the bound and flagged open. The report shows the profile interval and the
-// linearised one beside it; the coverage of both is measured in bench/bench_coverage.cpp.
+// reported as the bound and flagged open. A sine run's currents are a series fitted to noisy
+// channels: the fit is re-solved with each of its coefficients moved by its standard error, and
+// the squared moves of every free value are added to both kinds of interval (in quadrature). The
+// report shows the profile interval and the linearised one beside it; the coverage of both is
+// measured in bench/bench_coverage.cpp.
 // A rank-deficient Jacobian (e.g. J free together with every torque: only ratios are seen), a
 // correlation above 0.99, an interval wider than the estimate or an open profile bound is
 // reported as an identifiability warning; a residual above 1.2 × the noise level, as a model that
