@@ -40,7 +40,7 @@ MPIRUN     := $(if $(MPI),$(MPIEXEC) -n $(MPI))
 SPECS      := $(sort $(wildcard experiments/*.yaml))
 SOURCES     = $(shell git ls-files '*.cpp' '*.hpp' 2>/dev/null)
 
-.PHONY: all deps build report test fig-% bench asan-test fuzz format clean clean-results install
+.PHONY: all deps build report test fig-% bench bench-coverage asan-test fuzz format clean clean-results install
 
 all: build
 
@@ -93,6 +93,10 @@ bench: build
 	$(BUILD_DIR)/bench/bench_integrators
 	$(BUILD_DIR)/bench/bench_plot
 	$(BUILD_DIR)/bench/bench_sweeps
+
+# The coverage of the fits' 95 % intervals over 60 synthetic logs (README *Benchmarks*; ~15 min).
+bench-coverage: build
+	$(BUILD_DIR)/bench/bench_coverage --logs 60
 
 asan-test: deps
 	cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Asan -DMAGPEND_BENCH=OFF

@@ -49,3 +49,12 @@ add_test(NAME Schema.IndependentValidator
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/spec/schema_test.py $<TARGET_FILE:magpend>
                  ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/schema-test)
 set_tests_properties(Schema.IndependentValidator PROPERTIES TIMEOUT 300)
+
+# Logs written by an independent generator (Python + SciPy, not magpend's code: rounded counts, a
+# zero many revolutions away, CSV and a Polish LabVIEW's LVM), fitted by `magpend fit`; skipped
+# (exit 77) with a message when SciPy is missing.
+add_test(NAME Independent.LogsOfOtherSoftwareAreFittedWithinTheirIntervals
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/independent/run.sh $<TARGET_FILE:magpend>
+                 ${CMAKE_CURRENT_BINARY_DIR}/independent)
+set_tests_properties(Independent.LogsOfOtherSoftwareAreFittedWithinTheirIntervals
+                     PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)

@@ -165,12 +165,14 @@ const TableSchema kFitTrace{"fit_trace",
                             "one sample of a fitted log: data and the fitted model",
                             kNumericTolerance,
                             Exact({"log"})};
-const TableSchema kEstimates{"estimates",
-                             {"index", "start", "value", "ci95_lo", "ci95_hi", "truth"},
-                             true,
-                             "one fitted parameter: start, estimate, 95 % interval, truth",
-                             kNumericTolerance,
-                             Exact({"index"})};
+const TableSchema kEstimates{
+    "estimates",
+    {"index", "start", "value", "ci95_lo", "ci95_hi", "linear_lo", "linear_hi", "truth"},
+    true,
+    "one fitted value (free parameters, then the logs' offsets): start, estimate, 95 % interval "
+    "(profile), linearised interval, truth",
+    kNumericTolerance,
+    Exact({"index"})};
 const TableSchema kAgreement{
     "agreement",
     {"model_index", "ic", "code_experiment", "code_model", "dominant_hz_experiment",
