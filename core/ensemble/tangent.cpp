@@ -49,7 +49,8 @@ inline Dual tanh(Dual a) {
 ModelCoefficients<Dual> ToDual(const ModelCoefficients<double>& m) {
   ModelCoefficients<Dual> d;
   d.j = m.j, d.beta = m.beta, d.c = m.c, d.gamma = m.gamma, d.mc = m.mc, d.ms = m.ms;
-  d.vs = m.vs, d.chi = m.chi, d.alpha = m.alpha, d.sigma = m.sigma, d.epsilon = m.epsilon;
+  d.vs = m.vs, d.chi = m.chi, d.alpha_1 = m.alpha_1, d.alpha_2 = m.alpha_2, d.sigma = m.sigma,
+  d.epsilon = m.epsilon;
   d.a = m.a, d.b = m.b, d.eta = m.eta, d.mu = m.mu;
   return d;
 }
