@@ -62,16 +62,20 @@ std::string VerdictCounts(const Claims& claims, bool model_two) {
   return out;
 }
 
-// The claims whose verdict for a model is `verdict`, as links to the checklist's rows.
-Text ClaimsWith(const Claims& claims, bool model_two, const std::string& verdict) {
+// The claims whose verdict for a model is `verdict`, as links to the checklist's rows, each with
+// its statement (`briefly`: the PDF's page 1 gives only the numbers, so that its contents fit).
+Text ClaimsWith(const Claims& claims, bool model_two, const std::string& verdict, bool briefly) {
   Text t;
   for (int c = 1; c <= kClaimCount; ++c) {
     if (claims.Overall(c, model_two) != verdict) continue;
-    if (!t.empty()) t.Add("; ");
     const std::string n = std::to_string(c);
-    t.HtmlOnly(Text().Link("#claim-" + n, n))
-        .PdfOnly(n)
-        .Add(std::string(" (").append(ClaimStatement(c)).append(")"));
+    if (!t.empty()) t.HtmlOnly("; ").PdfOnly(briefly ? ", " : "; ");
+    t.HtmlOnly(Text().Link("#claim-" + n, n)).PdfOnly(n);
+    const std::string what = std::string(" (").append(ClaimStatement(c)).append(")");
+    if (briefly)
+      t.HtmlOnly(what);
+    else
+      t.Add(what);
   }
   return t;
 }
@@ -101,13 +105,13 @@ void AddSummary(const std::vector<Entry>& entries, const Claims& claims, Documen
                            .Add(": model 1 with the experiment: " + VerdictCounts(claims, false) +
                                 "; model 2: " + VerdictCounts(claims, true) + "."));
   for (const bool two : {false, true}) {
-    const Text no = ClaimsWith(claims, two, "does not hold");
+    const Text no = ClaimsWith(claims, two, "does not hold", false);
     if (!no.empty())
       list.items.push_back(Text()
                                .Bold(std::string("Do not hold for model ") + (two ? "2" : "1"))
                                .Add(": ")
                                .Append(no));
-    const Text partly = ClaimsWith(claims, two, "partly");
+    const Text partly = ClaimsWith(claims, two, "partly", true);
     if (!partly.empty())
       list.items.push_back(Text()
                                .Bold(std::string("Hold in part for model ") + (two ? "2" : "1"))
@@ -306,10 +310,9 @@ Table FitTable(const json& summary) {
 Text FitQuality(const json& summary) {
   const double ratio = summary.value("residual_to_noise", NAN);
   const double noise = summary.value("noise_rad", NAN);
-  Text q = Text("Intervals: " + summary.value("interval_method", std::string("–")) +
-                ". Residual " + Num(1e3 * summary.value("rms_residual_rad", NAN), 3) +
-                " mrad rms, " + Num(ratio, 3) + " × the encoder's noise (" +
-                Num(1e3 * noise, 3) + " mrad)");
+  Text q = Text("Intervals: " + summary.value("interval_method", std::string("–")) + ". Residual " +
+                Num(1e3 * summary.value("rms_residual_rad", NAN), 3) + " mrad rms, " +
+                Num(ratio, 3) + " × the encoder's noise (" + Num(1e3 * noise, 3) + " mrad)");
   q.Add(summary.value("explains_data_to_noise", true)
             ? std::string(".")
             : std::string(": the model does not explain the data to the noise level."));
