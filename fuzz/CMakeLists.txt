@@ -42,6 +42,7 @@ magpend_fuzzer(spec_fuzzer spec_fuzzer.cpp
   ${S}/core/analysis/tables.cpp ${S}/core/analysis/strobe.cpp ${S}/core/analysis/equilibria.cpp
   ${S}/core/analysis/potential.cpp ${S}/core/analysis/bifurcation.cpp
   ${S}/core/analysis/harmonic_balance.cpp ${S}/core/analysis/period_map.cpp
+  ${S}/core/analysis/bifurcation_ensemble.cpp ${S}/core/analysis/periodic_orbit.cpp
   ${S}/core/analysis/basins.cpp ${S}/core/analysis/spectrum.cpp ${S}/core/analysis/lyapunov.cpp
   ${S}/core/ensemble/strobe_cells.cpp ${S}/renderers/figures/scenes.cpp ${S}/renderers/plot/color.cpp
   ${S}/renderers/plot/renderer.cpp)
