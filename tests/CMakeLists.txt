@@ -39,7 +39,7 @@ if(MAGPEND_HAVE_MPI AND MPIEXEC_EXECUTABLE)
     add_test(NAME Mpi.${t}
              COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/mpi/${t}.sh $<TARGET_FILE:magpend>
                      ${MPIEXEC_EXECUTABLE} ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/mpi-${t})
-    set_tests_properties(Mpi.${t} PROPERTIES TIMEOUT 600)
+    set_tests_properties(Mpi.${t} PROPERTIES TIMEOUT 600 SKIP_RETURN_CODE 77)
   endforeach()
 endif()
 
