@@ -12,27 +12,6 @@ namespace {
 
 using namespace fit_slot;  // NOLINT: the slots name the parameters in the equation below
 
-// The equation's coefficients from parameter values P[slot] (models 1 and 2: η, μ are unused).
-template <class T>
-ModelCoefficients<T> CoefficientsFromSlots(const T* P, bool tied_alpha) {
-  ModelCoefficients<T> m;
-  m.j = P[kJ];
-  m.beta = P[kBeta];
-  m.c = P[kC];
-  m.gamma = P[kGamma];
-  m.mc = P[kMc];
-  m.ms = P[kMs];
-  m.vs = P[kVs];
-  m.chi = P[kChi];
-  m.alpha_1 = P[kAlpha1];
-  m.alpha_2 = tied_alpha ? P[kAlpha1] : P[kAlpha2];
-  m.sigma = P[kSigma];
-  m.epsilon = P[kEpsilon];
-  m.a = P[kA];
-  m.b = P[kB];
-  return m;
-}
-
 // Integrates one segment from state s0, writing θ residuals (θ + offset − data) and returning
 // the end state.
 template <class T>

@@ -9,6 +9,7 @@
 
 #include <ceres/ceres.h>
 
+#include "core/model/equation_of_motion.hpp"
 #include "core/model/fit_parameters.hpp"
 #include "core/model/pendulum.hpp"
 
@@ -96,6 +97,28 @@ ceres::Solver::Options SolverOptions(const TrajectoryFitOptions& opt);
 std::vector<std::vector<double>> EvaluateResiduals(const Shared& sh, const Shooting& s,
                                                    double* rms_continuity,
                                                    std::vector<std::vector<double>>* model);
+
+// The equation's coefficients from parameter values P[slot] (models 1 and 2: η, μ are unused).
+template <class T>
+ModelCoefficients<T> CoefficientsFromSlots(const T* P, bool tied_alpha) {
+  using namespace fit_slot;
+  ModelCoefficients<T> m;
+  m.j = P[kJ];
+  m.beta = P[kBeta];
+  m.c = P[kC];
+  m.gamma = P[kGamma];
+  m.mc = P[kMc];
+  m.ms = P[kMs];
+  m.vs = P[kVs];
+  m.chi = P[kChi];
+  m.alpha_1 = P[kAlpha1];
+  m.alpha_2 = tied_alpha ? P[kAlpha1] : P[kAlpha2];
+  m.sigma = P[kSigma];
+  m.epsilon = P[kEpsilon];
+  m.a = P[kA];
+  m.b = P[kB];
+  return m;
+}
 
 // θ̈ from the scaled parameter block (the fit's slots), for doubles.
 double Acceleration(const Shared& sh, const double* x, double theta, double velocity, double i1,

@@ -19,6 +19,7 @@ namespace magpend {
 namespace {
 
 using namespace fit_slot;  // NOLINT: the slots name the parameters
+using shooting::CoefficientsFromSlots;
 using shooting::Freedom;
 using shooting::LogData;
 using shooting::Shared;
@@ -288,21 +289,7 @@ struct EquationErrorCost {
   bool operator()(const T* x, const T* offset, T* r) const {
     T P[kNumParams];
     for (int k = 0; k < kNumParams; ++k) P[k] = x[k] * sh->scale[k];
-    ModelCoefficients<T> m;
-    m.j = P[kJ];
-    m.beta = P[kBeta];
-    m.c = P[kC];
-    m.gamma = P[kGamma];
-    m.mc = P[kMc];
-    m.ms = P[kMs];
-    m.vs = P[kVs];
-    m.chi = P[kChi];
-    m.alpha_1 = P[kAlpha1];
-    m.alpha_2 = sh->tied_alpha ? P[kAlpha1] : P[kAlpha2];
-    m.sigma = P[kSigma];
-    m.epsilon = P[kEpsilon];
-    m.a = P[kA];
-    m.b = P[kB];
+    const ModelCoefficients<T> m = CoefficientsFromSlots(P, sh->tied_alpha);
     r[0] = (T(acceleration) -
             eom::Acceleration(sh->model, m, T(theta - offset[0]), T(velocity), i1, i2)) *
            inv_scale;
