@@ -29,9 +29,9 @@ void ThrowLogError(const std::string& file, int line, const std::string& message
   throw LogError(file + ":" + std::to_string(line) + ": " + message);
 }
 
-namespace {
+namespace log_text {
 
-std::string Str(double v, int precision = 6) {
+std::string Str(double v, int precision) {
   std::ostringstream s;
   s.precision(precision);
   s << v;
@@ -44,6 +44,13 @@ std::string Trim(const std::string& s) {
   const auto b = s.find_last_not_of(" \t\r");
   return s.substr(a, b - a + 1);
 }
+
+}  // namespace log_text
+
+namespace {
+
+using log_text::Str;
+using log_text::Trim;
 
 std::vector<std::string> Split(const std::string& line, char sep) {
   std::vector<std::string> out;

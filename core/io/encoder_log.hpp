@@ -90,6 +90,14 @@ EncoderLog ParseEncoderLog(const std::string& text, const std::string& file);
 void WriteEncoderLog(const EncoderLog& log, const std::filesystem::path& file);
 std::string FormatEncoderLog(const EncoderLog& log);
 
+// Text helpers of both log readers (CSV here, LVM in lvm.cpp).
+namespace log_text {
+// `v` with `precision` significant digits, as messages quote values.
+std::string Str(double v, int precision = 6);
+// `s` without leading and trailing spaces, tabs and carriage returns.
+std::string Trim(const std::string& s);
+}  // namespace log_text
+
 // The text of a log file. Throws LogError "file:1: ..." for anything but a readable regular file
 // of at most max_bytes.
 std::string ReadLogText(const std::filesystem::path& file, std::size_t max_bytes = kMaxLogBytes);

@@ -18,21 +18,10 @@ namespace magpend {
 
 namespace {
 
+using log_text::Str;
+using log_text::Trim;
+
 constexpr const char* kEndOfHeader = "***End_of_Header***";
-
-std::string Str(double v, int precision = 6) {
-  std::ostringstream s;
-  s.precision(precision);
-  s << v;
-  return s.str();
-}
-
-std::string Trim(const std::string& s) {
-  const auto a = s.find_first_not_of(" \t\r");
-  if (a == std::string::npos) return "";
-  const auto b = s.find_last_not_of(" \t\r");
-  return s.substr(a, b - a + 1);
-}
 
 std::vector<std::string> Split(const std::string& line, char sep) {
   std::vector<std::string> out;
