@@ -40,6 +40,7 @@ add_library(magpend_core STATIC
   analysis/responses.cpp
   analysis/tables.cpp
   analysis/quasi_static.cpp
+  analysis/stepped_sine.cpp
   rig/virtual_rig.cpp
 )
 # One include root for the whole project: the repository (and the generated core/version.hpp).

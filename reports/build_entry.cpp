@@ -128,6 +128,56 @@ Table QuasiStaticAgreement(const json& agreement, bool ramp) {
   return t;
 }
 
+// "0.5–1.2, 3.4 Hz": a sweep's value ranges.
+std::string RangesText(const json& ranges, const std::string& unit) {
+  std::string out;
+  for (const auto& r : ranges) {
+    if (!out.empty()) out += ", ";
+    const double lo = r.at(0).get<double>(), hi = r.at(1).get<double>();
+    out += lo == hi ? JsonNum(r.at(0), 3) : JsonNum(r.at(0), 3) + "–" + JsonNum(r.at(1), 3);
+  }
+  return out.empty() ? "none" : out + " " + unit;
+}
+
+// A stepped sine (Figs 8 and 13's experiment): each model simulated through the protocol against
+// the experiment, and where each source's rising and falling sweeps differ (hysteresis).
+Table SteppedSineAgreement(const json& agreement, const std::string& unit) {
+  Table t{.columns = {{.header = "source", .width = 0.24},
+                      {.header = "visits of the same class", .width = 0.16},
+                      {.header = "RMS half-range difference (rad)", .width = 0.16},
+                      {.header = "RMS θm difference (rad)", .width = 0.14},
+                      {.header = "hysteresis: rising ≠ falling at", .width = 0.3}}};
+  const json& h = agreement.value("hysteresis", json::object());
+  if (h.contains("experiment"))
+    t.rows.push_back(
+        {.cells = {{.text = "experiment"},
+                   {.text = "—"},
+                   {.text = "—"},
+                   {.text = "—"},
+                   {.text = RangesText(h["experiment"].value("ranges", json::array()), unit)}}});
+  for (const auto& m : agreement.value("models", json::array())) {
+    const std::string label = m.value("model", "");
+    t.rows.push_back(
+        {.cells = {{.text = label},
+                   {.text = std::to_string(m.value("same_class", 0)) + " of " +
+                            std::to_string(m.value("compared_visits", 0))},
+                   {.text = JsonNum(m.value("rms_half_range_difference_rad", json(nullptr)), 3)},
+                   {.text = JsonNum(m.value("rms_theta_m_difference_rad", json(nullptr)), 3)},
+                   {.text = RangesText(m.value("hysteresis_ranges", json::array()), unit)}}});
+  }
+  for (const auto& b : agreement.value("balances", json::array())) {
+    const std::string id = b.value("id", "");
+    t.rows.push_back(
+        {.cells = {{.text = Text().Link("#" + id, id).Add(" (balance, nearest stable root)")},
+                   {.text = std::to_string(b.value("within_10_percent", 0)) + " of " +
+                            std::to_string(b.value("compared_visits", 0)) + " within 10 %"},
+                   {.text = "—"},
+                   {.text = JsonNum(b.value("rms_theta_m_difference_rad", json(nullptr)), 3)},
+                   {.text = "—"}}});
+  }
+  return t;
+}
+
 // The page's folded list of the experiment's files and how it ran.
 Group FilesAndProvenance(const Entry& e) {
   const std::string base = "experiments/" + e.id + "/";
@@ -194,6 +244,11 @@ Group EntryCard(const Entry& e, const fs::path& out_dir) {
     const std::string kind = e.Kind();
     if (kind == "equilibrium_ramp" || kind == "small_oscillations")
       card.Add(QuasiStaticAgreement(a, kind == "equilibrium_ramp"), rest);
+    else if (kind == "stepped_sine")
+      card.Add(
+          SteppedSineAgreement(
+              a, e.r["analysis"]["summary"].value("parameter", "") == "frequency_hz" ? "Hz" : "A"),
+          rest);
     else
       card.Add(Agreement(a), rest);
   }

@@ -420,6 +420,34 @@ List FigureClaims(const std::vector<GroupClaim>& claims) {
   return list;
 }
 
+// Which of model 1, model 2 and the experiment the figure's experiments give, each id linked, and
+// why a column is absent.
+Text FigureColumns(const std::vector<const Entry*>& group, const PaperFigure& figure) {
+  std::vector<const Entry*> cols[3];  // model 1 (and the approximate model), model 2, experiment
+  for (const Entry* e : group) {
+    if (e->Kind() == "composite") continue;
+    const std::string label = e->Label();
+    const int c = label.rfind("experiment", 0) == 0 ? 2 : (e->ModelTwo() ? 1 : 0);
+    cols[c].push_back(e);
+  }
+  const char* names[] = {"model 1", "model 2", "experiment"};
+  const char* absent[] = {nullptr, figure.model_two_absent, figure.experiment_absent};
+  Text t = Text().Bold("Columns:");
+  for (int c = 0; c < 3; ++c) {
+    t.Add(std::string(c == 0 ? " " : "; ") + names[c] + " ");
+    if (!cols[c].empty()) {
+      for (std::size_t k = 0; k < cols[c].size(); ++k) {
+        if (k > 0) t.Add(", ");
+        t.Link("#" + cols[c][k]->id, cols[c][k]->id);
+      }
+      if (absent[c] != nullptr) t.Add(" (" + std::string(absent[c]) + ")");
+    } else {
+      t.Quiet(absent[c] != nullptr ? absent[c] : "not computed");
+    }
+  }
+  return t.Add(".");
+}
+
 void AddFigureSection(const std::vector<Entry>& entries, const PaperFigure& figure,
                       const fs::path& out_dir, Document* doc) {
   const std::string n = std::to_string(figure.number);
@@ -431,6 +459,7 @@ void AddFigureSection(const std::vector<Entry>& entries, const PaperFigure& figu
     doc->Add(Box{.kind = BoxKind::kMissing, .text = "No experiment reproduces this figure."});
     return;
   }
+  doc->Add(Paragraph{.text = FigureColumns(group, figure), .style = "small"});
   const std::vector<GroupClaim> claims = GroupClaims(group);
   if (!claims.empty()) {
     doc->Add(

@@ -18,6 +18,10 @@ inline constexpr const char* kModelDocument = "docs/model.md";
 struct PaperFigure {
   int number;
   const char* what;  // Scripted notation
+  // Why the figure has no model-2 or no experiment column ("not applicable: …" where neither
+  // can answer, "not computed: …" where one could but is not built); nullptr where it has one.
+  const char* model_two_absent = nullptr;
+  const char* experiment_absent = nullptr;
 };
 // Figs 1–21 in order.
 std::span<const PaperFigure> PaperFigures();

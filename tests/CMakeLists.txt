@@ -69,6 +69,14 @@ add_test(NAME Experiment.RampFromLogsEqualsTheRigsRamp
                  ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/ramp-from-logs)
 set_tests_properties(Experiment.RampFromLogsEqualsTheRigsRamp PROPERTIES TIMEOUT 120)
 
+# Figs 8 and 13's experiment from a stepped-sine log written by independent code, from the rig's
+# log read back as a user's, and a short log refused (tests/experiment/stepped_sine_from_logs.sh).
+add_test(NAME Experiment.SteppedSineFromIndependentAndRigLogs
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/experiment/stepped_sine_from_logs.sh
+                 $<TARGET_FILE:magpend> ${CMAKE_SOURCE_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/stepped-sine-from-logs)
+set_tests_properties(Experiment.SteppedSineFromIndependentAndRigLogs PROPERTIES TIMEOUT 120)
+
 # Logs written by an independent generator (Python + SciPy, not magpend's code: rounded counts, a
 # zero many revolutions away, CSV and a Polish LabVIEW's LVM), fitted by `magpend fit`; skipped
 # (exit 77) with a message when SciPy is missing.

@@ -191,6 +191,20 @@ Claim MultistabilityClaim(int differ, int compared, int lyapunov_agree, int lyap
   return c;
 }
 
+Claim HysteresisClaim(int differ, int compared) {
+  Claim c;
+  c.number = 8;
+  c.evidence = {{"source", "experiment: stepped sine up and down in frequency"},
+                {"values_compared", compared},
+                {"values_where_rising_and_falling_differ", differ},
+                {"scope",
+                 "the multistability half of the claim (hysteresis between the two sweep "
+                 "directions); the Lyapunov half is not measured from an encoder log"}};
+  if (compared < 5) return c;  // not computed
+  c.verdict = differ > 0 ? "holds" : "does not hold";
+  return c;
+}
+
 Claim ChaoticAttractorsClaim(const std::vector<int>& codes, const std::vector<double>& lambdas,
                              const std::vector<int>& attractor, int distinct, int expected) {
   Claim c;

@@ -84,6 +84,13 @@ bool LyapunovAgreesWithPeriod(int code, double lambda_per_s);
 // differ (class, or amplitude by more than 5 % + 1e-3 rad) among `compared` values, and the
 // exponents that agree with the class among `lyapunov_compared`.
 Claim MultistabilityClaim(int differ, int compared, int lyapunov_agree, int lyapunov_compared);
+// Claim 8 from a stepped-sine experiment swept up and down in frequency: at `differ` of the
+// `compared` values the rising and falling visits differ (hysteresis: two coexisting responses,
+// the experiment's counterpart of fixed and continued initial states differing). Holds for the
+// multistability the claim states when any value differs (>= 5 values compared), does not hold
+// when none does; the Lyapunov half of the claim is not measured from a log (the evidence says so;
+// the models compute it).
+Claim HysteresisClaim(int differ, int compared);
 // Claim 9 from forced responses: response k has period code codes[k], exponent lambdas[k] and
 // attractor attractor[k] (0..distinct−1); `expected` chaotic attractors were named by the paper.
 Claim ChaoticAttractorsClaim(const std::vector<int>& codes, const std::vector<double>& lambdas,

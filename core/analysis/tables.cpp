@@ -228,6 +228,29 @@ TableSchema ContinuationEvents(const std::string& parameter_column) {
           Exact({"event", "branch", "kind", "period", "located"})};
 }
 
+const TableSchema kSineSteps{
+    "sine_steps",
+    {"source", "visit", "level", "direction", "value", "period_code", "closure_rad",
+     "half_range_rad", "theta_m_rad", "mean_rad", "lag_rad", "ok"},
+    true,
+    "one visit of a stepped sine read from source 0 (the experiment) or 1.. (the simulated "
+    "models, in the order of analysis.summary.sources); value: frequency (Hz) or amplitude (A)",
+    kNumericTolerance,
+    Exact({"source", "visit", "level", "direction", "period_code", "ok"})};
+const TableSchema kSineMaxima{"sine_maxima",
+                              {"source", "visit", "direction", "value", "theta_max_rad"},
+                              true,
+                              "one local maximum of theta in a visit's read window",
+                              kNumericTolerance,
+                              Exact({"source", "visit", "direction"})};
+const TableSchema kSineBalance{
+    "sine_balance",
+    {"model", "amplitude_a", "kind", "theta_m_rad", "stable"},
+    true,
+    "a compared harmonic_balance experiment's balance table (model: its index in "
+    "analysis.summary.models; kind 0 our balance, 1 EQUAT16)",
+    kNumericTolerance,
+    Exact({"model", "kind", "stable"})};
 const TableSchema kRamp{"ramp",
                         {"t_s", "current_a", "theta_rad", "direction", "settled"},
                         true,
@@ -306,6 +329,9 @@ Tolerance ToleranceOf(const std::string& table, const std::string& column) {
                                                kOrbitSamples,
                                                ContinuationBranch(""),
                                                ContinuationEvents(""),
+                                               kSineSteps,
+                                               kSineMaxima,
+                                               kSineBalance,
                                                kRamp,
                                                kRampFolds,
                                                kModelEquilibria,

@@ -61,6 +61,9 @@ extern const TableSchema kAgreement;
 // Quasi-static measurements (Figs 2, 3's experiment): a current ramp read in windows (direction +1
 // rising, −1 falling), its jumps (folds), the models' equilibria and quasi-static paths beside
 // it (model = index into the spec's models), and the free decays after taps with their fits.
+extern const TableSchema kSineSteps;
+extern const TableSchema kSineMaxima;
+extern const TableSchema kSineBalance;
 extern const TableSchema kRamp;
 extern const TableSchema kRampFolds;
 extern const TableSchema kModelEquilibria;

@@ -3,9 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 
+#include "core/model/drive.hpp"
 #include "core/model/random.hpp"
 #include "core/solve/integrator.hpp"
 #include "core/solve/ode.hpp"
@@ -16,6 +18,14 @@ namespace {
 
 constexpr double kPi = std::numbers::pi;
 
+std::vector<SteppedSineDrive::Step> SteppedSine(const RigRun& r) {
+  std::vector<SteppedSineDrive::Step> steps;
+  for (std::size_t k = 0; k < r.step_t_s.size(); ++k)
+    steps.push_back({r.step_t_s[k], r.step_frequency_hz[k], r.step_amplitude_a[k][0],
+                     r.step_amplitude_a[k][1]});
+  return steps;
+}
+
 class Rig final : public OdeSystem {
  public:
   Rig(const RigBuild& b, const RigRun& r) : b_(b), r_(r) {
@@ -24,11 +34,7 @@ class Rig final : public OdeSystem {
     coil_[1] = -b.pendulum.alpha_rad + b.coil_2_angle_error_rad;
     gain_[0] = b.coil_1_gain;
     gain_[1] = b.coil_2_gain;
-    // The drive's phase at the start of each step (continuous across steps).
-    step_phase_.assign(r.step_t_s.size(), 0.0);
-    for (std::size_t k = 1; k < r.step_t_s.size(); ++k)
-      step_phase_[k] = step_phase_[k - 1] +
-                       2 * kPi * r.step_frequency_hz[k - 1] * (r.step_t_s[k] - r.step_t_s[k - 1]);
+    if (r.drive == "stepped_sine") stepped_.emplace(SteppedSine(r), r.phase_rad);
   }
   [[nodiscard]] std::size_t Dimension() const override { return 4; }
 
@@ -46,15 +52,9 @@ class Rig final : public OdeSystem {
       *i = r_.ramp_from_a[kk] + slope * t;
       *di = slope;
     } else if (r_.drive == "stepped_sine") {
-      const auto& ts = r_.step_t_s;
-      const auto n =
-          static_cast<std::size_t>(std::upper_bound(ts.begin(), ts.end(), t) - ts.begin());
-      const std::size_t s = n == 0 ? 0 : n - 1;
-      const double w = 2 * kPi * r_.step_frequency_hz[s];
-      const double a = r_.step_amplitude_a[s][static_cast<std::size_t>(k)];
-      const double ph = step_phase_[s] + w * (t - ts[s]) - (k == 0 ? 0.0 : r_.phase_rad);
-      *i = a * std::sin(ph);
-      *di = a * w * std::cos(ph);
+      const Currents c = stepped_->At(t), dc = stepped_->Slope(t);
+      *i = k == 0 ? c.i1_a : c.i2_a;
+      *di = k == 0 ? dc.i1_a : dc.i2_a;
     } else if (r_.drive == "profile") {
       const auto& ts = r_.profile_t_s;
       const auto kk = static_cast<std::size_t>(k);
@@ -114,7 +114,7 @@ class Rig final : public OdeSystem {
   const RigRun& r_;
   double eps_ = 0.0;
   double coil_[2], gain_[2];
-  std::vector<double> step_phase_;
+  std::optional<SteppedSineDrive> stepped_;
 };
 
 }  // namespace
@@ -129,15 +129,15 @@ EncoderLog SimulateRig(const RigBuild& b, const RigRun& r, nlohmann::json* truth
     throw std::invalid_argument("rig: drive '" + r.drive +
                                 "' is not one of: none, sine, ramp, profile, stepped_sine");
   if (r.drive == "stepped_sine") {
-    bool ok = !r.step_t_s.empty() && r.step_t_s.front() == 0.0 &&
-              r.step_frequency_hz.size() == r.step_t_s.size() &&
-              r.step_amplitude_a.size() == r.step_t_s.size();
-    for (std::size_t k = 0; ok && k < r.step_t_s.size(); ++k)
-      ok = r.step_frequency_hz[k] > 0 && (k == 0 || r.step_t_s[k] > r.step_t_s[k - 1]);
-    if (!ok)
+    if (r.step_frequency_hz.size() != r.step_t_s.size() ||
+        r.step_amplitude_a.size() != r.step_t_s.size())
       throw std::invalid_argument(
-          "rig: a stepped sine needs steps from t = 0 at increasing times, each with a frequency "
-          "> 0 and two amplitudes");
+          "rig: a stepped sine needs a frequency and two amplitudes per step");
+    try {
+      SteppedSineDrive(SteppedSine(r), r.phase_rad);
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument(std::string("rig: ").append(e.what()));
+    }
   }
   if (r.drive == "profile") {
     bool increasing = !r.profile_t_s.empty() && r.profile_t_s.size() == r.profile_a.size();

@@ -79,11 +79,16 @@ bool LoadLogSources(const std::vector<LogSource>& list, const std::filesystem::p
           throw std::runtime_error("logs: experiment '" + src.experiment + "' has not run (no " +
                                    (dir / "result.json").string() + ")");
         const nlohmann::json result = nlohmann::json::parse(ReadFile(dir / "result.json"));
+        // A rig experiment: the rig kind, or a protocol kind that the rig ran (summary.truth).
         const std::string kind = result["analysis"].value("kind", "");
-        if (kind != "rig" && kind != "equilibrium_ramp" && kind != "small_oscillations")
+        const bool rig_ran =
+            result["analysis"].value("summary", nlohmann::json::object()).value("source", "") ==
+            "rig";
+        if (kind != "rig" && !rig_ran)
           throw std::runtime_error("logs: experiment '" + src.experiment +
-                                   "' is not a rig experiment (analysis kind rig, "
-                                   "equilibrium_ramp or small_oscillations)");
+                                   "' is not a rig experiment (analysis kind rig, or a protocol "
+                                   "kind run by the rig: equilibrium_ramp, small_oscillations, "
+                                   "stepped_sine)");
         const nlohmann::json truth = nlohmann::json::parse(ReadFile(dir / "logs/truth.json"));
         const int n = static_cast<int>(truth["runs"].size());
         std::vector<int> runs = src.runs;

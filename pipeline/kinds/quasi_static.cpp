@@ -26,84 +26,10 @@ namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kTwoPi = 2.0 * std::numbers::pi;
 
-// `rig: {seed, bearing_friction_scale, write_lvm}` or `logs: [...]` (exactly one), `models`.
-void ReadSource(MapReader& m, const ExperimentSpec& s, QuasiStaticSource* src) {
-  MapReader rig = m.TakeMap("rig");
-  const bool has_logs = m.Has("logs");
-  if (rig.present() == has_logs)
-    m.Error("kind", "give either rig: {...} (the virtual rig runs the protocol) or logs: [...]");
-  if (rig.present()) {
-    src->rig = true;
-    if (s.model != ModelKind::kCharges)
-      rig.Error("seed", "the rig's magnet follows model 1's charge law: use model: 1");
-  }
-  if (auto v = rig.TakeInteger("seed", 0, 1L << 40)) src->seed = static_cast<std::uint64_t>(*v);
-  src->bearing_friction_scale =
-      rig.TakeNumber("bearing_friction_scale", src->bearing_friction_scale, Range{0, 100});
-  if (auto v = rig.TakeBool("write_lvm")) src->write_lvm = *v;
-  rig.Finish();
-  if (has_logs) {
-    src->rig = false;
-    src->logs = spec_detail::ReadLogSources(m, s);
-    if (src->logs.size() != 1 || src->logs[0].runs.size() > 1)
-      m.Error("logs", "the protocol is one continuous log: give one source (one run)");
-  }
-  if (auto ids = m.TakeStringList("models")) {
-    src->models = *ids;
-    for (const auto& id : *ids)
-      if (!spec_detail::ValidId(id)) m.Error("models", "'" + id + "' is not an experiment id");
-  }
-}
-
-struct Logged {
-  EncoderLog log;
-  nlohmann::json described;
-  std::vector<std::pair<std::string, std::string>> files;
-};
-
-// A user's log in place of the rig's (the source's first): "" or why it cannot be read.
-std::string LoadUserLog(const RunContext& ctx, const QuasiStaticSource& src, Logged* logged) {
-  std::vector<EncoderLog> logs;
-  std::vector<nlohmann::json> truths;
-  std::string why;
-  if (!LoadLogSources(src.logs, ctx.out_root, &logs, &truths, &logged->described, &why)) return why;
-  logged->log = std::move(logs.front());
-  return "";
-}
-
-// The rig's run of the protocol, written as logs/run_0.csv (+ .lvm) and logs/truth.json like the
-// rig kind's, so that `logs: [{experiment: <this id>}]` reads it back.
-std::string RunRig(const RunContext& ctx, const QuasiStaticSource& src, RigRun run, Logged* out) {
-  RigBuild b;
-  b.pendulum = ctx.pendulum.parameters();
-  b.bearing_friction_scale = src.bearing_friction_scale;
-  b.seed = src.seed;
-  nlohmann::json truth;
-  try {
-    out->log = SimulateRig(b, run, &truth);
-  } catch (const std::exception& e) {
-    return std::string("rig run: ").append(e.what());
-  }
-  out->log.metadata["experiment"] = ctx.spec.id;
-  out->log.metadata["run"] = "0";
-  out->log.source = "logs/run_0.csv";
-  out->files.emplace_back("logs/run_0.csv", FormatEncoderLog(out->log));
-  if (src.write_lvm) out->files.emplace_back("logs/run_0.lvm", FormatLvm(out->log));
-  truth["log"] = "logs/run_0.csv";
-  out->files.emplace_back("logs/truth.json", nlohmann::json({{"runs", {truth}}}).dump(2) + "\n");
-  out->described = nlohmann::json::array(
-      {{{"rig", "virtual rig (simulated; docs/model.md §6), not a measurement"},
-        {"seed", src.seed},
-        {"file", "logs/run_0.csv"}}});
-  return "";
-}
-
 // The log's angle (its known offset removed) and the swept coil's logged current.
 std::string Signals(const EncoderLog& log, bool coil_1, std::vector<double>* theta,
                     std::vector<double>* current) {
-  *theta = log.ThetaRad();
-  if (log.known_offset_rad)
-    for (double& v : *theta) v -= *log.known_offset_rad;
+  *theta = ProtocolTheta(log);
   *current = coil_1 ? log.i1_a : log.i2_a;
   const bool any =
       std::any_of(current->begin(), current->end(), [](double v) { return std::isfinite(v); });
@@ -219,7 +145,7 @@ EquilibriumRampAnalysis EquilibriumRampAnalysis::Read(MapReader& m, const Experi
   a.reading.jump_rad = m.TakeNumber("jump_rad", a.reading.jump_rad, Range{0, 6.3, true});
   a.reading.settle_s = m.TakeNumber("settle_s", a.reading.settle_s, Range{0, 600});
   a.reading.skip_s = a.hold_s;
-  ReadSource(m, s, &a.source);
+  ReadProtocolSource(m, s, &a.source);
   return a;
 }
 
@@ -247,9 +173,8 @@ AnalysisOutput EquilibriumRampAnalysis::Run(const RunContext& ctx) const {
   const bool coil_1 = a.parameter == "current_1_a";
   const std::size_t swept = coil_1 ? 0 : 1, other = 1 - swept;
   const double held = coil_1 ? s.drive.constant.i2_a : s.drive.constant.i1_a;
-  Logged logged;
-  if (a.source.rig) {
-    RigRun run;
+  RigRun run;
+  {
     run.drive = "profile";
     run.duration_s = a.hold_s + 2 * a.ramp_s;
     for (const auto& [t, i] :
@@ -262,11 +187,12 @@ AnalysisOutput EquilibriumRampAnalysis::Run(const RunContext& ctx) const {
       run.profile_t_s.push_back(t);
       run.profile_a.push_back(knot);
     }
-    if (const std::string why = RunRig(ctx, a.source, run, &logged); !why.empty())
-      return AnalysisOutput::Failed(why);
-  } else if (const std::string why = LoadUserLog(ctx, a.source, &logged); !why.empty()) {
-    return AnalysisOutput::BadInput(why);
   }
+  ProtocolLog logged;
+  bool bad_input = false;
+  if (const std::string why = LoadProtocolLog(ctx, a.source, run, &logged, &bad_input);
+      !why.empty())
+    return bad_input ? AnalysisOutput::BadInput(why) : AnalysisOutput::Failed(why);
   std::vector<double> theta, current;
   if (const std::string why = Signals(logged.log, coil_1, &theta, &current); !why.empty())
     return AnalysisOutput::BadInput(why);
@@ -463,7 +389,7 @@ SmallOscillationsAnalysis SmallOscillationsAnalysis::Read(MapReader& m, const Ex
   a.fit_skip_s = m.TakeNumber("fit_skip_s", a.fit_skip_s, Range{0, 600});
   if (!(a.fit_skip_s < a.decay_s)) m.Error("fit_skip_s", "must be below decay_s");
   if (!(a.to_a > a.from_a)) m.Error("to_a", "to_a must exceed from_a");
-  ReadSource(m, s, &a.source);
+  ReadProtocolSource(m, s, &a.source);
   return a;
 }
 
@@ -501,9 +427,8 @@ AnalysisOutput SmallOscillationsAnalysis::Run(const RunContext& ctx) const {
   const std::vector<double> visits = a.VisitCurrents();
   const double len = a.VisitLength();
   constexpr double kEdge_s = 0.005;  // the tap's rise and fall
-  Logged logged;
-  if (a.source.rig) {
-    RigRun run;
+  RigRun run;
+  {
     run.drive = "profile";
     run.duration_s = static_cast<double>(visits.size()) * len;
     // The tap: both coils' commands moved by tap_a towards zero (up from zero) for tap_s, so
@@ -527,11 +452,12 @@ AnalysisOutput SmallOscillationsAnalysis::Run(const RunContext& ctx) const {
       knot(t_tap + a.tap_s, c);
     }
     knot(run.duration_s, visits.back());
-    if (const std::string why = RunRig(ctx, a.source, run, &logged); !why.empty())
-      return AnalysisOutput::Failed(why);
-  } else if (const std::string why = LoadUserLog(ctx, a.source, &logged); !why.empty()) {
-    return AnalysisOutput::BadInput(why);
   }
+  ProtocolLog logged;
+  bool bad_input = false;
+  if (const std::string why = LoadProtocolLog(ctx, a.source, run, &logged, &bad_input);
+      !why.empty())
+    return bad_input ? AnalysisOutput::BadInput(why) : AnalysisOutput::Failed(why);
   std::vector<double> theta, current;
   if (const std::string why = Signals(logged.log, coil_1, &theta, &current); !why.empty())
     return AnalysisOutput::BadInput(why);

@@ -15,19 +15,9 @@
 
 #include "core/analysis/quasi_static.hpp"
 #include "pipeline/kinds/kind.hpp"
-#include "pipeline/kinds/log_source.hpp"
+#include "pipeline/kinds/protocol_source.hpp"
 
 namespace magpend {
-
-// Where the log comes from and what it is compared with.
-struct QuasiStaticSource {
-  bool rig = true;                       // the virtual rig runs the protocol (else: logs)
-  std::uint64_t seed = 1;                // the rig's seed
-  double bearing_friction_scale = 1.15;  // the rig's Stribeck levels over the table's
-  bool write_lvm = true;                 // an LVM copy of the rig's log
-  std::vector<LogSource> logs;           // one log following the spec's protocol
-  std::vector<std::string> models;       // equilibrium_sweep experiments to compare with
-};
 
 // Fig 2's experiment: hold the first current for hold_s, ramp the swept coil from from_a to to_a
 // in ramp_s and back in ramp_s (the other coil at the drive's constant current; the drive's value
@@ -48,7 +38,7 @@ struct EquilibriumRampAnalysis {
   double ramp_s = 40.0;                   // each direction, s
   double hold_s = 5.0;                    // at from_a before the ramp, s (left out)
   RampOptions reading;
-  QuasiStaticSource source;
+  ProtocolSource source;  // models: equilibrium_sweep experiments
 
   static EquilibriumRampAnalysis Read(spec_detail::MapReader& m, const ExperimentSpec& s);
   void Quick();
@@ -81,7 +71,7 @@ struct SmallOscillationsAnalysis {
   double tap_s = 0.03;               // its length, s
   double decay_s = 3.0;              // after the tap, s
   double fit_skip_s = 0.05;          // the fit starts this long after the tap, s
-  QuasiStaticSource source;
+  ProtocolSource source;             // models: equilibrium_sweep experiments
 
   static SmallOscillationsAnalysis Read(spec_detail::MapReader& m, const ExperimentSpec& s);
   void Quick();

@@ -56,6 +56,19 @@ bool SpreadsTiles(const AnalysisSpec& a) {
       a);
 }
 
+const ProtocolSource* ProtocolSourceOf(const AnalysisSpec& a) {
+  return std::visit(
+      []<class K>(const K& k) -> const ProtocolSource* {
+        if constexpr (requires {
+                        { k.source } -> std::convertible_to<const ProtocolSource&>;
+                      })
+          return &k.source;
+        else
+          return nullptr;
+      },
+      a);
+}
+
 std::vector<TableSchema> AnalysisTables(const AnalysisSpec& a) {
   return std::visit([](const auto& k) { return k.Tables(k); }, a);
 }

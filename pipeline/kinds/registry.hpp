@@ -19,6 +19,7 @@
 #include "pipeline/kinds/forced.hpp"
 #include "pipeline/kinds/orbits.hpp"
 #include "pipeline/kinds/quasi_static.hpp"
+#include "pipeline/kinds/stepped_sine.hpp"
 #include "pipeline/kinds/sweeps.hpp"
 #include "pipeline/kinds/trajectory.hpp"
 
@@ -41,7 +42,12 @@ using AnalysisSpec = std::variant<EquilibriaAnalysis,         //
                                   LogsAnalysis,               //
                                   EquilibriumRampAnalysis,    //
                                   SmallOscillationsAnalysis,  //
+                                  SteppedSineAnalysis,        //
                                   RigViewAnalysis>;
+
+// The protocol source (rig or logs, and compared experiments) of a kind that runs a protocol
+// (a member `ProtocolSource source`); nullptr for the others.
+const ProtocolSource* ProtocolSourceOf(const AnalysisSpec& a);
 
 // The descriptor of the kind held.
 const KindInfo& Info(const AnalysisSpec& a);

@@ -656,10 +656,7 @@ std::vector<std::string> SpecDependencies(const ExperimentSpec& spec) {
   const std::vector<LogSource>* sources = nullptr;
   if (const auto* fit = std::get_if<FitAnalysis>(&spec.analysis)) sources = &fit->logs;
   if (const auto* logs = std::get_if<LogsAnalysis>(&spec.analysis)) sources = &logs->logs;
-  const QuasiStaticSource* quasi = nullptr;
-  if (const auto* r = std::get_if<EquilibriumRampAnalysis>(&spec.analysis)) quasi = &r->source;
-  if (const auto* o = std::get_if<SmallOscillationsAnalysis>(&spec.analysis)) quasi = &o->source;
-  if (quasi != nullptr) {
+  if (const ProtocolSource* quasi = ProtocolSourceOf(spec.analysis)) {
     sources = &quasi->logs;
     for (const auto& id : quasi->models) add(id);
   }
@@ -675,10 +672,7 @@ std::vector<std::filesystem::path> SpecInputFiles(const ExperimentSpec& spec) {
   const std::vector<LogSource>* sources = nullptr;
   if (const auto* fit = std::get_if<FitAnalysis>(&spec.analysis)) sources = &fit->logs;
   if (const auto* logs = std::get_if<LogsAnalysis>(&spec.analysis)) sources = &logs->logs;
-  if (const auto* r = std::get_if<EquilibriumRampAnalysis>(&spec.analysis))
-    sources = &r->source.logs;
-  if (const auto* o = std::get_if<SmallOscillationsAnalysis>(&spec.analysis))
-    sources = &o->source.logs;
+  if (const ProtocolSource* p = ProtocolSourceOf(spec.analysis)) sources = &p->logs;
   for (std::size_t k = 0; sources && k < sources->size(); ++k)
     if (!(*sources)[k].file.empty()) out.push_back((*sources)[k].file);
   return out;

@@ -1,0 +1,309 @@
+#include "core/analysis/stepped_sine.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+
+#include "core/analysis/differentiate.hpp"
+#include "core/analysis/strobe.hpp"
+
+namespace magpend {
+
+namespace {
+
+constexpr double kTwoPi = 2.0 * std::numbers::pi;
+
+// Linear interpolation of y at x in the increasing samples xs (clamped at the ends).
+double Interpolate(const std::vector<double>& xs, const std::vector<double>& y, double x) {
+  const auto it = std::lower_bound(xs.begin(), xs.end(), x);
+  if (it == xs.begin()) return y.front();
+  if (it == xs.end()) return y.back();
+  const auto k = static_cast<std::size_t>(it - xs.begin());
+  const double w = (x - xs[k - 1]) / (xs[k] - xs[k - 1]);
+  return y[k - 1] + w * (y[k] - y[k - 1]);
+}
+
+// Local maxima of y (a hysteresis detector: confirmed once y falls prominence below the running
+// maximum), each refined by the parabola through its sample and the two beside it.
+std::vector<double> ProminentMaxima(const std::vector<double>& y, double prominence) {
+  std::vector<double> out;
+  if (y.size() < 3) return out;
+  bool rising = true;  // looking for a maximum (after a confirmed minimum or at the start)
+  std::size_t best = 0;
+  bool seen_min = false;  // a maximum counts only after a confirmed minimum (not at the edge)
+  for (std::size_t k = 1; k < y.size(); ++k) {
+    if (rising) {
+      if (y[k] > y[best]) best = k;
+      if (y[k] < y[best] - prominence) {
+        if (seen_min && best > 0 && best + 1 < y.size()) {
+          const double a = y[best - 1], b = y[best], c = y[best + 1];
+          const double den = a - 2 * b + c;
+          const double dx = den < 0 ? 0.5 * (a - c) / den : 0.0;
+          out.push_back(b - 0.25 * (a - c) * dx);
+        }
+        rising = false;
+        best = k;
+      }
+    } else {
+      if (y[k] < y[best]) best = k;
+      if (y[k] > y[best] + prominence) {
+        seen_min = true;
+        rising = true;
+        best = k;
+      }
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+bool SteppedSineSetup::IsValid(std::string* why) const {
+  auto fail = [&](const std::string& m) {
+    if (why) *why = m;
+    return false;
+  };
+  if (!(std::isfinite(from) && std::isfinite(to)) || from == to)
+    return fail("from and to must be finite and differ");
+  if (count < 2) return fail("count must be >= 2");
+  if (!(settle_s >= 0) || !std::isfinite(settle_s)) return fail("settle_s must be >= 0");
+  if (sample_periods < 4 || sample_periods % 2 != 0)
+    return fail(
+        "sample_periods must be even and >= 4 (the f/2 amplitude needs whole response "
+        "periods)");
+  if (sweep_frequency ? (std::min(from, to) <= 0) : !(frequency_hz > 0))
+    return fail("frequencies must be > 0");
+  return true;
+}
+
+SteppedSineDrive SteppedSineProtocol::Drive() const {
+  std::vector<SteppedSineDrive::Step> steps;
+  for (const SineVisit& v : visits)
+    steps.push_back({v.start_s, v.frequency_hz, v.amplitude_1_a, v.amplitude_2_a});
+  return {steps, setup.phase_rad};
+}
+
+SteppedSineProtocol MakeSteppedSineProtocol(const SteppedSineSetup& s) {
+  std::string why;
+  if (!s.IsValid(&why)) throw std::invalid_argument("stepped sine: " + why);
+  SteppedSineProtocol p;
+  p.setup = s;
+  std::vector<std::size_t> order;
+  for (int k = 0; k < s.count; ++k) order.push_back(static_cast<std::size_t>(k));
+  if (s.down)
+    for (int k = s.count - 2; k >= 0; --k) order.push_back(static_cast<std::size_t>(k));
+  double t = 0.0, phase = 0.0;  // the drive phase at t
+  for (std::size_t n = 0; n < order.size(); ++n) {
+    SineVisit v;
+    v.level = order[n];
+    v.direction = n < static_cast<std::size_t>(s.count) ? 1 : -1;
+    v.value = s.from + (s.to - s.from) * static_cast<double>(v.level) / (s.count - 1);
+    v.frequency_hz = s.sweep_frequency ? v.value : s.frequency_hz;
+    v.amplitude_1_a = s.sweep_frequency ? s.amplitude_1_a : v.value;
+    v.amplitude_2_a = s.sweep_frequency ? s.amplitude_2_a : v.value;
+    v.start_s = t;
+    const double w = kTwoPi * v.frequency_hz;
+    // The first phase zero at or after the settling.
+    const double settled_phase = phase + w * s.settle_s;
+    const double zero = std::ceil(settled_phase / kTwoPi - 1e-12) * kTwoPi;
+    v.read_s = t + (zero - phase) / w;
+    v.end_s = v.read_s + s.sample_periods / v.frequency_hz;
+    phase = zero + kTwoPi * s.sample_periods;
+    t = v.end_s;
+    p.visits.push_back(v);
+  }
+  return p;
+}
+
+bool SineReadOptions::IsValid(std::string* why) const {
+  auto fail = [&](const std::string& m) {
+    if (why) *why = m;
+    return false;
+  };
+  if (!(tolerance_rad > 0)) return fail("tolerance_rad must be > 0");
+  if (!(velocity_scale_s >= 0)) return fail("velocity_scale_s must be >= 0");
+  if (!(still_threshold_rad >= 0)) return fail("still_threshold_rad must be >= 0");
+  if (max_period < 1 || max_period > 10) return fail("max_period must be in 1..10");
+  if (!(prominence_rad > 0)) return fail("prominence_rad must be > 0");
+  if (half_window < 1 || order < 1 || order >= 2 * half_window + 1)
+    return fail(
+        "the Savitzky-Golay window needs half_window >= 1 and 1 <= order < 2 half_window + 1");
+  return true;
+}
+
+std::vector<SineReading> ReadSteppedSine(const std::vector<double>& t,
+                                         const std::vector<double>& theta,
+                                         const std::vector<double>& i1,
+                                         const SteppedSineProtocol& p, const SineReadOptions& o) {
+  std::string why;
+  if (!o.IsValid(&why)) throw std::invalid_argument("stepped sine reading: " + why);
+  if (theta.size() != t.size())
+    throw std::invalid_argument("stepped sine reading: θ and t differ in length");
+  const bool has_current = i1.size() == t.size() && std::any_of(i1.begin(), i1.end(), [](double v) {
+                             return std::isfinite(v);
+                           });
+  const SteppedSineDrive drive = p.Drive();
+  StrobeOptions so;
+  so.tolerance_rad = o.tolerance_rad;
+  so.velocity_scale_s = o.velocity_scale_s;
+  so.still_threshold_rad = o.still_threshold_rad;
+  so.max_period = o.max_period;
+  const auto margin = static_cast<std::size_t>(o.half_window);
+  std::vector<SineReading> out;
+  for (const SineVisit& v : p.visits) {
+    SineReading r;
+    r.visit = v;
+    const auto lo =
+        static_cast<std::size_t>(std::lower_bound(t.begin(), t.end(), v.read_s) - t.begin());
+    const auto hi =
+        static_cast<std::size_t>(std::upper_bound(t.begin(), t.end(), v.end_s) - t.begin());
+    const double period = 1.0 / v.frequency_hz;
+    if (t.empty() || t.front() > v.read_s + 0.01 * period || t.back() < v.end_s - 0.01 * period ||
+        hi < lo + 8 * margin + 2) {
+      r.message = "the log does not cover the read window " + std::to_string(v.read_s) + "–" +
+                  std::to_string(v.end_s) + " s";
+      out.push_back(std::move(r));
+      continue;
+    }
+    // Savitzky–Golay over the window and a margin each side.
+    const std::size_t a = lo >= margin ? lo - margin : 0, b = std::min(t.size(), hi + margin);
+    const std::vector<double> wt(t.begin() + static_cast<std::ptrdiff_t>(a),
+                                 t.begin() + static_cast<std::ptrdiff_t>(b));
+    const std::vector<double> wth(theta.begin() + static_cast<std::ptrdiff_t>(a),
+                                  theta.begin() + static_cast<std::ptrdiff_t>(b));
+    const double dt = (wt.back() - wt.front()) / static_cast<double>(wt.size() - 1);
+    const std::vector<double> smooth = SavitzkyGolaySmooth(wth, o.half_window, o.order);
+    const std::vector<double> rate = SavitzkyGolayDerivative(wth, dt, o.half_window, o.order);
+    // The logged current's lag behind the protocol's phase.
+    if (has_current && v.amplitude_1_a > 0) {
+      double ss = 0, sc = 0, cc = 0, is = 0, ic = 0;
+      for (std::size_t k = lo; k < hi; ++k) {
+        if (!std::isfinite(i1[k])) continue;
+        const double ph = drive.Phase(t[k]), s = std::sin(ph), c = std::cos(ph);
+        ss += s * s, sc += s * c, cc += c * c, is += i1[k] * s, ic += i1[k] * c;
+      }
+      const double det = ss * cc - sc * sc;
+      if (det > 0) {
+        const double c1 = (is * cc - ic * sc) / det, c2 = (ic * ss - is * sc) / det;
+        if (std::hypot(c1, c2) > 0.2 * v.amplitude_1_a) r.lag_rad = std::atan2(-c2, c1);
+      }
+    }
+    const double shift = r.lag_rad / (kTwoPi * v.frequency_hz);
+    for (int k = 0; k < p.setup.sample_periods; ++k) {
+      const double ts = v.read_s + k * period + shift;
+      r.strobe.push_back({Interpolate(wt, smooth, ts), Interpolate(wt, rate, ts)});
+    }
+    // Window statistics over [read_s, end_s].
+    double mx = -1e300, mn = 1e300, ca = 0, sa = 0, sum = 0, span = 0;
+    std::vector<double> in;
+    for (std::size_t k = lo; k < hi; ++k) {
+      const double y = smooth[k - a];
+      in.push_back(y);
+      mx = std::max(mx, y), mn = std::min(mn, y);
+      if (k + 1 < hi) {  // trapezoid
+        const double h = t[k + 1] - t[k], y1 = smooth[k + 1 - a];
+        const double p0 = 0.5 * drive.Phase(t[k]), p1 = 0.5 * drive.Phase(t[k + 1]);
+        ca += 0.5 * h * (y * std::cos(p0) + y1 * std::cos(p1));
+        sa += 0.5 * h * (y * std::sin(p0) + y1 * std::sin(p1));
+        sum += 0.5 * h * (y + y1);
+        span += h;
+      }
+    }
+    r.half_range_rad = 0.5 * (mx - mn);
+    r.theta_m_rad = span > 0 ? 2.0 / span * std::hypot(ca, sa) : 0.0;
+    r.mean_rad = span > 0 ? sum / span : 0.0;
+    r.maxima_rad = ProminentMaxima(in, o.prominence_rad);
+    so.sample_periods = p.setup.sample_periods;
+    r.period_code = ClassifyStrobe(r.strobe, r.half_range_rad, so, &r.closure_rad);
+    r.ok = true;
+    out.push_back(std::move(r));
+  }
+  return out;
+}
+
+bool SimulateProtocol(const OdeSystem& system, const SteppedSineProtocol& p,
+                      const std::vector<double>& y0, double rate, const IntegratorOptions& solver,
+                      std::vector<double>* t_s, std::vector<double>* theta, std::string* why) {
+  t_s->clear();
+  theta->clear();
+  if (!(rate > 0) || p.visits.empty() || y0.size() != system.Dimension()) {
+    *why = "simulated stepped sine: needs a sample rate > 0, visits and a full initial state";
+    return false;
+  }
+  t_s->push_back(0.0);
+  theta->push_back(y0[0]);
+  std::vector<double> y = y0;
+  auto k = std::size_t{1};
+  for (const SineVisit& v : p.visits) {
+    TrajectoryRequest req;
+    req.t0 = v.start_s;
+    req.t_end = v.end_s;
+    req.y0 = y;
+    // A sample within rounding of the visit's start is the start state (the integrator refuses
+    // an output that close to t0).
+    for (; static_cast<double>(k) / rate - v.start_s < 1e-9 * std::max(1.0, v.end_s); ++k) {
+      t_s->push_back(static_cast<double>(k) / rate);
+      theta->push_back(y[0]);
+    }
+    for (; static_cast<double>(k) / rate <= v.end_s; ++k)
+      req.output_times.push_back(static_cast<double>(k) / rate);
+    const TrajectoryResult r = Integrate(system, req, solver);
+    if (!r.ok() || r.states.size() != req.output_times.size()) {
+      *why = "simulated stepped sine at " + std::to_string(v.value) + ": " + r.message;
+      return false;
+    }
+    for (std::size_t n = 0; n < r.states.size(); ++n) {
+      t_s->push_back(r.times[n]);
+      theta->push_back(r.states[n][0]);
+    }
+    y = r.y_final;
+  }
+  return true;
+}
+
+bool ReadingsDiffer(const SineReading& a, const SineReading& b, double tol) {
+  if (a.period_code != b.period_code) return true;
+  const double m = std::max(a.half_range_rad, b.half_range_rad);
+  return std::abs(a.half_range_rad - b.half_range_rad) > 0.05 * m + tol;
+}
+
+DirectionComparison CompareDirections(const std::vector<SineReading>& readings, double tol) {
+  DirectionComparison c;
+  for (const SineReading& up : readings) {
+    if (up.visit.direction != 1 || !up.ok) continue;
+    for (const SineReading& down : readings) {
+      if (down.visit.direction != -1 || down.visit.level != up.visit.level || !down.ok) continue;
+      ++c.compared;
+      if (ReadingsDiffer(up, down, tol)) {
+        c.differ.push_back(up.visit.value);
+        c.up_code.push_back(up.period_code);
+        c.down_code.push_back(down.period_code);
+      }
+    }
+  }
+  return c;
+}
+
+std::vector<std::array<double, 2>> ValueRanges(const std::vector<double>& values,
+                                               const std::vector<double>& ladder) {
+  std::vector<std::array<double, 2>> out;
+  std::vector<double> v = values;
+  std::sort(v.begin(), v.end());
+  auto index = [&](double x) {
+    return static_cast<long>(std::lower_bound(ladder.begin(), ladder.end(), x - 1e-12) -
+                             ladder.begin());
+  };
+  long last = -10;
+  for (double x : v) {
+    const long i = index(x);
+    if (!out.empty() && i == last + 1)
+      out.back()[1] = x;
+    else
+      out.push_back({x, x});
+    last = i;
+  }
+  return out;
+}
+
+}  // namespace magpend

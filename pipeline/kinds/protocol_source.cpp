@@ -1,0 +1,97 @@
+#include "pipeline/kinds/protocol_source.hpp"
+
+#include <exception>
+
+#include "core/io/lvm.hpp"
+#include "core/model/pendulum.hpp"
+#include "pipeline/kinds/experiment.hpp"
+#include "pipeline/spec/read_options.hpp"
+#include "pipeline/spec/spec.hpp"
+
+namespace magpend {
+
+using spec_detail::MapReader;
+using spec_detail::Range;
+
+void ReadProtocolSource(MapReader& m, const ExperimentSpec& s, ProtocolSource* src) {
+  MapReader rig = m.TakeMap("rig");
+  const bool has_logs = m.Has("logs");
+  if (rig.present() == has_logs)
+    m.Error("kind", "give either rig: {...} (the virtual rig runs the protocol) or logs: [...]");
+  if (rig.present()) {
+    src->rig = true;
+    if (s.model != ModelKind::kCharges)
+      rig.Error("seed", "the rig's magnet follows model 1's charge law: use model: 1");
+  }
+  if (auto v = rig.TakeInteger("seed", 0, 1L << 40)) src->seed = static_cast<std::uint64_t>(*v);
+  src->bearing_friction_scale =
+      rig.TakeNumber("bearing_friction_scale", src->bearing_friction_scale, Range{0, 100});
+  if (auto v = rig.TakeBool("write_lvm")) src->write_lvm = *v;
+  rig.Finish();
+  if (has_logs) {
+    src->rig = false;
+    src->logs = spec_detail::ReadLogSources(m, s);
+    if (src->logs.size() != 1 || src->logs[0].runs.size() > 1)
+      m.Error("logs", "the protocol is one continuous log: give one source (one run)");
+  }
+  if (auto ids = m.TakeStringList("models")) {
+    src->models = *ids;
+    for (const auto& id : *ids)
+      if (!spec_detail::ValidId(id))
+        m.Error("models", std::string("'").append(id).append("' is not an experiment id"));
+  }
+}
+
+namespace {
+
+// The rig's run of the protocol, written as logs/run_0.csv (+ .lvm) and logs/truth.json.
+std::string RunRig(const RunContext& ctx, const ProtocolSource& src, const RigRun& run,
+                   ProtocolLog* out) {
+  RigBuild b;
+  b.pendulum = ctx.pendulum.parameters();
+  b.bearing_friction_scale = src.bearing_friction_scale;
+  b.seed = src.seed;
+  nlohmann::json truth;
+  try {
+    out->log = SimulateRig(b, run, &truth);
+  } catch (const std::exception& e) {
+    return std::string("rig run: ").append(e.what());
+  }
+  out->log.metadata["experiment"] = ctx.spec.id;
+  out->log.metadata["run"] = std::to_string(0);  // (a literal here trips GCC 12 -Wrestrict)
+  out->log.source = "logs/run_0.csv";
+  out->files.emplace_back("logs/run_0.csv", FormatEncoderLog(out->log));
+  if (src.write_lvm) out->files.emplace_back("logs/run_0.lvm", FormatLvm(out->log));
+  truth["log"] = "logs/run_0.csv";
+  std::string truth_text = nlohmann::json({{"runs", {truth}}}).dump(2);
+  truth_text += '\n';
+  out->files.emplace_back("logs/truth.json", std::move(truth_text));
+  out->described = nlohmann::json::array(
+      {{{"rig", "virtual rig (simulated; docs/model.md §6), not a measurement"},
+        {"seed", src.seed},
+        {"file", "logs/run_0.csv"}}});
+  return "";
+}
+
+}  // namespace
+
+std::string LoadProtocolLog(const RunContext& ctx, const ProtocolSource& src, const RigRun& run,
+                            ProtocolLog* out, bool* bad_input) {
+  *bad_input = !src.rig;
+  if (src.rig) return RunRig(ctx, src, run, out);
+  std::vector<EncoderLog> logs;
+  std::vector<nlohmann::json> truths;
+  std::string why;
+  if (!LoadLogSources(src.logs, ctx.out_root, &logs, &truths, &out->described, &why)) return why;
+  out->log = std::move(logs.front());
+  return "";
+}
+
+std::vector<double> ProtocolTheta(const EncoderLog& log) {
+  std::vector<double> theta = log.ThetaRad();
+  if (log.known_offset_rad)
+    for (double& v : theta) v -= *log.known_offset_rad;
+  return theta;
+}
+
+}  // namespace magpend

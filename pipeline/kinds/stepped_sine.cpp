@@ -1,0 +1,355 @@
+#include "pipeline/kinds/stepped_sine.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <memory>
+
+#include "core/analysis/claims.hpp"
+#include "core/analysis/strobe.hpp"
+#include "core/analysis/tables.hpp"
+#include "core/io/atomic_file.hpp"
+#include "core/model/pendulum.hpp"
+#include "pipeline/spec/read_options.hpp"
+#include "pipeline/spec/spec.hpp"
+
+namespace magpend {
+
+using spec_detail::MapReader;
+using spec_detail::Range;
+
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+// One read source: the experiment (index 0) or a model simulated through the protocol.
+struct Source {
+  std::string label;
+  std::vector<SineReading> readings;
+  DirectionComparison directions;
+};
+
+// A compared harmonic-balance experiment's curves (amplitude sweeps).
+std::string LoadBalances(const RunContext& ctx, const std::vector<std::string>& ids, Table* out,
+                         std::vector<std::string>* labels) {
+  for (std::size_t m = 0; m < ids.size(); ++m) {
+    const auto dir = ctx.out_root / ids[m];
+    std::error_code ec;
+    if (!std::filesystem::exists(dir / "result.json", ec))
+      return "model experiment '" + ids[m] + "' has not run (no " + (dir / "result.json").string() +
+             ")";
+    const nlohmann::json r = nlohmann::json::parse(ReadFile(dir / "result.json"));
+    if (r.value("status", "") != "ok") return "model experiment '" + ids[m] + "' failed";
+    if (r["analysis"].value("kind", "") != "harmonic_balance")
+      return "model experiment '" + ids[m] + "' is not a harmonic_balance";
+    if (std::abs(r["drive"].value("frequency_hz", kNaN) - ctx.spec.drive.frequency_hz) > 1e-9)
+      return "model experiment '" + ids[m] + "' is at another drive frequency";
+    std::string file;
+    for (const auto& t : r.value("tables", nlohmann::json::array()))
+      if (t.value("name", "") == tables::kBalance.name) file = t.value("file", "");
+    if (file.empty()) return "model experiment '" + ids[m] + "' wrote no balance table";
+    const Table t = ReadCsv(dir / file);
+    const auto a = Column(t, "amplitude_a"), k = Column(t, "kind"), th = Column(t, "theta_m_rad"),
+               st = Column(t, "stable");
+    for (std::size_t n = 0; n < a.size(); ++n)
+      out->AddRow({static_cast<double>(m), a[n], k[n], th[n], st[n]});
+    labels->push_back(ids[m]);
+  }
+  return "";
+}
+
+// The stable balance root nearest θm at the balance's amplitude nearest im (within half the
+// balance's grid spacing), NaN when none.
+double NearestStableRoot(const Table& balance, double model, double im, double theta_m) {
+  const auto m = Column(balance, "model"), a = Column(balance, "amplitude_a"),
+             k = Column(balance, "kind"), th = Column(balance, "theta_m_rad"),
+             st = Column(balance, "stable");
+  std::vector<double> grid;
+  for (std::size_t n = 0; n < a.size(); ++n)
+    if (m[n] == model && k[n] == 0) grid.push_back(a[n]);
+  std::sort(grid.begin(), grid.end());
+  grid.erase(std::unique(grid.begin(), grid.end()), grid.end());
+  if (grid.empty()) return kNaN;
+  double spacing = grid.size() > 1 ? grid.back() - grid.front() : 0.0;
+  for (std::size_t n = 1; n < grid.size(); ++n) spacing = std::min(spacing, grid[n] - grid[n - 1]);
+  double at = grid.front();
+  for (double g : grid)
+    if (std::abs(g - im) < std::abs(at - im)) at = g;
+  if (std::abs(at - im) > 0.5 * spacing + 1e-9) return kNaN;
+  double best = kNaN;
+  for (std::size_t n = 0; n < a.size(); ++n) {
+    if (m[n] != model || k[n] != 0 || st[n] < 0.5 || a[n] != at) continue;
+    if (std::isnan(best) || std::abs(th[n] - theta_m) < std::abs(best - theta_m)) best = th[n];
+  }
+  return best;
+}
+
+nlohmann::json RangesJson(const DirectionComparison& d, const std::vector<double>& ladder) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const auto& r : ValueRanges(d.differ, ladder)) out.push_back({r[0], r[1]});
+  return out;
+}
+
+}  // namespace
+
+SteppedSineAnalysis SteppedSineAnalysis::Read(MapReader& m, const ExperimentSpec& s) {
+  SteppedSineAnalysis a;
+  if (auto p = m.TakeChoice("parameter", {"frequency_hz", "amplitude_a"})) a.parameter = *p;
+  SteppedSineSetup& st = a.setup;
+  st.sweep_frequency = a.parameter == "frequency_hz";
+  const Range values = st.sweep_frequency ? Range{0, 50, true} : Range{0, 2.8};
+  st.from = m.RequireNumber("from", values).value_or(st.from);
+  st.to = m.RequireNumber("to", values).value_or(st.to);
+  if (st.from == st.to) m.Error("to", "the ladder's ends must differ");
+  if (auto v = m.TakeInteger("count", 2, 10000)) st.count = static_cast<int>(*v);
+  if (auto v = m.TakeBool("down")) st.down = *v;
+  st.settle_s = m.TakeNumber("settle_s", st.settle_s, Range{0, 3600});
+  if (auto v = m.TakeInteger("sample_periods", 4, 100000)) {
+    st.sample_periods = static_cast<int>(*v);
+    if (st.sample_periods % 2 != 0)
+      m.Error("sample_periods", "must be even (the f/2 amplitude needs whole response periods)");
+  }
+  if (auto v = m.TakeNumberList("initial_state", 2)) a.initial_state = *v;
+  a.reading.tolerance_rad =
+      m.TakeNumber("tolerance_rad", a.reading.tolerance_rad, Range{0, 1, true});
+  a.reading.prominence_rad =
+      m.TakeNumber("prominence_rad", a.reading.prominence_rad, Range{0, 1, true});
+  a.reading.still_threshold_rad =
+      m.TakeNumber("still_threshold_rad", a.reading.still_threshold_rad, Range{0, 1});
+  if (auto v = m.TakeInteger("max_period", 1, 10)) a.reading.max_period = static_cast<int>(*v);
+  if (auto v = m.TakeInteger("smoothing_half_window", 2, 500))
+    a.reading.half_window = static_cast<int>(*v);
+  if (st.sample_periods < 2 * a.reading.max_period)
+    m.Error("max_period", "sample_periods must be at least 2 max_period (" +
+                              std::to_string(st.sample_periods) + " < 2 × " +
+                              std::to_string(a.reading.max_period) + ")");
+  if (auto models = m.TakeStringList("simulate")) {
+    a.simulated.clear();
+    for (const auto& x : *models) {
+      ModelKind k;
+      if (ParseModel(x, &k) && k != ModelKind::kApproximate)
+        a.simulated.push_back(k);
+      else
+        m.Error("simulate", "'" + x + "' is not a model simulated through a protocol (1, 2)");
+    }
+  }
+  ReadProtocolSource(m, s, &a.source);
+  st.frequency_hz = s.drive.frequency_hz;
+  st.amplitude_1_a = s.drive.amplitude_1_a;
+  st.amplitude_2_a = s.drive.amplitude_2_a;
+  st.phase_rad = s.drive.phase_rad;
+  if (!st.sweep_frequency && !a.source.models.empty() && st.frequency_hz <= 0)
+    m.Error("models", "the balance curves need the drive's frequency");
+  if (st.sweep_frequency && !a.source.models.empty())
+    m.Error("models", "balance curves are drawn behind amplitude sweeps only");
+  return a;
+}
+
+void SteppedSineAnalysis::Quick() {
+  setup.count = std::min(setup.count, 8);
+  setup.settle_s = std::min(setup.settle_s, 12.0);
+  setup.sample_periods = std::min(setup.sample_periods, std::max(12, 2 * reading.max_period));
+  setup.sample_periods += setup.sample_periods % 2;
+}
+
+std::vector<TableSchema> SteppedSineAnalysis::Tables(const SteppedSineAnalysis&) {
+  return {tables::kSineSteps, tables::kSineMaxima, tables::kSineBalance};
+}
+
+Cost SteppedSineAnalysis::Estimate(const ExperimentSpec&) const {
+  std::string why;
+  if (!setup.IsValid(&why)) return {.what = why};
+  const double seconds = MakeSteppedSineProtocol(setup).Duration();
+  const double samples = seconds * RigBuild{}.sample_rate_hz;
+  const double sims = static_cast<double>(simulated.size());
+  return {
+      .steps = (source.rig ? 4.0 * samples : 0.0) + sims * Cost::AdaptiveSteps(seconds, samples),
+      .bytes = (1.0 + sims) * samples * (32.0 + 80.0),
+      .what = Cost::Num(seconds) + " s of stepped sine (" + Cost::Num(samples) +
+              " samples), read and simulated for " + Cost::Num(sims) + " model(s)"};
+}
+
+AnalysisOutput SteppedSineAnalysis::Run(const RunContext& ctx) const {
+  const auto& a = *this;
+  const SteppedSineProtocol protocol = MakeSteppedSineProtocol(a.setup);
+  const SteppedSineDrive drive = protocol.Drive();
+  RigRun run;
+  run.drive = "stepped_sine";
+  run.phase_rad = a.setup.phase_rad;
+  run.duration_s = protocol.Duration() + 0.1;
+  run.initial_state = {a.initial_state[0], a.initial_state[1]};
+  for (const auto& st : drive.steps()) {
+    run.step_t_s.push_back(st.start_s);
+    run.step_frequency_hz.push_back(st.frequency_hz);
+    run.step_amplitude_a.push_back({st.amplitude_1_a, st.amplitude_2_a});
+  }
+  ProtocolLog logged;
+  bool bad_input = false;
+  if (const std::string why = LoadProtocolLog(ctx, a.source, run, &logged, &bad_input);
+      !why.empty())
+    return bad_input ? AnalysisOutput::BadInput(why) : AnalysisOutput::Failed(why);
+  if (logged.log.t_s.empty() || logged.log.t_s.back() < protocol.Duration() - 1e-3)
+    return AnalysisOutput::BadInput(
+        "the log (" + std::to_string(logged.log.t_s.empty() ? 0.0 : logged.log.t_s.back()) +
+        " s) is shorter than the protocol (" + std::to_string(protocol.Duration()) + " s)");
+  const double rate = logged.log.sample_rate_hz > 0 ? logged.log.sample_rate_hz : 1000.0;
+  const double top_hz =
+      a.setup.sweep_frequency ? std::max(a.setup.from, a.setup.to) : a.setup.frequency_hz;
+  if (rate < 20.0 * top_hz)
+    return AnalysisOutput::BadInput("the log's sample rate (" + std::to_string(rate) +
+                                    " Hz) is below 20 samples per period of the top frequency (" +
+                                    std::to_string(top_hz) + " Hz)");
+
+  std::vector<Source> sources;
+  sources.push_back({"experiment",
+                     ReadSteppedSine(logged.log.t_s, ProtocolTheta(logged.log), logged.log.i1_a,
+                                     protocol, a.reading),
+                     {}});
+  const auto shared_drive = std::make_shared<SteppedSineDrive>(drive);
+  for (ModelKind k : a.simulated) {
+    std::vector<double> t, th;
+    std::string why;
+    try {
+      const Pendulum model(k, ctx.parameters, shared_drive);
+      if (!SimulateProtocol(model, protocol, a.initial_state, rate, ctx.spec.solver, &t, &th, &why))
+        return AnalysisOutput::Failed("model " + std::string(ModelName(k)) + ": " + why);
+    } catch (const std::exception& e) {
+      return AnalysisOutput::Failed("model " + std::string(ModelName(k)) + ": " + e.what());
+    }
+    sources.push_back({std::string("model ") + ModelName(k),
+                       ReadSteppedSine(t, th, {}, protocol, a.reading),
+                       {}});
+  }
+  std::vector<double> ladder;
+  for (int k = 0; k < a.setup.count; ++k)
+    ladder.push_back(protocol.visits[static_cast<std::size_t>(k)].value);
+  std::sort(ladder.begin(), ladder.end());
+  for (Source& s : sources) s.directions = CompareDirections(s.readings, a.reading.tolerance_rad);
+
+  AnalysisOutput out;
+  Table steps = tables::kSineSteps.Make(), maxima = tables::kSineMaxima.Make(),
+        balance = tables::kSineBalance.Make();
+  for (std::size_t src = 0; src < sources.size(); ++src)
+    for (std::size_t v = 0; v < sources[src].readings.size(); ++v) {
+      const SineReading& r = sources[src].readings[v];
+      steps.AddRow({static_cast<double>(src), static_cast<double>(v),
+                    static_cast<double>(r.visit.level), static_cast<double>(r.visit.direction),
+                    r.visit.value, static_cast<double>(r.period_code), r.closure_rad,
+                    r.half_range_rad, r.theta_m_rad, r.mean_rad, r.lag_rad, r.ok ? 1.0 : 0.0});
+      for (double mx : r.maxima_rad)
+        maxima.AddRow({static_cast<double>(src), static_cast<double>(v),
+                       static_cast<double>(r.visit.direction), r.visit.value, mx});
+    }
+  std::vector<std::string> balance_ids;
+  if (const std::string why = LoadBalances(ctx, a.source.models, &balance, &balance_ids);
+      !why.empty())
+    return AnalysisOutput::BadInput(why);
+
+  // Each model against the experiment, visit by visit.
+  const Source& exp = sources.front();
+  int exp_ok = 0;
+  for (const SineReading& r : exp.readings) exp_ok += r.ok ? 1 : 0;
+  nlohmann::json per_model = nlohmann::json::array();
+  for (std::size_t src = 1; src < sources.size(); ++src) {
+    int compared = 0, same = 0;
+    double ss_h = 0, ss_m = 0;
+    for (std::size_t v = 0; v < exp.readings.size(); ++v) {
+      const SineReading &e = exp.readings[v], &m = sources[src].readings[v];
+      if (!e.ok || !m.ok) continue;
+      ++compared;
+      same += e.period_code == m.period_code ? 1 : 0;
+      ss_h += (e.half_range_rad - m.half_range_rad) * (e.half_range_rad - m.half_range_rad);
+      ss_m += (e.theta_m_rad - m.theta_m_rad) * (e.theta_m_rad - m.theta_m_rad);
+    }
+    per_model.push_back(
+        {{"model", sources[src].label + ", simulated through the protocol"},
+         {"compared_visits", compared},
+         {"same_class", same},
+         {"same_class_share", compared ? static_cast<double>(same) / compared : kNaN},
+         {"rms_half_range_difference_rad", compared ? std::sqrt(ss_h / compared) : kNaN},
+         {"rms_theta_m_difference_rad", compared ? std::sqrt(ss_m / compared) : kNaN},
+         {"hysteresis_values", sources[src].directions.differ.size()},
+         {"hysteresis_ranges", RangesJson(sources[src].directions, ladder)}});
+  }
+  nlohmann::json per_balance = nlohmann::json::array();
+  for (std::size_t b = 0; b < balance_ids.size(); ++b) {
+    int compared = 0, within = 0;
+    double ss = 0;
+    for (const SineReading& e : exp.readings) {
+      if (!e.ok) continue;
+      const double root =
+          NearestStableRoot(balance, static_cast<double>(b), e.visit.value, e.theta_m_rad);
+      if (std::isnan(root)) continue;
+      ++compared;
+      ss += (root - e.theta_m_rad) * (root - e.theta_m_rad);
+      within += std::abs(root - e.theta_m_rad) <= 0.1 * std::max(root, 0.05) ? 1 : 0;
+    }
+    per_balance.push_back(
+        {{"id", balance_ids[b]},
+         {"compared_visits", compared},
+         {"within_10_percent", within},
+         {"rms_theta_m_difference_rad", compared ? std::sqrt(ss / compared) : kNaN}});
+  }
+  const DirectionComparison& ed = exp.directions;
+  nlohmann::json hysteresis = {{"experiment",
+                                {{"compared_values", ed.compared},
+                                 {"values_that_differ", ed.differ.size()},
+                                 {"ranges", RangesJson(ed, ladder)}}}};
+  for (std::size_t src = 1; src < sources.size(); ++src)
+    hysteresis[sources[src].label] = {{"compared_values", sources[src].directions.compared},
+                                      {"values_that_differ", sources[src].directions.differ.size()},
+                                      {"ranges", RangesJson(sources[src].directions, ladder)}};
+  const std::string method =
+      "each visit read over its last sample_periods drive periods: strobe points at the drive "
+      "phase's zeros (shifted by the logged current's lag), Savitzky-Golay theta and theta-dot, "
+      "period class with tolerance_rad, maxima by a zig-zag detector of prominence_rad, half "
+      "range and f/2 amplitude; models 1 and 2 simulated through the same protocol from the same "
+      "start and read by the same code; classes and amplitudes compared visit by visit; a value's "
+      "rising and falling visits differ (hysteresis) when classes differ or half ranges differ "
+      "by > 5 % + tolerance_rad";
+  out.top_level["agreement"] = {{"models", per_model},
+                                {"balances", per_balance},
+                                {"hysteresis", hysteresis},
+                                {"method", method}};
+  if (a.setup.sweep_frequency && a.setup.down) {
+    Claim c = HysteresisClaim(static_cast<int>(ed.differ.size()), ed.compared);
+    nlohmann::json models = nlohmann::json::object();
+    for (std::size_t src = 1; src < sources.size(); ++src)
+      models[sources[src].label] = sources[src].directions.differ.size();
+    c.evidence["models_values_that_differ"] = models;
+    out.claims.push_back(c.ToJson());
+  }
+  out.summary = {{"parameter", a.parameter},
+                 {"from", a.setup.from},
+                 {"to", a.setup.to},
+                 {"count", a.setup.count},
+                 {"down", a.setup.down},
+                 {"visits", protocol.visits.size()},
+                 {"read_visits", exp_ok},
+                 {"duration_s", protocol.Duration()},
+                 {"settle_s", a.setup.settle_s},
+                 {"sample_periods", a.setup.sample_periods},
+                 {"tolerance_rad", a.reading.tolerance_rad},
+                 {"prominence_rad", a.reading.prominence_rad},
+                 {"max_period", a.reading.max_period},
+                 {"initial_state", a.initial_state},
+                 {"source", a.source.rig ? "rig" : "logs"},
+                 {"logs", logged.described},
+                 {"sources",
+                  [&] {
+                    nlohmann::json j = nlohmann::json::array();
+                    for (const Source& s : sources) j.push_back(s.label);
+                    return j;
+                  }()},
+                 {"models", a.source.models},
+                 {"hysteresis", hysteresis},
+                 {"agreement", per_model}};
+  if (a.source.rig) out.summary["truth"] = "logs/truth.json";
+  out.files = std::move(logged.files);
+  out.tables.push_back(std::move(steps));
+  out.tables.push_back(std::move(maxima));
+  out.tables.push_back(std::move(balance));
+  return out;
+}
+
+}  // namespace magpend
