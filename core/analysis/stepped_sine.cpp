@@ -264,6 +264,8 @@ bool SimulateProtocol(const OdeSystem& system, const SteppedSineProtocol& p,
 
 bool ReadingsDiffer(const SineReading& a, const SineReading& b, double tol) {
   if (a.period_code != b.period_code) return true;
+  // Two windows of one chaotic attractor differ in half range by chance: not told apart.
+  if (a.period_code == kPeriodChaotic) return false;
   const double m = std::max(a.half_range_rad, b.half_range_rad);
   return std::abs(a.half_range_rad - b.half_range_rad) > 0.05 * m + tol;
 }

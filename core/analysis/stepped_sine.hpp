@@ -25,7 +25,9 @@
 //     sample_periods even), the quantity of the paper's Fig 13.
 //
 // Directions (CompareDirections): a value's rising and falling visits differ (hysteresis) when
-// their classes differ or their half ranges differ by more than 5 % + tolerance_rad.
+// their classes differ or, both periodic (or still), their half ranges differ by more than 5 % +
+// tolerance_rad; two chaotic visits are not told apart (their half ranges over a window differ by
+// chance even on one attractor).
 //
 //   SteppedSineProtocol p = MakeSteppedSineProtocol(setup);
 //   std::vector<SineReading> r = ReadSteppedSine(t, theta, i1, p, SineReadOptions{});
@@ -126,7 +128,8 @@ struct DirectionComparison {
 DirectionComparison CompareDirections(const std::vector<SineReading>& readings,
                                       double tolerance_rad);
 
-// True when two readings of one value differ (class, or half range beyond 5 % + tolerance).
+// True when two readings of one value differ (class, or half range beyond 5 % + tolerance unless
+// both are chaotic).
 bool ReadingsDiffer(const SineReading& a, const SineReading& b, double tolerance_rad);
 
 // Consecutive values of `values` (sorted) grouped into ranges [lo, hi] where neighbours in the

@@ -305,8 +305,8 @@ AnalysisOutput SteppedSineAnalysis::Run(const RunContext& ctx) const {
       "period class with tolerance_rad, maxima by a zig-zag detector of prominence_rad, half "
       "range and f/2 amplitude; models 1 and 2 simulated through the same protocol from the same "
       "start and read by the same code; classes and amplitudes compared visit by visit; a value's "
-      "rising and falling visits differ (hysteresis) when classes differ or half ranges differ "
-      "by > 5 % + tolerance_rad";
+      "rising and falling visits differ (hysteresis) when classes differ or, both periodic, half "
+      "ranges differ by > 5 % + tolerance_rad (two chaotic visits are not told apart)";
   out.top_level["agreement"] = {{"models", per_model},
                                 {"balances", per_balance},
                                 {"hysteresis", hysteresis},

@@ -212,6 +212,12 @@ TEST(SteppedSine, DirectionsDifferOnlyWhereClassOrAmplitudeDo) {
   EXPECT_EQ(c.compared, 2);
   ASSERT_EQ(c.differ.size(), 1u);
   EXPECT_DOUBLE_EQ(c.differ[0], 1.0);
+  // Two chaotic windows are not told apart by their half ranges; chaos against a period is.
+  SineReading x = r[2], y = r[2];
+  y.half_range_rad = 2.0;
+  EXPECT_FALSE(ReadingsDiffer(x, y, 0.03));
+  y.period_code = 4;
+  EXPECT_TRUE(ReadingsDiffer(x, y, 0.03));
   const auto ranges = ValueRanges({3.0, 1.0, 1.5, 4.0}, {1.0, 1.5, 2.0, 3.0, 4.0});
   ASSERT_EQ(ranges.size(), 2u);
   EXPECT_DOUBLE_EQ(ranges[0][0], 1.0);
