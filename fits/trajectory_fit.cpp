@@ -897,6 +897,12 @@ TrajectoryFitResult FitTrajectories(ModelKind model, const PendulumParameters& s
             &problem, &res);
   if (!res.converged)
     res.warnings.push_back("Ceres stopped without convergence: " + summary.message);
+  if (!res.ok)  // the solve ended, its covariance did not: say that, not Ceres' report
+    res.message =
+        "the covariance could not be computed: the Jacobian at the optimum is rank "
+        "deficient, so the free parameters and offsets are not identifiable together "
+        "from these logs (free fewer, or give the log's angle offset); Ceres: " +
+        summary.BriefReport();
   res.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return res;
 }

@@ -281,6 +281,9 @@ TEST(TrajectoryFit, InertiaWithEveryTorqueFreeIsNotIdentifiable) {
   const TrajectoryFitResult r = FitTrajectories(ModelKind::kFitted, PaperParameters(), logs, o);
   EXPECT_FALSE(r.identifiable);
   EXPECT_FALSE(r.warnings.empty());
+  // Without a covariance the fit is not ok, and its message says why (not Ceres' "CONVERGENCE").
+  EXPECT_FALSE(r.ok);
+  EXPECT_NE(r.message.find("rank deficient"), std::string::npos) << r.message;
 }
 
 TEST(TrajectoryFit, FailsClearly) {
