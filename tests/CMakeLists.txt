@@ -22,9 +22,12 @@ magpend_test(cli magpend_app)
 magpend_test(reports magpend_reports)
 target_compile_definitions(test_cli PRIVATE MAGPEND_BINARY="$<TARGET_FILE:magpend>")
 add_dependencies(test_cli magpend)
-# The bad-input corpus: one test per line of tests/corpus/cases.txt, listed when ctest runs (so an
-# edited cases.txt needs no rebuild).
+# The bad-input corpus: one test per line of tests/corpus/cases.txt, listed when ctest runs after
+# the build (an edited cases.txt rebuilds test_corpus, and gtest_discover_tests lists a test
+# binary's cases anew only when the binary is newer than its list).
 add_executable(test_corpus corpus/corpus_test.cpp)
+set_source_files_properties(corpus/corpus_test.cpp PROPERTIES OBJECT_DEPENDS
+                            ${CMAKE_CURRENT_SOURCE_DIR}/corpus/cases.txt)
 target_link_libraries(test_corpus PRIVATE GTest::gtest_main)
 target_include_directories(test_corpus PRIVATE ${CMAKE_SOURCE_DIR})
 target_compile_definitions(test_corpus PRIVATE MAGPEND_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
