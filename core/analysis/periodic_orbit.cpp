@@ -20,7 +20,7 @@ class VariationalSystem final : public OdeSystem {
   [[nodiscard]] std::size_t Dimension() const override { return n_ + n_ * n_; }
   void Rhs(double t, const double* y, double* dydt) const override {
     base_.Rhs(t, y, dydt);
-    Jacobian(t, y);
+    BaseJacobian(t, y);
     const double* phi = y + n_;
     double* dphi = dydt + n_;
     for (std::size_t i = 0; i < n_; ++i)
@@ -32,7 +32,8 @@ class VariationalSystem final : public OdeSystem {
   }
 
  private:
-  void Jacobian(double t, const double* y) const {
+  // The base system's Jacobian at (t, y) into jac_ (analytic, else central differences).
+  void BaseJacobian(double t, const double* y) const {
     if (base_.HasJacobian()) {
       base_.Jacobian(t, y, jac_.data());
       return;
