@@ -1,7 +1,9 @@
 #include "pipeline/kinds/protocol_source.hpp"
 
 #include <exception>
+#include <filesystem>
 
+#include "core/io/atomic_file.hpp"
 #include "core/io/lvm.hpp"
 #include "core/model/pendulum.hpp"
 #include "pipeline/kinds/experiment.hpp"
@@ -84,6 +86,46 @@ std::string LoadProtocolLog(const RunContext& ctx, const ProtocolSource& src, co
   std::string why;
   if (!LoadLogSources(src.logs, ctx.out_root, &logs, &truths, &out->described, &why)) return why;
   out->log = std::move(logs.front());
+  return "";
+}
+
+void AddProtocolSource(const ProtocolSource& src, ProtocolLog* log, AnalysisOutput* out) {
+  out->summary["source"] = src.rig ? "rig" : "logs";
+  out->summary["logs"] = log->described;
+  out->summary["models"] = src.models;
+  if (src.rig) out->summary["truth"] = "logs/truth.json";
+  out->files = std::move(log->files);
+}
+
+std::string LoadCompared(const RunContext& ctx, const std::string& id, const std::string& kind,
+                         nlohmann::json* result) {
+  const auto file = ctx.out_root / id / "result.json";
+  const std::string name = std::string("model experiment '").append(id).append("'");
+  std::error_code ec;
+  if (!std::filesystem::exists(file, ec))
+    return std::string(name).append(" has not run (no ").append(file.string()).append(")");
+  *result = nlohmann::json::parse(ReadFile(file));
+  if (result->value("status", "") != "ok") return std::string(name).append(" failed");
+  if ((*result)["analysis"].value("kind", "") != kind)
+    return std::string(name)
+        .append(std::string("aeiou").find(kind.front()) != std::string::npos ? " is not an "
+                                                                             : " is not a ")
+        .append(kind);
+  return "";
+}
+
+std::string ReadComparedTable(const RunContext& ctx, const std::string& id,
+                              const nlohmann::json& result, const std::string& name, Table* t) {
+  std::string file;
+  for (const auto& e : result.value("tables", nlohmann::json::array()))
+    if (e.value("name", "") == name) file = e.value("file", "");
+  if (file.empty())
+    return std::string("model experiment '")
+        .append(id)
+        .append("' wrote no ")
+        .append(name)
+        .append(" table");
+  *t = ReadCsv(ctx.out_root / id / file);
   return "";
 }
 

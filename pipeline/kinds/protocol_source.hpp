@@ -49,4 +49,16 @@ std::string LoadProtocolLog(const RunContext& ctx, const ProtocolSource& src, co
 // The log's angle with its known offset removed.
 std::vector<double> ProtocolTheta(const EncoderLog& log);
 
+// The source in a protocol kind's output: summary "source", "logs", "models" (and "truth" for the
+// rig), and the rig's log files to write.
+void AddProtocolSource(const ProtocolSource& src, ProtocolLog* log, AnalysisOutput* out);
+
+// A compared experiment (one of `models`) that must have run as analysis `kind`: its result.json,
+// or "" replaced by why not (has not run, failed, another kind).
+std::string LoadCompared(const RunContext& ctx, const std::string& id, const std::string& kind,
+                         nlohmann::json* result);
+// Its table `name`, or why not ("wrote no <name> table").
+std::string ReadComparedTable(const RunContext& ctx, const std::string& id,
+                              const nlohmann::json& result, const std::string& name, Table* t);
+
 }  // namespace magpend

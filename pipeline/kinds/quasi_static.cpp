@@ -53,15 +53,8 @@ std::string LoadModels(const RunContext& ctx, const std::vector<std::string>& id
   const double held = coil_1 ? ctx.spec.drive.constant.i2_a : ctx.spec.drive.constant.i1_a;
   const char* held_key = coil_1 ? "current_2_a" : "current_1_a";
   for (const std::string& id : ids) {
-    const auto dir = ctx.out_root / id;
-    std::error_code ec;
-    if (!std::filesystem::exists(dir / "result.json", ec))
-      return "model experiment '" + id + "' has not run (no " + (dir / "result.json").string() +
-             ")";
-    const nlohmann::json r = nlohmann::json::parse(ReadFile(dir / "result.json"));
-    if (r.value("status", "") != "ok") return "model experiment '" + id + "' failed";
-    if (r["analysis"].value("kind", "") != "equilibrium_sweep")
-      return "model experiment '" + id + "' is not an equilibrium_sweep";
+    nlohmann::json r;
+    if (std::string why = LoadCompared(ctx, id, "equilibrium_sweep", &r); !why.empty()) return why;
     if (r["analysis"]["summary"].value("parameter", "") != parameter)
       return "model experiment '" + id + "' sweeps another current than " + parameter;
     if (std::abs(r["drive"].value(held_key, kNaN) - held) > 1e-9)
@@ -70,11 +63,8 @@ std::string LoadModels(const RunContext& ctx, const std::vector<std::string>& id
     m.id = id;
     m.label = "model " + r.value("model", std::string("?"));
     if (r.contains("parameter_sources")) m.label += ", fitted";
-    std::string file;
-    for (const auto& t : r.value("tables", nlohmann::json::array()))
-      if (t.value("name", "") == "equilibria") file = t.value("file", "");
-    if (file.empty()) return "model experiment '" + id + "' wrote no equilibria table";
-    const Table t = ReadCsv(dir / file);
+    Table t;
+    if (std::string why = ReadComparedTable(ctx, id, r, "equilibria", &t); !why.empty()) return why;
     m.current_a = Column(t, t.columns.front());
     m.theta_rad = Column(t, "theta_rad");
     m.stable = Column(t, "stable");
@@ -360,14 +350,10 @@ AnalysisOutput EquilibriumRampAnalysis::Run(const RunContext& ctx) const {
                  {"window_s", a.reading.window_s},
                  {"jump_rad", a.reading.jump_rad},
                  {"settle_s", a.reading.settle_s},
-                 {"source", a.source.rig ? "rig" : "logs"},
-                 {"logs", logged.described},
-                 {"models", a.source.models},
                  {"folds", exp_folds},
                  {"two_states_share_by_claim", exp_shares},
                  {"agreement", per_model}};
-  if (a.source.rig) out.summary["truth"] = "logs/truth.json";
-  out.files = std::move(logged.files);
+  AddProtocolSource(a.source, &logged, &out);
   for (Table* t : {&ramp, &folds, &model_eq, &paths, &model_folds})
     out.tables.push_back(std::move(*t));
   return out;
@@ -574,13 +560,9 @@ AnalysisOutput SmallOscillationsAnalysis::Run(const RunContext& ctx) const {
                  {"tap_a", a.tap_a},
                  {"tap_s", a.tap_s},
                  {"decay_s", a.decay_s},
-                 {"source", a.source.rig ? "rig" : "logs"},
-                 {"logs", logged.described},
-                 {"models", a.source.models},
                  {"decays", per_decay},
                  {"agreement", per_model}};
-  if (a.source.rig) out.summary["truth"] = "logs/truth.json";
-  out.files = std::move(logged.files);
+  AddProtocolSource(a.source, &logged, &out);
   out.tables.push_back(std::move(decays));
   out.tables.push_back(std::move(samples));
   out.tables.push_back(std::move(model_eq));

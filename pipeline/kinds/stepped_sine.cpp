@@ -33,22 +33,15 @@ struct Source {
 std::string LoadBalances(const RunContext& ctx, const std::vector<std::string>& ids, Table* out,
                          std::vector<std::string>* labels) {
   for (std::size_t m = 0; m < ids.size(); ++m) {
-    const auto dir = ctx.out_root / ids[m];
-    std::error_code ec;
-    if (!std::filesystem::exists(dir / "result.json", ec))
-      return "model experiment '" + ids[m] + "' has not run (no " + (dir / "result.json").string() +
-             ")";
-    const nlohmann::json r = nlohmann::json::parse(ReadFile(dir / "result.json"));
-    if (r.value("status", "") != "ok") return "model experiment '" + ids[m] + "' failed";
-    if (r["analysis"].value("kind", "") != "harmonic_balance")
-      return "model experiment '" + ids[m] + "' is not a harmonic_balance";
+    nlohmann::json r;
+    if (std::string why = LoadCompared(ctx, ids[m], "harmonic_balance", &r); !why.empty())
+      return why;
     if (std::abs(r["drive"].value("frequency_hz", kNaN) - ctx.spec.drive.frequency_hz) > 1e-9)
       return "model experiment '" + ids[m] + "' is at another drive frequency";
-    std::string file;
-    for (const auto& t : r.value("tables", nlohmann::json::array()))
-      if (t.value("name", "") == tables::kBalance.name) file = t.value("file", "");
-    if (file.empty()) return "model experiment '" + ids[m] + "' wrote no balance table";
-    const Table t = ReadCsv(dir / file);
+    Table t;
+    if (std::string why = ReadComparedTable(ctx, ids[m], r, tables::kBalance.name, &t);
+        !why.empty())
+      return why;
     const auto a = Column(t, "amplitude_a"), k = Column(t, "kind"), th = Column(t, "theta_m_rad"),
                st = Column(t, "stable");
     for (std::size_t n = 0; n < a.size(); ++n)
@@ -333,19 +326,15 @@ AnalysisOutput SteppedSineAnalysis::Run(const RunContext& ctx) const {
                  {"prominence_rad", a.reading.prominence_rad},
                  {"max_period", a.reading.max_period},
                  {"initial_state", a.initial_state},
-                 {"source", a.source.rig ? "rig" : "logs"},
-                 {"logs", logged.described},
                  {"sources",
                   [&] {
                     nlohmann::json j = nlohmann::json::array();
                     for (const Source& s : sources) j.push_back(s.label);
                     return j;
                   }()},
-                 {"models", a.source.models},
                  {"hysteresis", hysteresis},
                  {"agreement", per_model}};
-  if (a.source.rig) out.summary["truth"] = "logs/truth.json";
-  out.files = std::move(logged.files);
+  AddProtocolSource(a.source, &logged, &out);
   out.tables.push_back(std::move(steps));
   out.tables.push_back(std::move(maxima));
   out.tables.push_back(std::move(balance));
