@@ -32,6 +32,7 @@ add_library(magpend_core STATIC
   analysis/spectrum.cpp
   analysis/bifurcation.cpp
   analysis/periodic_orbit.cpp
+  analysis/bifurcation_curve.cpp
   analysis/bifurcation_ensemble.cpp
   analysis/period_map.cpp
   analysis/basins.cpp

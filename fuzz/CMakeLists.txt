@@ -43,6 +43,7 @@ magpend_fuzzer(spec_fuzzer spec_fuzzer.cpp
   ${S}/core/analysis/potential.cpp ${S}/core/analysis/bifurcation.cpp
   ${S}/core/analysis/harmonic_balance.cpp ${S}/core/analysis/period_map.cpp
   ${S}/core/analysis/bifurcation_ensemble.cpp ${S}/core/analysis/periodic_orbit.cpp
+  ${S}/core/analysis/bifurcation_curve.cpp
   ${S}/core/analysis/basins.cpp ${S}/core/analysis/spectrum.cpp ${S}/core/analysis/lyapunov.cpp
   ${S}/core/analysis/stepped_sine.cpp
   ${S}/core/ensemble/strobe_cells.cpp ${S}/renderers/figures/scenes.cpp ${S}/renderers/plot/color.cpp

@@ -490,7 +490,10 @@ void AddFigureSection(const std::vector<Entry>& entries, const PaperFigure& figu
 // continuations are drawn over (`over`).
 bool IsOrbitEntry(const Entry& e, const std::set<std::string>& overs) {
   const std::string k = e.Kind();
-  return e.figure == 0 && (k == "continuation" || k == "periodic_orbit" || overs.count(e.id) > 0);
+  const bool attractor_map =
+      k == "period_map" && e.ok() && e.r["analysis"]["summary"].contains("attractor_map");
+  return e.figure == 0 && (k == "continuation" || k == "periodic_orbit" ||
+                           k == "bifurcation_curves" || attractor_map || overs.count(e.id) > 0);
 }
 
 std::set<std::string> OrbitOvers(const std::vector<Entry>& entries) {
@@ -568,15 +571,89 @@ Table UpoTable(const std::vector<const Entry*>& runs) {
   return t;
 }
 
+// The curves of folds and period doublings over (Im, f), per experiment and curve: where each
+// lies, how it ends, and how it sits on the period map beneath it.
+Table CurveTable(const std::vector<const Entry*>& runs) {
+  Table t{.columns = {{.header = "experiment", .width = 0.2},
+                      {.header = "curve", .width = 0.2},
+                      {.header = "f (Hz)", .width = 0.14},
+                      {.header = "Im (A)", .width = 0.14},
+                      {.header = "ends", .width = 0.2},
+                      {.header = "separates classes", .width = 0.12}},
+          .size_pt = 7.0};
+  const auto range = [](const json& r) {
+    return r.is_array() && r.size() == 2 ? JsonNum(r[0], 3) + " – " + JsonNum(r[1], 3)
+                                         : std::string("–");
+  };
+  for (const Entry* e : runs) {
+    const json& sm = e->r["analysis"]["summary"];
+    const json per = sm.value("map_comparison", json::object()).value("per_curve", json::array());
+    std::size_t k = 0;
+    for (const json& c : sm.value("curves", json::array())) {
+      const json ends = c.value("ends", json::array());
+      std::string end = ends.size() == 2
+                            ? ends[0].get<std::string>() + "; " + ends[1].get<std::string>()
+                            : c.value("message", std::string());
+      std::string share = "–";
+      if (k < per.size() && per[k].value("samples", 0) > 0)
+        share = JsonNum(per[k].value("separating_share", json(nullptr)), 2);
+      t.rows.push_back({.cells = {{.text = Text().Link("#" + e->id, e->id)},
+                                  {.text = c.value("name", std::string()) + ", period " +
+                                           std::to_string(c.value("period", 0))},
+                                  {.text = range(c.value("frequency_range", json()))},
+                                  {.text = range(c.value("amplitude_range", json()))},
+                                  {.text = end},
+                                  {.text = share}}});
+      ++k;
+    }
+  }
+  return t;
+}
+
+// The attractor maps: how many cells of class 11 after the fixed transient settle by the cap,
+// and claims 5–7 read on the map after the fixed transient and on the attractor map.
+Table AttractorTable(const std::vector<const Entry*>& runs) {
+  Table t{.columns = {{.header = "experiment", .width = 0.2},
+                      {.header = "cap (T)", .width = 0.08},
+                      {.header = "class 11: fixed → attractor", .width = 0.2},
+                      {.header = "settled late", .width = 0.14},
+                      {.header = "claims, fixed transient", .width = 0.19},
+                      {.header = "claims, attractor map", .width = 0.19}},
+          .size_pt = 7.0};
+  const auto verdicts = [](const json& list) {
+    std::string out;
+    for (const json& c : list) {
+      if (!out.empty()) out += "; ";
+      out += std::to_string(c.value("claim", 0)) + ": " + c.value("verdict", std::string());
+    }
+    return out;
+  };
+  for (const Entry* e : runs) {
+    const json& a = e->r["analysis"]["summary"]["attractor_map"];
+    t.rows.push_back(
+        {.cells = {{.text = Text().Link("#" + e->id, e->id)},
+                   {.text = std::to_string(a.value("settle_cap_periods", 0))},
+                   {.text = JsonNum(a.value("unclassified_share_fixed", json(nullptr)), 3) + " → " +
+                            JsonNum(a.value("unclassified_share_attractor", json(nullptr)), 3)},
+                   {.text = std::to_string(a.value("settled_late", 0)) + " of " +
+                            std::to_string(a.value("candidates", 0))},
+                   {.text = verdicts(a.value("claims_fixed_transient", json::array()))},
+                   {.text = verdicts(a.value("claims_attractor_map", json::array()))}}});
+  }
+  return t;
+}
+
 void AddBifurcationStructure(const std::vector<Entry>& entries, const fs::path& out_dir,
                              Document* doc) {
   const std::set<std::string> overs = OrbitOvers(entries);
-  std::vector<const Entry*> all, continuations, upos;
+  std::vector<const Entry*> all, continuations, upos, curves, attractors;
   for (const Entry& e : entries) {
     if (!IsOrbitEntry(e, overs)) continue;
     all.push_back(&e);
     if (!e.ok()) continue;
     if (e.Kind() == "continuation") continuations.push_back(&e);
+    if (e.Kind() == "bifurcation_curves") curves.push_back(&e);
+    if (e.Kind() == "period_map") attractors.push_back(&e);
     if (e.Kind() == "periodic_orbit" &&
         e.r["analysis"]["summary"].value("search", std::string()) == "close_returns")
       upos.push_back(&e);
@@ -627,6 +704,41 @@ void AddBifurcationStructure(const std::vector<Entry>& entries, const fs::path& 
                          "stabilise."),
         .style = "small"});
     doc->Add(UpoTable(upos));
+  }
+  if (!curves.empty()) {
+    Text t = Text()
+                 .Bold("Curves of folds and period doublings over the period maps")
+                 .Add(
+                     ": each located fold and period doubling of a seed orbit's branch in f is "
+                     "followed in (Im, f) by two-parameter continuation of "
+                     "(Pⁿ(x) − x, det(M ∓ I)) = 0. A curve separates classes where the map's "
+                     "cells 1.5 cells to either side of it differ.");
+    for (const Entry* e : curves) {
+      const json mc = e->r["analysis"]["summary"].value("map_comparison", json::object());
+      if (mc.empty()) continue;
+      t.Add(" " + e->id + ": " + std::to_string(mc.value("boundaries_near_a_curve", 0)) + " of " +
+            std::to_string(mc.value("boundaries_with_periodic_side", 0)) +
+            " class boundaries with a periodic side lie within 2 cells of a curve (" +
+            std::to_string(mc.value("periodic_periodic_near_a_curve", 0)) + " of " +
+            std::to_string(mc.value("periodic_periodic_boundaries", 0)) +
+            " between two periodic classes); the others are not explained by the curves "
+            "followed.");
+    }
+    doc->Add(Paragraph{.text = t, .style = "small"});
+    doc->Add(CurveTable(curves));
+  }
+  if (!attractors.empty()) {
+    doc->Add(Paragraph{
+        .text =
+            Text()
+                .Bold("Attractor maps")
+                .Add(": the paper's maps classify after a fixed transient, so a long chaotic "
+                     "transient counts as chaos. Beside each map below, every cell still of "
+                     "class 11 (more than 10 or chaotic) goes on from the same initial state up "
+                     "to the cap (the early exit stops it once its strobe repeats) and is "
+                     "classified again; claims 5–7 are read on both maps."),
+        .style = "small"});
+    doc->Add(AttractorTable(attractors));
   }
   Group grid{.kind = GroupKind::kGrid};
   for (const Entry* e : all) grid.Add(EntryCard(*e, out_dir));

@@ -39,6 +39,9 @@ bool PeriodMapOptions::IsValid(std::string* why) const {
     ss << "engine." << sub;
   } else if (!reference_solver.IsValid(&sub)) {
     ss << "reference_solver." << sub;
+  } else if (settle_cap_periods != 0 && settle_cap_periods <= engine.transient_periods) {
+    ss << "settle_cap_periods = " << settle_cap_periods << " must exceed the transient's periods ("
+       << engine.transient_periods << ") or be 0";
   }
   if (ss.str().empty()) return true;
   if (why != nullptr) *why = ss.str();
@@ -174,6 +177,42 @@ PeriodMapResult ComputePeriodMap(const Pendulum& pendulum, double phase_rad,
   }
   m.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
+  // The attractor map: the cells still unclassified go on to settle_cap_periods, row by row.
+  if (o.settle_cap_periods > 0) {
+    const auto settle_start = std::chrono::steady_clock::now();
+    m.settled_codes = m.codes;
+    m.settled_periods = m.periods_integrated;
+    std::vector<std::pair<std::size_t, std::vector<std::size_t>>> rows;
+    for (std::size_t fi = 0; fi < nf; ++fi) {
+      std::vector<std::size_t> cols;
+      for (std::size_t ai = 0; ai < na; ++ai)
+        if (m.codes[m.Index(fi, ai)] == kPeriodChaotic) cols.push_back(ai);
+      m.settle_candidates += static_cast<int>(cols.size());
+      if (!cols.empty()) rows.emplace_back(fi, std::move(cols));
+    }
+    StrobeCellsOptions longer = o.engine;
+    longer.transient_periods = o.settle_cap_periods;
+    RunDistributedTiles(
+        rows.size(), o.threads,
+        [&](std::size_t t, TileBuffer* result) {
+          std::vector<double> amps;
+          for (std::size_t ai : rows[t].second) amps.push_back(m.amplitudes_a[ai]);
+          result->PutVector(RunRow(k, m.frequencies_hz[rows[t].first], phase_rad, amps,
+                                   o.initial_state, longer, o.classify));
+        },
+        [&](std::size_t t, TileBuffer* result) {
+          const auto out = result->GetVector<CellOutcome>();
+          for (std::size_t i = 0; i < out.size(); ++i) {
+            const std::size_t c = m.Index(rows[t].first, rows[t].second[i]);
+            m.settled_codes[c] = out[i].code;
+            m.settled_periods[c] = out[i].periods;
+            m.settled_late += out[i].code != kPeriodChaotic;
+          }
+        });
+    m.settle_seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - settle_start).count();
+  }
+
   std::uint64_t rng = o.seed;
   // Sensitivity: the sample rerun under each variant (classification tolerance ×10 reclassifies
   // the variant-free rerun, since it changes no trajectory).
@@ -302,6 +341,12 @@ std::string VerdictFromShare(double share, double holds, double partly) {
 }
 
 }  // namespace
+
+PeriodMapResult AttractorMap(const PeriodMapResult& m) {
+  PeriodMapResult a = m;
+  if (!m.settled_codes.empty()) a.codes = m.settled_codes;
+  return a;
+}
 
 Claim NoOscillationClaim(const PeriodMapResult& m, double small_a) {
   Claim c;

@@ -55,6 +55,10 @@ struct PeriodMapOptions {
   IntegratorOptions reference_solver;  // of the reference sample (tight by default)
   std::uint64_t seed = 1;              // sample selection
   std::string progress_label;          // progress bar label ("": none)
+  // The attractor map: > engine.transient_periods: every cell still unclassified after the
+  // transient (class 11: more than 10 or chaotic) is run again with this many transient periods
+  // (early exit on, so a cell stops once its strobe repeats), and reclassified. 0: none.
+  int settle_cap_periods = 0;
   PeriodMapOptions();
   bool IsValid(std::string* why) const;
 };
@@ -86,6 +90,13 @@ struct PeriodMapResult {
   std::vector<std::size_t> reference_cells;  // the cells of the reference sample
   std::vector<int> reference_codes;          // SUNDIALS's class per reference cell
   double reference_seconds = 0.0;
+  // Attractor map (settle_cap_periods > 0), per cell: the class after the long transient (the
+  // cell's class where it was classified already), and the periods integrated there.
+  std::vector<int> settled_codes;
+  std::vector<int> settled_periods;
+  int settle_candidates = 0;  // cells of class 11 after the transient, run again
+  int settled_late = 0;       // of those, cells that settle (another class) by the cap
+  double settle_seconds = 0.0;
   [[nodiscard]] std::size_t Index(std::size_t fi, std::size_t ai) const {
     return fi * amplitudes_a.size() + ai;
   }
@@ -94,6 +105,10 @@ struct PeriodMapResult {
 // `pendulum` supplies the model and parameters; its drive is ignored (the grid sets Im and f).
 PeriodMapResult ComputePeriodMap(const Pendulum& pendulum, double phase_rad,
                                  const PeriodMapOptions& options);
+
+// The map with its attractor classes (settled_codes) in place of the classes after the fixed
+// transient, so that the claims below can be read on it; `m` itself when it has none.
+PeriodMapResult AttractorMap(const PeriodMapResult& m);
 
 // Claims of docs/model.md §5 from one map; `small_a` bounds "small current amplitudes" (Im in (0,
 // small_a]). Claim 5's first half (in phase: no oscillation at small Im), claim 6 (out of phase:

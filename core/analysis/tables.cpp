@@ -134,6 +134,15 @@ const TableSchema kPeriodMapReference{"reference",
                                       "one cell checked by SUNDIALS",
                                       kNumericTolerance,
                                       Exact({"map_code", "reference_code"})};
+const TableSchema kAttractorMap{
+    "attractor_map",
+    {"frequency_hz", "amplitude_a", "period_code", "settled_late", "periods_integrated"},
+    true,
+    "one cell of the attractor map: the class after the long transient (settle_cap_periods) for "
+    "cells of class 11 after the fixed one, else the fixed transient's class; settled_late 1 "
+    "where a class-11 cell settled by the cap",
+    kNumericTolerance,
+    Exact({"period_code", "settled_late", "periods_integrated"})};
 const TableSchema kBasins{"basins",
                           {"theta_index", "velocity_index", "label"},
                           true,
@@ -228,6 +237,25 @@ TableSchema ContinuationEvents(const std::string& parameter_column) {
           Exact({"event", "branch", "kind", "period", "located"})};
 }
 
+const TableSchema kCurvePoints{
+    "curve_points",
+    {"curve", "point", "kind", "period", "frequency_hz", "amplitude_a", "theta0_rad",
+     "velocity0_rad_per_s", "mu1_real", "mu1_imag", "mu2_real", "mu2_imag", "other_modulus",
+     "residual", "test"},
+    true,
+    "one point of a curve of bifurcations over (f, Im1 = Im2): kind 0 fold, 2 period doubling; "
+    "the orbit's strobe point and multipliers, |mu| of the non-critical multiplier",
+    kNumericTolerance,
+    Exact({"curve", "point", "kind", "period"}, {{"residual", {1e-6, 0}}, {"test", {1e-6, 0}}})};
+const TableSchema kCurveStarts{
+    "curve_starts",
+    {"seed", "kind", "period", "frequency_hz", "amplitude_a", "curve", "located"},
+    true,
+    "one fold or period doubling on a seed's branch in f and the curve followed from it (-1: it "
+    "lay on a curve already followed, -2: max_curves reached, -3: its start did not converge)",
+    kNumericTolerance,
+    Exact({"seed", "kind", "period", "curve", "located"})};
+
 const TableSchema kSineSteps{
     "sine_steps",
     {"source", "visit", "level", "direction", "value", "period_code", "closure_rad",
@@ -317,6 +345,7 @@ Tolerance ToleranceOf(const std::string& table, const std::string& column) {
                                                kSimulated,
                                                kPeriodMap,
                                                kPeriodMapReference,
+                                               kAttractorMap,
                                                kBasins,
                                                kBasinEquilibria,
                                                kCaptureTimes,
@@ -329,6 +358,8 @@ Tolerance ToleranceOf(const std::string& table, const std::string& column) {
                                                kOrbitSamples,
                                                ContinuationBranch(""),
                                                ContinuationEvents(""),
+                                               kCurvePoints,
+                                               kCurveStarts,
                                                kSineSteps,
                                                kSineMaxima,
                                                kSineBalance,

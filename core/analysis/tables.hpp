@@ -41,6 +41,9 @@ extern const TableSchema kBalance;
 extern const TableSchema kSimulated;
 extern const TableSchema kPeriodMap;
 extern const TableSchema kPeriodMapReference;
+// The attractor map beside a period map (settle_cap_periods): each cell's class after the long
+// transient, whether it settled only then, and the periods integrated.
+extern const TableSchema kAttractorMap;
 extern const TableSchema kBasins;
 extern const TableSchema kBasinEquilibria;
 extern const TableSchema kCaptureTimes;
@@ -56,6 +59,11 @@ extern const TableSchema kOrbitSamples;
 // doubling, 3 Neimark–Sacker).
 TableSchema ContinuationBranch(const std::string& parameter_column);
 TableSchema ContinuationEvents(const std::string& parameter_column);
+// Curves of folds and period doublings over (f, Im1 = Im2) (kind 0 fold, 2 period doubling, as
+// the branch events), and where each was started (a seed branch's event; curve −1: it lay on a
+// curve already followed).
+extern const TableSchema kCurvePoints;
+extern const TableSchema kCurveStarts;
 // A composite's agreement of models with an experiment (Figs 17–21).
 extern const TableSchema kAgreement;
 // Quasi-static measurements (Figs 2, 3's experiment): a current ramp read in windows (direction +1

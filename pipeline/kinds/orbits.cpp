@@ -29,8 +29,9 @@ double Seconds(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
-// The orbit-search keys shared by both kinds.
-void ReadSearch(MapReader& m, OrbitSearchOptions* o) {
+}  // namespace
+
+void ReadOrbitSearch(MapReader& m, OrbitSearchOptions* o) {
   if (auto v = m.TakeInteger("transient_periods", 0, 1000000)) o->transient_periods = int(*v);
   if (auto v = m.TakeInteger("search_periods", 2, 100000)) o->search_periods = int(*v);
   if (auto v = m.TakeInteger("max_period", 1, kMaxOrbitPeriod)) o->max_period = int(*v);
@@ -45,6 +46,8 @@ void ReadSearch(MapReader& m, OrbitSearchOptions* o) {
   if (o->search_periods <= o->max_period)
     m.Error("search_periods", "search_periods must exceed max_period");
 }
+
+namespace {
 
 // The guesses shot at most.
 int Guesses(const OrbitSearchOptions& o) {
@@ -130,7 +133,7 @@ PeriodicOrbitAnalysis PeriodicOrbitAnalysis::Read(MapReader& m, const Experiment
     // Newton from a close return converges in a few iterations or not at all.
     a.search.shooting.max_iterations = 12;
   }
-  ReadSearch(m, &a.search);
+  ReadOrbitSearch(m, &a.search);
   if (auto v = m.TakeInteger("max_guesses_per_period", 1, 1000))
     a.search.max_guesses_per_period = int(*v);
   return a;
@@ -286,7 +289,7 @@ ContinuationAnalysis ContinuationAnalysis::Read(MapReader& m, const ExperimentSp
   if (auto ic = m.TakeNumberList("initial_state", 2)) a.initial_state = {(*ic)[0], (*ic)[1]};
   a.search.max_period = 1;
   a.search.search_periods = 24;
-  ReadSearch(m, &a.search);
+  ReadOrbitSearch(m, &a.search);
   o.initial_step = m.TakeNumber("initial_step", o.initial_step, Range{0, 10, true});
   o.min_step = m.TakeNumber("min_step", o.min_step, Range{0, 1, true});
   o.max_step = m.TakeNumber("max_step", o.max_step, Range{0, 10, true});

@@ -22,6 +22,9 @@ namespace magpend {
 SystemAt PendulumFamily(const Pendulum& p, const std::string& parameter);
 // The pendulum's current value of that parameter.
 double PendulumParameterValue(const Pendulum& p, const std::string& parameter);
+// The orbit-search keys (transient_periods, search_periods, max_period, radius, max_guesses,
+// period, tolerance, max_iterations, samples_per_period, max_residual) of the orbit kinds.
+void ReadOrbitSearch(spec_detail::MapReader& m, OrbitSearchOptions* o);
 // The spec's solver tightened for shooting: rtol ≤ 1e-10, atol ≤ 1e-12.
 IntegratorOptions ShootingSolver(const IntegratorOptions& spec_solver);
 

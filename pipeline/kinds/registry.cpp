@@ -56,6 +56,19 @@ bool SpreadsTiles(const AnalysisSpec& a) {
       a);
 }
 
+std::string DrawnOver(const AnalysisSpec& a) {
+  return std::visit(
+      []<class K>(const K& k) -> std::string {
+        if constexpr (requires {
+                        { k.over } -> std::convertible_to<const std::string&>;
+                      })
+          return k.over;
+        else
+          return {};
+      },
+      a);
+}
+
 const ProtocolSource* ProtocolSourceOf(const AnalysisSpec& a) {
   return std::visit(
       []<class K>(const K& k) -> const ProtocolSource* {

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "pipeline/kinds/constant.hpp"
+#include "pipeline/kinds/curves.hpp"
 #include "pipeline/kinds/experiment.hpp"
 #include "pipeline/kinds/forced.hpp"
 #include "pipeline/kinds/orbits.hpp"
@@ -35,6 +36,7 @@ using AnalysisSpec = std::variant<EquilibriaAnalysis,         //
                                   HarmonicBalanceAnalysis,    //
                                   PeriodicOrbitAnalysis,      //
                                   ContinuationAnalysis,       //
+                                  BifurcationCurvesAnalysis,  //
                                   PeriodMapAnalysis,          //
                                   BasinsAnalysis,             //
                                   RigAnalysis,                //
@@ -48,6 +50,10 @@ using AnalysisSpec = std::variant<EquilibriaAnalysis,         //
 // The protocol source (rig or logs, and compared experiments) of a kind that runs a protocol
 // (a member `ProtocolSource source`); nullptr for the others.
 const ProtocolSource* ProtocolSourceOf(const AnalysisSpec& a);
+
+// The experiment a kind draws beneath its figure and compares with (a member `std::string over`:
+// continuation over a bifurcation diagram, bifurcation_curves over a period map); empty if none.
+std::string DrawnOver(const AnalysisSpec& a);
 
 // The descriptor of the kind held.
 const KindInfo& Info(const AnalysisSpec& a);

@@ -70,6 +70,8 @@ PeriodMapAnalysis PeriodMapAnalysis::Read(MapReader& m, const ExperimentSpec&) {
   if (auto v = m.TakeInteger("reference_sample", 0, 100000)) o.reference_sample = int(*v);
   if (auto v = m.TakeInteger("threads", 0, 1024)) o.threads = static_cast<int>(*v);
   if (auto v = m.TakeInteger("tile_cells", 1, 100000)) o.tile_cells = static_cast<int>(*v);
+  if (auto v = m.TakeInteger("settle_cap_periods", 0, 1000000))
+    o.settle_cap_periods = static_cast<int>(*v);
   MapReader cl = m.TakeMap("claims");
   a.small_amplitude_a = cl.TakeNumber("small_amplitude_a", a.small_amplitude_a, Range{0, 10, true});
   a.sensitive_above_hz =
@@ -101,7 +103,12 @@ Cost PeriodMapAnalysis::Estimate(const ExperimentSpec&) const {
   // The sensitivity variants (five, one with a doubled transient) and the SUNDIALS reference.
   const double checks = o.sensitivity_sample * 6.0 * per_cell +
                         o.reference_sample * Cost::AdaptiveSteps(periods / o.frequency_from_hz, 0);
-  return {.steps = per_amplitude * o.amplitude_count + checks,
+  // The attractor map: at worst every cell again with the long transient.
+  const double settle =
+      o.settle_cap_periods > 0
+          ? per_amplitude * o.amplitude_count * (o.settle_cap_periods + e.sample_periods) / periods
+          : 0.0;
+  return {.steps = per_amplitude * o.amplitude_count + checks + settle,
           .bytes = cells * 40.0 + Cost::TableBytes(cells, 7),
           .what = Cost::Num(cells) + " cells × " + Cost::Num(periods) + " periods × " +
                   Cost::Num(per_cell / std::max(1.0, periods)) + " RK4 steps (mean)"};
@@ -115,9 +122,17 @@ void PeriodMapAnalysis::Quick() {
   o.engine.sample_periods = std::min(o.engine.sample_periods, 2 * o.engine.max_period + 4);
   o.sensitivity_sample = std::min(o.sensitivity_sample, 24);
   o.reference_sample = std::min(o.reference_sample, 4);
+  if (o.settle_cap_periods > 0) {  // an attractor map: every unclassified cell runs again
+    o.frequency_count = std::min(o.frequency_count, 24);
+    o.amplitude_count = std::min(o.amplitude_count, 24);
+    o.settle_cap_periods =
+        std::max(o.engine.transient_periods + 1, std::min(o.settle_cap_periods, 1000));
+  }
 }
 
-std::vector<TableSchema> PeriodMapAnalysis::Tables(const PeriodMapAnalysis&) {
+std::vector<TableSchema> PeriodMapAnalysis::Tables(const PeriodMapAnalysis& a) {
+  if (a.options.settle_cap_periods > 0)
+    return {tables::kPeriodMap, tables::kPeriodMapReference, tables::kAttractorMap};
   return {tables::kPeriodMap, tables::kPeriodMapReference};
 }
 
@@ -255,6 +270,51 @@ AnalysisOutput PeriodMapAnalysis::Run(const RunContext& ctx) const {
   out.summary["reference"] = ReferenceJson(o, m);
   out.tables.push_back(std::move(t.map));
   out.tables.push_back(ReferenceTable(m));
+  if (o.settle_cap_periods > 0) {
+    // The attractor map: its classes, and claims 5–7 read on it as on the map above.
+    const PeriodMapResult am = AttractorMap(m);
+    Table at = tables::kAttractorMap.Make();
+    int counts[13] = {0};
+    for (std::size_t fi = 0; fi < m.frequencies_hz.size(); ++fi)
+      for (std::size_t ai = 0; ai < m.amplitudes_a.size(); ++ai) {
+        const std::size_t c = m.Index(fi, ai);
+        const bool late = m.codes[c] == kPeriodChaotic && m.settled_codes[c] != kPeriodChaotic;
+        at.AddRow({m.frequencies_hz[fi], m.amplitudes_a[ai], double(m.settled_codes[c]),
+                   late ? 1.0 : 0.0, double(m.settled_periods[c])});
+        ++counts[std::clamp(m.settled_codes[c], -1, 11) + 1];
+      }
+    nlohmann::json shares = nlohmann::json::object();
+    for (int code = -1; code <= 11; ++code)
+      if (counts[code + 1] > 0)
+        shares[std::to_string(code)] = counts[code + 1] / double(m.codes.size());
+    nlohmann::json claims = nlohmann::json::array();
+    const auto verdicts = [&](const PeriodMapResult& r) {
+      nlohmann::json v = nlohmann::json::array();
+      std::vector<Claim> cs;
+      if (in_phase) cs.push_back(NoOscillationClaim(r, a.small_amplitude_a));
+      if (out_of_phase) cs.push_back(PeriodOneClaim(r, a.small_amplitude_a));
+      cs.push_back(SensitivityClaim(r, a.sensitive_above_hz));
+      for (const Claim& c : cs) v.push_back(c.ToJson());
+      return v;
+    };
+    out.summary["attractor_map"] = {
+        {"settle_cap_periods", o.settle_cap_periods},
+        {"candidates", m.settle_candidates},
+        {"settled_late", m.settled_late},
+        {"settled_late_share",
+         m.settle_candidates > 0 ? double(m.settled_late) / m.settle_candidates : 0.0},
+        {"unclassified_share_fixed", t.shares.value("11", 0.0)},
+        {"unclassified_share_attractor", shares.value("11", 0.0)},
+        {"class_shares", shares},
+        {"seconds", m.settle_seconds},
+        {"claims_fixed_transient", verdicts(m)},
+        {"claims_attractor_map", verdicts(am)},
+        {"method",
+         "every cell of class 11 after the fixed transient runs again from the same initial "
+         "state with settle_cap_periods transient periods (early exit on: it stops once its "
+         "strobe repeats) and is classified from the window after them"}};
+    out.tables.push_back(std::move(at));
+  }
   return out;
 }
 

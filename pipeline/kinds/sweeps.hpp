@@ -20,7 +20,7 @@ struct PeriodMapAnalysis {
   static constexpr KindInfo kInfo{
       "period_map",
       DriveNeed::kSine,
-      {"period_map"},
+      {"period_map", "attractor_map"},
       {5, 6, 7},
       "the period class over (Im1 = Im2, f) on the ensemble "
       "integrator, with sensitivity and SUNDIALS checks",

@@ -662,8 +662,7 @@ std::vector<std::string> SpecDependencies(const ExperimentSpec& spec) {
   }
   for (std::size_t k = 0; sources && k < sources->size(); ++k)
     if (!(*sources)[k].experiment.empty()) add((*sources)[k].experiment);
-  if (const auto* c = std::get_if<ContinuationAnalysis>(&spec.analysis))
-    if (!c->over.empty()) add(c->over);
+  if (const std::string over = DrawnOver(spec.analysis); !over.empty()) add(over);
   return out;
 }
 

@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <fstream>
 #include <limits>
+#include <set>
 #include <stdexcept>
 
 #include "core/io/atomic_file.hpp"
@@ -560,12 +561,10 @@ plot::FigureOptions Options(const RenderSpec& r) {
   return o;
 }
 
-// Figs 6–7: the period class over (Im, f), the paper's colours, the settings under the title.
-void PeriodMapPanel(const std::filesystem::path& dir, const nlohmann::json& result,
-                    const RenderSpec& r, plot::Axes* ax) {
-  const Table map = ReadTable(dir, result, tables::kPeriodMap);
-  const auto f = Column(map, "frequency_hz"), a = Column(map, "amplitude_a"),
-             code = Column(map, "period_code");
+// Figs 6–7: the period class over (Im, f), the paper's colours, the settings under the title;
+// `code` in the map table's order (frequency-major).
+void PeriodClassPanel(const nlohmann::json& result, const std::vector<double>& code,
+                      const std::string& window, const RenderSpec& r, plot::Axes* ax) {
   const nlohmann::json& sum = result["analysis"]["summary"];
   const auto& g = sum["grid"];
   const std::size_t nf = g["frequency_hz"][2].get<std::size_t>();
@@ -591,16 +590,58 @@ void PeriodMapPanel(const std::filesystem::path& dir, const nlohmann::json& resu
   ax->Add(h);
   ax->colorbar.show = true;
   ax->x.margin = ax->y.margin = 0.0;
-  char settings[200];
+  char settings[240];
   std::snprintf(settings, sizeof settings,
-                "<span size='small'>(θ<sub>0</sub>, θ\u0307<sub>0</sub>) = (%s, %s), %d + %d T, "
+                "<span size='small'>(θ<sub>0</sub>, θ\u0307<sub>0</sub>) = (%s, %s), %s, "
                 "tol %s rad</span>",
                 Num(sum["initial_state"][0]).c_str(), Num(sum["initial_state"][1]).c_str(),
-                sum.value("transient_periods", 0), sum.value("sample_periods", 0),
-                Num(sum.value("tolerance_rad", 0.0)).c_str());
+                window.c_str(), Num(sum.value("tolerance_rad", 0.0)).c_str());
   ax->title = "φ = " + AngleText(sum.value("phase_rad", 0.0)) +
               ", α = " + AngleText(sum.value("alpha_rad", 0.0)) + "\n" + settings;
   ApplyAxes(r, "I<sub>m1</sub> = I<sub>m2</sub> (A)", "f (Hz)", ax);
+}
+
+void PeriodMapPanel(const std::filesystem::path& dir, const nlohmann::json& result,
+                    const RenderSpec& r, plot::Axes* ax) {
+  const Table map = ReadTable(dir, result, tables::kPeriodMap);
+  const nlohmann::json& sum = result["analysis"]["summary"];
+  PeriodClassPanel(result, Column(map, "period_code"),
+                   std::to_string(sum.value("transient_periods", 0)) + " + " +
+                       std::to_string(sum.value("sample_periods", 0)) + " T",
+                   r, ax);
+}
+
+// The attractor map: the class after the long transient where the fixed one left a cell
+// unclassified; the cells that settled only then are marked.
+void AttractorMapPanel(const std::filesystem::path& dir, const nlohmann::json& result,
+                       const RenderSpec& r, plot::Axes* ax) {
+  const Table map = ReadTable(dir, result, tables::kAttractorMap);
+  const nlohmann::json& sum = result["analysis"]["summary"];
+  const int cap =
+      sum.value("attractor_map", nlohmann::json::object()).value("settle_cap_periods", 0);
+  PeriodClassPanel(result, Column(map, "period_code"),
+                   "up to " + std::to_string(cap) + " + " +
+                       std::to_string(sum.value("sample_periods", 0)) + " T",
+                   r, ax);
+  ax->title += "\n<span size='small'>(where class 11 after " +
+               std::to_string(sum.value("transient_periods", 0)) + " T)</span>";
+  const auto f = Column(map, "frequency_hz"), a = Column(map, "amplitude_a"),
+             late = Column(map, "settled_late");
+  // Mid grey shows on every class a settled cell can have (white, black, the colours).
+  plot::Scatter s{
+      .shape = plot::MarkerShape::kCircle,
+      .size_pt = 1.6,
+      .color = plot::FromHex(0x808080),
+      .label = "settled after " + std::to_string(sum.value("transient_periods", 0)) + " T"};
+  for (std::size_t k = 0; k < late.size(); ++k)
+    if (late[k] > 0.5) {
+      s.x.push_back(a[k]);
+      s.y.push_back(f[k]);
+    }
+  if (!s.x.empty()) {
+    ax->Add(s);
+    ax->legend = plot::LegendLocation::kBest;
+  }
 }
 
 // Fig 5: the basin of each stable equilibrium over (θ0, θ̇0), equilibria marked.
@@ -891,6 +932,87 @@ void BranchPanel(const std::filesystem::path& dir, const nlohmann::json& result,
   ax->legend = plot::LegendLocation::kBest;
   ax->title = DriveTitle(result, param);
   ApplyAxes(r, ParameterLabel(param), "θ<sub>max</sub> (rad)", ax);
+}
+
+// Curves of folds and period doublings over (Im1 = Im2, f): beneath them, when the spec names
+// one with `over`, that period map; fold curves solid, period-doubling curves dashed, one colour
+// per orbit period, each with a dark edge so that it shows on every class colour.
+void CurvesPanel(const std::filesystem::path& dir, const nlohmann::json& result,
+                 const RenderSpec& r, const std::string&, plot::Axes* ax) {
+  const nlohmann::json& sum = result["analysis"]["summary"];
+  const std::string over = sum.value("over", std::string());
+  bool drawn_over = false;
+  if (!over.empty()) {
+    const std::filesystem::path odir = dir.parent_path() / over;
+    std::ifstream in(odir / "result.json");
+    if (in) {
+      const nlohmann::json o = nlohmann::json::parse(in, nullptr, false);
+      if (!o.is_discarded() && HasTable(o, "map")) {
+        PeriodMapPanel(odir, o, r, ax);
+        drawn_over = true;
+      }
+    }
+  }
+  const Table pts = ReadTable(dir, result, tables::kCurvePoints);
+  const auto curve = Column(pts, "curve"), kind = Column(pts, "kind"), per = Column(pts, "period"),
+             f = Column(pts, "frequency_hz"), a = Column(pts, "amplitude_a");
+  // The box the curves were followed in: a curve's last step may end past it; it is cut there.
+  const nlohmann::json fb = sum.value("frequency_hz", nlohmann::json::array({0.0, 1e9}));
+  const nlohmann::json ab = sum.value("amplitude_a", nlohmann::json::array({0.0, 1e9}));
+  const double x0 = ab[0], x1 = ab[1], y0 = fb[0], y1 = fb[1];
+  const auto inside = [&](double x, double y) { return x >= x0 && x <= x1 && y >= y0 && y <= y1; };
+  // Inks legible on the legend's white and, with their dark edge, on every class colour.
+  static const std::uint32_t kInks[] = {0xFF7F0E, 0xE6C200, 0x17BECF, 0x9EDA6B, 0xF781BF, 0xC9A0FF};
+  std::set<std::pair<int, int>> named;
+  for (std::size_t i = 0; i < curve.size();) {
+    std::size_t e = i;
+    while (e < curve.size() && curve[e] == curve[i]) ++e;
+    const int k = int(kind[i]), n = int(per[i]);
+    const plot::Rgba ink = plot::FromHex(kInks[std::size_t(std::max(n, 1) - 1) % 6]);
+    const plot::Dash dash = k == 0 ? plot::Dash::kSolid : plot::Dash::kDashed;
+    // Runs inside the box, each cut at the box where it leaves (linear between curve points).
+    std::vector<std::pair<std::vector<double>, std::vector<double>>> runs(1);
+    for (std::size_t j = i; j < e; ++j) {
+      const bool in = inside(a[j], f[j]);
+      if (j > i && in != inside(a[j - 1], f[j - 1])) {
+        // The crossing on the segment (j − 1, j): the largest t keeping the point inside.
+        double lo = 0.0, hi = 1.0;
+        for (int it = 0; it < 40; ++it) {
+          const double t = 0.5 * (lo + hi);
+          const bool tin =
+              inside(a[j - 1] + t * (a[j] - a[j - 1]), f[j - 1] + t * (f[j] - f[j - 1]));
+          ((tin == inside(a[j - 1], f[j - 1])) ? lo : hi) = t;
+        }
+        const double t = 0.5 * (lo + hi);
+        runs.back().first.push_back(a[j - 1] + t * (a[j] - a[j - 1]));
+        runs.back().second.push_back(f[j - 1] + t * (f[j] - f[j - 1]));
+        if (!in) runs.emplace_back();
+      }
+      if (in) {
+        runs.back().first.push_back(a[j]);
+        runs.back().second.push_back(f[j]);
+      }
+    }
+    for (auto& run : runs) {
+      if (run.first.size() < 2) continue;
+      plot::Line edge{
+          .x = run.first, .y = run.second, .color = plot::colors::kBlack, .width_pt = 2.2};
+      plot::Line line{.x = run.first, .y = run.second, .color = ink, .width_pt = 1.1, .dash = dash};
+      if (named.insert({k, n}).second)
+        line.label =
+            std::string(k == 0 ? "fold" : "period doubling") + ", period " + std::to_string(n);
+      ax->Add(edge);
+      ax->Add(line);
+    }
+    i = e;
+  }
+  ax->legend = plot::LegendLocation::kBest;
+  if (!drawn_over) {
+    const nlohmann::json& d = result.value("drive", nlohmann::json::object());
+    ax->title = "φ = " + AngleText(d.value("phase_rad", 0.0)) +
+                ", α = " + AngleText(result["parameters"]["alpha_rad"].value("value", 0.0));
+    ApplyAxes(r, "I<sub>m1</sub> = I<sub>m2</sub> (A)", "f (Hz)", ax);
+  }
 }
 
 constexpr double kMultiplierView = 3.0;
@@ -1451,8 +1573,11 @@ void Balance(const std::filesystem::path& d, const nlohmann::json& j, const Rend
   BalancePanel(d, j, r, ax);
 }
 void PeriodMap(const std::filesystem::path& d, const nlohmann::json& j, const RenderSpec& r,
-               const std::string&, plot::Axes* ax) {
-  PeriodMapPanel(d, j, r, ax);
+               const std::string& f, plot::Axes* ax) {
+  if (f == "attractor_map")
+    AttractorMapPanel(d, j, r, ax);
+  else
+    PeriodMapPanel(d, j, r, ax);
 }
 void Basins(const std::filesystem::path& d, const nlohmann::json& j, const RenderSpec& r,
             const std::string&, plot::Axes* ax) {
@@ -1494,7 +1619,9 @@ constexpr PanelEntry kPanels[] = {
     {"periodic_orbit", "multiplier_moduli", MultiplierModuliPanel},
     {"continuation", "branch", BranchPanel},
     {"continuation", "multipliers", MultipliersPanel},
+    {"bifurcation_curves", "curves", CurvesPanel},
     {"period_map", "period_map", PeriodMap},
+    {"period_map", "attractor_map", PeriodMap},
     {"basins", "basins", Basins},
     {"equilibrium_ramp", "equilibrium_ramp", RampPanel},
     {"small_oscillations", "decay_rates", DecayPanel},

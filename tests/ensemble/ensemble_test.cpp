@@ -207,6 +207,51 @@ TEST(PeriodMap, OutOfPhaseSmallCurrentFromRestIsPeriodOne) {
   EXPECT_EQ(PeriodOneClaim(m, 0.06).verdict, "holds");
 }
 
+// The attractor map: a cell that the fixed 300-period transient leaves unclassified and that
+// settles later gets the class of its attractor, and SUNDIALS with the same long transient from
+// the same state agrees. Around Fig 6a's (3.5 Hz, 4.3 A) (in phase, α = π/10) all four cells are
+// class 11 after 300 periods; (3.45 Hz, 4.10 A) settles on period 1 after about 2200.
+TEST(PeriodMap, AttractorMapGivesLateSettlingCellsTheirClass) {
+  const Pendulum p = Sine(ModelKind::kCharges, kPi / 10, 1.0, 1.0, 0.0);
+  PeriodMapOptions o;
+  o.frequency_from_hz = 3.45, o.frequency_to_hz = 3.55, o.frequency_count = 2;
+  o.amplitude_from_a = 4.10, o.amplitude_to_a = 4.47, o.amplitude_count = 2;
+  o.sensitivity_sample = 0, o.reference_sample = 0;
+  o.engine.max_step_s = 1e-3;
+  o.settle_cap_periods = 3000;
+  const PeriodMapResult m = ComputePeriodMap(p, 0.0, o);
+  ASSERT_EQ(m.settled_codes.size(), 4u);
+  int late = 0;
+  for (std::size_t c = 0; c < 4; ++c) {
+    // A cell classified after the fixed transient keeps its class.
+    if (m.codes[c] != kPeriodChaotic) {
+      EXPECT_EQ(m.settled_codes[c], m.codes[c]) << c;
+    }
+    if (m.codes[c] != kPeriodChaotic || m.settled_codes[c] == kPeriodChaotic) continue;
+    ++late;
+    const double f = m.frequencies_hz[c / 2], a = m.amplitudes_a[c % 2];
+    StrobeOptions so;
+    so.transient_periods = 3000;
+    so.solver.rtol = 1e-10, so.solver.atol = 1e-12;
+    const Pendulum at = Sine(ModelKind::kCharges, kPi / 10, a, f, 0.0);
+    const StrobeResult r = Stroboscope(at, 1.0 / f, 0.0, o.initial_state, so);
+    EXPECT_EQ(r.period_code, m.settled_codes[c]) << "(" << f << " Hz, " << a << " A)";
+    std::printf(
+        "(%.2f Hz, %.2f A): class 11 after 300 periods, %d after up to 3000 (%d periods), "
+        "SUNDIALS %d\n",
+        f, a, m.settled_codes[c], m.settled_periods[c], r.period_code);
+  }
+  EXPECT_EQ(late, m.settled_late);
+  EXPECT_EQ(m.settle_candidates, 4);
+  EXPECT_GE(late, 1);
+  // The claims can be read on the attractor map like on the map itself.
+  const PeriodMapResult am = AttractorMap(m);
+  EXPECT_EQ(am.codes, m.settled_codes);
+  // A cap at or below the transient is refused.
+  o.settle_cap_periods = o.engine.transient_periods;
+  EXPECT_THROW(ComputePeriodMap(p, 0.0, o), std::invalid_argument);
+}
+
 BasinOptions SmallBasins() {
   BasinOptions o;
   o.theta_count = 40;

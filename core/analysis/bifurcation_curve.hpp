@@ -1,0 +1,104 @@
+// bifurcation_curve.hpp: curves of folds and period doublings of periodic orbits in a plane of
+// two parameters (two-parameter continuation).
+//
+// A fold (a multiplier at +1) or a period doubling (a multiplier at −1) of an orbit of period n·T
+// found by one-parameter continuation is a point of a curve in the plane (p1, p2). The curve is a
+// solution branch of the minimally extended system (Kuznetsov, "Elements of Applied Bifurcation
+// Theory", 3rd ed., §10.2.2 and §10.3; Seydel, "Practical Bifurcation and Stability Analysis",
+// §5.4) in the unknowns z = (x, p1, p2):
+//
+//   Pⁿ(x; p1, p2) − x = 0      (d equations: x is on an orbit of period n)
+//   g(x; p1, p2)        = 0      (g = det(M − I) for a fold, det(M + I) for a period doubling,
+//                                 M = DPⁿ the monodromy matrix)
+//
+// d + 1 equations in d + 2 unknowns: a curve, followed by pseudo-arclength as one-parameter
+// branches are (periodic_orbit.hpp), through turning points in either parameter. The Jacobian is
+// [M − I, ∂F/∂p1, ∂F/∂p2; ∇g]; M comes from the variational equations, the parameter columns and
+// ∇g by forward differences of the flow and of M (d + 2 more shots with the variational
+// equations). The corrector is a chord Newton: the Jacobian of the last converged point, renewed
+// when the residual stops shrinking. Along the curve each point keeps its multipliers: the other
+// multiplier's modulus tells whether the orbit changes stability there (|μ₂| < 1) or an unstable
+// orbit passes the test (|μ₂| > 1), and a fold curve passing the Neimark–Sacker test or a double
+// multiplier is where two curves meet (cusp, a 1:1 or 1:2 resonance). The curve ends at the
+// parameter box, after max_points, where its step falls below min_step, where the orbit's largest
+// |μ| exceeds max_multiplier (single shooting's accuracy), where it closes on itself, or where it
+// stalls: many points on which only the state moves (seen on the pendulum where a fold curve
+// creeps along the state at fixed (f, Im), at a near-singular extended Jacobian).
+//
+//   const SystemAt2 at = [](double w, double g) { return SweptSystem{...(w, g)..., 2 * kPi / w}; };
+//   BifurcationCurve c = ContinueBifurcationCurve(at, CurveKind::kFold, 1, {w0, g0}, x0, +1, {});
+//   for (const CurvePoint& q : c.points) use(q.p[0], q.p[1]);
+#pragma once
+
+#include <array>
+#include <complex>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "core/analysis/bifurcation.hpp"
+#include "core/solve/integrator.hpp"
+
+namespace magpend {
+
+// The system at (p1, p2) and its drive period.
+using SystemAt2 = std::function<SweptSystem(double p1, double p2)>;
+
+enum class CurveKind { kFold, kPeriodDoubling };
+// "fold" or "period_doubling" (as the one-parameter events name them).
+std::string CurveKindName(CurveKind k);
+
+struct CurveOptions {
+  std::array<double, 2> from = {0.0, 0.0};  // the curve ends when (p1, p2) leaves the box
+  std::array<double, 2> to = {1.0, 1.0};    // to > from in both
+  double initial_step = 0.01;               // first arclength step in (x, p1, p2), > 0
+  double min_step = 1e-5;                   // the curve ends when the step falls below, > 0
+  double max_step = 0.1;                    // longest step, >= initial_step
+  int max_points = 200;                     // points on the curve, >= 2
+  int max_corrector_iterations = 10;        // chord Newton iterations per point, >= 1
+  double max_turn_rad = 0.4;                // a step whose tangent turns more is redone shorter
+  double fd_step = 1e-6;                    // forward differences: h = fd_step · (1 + |v|), > 0
+  double tolerance = 1e-8;       // converged: ‖Pⁿ(x) − x‖ and |g| below tolerance
+                                 // · scale (scale: (1 + ‖x‖) ‖M‖ and 1 + ‖M‖²)
+  double max_residual = 1e-3;    // and ‖Pⁿ(x) − x‖ below this in any case: a
+                                 // monodromy of large norm (strong shear) would
+                                 // otherwise excuse any residual (1e-3: the period
+                                 // maps' closure tolerance, rad)
+  double max_multiplier = 1e3;   // the curve ends where the largest |μ| exceeds this
+  int stall_points = 40;         // the curve ends where its last stall_points points
+  double stall_distance = 1e-3;  // moved less than this in (p1, p2), each parameter
+                                 // scaled by its box (the state alone moving)
+  IntegratorOptions solver{.method = Method::kArkodeErk, .rtol = 1e-10, .atol = 1e-12};
+  bool IsValid(std::string* why) const;
+};
+
+struct CurvePoint {
+  std::array<double, 2> p = {0.0, 0.0};           // (p1, p2)
+  std::vector<double> state;                      // x: a strobe point of the orbit
+  std::vector<std::complex<double>> multipliers;  // of M at the point, |μ| descending
+  double residual = 0.0;                          // ‖Pⁿ(x) − x‖
+  double test = 0.0;                              // g at the point (≈ 0)
+  double other_modulus = 0.0;  // |μ| of the multiplier farthest from the critical ±1
+  double arclength = 0.0;      // along the curve from its start, in (x, p1, p2)
+};
+
+struct BifurcationCurve {
+  bool ok = false;
+  std::string message;  // why not ok (the start did not converge onto the curve)
+  CurveKind kind = CurveKind::kFold;
+  int period = 1;
+  std::vector<CurvePoint> points;  // in order along the curve
+  std::string end_reason;          // "parameter bound", "max points", "step below min_step",
+                                   // "multiplier above max_multiplier", "closed loop",
+                                   // "stalled in the parameters"
+  long shots = 0;                  // integrations with the variational equations
+};
+
+// Follows the curve of `kind` points of period-`period` orbits from (p, x): the start is first
+// corrected onto the curve with p2 held (Newton in (x, p1)), then continued with the initial
+// direction of p2 given by `direction` (+1 or −1).
+BifurcationCurve ContinueBifurcationCurve(const SystemAt2& at, CurveKind kind, int period,
+                                          std::array<double, 2> p, const std::vector<double>& x,
+                                          int direction, const CurveOptions& options);
+
+}  // namespace magpend

@@ -1,0 +1,496 @@
+// The two-parameter kind: curves of folds and period doublings over (f, Im1 = Im2).
+#include "pipeline/kinds/curves.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <limits>
+#include <map>
+#include <memory>
+#include <utility>
+
+#include "core/analysis/tables.hpp"
+#include "core/ensemble/thread_pool.hpp"
+#include "core/io/csv.hpp"
+#include "core/model/pendulum.hpp"
+#include "pipeline/kinds/orbits.hpp"
+#include "pipeline/spec/read_options.hpp"
+#include "pipeline/spec/spec.hpp"
+
+namespace magpend {
+
+using spec_detail::MapReader;
+using spec_detail::Range;
+
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr double kMaxFrequency = 1e3, kMaxAmplitude = 10.0;
+
+std::array<double, 2> ReadBox(MapReader& m, const std::string& key, Range r,
+                              std::array<double, 2> v) {
+  MapReader b = m.TakeMap(key);
+  v[0] = b.RequireNumber("from", r).value_or(v[0]);
+  v[1] = b.RequireNumber("to", r).value_or(v[1]);
+  if (b.present() && !(v[1] > v[0])) b.Error("to", "to must exceed from");
+  b.Finish();
+  return v;
+}
+
+// Sign-aware code of a curve kind, as the branch events number them.
+int KindCode(CurveKind k) { return k == CurveKind::kFold ? 0 : 2; }
+
+nlohmann::json MultipliersJson(const std::vector<std::complex<double>>& mu) {
+  nlohmann::json a = nlohmann::json::array();
+  for (const auto& m : mu)
+    a.push_back({{"real", m.real()}, {"imag", m.imag()}, {"abs", std::abs(m)}});
+  return a;
+}
+
+// One curve, both directions from its start joined in order along it.
+struct FollowedCurve {
+  CurveKind kind = CurveKind::kFold;
+  int period = 1;
+  int seed = 0;
+  std::array<double, 2> start{};
+  std::vector<CurvePoint> points;
+  std::string end_first, end_last;  // the ends' reasons (first point's end, last point's end)
+  long shots = 0;
+  std::string message;  // when the start did not converge
+};
+
+// Distance in the box's units (each axis scaled to 1) from (f, a) to the polyline of a curve.
+double DistanceToCurve(const FollowedCurve& c, double f, double a, double sf, double sa) {
+  double best = std::numeric_limits<double>::infinity();
+  for (std::size_t k = 0; k < c.points.size(); ++k) {
+    const double x0 = c.points[k].p[0] / sf, y0 = c.points[k].p[1] / sa;
+    if (k + 1 == c.points.size()) {
+      best = std::min(best, std::hypot(f / sf - x0, a / sa - y0));
+      break;
+    }
+    const double x1 = c.points[k + 1].p[0] / sf, y1 = c.points[k + 1].p[1] / sa;
+    const double dx = x1 - x0, dy = y1 - y0, len2 = dx * dx + dy * dy;
+    double t = len2 > 0 ? ((f / sf - x0) * dx + (a / sa - y0) * dy) / len2 : 0.0;
+    t = std::clamp(t, 0.0, 1.0);
+    best = std::min(best, std::hypot(f / sf - (x0 + t * dx), a / sa - (y0 + t * dy)));
+  }
+  return best;
+}
+
+// The period map of `over` as a grid of codes: rows frequencies, columns amplitudes.
+struct MapGrid {
+  std::vector<double> f, a;  // the axes' values, increasing
+  std::vector<int> code;     // f-major
+  [[nodiscard]] int At(long i, long j) const {
+    return code[std::size_t(i) * a.size() + std::size_t(j)];
+  }
+};
+
+bool ReadMapGrid(const std::filesystem::path& file, MapGrid* g, std::string* why) {
+  const Table t = ReadTable(file, tables::kPeriodMap);
+  const auto f = Column(t, "frequency_hz"), a = Column(t, "amplitude_a"),
+             c = Column(t, "period_code");
+  std::vector<double> fs = f, as = a;
+  std::sort(fs.begin(), fs.end());
+  fs.erase(std::unique(fs.begin(), fs.end()), fs.end());
+  std::sort(as.begin(), as.end());
+  as.erase(std::unique(as.begin(), as.end()), as.end());
+  if (fs.size() < 2 || as.size() < 2 || fs.size() * as.size() != c.size()) {
+    *why = "the period map does not fill a grid";
+    return false;
+  }
+  g->f = fs;
+  g->a = as;
+  g->code.assign(c.size(), -1);
+  for (std::size_t k = 0; k < c.size(); ++k) {
+    const auto i = std::lower_bound(fs.begin(), fs.end(), f[k]) - fs.begin();
+    const auto j = std::lower_bound(as.begin(), as.end(), a[k]) - as.begin();
+    g->code[std::size_t(i) * as.size() + std::size_t(j)] = int(c[k]);
+  }
+  return true;
+}
+
+bool Periodic(int code) { return code >= 1 && code <= 10; }
+
+// How the curves sit on the map: (1) along each curve, sampled every half cell, whether the cells
+// 1.5 cells to either side (normal to the curve) differ in class; (2) of the map's boundaries
+// between neighbouring cells of different classes with a periodic class on at least one side,
+// the share within 2 cells of some curve (all such boundaries, and those between two periodic
+// classes).
+nlohmann::json CompareWithMap(const MapGrid& g, const std::vector<FollowedCurve>& curves) {
+  const double f0 = g.f.front(), df = (g.f.back() - f0) / double(g.f.size() - 1);
+  const double a0 = g.a.front(), da = (g.a.back() - a0) / double(g.a.size() - 1);
+  const auto cell = [&](double u, double v, int* code) {  // u: amplitude index, v: frequency
+    const long j = std::lround(u), i = std::lround(v);
+    if (i < 0 || j < 0 || i >= long(g.f.size()) || j >= long(g.a.size())) return false;
+    *code = g.At(i, j);
+    return true;
+  };
+  nlohmann::json per = nlohmann::json::array();
+  long samples_all = 0, separating_all = 0;
+  for (const FollowedCurve& c : curves) {
+    long samples = 0, separating = 0;
+    for (std::size_t k = 0; k + 1 < c.points.size(); ++k) {
+      const double u0 = (c.points[k].p[1] - a0) / da, v0 = (c.points[k].p[0] - f0) / df;
+      const double u1 = (c.points[k + 1].p[1] - a0) / da, v1 = (c.points[k + 1].p[0] - f0) / df;
+      const double len = std::hypot(u1 - u0, v1 - v0);
+      if (!(len > 0)) continue;
+      const double nu = -(v1 - v0) / len, nv = (u1 - u0) / len;
+      const int steps = std::max(1, int(std::ceil(len / 0.5)));
+      for (int s = 0; s < steps; ++s) {
+        const double t = (s + 0.5) / steps, u = u0 + t * (u1 - u0), v = v0 + t * (v1 - v0);
+        int cp = 0, cm = 0;
+        if (!cell(u + 1.5 * nu, v + 1.5 * nv, &cp) || !cell(u - 1.5 * nu, v - 1.5 * nv, &cm))
+          continue;
+        ++samples;
+        separating += cp != cm;
+      }
+    }
+    samples_all += samples;
+    separating_all += separating;
+    per.push_back({{"samples", samples},
+                   {"separating", separating},
+                   {"separating_share", samples > 0 ? double(separating) / samples : kNaN}});
+  }
+  // Boundaries of the map near a curve: in cell units.
+  const double sf = df, sa = da;
+  long boundaries = 0, near = 0, pp = 0, pp_near = 0;
+  const long nf = long(g.f.size()), na = long(g.a.size());
+  for (long i = 0; i < nf; ++i)
+    for (long j = 0; j < na; ++j)
+      for (int dir = 0; dir < 2; ++dir) {
+        const long i2 = i + (dir == 0), j2 = j + (dir == 1);
+        if (i2 >= nf || j2 >= na) continue;
+        const int c1 = g.At(i, j), c2 = g.At(i2, j2);
+        if (c1 == c2 || c1 < 0 || c2 < 0 || !(Periodic(c1) || Periodic(c2))) continue;
+        const double f = f0 + df * (double(i + i2) / 2), a = a0 + da * (double(j + j2) / 2);
+        bool close = false;
+        for (const FollowedCurve& c : curves)
+          if (DistanceToCurve(c, f, a, sf, sa) <= 2.0) {
+            close = true;
+            break;
+          }
+        ++boundaries;
+        near += close;
+        if (Periodic(c1) && Periodic(c2)) {
+          ++pp;
+          pp_near += close;
+        }
+      }
+  return {{"per_curve", per},
+          {"samples", samples_all},
+          {"separating", separating_all},
+          {"separating_share", samples_all > 0 ? double(separating_all) / samples_all : kNaN},
+          {"boundaries_with_periodic_side", boundaries},
+          {"boundaries_near_a_curve", near},
+          {"boundaries_near_share", boundaries > 0 ? double(near) / boundaries : kNaN},
+          {"periodic_periodic_boundaries", pp},
+          {"periodic_periodic_near_a_curve", pp_near},
+          {"periodic_periodic_near_share", pp > 0 ? double(pp_near) / pp : kNaN},
+          {"method",
+           "a curve separates where the cells 1.5 cells to either side of it (normal to the "
+           "curve, sampled every half cell) differ in class; a boundary (neighbouring cells of "
+           "different classes, one of them periodic) is near a curve within 2 cells"}};
+}
+
+}  // namespace
+
+SystemAt2 PendulumPlane(const Pendulum& p) {
+  const auto& d = dynamic_cast<const SineDrive&>(p.drive());
+  const ModelKind kind = p.kind();
+  const PendulumParameters params = p.parameters();
+  const double phase = d.phase_rad();
+  return [=](double f, double a) {
+    auto drive = std::make_shared<SineDrive>(a, a, f, phase);
+    return SweptSystem{std::make_shared<Pendulum>(kind, params, drive), 1.0 / f};
+  };
+}
+
+BifurcationCurvesAnalysis BifurcationCurvesAnalysis::Read(MapReader& m, const ExperimentSpec&) {
+  BifurcationCurvesAnalysis a;
+  a.frequency_hz = ReadBox(m, "frequency_hz", Range{0, kMaxFrequency, true}, a.frequency_hz);
+  a.amplitude_a = ReadBox(m, "amplitude_a", Range{0, kMaxAmplitude}, a.amplitude_a);
+  const std::array<double, 2> state = spec_detail::ReadState(m, "initial_state", {0.57, 5.0});
+  a.search.max_period = 1;
+  a.search.search_periods = 24;
+  ReadOrbitSearch(m, &a.search);
+  const YAML::Node seeds = m.TakeNode("seeds");
+  if (!seeds.IsDefined()) m.Error("seeds", "required list of seeds is missing");
+  if (seeds.IsDefined() && (!seeds.IsSequence() || seeds.size() == 0))
+    m.Error("seeds", "expected a list of {frequency_hz, amplitude_a, period}");
+  for (std::size_t k = 0; seeds.IsSequence() && k < seeds.size() && k < 64; ++k) {
+    MapReader s(seeds[k], m.path() + ".seeds[" + std::to_string(k) + "]", m.diagnostics());
+    CurveSeed seed;
+    seed.frequency_hz =
+        s.RequireNumber("frequency_hz", Range{0, kMaxFrequency, true}).value_or(1.0);
+    seed.amplitude_a = s.RequireNumber("amplitude_a", Range{0, kMaxAmplitude}).value_or(1.0);
+    seed.period = a.search.only_period > 0 ? a.search.only_period : 1;
+    if (auto v = s.TakeInteger("period", 1, kMaxOrbitPeriod)) seed.period = int(*v);
+    seed.initial_state = spec_detail::ReadState(s, "initial_state", state);
+    if (!(seed.frequency_hz >= a.frequency_hz[0] && seed.frequency_hz <= a.frequency_hz[1]))
+      s.Error("frequency_hz", "the seed lies outside the box's frequency_hz range");
+    if (!(seed.amplitude_a >= a.amplitude_a[0] && seed.amplitude_a <= a.amplitude_a[1]))
+      s.Error("amplitude_a", "the seed lies outside the box's amplitude_a range");
+    s.Finish();
+    a.seeds.push_back(seed);
+  }
+  if (seeds.IsSequence() && seeds.size() > 64) m.Error("seeds", "at most 64 seeds");
+  ContinuationOptions& o = a.options;
+  o.initial_step = m.TakeNumber("initial_step", o.initial_step, Range{0, 10, true});
+  o.max_step = m.TakeNumber("max_step", o.max_step, Range{0, 10, true});
+  if (!(o.min_step <= o.initial_step && o.initial_step <= o.max_step))
+    m.Error("initial_step", "steps must satisfy min_step <= initial_step <= max_step");
+  if (auto v = m.TakeInteger("max_points", 2, 100000)) o.max_points = int(*v);
+  CurveOptions& c = a.curve;
+  c.initial_step = m.TakeNumber("curve_initial_step", c.initial_step, Range{0, 10, true});
+  c.max_step = m.TakeNumber("curve_max_step", c.max_step, Range{0, 10, true});
+  if (!(c.min_step <= c.initial_step && c.initial_step <= c.max_step))
+    m.Error("curve_initial_step",
+            "steps must satisfy min_step <= curve_initial_step <= curve_max_step");
+  if (auto v = m.TakeInteger("curve_max_points", 2, 100000)) c.max_points = int(*v);
+  if (auto v = m.TakeInteger("max_curves", 1, 100)) a.max_curves = int(*v);
+  if (auto v = m.TakeString("over", 100)) {
+    if (!spec_detail::ValidId(*v))
+      m.Error("over", "'" + *v + "' is not an experiment id");
+    else
+      a.over = *v;
+  }
+  return a;
+}
+
+void BifurcationCurvesAnalysis::Quick() {
+  search.transient_periods = std::min(search.transient_periods, 100);
+  options.max_points = std::min(options.max_points, 60);
+  curve.max_points = std::min(curve.max_points, 30);
+  max_curves = std::min(max_curves, 4);
+  search.shooting.samples_per_period = std::min(search.shooting.samples_per_period, 64);
+}
+
+std::vector<TableSchema> BifurcationCurvesAnalysis::Tables(const BifurcationCurvesAnalysis&) {
+  return {tables::kCurvePoints, tables::kCurveStarts};
+}
+
+Cost BifurcationCurvesAnalysis::Estimate(const ExperimentSpec&) const {
+  // The slowest drive period in the box; per branch point about 4 corrector iterations with the
+  // variational equation (≈ 3 times the state's work) and one more for ∂F/∂p; per curve point
+  // the Jacobian (4 shots with the variational equation) and about 3 corrector shots.
+  const double period = 1.0 / std::max(frequency_hz[0], 1e-3);
+  const int n = std::max(1, search.only_period);
+  double seconds = 0.0;
+  for (const CurveSeed& s : seeds) {
+    seconds += (search.transient_periods + search.search_periods) / s.frequency_hz;
+    seconds += 2.0 * options.max_points * (4.0 * 3.0 + 1.0) * s.period * period;
+  }
+  seconds += 2.0 * max_curves * curve.max_points * 7.0 * 3.0 * n * period;
+  const double points =
+      double(seeds.size()) * 2 * options.max_points + 2.0 * max_curves * curve.max_points;
+  return {.steps = Cost::AdaptiveSteps(seconds, 0.0),
+          .bytes = Cost::TableBytes(points, 15),
+          .what = Cost::Num(double(seeds.size())) + " seed branches and up to " +
+                  Cost::Num(max_curves) + " curves of " + Cost::Num(curve.max_points) +
+                  " points each way"};
+}
+
+AnalysisOutput BifurcationCurvesAnalysis::Run(const RunContext& ctx) const {
+  const auto t_start = std::chrono::steady_clock::now();
+  const SystemAt2 plane = PendulumPlane(ctx.pendulum);
+  const IntegratorOptions solver = ShootingSolver(ctx.spec.solver);
+  const double sf = frequency_hz[1] - frequency_hz[0], sa = amplitude_a[1] - amplitude_a[0];
+  std::vector<FollowedCurve> curves;
+  Table starts = tables::kCurveStarts.Make();
+  nlohmann::json seeds_json = nlohmann::json::array();
+  long shots = 0;
+  int skipped = 0;
+  for (std::size_t si = 0; si < seeds.size(); ++si) {
+    const CurveSeed& seed = seeds[si];
+    const SystemAt line = [&plane, a = seed.amplitude_a](double f) { return plane(f, a); };
+    OrbitSearchOptions so = search;
+    so.only_period = seed.period;
+    so.max_period = std::max(so.max_period, seed.period);
+    so.search_periods = std::max(so.search_periods, so.max_period + 1);
+    so.shooting.solver = solver;
+    const SweptSystem s0 = line(seed.frequency_hz);
+    const OrbitSearchResult found = FindOrbits(*s0.system, s0.drive_period_s, 0.0,
+                                               {seed.initial_state[0], seed.initial_state[1]}, so);
+    nlohmann::json sj = {{"frequency_hz", seed.frequency_hz},
+                         {"amplitude_a", seed.amplitude_a},
+                         {"period", seed.period},
+                         {"initial_state", seed.initial_state}};
+    const PeriodicOrbit* first = nullptr;
+    for (const auto& q : found.orbits)
+      if (!first || (q.stable && !first->stable)) first = &q;
+    if (!found.ok || !first) {
+      sj["found"] = false;
+      sj["message"] = found.ok ? "no orbit of period " + std::to_string(seed.period) +
+                                     " found from the seed's trajectory"
+                               : found.message;
+      seeds_json.push_back(sj);
+      continue;
+    }
+    ContinuationOptions o = options;
+    o.from = frequency_hz[0];
+    o.to = frequency_hz[1];
+    o.shooting = so.shooting;
+    // Down and up in f side by side (each half is independent of the other).
+    std::array<ContinuationResult, 2> branch;
+    RunParallel(2, 0, [&](std::size_t k) {
+      ContinuationOptions ok = o;
+      ok.direction = k == 0 ? -1 : +1;
+      branch[k] = ContinueOrbit(line, seed.frequency_hz, *first, ok);
+    });
+    std::vector<BranchEvent> events;
+    std::vector<std::string> ends;
+    int inaccurate = 0;  // events whose orbit's residual is above the curves' max_residual
+    for (const ContinuationResult& r : branch) {
+      shots += r.shots;
+      ends.push_back(r.ok ? r.end_reason : r.message);
+      for (const BranchEvent& e : r.events) {
+        if (!e.located || (e.kind != "fold" && e.kind != "period_doubling")) continue;
+        if (e.orbit.residual < curve.max_residual)
+          events.push_back(e);
+        else
+          ++inaccurate;
+      }
+    }
+    sj["found"] = true;
+    sj["orbit_period"] = first->period;
+    sj["stable"] = first->stable;
+    sj["multipliers"] = MultipliersJson(first->multipliers);
+    sj["branch_ends"] = ends;
+    sj["events"] = events.size();
+    sj["events_above_max_residual"] = inaccurate;
+    seeds_json.push_back(sj);
+    for (const BranchEvent& e : events) {
+      const CurveKind kind = e.kind == "fold" ? CurveKind::kFold : CurveKind::kPeriodDoubling;
+      const int period = e.orbit.period;
+      // An event on a curve already followed (its mirror orbit's, or another seed's) is not
+      // followed again.
+      int on = -1;
+      for (std::size_t c = 0; c < curves.size() && on < 0; ++c)
+        if (curves[c].kind == kind && curves[c].period == period &&
+            DistanceToCurve(curves[c], e.parameter, seed.amplitude_a, sf, sa) < 2e-3)
+          on = int(c);
+      if (on < 0 && int(curves.size()) >= max_curves) {
+        ++skipped;
+        starts.AddRow({double(si), double(KindCode(kind)), double(period), e.parameter,
+                       seed.amplitude_a, -2.0, 1.0});
+        continue;
+      }
+      if (on >= 0) {
+        starts.AddRow({double(si), double(KindCode(kind)), double(period), e.parameter,
+                       seed.amplitude_a, -1.0, 1.0});
+        continue;
+      }
+      CurveOptions co = curve;
+      co.from = {frequency_hz[0], amplitude_a[0]};
+      co.to = {frequency_hz[1], amplitude_a[1]};
+      co.solver = solver;
+      FollowedCurve fc;
+      fc.kind = kind;
+      fc.period = period;
+      fc.seed = int(si);
+      fc.start = {e.parameter, seed.amplitude_a};
+      // Both directions from the start side by side.
+      std::array<BifurcationCurve, 2> half;
+      RunParallel(2, 0, [&](std::size_t k) {
+        half[k] = ContinueBifurcationCurve(plane, kind, period, {e.parameter, seed.amplitude_a},
+                                           e.orbit.state, k == 0 ? -1 : +1, co);
+      });
+      const BifurcationCurve& down = half[0];
+      const BifurcationCurve& up = half[1];
+      fc.shots = down.shots + up.shots;
+      shots += fc.shots;
+      if (!down.ok || !up.ok) {
+        fc.message = !down.ok ? down.message : up.message;
+      } else {
+        for (auto it = down.points.rbegin(); it != down.points.rend(); ++it)
+          if (std::next(it) != down.points.rend()) fc.points.push_back(*it);
+        fc.points.insert(fc.points.end(), up.points.begin(), up.points.end());
+        fc.end_first = down.end_reason;
+        fc.end_last = up.end_reason;
+      }
+      starts.AddRow({double(si), double(KindCode(kind)), double(period), e.parameter,
+                     seed.amplitude_a, fc.points.empty() ? -3.0 : double(curves.size()), 1.0});
+      curves.push_back(std::move(fc));
+    }
+  }
+  Table points = tables::kCurvePoints.Make();
+  nlohmann::json curves_json = nlohmann::json::array();
+  for (std::size_t c = 0; c < curves.size(); ++c) {
+    const FollowedCurve& fc = curves[c];
+    double flo = kNaN, fhi = kNaN, alo = kNaN, ahi = kNaN;
+    for (std::size_t k = 0; k < fc.points.size(); ++k) {
+      const CurvePoint& q = fc.points[k];
+      const auto mu = [&](std::size_t i) {
+        return i < q.multipliers.size() ? q.multipliers[i] : std::complex<double>(kNaN, kNaN);
+      };
+      points.AddRow({double(c), double(k), double(KindCode(fc.kind)), double(fc.period), q.p[0],
+                     q.p[1], q.state[0], q.state[1], mu(0).real(), mu(0).imag(), mu(1).real(),
+                     mu(1).imag(), q.other_modulus, q.residual, q.test});
+      flo = std::isnan(flo) ? q.p[0] : std::min(flo, q.p[0]);
+      fhi = std::isnan(fhi) ? q.p[0] : std::max(fhi, q.p[0]);
+      alo = std::isnan(alo) ? q.p[1] : std::min(alo, q.p[1]);
+      ahi = std::isnan(ahi) ? q.p[1] : std::max(ahi, q.p[1]);
+    }
+    curves_json.push_back({{"curve", c},
+                           {"kind", CurveKindName(fc.kind)},
+                           {"name", BranchEventName(CurveKindName(fc.kind))},
+                           {"period", fc.period},
+                           {"seed", fc.seed},
+                           {"start", {{"frequency_hz", fc.start[0]}, {"amplitude_a", fc.start[1]}}},
+                           {"points", fc.points.size()},
+                           {"frequency_range", {flo, fhi}},
+                           {"amplitude_range", {alo, ahi}},
+                           {"ends", {fc.end_first, fc.end_last}},
+                           {"shots", fc.shots},
+                           {"message", fc.message}});
+  }
+  AnalysisOutput out;
+  out.summary = {
+      {"frequency_hz", frequency_hz},
+      {"amplitude_a", amplitude_a},
+      {"seeds", seeds_json},
+      {"curves", curves_json},
+      {"curves_followed", curves.size()},
+      {"events_not_followed", skipped},
+      {"shots", shots},
+      {"run_time_s",
+       std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count()},
+      {"method",
+       {{"curves",
+         "pseudo-arclength on (P^n(x) - x, g) = 0 in (x, f, Im), g = det(M - I) (fold) or "
+         "det(M + I) (period doubling); chord Newton, Jacobian by forward differences of the "
+         "flow and of M"},
+        {"seeds",
+         "orbit by Newton shooting from the seed's trajectory, continued in f at the "
+         "seed's Im; each located fold and period doubling starts a curve"},
+        {"tolerance", curve.tolerance},
+        {"steps", {curve.min_step, curve.initial_step, curve.max_step}},
+        {"max_points", curve.max_points},
+        {"max_curves", max_curves},
+        {"solver",
+         std::string(MethodName(solver.method)) + ", rtol " + std::to_string(solver.rtol)}}}};
+  if (!over.empty()) {
+    out.summary["over"] = over;
+    const std::filesystem::path file = ctx.out_root / over / "data" / "map.csv";
+    if (std::filesystem::exists(file)) {
+      try {
+        MapGrid g;
+        std::string why;
+        if (ReadMapGrid(file, &g, &why))
+          out.summary["map_comparison"] = CompareWithMap(g, curves);
+        else
+          out.summary["over_error"] = why;
+      } catch (const std::exception& ex) {
+        out.summary["over_error"] = ex.what();
+      }
+    } else {
+      out.summary["over_error"] = "no " + file.string() + " (run " + over + " first)";
+    }
+  }
+  out.tables = {std::move(points), std::move(starts)};
+  return out;
+}
+
+}  // namespace magpend
