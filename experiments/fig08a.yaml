@@ -29,6 +29,7 @@ analysis:
   transient_periods: 200
   sample_periods: 32
   lyapunov_periods: 32
+  check_by_shooting: true
 render:
   figure: [maxima, lyapunov]
   width_mm: 160

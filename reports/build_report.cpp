@@ -643,6 +643,44 @@ Table AttractorTable(const std::vector<const Entry*>& runs) {
   return t;
 }
 
+// The bifurcation diagrams whose disagreeing values were checked by shooting: how many changed
+// class, and claim 8 before and after.
+Table ClassCheckTable(const std::vector<const Entry*>& runs) {
+  Table t{.columns = {{.header = "experiment", .width = 0.17},
+                      {.header = "class and λ₁ disagree (checked)", .width = 0.17},
+                      {.header = "stable orbit confirmed the class", .width = 0.15},
+                      {.header = "11 → periodic", .width = 0.1},
+                      {.header = "λ₁ agrees, before → after", .width = 0.16},
+                      {.header = "consistent after", .width = 0.1},
+                      {.header = "claim 8, before → after", .width = 0.15}},
+          .size_pt = 7.0};
+  for (const Entry* e : runs) {
+    const json& sm = e->r["analysis"]["summary"];
+    const json& c = sm["class_checks"];
+    const json outcomes = c.value("outcomes", json::object());
+    const int compared = sm.value("lyapunov_compared", 0);
+    const auto share = [compared](int n) {
+      return compared > 0 ? JsonNum(json(double(n) / compared), 3) : std::string("–");
+    };
+    std::string before = "–", after = "–";
+    for (const json& cl : e->r.value("claims", json::array()))
+      if (cl.value("claim", 0) == 8) before = cl.value("verdict", std::string("–"));
+    if (c.contains("claim_8_after") && c["claim_8_after"].is_object())
+      after = c["claim_8_after"].value("verdict", std::string("–"));
+    t.rows.push_back(
+        {.cells = {{.text = Text().Link("#" + e->id, e->id)},
+                   {.text = std::to_string(c.value("disagreeing", 0)) + " (" +
+                            std::to_string(c.value("checked", 0)) + ")"},
+                   {.text = std::to_string(outcomes.value("confirmed", 0))},
+                   {.text = std::to_string(outcomes.value("settles on a stable orbit", 0))},
+                   {.text = share(sm.value("lyapunov_agrees_with_period", 0)) + " → " +
+                            share(c.value("lyapunov_agrees_with_period_after", 0))},
+                   {.text = share(c.value("consistent_after", 0))},
+                   {.text = before + " → " + after}}});
+  }
+  return t;
+}
+
 void AddBifurcationStructure(const std::vector<Entry>& entries, const fs::path& out_dir,
                              Document* doc) {
   const std::set<std::string> overs = OrbitOvers(entries);
@@ -658,7 +696,11 @@ void AddBifurcationStructure(const std::vector<Entry>& entries, const fs::path& 
         e.r["analysis"]["summary"].value("search", std::string()) == "close_returns")
       upos.push_back(&e);
   }
-  if (all.empty()) return;
+  std::vector<const Entry*> checked;
+  for (const Entry& e : entries)
+    if (e.ok() && e.Kind() == "bifurcation" && e.r["analysis"]["summary"].contains("class_checks"))
+      checked.push_back(&e);
+  if (all.empty() && checked.empty()) return;
   doc->Add(Heading{.title = "Beyond the paper: the bifurcation structure",
                    .id = "bifurcation-structure",
                    .short_title = "Bifurcation structure"});
@@ -739,6 +781,20 @@ void AddBifurcationStructure(const std::vector<Entry>& entries, const fs::path& 
                      "classified again; claims 5–7 are read on both maps."),
         .style = "small"});
     doc->Add(AttractorTable(attractors));
+  }
+  if (!checked.empty()) {
+    doc->Add(Paragraph{
+        .text = Text()
+                    .Bold("Classes checked by shooting")
+                    .Add(": on the bifurcation diagrams, every value whose period class and λ₁ "
+                         "disagree (a periodic class with λ₁ ≥ 0.02 s⁻¹, or class 11 with λ₁ ≤ "
+                         "−0.02 s⁻¹) is shot from its last strobe point. A stable orbit of the "
+                         "class confirms it (λ₁ over the short accumulation was wrong); class 11 "
+                         "takes the period of a stable orbit found from the close returns there (a "
+                         "transient still contracting); an unstable orbit turns a periodic class "
+                         "into 11. Claim 8 is read again on the classes after the check."),
+        .style = "small"});
+    doc->Add(ClassCheckTable(checked));
   }
   Group grid{.kind = GroupKind::kGrid};
   for (const Entry* e : all) grid.Add(EntryCard(*e, out_dir));

@@ -66,7 +66,7 @@ struct CurveOptions {
                                  // maps' closure tolerance, rad)
   double max_multiplier = 1e3;   // the curve ends where the largest |μ| exceeds this
   int stall_points = 40;         // the curve ends where its last stall_points points
-  double stall_distance = 1e-3;  // moved less than this in (p1, p2), each parameter
+  double stall_distance = 2e-4;  // moved less than this in (p1, p2), each parameter
                                  // scaled by its box (the state alone moving)
   IntegratorOptions solver{.method = Method::kArkodeErk, .rtol = 1e-10, .atol = 1e-12};
   bool IsValid(std::string* why) const;

@@ -387,6 +387,59 @@ OrbitSearchResult FindOrbits(const OdeSystem& system, double drive_period_s, dou
 
 // --- continuation ------------------------------------------------------------------------------
 
+ClassCheck CheckClassByShooting(const OdeSystem& system, double drive_period_s,
+                                const std::vector<double>& x, int code, double lambda,
+                                const ClassCheckOptions& o) {
+  ClassCheck c;
+  c.code = c.refined_code = code;
+  const bool periodic = code >= 1 && code <= kMaxOrbitPeriod;
+  c.candidate =
+      std::isfinite(lambda) && ((periodic && lambda > o.positive_per_s) ||
+                                (code == kMaxOrbitPeriod + 1 && lambda < -o.negative_per_s));
+  if (!c.candidate) return c;
+  const auto take = [&c](const PeriodicOrbit& q) {
+    c.converged = true;
+    c.orbit_period = q.period;
+    c.stable = q.stable;
+    c.max_multiplier = q.multipliers.empty() ? 0.0 : std::abs(q.multipliers.front());
+    c.residual = q.residual;
+  };
+  if (periodic) {
+    const PeriodicOrbit q = ShootPeriodicOrbit(system, drive_period_s, 0.0, code, x, o.shooting);
+    if (!q.ok) {
+      c.outcome = "not converged";
+      return c;
+    }
+    take(q);
+    if (q.stable) {
+      c.refined_code = q.period;
+      c.outcome = "confirmed";
+    } else {
+      c.refined_code = kMaxOrbitPeriod + 1;
+      c.outcome = "periodic orbit unstable";
+    }
+    return c;
+  }
+  OrbitSearchOptions so;
+  so.transient_periods = 0;
+  so.search_periods = o.search_periods;
+  so.max_period = kMaxOrbitPeriod;
+  so.radius = 1e9;  // every local minimum of the return distance is a guess
+  so.max_guesses = o.max_guesses;
+  so.shooting = o.shooting;
+  const OrbitSearchResult r = FindOrbits(system, drive_period_s, 0.0, x, so);
+  for (const PeriodicOrbit& q : r.orbits)
+    if (q.stable) {
+      take(q);
+      c.refined_code = q.period;
+      c.outcome = "settles on period " + std::to_string(q.period);
+      return c;
+    }
+  if (!r.orbits.empty()) take(r.orbits.front());
+  c.outcome = r.orbits.empty() ? "not converged" : "no stable orbit found";
+  return c;
+}
+
 bool ContinuationOptions::IsValid(std::string* why) const {
   std::string w;
   if (!(to > from))

@@ -149,6 +149,40 @@ struct OrbitSearchResult {
 OrbitSearchResult FindOrbits(const OdeSystem& system, double drive_period_s, double t0_s,
                              const std::vector<double>& y0, const OrbitSearchOptions& options);
 
+// --- classes checked by shooting ----------------------------------------------------------------
+//
+// Where a brute-force class and the largest Lyapunov exponent disagree (a periodic class with
+// λ₁ > positive_per_s, or class 11 with λ₁ < −negative_per_s), Newton shooting from the run's
+// final strobe point settles it: for a periodic class n, the orbit of period n shot from there
+// must converge and be stable (else the class becomes 11: the strobe sat near an unstable orbit);
+// for class 11, the orbits of periods 1–10 found from the close returns of a short strobe
+// sequence from there: the first stable one gives the class its period (a slowly contracting
+// transient that the window did not see close). A shooting that converges on nothing keeps the
+// class and says so.
+struct ClassCheckOptions {
+  double positive_per_s = 0.02;  // a periodic class with λ₁ above this is checked (claims.hpp:
+                                 // kLyapunovZero, where class and λ₁ are said to disagree)
+  double negative_per_s = 0.02;  // class 11 with λ₁ below −this is checked
+  int search_periods = 24;       // strobe points searched for close returns (class 11)
+  int max_guesses = 10;          // guesses shot (class 11)
+  ShootingOptions shooting{.max_iterations = 12, .max_residual = 1e-6};
+};
+struct ClassCheck {
+  bool candidate = false;  // class and λ₁ disagree
+  int code = -1;           // the brute-force class
+  int refined_code = -1;   // after the check (the class itself when nothing converged)
+  bool converged = false;  // an orbit was found
+  int orbit_period = 0;    // its period (0: none)
+  bool stable = false;
+  double max_multiplier = 0.0;  // its largest |μ|
+  double residual = 0.0;
+  std::string outcome;  // "confirmed", "periodic orbit unstable", "settles on period n",
+                        // "no stable orbit found", "not converged"
+};
+ClassCheck CheckClassByShooting(const OdeSystem& system, double drive_period_s,
+                                const std::vector<double>& strobe_state, int code,
+                                double lyapunov_per_s, const ClassCheckOptions& options);
+
 // --- continuation ------------------------------------------------------------------------------
 
 struct ContinuationOptions {

@@ -108,6 +108,18 @@ TableSchema BifurcationPoints(const std::string& parameter_column) {
           Exact({"branch", "period_code", "ok"})};
 }
 
+TableSchema BifurcationClassChecks(const std::string& parameter_column) {
+  return {"class_checks",
+          {"branch", parameter_column, "period_code", "lyapunov_per_s", "refined_code", "converged",
+           "orbit_period", "stable", "max_abs_multiplier", "residual"},
+          true,
+          "one value whose class and largest Lyapunov exponent disagree, checked by Newton "
+          "shooting from its last strobe point: the class after the check",
+          kNumericTolerance,
+          Exact({"branch", "period_code", "refined_code", "converged", "orbit_period", "stable"},
+                {{"residual", {1e-6, 0}}})};
+}
+
 const TableSchema kBalance{"balance",
                            {"amplitude_a", "kind", "theta_m_rad", "stable"},
                            true,
@@ -341,6 +353,7 @@ Tolerance ToleranceOf(const std::string& table, const std::string& column) {
                                                kResponses,
                                                BifurcationMaxima(""),
                                                BifurcationPoints(""),
+                                               BifurcationClassChecks(""),
                                                kBalance,
                                                kSimulated,
                                                kPeriodMap,

@@ -37,6 +37,8 @@ extern const TableSchema kResponses;
 // 1 continued up, 2 continued down.
 TableSchema BifurcationMaxima(const std::string& parameter_column);
 TableSchema BifurcationPoints(const std::string& parameter_column);
+// The values whose class and λ₁ disagree, checked by Newton shooting (check_by_shooting).
+TableSchema BifurcationClassChecks(const std::string& parameter_column);
 extern const TableSchema kBalance;
 extern const TableSchema kSimulated;
 extern const TableSchema kPeriodMap;

@@ -5,13 +5,17 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <map>
 #include <memory>
 
 #include "core/analysis/claims.hpp"
 #include "core/analysis/lyapunov.hpp"
+#include "core/analysis/periodic_orbit.hpp"
 #include "core/analysis/responses.hpp"
 #include "core/analysis/tables.hpp"
+#include "core/ensemble/thread_pool.hpp"
 #include "core/model/pendulum.hpp"
+#include "pipeline/kinds/orbits.hpp"
 #include "pipeline/spec/profile.hpp"
 #include "pipeline/spec/read_options.hpp"
 #include "pipeline/spec/spec.hpp"
@@ -249,6 +253,10 @@ BifurcationAnalysis BifurcationAnalysis::Read(MapReader& m, const ExperimentSpec
   ReadStrobeOptions(m, &o.strobe);
   e.velocity_scale_s = o.strobe.velocity_scale_s;
   e.max_period = o.strobe.max_period;
+  if (auto v = m.TakeBool("check_by_shooting")) a.check_by_shooting = *v;
+  if (auto v = m.TakeInteger("max_checks", 1, 100000)) a.max_checks = static_cast<int>(*v);
+  if (a.check_by_shooting && !o.lyapunov)
+    m.Error("check_by_shooting", "the check compares classes with λ1: it needs lyapunov: true");
   return a;
 }
 
@@ -291,9 +299,13 @@ void BifurcationAnalysis::Quick() {
   options.reference_sample = std::min(options.reference_sample, 4);
   options.lyapunov_periods = std::min(options.lyapunov_periods, 16);
   QuickStrobe(&options.strobe);
+  max_checks = std::min(max_checks, 24);
 }
 
 std::vector<TableSchema> BifurcationAnalysis::Tables(const BifurcationAnalysis& a) {
+  if (a.check_by_shooting)
+    return {tables::BifurcationMaxima(a.parameter), tables::BifurcationPoints(a.parameter),
+            tables::BifurcationClassChecks(a.parameter)};
   return {tables::BifurcationMaxima(a.parameter), tables::BifurcationPoints(a.parameter)};
 }
 
@@ -494,6 +506,86 @@ AnalysisOutput BifurcationAnalysis::Run(const RunContext& ctx) const {
   if (t.fixed && t.up && o.lyapunov && t.compared > 0)
     out.claims.push_back(MultistabilityClaim(differ, both, t.agree, t.compared).ToJson());
   out.tables = {std::move(t.maxima), std::move(t.points)};
+  if (a.check_by_shooting) {
+    // Every value whose class and λ₁ disagree, shot from its last strobe point (the window ends
+    // at a strobe time, so t0 = 0 is its phase); the classes after the check, and claim 8 read
+    // on them.
+    struct Candidate {
+      std::size_t branch, point;
+    };
+    std::vector<Candidate> candidates;
+    int disagreeing = 0;
+    for (std::size_t b = 0; b < r.branches.size(); ++b)
+      for (std::size_t k = 0; k < r.branches[b].points.size(); ++k) {
+        const BifurcationPoint& q = r.branches[b].points[k];
+        if (!q.ok || q.period_code < 1 || LyapunovAgreesWithPeriod(q.period_code, q.lyapunov_per_s))
+          continue;
+        ++disagreeing;
+        if (static_cast<int>(candidates.size()) < a.max_checks) candidates.push_back({b, k});
+      }
+    ClassCheckOptions co;
+    co.shooting.solver = ShootingSolver(s.solver);
+    std::vector<ClassCheck> checks(candidates.size());
+    const auto check_start = std::chrono::steady_clock::now();
+    RunParallel(candidates.size(), o.threads, [&](std::size_t i) {
+      const BifurcationPoint& q = r.branches[candidates[i].branch].points[candidates[i].point];
+      const SweptSystem sys = at(q.value);
+      checks[i] = CheckClassByShooting(*sys.system, sys.drive_period_s,
+                                       {q.final_state[0], q.final_state[1]}, q.period_code,
+                                       q.lyapunov_per_s, co);
+    });
+    BifurcationResult refined = r;
+    Table ct = tables::BifurcationClassChecks(a.parameter).Make();
+    std::map<std::string, int> outcomes;
+    int changed = 0, stable_orbit = 0;
+    for (std::size_t i = 0; i < candidates.size(); ++i) {
+      const ClassCheck& c = checks[i];
+      BifurcationPoint& q = refined.branches[candidates[i].branch].points[candidates[i].point];
+      const std::string& mode = r.branches[candidates[i].branch].mode;
+      ct.AddRow({mode == "fixed" ? 0.0
+                 : mode == "up"  ? 1.0
+                                 : 2.0,
+                 q.value, double(q.period_code), q.lyapunov_per_s, double(c.refined_code),
+                 c.converged ? 1.0 : 0.0, double(c.orbit_period), c.stable ? 1.0 : 0.0,
+                 c.max_multiplier, c.residual});
+      changed += c.refined_code != q.period_code;
+      // A stable orbit of the class after the check, where λ₁ still disagrees with it.
+      stable_orbit +=
+          c.converged && c.stable && !LyapunovAgreesWithPeriod(c.refined_code, q.lyapunov_per_s);
+      const std::string key = c.outcome.rfind("settles on period", 0) == 0
+                                  ? std::string("settles on a stable orbit")
+                                  : c.outcome;
+      ++outcomes[key];
+      q.period_code = c.refined_code;
+    }
+    BranchTables t2 = TabulateBranches(refined, by_frequency ? "frequency_hz" : "amplitude_a");
+    int differ2 = 0, both2 = 0;
+    if (t2.fixed && t2.up) CompareBranches(*t2.fixed, *t2.up, &differ2, &both2);
+    nlohmann::json claim = nullptr;
+    if (t2.fixed && t2.up && t2.compared > 0)
+      claim = MultistabilityClaim(differ2, both2, t2.agree, t2.compared).ToJson();
+    out.summary["class_checks"] = {
+        {"disagreeing", disagreeing},
+        {"checked", candidates.size()},
+        {"changed", changed},
+        {"outcomes", outcomes},
+        {"lyapunov_agrees_with_period_after", t2.agree},
+        // Values consistent after the check: λ₁ agrees with the refined class, or a stable orbit
+        // of the refined class was shot there (λ₁ over the short accumulation is then wrong).
+        {"consistent_after", t2.agree + stable_orbit},
+        {"stable_orbit_found", stable_orbit},
+        {"branches_after", t2.branches},
+        {"claim_8_after", claim},
+        {"seconds",
+         std::chrono::duration<double>(std::chrono::steady_clock::now() - check_start).count()},
+        {"method",
+         "values whose class and lambda1 disagree (claims.hpp: kLyapunovZero) are shot from "
+         "their last strobe point: a periodic class n must have a stable orbit of period n there "
+         "(else it becomes 11); class 11 gets the period of the first stable orbit found from the "
+         "close returns of 24 strobe points (else it stays 11); Newton: 12 iterations, residual "
+         "below 1e-6"}};
+    out.tables.push_back(std::move(ct));
+  }
   return out;
 }
 

@@ -67,6 +67,10 @@ struct BifurcationAnalysis {
   std::string parameter = "frequency_hz";  // "frequency_hz" or "amplitude_a"
   std::string engine = "ensemble";         // "ensemble" (EnsembleBifurcation) or "sundials"
   BifurcationOptions options;
+  // Values whose class and λ₁ disagree are checked by Newton shooting (CheckClassByShooting),
+  // at most max_checks of them (in branch and value order).
+  bool check_by_shooting = false;
+  int max_checks = 1000;
 
   static BifurcationAnalysis Read(spec_detail::MapReader& m, const ExperimentSpec& s);
   void Quick();

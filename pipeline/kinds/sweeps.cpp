@@ -251,9 +251,13 @@ AnalysisOutput PeriodMapAnalysis::Run(const RunContext& ctx) const {
   const bool in_phase = std::abs(std::remainder(phase, 2 * M_PI)) < 1e-9;
   const bool out_of_phase = std::abs(std::remainder(phase - M_PI, 2 * M_PI)) < 1e-9;
   const Claim c5 = NoOscillationClaim(m, a.small_amplitude_a);
-  if (in_phase) out.claims.push_back(c5.ToJson());
-  if (out_of_phase) out.claims.push_back(PeriodOneClaim(m, a.small_amplitude_a).ToJson());
-  out.claims.push_back(SensitivityClaim(m, a.sensitive_above_hz).ToJson());
+  // An attractor map's companion grid reads the claims in its summary, beside the attractor
+  // map's; the paper's claims come from the paper's maps.
+  const bool companion = o.settle_cap_periods > 0;
+  if (in_phase && !companion) out.claims.push_back(c5.ToJson());
+  if (out_of_phase && !companion)
+    out.claims.push_back(PeriodOneClaim(m, a.small_amplitude_a).ToJson());
+  if (!companion) out.claims.push_back(SensitivityClaim(m, a.sensitive_above_hz).ToJson());
 
   out.summary = MapMethodJson(o, m, phase, p.parameters().alpha_rad, t.exited_share);
   out.summary["cells"] = m.codes.size();

@@ -14,6 +14,9 @@
 #include <gtest/gtest.h>
 
 #include "core/analysis/bifurcation.hpp"
+#include "core/analysis/strobe.hpp"
+#include "core/model/pendulum.hpp"
+#include "fits/sigma_fit.hpp"
 
 namespace magpend {
 namespace {
@@ -371,6 +374,38 @@ TEST(PeriodicOrbit, CloseReturnsInsideTheDuffingChaosGiveUnstableOrbitsOfSmallRe
               r.orbits.size(), r.guesses.size(), per[1], per[2], per[3], per[4]);
   EXPECT_GE(per[1], 1);
   EXPECT_GE(r.orbits.size(), 4u);
+}
+
+// Issue 18's example: at (Im, f, φ, α) = (1 A, 5.85 Hz, 0, π/10) from (0.3, 0) the window after
+// 300 periods reads class 11 while λ₁ < 0: the strobe is still contracting (2.6 % per period)
+// onto a period-4 orbit. Shooting from the window's last strobe point finds it, stable.
+TEST(ClassCheck, ChaosWithANegativeExponentIsASlowlySettlingPeriodFour) {
+  PendulumParameters params = PaperParameters();
+  params.alpha_rad = kPi / 10;
+  params.sigma_nm_per_a = FitSigmaToModel2(params, SigmaFitOptions{}).sigma_nm_per_a;
+  const Pendulum p(ModelKind::kCharges, params, std::make_shared<SineDrive>(1.0, 1.0, 5.85, 0.0));
+  const double T = 1.0 / 5.85;
+  StrobeOptions so;
+  so.solver.rtol = 1e-10, so.solver.atol = 1e-12;
+  const StrobeResult r = Stroboscope(p, T, 0.0, {0.3, 0.0}, so);
+  ASSERT_TRUE(r.ok) << r.message;
+  EXPECT_EQ(r.period_code, 11);
+  const LyapunovResult l = LyapunovAfterStrobe(p, r, T, 400, so.solver);
+  EXPECT_LT(l.exponent_per_s, -0.05);
+  const ClassCheck c = CheckClassByShooting(p, T, {r.final_state[0], r.final_state[1]},
+                                            r.period_code, l.exponent_per_s, ClassCheckOptions{});
+  EXPECT_TRUE(c.candidate);
+  EXPECT_TRUE(c.converged) << c.outcome;
+  EXPECT_TRUE(c.stable);
+  EXPECT_EQ(c.refined_code, 4) << c.outcome;
+  EXPECT_NEAR(c.max_multiplier, 0.899, 0.01) << "|μ| per 4 periods (README)";
+  // A class that agrees with its exponent is no candidate and is left alone.
+  const ClassCheck same = CheckClassByShooting(p, T, {r.final_state[0], r.final_state[1]}, 11, 0.5,
+                                               ClassCheckOptions{});
+  EXPECT_FALSE(same.candidate);
+  EXPECT_EQ(same.refined_code, 11);
+  std::printf("5.85 Hz from (0.3, 0): class %d, λ1 = %.4f /s; shooting: %s, |μ| = %.4f\n",
+              r.period_code, l.exponent_per_s, c.outcome.c_str(), c.max_multiplier);
 }
 
 }  // namespace
