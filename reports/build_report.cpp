@@ -646,11 +646,12 @@ Table AttractorTable(const std::vector<const Entry*>& runs) {
 // The bifurcation diagrams whose disagreeing values were checked by shooting: how many changed
 // class, and claim 8 before and after.
 Table ClassCheckTable(const std::vector<const Entry*>& runs) {
-  Table t{.columns = {{.header = "experiment", .width = 0.17},
-                      {.header = "class and λ₁ disagree (checked)", .width = 0.17},
-                      {.header = "stable orbit confirmed the class", .width = 0.15},
-                      {.header = "11 → periodic", .width = 0.1},
-                      {.header = "λ₁ agrees, before → after", .width = 0.16},
+  Table t{.columns = {{.header = "experiment", .width = 0.15},
+                      {.header = "class and λ₁ disagree (checked)", .width = 0.14},
+                      {.header = "at rest, λ₁ > 0", .width = 0.09},
+                      {.header = "stable orbit confirmed the class", .width = 0.13},
+                      {.header = "11 → periodic", .width = 0.09},
+                      {.header = "λ₁ agrees, before → after", .width = 0.15},
                       {.header = "consistent after", .width = 0.1},
                       {.header = "claim 8, before → after", .width = 0.15}},
           .size_pt = 7.0};
@@ -671,6 +672,7 @@ Table ClassCheckTable(const std::vector<const Entry*>& runs) {
         {.cells = {{.text = Text().Link("#" + e->id, e->id)},
                    {.text = std::to_string(c.value("disagreeing", 0)) + " (" +
                             std::to_string(c.value("checked", 0)) + ")"},
+                   {.text = std::to_string(c.value("at_rest_on_an_unstable_equilibrium", 0))},
                    {.text = std::to_string(outcomes.value("confirmed", 0))},
                    {.text = std::to_string(outcomes.value("settles on a stable orbit", 0))},
                    {.text = share(sm.value("lyapunov_agrees_with_period", 0)) + " → " +
@@ -792,7 +794,9 @@ void AddBifurcationStructure(const std::vector<Entry>& entries, const fs::path& 
                          "class confirms it (λ₁ over the short accumulation was wrong); class 11 "
                          "takes the period of a stable orbit found from the close returns there (a "
                          "transient still contracting); an unstable orbit turns a periodic class "
-                         "into 11. Claim 8 is read again on the classes after the check."),
+                         "into 11. A value at rest with λ₁ > 0 sits on an unstable equilibrium "
+                         "(θ = 0 in phase, exactly, by symmetry): no orbit to shoot, counted "
+                         "apart. Claim 8 is read again on the classes after the check."),
         .style = "small"});
     doc->Add(ClassCheckTable(checked));
   }

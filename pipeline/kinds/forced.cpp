@@ -514,12 +514,17 @@ AnalysisOutput BifurcationAnalysis::Run(const RunContext& ctx) const {
       std::size_t branch, point;
     };
     std::vector<Candidate> candidates;
-    int disagreeing = 0;
+    int disagreeing = 0, unstable_rest = 0;
     for (std::size_t b = 0; b < r.branches.size(); ++b)
       for (std::size_t k = 0; k < r.branches[b].points.size(); ++k) {
         const BifurcationPoint& q = r.branches[b].points[k];
-        if (!q.ok || q.period_code < 1 || LyapunovAgreesWithPeriod(q.period_code, q.lyapunov_per_s))
+        if (!q.ok || LyapunovAgreesWithPeriod(q.period_code, q.lyapunov_per_s)) continue;
+        // At rest with λ₁ > 0: the state sits on an unstable equilibrium (θ = 0 is one exactly in
+        // phase by symmetry, and a chain that reached it to rounding stays); no orbit to shoot.
+        if (q.period_code == 0) {
+          ++unstable_rest;
           continue;
+        }
         ++disagreeing;
         if (static_cast<int>(candidates.size()) < a.max_checks) candidates.push_back({b, k});
       }
@@ -566,6 +571,7 @@ AnalysisOutput BifurcationAnalysis::Run(const RunContext& ctx) const {
       claim = MultistabilityClaim(differ2, both2, t2.agree, t2.compared).ToJson();
     out.summary["class_checks"] = {
         {"disagreeing", disagreeing},
+        {"at_rest_on_an_unstable_equilibrium", unstable_rest},
         {"checked", candidates.size()},
         {"changed", changed},
         {"outcomes", outcomes},
@@ -579,7 +585,8 @@ AnalysisOutput BifurcationAnalysis::Run(const RunContext& ctx) const {
         {"seconds",
          std::chrono::duration<double>(std::chrono::steady_clock::now() - check_start).count()},
         {"method",
-         "values whose class and lambda1 disagree (claims.hpp: kLyapunovZero) are shot from "
+         "values of a periodic class or class 11 whose class and lambda1 disagree (claims.hpp: "
+         "kLyapunovZero) are shot from "
          "their last strobe point: a periodic class n must have a stable orbit of period n there "
          "(else it becomes 11); class 11 gets the period of the first stable orbit found from the "
          "close returns of 24 strobe points (else it stays 11); Newton: 12 iterations, residual "
