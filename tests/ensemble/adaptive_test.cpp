@@ -19,50 +19,15 @@
 #include "core/ensemble/tangent.hpp"
 #include "core/solve/integrator.hpp"
 #include "fits/sigma_fit.hpp"
+#include "tests/testing/lane_recorder.hpp"
 
 namespace magpend {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
 
-PendulumParameters Params(double alpha) {
-  PendulumParameters p = PaperParameters();
-  p.alpha_rad = alpha;
-  p.sigma_nm_per_a = FitSigmaToModel2(p, {}).sigma_nm_per_a;
-  return p;
-}
-
-// Records every trajectory's strobe points, extrema and the number of periods.
-class Recorder final : public SweptLaneSource {
- public:
-  Recorder(std::vector<SweptLaneStart> starts, int periods)
-      : starts_(std::move(starts)),
-        periods_(periods),
-        strobe_(starts_.size()),
-        maxima_(starts_.size()),
-        minima_(starts_.size()) {}
-  bool Load(int lane, SweptLaneStart* start) override {
-    if (next_ >= starts_.size()) return false;
-    if (lane_item_.size() <= std::size_t(lane)) lane_item_.resize(lane + 1);
-    lane_item_[lane] = next_;
-    *start = starts_[next_++];
-    return true;
-  }
-  void OnExtremum(int lane, double theta, bool maximum) override {
-    (maximum ? maxima_ : minima_)[lane_item_[lane]].push_back(theta);
-  }
-  bool AfterPeriod(int lane, double theta, double velocity, double, double) override {
-    auto& s = strobe_[lane_item_[lane]];
-    s.push_back({theta, velocity});
-    return static_cast<int>(s.size()) == periods_;
-  }
-  std::vector<SweptLaneStart> starts_;
-  int periods_;
-  std::size_t next_ = 0;
-  std::vector<std::size_t> lane_item_;
-  std::vector<std::vector<std::array<double, 2>>> strobe_;
-  std::vector<std::vector<double>> maxima_, minima_;
-};
+using test::Params;
+using test::Recorder;
 
 std::vector<SweptLaneStart> Starts() {
   std::vector<SweptLaneStart> s;

@@ -14,6 +14,7 @@
 #include "core/ensemble/strobe_cells.hpp"
 #include "core/ensemble/tangent.hpp"
 #include "fits/sigma_fit.hpp"
+#include "tests/testing/lane_recorder.hpp"
 
 namespace magpend {
 namespace {
@@ -63,43 +64,8 @@ TEST(HermiteExtremum, FourthOrderOnASine) {
   EXPECT_NEAR(theta, 1.0, 1e-10);
 }
 
-PendulumParameters Params(double alpha) {
-  PendulumParameters p = PaperParameters();
-  p.alpha_rad = alpha;
-  p.sigma_nm_per_a = FitSigmaToModel2(p, {}).sigma_nm_per_a;
-  return p;
-}
-
-// A source recording every lane's strobe points and maxima, for a fixed list of starts.
-class Recorder final : public SweptLaneSource {
- public:
-  Recorder(std::vector<SweptLaneStart> starts, int periods)
-      : starts_(std::move(starts)),
-        periods_(periods),
-        strobe_(starts_.size()),
-        maxima_(starts_.size()) {}
-  bool Load(int lane, SweptLaneStart* start) override {
-    if (next_ >= starts_.size()) return false;
-    if (lane_item_.size() <= std::size_t(lane)) lane_item_.resize(lane + 1);
-    lane_item_[lane] = next_;
-    *start = starts_[next_++];
-    return true;
-  }
-  void OnExtremum(int lane, double theta, bool maximum) override {
-    if (maximum) maxima_[lane_item_[lane]].push_back(theta);
-  }
-  bool AfterPeriod(int lane, double theta, double velocity, double, double) override {
-    auto& s = strobe_[lane_item_[lane]];
-    s.push_back({theta, velocity});
-    return static_cast<int>(s.size()) == periods_;
-  }
-  std::vector<SweptLaneStart> starts_;
-  int periods_;
-  std::size_t next_ = 0;
-  std::vector<std::size_t> lane_item_;
-  std::vector<std::vector<std::array<double, 2>>> strobe_;
-  std::vector<std::vector<double>> maxima_;
-};
+using test::Params;
+using test::Recorder;
 
 std::vector<SweptLaneStart> Starts() {
   std::vector<SweptLaneStart> s;

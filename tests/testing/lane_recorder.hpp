@@ -1,0 +1,57 @@
+// lane_recorder.hpp: what the ensemble tests share: the paper's parameters at a coil angle (σ from
+// its fit to model 2) and a swept-lane source that records every trajectory's strobe points and
+// extrema for a fixed list of starts, each run for a fixed number of periods.
+//
+//   test::Recorder r(starts, 2);  RunSweptLanes(k, &r, options);  use(r.strobe_[i], r.maxima_[i]);
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <utility>
+#include <vector>
+
+#include "core/ensemble/kernel.hpp"
+#include "core/model/parameters.hpp"
+#include "fits/sigma_fit.hpp"
+
+namespace magpend::test {
+
+inline PendulumParameters Params(double alpha) {
+  PendulumParameters p = PaperParameters();
+  p.alpha_rad = alpha;
+  p.sigma_nm_per_a = FitSigmaToModel2(p, {}).sigma_nm_per_a;
+  return p;
+}
+
+class Recorder final : public SweptLaneSource {
+ public:
+  Recorder(std::vector<SweptLaneStart> starts, int periods)
+      : starts_(std::move(starts)),
+        periods_(periods),
+        strobe_(starts_.size()),
+        maxima_(starts_.size()),
+        minima_(starts_.size()) {}
+  bool Load(int lane, SweptLaneStart* start) override {
+    if (next_ >= starts_.size()) return false;
+    if (lane_item_.size() <= std::size_t(lane)) lane_item_.resize(std::size_t(lane) + 1);
+    lane_item_[std::size_t(lane)] = next_;
+    *start = starts_[next_++];
+    return true;
+  }
+  void OnExtremum(int lane, double theta, bool maximum) override {
+    (maximum ? maxima_ : minima_)[lane_item_[std::size_t(lane)]].push_back(theta);
+  }
+  bool AfterPeriod(int lane, double theta, double velocity, double, double) override {
+    auto& s = strobe_[lane_item_[std::size_t(lane)]];
+    s.push_back({theta, velocity});
+    return static_cast<int>(s.size()) == periods_;
+  }
+  std::vector<SweptLaneStart> starts_;
+  int periods_;
+  std::size_t next_ = 0;
+  std::vector<std::size_t> lane_item_;
+  std::vector<std::vector<std::array<double, 2>>> strobe_;
+  std::vector<std::vector<double>> maxima_, minima_;
+};
+
+}  // namespace magpend::test
