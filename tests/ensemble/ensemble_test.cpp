@@ -13,18 +13,14 @@
 #include "core/ensemble/strobe_cells.hpp"
 #include "core/solve/integrator.hpp"
 #include "fits/sigma_fit.hpp"
+#include "tests/testing/lane_recorder.hpp"
 
 namespace magpend {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
 
-PendulumParameters Params(double alpha) {
-  PendulumParameters p = PaperParameters();
-  p.alpha_rad = alpha;
-  p.sigma_nm_per_a = FitSigmaToModel2(p, {}).sigma_nm_per_a;
-  return p;
-}
+using test::Params;
 
 Pendulum Sine(ModelKind kind, double alpha, double im, double f, double phase) {
   return Pendulum(kind, Params(alpha), std::make_shared<SineDrive>(im, im, f, phase));
