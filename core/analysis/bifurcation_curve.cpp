@@ -109,20 +109,6 @@ class CurveFollower {
            e.f.norm() < o_.max_residual && std::abs(e.g) < o_.tolerance * (1.0 + amp * amp);
   }
 
-  // The unit null vector of j oriented along `previous`.
-  static Eigen::VectorXd Tangent(const Eigen::MatrixXd& j, const Eigen::VectorXd& previous) {
-    const long m = j.rows();
-    Eigen::MatrixXd a(m + 1, m + 1);
-    a.topRows(m) = j;
-    a.row(m) = previous.transpose();
-    Eigen::VectorXd rhs = Eigen::VectorXd::Zero(m + 1);
-    rhs[m] = 1.0;
-    Eigen::VectorXd t = a.fullPivLu().solve(rhs);
-    t.normalize();
-    if (t.dot(previous) < 0) t = -t;
-    return t;
-  }
-
   // Chord Newton on G(z) = 0, τ·(z − anchor) = s from anchor + s τ with the Jacobian j (renewed
   // when the residual does not halve). On success *e is G at *z.
   bool Correct(const Eigen::VectorXd& anchor, const Eigen::VectorXd& tau, double s,
@@ -258,11 +244,11 @@ BifurcationCurve ContinueBifurcationCurve(const SystemAt2& at, CurveKind kind, i
   }
   Eigen::VectorXd guide = Eigen::VectorXd::Zero(d + 2);
   guide[d + 1] = direction >= 0 ? 1.0 : -1.0;
-  Eigen::VectorXd tau = CurveFollower::Tangent(j, guide);
+  Eigen::VectorXd tau = ArclengthTangent(j, guide);
   if (std::abs(tau[d + 1]) < 1e-3) {  // the curve runs along p1 here: orient by p1
     guide.setZero();
     guide[d] = direction >= 0 ? 1.0 : -1.0;
-    tau = CurveFollower::Tangent(j, guide);
+    tau = ArclengthTangent(j, guide);
   }
   const Eigen::VectorXd z_start = z;
   double arclength = 0.0;
@@ -277,7 +263,7 @@ BifurcationCurve ContinueBifurcationCurve(const SystemAt2& at, CurveKind kind, i
     bool accepted = false;
     while (ds >= o.min_step) {
       if (c.Correct(z, tau, ds, j, &zn, &en, &iterations) && c.Jacobian(zn, en, &jn, &why)) {
-        taun = CurveFollower::Tangent(jn, tau);
+        taun = ArclengthTangent(jn, tau);
         const double turn = std::acos(std::clamp(taun.dot(tau), -1.0, 1.0));
         if (turn <= o.max_turn_rad || ds <= 2 * o.min_step) {
           accepted = true;

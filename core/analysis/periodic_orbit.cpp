@@ -440,6 +440,19 @@ ClassCheck CheckClassByShooting(const OdeSystem& system, double drive_period_s,
   return c;
 }
 
+Eigen::VectorXd ArclengthTangent(const Eigen::MatrixXd& j, const Eigen::VectorXd& previous) {
+  const long m = j.rows();
+  Eigen::MatrixXd a(m + 1, m + 1);
+  a.topRows(m) = j;
+  a.row(m) = previous.transpose();
+  Eigen::VectorXd rhs = Eigen::VectorXd::Zero(m + 1);
+  rhs[m] = 1.0;
+  Eigen::VectorXd t = a.fullPivLu().solve(rhs);
+  t.normalize();
+  if (t.dot(previous) < 0) t = -t;
+  return t;
+}
+
 bool ContinuationOptions::IsValid(std::string* why) const {
   std::string w;
   if (!(to > from))
@@ -517,20 +530,6 @@ class Continuer {
     for (int k = 0; k + 1 < n_; ++k) l.strobe.push_back(f.at_periods[std::size_t(k)]);
     l.drive_period_s = s.drive_period_s;
     return l;
-  }
-
-  // The unit tangent: null vector of g, oriented along `previous` (or by the sign of τ_p).
-  static Eigen::VectorXd Tangent(const Eigen::MatrixXd& g, const Eigen::VectorXd& previous) {
-    const long d = g.rows();
-    Eigen::MatrixXd a(d + 1, d + 1);
-    a.topRows(d) = g;
-    a.row(d) = previous.transpose();
-    Eigen::VectorXd rhs = Eigen::VectorXd::Zero(d + 1);
-    rhs[d] = 1.0;
-    Eigen::VectorXd t = a.fullPivLu().solve(rhs);
-    t.normalize();
-    if (t.dot(previous) < 0) t = -t;
-    return t;
   }
 
   // Newton on F(z) = 0, τ·(z − anchor) = s from anchor + s τ. On success *lin is at the result.
@@ -634,7 +633,7 @@ bool HasMultiplierNear(const std::vector<std::complex<double>>& mu, double targe
 void Follow(Continuer* c, Eigen::VectorXd z, Linearised lin, const Eigen::VectorXd& guide,
             const ContinuationOptions& o, ContinuationResult* res) {
   const long d = z.size() - 1;
-  Eigen::VectorXd tau = Continuer::Tangent(lin.g, guide);
+  Eigen::VectorXd tau = ArclengthTangent(lin.g, guide);
   double arclength = 0.0;
   const Eigen::VectorXd z_start = z;
   res->points.push_back(c->MakePoint(z, lin, tau, arclength));
@@ -649,7 +648,7 @@ void Follow(Continuer* c, Eigen::VectorXd z, Linearised lin, const Eigen::Vector
     Eigen::VectorXd taun;
     while (ds >= o.min_step) {
       if (c->Correct(z, tau, ds, &zn, &ln, &iterations)) {
-        taun = Continuer::Tangent(ln.g, tau);
+        taun = ArclengthTangent(ln.g, tau);
         const double turn = std::acos(std::clamp(taun.dot(tau), -1.0, 1.0));
         if (turn <= o.max_turn_rad || ds <= 2 * o.min_step) {
           accepted = true;
@@ -691,7 +690,7 @@ void Follow(Continuer* c, Eigen::VectorXd z, Linearised lin, const Eigen::Vector
           failed = true;
           break;
         }
-        BranchPoint m = c->MakePoint(zm, lm, Continuer::Tangent(lm.g, tau), a.arclength + sm);
+        BranchPoint m = c->MakePoint(zm, lm, ArclengthTangent(lm.g, tau), a.arclength + sm);
         const double fm = TestOf(m, which);
         best = m;
         best_s = sm;

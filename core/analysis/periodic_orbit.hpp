@@ -185,6 +185,12 @@ ClassCheck CheckClassByShooting(const OdeSystem& system, double drive_period_s,
 
 // --- continuation ------------------------------------------------------------------------------
 
+// The pseudo-arclength tangent of a branch whose Jacobian j has one column more than rows: the
+// unit null vector of j, from the bordered system [j; previousᵀ] t = (0, …, 0, 1), oriented along
+// `previous` (the last tangent, or a guide for the first one). Shared by the one-parameter
+// continuation and the two-parameter curves (bifurcation_curve.hpp).
+Eigen::VectorXd ArclengthTangent(const Eigen::MatrixXd& j, const Eigen::VectorXd& previous);
+
 struct ContinuationOptions {
   double from = 0.0;           // the branch ends when p leaves [from, to]
   double to = 1.0;             // > from
