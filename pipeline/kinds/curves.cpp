@@ -38,15 +38,8 @@ std::array<double, 2> ReadBox(MapReader& m, const std::string& key, Range r,
   return v;
 }
 
-// Sign-aware code of a curve kind, as the branch events number them.
-int KindCode(CurveKind k) { return k == CurveKind::kFold ? 0 : 2; }
-
-nlohmann::json MultipliersJson(const std::vector<std::complex<double>>& mu) {
-  nlohmann::json a = nlohmann::json::array();
-  for (const auto& m : mu)
-    a.push_back({{"real", m.real()}, {"imag", m.imag()}, {"abs", std::abs(m)}});
-  return a;
-}
+// The code of a curve's kind, as the branch events number them.
+int KindCode(CurveKind k) { return EventCode(CurveKindName(k)); }
 
 // One curve, both directions from its start joined in order along it.
 struct FollowedCurve {
@@ -422,9 +415,7 @@ AnalysisOutput BifurcationCurvesAnalysis::Run(const RunContext& ctx) const {
     double flo = kNaN, fhi = kNaN, alo = kNaN, ahi = kNaN;
     for (std::size_t k = 0; k < fc.points.size(); ++k) {
       const CurvePoint& q = fc.points[k];
-      const auto mu = [&](std::size_t i) {
-        return i < q.multipliers.size() ? q.multipliers[i] : std::complex<double>(kNaN, kNaN);
-      };
+      const auto mu = [&q](std::size_t i) { return MultiplierAt(q.multipliers, i); };
       points.AddRow({double(c), double(k), double(KindCode(fc.kind)), double(fc.period), q.p[0],
                      q.p[1], q.state[0], q.state[1], mu(0).real(), mu(0).imag(), mu(1).real(),
                      mu(1).imag(), q.other_modulus, q.residual, q.test});

@@ -63,6 +63,12 @@ double Simulated(const OrbitSearchOptions& o, double period_s) {
          Guesses(o) * 4.0 * 3.0 * o.max_period * period_s;
 }
 
+std::complex<double> Mu(const PeriodicOrbit& o, std::size_t k) {
+  return MultiplierAt(o.multipliers, k);
+}
+
+}  // namespace
+
 nlohmann::json MultipliersJson(const std::vector<std::complex<double>>& mu) {
   nlohmann::json a = nlohmann::json::array();
   for (const auto& m : mu)
@@ -70,15 +76,13 @@ nlohmann::json MultipliersJson(const std::vector<std::complex<double>>& mu) {
   return a;
 }
 
-std::complex<double> Mu(const PeriodicOrbit& o, std::size_t k) {
-  return k < o.multipliers.size() ? o.multipliers[k] : std::complex<double>(kNaN, kNaN);
+std::complex<double> MultiplierAt(const std::vector<std::complex<double>>& mu, std::size_t k) {
+  return k < mu.size() ? mu[k] : std::complex<double>(kNaN, kNaN);
 }
 
 int EventCode(const std::string& kind) {
   return kind == "fold" ? 0 : kind == "branch_point" ? 1 : kind == "period_doubling" ? 2 : 3;
 }
-
-}  // namespace
 
 SystemAt PendulumFamily(const Pendulum& p, const std::string& parameter) {
   const auto& d = dynamic_cast<const SineDrive&>(p.drive());

@@ -9,6 +9,7 @@
 #pragma once
 
 #include <array>
+#include <complex>
 #include <string>
 #include <vector>
 
@@ -22,6 +23,14 @@ namespace magpend {
 SystemAt PendulumFamily(const Pendulum& p, const std::string& parameter);
 // The pendulum's current value of that parameter.
 double PendulumParameterValue(const Pendulum& p, const std::string& parameter);
+// Multipliers as result.json writes them: [{real, imag, abs}, ...].
+nlohmann::json MultipliersJson(const std::vector<std::complex<double>>& mu);
+// mu[k], or NaN + NaN i past its end (a table column of an orbit with fewer multipliers).
+std::complex<double> MultiplierAt(const std::vector<std::complex<double>>& mu, std::size_t k);
+// The tables' code of a bifurcation kind: 0 fold, 1 branch point, 2 period doubling, 3
+// Neimark–Sacker.
+int EventCode(const std::string& kind);
+
 // The orbit-search keys (transient_periods, search_periods, max_period, radius, max_guesses,
 // period, tolerance, max_iterations, samples_per_period, max_residual) of the orbit kinds.
 void ReadOrbitSearch(spec_detail::MapReader& m, OrbitSearchOptions* o);

@@ -145,9 +145,30 @@ struct MapTable {
   double cells = 0, mean_periods = 0, exited_share = 0;
 };
 
+// The share of each class among the cells, keyed by its code ("-1" .. "11"; absent: none).
+nlohmann::json ClassShares(const std::vector<int>& codes) {
+  int counts[13] = {0};
+  for (int c : codes) ++counts[std::clamp(c, -1, 11) + 1];
+  nlohmann::json shares = nlohmann::json::object();
+  for (int code = -1; code <= 11; ++code)
+    if (counts[code + 1] > 0)
+      shares[std::to_string(code)] = counts[code + 1] / static_cast<double>(codes.size());
+  return shares;
+}
+
+// Claims 5–7 read on one map: claim 5's first half in phase, claim 6 out of phase, claim 7.
+nlohmann::json MapClaims(const PeriodMapResult& m, double phase, const PeriodMapAnalysis& a) {
+  const bool in_phase = std::abs(std::remainder(phase, 2 * M_PI)) < 1e-9;
+  const bool out_of_phase = std::abs(std::remainder(phase - M_PI, 2 * M_PI)) < 1e-9;
+  nlohmann::json claims = nlohmann::json::array();
+  if (in_phase) claims.push_back(NoOscillationClaim(m, a.small_amplitude_a).ToJson());
+  if (out_of_phase) claims.push_back(PeriodOneClaim(m, a.small_amplitude_a).ToJson());
+  claims.push_back(SensitivityClaim(m, a.sensitive_above_hz).ToJson());
+  return claims;
+}
+
 MapTable TabulateMap(const PeriodMapResult& m) {
   MapTable t;
-  int counts[13] = {0};
   long periods = 0;
   int exits = 0;
   for (std::size_t fi = 0; fi < m.frequencies_hz.size(); ++fi) {
@@ -156,14 +177,12 @@ MapTable TabulateMap(const PeriodMapResult& m) {
       t.map.AddRow({m.frequencies_hz[fi], m.amplitudes_a[ai], double(m.codes[c]),
                     m.amplitude_rad[c], m.closure_rad[c], double(m.periods_integrated[c]),
                     double(m.exit_period[c])});
-      ++counts[std::clamp(m.codes[c], -1, 11) + 1];
       periods += m.periods_integrated[c];
       exits += m.exit_period[c] > 0;
     }
   }
   t.cells = static_cast<double>(m.codes.size());
-  for (int code = -1; code <= 11; ++code)
-    if (counts[code + 1] > 0) t.shares[std::to_string(code)] = counts[code + 1] / t.cells;
+  t.shares = ClassShares(m.codes);
   t.mean_periods = periods / t.cells;
   t.exited_share = exits / t.cells;
   return t;
@@ -248,16 +267,10 @@ AnalysisOutput PeriodMapAnalysis::Run(const RunContext& ctx) const {
   double min_share = 1.0;
   const nlohmann::json sensitivity = SensitivityJson(m, &min_share);
 
-  const bool in_phase = std::abs(std::remainder(phase, 2 * M_PI)) < 1e-9;
-  const bool out_of_phase = std::abs(std::remainder(phase - M_PI, 2 * M_PI)) < 1e-9;
   const Claim c5 = NoOscillationClaim(m, a.small_amplitude_a);
   // An attractor map's companion grid reads the claims in its summary, beside the attractor
   // map's; the paper's claims come from the paper's maps.
-  const bool companion = o.settle_cap_periods > 0;
-  if (in_phase && !companion) out.claims.push_back(c5.ToJson());
-  if (out_of_phase && !companion)
-    out.claims.push_back(PeriodOneClaim(m, a.small_amplitude_a).ToJson());
-  if (!companion) out.claims.push_back(SensitivityClaim(m, a.sensitive_above_hz).ToJson());
+  if (o.settle_cap_periods == 0) out.claims = MapClaims(m, phase, a);
 
   out.summary = MapMethodJson(o, m, phase, p.parameters().alpha_rad, t.exited_share);
   out.summary["cells"] = m.codes.size();
@@ -276,31 +289,15 @@ AnalysisOutput PeriodMapAnalysis::Run(const RunContext& ctx) const {
   out.tables.push_back(ReferenceTable(m));
   if (o.settle_cap_periods > 0) {
     // The attractor map: its classes, and claims 5–7 read on it as on the map above.
-    const PeriodMapResult am = AttractorMap(m);
     Table at = tables::kAttractorMap.Make();
-    int counts[13] = {0};
     for (std::size_t fi = 0; fi < m.frequencies_hz.size(); ++fi)
       for (std::size_t ai = 0; ai < m.amplitudes_a.size(); ++ai) {
         const std::size_t c = m.Index(fi, ai);
         const bool late = m.codes[c] == kPeriodChaotic && m.settled_codes[c] != kPeriodChaotic;
         at.AddRow({m.frequencies_hz[fi], m.amplitudes_a[ai], double(m.settled_codes[c]),
                    late ? 1.0 : 0.0, double(m.settled_periods[c])});
-        ++counts[std::clamp(m.settled_codes[c], -1, 11) + 1];
       }
-    nlohmann::json shares = nlohmann::json::object();
-    for (int code = -1; code <= 11; ++code)
-      if (counts[code + 1] > 0)
-        shares[std::to_string(code)] = counts[code + 1] / double(m.codes.size());
-    nlohmann::json claims = nlohmann::json::array();
-    const auto verdicts = [&](const PeriodMapResult& r) {
-      nlohmann::json v = nlohmann::json::array();
-      std::vector<Claim> cs;
-      if (in_phase) cs.push_back(NoOscillationClaim(r, a.small_amplitude_a));
-      if (out_of_phase) cs.push_back(PeriodOneClaim(r, a.small_amplitude_a));
-      cs.push_back(SensitivityClaim(r, a.sensitive_above_hz));
-      for (const Claim& c : cs) v.push_back(c.ToJson());
-      return v;
-    };
+    const nlohmann::json shares = ClassShares(m.settled_codes);
     out.summary["attractor_map"] = {
         {"settle_cap_periods", o.settle_cap_periods},
         {"candidates", m.settle_candidates},
@@ -311,8 +308,8 @@ AnalysisOutput PeriodMapAnalysis::Run(const RunContext& ctx) const {
         {"unclassified_share_attractor", shares.value("11", 0.0)},
         {"class_shares", shares},
         {"seconds", m.settle_seconds},
-        {"claims_fixed_transient", verdicts(m)},
-        {"claims_attractor_map", verdicts(am)},
+        {"claims_fixed_transient", MapClaims(m, phase, a)},
+        {"claims_attractor_map", MapClaims(AttractorMap(m), phase, a)},
         {"method",
          "every cell of class 11 after the fixed transient runs again from the same initial "
          "state with settle_cap_periods transient periods (early exit on: it stops once its "
