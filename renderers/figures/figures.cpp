@@ -796,6 +796,21 @@ std::string DriveTitle(const nlohmann::json& result, const std::string& swept) {
   return t;
 }
 
+// The result of the experiment that the summary's `over` names (a sibling folder of `dir`), when
+// it has run and has `table`; null otherwise (the figure is then drawn without it). *odir: its
+// folder.
+nlohmann::json DrawnOverResult(const std::filesystem::path& dir, const nlohmann::json& result,
+                               const std::string& table, std::filesystem::path* odir) {
+  const std::string over = result["analysis"]["summary"].value("over", std::string());
+  if (over.empty()) return nullptr;
+  *odir = dir.parent_path() / over;
+  std::ifstream in(*odir / "result.json");
+  if (!in) return nullptr;
+  nlohmann::json o = nlohmann::json::parse(in, nullptr, false);
+  if (o.is_discarded() || !HasTable(o, table)) return nullptr;
+  return o;
+}
+
 // The continued branch: max θ over the orbit's period against the parameter, stable solid and
 // unstable dashed, bifurcation points marked and named; beneath it, when the spec names one with
 // `over`, the brute-force maxima of that bifurcation experiment over the branch's range.
@@ -811,31 +826,26 @@ void BranchPanel(const std::filesystem::path& dir, const nlohmann::json& result,
   const auto [lo_it, hi_it] = std::minmax_element(x.begin(), x.end());
   const double lo = *lo_it, hi = *hi_it, pad = 0.02 * std::max(hi - lo, 1e-9);
   const std::string over = sum.value("over", std::string());
-  if (!over.empty()) {
-    const std::filesystem::path odir = dir.parent_path() / over;
-    std::ifstream in(odir / "result.json");
-    if (in) {
-      const nlohmann::json o = nlohmann::json::parse(in, nullptr, false);
-      if (!o.is_discarded() && HasTable(o, "maxima")) {
-        const Table mx = ReadTable(odir, o, tables::BifurcationMaxima(param));
-        const char* names[] = {"brute force, fixed initial state", "brute force, increasing",
-                               "brute force, decreasing"};
-        const plot::Rgba colors[] = {plot::FromHex(0xA0A0A0), plot::FromHex(0x8FB8DE),
-                                     plot::FromHex(0xE8B48F)};
-        for (int b : {2, 1, 0}) {
-          auto c = Select(mx, "branch", b, {param, "theta_max_rad"});
-          plot::Scatter s{.shape = plot::MarkerShape::kCircle,
-                          .size_pt = 0.9,
-                          .color = colors[b],
-                          .label = std::string(names[b]) + " (" + over + ")"};
-          for (std::size_t k = 0; k < c[0].size(); ++k)
-            if (c[0][k] >= lo - pad && c[0][k] <= hi + pad) {
-              s.x.push_back(c[0][k]);
-              s.y.push_back(c[1][k]);
-            }
-          if (!s.x.empty()) ax->Add(s);
+  std::filesystem::path odir;
+  const nlohmann::json o = DrawnOverResult(dir, result, "maxima", &odir);
+  if (!o.is_null()) {
+    const Table mx = ReadTable(odir, o, tables::BifurcationMaxima(param));
+    const char* names[] = {"brute force, fixed initial state", "brute force, increasing",
+                           "brute force, decreasing"};
+    const plot::Rgba colors[] = {plot::FromHex(0xA0A0A0), plot::FromHex(0x8FB8DE),
+                                 plot::FromHex(0xE8B48F)};
+    for (int b : {2, 1, 0}) {
+      auto c = Select(mx, "branch", b, {param, "theta_max_rad"});
+      plot::Scatter s{.shape = plot::MarkerShape::kCircle,
+                      .size_pt = 0.9,
+                      .color = colors[b],
+                      .label = std::string(names[b]) + " (" + over + ")"};
+      for (std::size_t k = 0; k < c[0].size(); ++k)
+        if (c[0][k] >= lo - pad && c[0][k] <= hi + pad) {
+          s.x.push_back(c[0][k]);
+          s.y.push_back(c[1][k]);
         }
-      }
+      if (!s.x.empty()) ax->Add(s);
     }
   }
   // Branch 0 is the one continued from the start; branches k > 0 were switched onto at a period
@@ -940,19 +950,10 @@ void BranchPanel(const std::filesystem::path& dir, const nlohmann::json& result,
 void CurvesPanel(const std::filesystem::path& dir, const nlohmann::json& result,
                  const RenderSpec& r, const std::string&, plot::Axes* ax) {
   const nlohmann::json& sum = result["analysis"]["summary"];
-  const std::string over = sum.value("over", std::string());
-  bool drawn_over = false;
-  if (!over.empty()) {
-    const std::filesystem::path odir = dir.parent_path() / over;
-    std::ifstream in(odir / "result.json");
-    if (in) {
-      const nlohmann::json o = nlohmann::json::parse(in, nullptr, false);
-      if (!o.is_discarded() && HasTable(o, "map")) {
-        PeriodMapPanel(odir, o, r, ax);
-        drawn_over = true;
-      }
-    }
-  }
+  std::filesystem::path odir;
+  const nlohmann::json o = DrawnOverResult(dir, result, "map", &odir);
+  const bool drawn_over = !o.is_null();
+  if (drawn_over) PeriodMapPanel(odir, o, r, ax);
   const Table pts = ReadTable(dir, result, tables::kCurvePoints);
   const auto curve = Column(pts, "curve"), kind = Column(pts, "kind"), per = Column(pts, "period"),
              f = Column(pts, "frequency_hz"), a = Column(pts, "amplitude_a");
