@@ -16,54 +16,24 @@
 #include "core/analysis/strobe.hpp"
 #include "core/model/pendulum.hpp"
 #include "fits/sigma_fit.hpp"
+#include "tests/testing/oscillators.hpp"
 
 namespace magpend {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
 
-// x'' + c x' + x + x³ = F cos(ω t).
-class Duffing final : public OdeSystem {
- public:
-  Duffing(double c, double force, double omega) : c_(c), f_(force), w_(omega) {}
-  std::size_t Dimension() const override { return 2; }
-  void Rhs(double t, const double* y, double* d) const override {
-    d[0] = y[1];
-    d[1] = f_ * std::cos(w_ * t) - c_ * y[1] - y[0] - y[0] * y[0] * y[0];
-  }
-  bool HasJacobian() const override { return true; }
-  void Jacobian(double, const double* y, double* j) const override {
-    j[0] = 0, j[1] = 1, j[2] = -1 - 3 * y[0] * y[0], j[3] = -c_;
-  }
-
- private:
-  double c_, f_, w_;
-};
-
-// x'' + (δ + ε cos t) x = 0.
-class Mathieu final : public OdeSystem {
- public:
-  Mathieu(double delta, double eps) : d_(delta), e_(eps) {}
-  std::size_t Dimension() const override { return 2; }
-  void Rhs(double t, const double* y, double* d) const override {
-    d[0] = y[1];
-    d[1] = -(d_ + e_ * std::cos(t)) * y[0];
-  }
-  bool HasJacobian() const override { return true; }
-  void Jacobian(double t, const double*, double* j) const override {
-    j[0] = 0, j[1] = 1, j[2] = -(d_ + e_ * std::cos(t)), j[3] = 0;
-  }
-
- private:
-  double d_, e_;
-};
+// The hardening Duffing oscillator x'' + 0.1 x' + x + x³ = γ cos ωt.
+std::shared_ptr<OdeSystem> Duffing(double gamma, double omega) {
+  return std::make_shared<test::Forced>(0.1, 1.0, 1.0, gamma, omega);
+}
 
 TEST(BifurcationCurve, MathieuTongueBoundariesFollowTheirExpansionInEpsilon) {
   // With t = 2z and q = 2ε, Mathieu's b1 and a1 (Abramowitz & Stegun 20.2.25) give the tongue's
   // edges δ = 1/4 ∓ ε/2 − ε²/8 ± ε³/32 − ε⁴/384 ∓ 11ε⁵/4608 + …: the curve is checked against
   // the fourth order, within twice the fifth-order term.
   const SystemAt2 at = [](double delta, double eps) {
-    return SweptSystem{std::make_shared<Mathieu>(delta, eps), 2 * kPi};
+    return SweptSystem{std::make_shared<test::Mathieu>(delta, eps, 1.0), 2 * kPi};
   };
   CurveOptions o;
   o.from = {0.0, 0.04};
@@ -104,9 +74,7 @@ TEST(BifurcationCurve, MathieuTongueBoundariesFollowTheirExpansionInEpsilon) {
 
 // The folds of a one-parameter continuation in ω at fixed γ.
 std::vector<double> FoldsAt(double gamma) {
-  const SystemAt at = [gamma](double w) {
-    return SweptSystem{std::make_shared<Duffing>(0.1, gamma, w), 2 * kPi / w};
-  };
+  const SystemAt at = [gamma](double w) { return SweptSystem{Duffing(gamma, w), 2 * kPi / w}; };
   ContinuationOptions o;
   o.from = 0.8, o.to = 3.0;
   o.initial_step = 0.02, o.max_step = 0.05;
@@ -124,15 +92,11 @@ std::vector<double> FoldsAt(double gamma) {
 TEST(BifurcationCurve, DuffingFoldCurvePassesItsCuspAndMeetsTheOneParameterFolds) {
   // x'' + 0.1x' + x + x³ = γ cos ωt: the two folds of the resonance curve at γ = 0.5 are the two
   // ends of one curve in (ω, γ) that turns at a cusp (where the hysteresis loop is born).
-  const SystemAt2 at = [](double w, double g) {
-    return SweptSystem{std::make_shared<Duffing>(0.1, g, w), 2 * kPi / w};
-  };
+  const SystemAt2 at = [](double w, double g) { return SweptSystem{Duffing(g, w), 2 * kPi / w}; };
   const std::vector<double> at05 = FoldsAt(0.5);
   ASSERT_EQ(at05.size(), 2u);
   // The upper fold's orbit, from the one-parameter branch's event.
-  const SystemAt one = [](double w) {
-    return SweptSystem{std::make_shared<Duffing>(0.1, 0.5, w), 2 * kPi / w};
-  };
+  const SystemAt one = [](double w) { return SweptSystem{Duffing(0.5, w), 2 * kPi / w}; };
   ContinuationOptions co;
   co.from = at05[1] - 0.05, co.to = at05[1] + 0.05;
   co.initial_step = 0.01, co.max_step = 0.02;
@@ -196,9 +160,7 @@ TEST(BifurcationCurve, DuffingFoldCurvePassesItsCuspAndMeetsTheOneParameterFolds
 }
 
 TEST(BifurcationCurve, InvalidOptionsAndAStartOffAnyCurveAreReported) {
-  const SystemAt2 at = [](double w, double g) {
-    return SweptSystem{std::make_shared<Duffing>(0.1, g, w), 2 * kPi / w};
-  };
+  const SystemAt2 at = [](double w, double g) { return SweptSystem{Duffing(g, w), 2 * kPi / w}; };
   CurveOptions bad;
   bad.to = {0.0, 1.0};
   EXPECT_FALSE(ContinueBifurcationCurve(at, CurveKind::kFold, 1, {1, 0.5}, {0, 0}, 1, bad).ok);

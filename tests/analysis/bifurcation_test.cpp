@@ -7,30 +7,14 @@
 #include <gtest/gtest.h>
 
 #include "core/analysis/bifurcation.hpp"
+#include "tests/testing/oscillators.hpp"
 
 namespace magpend {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
 
-// x'' + c x' + k x + b x³ = F cos(ω t): linear for b = 0, a hardening Duffing oscillator for b > 0.
-class Forced final : public OdeSystem {
- public:
-  Forced(double c, double k, double b, double force, double omega)
-      : c_(c), k_(k), b_(b), f_(force), w_(omega) {}
-  std::size_t Dimension() const override { return 2; }
-  void Rhs(double t, const double* y, double* d) const override {
-    d[0] = y[1];
-    d[1] = f_ * std::cos(w_ * t) - c_ * y[1] - k_ * y[0] - b_ * y[0] * y[0] * y[0];
-  }
-  bool HasJacobian() const override { return true; }
-  void Jacobian(double, const double* y, double* j) const override {
-    j[0] = 0, j[1] = 1, j[2] = -k_ - 3 * b_ * y[0] * y[0], j[3] = -c_;
-  }
-
- private:
-  double c_, k_, b_, f_, w_;
-};
+using test::Forced;
 
 BifurcationOptions Quick() {
   BifurcationOptions o;

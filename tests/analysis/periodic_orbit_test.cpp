@@ -17,51 +17,17 @@
 #include "core/analysis/strobe.hpp"
 #include "core/model/pendulum.hpp"
 #include "fits/sigma_fit.hpp"
+#include "tests/testing/oscillators.hpp"
 
 namespace magpend {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
+using test::Forced;
+using test::Mathieu;
 // The double-well Duffing cascade's range of γ and a value with a stable period-2 orbit.
 constexpr double kCascadeFrom = 0.20, kCascadeTo = 0.30;
 constexpr double kPeriodTwoGamma = 0.27;
-
-// x'' + c x' + k x + b x³ = F cos(ω t) (b = 0: linear).
-class Forced final : public OdeSystem {
- public:
-  Forced(double c, double k, double b, double force, double omega)
-      : c_(c), k_(k), b_(b), f_(force), w_(omega) {}
-  std::size_t Dimension() const override { return 2; }
-  void Rhs(double t, const double* y, double* d) const override {
-    d[0] = y[1];
-    d[1] = f_ * std::cos(w_ * t) - c_ * y[1] - k_ * y[0] - b_ * y[0] * y[0] * y[0];
-  }
-  bool HasJacobian() const override { return true; }
-  void Jacobian(double, const double* y, double* j) const override {
-    j[0] = 0, j[1] = 1, j[2] = -k_ - 3 * b_ * y[0] * y[0], j[3] = -c_;
-  }
-
- private:
-  double c_, k_, b_, f_, w_;
-};
-
-// Mathieu: x'' + (δ + ε cos(ν t)) x = 0.
-class Mathieu final : public OdeSystem {
- public:
-  Mathieu(double delta, double eps, double nu) : d_(delta), e_(eps), nu_(nu) {}
-  std::size_t Dimension() const override { return 2; }
-  void Rhs(double t, const double* y, double* d) const override {
-    d[0] = y[1];
-    d[1] = -(d_ + e_ * std::cos(nu_ * t)) * y[0];
-  }
-  bool HasJacobian() const override { return true; }
-  void Jacobian(double t, const double*, double* j) const override {
-    j[0] = 0, j[1] = 1, j[2] = -(d_ + e_ * std::cos(nu_ * t)), j[3] = 0;
-  }
-
- private:
-  double d_, e_, nu_;
-};
 
 TEST(PeriodicOrbit, FloquetMultipliersOfADampedLinearOscillatorMatchTheClosedForm) {
   // x'' + 2ζω0 x' + ω0² x = A cos Ωt: M = exp(A_lin T), μ = exp(λ T), λ = −ζω0 ± iω0√(1 − ζ²);
