@@ -28,6 +28,7 @@ add_library(magpend_core STATIC
   analysis/claims.cpp
   analysis/strobe.cpp
   analysis/lyapunov.cpp
+  analysis/lyapunov_data.cpp
   analysis/harmonic_balance.cpp
   analysis/spectrum.cpp
   analysis/bifurcation.cpp

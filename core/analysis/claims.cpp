@@ -191,10 +191,10 @@ Claim MultistabilityClaim(int differ, int compared, int lyapunov_agree, int lyap
   return c;
 }
 
-Claim HysteresisClaim(int differ, int compared) {
+Claim HysteresisClaim(int differ, int compared, const std::string& swept) {
   Claim c;
   c.number = 8;
-  c.evidence = {{"source", "experiment: stepped sine up and down in frequency"},
+  c.evidence = {{"source", "experiment: stepped sine up and down in " + swept},
                 {"values_compared", compared},
                 {"values_where_rising_and_falling_differ", differ},
                 {"scope",
@@ -223,6 +223,19 @@ Claim ChaoticAttractorsClaim(const std::vector<int>& codes, const std::vector<do
                 {"chaotic_distinct_attractors", chaotic},
                 {"lyapunov_zero_per_s", kLyapunovZero}};
   return c;
+}
+
+std::vector<Claim> ResponseClaims(const ResponseClaimSpec& spec,
+                                  const std::vector<std::vector<SpectralPeak>>& peaks,
+                                  const std::vector<int>& codes, const std::vector<double>& lambdas,
+                                  const std::vector<int>& attractor, int distinct) {
+  std::vector<Claim> out;
+  if (!spec.expected_peaks.empty() && !peaks.empty())
+    out.push_back(SpectralPeaksClaim(peaks.front(), spec.expected_peaks, codes.front()));
+  if (spec.expected_chaotic_attractors > 0)
+    out.push_back(ChaoticAttractorsClaim(codes, lambdas, attractor, distinct,
+                                         spec.expected_chaotic_attractors));
+  return out;
 }
 
 Claim SpectralPeaksClaim(const std::vector<SpectralPeak>& peaks,

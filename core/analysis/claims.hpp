@@ -84,13 +84,14 @@ bool LyapunovAgreesWithPeriod(int code, double lambda_per_s);
 // differ (class, or amplitude by more than 5 % + 1e-3 rad) among `compared` values, and the
 // exponents that agree with the class among `lyapunov_compared`.
 Claim MultistabilityClaim(int differ, int compared, int lyapunov_agree, int lyapunov_compared);
-// Claim 8 from a stepped-sine experiment swept up and down in frequency: at `differ` of the
+// Claim 8 from a stepped-sine experiment swept up and down in `swept` ("frequency" for Fig 8,
+// "amplitude" for the caption reading of Figs 14-15): at `differ` of the
 // `compared` values the rising and falling visits differ (hysteresis: two coexisting responses,
 // the experiment's counterpart of fixed and continued initial states differing). Holds for the
 // multistability the claim states when any value differs (>= 5 values compared), does not hold
 // when none does; the Lyapunov half of the claim is not measured from a log (the evidence says so;
 // the models compute it).
-Claim HysteresisClaim(int differ, int compared);
+Claim HysteresisClaim(int differ, int compared, const std::string& swept);
 // Claim 9 from forced responses: response k has period code codes[k], exponent lambdas[k] and
 // attractor attractor[k] (0..distinct−1); `expected` chaotic attractors were named by the paper.
 Claim ChaoticAttractorsClaim(const std::vector<int>& codes, const std::vector<double>& lambdas,
@@ -99,6 +100,18 @@ Claim ChaoticAttractorsClaim(const std::vector<int>& codes, const std::vector<do
 // largest peaks; `period_code` is the response's class.
 Claim SpectralPeaksClaim(const std::vector<SpectralPeak>& peaks,
                          const std::vector<std::string>& expected, int period_code);
+// What a forced response (simulated, or measured from logs) is asked: claim 10's components in
+// the first response's spectrum, claim 9's number of coexisting chaotic attractors (0: not asked).
+struct ResponseClaimSpec {
+  std::vector<std::string> expected_peaks;  // "f/2", "3f/2", …
+  int expected_chaotic_attractors = 0;
+};
+// The claims of `spec` from the responses: peaks of each (the first one's are claim 10's), period
+// codes, exponents (NaN: not estimated, never chaotic), attractors and their number.
+std::vector<Claim> ResponseClaims(const ResponseClaimSpec& spec,
+                                  const std::vector<std::vector<SpectralPeak>>& peaks,
+                                  const std::vector<int>& codes, const std::vector<double>& lambdas,
+                                  const std::vector<int>& attractor, int distinct);
 // Claim 11 from a harmonic-balance sweep: at `points_above` amplitudes above `threshold_a`, how
 // many have a root of the paper's EQUAT16 (and of our balance) within `tolerance` (relative) of
 // model 1's simulated f/2 amplitude.

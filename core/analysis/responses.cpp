@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include "core/analysis/differentiate.hpp"
+#include "core/analysis/lyapunov_data.hpp"
 #include "core/analysis/tables.hpp"
 
 namespace magpend {
@@ -69,22 +70,47 @@ LogSignal Signal(const EncoderLog& log, const LogResponseOptions& o) {
   return s;
 }
 
-// A sine run: the window resampled at samples_per_period, strobe points at t = kT, the class and
-// the spectrum. Fills `st` and the tables; returns the peaks, or sets *why.
+// λ from the window's states at o.lyapunov_phases phases a period (lyapunov_data.hpp); the
+// states' resolution is 3 counts of the encoder.
+DataLyapunovResult WindowLyapunov(const std::vector<std::vector<double>>& states, double T,
+                                  int phases, double counts_per_rev, const LogResponseOptions& o) {
+  DataLyapunovOptions lo;
+  lo.horizon_s = o.lyapunov_horizon_periods * T;
+  lo.min_distance = 3 * 2 * std::numbers::pi / counts_per_rev;
+  return LyapunovFromSamples(states, T / phases, phases, lo);
+}
+
+nlohmann::json LyapunovJson(const DataLyapunovResult& r) {
+  if (!r.ok) return {{"estimated", false}, {"why", r.message}};
+  return {{"estimated", true},
+          {"fit_from_s", r.fit_from_s},
+          {"fit_to_s", r.fit_to_s},
+          {"rise_e_folds", r.rise},
+          {"initial_distance", r.initial_distance},
+          {"pairs", r.pairs}};
+}
+
+// A sine run: the window resampled at samples_per_period, strobe points at t = kT, the class, the
+// spectrum and λ from the states. Fills `st`, *sp, *ly and the tables; returns the peaks, or sets
+// *why.
 nlohmann::json DrivenResponse(const EncoderLog& log, const LogSignal& sig, double ic, double T,
                               double f, const LogResponseOptions& o, const StrobeOptions& so,
-                              StrobeResult* st, ResponseTables* tables, std::string* why) {
+                              StrobeResult* st, SpectrumResult* spectrum, DataLyapunovResult* ly,
+                              ResponseTables* tables, std::string* why) {
   const double t0 = o.transient_s;
   std::size_t cursor = 0, cursor_v = 0;
   std::vector<double> uniform;
   double lo = INFINITY, hi = -INFINITY;
   const int periods = static_cast<int>(std::floor((log.t_s.back() - t0) / T + 1e-9));
   const int per = o.samples_per_period;
+  const int phases = per % o.lyapunov_phases == 0 ? o.lyapunov_phases : per;
+  std::vector<std::vector<double>> states;
   for (int i = 0; i <= periods * per; ++i) {
     const double t = t0 + i * T / per;
     const double th = Interpolate(log.t_s, sig.theta, t, &cursor);
     const double om = Interpolate(log.t_s, sig.velocity, t, &cursor_v);
     if (i < periods * per) uniform.push_back(th);
+    if (i % (per / phases) == 0) states.push_back({th, so.velocity_scale_s * om});
     tables->portrait.AddRow({ic, t, th, om});
     lo = std::min(lo, th), hi = std::max(hi, th);
     if (i % per == 0) {
@@ -95,12 +121,13 @@ nlohmann::json DrivenResponse(const EncoderLog& log, const LogSignal& sig, doubl
   }
   st->amplitude_rad = 0.5 * (hi - lo);
   st->period_code = ClassifyStrobe(st->strobe, st->amplitude_rad, so, &st->closure_rad);
-  const SpectrumResult sp = AmplitudeSpectrum(uniform, T / per, f, o.spectrum);
-  if (!sp.ok) {
-    *why = sp.message;
+  if (o.lyapunov) *ly = WindowLyapunov(states, T, phases, log.counts_per_rev, o);
+  *spectrum = AmplitudeSpectrum(uniform, T / per, f, o.spectrum);
+  if (!spectrum->ok) {
+    *why = spectrum->message;
     return nullptr;
   }
-  return tables->AddSpectrum(ic, sp);
+  return tables->AddSpectrum(ic, *spectrum);
 }
 
 // Free decays and ramps: the record at 200 Hz, no strobe.
@@ -127,7 +154,17 @@ nlohmann::json LogMethod(const LogResponseOptions& o, const StrobeOptions& so) {
           {"still_threshold_rad", so.still_threshold_rad},
           {"velocity_scale_s", so.velocity_scale_s},
           {"attractors_told_apart_by",
-           "strobe points (periodic) or strobe-cloud mean and spread (period > 10 or chaotic)"}};
+           "strobe points (periodic) or strobe-cloud mean and spread (period > 10 or chaotic)"},
+          {"lyapunov",
+           o.lyapunov ? nlohmann::json({{"from",
+                                         "the logged states alone: nearest neighbours of one drive "
+                                         "phase, their mean log separation fitted over its growth "
+                                         "(Rosenstein et al. 1993; no variational equation)"},
+                                        {"phases_per_period", o.lyapunov_phases},
+                                        {"horizon_periods", o.lyapunov_horizon_periods},
+                                        {"resolution", "3 encoder counts"},
+                                        {"unit", "1/s"}})
+                      : nlohmann::json(nullptr)}};
 }
 
 }  // namespace
@@ -210,10 +247,13 @@ LogResponses AnalyseLogResponses(const std::vector<EncoderLog>& logs,
                   true);
     const double ic = static_cast<double>(k);
     StrobeResult st;  // what Stroboscope would report, from the log
+    SpectrumResult sp;
+    DataLyapunovResult ly;
+    ly.message = sine ? "lyapunov: false" : "not driven";
     nlohmann::json pk = nlohmann::json::array();
     std::string why;
     if (sine) {
-      pk = DrivenResponse(log, sig, ic, T, f, o, so, &st, &tables, &why);
+      pk = DrivenResponse(log, sig, ic, T, f, o, so, &st, &sp, &ly, &tables, &why);
       if (!why.empty()) return fail("spectrum of log " + std::to_string(k) + ": " + why);
     } else {
       UndrivenResponse(log, sig, ic, o, &st, &tables);
@@ -222,8 +262,13 @@ LogResponses AnalyseLogResponses(const std::vector<EncoderLog>& logs,
     const std::array<double, 2> y0 = k < initial_states.size()
                                          ? initial_states[k]
                                          : std::array<double, 2>{sig.theta[0], sig.velocity[0]};
+    const double lambda = ly.ok ? ly.exponent_per_s : kNaN;
     tables.responses.AddRow({ic, y0[0], y0[1], static_cast<double>(st.period_code),
-                             st.amplitude_rad, kNaN, static_cast<double>(id)});
+                             st.amplitude_rad, lambda, static_cast<double>(id)});
+    out.peaks.push_back(sp.peaks);
+    out.codes.push_back(st.period_code);
+    out.lambdas.push_back(lambda);
+    out.attractors.push_back(id);
     runs.push_back({{"initial_state", {y0[0], y0[1]}},
                     {"log", log.source.string()},
                     {"samples", log.t_s.size()},
@@ -232,9 +277,12 @@ LogResponses AnalyseLogResponses(const std::vector<EncoderLog>& logs,
                     {"amplitude_rad", st.amplitude_rad},
                     {"attractor", AttractorLetter(id)},
                     {"spectrum_peaks", pk},
+                    {"lyapunov_per_s", ly.ok ? nlohmann::json(lambda) : nlohmann::json(nullptr)},
+                    {"lyapunov_estimate", LyapunovJson(ly)},
                     {"notes", log.notes}});
   }
   const int distinct = tables.Distinct();
+  out.distinct = sine ? distinct : 0;
   out.summary = {{"source", source},          {"frequency_hz", f},
                  {"drive_period_s", T},       {"drive", sine ? "sine" : "none"},
                  {"responses", runs},         {"distinct_attractors", sine ? distinct : 0},

@@ -9,8 +9,9 @@
 // spreads within 25 %.
 //
 // Logs: θ from the counts, θ̇ by Savitzky–Golay, and over the window [transient_s, end]: strobe
-// points interpolated at t = kT, the period class, the attractors and the spectrum of θ (sine
-// drives), or the record at 200 Hz (no drive).
+// points interpolated at t = kT, the period class, the attractors, the spectrum of θ and the
+// largest Lyapunov exponent from the states alone (sine drives), or the record at 200 Hz (no
+// drive).
 //
 //   ResponseTables t;
 //   t.AddSpectrum(0, spectrum);  int attractor = t.AddAttractor(strobe, options);
@@ -37,6 +38,12 @@ struct LogResponseOptions {
   double tolerance_rad = 0.03;    // strobe points closer than this are one
   int velocity_half_window = 12;  // Savitzky–Golay window of θ̇, samples each side
   SpectrumOptions spectrum;
+  // The largest Lyapunov exponent from the window's states (sine runs; lyapunov_data.hpp): the
+  // states (θ, velocity_scale_s·θ̇) at lyapunov_phases phases of each period, separations followed
+  // for lyapunov_horizon_periods, resolved to 3 encoder counts.
+  bool lyapunov = true;
+  int lyapunov_phases = 16;
+  double lyapunov_horizon_periods = 4.0;
 };
 
 // A strobe cloud's descriptor, for telling attractors apart.
@@ -73,6 +80,12 @@ struct LogResponses {
   std::string message;
   nlohmann::json summary = nlohmann::json::object();
   std::vector<Table> tables;
+  // Per log, for the claims: the spectral peaks, the period code, λ from the data (NaN where not
+  // estimated) and the attractor.
+  std::vector<std::vector<SpectralPeak>> peaks;
+  std::vector<int> codes, attractors;
+  std::vector<double> lambdas;
+  int distinct = 0;
 };
 
 // Logs analysed as a measurement: one response per log, with the tables of a forced response.

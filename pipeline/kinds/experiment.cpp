@@ -23,13 +23,18 @@ double DrivenFrequency(const ExperimentSpec& s) {
   return s.drive.kind == DriveSpec::Kind::kSine ? s.drive.frequency_hz : 0.0;
 }
 
-AnalysisOutput FromLogResponses(LogResponses r) {
+// The output of analysed logs, with the claims asked of them (claims 9 and 10, measured).
+AnalysisOutput FromLogResponses(LogResponses r, const ResponseClaimSpec& claims) {
   AnalysisOutput out;
   out.ok = r.ok;
   out.bad_input = r.bad_input;
   out.message = std::move(r.message);
   out.summary = std::move(r.summary);
   out.tables = std::move(r.tables);
+  if (out.ok)
+    for (const Claim& c :
+         ResponseClaims(claims, r.peaks, r.codes, r.lambdas, r.attractors, r.distinct))
+      out.claims.push_back(c.ToJson());
   return out;
 }
 
@@ -69,6 +74,9 @@ RigAnalysis RigAnalysis::Read(MapReader& m, const ExperimentSpec& s) {
   if (auto v = m.TakeBool("write_lvm")) a.write_lvm = *v;
   a.bearing_friction_scale =
       m.TakeNumber("bearing_friction_scale", a.bearing_friction_scale, Range{0, 100});
+  ReadResponseClaims(m, &a.claims);
+  if (!a.claims.expected_peaks.empty() && s.drive.kind != DriveSpec::Kind::kSine)
+    m.Error("claims", "spectral peaks are asked of a sine drive's responses");
   return a;
 }
 
@@ -126,7 +134,8 @@ AnalysisOutput RigAnalysis::Run(const RunContext& ctx) const {
   files.emplace_back("logs/truth.json", nlohmann::json({{"runs", truths}}).dump(2) + "\n");
   AnalysisOutput out = FromLogResponses(
       AnalyseLogResponses(logs, a.initial_states, a.response, DrivenFrequency(s),
-                          "virtual rig (simulated; docs/model.md §6), not a measurement"));
+                          "virtual rig (simulated; docs/model.md §6), not a measurement"),
+      a.claims);
   out.files = std::move(files);
   out.summary["drive"] = sine ? "sine" : (a.ramp ? "ramp" : "none");
   out.summary["ramp"] = a.ramp ? nlohmann::json({{"from_a", a.ramp_from_a}, {"to_a", a.ramp_to_a}})
@@ -153,6 +162,9 @@ LogsAnalysis LogsAnalysis::Read(MapReader& m, const ExperimentSpec& s) {
   if (s.drive.kind == DriveSpec::Kind::kConstant &&
       (s.drive.constant.i1_a != 0 || s.drive.constant.i2_a != 0))
     m.Error("kind", "logs are analysed under a sine drive or none (zero constant drive)");
+  ReadResponseClaims(m, &a.claims);
+  if (!a.claims.expected_peaks.empty() && s.drive.kind != DriveSpec::Kind::kSine)
+    m.Error("claims", "spectral peaks are asked of a sine drive's responses");
   return a;
 }
 
@@ -189,8 +201,8 @@ AnalysisOutput LogsAnalysis::Run(const RunContext& ctx) const {
   std::string why;
   if (!LoadLogSources(a.logs, ctx.out_root, &logs, &truths, &sources, &why))
     return AnalysisOutput::BadInput(why);
-  AnalysisOutput out =
-      FromLogResponses(AnalyseLogResponses(logs, {}, a.response, DrivenFrequency(s), "logs"));
+  AnalysisOutput out = FromLogResponses(
+      AnalyseLogResponses(logs, {}, a.response, DrivenFrequency(s), "logs"), a.claims);
   out.summary["logs"] = sources;
   return out;
 }

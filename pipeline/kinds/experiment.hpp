@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "core/analysis/claims.hpp"
 #include "core/analysis/responses.hpp"
 #include "fits/trajectory_fit.hpp"
 #include "pipeline/kinds/kind.hpp"
@@ -42,6 +43,7 @@ struct RigAnalysis {
   bool write_lvm = true;                       // an LVM copy of every log
   double bearing_friction_scale = 1.15;        // the rig's Stribeck levels over the table's
   LogResponseOptions response;
+  ResponseClaimSpec claims;  // claims 9 and 10 from the measured responses
 
   static RigAnalysis Read(spec_detail::MapReader& m, const ExperimentSpec& s);
   void Quick(){};
@@ -65,6 +67,7 @@ struct LogsAnalysis {
                                   "analysis: {kind: logs, logs: [{experiment: rig_decay}]}\n"};
   std::vector<LogSource> logs;
   LogResponseOptions response;
+  ResponseClaimSpec claims;  // claims 9 and 10 from the measured responses
 
   static LogsAnalysis Read(spec_detail::MapReader& m, const ExperimentSpec& s);
   void Quick(){};

@@ -48,11 +48,7 @@ ForcedResponseAnalysis ForcedResponseAnalysis::Read(MapReader& m, const Experime
   if (auto v = m.TakeInteger("lyapunov_periods", 1, 1000000))
     a.lyapunov_periods = static_cast<int>(*v);
   ReadSpectrumOptions(m.TakeMap("spectrum"), &a.spectrum);
-  MapReader cl = m.TakeMap("claims");
-  if (auto e = cl.TakeStringList("spectral_peaks")) a.expected_peaks = *e;
-  if (auto e = cl.TakeInteger("coexisting_chaotic_attractors", 1, 100))
-    a.expected_chaotic_attractors = static_cast<int>(*e);
-  cl.Finish();
+  ReadResponseClaims(m, &a.claims);
   return a;
 }
 
@@ -154,7 +150,7 @@ AnalysisOutput ForcedResponseAnalysis::Run(const RunContext& ctx) const {
   ResponseTables tables;
   nlohmann::json list = nlohmann::json::array();
   std::vector<double> lambdas;
-  std::vector<SpectrumResult> spectra;
+  std::vector<std::vector<SpectralPeak>> peaks;
   for (std::size_t k = 0; k < a.initial_states.size(); ++k) {
     const StrobeResult st = Stroboscope(p, T, 0.0, a.initial_states[k], so);
     if (!st.ok)
@@ -178,7 +174,7 @@ AnalysisOutput ForcedResponseAnalysis::Run(const RunContext& ctx) const {
                              static_cast<double>(id)});
     list.push_back(
         ResponseJson(a.initial_states[k], st, lambda, convergence, id, pk, sp.resolution_hz));
-    spectra.push_back(std::move(sp));
+    peaks.push_back(std::move(sp.peaks));
   }
   const int distinct = tables.Distinct();
   out.summary = {{"frequency_hz", f},
@@ -186,17 +182,10 @@ AnalysisOutput ForcedResponseAnalysis::Run(const RunContext& ctx) const {
                  {"responses", list},
                  {"distinct_attractors", distinct},
                  {"method", ForcedMethodJson(a, so)}};
-  if (!a.expected_peaks.empty())  // claim 10: the paper's components among the first response's
-    out.claims.push_back(
-        SpectralPeaksClaim(spectra.front().peaks, a.expected_peaks, tables.clouds.front().code)
-            .ToJson());
-  if (a.expected_chaotic_attractors > 0) {
-    std::vector<int> codes;
-    for (const StrobeCloud& c : tables.clouds) codes.push_back(c.code);
-    out.claims.push_back(ChaoticAttractorsClaim(codes, lambdas, tables.attractor, distinct,
-                                                a.expected_chaotic_attractors)
-                             .ToJson());
-  }
+  std::vector<int> codes;
+  for (const StrobeCloud& c : tables.clouds) codes.push_back(c.code);
+  for (const Claim& c : ResponseClaims(a.claims, peaks, codes, lambdas, tables.attractor, distinct))
+    out.claims.push_back(c.ToJson());
   out.tables = tables.Take();
   return out;
 }

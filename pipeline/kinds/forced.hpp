@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "core/analysis/bifurcation.hpp"
+#include "core/analysis/claims.hpp"
 #include "core/analysis/harmonic_balance.hpp"
 #include "core/analysis/spectrum.hpp"
 #include "core/analysis/strobe.hpp"
@@ -38,8 +39,7 @@ struct ForcedResponseAnalysis {
   bool lyapunov = true;        // largest exponent per initial state
   int lyapunov_periods = 128;  // accumulation periods, >= 1
   SpectrumOptions spectrum;    // of θ over the sampled window
-  std::vector<std::string> expected_peaks;  // claim 10: the peaks the paper names ("f/2", …)
-  int expected_chaotic_attractors = 0;      // claim 9: coexisting chaotic attractors (0: no claim)
+  ResponseClaimSpec claims;    // claims 9 and 10 (`claims: {spectral_peaks, coexisting_…}`)
 
   static ForcedResponseAnalysis Read(spec_detail::MapReader& m, const ExperimentSpec& s);
   void Quick();

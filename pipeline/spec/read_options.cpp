@@ -92,6 +92,18 @@ void ReadLogResponseOptions(MapReader& m, LogResponseOptions* o) {
   if (auto v = m.TakeInteger("velocity_half_window", 2, 1000))
     o->velocity_half_window = static_cast<int>(*v);
   ReadSpectrumOptions(m.TakeMap("spectrum"), &o->spectrum);
+  if (auto v = m.TakeBool("lyapunov")) o->lyapunov = *v;
+  if (auto v = m.TakeInteger("lyapunov_phases", 1, 256)) o->lyapunov_phases = static_cast<int>(*v);
+  o->lyapunov_horizon_periods =
+      m.TakeNumber("lyapunov_horizon_periods", o->lyapunov_horizon_periods, Range{0, 1000, true});
+}
+
+void ReadResponseClaims(MapReader& m, ResponseClaimSpec* c) {
+  MapReader cl = m.TakeMap("claims");
+  if (auto e = cl.TakeStringList("spectral_peaks")) c->expected_peaks = *e;
+  if (auto e = cl.TakeInteger("coexisting_chaotic_attractors", 1, 100))
+    c->expected_chaotic_attractors = static_cast<int>(*e);
+  cl.Finish();
 }
 
 std::vector<LogSource> ReadLogSources(MapReader& m, const ExperimentSpec& s) {

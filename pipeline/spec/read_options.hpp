@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "core/analysis/claims.hpp"
 #include "core/analysis/equilibria.hpp"
 #include "core/analysis/responses.hpp"
 #include "core/analysis/spectrum.hpp"
@@ -42,6 +43,8 @@ std::array<double, 2> ReadState(MapReader& m, const std::string& key, std::array
 void ReadInitialStates(MapReader& m, std::vector<std::array<double, 2>>* out);
 void ReadSpectrumOptions(MapReader sp, SpectrumOptions* o);
 void ReadLogResponseOptions(MapReader& m, LogResponseOptions* o);
+// `claims: {spectral_peaks: [f/2, …], coexisting_chaotic_attractors: n}` of a forced response.
+void ReadResponseClaims(MapReader& m, ResponseClaimSpec* c);
 // `logs: [{experiment: id, runs: [...]} | {file: path, lvm: {...}}, ...]`; file paths relative to
 // the spec's folder.
 // Entries naming the same log twice are refused, and so is a file that exists but is no regular
