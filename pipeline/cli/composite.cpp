@@ -118,7 +118,8 @@ ResponseSet LoadResponses(const std::filesystem::path& dir) {
   return set;
 }
 
-// Figs 17–21: each model against the experiment (data/agreement.csv), and claim 12.
+// Figs 9–12, 14–15 and 17–21: each model against the experiment (data/agreement.csv), and claim
+// 12 where there are several initial states.
 void AddAgreement(const CompositeSpec& c, const fs::path& out_root, const fs::path& dir,
                   nlohmann::json* j) {
   const ResponseSet exp = LoadResponses(out_root / c.agreement_experiment);
@@ -141,7 +142,8 @@ void AddAgreement(const CompositeSpec& c, const fs::path& out_root, const fs::pa
            r["amplitude_rad"]["experiment"].get<double>(),
            r["amplitude_rad"]["model"].get<double>(), r["portrait_distance_rad"].get<double>()});
   (*j)["tables"].push_back(WriteTable(t, dir));
-  (*j)["claims"].push_back(a.claim.ToJson());
+  // Claim 12 is about coexisting responses: one initial state (Figs 10-15) does not address it.
+  if (exp.responses.size() >= 2) (*j)["claims"].push_back(a.claim.ToJson());
 }
 
 }  // namespace

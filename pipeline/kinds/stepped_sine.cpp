@@ -304,8 +304,9 @@ AnalysisOutput SteppedSineAnalysis::Run(const RunContext& ctx) const {
                                 {"balances", per_balance},
                                 {"hysteresis", hysteresis},
                                 {"method", method}};
-  if (a.setup.sweep_frequency && a.setup.down) {
-    Claim c = HysteresisClaim(static_cast<int>(ed.differ.size()), ed.compared);
+  if (a.setup.down) {  // Fig 8 against f; the caption reading of Figs 14-15 against Im
+    Claim c = HysteresisClaim(static_cast<int>(ed.differ.size()), ed.compared,
+                              a.setup.sweep_frequency ? "frequency" : "amplitude");
     nlohmann::json models = nlohmann::json::object();
     for (std::size_t src = 1; src < sources.size(); ++src)
       models[sources[src].label] = sources[src].directions.differ.size();
