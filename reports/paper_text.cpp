@@ -14,10 +14,8 @@ std::span<const PaperFigure> PaperFigures() {
       {5, "basins of attraction of the stable equilibria", nullptr,
        "not applicable: a basin map needs thousands of prescribed initial states (θ0, θ̇0), which a "
        "rig cannot set"},
-      {6, "two-parameter period map over (I_{m}, f), α = π/10", nullptr,
-       "not computed: a stepped-sine run per row of the map (hours of rig time)"},
-      {7, "two-parameter period map over (I_{m}, f), α = π/6", nullptr,
-       "not computed: a stepped-sine run per row of the map (hours of rig time)"},
+      {6, "two-parameter period map over (I_{m}, f), α = π/10"},
+      {7, "two-parameter period map over (I_{m}, f), α = π/6"},
       {8, "bifurcation diagrams and largest Lyapunov exponents against f"},
       {9, "four coexisting attractors at f = 1.35 Hz"},
       {10, "phase portrait and spectrum, f = 1.8 Hz, in phase"},

@@ -95,7 +95,8 @@ std::string Entry::Label() const {
   if (k == "composite") return ModelTwo() ? "model 2, composite" : "composite";
   if (k == "rig") return "experiment (virtual rig)";
   if (k == "logs") return "experiment (logs)";
-  if (k == "equilibrium_ramp" || k == "small_oscillations" || k == "stepped_sine")
+  if (k == "equilibrium_ramp" || k == "small_oscillations" || k == "stepped_sine" ||
+      k == "stepped_sine_map")
     return r["analysis"]["summary"].value("source", "") == "rig" ? "experiment (virtual rig)"
                                                                  : "experiment (logs)";
   if (k == "fit") return "fit of model " + r.value("model", std::string("?")) + " to logs";

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <memory>
 #include <mutex>
+#include <numbers>
 #include <sstream>
 
 #include "core/ensemble/distributed.hpp"
@@ -346,6 +347,28 @@ PeriodMapResult AttractorMap(const PeriodMapResult& m) {
   PeriodMapResult a = m;
   if (!m.settled_codes.empty()) a.codes = m.settled_codes;
   return a;
+}
+
+std::vector<Claim> MapClaimsAt(const PeriodMapResult& m, double phase_rad, double small_a,
+                               double split_hz) {
+  const bool in_phase = std::abs(std::remainder(phase_rad, 2 * std::numbers::pi)) < 1e-9;
+  const bool out_of_phase =
+      std::abs(std::remainder(phase_rad - std::numbers::pi, 2 * std::numbers::pi)) < 1e-9;
+  std::vector<Claim> claims;
+  if (in_phase) claims.push_back(NoOscillationClaim(m, small_a));
+  if (out_of_phase) claims.push_back(PeriodOneClaim(m, small_a));
+  claims.push_back(SensitivityClaim(m, split_hz));
+  return claims;
+}
+
+nlohmann::json ClassShares(const std::vector<int>& codes) {
+  int counts[13] = {0};
+  for (int c : codes) ++counts[std::clamp(c, -1, 11) + 1];
+  nlohmann::json shares = nlohmann::json::object();
+  for (int code = -1; code <= 11; ++code)
+    if (counts[code + 1] > 0)
+      shares[std::to_string(code)] = counts[code + 1] / static_cast<double>(codes.size());
+  return shares;
 }
 
 Claim NoOscillationClaim(const PeriodMapResult& m, double small_a) {

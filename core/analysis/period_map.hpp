@@ -115,6 +115,12 @@ PeriodMapResult AttractorMap(const PeriodMapResult& m);
 // period 1 at every frequency at small Im), claim 7 (above split_hz the class changes between
 // neighbouring cells more often than below it, and is less stable under the sensitivity variants).
 Claim NoOscillationClaim(const PeriodMapResult& m, double small_a);
+// The claims of a map driven with coil 2's lag phase_rad: claim 5's first half in phase, claim 6
+// out of phase, claim 7 always.
+std::vector<Claim> MapClaimsAt(const PeriodMapResult& m, double phase_rad, double small_a,
+                               double split_hz);
+// The share of each class among the cells, keyed by its code ("-1" .. "11"; absent: none).
+nlohmann::json ClassShares(const std::vector<int>& codes);
 Claim PeriodOneClaim(const PeriodMapResult& m, double small_a);
 Claim SensitivityClaim(const PeriodMapResult& m, double split_hz);
 // Claim 5's second half from two in-phase maps' summaries ("no_oscillation_share"): the region

@@ -74,6 +74,9 @@ bool SteppedSineSetup::IsValid(std::string* why) const {
         "periods)");
   if (sweep_frequency ? (std::min(from, to) <= 0) : !(frequency_hz > 0))
     return fail("frequencies must be > 0");
+  if (!rows_a.empty() && !sweep_frequency) return fail("rows_a needs a frequency sweep");
+  for (double a : rows_a)
+    if (!(a >= 0) || !std::isfinite(a)) return fail("row amplitudes must be finite and >= 0");
   return true;
 }
 
@@ -94,14 +97,17 @@ SteppedSineProtocol MakeSteppedSineProtocol(const SteppedSineSetup& s) {
   if (s.down)
     for (int k = s.count - 2; k >= 0; --k) order.push_back(static_cast<std::size_t>(k));
   double t = 0.0, phase = 0.0;  // the drive phase at t
-  for (std::size_t n = 0; n < order.size(); ++n) {
+  const std::size_t rows = std::max<std::size_t>(1, s.rows_a.size());
+  for (std::size_t n = 0; n < rows * order.size(); ++n) {
     SineVisit v;
-    v.level = order[n];
-    v.direction = n < static_cast<std::size_t>(s.count) ? 1 : -1;
+    v.row = n / order.size();
+    v.level = order[n % order.size()];
+    v.direction = n % order.size() < static_cast<std::size_t>(s.count) ? 1 : -1;
     v.value = s.from + (s.to - s.from) * static_cast<double>(v.level) / (s.count - 1);
     v.frequency_hz = s.sweep_frequency ? v.value : s.frequency_hz;
     v.amplitude_1_a = s.sweep_frequency ? s.amplitude_1_a : v.value;
     v.amplitude_2_a = s.sweep_frequency ? s.amplitude_2_a : v.value;
+    if (!s.rows_a.empty()) v.amplitude_1_a = v.amplitude_2_a = s.rows_a[v.row];
     v.start_s = t;
     const double w = kTwoPi * v.frequency_hz;
     // The first phase zero at or after the settling.
@@ -275,7 +281,9 @@ DirectionComparison CompareDirections(const std::vector<SineReading>& readings, 
   for (const SineReading& up : readings) {
     if (up.visit.direction != 1 || !up.ok) continue;
     for (const SineReading& down : readings) {
-      if (down.visit.direction != -1 || down.visit.level != up.visit.level || !down.ok) continue;
+      if (down.visit.direction != -1 || down.visit.level != up.visit.level ||
+          down.visit.row != up.visit.row || !down.ok)
+        continue;
       ++c.compared;
       if (ReadingsDiffer(up, down, tol)) {
         c.differ.push_back(up.visit.value);

@@ -5,7 +5,8 @@
 // code (docs/model.md §3.3 for the period classes).
 //
 // Protocol (MakeSteppedSineProtocol). `count` values from `from` to `to` visited in order, then,
-// with `down`, back down to `from` (the top value once): 2·count − 1 visits. A visit starts with
+// with `down`, back down to `from` (the top value once): 2·count − 1 visits; with `rows_a`, that
+// ladder once per row amplitude, row after row. A visit starts with
 // the new value (phase continuous, SteppedSineDrive), is held settle_s, and is then read over
 // sample_periods drive periods from the first drive-phase zero after the settling (the strobe
 // instants t = kT of a model started at t = 0 fall on these zeros).
@@ -24,10 +25,10 @@
 //     a = (2/Ts) ∫ θ cos(Φ/2) dt, b = (2/Ts) ∫ θ sin(Φ/2) dt over the window (Φ the drive phase;
 //     sample_periods even), the quantity of the paper's Fig 13.
 //
-// Directions (CompareDirections): a value's rising and falling visits differ (hysteresis) when
-// their classes differ or, both periodic (or still), their half ranges differ by more than 5 % +
-// tolerance_rad; two chaotic visits are not told apart (their half ranges over a window differ by
-// chance even on one attractor).
+// Directions (CompareDirections): a value's rising and falling visits (of one row) differ
+// (hysteresis) when their classes differ or, both periodic (or still), their half ranges differ by
+// more than 5 % + tolerance_rad; two chaotic visits are not told apart (their half ranges over a
+// window differ by chance even on one attractor).
 //
 //   SteppedSineProtocol p = MakeSteppedSineProtocol(setup);
 //   std::vector<SineReading> r = ReadSteppedSine(t, theta, i1, p, SineReadOptions{});
@@ -55,10 +56,15 @@ struct SteppedSineSetup {
   double frequency_hz = 1.8;    // when the amplitudes are stepped
   double amplitude_1_a = 1.0, amplitude_2_a = 1.0;  // when the frequency is stepped
   double phase_rad = 0.0;                           // coil 2's lag
+  // A map (the experiment of Figs 6–7): when not empty (frequency sweeps only), the frequency
+  // ladder is run up (and down) once at each of these amplitudes Im1 = Im2, A, in this order, in
+  // one continuous run.
+  std::vector<double> rows_a;
   [[nodiscard]] bool IsValid(std::string* why) const;
 };
 
 struct SineVisit {
+  std::size_t row = 0;    // index into SteppedSineSetup::rows_a (0 without rows)
   std::size_t level = 0;  // index of the value, 0..count−1
   int direction = 1;      // +1 on the way up (the top value included), −1 on the way down
   double value = 0.0;     // frequency (Hz) or amplitude (A)

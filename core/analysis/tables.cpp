@@ -277,6 +277,15 @@ const TableSchema kSineSteps{
     "models, in the order of analysis.summary.sources); value: frequency (Hz) or amplitude (A)",
     kNumericTolerance,
     Exact({"source", "visit", "level", "direction", "period_code", "ok"})};
+const TableSchema kSineMap{
+    "sine_map",
+    {"frequency_hz", "amplitude_a", "period_code_up", "period_code_down", "half_range_up_rad",
+     "half_range_down_rad", "hysteresis"},
+    true,
+    "one cell of a measured period map (frequency-major): the classes and half ranges of its "
+    "rising and falling visits (-1: not read), hysteresis 1 where they differ",
+    kNumericTolerance,
+    Exact({"period_code_up", "period_code_down", "hysteresis"})};
 const TableSchema kSineMaxima{"sine_maxima",
                               {"source", "visit", "direction", "value", "theta_max_rad"},
                               true,
@@ -374,6 +383,7 @@ Tolerance ToleranceOf(const std::string& table, const std::string& column) {
                                                kCurvePoints,
                                                kCurveStarts,
                                                kSineSteps,
+                                               kSineMap,
                                                kSineMaxima,
                                                kSineBalance,
                                                kRamp,

@@ -72,6 +72,7 @@ extern const TableSchema kAgreement;
 // rising, −1 falling), its jumps (folds), the models' equilibria and quasi-static paths beside
 // it (model = index into the spec's models), and the free decays after taps with their fits.
 extern const TableSchema kSineSteps;
+extern const TableSchema kSineMap;
 extern const TableSchema kSineMaxima;
 extern const TableSchema kSineBalance;
 extern const TableSchema kRamp;

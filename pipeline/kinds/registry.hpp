@@ -45,6 +45,7 @@ using AnalysisSpec = std::variant<EquilibriaAnalysis,         //
                                   EquilibriumRampAnalysis,    //
                                   SmallOscillationsAnalysis,  //
                                   SteppedSineAnalysis,        //
+                                  SteppedSineMapAnalysis,     //
                                   RigViewAnalysis>;
 
 // The protocol source (rig or logs, and compared experiments) of a kind that runs a protocol

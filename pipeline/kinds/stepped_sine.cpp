@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "core/analysis/claims.hpp"
+#include "core/analysis/period_map.hpp"
 #include "core/analysis/strobe.hpp"
 #include "core/analysis/tables.hpp"
 #include "core/io/atomic_file.hpp"
@@ -83,6 +84,72 @@ nlohmann::json RangesJson(const DirectionComparison& d, const std::vector<double
   return out;
 }
 
+// The keys a stepped-sine run and a stepped-sine map share: the visits and their reading.
+void ReadVisits(MapReader& m, SteppedSineSetup* setup, SineReadOptions* reading,
+                std::vector<double>* initial_state) {
+  SteppedSineSetup& st = *setup;
+  SineReadOptions& r = *reading;
+  if (auto v = m.TakeBool("down")) st.down = *v;
+  st.settle_s = m.TakeNumber("settle_s", st.settle_s, Range{0, 3600});
+  if (auto v = m.TakeInteger("sample_periods", 4, 100000)) {
+    st.sample_periods = static_cast<int>(*v);
+    if (st.sample_periods % 2 != 0)
+      m.Error("sample_periods", "must be even (the f/2 amplitude needs whole response periods)");
+  }
+  if (auto v = m.TakeNumberList("initial_state", 2)) *initial_state = *v;
+  r.tolerance_rad = m.TakeNumber("tolerance_rad", r.tolerance_rad, Range{0, 1, true});
+  r.prominence_rad = m.TakeNumber("prominence_rad", r.prominence_rad, Range{0, 1, true});
+  r.still_threshold_rad = m.TakeNumber("still_threshold_rad", r.still_threshold_rad, Range{0, 1});
+  if (auto v = m.TakeInteger("max_period", 1, 10)) r.max_period = static_cast<int>(*v);
+  if (auto v = m.TakeInteger("smoothing_half_window", 2, 500)) r.half_window = static_cast<int>(*v);
+  if (st.sample_periods < 2 * r.max_period)
+    m.Error("max_period", "sample_periods must be at least 2 max_period (" +
+                              std::to_string(st.sample_periods) + " < 2 × " +
+                              std::to_string(r.max_period) + ")");
+}
+
+// The protocol's log: run by the rig from initial_state, or read; checked to cover the protocol
+// at 20 samples per period of its top frequency. False with *failed set when not.
+bool RunOrReadProtocol(const RunContext& ctx, const ProtocolSource& source,
+                       const SteppedSineProtocol& protocol,
+                       const std::vector<double>& initial_state, ProtocolLog* logged, double* rate,
+                       AnalysisOutput* failed) {
+  const SteppedSineSetup& setup = protocol.setup;
+  RigRun run;
+  run.drive = "stepped_sine";
+  run.phase_rad = setup.phase_rad;
+  run.duration_s = protocol.Duration() + 0.1;
+  run.initial_state = {initial_state[0], initial_state[1]};
+  const SteppedSineDrive drive = protocol.Drive();
+  for (const auto& st : drive.steps()) {
+    run.step_t_s.push_back(st.start_s);
+    run.step_frequency_hz.push_back(st.frequency_hz);
+    run.step_amplitude_a.push_back({st.amplitude_1_a, st.amplitude_2_a});
+  }
+  bool bad_input = false;
+  if (const std::string why = LoadProtocolLog(ctx, source, run, logged, &bad_input); !why.empty()) {
+    *failed = bad_input ? AnalysisOutput::BadInput(why) : AnalysisOutput::Failed(why);
+    return false;
+  }
+  const EncoderLog& log = logged->log;
+  if (log.t_s.empty() || log.t_s.back() < protocol.Duration() - 1e-3) {
+    *failed = AnalysisOutput::BadInput(
+        "the log (" + std::to_string(log.t_s.empty() ? 0.0 : log.t_s.back()) +
+        " s) is shorter than the protocol (" + std::to_string(protocol.Duration()) + " s)");
+    return false;
+  }
+  *rate = log.sample_rate_hz > 0 ? log.sample_rate_hz : 1000.0;
+  const double top_hz = setup.sweep_frequency ? std::max(setup.from, setup.to) : setup.frequency_hz;
+  if (*rate < 20.0 * top_hz) {
+    *failed =
+        AnalysisOutput::BadInput("the log's sample rate (" + std::to_string(*rate) +
+                                 " Hz) is below 20 samples per period of the top frequency (" +
+                                 std::to_string(top_hz) + " Hz)");
+    return false;
+  }
+  return true;
+}
+
 }  // namespace
 
 SteppedSineAnalysis SteppedSineAnalysis::Read(MapReader& m, const ExperimentSpec& s) {
@@ -95,27 +162,7 @@ SteppedSineAnalysis SteppedSineAnalysis::Read(MapReader& m, const ExperimentSpec
   st.to = m.RequireNumber("to", values).value_or(st.to);
   if (st.from == st.to) m.Error("to", "the ladder's ends must differ");
   if (auto v = m.TakeInteger("count", 2, 10000)) st.count = static_cast<int>(*v);
-  if (auto v = m.TakeBool("down")) st.down = *v;
-  st.settle_s = m.TakeNumber("settle_s", st.settle_s, Range{0, 3600});
-  if (auto v = m.TakeInteger("sample_periods", 4, 100000)) {
-    st.sample_periods = static_cast<int>(*v);
-    if (st.sample_periods % 2 != 0)
-      m.Error("sample_periods", "must be even (the f/2 amplitude needs whole response periods)");
-  }
-  if (auto v = m.TakeNumberList("initial_state", 2)) a.initial_state = *v;
-  a.reading.tolerance_rad =
-      m.TakeNumber("tolerance_rad", a.reading.tolerance_rad, Range{0, 1, true});
-  a.reading.prominence_rad =
-      m.TakeNumber("prominence_rad", a.reading.prominence_rad, Range{0, 1, true});
-  a.reading.still_threshold_rad =
-      m.TakeNumber("still_threshold_rad", a.reading.still_threshold_rad, Range{0, 1});
-  if (auto v = m.TakeInteger("max_period", 1, 10)) a.reading.max_period = static_cast<int>(*v);
-  if (auto v = m.TakeInteger("smoothing_half_window", 2, 500))
-    a.reading.half_window = static_cast<int>(*v);
-  if (st.sample_periods < 2 * a.reading.max_period)
-    m.Error("max_period", "sample_periods must be at least 2 max_period (" +
-                              std::to_string(st.sample_periods) + " < 2 × " +
-                              std::to_string(a.reading.max_period) + ")");
+  ReadVisits(m, &st, &a.reading, &a.initial_state);
   if (auto models = m.TakeStringList("simulate")) {
     a.simulated.clear();
     for (const auto& x : *models) {
@@ -166,32 +213,11 @@ AnalysisOutput SteppedSineAnalysis::Run(const RunContext& ctx) const {
   const auto& a = *this;
   const SteppedSineProtocol protocol = MakeSteppedSineProtocol(a.setup);
   const SteppedSineDrive drive = protocol.Drive();
-  RigRun run;
-  run.drive = "stepped_sine";
-  run.phase_rad = a.setup.phase_rad;
-  run.duration_s = protocol.Duration() + 0.1;
-  run.initial_state = {a.initial_state[0], a.initial_state[1]};
-  for (const auto& st : drive.steps()) {
-    run.step_t_s.push_back(st.start_s);
-    run.step_frequency_hz.push_back(st.frequency_hz);
-    run.step_amplitude_a.push_back({st.amplitude_1_a, st.amplitude_2_a});
-  }
   ProtocolLog logged;
-  bool bad_input = false;
-  if (const std::string why = LoadProtocolLog(ctx, a.source, run, &logged, &bad_input);
-      !why.empty())
-    return bad_input ? AnalysisOutput::BadInput(why) : AnalysisOutput::Failed(why);
-  if (logged.log.t_s.empty() || logged.log.t_s.back() < protocol.Duration() - 1e-3)
-    return AnalysisOutput::BadInput(
-        "the log (" + std::to_string(logged.log.t_s.empty() ? 0.0 : logged.log.t_s.back()) +
-        " s) is shorter than the protocol (" + std::to_string(protocol.Duration()) + " s)");
-  const double rate = logged.log.sample_rate_hz > 0 ? logged.log.sample_rate_hz : 1000.0;
-  const double top_hz =
-      a.setup.sweep_frequency ? std::max(a.setup.from, a.setup.to) : a.setup.frequency_hz;
-  if (rate < 20.0 * top_hz)
-    return AnalysisOutput::BadInput("the log's sample rate (" + std::to_string(rate) +
-                                    " Hz) is below 20 samples per period of the top frequency (" +
-                                    std::to_string(top_hz) + " Hz)");
+  double rate = 0.0;
+  if (AnalysisOutput failed;
+      !RunOrReadProtocol(ctx, a.source, protocol, a.initial_state, &logged, &rate, &failed))
+    return failed;
 
   std::vector<Source> sources;
   sources.push_back({"experiment",
@@ -339,6 +365,219 @@ AnalysisOutput SteppedSineAnalysis::Run(const RunContext& ctx) const {
   out.tables.push_back(std::move(steps));
   out.tables.push_back(std::move(maxima));
   out.tables.push_back(std::move(balance));
+  return out;
+}
+
+// --- stepped-sine map (Figs 6–7) -----------------------------------------------------------
+
+SteppedSineMapAnalysis SteppedSineMapAnalysis::Read(MapReader& m, const ExperimentSpec& s) {
+  using namespace spec_detail;
+  SteppedSineMapAnalysis a;
+  SteppedSineSetup& st = a.setup;
+  st.sweep_frequency = true;
+  double a0 = 0.0, a1 = 0.0;
+  int rows = 0;
+  ReadAxis(m.TakeMap("frequency_hz"), Range{0, 50, true}, 1000, &st.from, &st.to, &st.count);
+  ReadAxis(m.TakeMap("amplitude_a"), Range{0, 2.8}, 1000, &a0, &a1, &rows);
+  for (int k = 0; k < rows; ++k)
+    st.rows_a.push_back(rows > 1 ? a0 + (a1 - a0) * k / (rows - 1) : a0);
+  ReadVisits(m, &st, &a.reading, &a.initial_state);
+  ReadProtocolSource(m, s, &a.source);
+  MapReader cl = m.TakeMap("claims");
+  a.small_amplitude_a = cl.TakeNumber("small_amplitude_a", a.small_amplitude_a, Range{0, 10, true});
+  a.sensitive_above_hz =
+      cl.TakeNumber("sensitive_above_hz", a.sensitive_above_hz, Range{0, 1e3, true});
+  cl.Finish();
+  st.phase_rad = s.drive.phase_rad;
+  return a;
+}
+
+void SteppedSineMapAnalysis::Quick() {
+  setup.count = std::min(setup.count, 8);
+  if (setup.rows_a.size() > 4) {  // four rows spanning the same amplitudes
+    const double lo = setup.rows_a.front(), hi = setup.rows_a.back();
+    setup.rows_a = {lo, lo + (hi - lo) / 3, lo + 2 * (hi - lo) / 3, hi};
+  }
+  setup.settle_s = std::min(setup.settle_s, 8.0);
+  setup.sample_periods = std::min(setup.sample_periods, std::max(12, 2 * reading.max_period));
+  setup.sample_periods += setup.sample_periods % 2;
+}
+
+std::vector<TableSchema> SteppedSineMapAnalysis::Tables(const SteppedSineMapAnalysis&) {
+  return {tables::kSineMap, tables::kSineSteps};
+}
+
+Cost SteppedSineMapAnalysis::Estimate(const ExperimentSpec&) const {
+  std::string why;
+  if (!setup.IsValid(&why)) return {.what = why};
+  const double seconds = MakeSteppedSineProtocol(setup).Duration();
+  const double samples = seconds * RigBuild{}.sample_rate_hz;
+  return {.steps = source.rig ? 4.0 * samples : 0.0,
+          .bytes = samples * (32.0 + 80.0),
+          .what = Cost::Num(static_cast<double>(setup.rows_a.size())) + " rows, " +
+                  Cost::Num(seconds) + " s of stepped sine (" + Cost::Num(samples) + " samples)"};
+}
+
+namespace {
+
+// A period_map experiment's class at the cell nearest (f, Im), by the map table.
+struct ComparedMap {
+  std::string id, model;
+  std::vector<double> f, a, code;
+  [[nodiscard]] int At(double fq, double im) const {
+    double best = INFINITY;
+    int c = -1;
+    const double f_span = std::max(1e-12, f.empty() ? 1.0 : *std::max_element(f.begin(), f.end()));
+    const double a_span = std::max(1e-12, a.empty() ? 1.0 : *std::max_element(a.begin(), a.end()));
+    for (std::size_t k = 0; k < f.size(); ++k) {
+      const double d = std::hypot((f[k] - fq) / f_span, (a[k] - im) / a_span);
+      if (d < best) best = d, c = static_cast<int>(code[k]);
+    }
+    return c;
+  }
+};
+
+// Classes coarsened to what a measurement of 16 periods can tell: at rest, period 1, periods
+// 2–10, and longer or chaotic.
+int Coarse(int code) { return code <= 1 ? code : (code <= 10 ? 2 : 3); }
+
+}  // namespace
+
+AnalysisOutput SteppedSineMapAnalysis::Run(const RunContext& ctx) const {
+  const auto& a = *this;
+  // The simulated maps compared, read before the rig runs.
+  std::vector<ComparedMap> compared_maps;
+  for (const std::string& id : a.source.models) {
+    nlohmann::json r;
+    if (std::string why = LoadCompared(ctx, id, "period_map", &r); !why.empty())
+      return AnalysisOutput::BadInput(why);
+    Table t;
+    if (std::string why = ReadComparedTable(ctx, id, r, tables::kPeriodMap.name, &t); !why.empty())
+      return AnalysisOutput::BadInput(why);
+    if (std::abs(r["drive"].value("phase_rad", kNaN) - ctx.spec.drive.phase_rad) > 1e-9)
+      return AnalysisOutput::BadInput("model experiment '" + id + "' is at another phase");
+    compared_maps.push_back({id, r.value("model", ""), Column(t, "frequency_hz"),
+                             Column(t, "amplitude_a"), Column(t, "period_code")});
+  }
+  const SteppedSineProtocol protocol = MakeSteppedSineProtocol(a.setup);
+  ProtocolLog logged;
+  double rate = 0.0;
+  if (AnalysisOutput failed;
+      !RunOrReadProtocol(ctx, a.source, protocol, a.initial_state, &logged, &rate, &failed))
+    return failed;
+  const std::vector<SineReading> readings = ReadSteppedSine(
+      logged.log.t_s, ProtocolTheta(logged.log), logged.log.i1_a, protocol, a.reading);
+
+  // The grid, frequency-major like a simulated map: up and down readings per cell.
+  const std::size_t nf = static_cast<std::size_t>(a.setup.count), na = a.setup.rows_a.size();
+  const bool ascending = a.setup.to > a.setup.from;
+  auto fi_of = [&](std::size_t level) { return ascending ? level : nf - 1 - level; };
+  std::vector<const SineReading*> up(nf * na, nullptr), down(nf * na, nullptr);
+  for (const SineReading& r : readings) {
+    const std::size_t c = fi_of(r.visit.level) * na + r.visit.row;
+    (r.visit.direction > 0 ? up : down)[c] = &r;
+  }
+  for (std::size_t c = 0; c < up.size(); ++c)
+    if (down[c] == nullptr) down[c] = up[c];  // the top of each ladder is visited once
+  auto code = [](const SineReading* r) { return r != nullptr && r->ok ? r->period_code : -1; };
+  auto half = [](const SineReading* r) { return r != nullptr && r->ok ? r->half_range_rad : kNaN; };
+  PeriodMapResult up_map, down_map;
+  for (std::size_t fi = 0; fi < nf; ++fi)
+    up_map.frequencies_hz.push_back(a.setup.from + (a.setup.to - a.setup.from) *
+                                                       static_cast<double>(fi_of(fi)) / (nf - 1));
+  up_map.amplitudes_a = a.setup.rows_a;
+  down_map = up_map;
+  Table map = tables::kSineMap.Make();
+  int hysteresis = 0, compared = 0;
+  for (std::size_t fi = 0; fi < nf; ++fi)
+    for (std::size_t ai = 0; ai < na; ++ai) {
+      const std::size_t c = fi * na + ai;
+      const bool both = code(up[c]) >= 0 && code(down[c]) >= 0 && up[c] != down[c];
+      const bool differ = both && ReadingsDiffer(*up[c], *down[c], a.reading.tolerance_rad);
+      compared += both ? 1 : 0;
+      hysteresis += differ ? 1 : 0;
+      up_map.codes.push_back(code(up[c]));
+      down_map.codes.push_back(code(down[c]));
+      map.AddRow({up_map.frequencies_hz[fi], a.setup.rows_a[ai], static_cast<double>(code(up[c])),
+                  static_cast<double>(code(down[c])), half(up[c]), half(down[c]),
+                  differ ? 1.0 : 0.0});
+    }
+
+  // Each simulated map against the measured one, cell by cell.
+  nlohmann::json per_model = nlohmann::json::array();
+  for (const ComparedMap& cm : compared_maps) {
+    int n = 0, same_up = 0, same_down = 0, coarse_up = 0, coarse_down = 0, either = 0;
+    for (std::size_t fi = 0; fi < nf; ++fi)
+      for (std::size_t ai = 0; ai < na; ++ai) {
+        const std::size_t c = fi * na + ai;
+        if (up_map.codes[c] < 0) continue;
+        const int mc = cm.At(up_map.frequencies_hz[fi], a.setup.rows_a[ai]);
+        ++n;
+        same_up += mc == up_map.codes[c];
+        same_down += mc == down_map.codes[c];
+        coarse_up += Coarse(mc) == Coarse(up_map.codes[c]);
+        coarse_down += Coarse(mc) == Coarse(down_map.codes[c]);
+        either += Coarse(mc) == Coarse(up_map.codes[c]) || Coarse(mc) == Coarse(down_map.codes[c]);
+      }
+    auto share = [&](int k) { return n > 0 ? static_cast<double>(k) / n : kNaN; };
+    per_model.push_back({{"id", cm.id},
+                         {"model", cm.model},
+                         {"cells_compared", n},
+                         {"same_class_rising", same_up},
+                         {"same_class_falling", same_down},
+                         {"same_class_share_rising", share(same_up)},
+                         {"same_coarse_class_share_rising", share(coarse_up)},
+                         {"same_coarse_class_share_falling", share(coarse_down)},
+                         {"same_coarse_class_share_either", share(either)}});
+  }
+
+  AnalysisOutput out;
+  for (const Claim& c :
+       MapClaimsAt(up_map, a.setup.phase_rad, a.small_amplitude_a, a.sensitive_above_hz)) {
+    Claim e = c;
+    e.evidence["source"] = "experiment: the rising sweeps of a stepped-sine map";
+    out.claims.push_back(e.ToJson());
+  }
+  Table steps = tables::kSineSteps.Make();
+  for (std::size_t v = 0; v < readings.size(); ++v) {
+    const SineReading& r = readings[v];
+    steps.AddRow({0.0, static_cast<double>(v), static_cast<double>(r.visit.level),
+                  static_cast<double>(r.visit.direction), r.visit.value,
+                  static_cast<double>(r.period_code), r.closure_rad, r.half_range_rad,
+                  r.theta_m_rad, r.mean_rad, r.lag_rad, r.ok ? 1.0 : 0.0});
+  }
+  out.tables.push_back(std::move(map));
+  out.tables.push_back(std::move(steps));
+  const double f_lo = std::min(a.setup.from, a.setup.to), f_hi = std::max(a.setup.from, a.setup.to);
+  out.summary = {{"grid",
+                  {{"frequency_hz", {f_lo, f_hi, nf}},
+                   {"amplitude_a", {a.setup.rows_a.front(), a.setup.rows_a.back(), na}}}},
+                 {"initial_state", a.initial_state},
+                 {"tolerance_rad", a.reading.tolerance_rad},
+                 {"phase_rad", a.setup.phase_rad},
+                 {"alpha_rad", ctx.pendulum.parameters().alpha_rad},
+                 {"settle_s", a.setup.settle_s},
+                 {"sample_periods", a.setup.sample_periods},
+                 {"down", a.setup.down},
+                 {"visits", readings.size()},
+                 {"duration_s", protocol.Duration()},
+                 {"class_shares_rising", ClassShares(up_map.codes)},
+                 {"class_shares_falling", ClassShares(down_map.codes)},
+                 {"hysteresis", {{"cells_compared", compared}, {"cells_that_differ", hysteresis}}},
+                 {"agreement", per_model},
+                 {"method",
+                  "one continuous run: at each Im row the frequency ladder stepped up and down, "
+                  "each visit held settle_s and read over sample_periods periods as in "
+                  "stepped_sine; a model's class at its map's nearest cell compared with the "
+                  "visit's (exactly, and coarsened to rest / period 1 / periods 2-10 / longer or "
+                  "chaotic, what 16 read periods can tell)"}};
+  // As a simulated map's, for claim 5's second half (a composite's
+  // no_oscillation_grows_with_alpha).
+  const Claim c5 = NoOscillationClaim(up_map, a.small_amplitude_a);
+  out.summary["no_oscillation_share"] = c5.evidence["no_oscillation_share"];
+  out.summary["small_amplitude_no_oscillation_share"] =
+      c5.evidence["small_amplitude_no_oscillation_share"];
+  AddProtocolSource(a.source, &logged, &out);
   return out;
 }
 

@@ -145,25 +145,11 @@ struct MapTable {
   double cells = 0, mean_periods = 0, exited_share = 0;
 };
 
-// The share of each class among the cells, keyed by its code ("-1" .. "11"; absent: none).
-nlohmann::json ClassShares(const std::vector<int>& codes) {
-  int counts[13] = {0};
-  for (int c : codes) ++counts[std::clamp(c, -1, 11) + 1];
-  nlohmann::json shares = nlohmann::json::object();
-  for (int code = -1; code <= 11; ++code)
-    if (counts[code + 1] > 0)
-      shares[std::to_string(code)] = counts[code + 1] / static_cast<double>(codes.size());
-  return shares;
-}
-
-// Claims 5–7 read on one map: claim 5's first half in phase, claim 6 out of phase, claim 7.
+// Claims 5–7 read on one map, as JSON.
 nlohmann::json MapClaims(const PeriodMapResult& m, double phase, const PeriodMapAnalysis& a) {
-  const bool in_phase = std::abs(std::remainder(phase, 2 * M_PI)) < 1e-9;
-  const bool out_of_phase = std::abs(std::remainder(phase - M_PI, 2 * M_PI)) < 1e-9;
   nlohmann::json claims = nlohmann::json::array();
-  if (in_phase) claims.push_back(NoOscillationClaim(m, a.small_amplitude_a).ToJson());
-  if (out_of_phase) claims.push_back(PeriodOneClaim(m, a.small_amplitude_a).ToJson());
-  claims.push_back(SensitivityClaim(m, a.sensitive_above_hz).ToJson());
+  for (const Claim& c : MapClaimsAt(m, phase, a.small_amplitude_a, a.sensitive_above_hz))
+    claims.push_back(c.ToJson());
   return claims;
 }
 

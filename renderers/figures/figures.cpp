@@ -644,6 +644,36 @@ void AttractorMapPanel(const std::filesystem::path& dir, const nlohmann::json& r
   }
 }
 
+// Figs 6–7 measured: the classes of a stepped-sine map's rising or falling visits; the cells
+// whose two visits differ (hysteresis) are marked.
+void SineMapPanel(const std::filesystem::path& dir, const nlohmann::json& result,
+                  const RenderSpec& r, const std::string& f, plot::Axes* ax) {
+  const Table map = ReadTable(dir, result, tables::kSineMap);
+  const nlohmann::json& sum = result["analysis"]["summary"];
+  const bool rising = f == "sine_map_up";
+  char window[96];
+  std::snprintf(window, sizeof window, "%s s + %d T a visit",
+                Num(sum.value("settle_s", 0.0)).c_str(), sum.value("sample_periods", 0));
+  PeriodClassPanel(result, Column(map, rising ? "period_code_up" : "period_code_down"), window, r,
+                   ax);
+  ax->title = std::string(rising ? "rising f, " : "falling f, ") + ax->title;
+  const auto fq = Column(map, "frequency_hz"), a = Column(map, "amplitude_a"),
+             differ = Column(map, "hysteresis");
+  plot::Scatter s{.shape = plot::MarkerShape::kCircle,
+                  .size_pt = 2.4,
+                  .color = plot::FromHex(0x808080),
+                  .label = "rising and falling differ"};
+  for (std::size_t k = 0; k < differ.size(); ++k)
+    if (differ[k] > 0.5) {
+      s.x.push_back(a[k]);
+      s.y.push_back(fq[k]);
+    }
+  if (!s.x.empty()) {
+    ax->Add(s);
+    ax->legend = plot::LegendLocation::kBest;
+  }
+}
+
 // Fig 5: the basin of each stable equilibrium over (θ0, θ̇0), equilibria marked.
 void BasinsPanel(const std::filesystem::path& dir, const nlohmann::json& result,
                  const RenderSpec& r, plot::Axes* ax) {
@@ -1630,6 +1660,8 @@ constexpr PanelEntry kPanels[] = {
     {"stepped_sine", "maxima_up", SteppedMaximaPanel},
     {"stepped_sine", "maxima_down", SteppedMaximaPanel},
     {"stepped_sine", "amplitude", SteppedAmplitudePanel},
+    {"stepped_sine_map", "sine_map_up", SineMapPanel},
+    {"stepped_sine_map", "sine_map_down", SineMapPanel},
     {"rig_view", "rig_view", ScenePanel},
     {"rig_view", "signal_flow", ScenePanel},
 };

@@ -226,5 +226,52 @@ TEST(SteppedSine, DirectionsDifferOnlyWhereClassOrAmplitudeDo) {
   EXPECT_DOUBLE_EQ(ranges[1][1], 4.0);
 }
 
+// A map's protocol (rows_a): the ladder up and down once per row, row after row, the amplitude
+// held through each row, the phase continuous across rows; directions are compared within a row.
+TEST(SteppedSine, MapRowsRepeatTheLadderAtEachAmplitude) {
+  SteppedSineSetup s = FrequencyLadder();
+  s.rows_a = {0.5, 1.5};
+  const SteppedSineProtocol p = MakeSteppedSineProtocol(s);
+  ASSERT_EQ(p.visits.size(), 10u);
+  const SteppedSineDrive d = p.Drive();
+  const double ladder[] = {1.0, 2.0, 3.0, 2.0, 1.0};
+  for (std::size_t k = 0; k < 10; ++k) {
+    const SineVisit& v = p.visits[k];
+    EXPECT_EQ(v.row, k / 5);
+    EXPECT_DOUBLE_EQ(v.amplitude_1_a, k < 5 ? 0.5 : 1.5);
+    EXPECT_DOUBLE_EQ(v.amplitude_2_a, v.amplitude_1_a);
+    EXPECT_DOUBLE_EQ(v.value, ladder[k % 5]);
+    EXPECT_EQ(v.direction, k % 5 < 3 ? 1 : -1);
+    EXPECT_NEAR(std::remainder(d.Phase(v.read_s), 2 * kPi), 0.0, 1e-9);
+    if (k > 0) {
+      EXPECT_DOUBLE_EQ(v.start_s, p.visits[k - 1].end_s);
+    }
+  }
+  // Row 0 reads period 1 both ways at 1 Hz; row 1 reads 1 rising and 2 falling there: only row
+  // 1's value differs, although the two rows share levels.
+  std::vector<SineReading> r;
+  const int codes[] = {1, 1, 1, 1, 1, 1, 1, 1, 1, 2};
+  for (std::size_t k = 0; k < 10; ++k) {
+    SineReading x;
+    x.visit = p.visits[k];
+    x.ok = true;
+    x.period_code = codes[k];
+    x.half_range_rad = 0.5;
+    r.push_back(x);
+  }
+  const DirectionComparison c = CompareDirections(r, 0.03);
+  EXPECT_EQ(c.compared, 4);
+  ASSERT_EQ(c.differ.size(), 1u);
+  EXPECT_DOUBLE_EQ(c.differ[0], 1.0);
+  SteppedSineSetup amp = FrequencyLadder();
+  amp.sweep_frequency = false;
+  amp.rows_a = {1.0};
+  std::string why;
+  EXPECT_FALSE(amp.IsValid(&why));
+  EXPECT_NE(why.find("rows_a needs a frequency sweep"), std::string::npos);
+  s.rows_a = {-1.0};
+  EXPECT_FALSE(s.IsValid(&why));
+}
+
 }  // namespace
 }  // namespace magpend
