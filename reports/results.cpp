@@ -144,13 +144,18 @@ std::string Claims::Overall(int claim, bool model_two) const {
   return combined;
 }
 
+bool ClaimOfModelTwo(const Entry& e, const json& claim) {
+  if (claim.contains("model")) return claim.value("model", "") == "2";
+  return e.ModelTwo();
+}
+
 Claims CollectClaims(const std::vector<Entry>& entries) {
   Claims c;
   for (const Entry& e : entries) {
     if (!e.ok()) continue;
     for (const auto& cl : e.r.value("claims", json::array())) {
       ClaimRow row{e.id, e.Label(), cl.value("verdict", std::string("not computed")),
-                   EvidenceText(cl.value("evidence", json::object())), e.ModelTwo()};
+                   EvidenceText(cl.value("evidence", json::object())), ClaimOfModelTwo(e, cl)};
       if (row.evidence.size() > 400) row.evidence = row.evidence.substr(0, 400) + " …";
       c.rows[cl.value("claim", 0)].push_back(std::move(row));
     }
@@ -165,12 +170,16 @@ std::vector<GroupClaim> GroupClaims(const std::vector<const Entry*>& group) {
     for (const auto& c : e->r.value("claims", json::array())) {
       const int n = c.value("claim", 0);
       if (n < 1 || n > kClaimCount) continue;
-      auto& side = e->ModelTwo() ? v[n].second : v[n].first;
+      auto& side = ClaimOfModelTwo(*e, c) ? v[n].second : v[n].first;
       side.push_back(c.value("verdict", std::string("not computed")));
     }
   }
   std::vector<GroupClaim> out;
-  for (const auto& [n, pair] : v) out.push_back({n, Combine(pair.first), Combine(pair.second)});
+  for (const auto& [n, pair] : v) {
+    std::string two = Combine(pair.second);
+    if (two == "not computed" && *ClaimNotApplicableToModel2(n) != '\0') two = "not applicable";
+    out.push_back({n, Combine(pair.first), two});
+  }
   return out;
 }
 

@@ -56,6 +56,9 @@ struct Claims {
   [[nodiscard]] std::string Overall(int claim, bool model_two) const;
 };
 Claims CollectClaims(const std::vector<Entry>& entries);
+// Whether a claim of entry e counts for model 2: its own "model" when it names one (a composite
+// comparing both models with the experiment gives one claim per model), else the entry's model.
+bool ClaimOfModelTwo(const Entry& e, const nlohmann::json& claim);
 
 // The claims that a figure's experiments compute, each with the verdicts combined.
 struct GroupClaim {

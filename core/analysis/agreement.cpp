@@ -109,12 +109,27 @@ AgreementResult CompareWithExperiment(const ResponseSet& e,
                  "holds: the experiment and every paper-parameter model reach >= 2 attractors; "
                  "partly: the experiment and some models do; does not hold: the experiment reaches "
                  "one while a model reaches several, or no side is multistable"}};
+  const bool exp_multi = e.distinct_attractors >= 2;
+  for (const ResponseSet& m : models) {
+    if (!m.paper_parameters) continue;
+    Claim mc;
+    mc.number = 12;
+    mc.evidence = {{"experiment", e.id},
+                   {"model", m.id},
+                   {"initial_states", n},
+                   {"distinct_attractors",
+                    {{"experiment", e.distinct_attractors}, {"model", m.distinct_attractors}}},
+                   {"rule",
+                    "holds: the experiment and this model (paper parameters) both reach >= 2 "
+                    "attractors from the initial states; otherwise does not hold"}};
+    if (n >= 2) mc.verdict = exp_multi && m.distinct_attractors >= 2 ? "holds" : "does not hold";
+    out.model_claims.emplace_back(m.model, std::move(mc));
+  }
   if (n < 2) {
     c.verdict = "not computed";
     c.evidence["why"] = "one initial state cannot show multistability";
     return out;
   }
-  const bool exp_multi = e.distinct_attractors >= 2;
   const int multi_models = static_cast<int>(
       std::count_if(paper_counts.begin(), paper_counts.end(), [](int x) { return x >= 2; }));
   if (exp_multi && multi_models == static_cast<int>(paper_counts.size()) && multi_models > 0)

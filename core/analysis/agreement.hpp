@@ -14,6 +14,7 @@
 
 #include <array>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -40,7 +41,10 @@ struct ResponseSet {
 
 struct AgreementResult {
   nlohmann::json per_model = nlohmann::json::array();  // numbers per model and initial state
-  Claim claim;                                         // claim 12 for this figure
+  Claim claim;                                         // claim 12 for this figure, all models
+  // Claim 12 per paper-parameter model ("1", "2"): holds when the experiment and that model both
+  // reach >= 2 attractors, else does not hold (not computed from one initial state).
+  std::vector<std::pair<std::string, Claim>> model_claims;
 };
 
 // Throws std::invalid_argument when a model's initial states do not match the experiment's count.

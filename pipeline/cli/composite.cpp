@@ -142,8 +142,14 @@ void AddAgreement(const CompositeSpec& c, const fs::path& out_root, const fs::pa
            r["amplitude_rad"]["experiment"].get<double>(),
            r["amplitude_rad"]["model"].get<double>(), r["portrait_distance_rad"].get<double>()});
   (*j)["tables"].push_back(WriteTable(t, dir));
-  // Claim 12 is about coexisting responses: one initial state (Figs 10-15) does not address it.
-  if (exp.responses.size() >= 2) (*j)["claims"].push_back(a.claim.ToJson());
+  // Claim 12, per model (its column of the checklist), is about coexisting responses: one initial
+  // state (Figs 10-15) does not address it.
+  if (exp.responses.size() >= 2)
+    for (const auto& [model, claim] : a.model_claims) {
+      nlohmann::json cj = claim.ToJson();
+      cj["model"] = model;
+      (*j)["claims"].push_back(std::move(cj));
+    }
 }
 
 }  // namespace

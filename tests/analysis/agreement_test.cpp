@@ -46,12 +46,19 @@ TEST(Agreement, ClaimTwelveFollowsTheAttractorCounts) {
   a = CompareWithExperiment(e, {m1, m2});
   EXPECT_EQ(a.claim.verdict, "partly");
   EXPECT_EQ(a.per_model[1]["pairs_grouped_alike"], 0);
+  // Per model: model 1 shares the experiment's two attractors, model 2 reaches one.
+  ASSERT_EQ(a.model_claims.size(), 2u);
+  EXPECT_EQ(a.model_claims[0].first, "1");
+  EXPECT_EQ(a.model_claims[0].second.verdict, "holds");
+  EXPECT_EQ(a.model_claims[1].first, "2");
+  EXPECT_EQ(a.model_claims[1].second.verdict, "does not hold");
   e.distinct_attractors = 1;
   EXPECT_EQ(CompareWithExperiment(e, {m1, m2}).claim.verdict, "does not hold");
   // Fitted-parameter models are compared but do not decide the claim.
   e.distinct_attractors = 2;
   m2.paper_parameters = false;
   EXPECT_EQ(CompareWithExperiment(e, {m1, m2}).claim.verdict, "holds");
+  EXPECT_EQ(CompareWithExperiment(e, {m1, m2}).model_claims.size(), 1u);
   ResponseSet one{.id = "one",
                   .model = "experiment",
                   .responses = {Circle(0.5, 1, 0)},
