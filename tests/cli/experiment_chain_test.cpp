@@ -93,8 +93,8 @@ compose:
 render: {enabled: false}
 )");
   ASSERT_TRUE(fig.ok) << fig.message;
-  ASSERT_EQ(fig.result["claims"].size(), 1u);
-  EXPECT_EQ(fig.result["claims"][0]["claim"], 12);
+  // Claim 12 is judged per model with the paper's parameters; this one's are fitted: no claim.
+  EXPECT_TRUE(fig.result["claims"].empty());
   const auto& m = fig.result["agreement"]["models"][0];
   EXPECT_EQ(m["initial_states"], 2);
   EXPECT_EQ(m["parameters"], "fitted to the rig");
