@@ -203,11 +203,13 @@ std::string WritePdf(const Document& document, int* pages) {
     plot::Document d(measure);
     Writer w(document, &d, at);
     w.Blocks(document.blocks);
+    d.Flush();
     for (const plot::Anchor& a : d.anchors()) at[a.name] = a.page;
   }
   plot::Document d(o);
   Writer w(document, &d, at);
   w.Blocks(document.blocks);
+  d.Flush();
   if (pages != nullptr) *pages = d.pages();
   return d.Finish();
 }

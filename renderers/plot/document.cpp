@@ -38,8 +38,37 @@ void Document::DrawTextAt(const std::string& markup, double size_pt, bool bold, 
                o_.font_family);
 }
 
-void Document::Ensure(double height_pt) {
+void Document::Fit(double height_pt) {
   if (y_ + height_pt > o_.page_height_pt - o_.margin_pt && y_ > o_.margin_pt + 1e-6) NewPage();
+}
+
+void Document::Ensure(double height_pt) {
+  if (pending_) {
+    const PendingHeading h = std::move(*pending_);
+    pending_.reset();
+    const double head = 0.4 * h.size + h.height + 0.45 * h.size;
+    const double page = o_.page_height_pt - 2 * o_.margin_pt;
+    Fit(head + (head + height_pt <= page ? height_pt : 4 * o_.font_size_pt));
+    DrawHeading(h);
+  }
+  Fit(height_pt);
+}
+
+void Document::Flush() {
+  if (pending_) Ensure(4 * o_.font_size_pt);
+}
+
+void Document::DrawHeading(const PendingHeading& h) {
+  y_ += h.level == 0 ? 0.0 : 0.4 * h.size;
+  if (!h.outline.empty()) {
+    const int l = std::clamp(h.level, 0, 3);
+    // Appends instead of "literal" + string: GCC 12 warns falsely (-Wrestrict) on that.
+    Mark(h.anchor.empty() ? std::string("h").append(std::to_string(anchors_.size() + 1)) : h.anchor,
+         h.outline, l);
+    heading_level_ = l;
+  }
+  DrawTextAt(h.markup, h.size, true, colors::kBlack, o_.margin_pt, y_, TextWidth());
+  y_ += h.height + 0.45 * h.size;
 }
 
 void Document::PageNumber() {
@@ -74,25 +103,25 @@ void Document::NewPage() {
   y_ = o_.margin_pt;
 }
 
-void Document::Space(double pt) { y_ += pt; }
+void Document::Space(double pt) {
+  Flush();
+  y_ += pt;
+}
 
 void Document::Heading(const std::string& markup, int level, const std::string& outline,
                        const std::string& anchor) {
+  Flush();  // an earlier heading with nothing after it
   const double sizes[] = {2.0, 1.55, 1.25, 1.08};
   const double size = o_.font_size_pt * sizes[std::clamp(level, 0, 3)];
-  if (level == 1 && y_ > o_.margin_pt + 1e-6) NewPage();
-  const double h = TextHeight(markup, size, true, TextWidth());
-  Ensure(h + 4 * o_.font_size_pt);  // keep a heading with what follows
-  y_ += level == 0 ? 0.0 : 0.4 * size;
-  if (!outline.empty()) {
-    const int l = std::clamp(level, 0, 3);
-    // Appends instead of "literal" + string: GCC 12 warns falsely (-Wrestrict) on that.
-    Mark(anchor.empty() ? std::string("h").append(std::to_string(anchors_.size() + 1)) : anchor,
-         outline, l);
-    heading_level_ = l;
+  PendingHeading h{markup, outline, anchor,
+                   level,  size,    TextHeight(markup, size, true, TextWidth())};
+  if (level >= 2) {
+    pending_ = std::move(h);
+    return;
   }
-  DrawTextAt(markup, size, true, colors::kBlack, o_.margin_pt, y_, TextWidth());
-  y_ += h + 0.45 * size;
+  if (level == 1 && y_ > o_.margin_pt + 1e-6) NewPage();
+  Fit(h.height + 4 * o_.font_size_pt);  // keep a heading with what follows
+  DrawHeading(h);
 }
 
 void Document::Paragraph(const std::string& markup, double size_pt, Rgba color) {
@@ -148,6 +177,7 @@ void Document::Table(const std::vector<std::vector<std::string>>& rows,
                    StrokeStyle{kRule, 0.5, Dash::kSolid, false});
   };
   std::size_t first = 0;
+  if (!header && !rows.empty()) Ensure(row_height(rows[0], false));
   if (header) {
     Ensure(row_height(rows[0], true) + row_height(rows.size() > 1 ? rows[1] : rows[0], false));
     if (!outline.empty())
@@ -211,6 +241,7 @@ void Document::ContentsLine(const std::string& markup, int level, const std::str
 }
 
 std::string Document::Finish() {
+  Flush();
   PageNumber();
   return r_->Finish();
 }

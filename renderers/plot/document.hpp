@@ -16,6 +16,7 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -80,6 +81,9 @@ class Document {
   [[nodiscard]] int pages() const { return pages_; }
   [[nodiscard]] const std::vector<Anchor>& anchors() const { return anchors_; }
 
+  // Draws a heading still waiting for its block (kept with four lines of what may follow): before
+  // reading pages() or anchors() at the end. Finish() does it too.
+  void Flush();
   // The PDF bytes. Call once.
   std::string Finish();
 
@@ -87,7 +91,17 @@ class Document {
   double TextHeight(const std::string& markup, double size_pt, bool bold, double width) const;
   void DrawTextAt(const std::string& markup, double size_pt, bool bold, Rgba color, double x,
                   double y, double width);
+  // Room for a block of height_pt: a new page unless it fits (or the page is empty). A heading
+  // (levels 2, 3) waits for the block after it and goes to the next page with it when the two do
+  // not fit together (a block taller than a page keeps four lines with the heading).
   void Ensure(double height_pt);
+  void Fit(double height_pt);
+  struct PendingHeading {
+    std::string markup, outline, anchor;
+    int level = 2;
+    double size = 0, height = 0;
+  };
+  void DrawHeading(const PendingHeading& h);
   double TextWidth() const { return o_.page_width_pt - 2 * o_.margin_pt; }
   // A destination here and an outline entry under the heading above `level`.
   void Mark(const std::string& name, const std::string& title, int level);
@@ -98,8 +112,9 @@ class Document {
   double y_;  // top of the next block, pt from the page top
   int pages_ = 1;
   std::vector<Anchor> anchors_;
-  int outline_ids_[5] = {0, 0, 0, 0, 0};  // the last outline entry per level (0: none yet)
-  int heading_level_ = 0;                 // of the last heading with an outline entry
+  int outline_ids_[5] = {0, 0, 0, 0, 0};   // the last outline entry per level (0: none yet)
+  int heading_level_ = 0;                  // of the last heading with an outline entry
+  std::optional<PendingHeading> pending_;  // a heading drawn with the next block
 };
 
 }  // namespace magpend::plot

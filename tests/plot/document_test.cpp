@@ -54,5 +54,36 @@ TEST(Document, BreaksPagesWrapsTextAndKeepsFiguresVector) {
   EXPECT_EQ(static_cast<int>(breaks), pages);
 }
 
+// A subsection heading goes to the next page with the figure after it when the two do not fit
+// together, instead of staying alone at the foot of the page; with room for both it stays.
+TEST(Document, AHeadingStaysWithTheFigureAfterIt) {
+  DocumentOptions o;
+  o.draw = false;
+  Document doc(o);
+  doc.Heading("Section", 1, "Section");
+  std::string words;
+  for (int i = 0; i < 150; ++i) words += "words filling most of the first page ";
+  doc.Paragraph(words);
+  doc.Heading("Figure heading", 2, "Figure heading", "fh");
+  Figure fig({.width_mm = 150, .height_mm = 120});
+  fig.At(0, 0).Add(Line{.x = {0, 1}, .y = {0, 1}});
+  doc.AddFigure(fig, "caption", "the figure");
+  doc.Heading("Small heading", 2, "Small heading", "sh");
+  doc.Paragraph("one line");
+  doc.Heading("Last heading", 3, "Last heading", "lh");  // nothing after it: drawn at the end
+  doc.Flush();
+  int heading_page = 0, figure_page = 0, small_page = 0, last_page = 0;
+  for (const Anchor& a : doc.anchors()) {
+    if (a.name == "fh") heading_page = a.page;
+    if (a.title == "the figure") figure_page = a.page;
+    if (a.name == "sh") small_page = a.page;
+    if (a.name == "lh") last_page = a.page;
+  }
+  EXPECT_EQ(heading_page, 2);
+  EXPECT_EQ(figure_page, 2);
+  EXPECT_EQ(small_page, 2);
+  EXPECT_EQ(last_page, 2);
+}
+
 }  // namespace
 }  // namespace magpend::plot
