@@ -1,0 +1,39 @@
+# yaml-language-server: $schema=../schemas/spec.schema.json
+id: fig06a_m2_curves
+title: "Folds and period doublings over the period map of Fig 6a (in phase, alpha = pi/10) (model 2)"
+paper_figure: ""
+note: "Beyond the paper: two-parameter continuation. Each seed is a periodic orbit that model 2's map fig06a_m2 shows as a band of one class (found by Newton shooting from the map's initial state (0.57, 5.0) after 300 periods), continued in f at the seed's Im; each fold and period doubling located on that branch is followed over (Im, f) as a solution curve of (P^n(x) - x, det(M -+ I)) = 0. Drawn over fig06a's map; the summary says how often a curve separates two classes of the map and how many of the map's class boundaries lie near a curve."
+model: 2
+parameters:
+  preset: paper
+  alpha_rad: pi/10
+drive:
+  kind: sine
+  amplitude_1_a: 1
+  amplitude_2_a: 1
+  frequency_hz: 2
+  phase_rad: 0
+solver:
+  method: arkode-erk
+  rtol: 1e-8
+  atol: 1e-10
+analysis:
+  kind: bifurcation_curves
+  frequency_hz: {from: 0.2, to: 10}
+  amplitude_a: {from: 0, to: 5}
+  seeds:
+    - {frequency_hz: 3.8, amplitude_a: 2.24, period: 1}
+    - {frequency_hz: 3.45, amplitude_a: 3.52, period: 1}
+    - {frequency_hz: 3.25, amplitude_a: 0.3, period: 2}
+    - {frequency_hz: 1.97, amplitude_a: 1.06, period: 2}
+  initial_state: [0.57, 5.0]
+  transient_periods: 300
+  max_step: 0.1
+  max_points: 300
+  curve_max_step: 0.5
+  curve_max_points: 250
+  max_curves: 12
+  over: fig06a_m2
+render:
+  width_mm: 150
+  height_mm: 120
