@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <memory>
+#include <utility>
 
 #include "core/analysis/claims.hpp"
 #include "core/analysis/period_map.hpp"
@@ -82,6 +83,14 @@ nlohmann::json RangesJson(const DirectionComparison& d, const std::vector<double
   nlohmann::json out = nlohmann::json::array();
   for (const auto& r : ValueRanges(d.differ, ladder)) out.push_back({r[0], r[1]});
   return out;
+}
+
+// Visit v of source src (0: the experiment) as a row of the sine_steps table.
+void AddStepRow(std::size_t src, std::size_t v, const SineReading& r, Table* steps) {
+  steps->AddRow({static_cast<double>(src), static_cast<double>(v),
+                 static_cast<double>(r.visit.level), static_cast<double>(r.visit.direction),
+                 r.visit.value, static_cast<double>(r.period_code), r.closure_rad, r.half_range_rad,
+                 r.theta_m_rad, r.mean_rad, r.lag_rad, r.ok ? 1.0 : 0.0});
 }
 
 // The keys a stepped-sine run and a stepped-sine map share: the visits and their reading.
@@ -251,10 +260,7 @@ AnalysisOutput SteppedSineAnalysis::Run(const RunContext& ctx) const {
   for (std::size_t src = 0; src < sources.size(); ++src)
     for (std::size_t v = 0; v < sources[src].readings.size(); ++v) {
       const SineReading& r = sources[src].readings[v];
-      steps.AddRow({static_cast<double>(src), static_cast<double>(v),
-                    static_cast<double>(r.visit.level), static_cast<double>(r.visit.direction),
-                    r.visit.value, static_cast<double>(r.period_code), r.closure_rad,
-                    r.half_range_rad, r.theta_m_rad, r.mean_rad, r.lag_rad, r.ok ? 1.0 : 0.0});
+      AddStepRow(src, v, r, &steps);
       for (double mx : r.maxima_rad)
         maxima.AddRow({static_cast<double>(src), static_cast<double>(v),
                        static_cast<double>(r.visit.direction), r.visit.value, mx});
@@ -383,11 +389,7 @@ SteppedSineMapAnalysis SteppedSineMapAnalysis::Read(MapReader& m, const Experime
     st.rows_a.push_back(rows > 1 ? a0 + (a1 - a0) * k / (rows - 1) : a0);
   ReadVisits(m, &st, &a.reading, &a.initial_state);
   ReadProtocolSource(m, s, &a.source);
-  MapReader cl = m.TakeMap("claims");
-  a.small_amplitude_a = cl.TakeNumber("small_amplitude_a", a.small_amplitude_a, Range{0, 10, true});
-  a.sensitive_above_hz =
-      cl.TakeNumber("sensitive_above_hz", a.sensitive_above_hz, Range{0, 1e3, true});
-  cl.Finish();
+  ReadMapClaims(m, &a.small_amplitude_a, &a.sensitive_above_hz);
   st.phase_rad = s.drive.phase_rad;
   return a;
 }
@@ -422,13 +424,21 @@ namespace {
 
 // A period_map experiment's class at the cell nearest (f, Im), by the map table.
 struct ComparedMap {
+  ComparedMap(std::string id_, std::string model_, std::vector<double> f_, std::vector<double> a_,
+              std::vector<double> code_)
+      : id(std::move(id_)),
+        model(std::move(model_)),
+        f(std::move(f_)),
+        a(std::move(a_)),
+        code(std::move(code_)),
+        f_span(std::max(1e-12, f.empty() ? 1.0 : *std::max_element(f.begin(), f.end()))),
+        a_span(std::max(1e-12, a.empty() ? 1.0 : *std::max_element(a.begin(), a.end()))) {}
   std::string id, model;
   std::vector<double> f, a, code;
+  double f_span, a_span;  // the distance's scales
   [[nodiscard]] int At(double fq, double im) const {
     double best = INFINITY;
     int c = -1;
-    const double f_span = std::max(1e-12, f.empty() ? 1.0 : *std::max_element(f.begin(), f.end()));
-    const double a_span = std::max(1e-12, a.empty() ? 1.0 : *std::max_element(a.begin(), a.end()));
     for (std::size_t k = 0; k < f.size(); ++k) {
       const double d = std::hypot((f[k] - fq) / f_span, (a[k] - im) / a_span);
       if (d < best) best = d, c = static_cast<int>(code[k]);
@@ -456,8 +466,8 @@ AnalysisOutput SteppedSineMapAnalysis::Run(const RunContext& ctx) const {
       return AnalysisOutput::BadInput(why);
     if (std::abs(r["drive"].value("phase_rad", kNaN) - ctx.spec.drive.phase_rad) > 1e-9)
       return AnalysisOutput::BadInput("model experiment '" + id + "' is at another phase");
-    compared_maps.push_back({id, r.value("model", ""), Column(t, "frequency_hz"),
-                             Column(t, "amplitude_a"), Column(t, "period_code")});
+    compared_maps.emplace_back(id, r.value("model", ""), Column(t, "frequency_hz"),
+                               Column(t, "amplitude_a"), Column(t, "period_code"));
   }
   const SteppedSineProtocol protocol = MakeSteppedSineProtocol(a.setup);
   ProtocolLog logged;
@@ -539,13 +549,7 @@ AnalysisOutput SteppedSineMapAnalysis::Run(const RunContext& ctx) const {
     out.claims.push_back(e.ToJson());
   }
   Table steps = tables::kSineSteps.Make();
-  for (std::size_t v = 0; v < readings.size(); ++v) {
-    const SineReading& r = readings[v];
-    steps.AddRow({0.0, static_cast<double>(v), static_cast<double>(r.visit.level),
-                  static_cast<double>(r.visit.direction), r.visit.value,
-                  static_cast<double>(r.period_code), r.closure_rad, r.half_range_rad,
-                  r.theta_m_rad, r.mean_rad, r.lag_rad, r.ok ? 1.0 : 0.0});
-  }
+  for (std::size_t v = 0; v < readings.size(); ++v) AddStepRow(0, v, readings[v], &steps);
   out.tables.push_back(std::move(map));
   out.tables.push_back(std::move(steps));
   const double f_lo = std::min(a.setup.from, a.setup.to), f_hi = std::max(a.setup.from, a.setup.to);

@@ -72,11 +72,7 @@ PeriodMapAnalysis PeriodMapAnalysis::Read(MapReader& m, const ExperimentSpec&) {
   if (auto v = m.TakeInteger("tile_cells", 1, 100000)) o.tile_cells = static_cast<int>(*v);
   if (auto v = m.TakeInteger("settle_cap_periods", 0, 1000000))
     o.settle_cap_periods = static_cast<int>(*v);
-  MapReader cl = m.TakeMap("claims");
-  a.small_amplitude_a = cl.TakeNumber("small_amplitude_a", a.small_amplitude_a, Range{0, 10, true});
-  a.sensitive_above_hz =
-      cl.TakeNumber("sensitive_above_hz", a.sensitive_above_hz, Range{0, 1e3, true});
-  cl.Finish();
+  ReadMapClaims(m, &a.small_amplitude_a, &a.sensitive_above_hz);
   std::string why;
   // Axis errors are reported by ReadAxis already.
   const bool axes =

@@ -98,6 +98,14 @@ void ReadLogResponseOptions(MapReader& m, LogResponseOptions* o) {
       m.TakeNumber("lyapunov_horizon_periods", o->lyapunov_horizon_periods, Range{0, 1000, true});
 }
 
+void ReadMapClaims(MapReader& m, double* small_amplitude_a, double* sensitive_above_hz) {
+  MapReader cl = m.TakeMap("claims");
+  *small_amplitude_a = cl.TakeNumber("small_amplitude_a", *small_amplitude_a, Range{0, 10, true});
+  *sensitive_above_hz =
+      cl.TakeNumber("sensitive_above_hz", *sensitive_above_hz, Range{0, 1e3, true});
+  cl.Finish();
+}
+
 void ReadResponseClaims(MapReader& m, ResponseClaimSpec* c) {
   MapReader cl = m.TakeMap("claims");
   if (auto e = cl.TakeStringList("spectral_peaks")) c->expected_peaks = *e;

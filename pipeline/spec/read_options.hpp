@@ -43,6 +43,9 @@ std::array<double, 2> ReadState(MapReader& m, const std::string& key, std::array
 void ReadInitialStates(MapReader& m, std::vector<std::array<double, 2>>* out);
 void ReadSpectrumOptions(MapReader sp, SpectrumOptions* o);
 void ReadLogResponseOptions(MapReader& m, LogResponseOptions* o);
+// `claims: {small_amplitude_a, sensitive_above_hz}` of a period map, simulated or measured
+// (claims 5–7); the values keep their defaults when absent.
+void ReadMapClaims(MapReader& m, double* small_amplitude_a, double* sensitive_above_hz);
 // `claims: {spectral_peaks: [f/2, …], coexisting_chaotic_attractors: n}` of a forced response.
 void ReadResponseClaims(MapReader& m, ResponseClaimSpec* c);
 // `logs: [{experiment: id, runs: [...]} | {file: path, lvm: {...}}, ...]`; file paths relative to
