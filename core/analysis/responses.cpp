@@ -110,7 +110,7 @@ nlohmann::json DrivenResponse(const EncoderLog& log, const LogSignal& sig, doubl
     const double th = Interpolate(log.t_s, sig.theta, t, &cursor);
     const double om = Interpolate(log.t_s, sig.velocity, t, &cursor_v);
     if (i < periods * per) uniform.push_back(th);
-    if (i % (per / phases) == 0) states.push_back({th, so.velocity_scale_s * om});
+    if (o.lyapunov && i % (per / phases) == 0) states.push_back({th, so.velocity_scale_s * om});
     tables->portrait.AddRow({ic, t, th, om});
     lo = std::min(lo, th), hi = std::max(hi, th);
     if (i % per == 0) {
@@ -281,11 +281,10 @@ LogResponses AnalyseLogResponses(const std::vector<EncoderLog>& logs,
                     {"lyapunov_estimate", LyapunovJson(ly)},
                     {"notes", log.notes}});
   }
-  const int distinct = tables.Distinct();
-  out.distinct = sine ? distinct : 0;
+  out.distinct = sine ? tables.Distinct() : 0;
   out.summary = {{"source", source},          {"frequency_hz", f},
                  {"drive_period_s", T},       {"drive", sine ? "sine" : "none"},
-                 {"responses", runs},         {"distinct_attractors", sine ? distinct : 0},
+                 {"responses", runs},         {"distinct_attractors", out.distinct},
                  {"method", LogMethod(o, so)}};
   out.tables = tables.Take();
   return out;
