@@ -121,6 +121,7 @@ class Parser {
   }
   std::size_t FileHeader(std::size_t first, bool repeated);
   double NumberCell(const std::string& cell, int line, const std::string& what) const;
+  long CountCell(const std::string& cell, int line, const std::string& what) const;
   bool IsDataRow(const std::string& line) const;
   std::size_t SegmentHeader(std::size_t k, Segment* s);
   void Heading(std::size_t k, Segment* s);
@@ -186,6 +187,17 @@ double Parser::NumberCell(const std::string& cell, int line, const std::string& 
   }
   if (!std::isfinite(v)) Fail(line, what + ": " + cell + " is not finite");
   return v;
+}
+
+// A count of the header (Channels, Samples): a whole number from 0 to 2^53, the largest
+// that a double holds exactly and far above any file that fits in memory.
+long Parser::CountCell(const std::string& cell, int line, const std::string& what) const {
+  constexpr double kMax = 9007199254740992.0;
+  const double v = NumberCell(cell, line, what);
+  if (!(v >= 0) || v > kMax || v != std::floor(v))
+    Fail(line, what + ": '" + PrintableUtf8(cell) +
+                   "' must be a whole number from 0 to 9007199254740992 (2^53)");
+  return static_cast<long>(v);
 }
 
 bool Parser::IsDataRow(const std::string& line) const {
@@ -295,9 +307,7 @@ std::size_t Parser::SegmentHeader(std::size_t k, Segment* s) {
     Fail(s->header_line, "the segment header that starts here has no '***End_of_Header***' line");
   s->channels_line = at["Channels"];
   if (values.count("Channels") && !values["Channels"].empty()) {
-    const double n = NumberCell(values["Channels"][0], at["Channels"], "Channels");
-    if (n < 0 || n != std::floor(n)) Fail(at["Channels"], "Channels must be a whole number");
-    s->channels_declared = static_cast<long>(n);
+    s->channels_declared = CountCell(values["Channels"][0], at["Channels"], "Channels");
   }
   // Per channel values, by position; kept until the heading says how many channels there are.
   const auto per = [&](const std::string& key) {
@@ -313,9 +323,7 @@ std::size_t Parser::SegmentHeader(std::size_t k, Segment* s) {
   for (std::size_t j = 0; j < n; ++j) {
     Channel& c = s->channels[j];
     if (j < samples.size() && !samples[j].empty()) {
-      const double v = NumberCell(samples[j], s->samples_line, "Samples");
-      if (v < 0 || v != std::floor(v)) Fail(s->samples_line, "Samples must be whole numbers");
-      c.declared = static_cast<long>(v);
+      c.declared = CountCell(samples[j], s->samples_line, "Samples");
     }
     if (j < units.size()) c.unit = units[j];
     if (j < x0.size() && !x0[j].empty()) {
