@@ -2,7 +2,7 @@
 id: fig08a_orbits
 title: "The period-2 orbit of Fig 8a continued in f, over the brute-force diagram"
 paper_figure: ""
-note: "Beyond the paper: Fig 8a's setup (model 1, α = π/10, Im = 1 A, in phase). The period-2 orbit that the brute force finds at 2.5 Hz is continued both ways in f by pseudo-arclength (Newton shooting, monodromy from the variational equations), stable and unstable, with its folds and period doublings; drawn over fig08a's maxima."
+note: "Beyond the paper: Fig 8a's setup (model 1, α = π/10, Im = 1 A, in phase). The period-2 orbit that the brute force finds at 2.5 Hz is continued both ways in f by pseudo-arclength (multiple shooting with two nodes per drive period, monodromy from the variational equations, every point's residual below 1e-6), stable and unstable, with its folds and period doublings; drawn over fig08a's maxima."
 model: 1
 parameters:
   preset: paper
@@ -28,6 +28,7 @@ analysis:
   initial_step: 0.01
   max_step: 0.1
   max_points: 300
+  nodes_per_period: 2
   over: fig08a
 render:
   figure: [branch, multipliers]

@@ -741,9 +741,12 @@ void AddBifurcationStructure(const std::vector<Entry>& entries, const fs::path& 
                     .Bold("Unstable periodic orbits inside the chaos")
                     .Add(": every orbit of period 1–6 that Newton shooting finds from the close "
                          "returns of one long chaotic trajectory, counted once up to a cyclic "
-                         "shift of its strobe points, when its residual ‖Pⁿ(x) − x‖ is below "
-                         "the absolute bound (max_residual): orbits too unstable for single "
-                         "shooting do not pass it. The paper's closing section names chaos "
+                         "shift of its strobe points, when its residual is below the absolute "
+                         "bound (max_residual). With multiple shooting (nodes_per_period) the "
+                         "residual is the largest mismatch of a segment's end and the next "
+                         "node, so orbits whose |μ| reaches 1e8 converge; single shooting's "
+                         "‖Pⁿ(x) − x‖ carries the integration error times ‖M‖ and stops near "
+                         "|μ| = 1e3. The paper's closing section names chaos "
                          "control as future work: these are the orbits such control would "
                          "stabilise."),
         .style = "small"});

@@ -76,40 +76,60 @@ Eigen::VectorXd ToEigen(const std::vector<double>& v) {
 
 std::vector<double> ToStd(const Eigen::VectorXd& v) { return {v.data(), v.data() + v.size()}; }
 
-// Fills the multipliers, stability and the sampled period of a converged orbit.
-void Finish(const OdeSystem& system, const ShootingOptions& o, PeriodicOrbit* orbit) {
+// Fills the multipliers, stability and the sampled period of a converged orbit. The period is
+// sampled segment by segment from the nodes (one segment, from orbit->state, in single shooting),
+// so an unstable orbit's samples do not drift off it over the period.
+void Finish(const OdeSystem& system, const ShootingOptions& o,
+            const std::vector<std::vector<double>>& nodes, PeriodicOrbit* orbit) {
   orbit->multipliers = FloquetMultipliers(orbit->monodromy);
   orbit->stable = !orbit->multipliers.empty() &&
                   std::abs(orbit->multipliers.front()) < 1.0 - o.stability_margin;
   const int samples = o.samples_per_period * orbit->period;
   const double span = orbit->period * orbit->drive_period_s;
-  TrajectoryRequest req;
-  req.t0 = orbit->t0_s;
-  req.y0 = orbit->state;
-  req.t_end = orbit->t0_s + span;
-  for (int k = 1; k <= samples; ++k) req.output_times.push_back(req.t0 + span * k / samples);
-  if (system.Dimension() >= 2) {
-    Event max;
-    max.g = [](double, const double* y) { return y[1]; };
-    max.direction = -1;
-    req.events.push_back(max);
-  }
-  const TrajectoryResult r = Integrate(system, req, o.solver);
+  const int m = static_cast<int>(nodes.size());
   orbit->times_s = {orbit->t0_s};
   orbit->states = {orbit->state};
-  if (r.ok()) {
+  int next = 1;  // the next sample k of t0 + span k / samples
+  for (int j = 0; j < m; ++j) {
+    TrajectoryRequest req;
+    req.t0 = orbit->t0_s + span * j / m;
+    req.y0 = nodes[std::size_t(j)];
+    req.t_end = orbit->t0_s + span * (j + 1) / m;
+    // Samples in (t_j, t_{j+1}]; the segment's end is the last one when it is a sample time.
+    for (; next <= samples && next * m <= (j + 1) * samples; ++next)
+      req.output_times.push_back(orbit->t0_s + span * next / samples);
+    if (system.Dimension() >= 2) {
+      Event max;
+      max.g = [](double, const double* y) { return y[1]; };
+      max.direction = -1;
+      req.events.push_back(max);
+    }
+    const TrajectoryResult r = Integrate(system, req, o.solver);
+    if (!r.ok()) break;
     orbit->times_s.insert(orbit->times_s.end(), r.times.begin(), r.times.end());
     orbit->states.insert(orbit->states.end(), r.states.begin(), r.states.end());
     for (const EventHit& e : r.events)
       if (!e.y.empty()) orbit->maxima.push_back(e.y[0]);
   }
   orbit->max_component0 = orbit->min_component0 = orbit->state[0];
-  for (const auto& s : orbit->states) {
-    orbit->max_component0 = std::max(orbit->max_component0, s[0]);
-    orbit->min_component0 = std::min(orbit->min_component0, s[0]);
+  for (const auto& st : orbit->states) {
+    orbit->max_component0 = std::max(orbit->max_component0, st[0]);
+    orbit->min_component0 = std::min(orbit->min_component0, st[0]);
   }
-  for (double m : orbit->maxima) orbit->max_component0 = std::max(orbit->max_component0, m);
+  for (double mx : orbit->maxima) orbit->max_component0 = std::max(orbit->max_component0, mx);
 }
+
+// The multipliers of a product of m > 1 segment matrices in two dimensions: the product's small
+// eigenvalue is lost to cancellation when the large one is big (its error is eps·‖M‖), so a real
+// pair takes the small one from det M = Π det Φ_j, which the segments give accurately.
+void RefineSmallMultiplier(double det, std::vector<std::complex<double>>* mu) {
+  if (mu->size() != 2 || (*mu)[0].imag() != 0.0 || (*mu)[1].imag() != 0.0) return;
+  if (std::abs((*mu)[0]) > 0) (*mu)[1] = det / (*mu)[0].real();
+}
+
+// Newton on the nodes of (multiple) shooting; see ShootPeriodicOrbit and ShootingOptions.
+PeriodicOrbit ShootNodes(const OdeSystem& system, double drive_period_s, double t0_s, int n,
+                         std::vector<std::vector<double>> nodes, const ShootingOptions& o);
 
 }  // namespace
 
@@ -127,6 +147,8 @@ bool ShootingOptions::IsValid(std::string* why) const {
     w = "stability_margin must be >= 0";
   else if (!(max_residual >= 0))
     w = "max_residual must be >= 0";
+  else if (nodes_per_period < 0 || nodes_per_period > kMaxNodesPerPeriod)
+    w = "nodes_per_period must be from 0 to " + std::to_string(kMaxNodesPerPeriod);
   else if (!solver.IsValid(&w))
     w = "solver: " + w;
   if (w.empty()) return true;
@@ -175,8 +197,51 @@ std::vector<std::complex<double>> FloquetMultipliers(const Eigen::MatrixXd& m) {
   return mu;
 }
 
+namespace {
+
+// The nodes of shooting from a guess: the guess itself (single shooting), or the flow from it to
+// every node time (multiple shooting, the strobe points first when they are given).
+bool StartNodes(const OdeSystem& system, double drive_period_s, double t0_s, int n,
+                const std::vector<std::vector<double>>& strobe, const ShootingOptions& o,
+                std::vector<std::vector<double>>* nodes, std::string* why) {
+  const int k = std::max(1, o.nodes_per_period);
+  if (o.nodes_per_period == 0) {
+    *nodes = {strobe.front()};
+    return true;
+  }
+  nodes->clear();
+  std::vector<double> x = strobe.front();
+  for (int p = 0; p < n; ++p) {
+    if (std::size_t(p) < strobe.size()) x = strobe[std::size_t(p)];
+    for (int i = 0; i < k; ++i) {
+      nodes->push_back(x);
+      if (i + 1 == k && std::size_t(p + 1) < strobe.size()) break;  // the next strobe point
+      TrajectoryRequest req;
+      req.t0 = t0_s + (p + double(i) / k) * drive_period_s;
+      req.y0 = x;
+      req.t_end = req.t0 + drive_period_s / k;
+      const TrajectoryResult r = Integrate(system, req, o.solver);
+      if (!r.ok()) {
+        *why = "integration of the starting nodes failed: " + r.message;
+        return false;
+      }
+      x = r.y_final;
+    }
+  }
+  return true;
+}
+
+}  // namespace
+
 PeriodicOrbit ShootPeriodicOrbit(const OdeSystem& system, double drive_period_s, double t0_s, int n,
                                  const std::vector<double>& guess, const ShootingOptions& o) {
+  return ShootPeriodicOrbitFromStrobe(system, drive_period_s, t0_s, n, {guess}, o);
+}
+
+PeriodicOrbit ShootPeriodicOrbitFromStrobe(const OdeSystem& system, double drive_period_s,
+                                           double t0_s, int n,
+                                           const std::vector<std::vector<double>>& strobe,
+                                           const ShootingOptions& o) {
   PeriodicOrbit orbit;
   orbit.period = n;
   orbit.drive_period_s = drive_period_s;
@@ -187,35 +252,93 @@ PeriodicOrbit ShootPeriodicOrbit(const OdeSystem& system, double drive_period_s,
     orbit.message = "invalid shooting options: " + why;
     return orbit;
   }
-  if (n < 1 || n > kMaxOrbitPeriod || !(drive_period_s > 0) || guess.size() != dim) {
+  const bool sizes = !strobe.empty() && std::all_of(strobe.begin(), strobe.end(),
+                                                    [&](const auto& x) { return x.size() == dim; });
+  if (n < 1 || n > kMaxOrbitPeriod || !(drive_period_s > 0) || !sizes) {
     orbit.message = "shooting needs 1 <= n <= 10, T > 0 and a guess of the system's dimension";
     return orbit;
   }
-  std::vector<double> x = guess;
-  const Eigen::MatrixXd eye = Eigen::MatrixXd::Identity(long(dim), long(dim));
+  std::vector<std::vector<double>> nodes;
+  if (!StartNodes(system, drive_period_s, t0_s, n, strobe, o, &nodes, &why)) {
+    orbit.message = why;
+    orbit.state = strobe.front();
+    return orbit;
+  }
+  return ShootNodes(system, drive_period_s, t0_s, n, std::move(nodes), o);
+}
+
+namespace {
+
+PeriodicOrbit ShootNodes(const OdeSystem& system, double drive_period_s, double t0_s, int n,
+                         std::vector<std::vector<double>> x, const ShootingOptions& o) {
+  PeriodicOrbit orbit;
+  orbit.period = n;
+  orbit.drive_period_s = drive_period_s;
+  orbit.t0_s = t0_s;
+  const std::size_t dim = system.Dimension();
+  const int m = static_cast<int>(x.size());  // segments: 1 in single shooting, n·k in multiple
+  const long d = long(dim);
+  const double h = n * drive_period_s / m;
+  // Strobe points of the nodes: node j·k is the state at t0 + jT (single shooting: the flow's).
+  const int per = m / n;
+  const Eigen::MatrixXd eye = Eigen::MatrixXd::Identity(d, d);
+  std::vector<FlowWithMonodromy> f(static_cast<std::size_t>(m));
   for (int it = 0; it <= o.max_iterations; ++it) {
-    FlowWithMonodromy f = Flow(system, t0_s, x, n * drive_period_s, o.solver, n);
-    if (!f.ok) {
-      orbit.message =
-          "integration failed at Newton iteration " + std::to_string(it) + ": " + f.message;
-      orbit.state = x;
-      return orbit;
+    double residual = 0.0, scale = 0.0;  // the largest mismatch; the largest node norm
+    bool within = true;                  // every mismatch within its tolerance
+    Eigen::VectorXd r(d * m);
+    for (int j = 0; j < m; ++j) {
+      const std::size_t js = std::size_t(j);
+      f[js] = Flow(system, t0_s + j * h, x[js], h, o.solver, m == 1 ? n : 0);
+      if (!f[js].ok) {
+        orbit.message =
+            "integration failed at Newton iteration " + std::to_string(it) + ": " + f[js].message;
+        orbit.state = x.front();
+        return orbit;
+      }
+      const Eigen::VectorXd rj = ToEigen(f[js].y) - ToEigen(x[std::size_t((j + 1) % m)]);
+      r.segment(j * d, d) = rj;
+      residual = std::max(residual, rj.norm());
+      scale = std::max(scale, Norm(x[js]));
+      within = within && rj.norm() < o.tolerance * (1.0 + Norm(x[js])) * Amplification(f[js].phi);
     }
-    Eigen::VectorXd r = ToEigen(f.y) - ToEigen(x);
-    orbit.residual = r.norm();
+    orbit.residual = residual;
     orbit.iterations = it;
-    const bool absolute = o.max_residual <= 0 || orbit.residual < o.max_residual;
-    if (absolute && orbit.residual < o.tolerance * (1.0 + Norm(x)) * Amplification(f.phi)) {
+    const bool absolute = o.max_residual <= 0 || residual < o.max_residual;
+    Eigen::MatrixXd monodromy = f[0].phi;
+    double det = f[0].phi.determinant();
+    for (int j = 1; j < m; ++j) {
+      monodromy = f[std::size_t(j)].phi * monodromy;
+      det *= f[std::size_t(j)].phi.determinant();
+    }
+    const auto converged = [&]() {
       orbit.ok = true;
-      orbit.state = x;
-      orbit.monodromy = f.phi;
-      orbit.strobe = {x};
-      for (int k = 0; k + 1 < n; ++k) orbit.strobe.push_back(f.at_periods[std::size_t(k)]);
+      orbit.state = x.front();
+      orbit.monodromy = monodromy;
+      orbit.strobe.clear();
+      if (m == 1) {
+        orbit.strobe = {x.front()};
+        for (int k = 0; k + 1 < n; ++k) orbit.strobe.push_back(f[0].at_periods[std::size_t(k)]);
+      } else {
+        for (int k = 0; k < n; ++k) orbit.strobe.push_back(x[std::size_t(k * per)]);
+      }
+    };
+    const auto finish = [&]() {
+      Finish(system, o, x, &orbit);
+      if (m > 1) RefineSmallMultiplier(det, &orbit.multipliers);
+      return orbit;
+    };
+    if (absolute && within) {
+      converged();
       // Minimal period: the first d | n whose strobe point returns to x.
-      for (int d = 1; d < n; ++d) {
-        if (n % d != 0) continue;
-        if (Distance(orbit.strobe[std::size_t(d)], x) < 1e3 * o.tolerance * (1.0 + Norm(x))) {
-          PeriodicOrbit shorter = ShootPeriodicOrbit(system, drive_period_s, t0_s, d, x, o);
+      for (int dd = 1; dd < n; ++dd) {
+        if (n % dd != 0) continue;
+        if (Distance(orbit.strobe[std::size_t(dd)], orbit.state) <
+            1e3 * o.tolerance * (1.0 + Norm(orbit.state))) {
+          const std::vector<std::vector<double>> first(orbit.strobe.begin(),
+                                                       orbit.strobe.begin() + dd);
+          PeriodicOrbit shorter =
+              ShootPeriodicOrbitFromStrobe(system, drive_period_s, t0_s, dd, first, o);
           if (shorter.ok) {
             shorter.iterations += it;
             return shorter;
@@ -223,44 +346,49 @@ PeriodicOrbit ShootPeriodicOrbit(const OdeSystem& system, double drive_period_s,
           break;
         }
       }
-      Finish(system, o, &orbit);
-      return orbit;
+      return finish();
     }
     if (it == o.max_iterations) break;
-    const Eigen::FullPivLU<Eigen::MatrixXd> lu(f.phi - eye);
-    if (lu.rank() < long(dim)) {
-      orbit.message = "M − I is singular at Newton iteration " + std::to_string(it);
-      orbit.state = x;
+    // The Jacobian of the mismatches in the nodes: Φ_j on the diagonal, −I beside (cyclic).
+    Eigen::MatrixXd jac = Eigen::MatrixXd::Zero(d * m, d * m);
+    for (int j = 0; j < m; ++j) {
+      jac.block(j * d, j * d, d, d) += f[std::size_t(j)].phi;
+      jac.block(j * d, ((j + 1) % m) * d, d, d) -= eye;
+    }
+    const Eigen::FullPivLU<Eigen::MatrixXd> lu(jac);
+    if (lu.rank() < d * m) {
+      orbit.message = (m == 1 ? "M − I" : "the shooting Jacobian") +
+                      std::string(" is singular at Newton iteration ") + std::to_string(it);
+      orbit.state = x.front();
       return orbit;
     }
     Eigen::VectorXd dx = -lu.solve(r);
-    const double len = dx.norm();
+    double len = 0.0;  // the longest node step
+    for (int j = 0; j < m; ++j) len = std::max(len, dx.segment(j * d, d).norm());
     // The step criterion of the corrector (unstable orbits: the residual is noise times |μ|).
-    if (absolute && len < o.tolerance * (1.0 + Norm(x)) &&
-        orbit.residual < 1e3 * o.tolerance * (1.0 + Norm(x))) {
-      orbit.ok = true;
-      orbit.state = x;
-      orbit.monodromy = f.phi;
-      orbit.strobe = {x};
-      for (int k = 0; k + 1 < n; ++k) orbit.strobe.push_back(f.at_periods[std::size_t(k)]);
-      Finish(system, o, &orbit);
-      return orbit;
+    if (absolute && len < o.tolerance * (1.0 + scale) &&
+        residual < 1e3 * o.tolerance * (1.0 + scale)) {
+      converged();
+      return finish();
     }
     if (!std::isfinite(len)) {
       orbit.message = "non-finite Newton step";
-      orbit.state = x;
+      orbit.state = x.front();
       return orbit;
     }
     if (len > o.max_newton_step) dx *= o.max_newton_step / len;
-    for (std::size_t i = 0; i < dim; ++i) x[i] += dx[long(i)];
+    for (int j = 0; j < m; ++j)
+      for (std::size_t i = 0; i < dim; ++i) x[std::size_t(j)][i] += dx[j * d + long(i)];
   }
   std::ostringstream ss;
   ss << "Newton did not converge in " << o.max_iterations << " iterations (residual "
      << orbit.residual << ")";
   orbit.message = ss.str();
-  orbit.state = x;
+  orbit.state = x.front();
   return orbit;
 }
+
+}  // namespace
 
 std::vector<OrbitGuess> CloseReturns(const std::vector<std::vector<double>>& strobe, int max_period,
                                      double radius, int max_guesses, int max_per_period) {
@@ -275,7 +403,11 @@ std::vector<OrbitGuess> CloseReturns(const std::vector<std::vector<double>>& str
       const bool left = k == 0 || d[std::size_t(k)] <= d[std::size_t(k - 1)];
       const bool right = k + 1 == int(d.size()) || d[std::size_t(k)] <= d[std::size_t(k + 1)];
       if (left && right && d[std::size_t(k)] < radius)
-        g.push_back({n, strobe[std::size_t(k)], d[std::size_t(k)], k});
+        g.push_back({n,
+                     strobe[std::size_t(k)],
+                     d[std::size_t(k)],
+                     k,
+                     {strobe.begin() + k, strobe.begin() + k + n}});
     }
     std::sort(g.begin(), g.end(),
               [](const OrbitGuess& a, const OrbitGuess& b) { return a.closure < b.closure; });
@@ -322,7 +454,11 @@ std::vector<PeriodicOrbit> OrbitsFromGuesses(const OdeSystem& system, double dri
                                              const ShootingOptions& options) {
   std::vector<PeriodicOrbit> found;
   for (const OrbitGuess& g : guesses) {
-    PeriodicOrbit o = ShootPeriodicOrbit(system, drive_period_s, t0_s, g.period, g.state, options);
+    const bool nodes = options.nodes_per_period > 0 && int(g.strobe.size()) == g.period;
+    PeriodicOrbit o =
+        nodes ? ShootPeriodicOrbitFromStrobe(system, drive_period_s, t0_s, g.period, g.strobe,
+                                             options)
+              : ShootPeriodicOrbit(system, drive_period_s, t0_s, g.period, g.state, options);
     if (!o.ok) continue;
     const bool known = std::any_of(found.begin(), found.end(), [&](const PeriodicOrbit& f) {
       if (f.period != o.period) return false;
@@ -479,55 +615,103 @@ bool ContinuationOptions::IsValid(std::string* why) const {
 
 namespace {
 
-// The residual F(x, p) = Pⁿ(x) − x, its Jacobian [M − I | ∂F/∂p] and the monodromy.
+// The residual F(z) with z = (nodes, p): Pⁿ(x) − x in single shooting, the segments'
+// mismatches φ(x_j) − x_{j+1} in multiple shooting; its Jacobian [∂F/∂x | ∂F/∂p] and the
+// monodromy.
 struct Linearised {
   bool ok = false;
   std::string message;
   Eigen::VectorXd f;
-  Eigen::MatrixXd g;  // d × (d + 1)
+  Eigen::MatrixXd g;  // unknowns × (unknowns + 1)
   Eigen::MatrixXd monodromy;
+  double amplification = 1.0;  // the largest ‖Φ_j‖ (single shooting: ‖M‖), at least 1
   std::vector<std::vector<double>> strobe;
+  std::vector<std::vector<double>> nodes;
   double drive_period_s = 0.0;
 };
 
+// The branch's unknowns are z = (x_0, …, x_{m−1}, p): m = 1 node in single shooting, n·k nodes at
+// t = j·nT(p)/m in multiple shooting (ShootingOptions::nodes_per_period = k), so the nodes move
+// with the drive period when p is the frequency.
 class Continuer {
  public:
-  Continuer(const SystemAt& at, int period, const ContinuationOptions& o)
-      : at_(at), n_(period), o_(o) {}
+  Continuer(const SystemAt& at, int period, std::size_t dimension, const ContinuationOptions& o)
+      : at_(at),
+        n_(period),
+        dim_(long(dimension)),
+        m_(o.shooting.nodes_per_period > 0 ? period * o.shooting.nodes_per_period : 1),
+        o_(o) {}
 
   long shots = 0;
 
+  // z from one state x at p: the nodes on the flow from x.
+  bool Lift(const std::vector<double>& x, double p, Eigen::VectorXd* z) const {
+    z->resize(dim_ * m_ + 1);
+    (*z)[dim_ * m_] = p;
+    const SweptSystem s = at_(p);
+    const double h = n_ * s.drive_period_s / m_;
+    std::vector<double> y = x;
+    for (int j = 0; j < m_; ++j) {
+      z->segment(j * dim_, dim_) = ToEigen(y);
+      if (j + 1 == m_) break;
+      TrajectoryRequest req;
+      req.t0 = j * h;
+      req.y0 = y;
+      req.t_end = (j + 1) * h;
+      const TrajectoryResult r = Integrate(*s.system, req, o_.shooting.solver);
+      if (!r.ok()) return false;
+      y = r.y_final;
+    }
+    return true;
+  }
+
   Linearised Evaluate(const Eigen::VectorXd& z) {
     Linearised l;
-    const long d = z.size() - 1;
-    const double p = z[d];
+    const long u = z.size() - 1;  // unknowns besides p: dim_ · m_
+    const long d = dim_;
+    const double p = z[u];
     const SweptSystem s = at_(p);
-    const std::vector<double> x(z.data(), z.data() + d);
-    ++shots;
-    FlowWithMonodromy f = Flow(*s.system, 0.0, x, n_ * s.drive_period_s, o_.shooting.solver, n_);
-    if (!f.ok) {
-      l.message = f.message;
-      return l;
+    const double span = n_ * s.drive_period_s / m_;
+    const double hp = o_.parameter_fd_step * (1.0 + std::abs(p));
+    const SweptSystem s2 = at_(p + hp);
+    const double span2 = n_ * s2.drive_period_s / m_;
+    l.f.resize(u);
+    l.g = Eigen::MatrixXd::Zero(u, u + 1);
+    l.monodromy = Eigen::MatrixXd::Identity(d, d);
+    for (int j = 0; j < m_; ++j) {
+      const std::vector<double> x(z.data() + j * d, z.data() + (j + 1) * d);
+      l.nodes.push_back(x);
+      ++shots;
+      FlowWithMonodromy f =
+          Flow(*s.system, j * span, x, span, o_.shooting.solver, m_ == 1 ? n_ : 0);
+      if (!f.ok) {
+        l.message = f.message;
+        return l;
+      }
+      TrajectoryRequest req;
+      req.t0 = j * span2;
+      req.y0 = x;
+      req.t_end = (j + 1) * span2;
+      const TrajectoryResult r2 = Integrate(*s2.system, req, o_.shooting.solver);
+      if (!r2.ok()) {
+        l.message = r2.message;
+        return l;
+      }
+      const long next = ((j + 1) % m_) * d;
+      l.f.segment(j * d, d) = ToEigen(f.y) - z.segment(next, d);
+      l.g.block(j * d, j * d, d, d) += f.phi;
+      l.g.block(j * d, next, d, d) -= Eigen::MatrixXd::Identity(d, d);
+      l.g.block(j * d, u, d, 1) = (ToEigen(r2.y_final) - ToEigen(f.y)) / hp;
+      l.monodromy = f.phi * l.monodromy;
+      l.amplification = std::max(l.amplification, Amplification(f.phi));
+      if (m_ == 1) {
+        l.strobe = {x};
+        for (int k = 0; k + 1 < n_; ++k) l.strobe.push_back(f.at_periods[std::size_t(k)]);
+      }
     }
-    const double h = o_.parameter_fd_step * (1.0 + std::abs(p));
-    const SweptSystem s2 = at_(p + h);
-    TrajectoryRequest req;
-    req.t0 = 0.0;
-    req.y0 = x;
-    req.t_end = n_ * s2.drive_period_s;
-    const TrajectoryResult r2 = Integrate(*s2.system, req, o_.shooting.solver);
-    if (!r2.ok()) {
-      l.message = r2.message;
-      return l;
-    }
+    if (m_ > 1)
+      for (int k = 0; k < n_; ++k) l.strobe.push_back(l.nodes[std::size_t(k * (m_ / n_))]);
     l.ok = true;
-    l.f = ToEigen(f.y) - ToEigen(x);
-    l.g.resize(d, d + 1);
-    l.g.leftCols(d) = f.phi - Eigen::MatrixXd::Identity(d, d);
-    l.g.col(d) = (ToEigen(r2.y_final) - ToEigen(f.y)) / h;
-    l.monodromy = f.phi;
-    l.strobe = {x};
-    for (int k = 0; k + 1 < n_; ++k) l.strobe.push_back(f.at_periods[std::size_t(k)]);
     l.drive_period_s = s.drive_period_s;
     return l;
   }
@@ -540,9 +724,10 @@ class Continuer {
     for (int it = 0; it < o_.max_corrector_iterations; ++it) {
       *lin = Evaluate(*z);
       if (!lin->ok) return false;
-      const double scale = (1.0 + z->head(d).norm()) * Amplification(lin->monodromy);
+      const double scale = (1.0 + z->head(d).norm()) * lin->amplification;
       const double arc = tau.dot(*z - anchor) - s;
-      if (lin->f.norm() < o_.shooting.tolerance * scale && std::abs(arc) < 1e-10) {
+      const bool absolute = Absolute(*lin);
+      if (absolute && lin->f.norm() < o_.shooting.tolerance * scale && std::abs(arc) < 1e-10) {
         *iterations = it;
         return true;
       }
@@ -559,7 +744,7 @@ class Continuer {
       // An unstable orbit amplifies the integration error of F by |μ|: where the residual
       // cannot fall below the tolerance, a Newton step below it is convergence (at z, where lin
       // was evaluated), provided the residual is within 10³ of the tolerance.
-      if (dz.norm() < o_.shooting.tolerance * scale &&
+      if (absolute && dz.norm() < o_.shooting.tolerance * scale &&
           lin->f.norm() < 1e3 * o_.shooting.tolerance * scale && std::abs(arc) < 1e-8) {
         *iterations = it;
         return true;
@@ -570,8 +755,14 @@ class Continuer {
     *lin = Evaluate(*z);
     if (!lin->ok) return false;
     *iterations = o_.max_corrector_iterations;
-    return lin->f.norm() <
-           o_.shooting.tolerance * (1.0 + z->head(d).norm()) * Amplification(lin->monodromy);
+    return Absolute(*lin) &&
+           lin->f.norm() < o_.shooting.tolerance * (1.0 + z->head(d).norm()) * lin->amplification;
+  }
+
+  // The absolute bound on the residual (ShootingOptions::max_residual), where one is set: the
+  // tolerance scaled by ‖Φ‖ alone would excuse any residual where a segment stretches strongly.
+  bool Absolute(const Linearised& lin) const {
+    return o_.shooting.max_residual <= 0 || lin.f.norm() < o_.shooting.max_residual;
   }
 
   BranchPoint MakePoint(const Eigen::VectorXd& z, const Linearised& lin, const Eigen::VectorXd& tau,
@@ -586,11 +777,11 @@ class Continuer {
     o.ok = true;
     o.period = n_;
     o.drive_period_s = lin.drive_period_s;
-    o.state = ToStd(z.head(d));
+    o.state = ToStd(z.head(dim_));
     o.strobe = lin.strobe;
     o.monodromy = lin.monodromy;
     o.residual = lin.f.norm();
-    Finish(*s.system, o_.shooting, &o);
+    Finish(*s.system, o_.shooting, lin.nodes, &o);
     Tests(lin.monodromy, o.multipliers, &b);
     return b;
   }
@@ -609,6 +800,8 @@ class Continuer {
 
   const SystemAt& at_;
   int n_;
+  long dim_;
+  int m_;
   const ContinuationOptions& o_;
 };
 
@@ -678,9 +871,7 @@ void Follow(Continuer* c, Eigen::VectorXd z, Linearised lin, const Eigen::Vector
       BranchPoint best = std::abs(ta) < std::abs(tb) ? a : b;
       double best_s = std::abs(ta) < std::abs(tb) ? 0.0 : step_taken;
       bool failed = false;
-      Eigen::VectorXd za(d + 1);
-      za.head(d) = ToEigen(a.orbit.state);
-      za[d] = a.parameter;
+      const Eigen::VectorXd za = z;  // point a
       for (int k = 0; k < 60 && o.locate && s_hi - s_lo > o.locate_tolerance; ++k) {
         const double sm = (s_lo * f_hi - s_hi * f_lo) / (f_hi - f_lo);
         Eigen::VectorXd zm;
@@ -783,11 +974,13 @@ ContinuationResult ContinueOrbit(const SystemAt& at, double p0, const PeriodicOr
     return res;
   }
   res.period = first.period;
-  Continuer c(at, first.period, o);
-  const long d = static_cast<long>(first.state.size());
-  Eigen::VectorXd z(d + 1);
-  z.head(d) = ToEigen(first.state);
-  z[d] = p0;
+  Continuer c(at, first.period, first.state.size(), o);
+  Eigen::VectorXd z;
+  if (!c.Lift(first.state, p0, &z)) {
+    res.message = "the starting orbit's nodes could not be integrated";
+    return res;
+  }
+  const long d = z.size() - 1;
   Linearised lin = c.Evaluate(z);
   if (!lin.ok) {
     res.message = "the starting orbit's linearisation failed: " + lin.message;
@@ -835,11 +1028,28 @@ BranchSwitch SwitchAtPeriodDoubling(const SystemAt& at, const BranchEvent& pd,
   // The period-2n branch crosses the period-n orbit at the doubling with the tangent (v, 0):
   // predictor z_pd + s (v, 0), corrector on P²ⁿ(x) − x = 0 with v·(x − x_pd) = s, so the
   // parameter is solved for (sub- and supercritical alike) and the corrector is regular.
-  Continuer c(at, 2 * n, o);
-  Eigen::VectorXd anchor(d + 1), tau = Eigen::VectorXd::Zero(d + 1);
-  anchor.head(d) = ToEigen(pd.orbit.state);
-  anchor[d] = pd.parameter;
-  tau.head(d) = v;
+  Continuer c(at, 2 * n, std::size_t(d), o);
+  Eigen::VectorXd anchor, tau;
+  if (o.shooting.nodes_per_period == 0) {
+    anchor.resize(d + 1);
+    tau = Eigen::VectorXd::Zero(d + 1);
+    anchor.head(d) = ToEigen(pd.orbit.state);
+    anchor[d] = pd.parameter;
+    tau.head(d) = v;
+  } else {
+    // Multiple shooting: the nodes of x_pd and of x_pd + εv along the flow, so that τ carries v
+    // to every node.
+    constexpr double kEps = 1e-6;
+    Eigen::VectorXd moved;
+    if (!c.Lift(pd.orbit.state, pd.parameter, &anchor) ||
+        !c.Lift(ToStd(ToEigen(pd.orbit.state) + kEps * v), pd.parameter, &moved)) {
+      sw.message = "the nodes at the period doubling could not be integrated";
+      return sw;
+    }
+    tau = (moved - anchor) / kEps;
+    tau[tau.size() - 1] = 0.0;
+    tau.normalize();
+  }
   for (const double s : {offset, 0.5 * offset, 2 * offset, 0.25 * offset}) {
     Eigen::VectorXd z;
     Linearised lin;

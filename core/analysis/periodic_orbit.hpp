@@ -8,7 +8,17 @@
 // the monodromy matrix M = Φ(t0 + nT) = DPⁿ(x) at hand; steps longer than max_newton_step are
 // shortened. At convergence the eigenvalues of M are the orbit's Floquet multipliers: the orbit is
 // stable when every |μ| < 1. An orbit that closes after fewer periods d | n is reported with its
-// minimal period d (shot again at d). Starting guesses are close returns of a strobe sequence
+// minimal period d (shot again at d).
+//
+// Multiple shooting (nodes_per_period = k > 0; Stoer and Bulirsch, "Introduction to Numerical
+// Analysis", 3rd ed., §7.3.5): the unknowns are m = n·k nodes x_j at t0 + j·T/k and the equations
+// the mismatches φ_{T/k}(x_j) − x_{j+1 mod m} = 0, solved by Newton on the cyclic block system with
+// Φ_j on the diagonal and −I beside it. Each segment amplifies the integration error and the
+// nonlinearity by its own ‖Φ_j‖ only, not by ‖M‖ = ‖Φ_{m−1}⋯Φ_0‖, so orbits far too unstable
+// for single shooting (|μ| of 1e6 and more: Fig 9's period 3–6 orbits) converge to a residual
+// near the integration error, and a guess that is a run of strobe points starts Newton on all
+// of them. M is the product; in two dimensions its small multiplier comes from
+// det M = Π det Φ_j. Starting guesses are close returns of a strobe sequence
 // (‖x_{k+n} − x_k‖ small): after a transient they are the brute-force attractor's strobe points,
 // in a chaotic window they are the approximate unstable orbits a trajectory passes near.
 //
@@ -45,6 +55,7 @@
 namespace magpend {
 
 inline constexpr int kMaxOrbitPeriod = 10;
+inline constexpr int kMaxNodesPerPeriod = 16;
 
 struct ShootingOptions {
   int max_iterations = 40;  // Newton iterations, >= 1
@@ -56,6 +67,9 @@ struct ShootingOptions {
   double max_residual = 0.0;  // > 0: converged only when ‖Pⁿ(x) − x‖ is below this too (an
                               // absolute bound, where ‖M‖ in the thousands would excuse
                               // any residual: orbits too unstable for single shooting fail)
+  int nodes_per_period = 0;   // 0: single shooting over n·T; k = 1..16: multiple shooting with
+                              // k nodes per drive period (the residual is then the largest
+                              // mismatch of a segment's end and the next node)
   IntegratorOptions solver{.method = Method::kArkodeErk, .rtol = 1e-10, .atol = 1e-12};
   bool IsValid(std::string* why) const;
 };
@@ -71,7 +85,8 @@ struct PeriodicOrbit {
   Eigen::MatrixXd monodromy;                      // DPⁿ at x
   std::vector<std::complex<double>> multipliers;  // eigenvalues of the monodromy, |μ| descending
   bool stable = false;                            // every |μ| < 1 − stability_margin
-  double residual = 0.0;                          // ‖Pⁿ(x) − x‖ at the returned x
+  double residual = 0.0;                          // ‖Pⁿ(x) − x‖ at the returned x (multiple
+                                                  // shooting: the largest segment mismatch)
   int iterations = 0;                             // Newton iterations taken
   std::vector<double> times_s;                    // one orbit period n·T from t0, sampled
   std::vector<std::vector<double>> states;        // the state at times_s
@@ -92,9 +107,17 @@ struct FlowWithMonodromy {
 FlowWithMonodromy Flow(const OdeSystem& system, double t0_s, const std::vector<double>& y0,
                        double duration_s, const IntegratorOptions& solver, int periods = 0);
 
-// Newton shooting for an orbit of period n·T from `guess` (Dimension() values).
+// Newton shooting for an orbit of period n·T from `guess` (Dimension() values); with
+// nodes_per_period > 0 the nodes start on the flow from the guess.
 PeriodicOrbit ShootPeriodicOrbit(const OdeSystem& system, double drive_period_s, double t0_s, int n,
                                  const std::vector<double>& guess, const ShootingOptions& options);
+// The same from up to n strobe points x_0, x_1, … (states at t0, t0 + T, …): multiple shooting
+// starts its strobe nodes on them (the nodes between on the flow from each), single shooting
+// from x_0.
+PeriodicOrbit ShootPeriodicOrbitFromStrobe(const OdeSystem& system, double drive_period_s,
+                                           double t0_s, int n,
+                                           const std::vector<std::vector<double>>& strobe,
+                                           const ShootingOptions& options);
 
 // The Floquet multipliers of a monodromy matrix, |μ| descending (ties: larger imaginary part
 // first, so a conjugate pair is listed +, −).
@@ -104,8 +127,9 @@ std::vector<std::complex<double>> FloquetMultipliers(const Eigen::MatrixXd& mono
 struct OrbitGuess {
   int period = 1;
   std::vector<double> state;
-  double closure = 0.0;  // ‖x_{k+n} − x_k‖
-  int index = 0;         // k in the strobe sequence
+  double closure = 0.0;                     // ‖x_{k+n} − x_k‖
+  int index = 0;                            // k in the strobe sequence
+  std::vector<std::vector<double>> strobe;  // x_k … x_{k+n−1}: the nodes of multiple shooting
 };
 // Close returns of `strobe` for n = 1..max_period: for each n every k whose return distance is a
 // local minimum in k and below `radius`, best first, at most `max_guesses` in all (one per n

@@ -626,6 +626,12 @@ const char* MethodName(Method m) {
   return "unknown";
 }
 
+std::string IntegratorOptions::Describe() const {
+  char buf[96];
+  std::snprintf(buf, sizeof buf, "SUNDIALS %s, rtol %g, atol %g", MethodName(method), rtol, atol);
+  return buf;
+}
+
 bool ParseMethod(const std::string& name, Method* out) {
   for (Method m : {Method::kCvodeAdams, Method::kCvodeBdf, Method::kArkodeErk}) {
     if (name == MethodName(m)) {

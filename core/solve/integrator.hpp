@@ -54,6 +54,8 @@ struct IntegratorOptions {
                                        // succeeds (bench_integrators)
   // False, with a message naming the field and the bound in *why (when not null), if out of range.
   bool IsValid(std::string* why) const;
+  // "SUNDIALS arkode-erk, rtol 1e-10, atol 1e-12": how results name the solver they used.
+  [[nodiscard]] std::string Describe() const;
 };
 
 // A scalar event function g(t, y). Its zeros are located during integration.

@@ -460,8 +460,7 @@ AnalysisOutput BifurcationCurvesAnalysis::Run(const RunContext& ctx) const {
         {"steps", {curve.min_step, curve.initial_step, curve.max_step}},
         {"max_points", curve.max_points},
         {"max_curves", max_curves},
-        {"solver",
-         std::string(MethodName(solver.method)) + ", rtol " + std::to_string(solver.rtol)}}}};
+        {"solver", solver.Describe()}}}};
   if (!over.empty()) {
     out.summary["over"] = over;
     const std::filesystem::path file = ctx.out_root / over / "data" / "map.csv";

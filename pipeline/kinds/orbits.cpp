@@ -43,11 +43,21 @@ void ReadOrbitSearch(MapReader& m, OrbitSearchOptions* o) {
   if (auto v = m.TakeInteger("max_iterations", 1, 1000)) s.max_iterations = int(*v);
   if (auto v = m.TakeInteger("samples_per_period", 2, 4096)) s.samples_per_period = int(*v);
   s.max_residual = m.TakeNumber("max_residual", s.max_residual, Range{0, 1});
+  if (auto v = m.TakeInteger("nodes_per_period", 0, kMaxNodesPerPeriod))
+    s.nodes_per_period = int(*v);
   if (o->search_periods <= o->max_period)
     m.Error("search_periods", "search_periods must exceed max_period");
 }
 
 namespace {
+
+std::string ShootingText(const ShootingOptions& s) {
+  return s.nodes_per_period > 0
+             ? "multiple shooting, " + std::to_string(s.nodes_per_period) +
+                   " nodes per drive period: Newton on the segments' mismatches, monodromy the "
+                   "product of the segments' variational solutions"
+             : "Newton on P^n(x) - x, monodromy from the variational equations";
+}
 
 // The guesses shot at most.
 int Guesses(const OrbitSearchOptions& o) {
@@ -247,11 +257,9 @@ AnalysisOutput PeriodicOrbitAnalysis::Run(const RunContext& ctx) const {
                    {"tolerance", o.shooting.tolerance},
                    {"max_residual", o.shooting.max_residual},
                    {"max_guesses_per_period", o.max_guesses_per_period},
-                   {"solver", std::string(MethodName(o.shooting.solver.method)) + ", rtol " +
-                                  std::to_string(o.shooting.solver.rtol)},
-                   {"shooting",
-                    "Newton on P^n(x) - x with the monodromy from the variational "
-                    "equations"}}}};
+                   {"nodes_per_period", o.shooting.nodes_per_period},
+                   {"solver", o.shooting.solver.Describe()},
+                   {"shooting", ShootingText(o.shooting)}}}};
   out.tables = {std::move(orbits), std::move(mult), std::move(samples)};
   if (search_mode == "close_returns") {
     Table strobe = tables::kStrobe.Make();
@@ -312,6 +320,16 @@ ContinuationAnalysis ContinuationAnalysis::Read(MapReader& m, const ExperimentSp
       a.over = *v;
   }
   o.shooting = a.search.shooting;
+  // Single shooting loses its accuracy beyond |μ| ≈ 1e3; multiple shooting keeps it to 1e8 and
+  // more (Fig 9's orbits of period 6 converge with |μ| of 1e11).
+  // The corrector then also bounds the residual absolutely (1e-6 unless max_residual is given):
+  // a segment through a coil can stretch by 1e4 and more, and the tolerance scaled by it would
+  // excuse a mismatch of whole radians.
+  if (o.shooting.nodes_per_period > 0) {
+    o.max_multiplier = 1e8;
+    if (o.shooting.max_residual <= 0) o.shooting.max_residual = 1e-6;
+  }
+  o.max_multiplier = m.TakeNumber("max_multiplier", o.max_multiplier, Range{1, 1e12});
   return a;
 }
 
@@ -398,8 +416,7 @@ AnalysisOutput ContinuationAnalysis::Run(const RunContext& ctx) const {
       break;
     }
   ContinuationOptions o = options;
-  o.shooting = so.shooting;
-  o.shooting.samples_per_period = options.shooting.samples_per_period;
+  o.shooting.solver = so.shooting.solver;
   o.direction = +1;
   const ContinuationResult up = ContinueOrbit(at, p0, *first, o);
   if (!up.ok) return AnalysisOutput::Failed(up.message);
@@ -516,12 +533,14 @@ AnalysisOutput ContinuationAnalysis::Run(const RunContext& ctx) const {
                  {"run_time_s", Seconds(t_start)},
                  {"method",
                   {{"continuation", "pseudo-arclength, tangent from the bordered Jacobian"},
-                   {"shooting", "Newton on P^n(x) - x, monodromy from the variational equations"},
+                   {"shooting", ShootingText(o.shooting)},
+                   {"nodes_per_period", o.shooting.nodes_per_period},
+                   {"max_residual", o.shooting.max_residual},
+                   {"max_multiplier", o.max_multiplier},
                    {"tolerance", o.shooting.tolerance},
                    {"steps", {o.min_step, o.initial_step, o.max_step}},
                    {"max_points", o.max_points},
-                   {"solver", std::string(MethodName(o.shooting.solver.method)) + ", rtol " +
-                                  std::to_string(o.shooting.solver.rtol)},
+                   {"solver", o.shooting.solver.Describe()},
                    {"test_functions",
                     "det(M - I) fold/branch point, det(M + I) period "
                     "doubling, prod(mu_i mu_j - 1) Neimark-Sacker"},

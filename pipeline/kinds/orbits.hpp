@@ -32,7 +32,8 @@ std::complex<double> MultiplierAt(const std::vector<std::complex<double>>& mu, s
 int EventCode(const std::string& kind);
 
 // The orbit-search keys (transient_periods, search_periods, max_period, radius, max_guesses,
-// period, tolerance, max_iterations, samples_per_period, max_residual) of the orbit kinds.
+// period, tolerance, max_iterations, samples_per_period, max_residual, nodes_per_period) of the
+// orbit kinds.
 void ReadOrbitSearch(spec_detail::MapReader& m, OrbitSearchOptions* o);
 // The spec's solver tightened for shooting: rtol ≤ 1e-10, atol ≤ 1e-12.
 IntegratorOptions ShootingSolver(const IntegratorOptions& spec_solver);

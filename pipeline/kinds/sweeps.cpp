@@ -19,13 +19,6 @@ using spec_detail::Range;
 
 namespace {
 
-std::string SolverText(const IntegratorOptions& o) {
-  char buf[96];
-  std::snprintf(buf, sizeof buf, "SUNDIALS %s, rtol %g, atol %g", MethodName(o.method), o.rtol,
-                o.atol);
-  return buf;
-}
-
 nlohmann::json EngineJson(const std::string& target, int lanes, int threads) {
   return {{"integrator", "fixed-step RK4, SIMD across trajectories (ensemble kernel)"},
           {"simd_target", target},
@@ -194,7 +187,7 @@ nlohmann::json SensitivityJson(const PeriodMapResult& m, double* min_share) {
 }
 
 nlohmann::json ReferenceJson(const PeriodMapOptions& o, const PeriodMapResult& m) {
-  return {{"solver", SolverText(o.reference_solver)},
+  return {{"solver", o.reference_solver.Describe()},
           {"compared", m.reference_compared},
           {"same_class", m.reference_same_class},
           {"same_class_share",
@@ -413,7 +406,7 @@ AnalysisOutput BasinsAnalysis::Run(const RunContext& ctx) const {
                    {"compared", b.exit_check_compared},
                    {"agree", b.exit_check_agree}}},
                  {"reference",
-                  {{"what", SolverText(o.reference_solver) +
+                  {{"what", o.reference_solver.Describe() +
                                 " for reference_time_s, then labelled by the same well test"},
                    {"reference_time_s", o.reference_time_s},
                    {"compared", b.reference_compared},

@@ -34,27 +34,34 @@ TEST(PeriodicOrbit, FloquetMultipliersOfADampedLinearOscillatorMatchTheClosedFor
   // the orbit is the steady response X cos(Ωt − φ).
   const double zeta = 0.1, w0 = 2.0, omega = 3.0, amp = 1.0, period = 2 * kPi / omega;
   const Forced sys(2 * zeta * w0, w0 * w0, 0.0, amp, omega);
-  const PeriodicOrbit o = ShootPeriodicOrbit(sys, period, 0.0, 1, {0.3, -0.2}, ShootingOptions{});
-  ASSERT_TRUE(o.ok) << o.message;
-  const double x_amp = amp / std::hypot(w0 * w0 - omega * omega, 2 * zeta * w0 * omega);
-  const double phi = std::atan2(2 * zeta * w0 * omega, w0 * w0 - omega * omega);
-  EXPECT_NEAR(o.state[0], x_amp * std::cos(phi), 1e-8);
-  EXPECT_NEAR(o.state[1], x_amp * omega * std::sin(phi), 1e-8);
-  ASSERT_EQ(o.multipliers.size(), 2u);
-  const double wd = w0 * std::sqrt(1 - zeta * zeta);
-  std::vector<std::complex<double>> expect = {
-      std::exp(std::complex<double>(-zeta * w0, wd) * period),
-      std::exp(std::complex<double>(-zeta * w0, -wd) * period)};
-  std::sort(expect.begin(), expect.end(), [](auto a, auto b) { return a.imag() > b.imag(); });
-  double err = 0.0;
-  for (int i = 0; i < 2; ++i) err = std::max(err, std::abs(o.multipliers[i] - expect[i]));
-  EXPECT_LT(err, 1e-8) << "μ = " << o.multipliers[0] << ", " << o.multipliers[1];
-  EXPECT_TRUE(o.stable);
-  EXPECT_LT(o.residual, 1e-8);
-  EXPECT_LE(o.iterations, 3) << "a linear map: one Newton step, one check";
-  EXPECT_EQ(o.period, 1);
-  ASSERT_FALSE(o.times_s.empty());
-  EXPECT_NEAR(o.max_component0, x_amp, 1e-6);
+  // Single shooting, and multiple shooting with 3 nodes per period.
+  for (const int nodes : {0, 3}) {
+    SCOPED_TRACE("nodes_per_period " + std::to_string(nodes));
+    ShootingOptions so;
+    so.nodes_per_period = nodes;
+    const PeriodicOrbit o = ShootPeriodicOrbit(sys, period, 0.0, 1, {0.3, -0.2}, so);
+    ASSERT_TRUE(o.ok) << o.message;
+    const double x_amp = amp / std::hypot(w0 * w0 - omega * omega, 2 * zeta * w0 * omega);
+    const double phi = std::atan2(2 * zeta * w0 * omega, w0 * w0 - omega * omega);
+    EXPECT_NEAR(o.state[0], x_amp * std::cos(phi), 1e-8);
+    EXPECT_NEAR(o.state[1], x_amp * omega * std::sin(phi), 1e-8);
+    ASSERT_EQ(o.multipliers.size(), 2u);
+    const double wd = w0 * std::sqrt(1 - zeta * zeta);
+    std::vector<std::complex<double>> expect = {
+        std::exp(std::complex<double>(-zeta * w0, wd) * period),
+        std::exp(std::complex<double>(-zeta * w0, -wd) * period)};
+    std::sort(expect.begin(), expect.end(), [](auto a, auto b) { return a.imag() > b.imag(); });
+    double err = 0.0;
+    for (int i = 0; i < 2; ++i) err = std::max(err, std::abs(o.multipliers[i] - expect[i]));
+    EXPECT_LT(err, 1e-8) << "μ = " << o.multipliers[0] << ", " << o.multipliers[1];
+    EXPECT_TRUE(o.stable);
+    EXPECT_LT(o.residual, 1e-8);
+    EXPECT_LE(o.iterations, 3) << "a linear map: one Newton step, one check";
+    EXPECT_EQ(o.period, 1);
+    ASSERT_EQ(o.times_s.size(), std::size_t(so.samples_per_period + 1));
+    EXPECT_NEAR(o.times_s.back(), period, 1e-12);
+    EXPECT_NEAR(o.max_component0, x_amp, 1e-6);
+  }
 }
 
 TEST(PeriodicOrbit, APeriodTwoRequestOnAPeriodOneOrbitReportsPeriodOne) {
@@ -302,8 +309,8 @@ TEST(PeriodicOrbit, CyclicShiftsOfOneOrbitAreCountedOnce) {
   ASSERT_EQ(o.strobe.size(), 2u);
   std::vector<OrbitGuess> guesses;
   for (const auto& x : o.strobe) {
-    guesses.push_back({2, x, 0.0, 0});
-    guesses.push_back({2, {x[0] + 1e-3, x[1] - 1e-3}, 0.0, 0});
+    guesses.push_back({2, x, 0.0, 0, {}});
+    guesses.push_back({2, {x[0] + 1e-3, x[1] - 1e-3}, 0.0, 0, {}});
   }
   const std::vector<PeriodicOrbit> all =
       OrbitsFromGuesses(*s.system, s.drive_period_s, 0.0, guesses, ShootingOptions{});
@@ -340,6 +347,162 @@ TEST(PeriodicOrbit, CloseReturnsInsideTheDuffingChaosGiveUnstableOrbitsOfSmallRe
               r.orbits.size(), r.guesses.size(), per[1], per[2], per[3], per[4]);
   EXPECT_GE(per[1], 1);
   EXPECT_GE(r.orbits.size(), 4u);
+}
+
+// The continuation with multiple shooting (two nodes per drive period, the nodes and γ the
+// unknowns) finds the same doublings and branch switch as with single shooting: 1 → 2 on the
+// period-1 branch, then 2 → 4 on the branch switched onto.
+TEST(Continuation, MultipleShootingFollowsTheSameDuffingCascade) {
+  const SystemAt at = DoubleWellAt;
+  std::vector<double> pd[2];
+  for (const int nodes : {0, 2}) {
+    ContinuationOptions o;
+    o.from = kCascadeFrom, o.to = kCascadeTo;
+    o.initial_step = 0.002, o.max_step = 0.005;
+    o.shooting.nodes_per_period = nodes;
+    const SweptSystem s0 = at(kCascadeFrom);
+    PeriodicOrbit start =
+        ShootPeriodicOrbit(*s0.system, s0.drive_period_s, 0.0, 1, {1.0, 0.0}, o.shooting);
+    ASSERT_TRUE(start.ok) << start.message;
+    const ContinuationResult one = ContinueOrbit(at, kCascadeFrom, start, o);
+    ASSERT_TRUE(one.ok) << one.message;
+    const auto first_pd = [](const ContinuationResult& r) {
+      for (const BranchEvent& e : r.events)
+        if (e.kind == "period_doubling") return &e;
+      return static_cast<const BranchEvent*>(nullptr);
+    };
+    const BranchEvent* e1 = first_pd(one);
+    ASSERT_NE(e1, nullptr) << "nodes_per_period " << nodes;
+    pd[nodes > 0].push_back(e1->parameter);
+    const BranchSwitch two = SwitchAtPeriodDoubling(at, *e1, o, 1e-2);
+    ASSERT_TRUE(two.ok) << two.message;
+    EXPECT_EQ(two.branch.period, 2);
+    const BranchEvent* e2 = first_pd(two.branch);
+    ASSERT_NE(e2, nullptr) << "nodes_per_period " << nodes;
+    pd[nodes > 0].push_back(e2->parameter);
+  }
+  std::printf(
+      "Duffing cascade, single / multiple shooting: PD 1→2 at %.9f / %.9f, 2→4 at %.9f / "
+      "%.9f\n",
+      pd[0][0], pd[1][0], pd[0][1], pd[1][1]);
+  EXPECT_NEAR(pd[1][0], pd[0][0], 1e-7);
+  EXPECT_NEAR(pd[1][1], pd[0][1], 1e-7);
+}
+
+// An orbit checked by an integrator other than the one that shot it: CVODE BDF at rtol 1e-12
+// carries each strobe point one drive period on to the next within `tolerance`.
+void ExpectClosesUnderBdf(const OdeSystem& system, double drive_period_s, const PeriodicOrbit& o,
+                          double tolerance) {
+  const IntegratorOptions bdf{.method = Method::kCvodeBdf, .rtol = 1e-12, .atol = 1e-13};
+  for (int k = 0; k < o.period; ++k) {
+    TrajectoryRequest req;
+    req.t0 = 0.0;
+    req.t_end = drive_period_s;
+    req.y0 = o.strobe[std::size_t(k)];
+    const TrajectoryResult r = Integrate(system, req, bdf);
+    ASSERT_TRUE(r.ok());
+    const auto& next = o.strobe[std::size_t((k + 1) % o.period)];
+    EXPECT_LT(std::hypot(r.y_final[0] - next[0], r.y_final[1] - next[1]), tolerance)
+        << "period " << o.period << ", strobe point " << k;
+  }
+}
+
+// Multiple shooting inside the same chaos, with periods up to 6: every orbit single shooting
+// passes is found again (same strobe point, same multipliers); each is checked by a different
+// integrator (CVODE BDF), one period at a time from its strobe points, its small multiplier
+// against Liouville's det M, and against its cyclic shifts.
+TEST(PeriodicOrbit, MultipleShootingFindsTheDuffingChaosOrbitsOfSingleShootingAgain) {
+  const SweptSystem s = DoubleWellAt(0.3);
+  OrbitSearchOptions so;
+  so.transient_periods = 100;
+  so.search_periods = 600;
+  so.max_period = 6;
+  so.max_guesses = 300;
+  so.max_guesses_per_period = 25;
+  so.shooting.max_residual = 1e-6;
+  so.shooting.max_iterations = 12;
+  const OrbitSearchResult single = FindOrbits(*s.system, s.drive_period_s, 0.0, {1.0, 0.0}, so);
+  so.shooting.nodes_per_period = 2;
+  const OrbitSearchResult multiple = FindOrbits(*s.system, s.drive_period_s, 0.0, {1.0, 0.0}, so);
+  ASSERT_TRUE(single.ok && multiple.ok);
+  for (const PeriodicOrbit& o : single.orbits) {
+    const auto same = std::find_if(multiple.orbits.begin(), multiple.orbits.end(), [&](auto& q) {
+      if (q.period != o.period) return false;
+      for (const auto& x : q.strobe)
+        if (std::hypot(x[0] - o.state[0], x[1] - o.state[1]) < 1e-6) return true;
+      return false;
+    });
+    ASSERT_NE(same, multiple.orbits.end()) << "period " << o.period << " at " << o.state[0];
+    EXPECT_NEAR(std::abs(same->multipliers[0]), std::abs(o.multipliers[0]),
+                1e-5 * std::abs(o.multipliers[0]));
+  }
+  double largest = 0.0;
+  int per[7] = {};
+  for (const PeriodicOrbit& o : multiple.orbits) {
+    ++per[o.period];
+    ASSERT_EQ(o.strobe.size(), std::size_t(o.period));
+    largest = std::max(largest, std::abs(o.multipliers[0]));
+    // det M = exp(−0.3 nT) (Liouville, x'' + 0.3 x' + …): the small multiplier from Π det Φ_j.
+    const double det = std::exp(-0.3 * o.period * s.drive_period_s);
+    EXPECT_NEAR(std::abs(o.multipliers[0] * o.multipliers[1]), det, 1e-6 * det);
+    ExpectClosesUnderBdf(*s.system, s.drive_period_s, o, 1e-7);
+    for (const PeriodicOrbit& q : multiple.orbits) {
+      if (&q == &o || q.period != o.period) continue;
+      for (const auto& x : q.strobe)
+        EXPECT_GT(std::hypot(x[0] - o.state[0], x[1] - o.state[1]), 1e-6);
+    }
+  }
+  std::printf(
+      "Duffing γ = 0.3, periods 1–6: single shooting %zu orbits, multiple %zu (%d %d %d %d "
+      "%d %d), largest |μ| %.3g\n",
+      single.orbits.size(), multiple.orbits.size(), per[1], per[2], per[3], per[4], per[5], per[6],
+      largest);
+  EXPECT_GE(per[5] + per[6], 1);
+}
+
+// Fig 9a's chaos (model 1, α = π/10, Im = 1 A, f = 1.35 Hz, in phase) is far more unstable: its
+// orbits of periods 3–6 have |μ| of 1e4–1e8, so single shooting's residual ‖Pⁿ(x) − x‖, the
+// integration error times ‖M‖, never falls below 1e-6 (README: none of 60 guesses per period),
+// while multiple shooting, two nodes per period, converges on them; each orbit is checked one
+// period at a time from its strobe points by CVODE BDF.
+TEST(PeriodicOrbit, MultipleShootingConvergesOnFig9sOrbitsOfPeriodsThreeToSix) {
+  PendulumParameters params = PaperParameters();
+  params.alpha_rad = kPi / 10;
+  params.sigma_nm_per_a = FitSigmaToModel2(params, SigmaFitOptions{}).sigma_nm_per_a;
+  const Pendulum p(ModelKind::kCharges, params, std::make_shared<SineDrive>(1.0, 1.0, 1.35, 0.0));
+  const double T = 1.0 / 1.35;
+  OrbitSearchOptions so;
+  so.transient_periods = 100;
+  so.search_periods = 200;
+  so.max_period = 6;
+  so.radius = 0.5;
+  so.max_guesses = 200;
+  so.max_guesses_per_period = 3;
+  so.shooting.max_residual = 1e-6;
+  so.shooting.max_iterations = 12;
+  so.shooting.solver =
+      IntegratorOptions{.method = Method::kArkodeErk, .rtol = 1e-10, .atol = 1e-12};
+  const OrbitSearchResult single = FindOrbits(p, T, 0.0, {0.57, 8.14}, so);
+  so.shooting.nodes_per_period = 2;
+  const OrbitSearchResult multiple = FindOrbits(p, T, 0.0, {0.57, 8.14}, so);
+  ASSERT_TRUE(single.ok && multiple.ok);
+  for (const PeriodicOrbit& o : single.orbits) EXPECT_LE(o.period, 2);
+  int long_periods = 0;
+  double largest = 0.0;
+  for (const PeriodicOrbit& o : multiple.orbits) {
+    if (o.period < 3) continue;
+    ++long_periods;
+    largest = std::max(largest, std::abs(o.multipliers[0]));
+    EXPECT_FALSE(o.stable);
+    EXPECT_LT(o.residual, 1e-6);
+    ExpectClosesUnderBdf(p, T, o, 1e-6);
+  }
+  std::printf(
+      "Fig 9a: single shooting %zu orbits (periods <= 2), multiple %zu, %d of periods "
+      "3-6, largest |mu| %.3g\n",
+      single.orbits.size(), multiple.orbits.size(), long_periods, largest);
+  EXPECT_GE(long_periods, 2);
+  EXPECT_GT(largest, 1e4);
 }
 
 // Issue 18's example: at (Im, f, φ, α) = (1 A, 5.85 Hz, 0, π/10) from (0.3, 0) the window after
