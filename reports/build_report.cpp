@@ -646,19 +646,21 @@ Table AttractorTable(const std::vector<const Entry*>& runs) {
 // The bifurcation diagrams whose disagreeing values were checked by shooting: how many changed
 // class, and claim 8 before and after.
 Table ClassCheckTable(const std::vector<const Entry*>& runs) {
-  Table t{.columns = {{.header = "experiment", .width = 0.15},
-                      {.header = "class and λ₁ disagree (checked)", .width = 0.14},
-                      {.header = "at rest, λ₁ > 0", .width = 0.09},
-                      {.header = "stable orbit confirmed the class", .width = 0.13},
-                      {.header = "11 → periodic", .width = 0.09},
-                      {.header = "λ₁ agrees, before → after", .width = 0.15},
-                      {.header = "consistent after", .width = 0.1},
-                      {.header = "claim 8, before → after", .width = 0.15}},
+  Table t{.columns = {{.header = "experiment", .width = 0.14},
+                      {.header = "class and λ₁ disagree (checked)", .width = 0.12},
+                      {.header = "at rest, λ₁ > 0", .width = 0.08},
+                      {.header = "stable orbit confirmed the class", .width = 0.11},
+                      {.header = "11 → periodic", .width = 0.08},
+                      {.header = "periodic and λ₁ < 0: stable orbit of the class", .width = 0.13},
+                      {.header = "λ₁ agrees, before → after", .width = 0.13},
+                      {.header = "consistent after", .width = 0.08},
+                      {.header = "claim 8, before → after", .width = 0.13}},
           .size_pt = 7.0};
   for (const Entry* e : runs) {
     const json& sm = e->r["analysis"]["summary"];
     const json& c = sm["class_checks"];
     const json outcomes = c.value("outcomes", json::object());
+    const json robust = c.value("robust_periodic", json(nullptr));
     const int compared = sm.value("lyapunov_compared", 0);
     const auto share = [compared](int n) {
       return compared > 0 ? JsonNum(json(double(n) / compared), 3) : std::string("–");
@@ -669,16 +671,20 @@ Table ClassCheckTable(const std::vector<const Entry*>& runs) {
     if (c.contains("claim_8_after") && c["claim_8_after"].is_object())
       after = c["claim_8_after"].value("verdict", std::string("–"));
     t.rows.push_back(
-        {.cells = {{.text = Text().Link("#" + e->id, e->id)},
-                   {.text = std::to_string(c.value("disagreeing", 0)) + " (" +
-                            std::to_string(c.value("checked", 0)) + ")"},
-                   {.text = std::to_string(c.value("at_rest_on_an_unstable_equilibrium", 0))},
-                   {.text = std::to_string(outcomes.value("confirmed", 0))},
-                   {.text = std::to_string(outcomes.value("settles on a stable orbit", 0))},
-                   {.text = share(sm.value("lyapunov_agrees_with_period", 0)) + " → " +
-                            share(c.value("lyapunov_agrees_with_period_after", 0))},
-                   {.text = share(c.value("consistent_after", 0))},
-                   {.text = before + " → " + after}}});
+        {.cells = {
+             {.text = Text().Link("#" + e->id, e->id)},
+             {.text = std::to_string(c.value("disagreeing", 0)) + " (" +
+                      std::to_string(c.value("checked", 0)) + ")"},
+             {.text = std::to_string(c.value("at_rest_on_an_unstable_equilibrium", 0))},
+             {.text = std::to_string(outcomes.value("confirmed", 0))},
+             {.text = std::to_string(outcomes.value("settles on a stable orbit", 0))},
+             {.text = robust.is_object() ? std::to_string(robust.value("stable_orbit", 0)) +
+                                               " of " + std::to_string(robust.value("shot", 0))
+                                         : std::string("–")},
+             {.text = share(sm.value("lyapunov_agrees_with_period", 0)) + " → " +
+                      share(c.value("lyapunov_agrees_with_period_after", 0))},
+             {.text = share(c.value("consistent_after", 0))},
+             {.text = before + " → " + after}}});
   }
   return t;
 }
@@ -734,6 +740,25 @@ void AddBifurcationStructure(const std::vector<Entry>& entries, const fs::path& 
                          "period codes (same n)."),
         .style = "small"});
     doc->Add(DoublingTable(continuations));
+  }
+  for (const Entry* e : continuations) {
+    const json& sm = e->r["analysis"]["summary"];
+    if (!sm.contains("simulation_check") || !sm["simulation_check"].is_object()) continue;
+    const json& c = sm["simulation_check"];
+    doc->Add(Paragraph{
+        .text = Text()
+                    .Bold("Simulations on the continued branch")
+                    .Add(" (")
+                    .Link("#" + e->id, e->id)
+                    .Add("): " + std::to_string(c.value("on_branch", 0)) + " of " +
+                         std::to_string(c.value("compared", 0)) + " simulated θm of " +
+                         sm.value("over", std::string()) +
+                         " at an Im where the branch has a stable stretch lie on it (within " +
+                         JsonNum(c.value("tolerance_rad", json(nullptr)), 2) +
+                         " rad; the largest difference of those " +
+                         JsonNum(c.value("largest_difference_on_branch_rad", json(nullptr)), 2) +
+                         " rad); the others settled on another response."),
+        .style = "small"});
   }
   if (!upos.empty()) {
     doc->Add(Paragraph{
@@ -799,7 +824,9 @@ void AddBifurcationStructure(const std::vector<Entry>& entries, const fs::path& 
                          "transient still contracting); an unstable orbit turns a periodic class "
                          "into 11. A value at rest with λ₁ > 0 sits on an unstable equilibrium "
                          "(θ = 0 in phase, exactly, by symmetry): no orbit to shoot, counted "
-                         "apart. Claim 8 is read again on the classes after the check."),
+                         "apart. Claim 8 is read again on the classes after the check. The "
+                         "values whose periodic class λ₁ confirms (λ₁ ≤ −0.02 s⁻¹) are shot too: "
+                         "each should have a stable orbit of its period there."),
         .style = "small"});
     doc->Add(ClassCheckTable(checked));
   }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <sstream>
 
 #include <Eigen/Dense>
@@ -10,6 +11,8 @@
 namespace magpend {
 
 namespace {
+
+constexpr double kPi = std::numbers::pi;
 
 // (y, Φ) ↦ (f(t, y), J(t, y) Φ), Φ row-major. The scratch Jacobian makes Rhs non-reentrant; each
 // Flow call owns its instance.
@@ -117,6 +120,18 @@ void Finish(const OdeSystem& system, const ShootingOptions& o,
     orbit->min_component0 = std::min(orbit->min_component0, st[0]);
   }
   for (double mx : orbit->maxima) orbit->max_component0 = std::max(orbit->max_component0, mx);
+  // The f/2 component (rectangle rule over the uniform samples of one whole period: exact for a
+  // trigonometric polynomial of lower degree than the sample count), t from the drive's t = 0.
+  if (orbit->period % 2 == 0 && orbit->states.size() == std::size_t(samples) + 1) {
+    const double w = kPi / orbit->drive_period_s;  // πf = ω/2
+    double a = 0.0, b = 0.0;
+    for (int k = 0; k < samples; ++k) {
+      const double t = orbit->times_s[std::size_t(k)];
+      a += orbit->states[std::size_t(k)][0] * std::cos(w * t);
+      b += orbit->states[std::size_t(k)][0] * std::sin(w * t);
+    }
+    orbit->half_frequency_amplitude = 2.0 * std::hypot(a, b) / samples;
+  }
 }
 
 // The multipliers of a product of m > 1 segment matrices in two dimensions: the product's small
@@ -523,6 +538,31 @@ OrbitSearchResult FindOrbits(const OdeSystem& system, double drive_period_s, dou
 
 // --- continuation ------------------------------------------------------------------------------
 
+ClassCheck ConfirmPeriodicClass(const OdeSystem& system, double drive_period_s,
+                                const std::vector<double>& x, int code,
+                                const ClassCheckOptions& o) {
+  ClassCheck c;
+  c.code = c.refined_code = code;
+  const PeriodicOrbit q = ShootPeriodicOrbit(system, drive_period_s, 0.0, code, x, o.shooting);
+  if (!q.ok) {
+    c.outcome = "not converged";
+    return c;
+  }
+  c.converged = true;
+  c.orbit_period = q.period;
+  c.stable = q.stable;
+  c.max_multiplier = q.multipliers.empty() ? 0.0 : std::abs(q.multipliers.front());
+  c.residual = q.residual;
+  if (q.stable) {
+    c.refined_code = q.period;
+    c.outcome = "confirmed";
+  } else {
+    c.refined_code = kMaxOrbitPeriod + 1;
+    c.outcome = "periodic orbit unstable";
+  }
+  return c;
+}
+
 ClassCheck CheckClassByShooting(const OdeSystem& system, double drive_period_s,
                                 const std::vector<double>& x, int code, double lambda,
                                 const ClassCheckOptions& o) {
@@ -541,19 +581,14 @@ ClassCheck CheckClassByShooting(const OdeSystem& system, double drive_period_s,
     c.residual = q.residual;
   };
   if (periodic) {
-    const PeriodicOrbit q = ShootPeriodicOrbit(system, drive_period_s, 0.0, code, x, o.shooting);
-    if (!q.ok) {
-      c.outcome = "not converged";
-      return c;
-    }
-    take(q);
-    if (q.stable) {
-      c.refined_code = q.period;
-      c.outcome = "confirmed";
-    } else {
-      c.refined_code = kMaxOrbitPeriod + 1;
-      c.outcome = "periodic orbit unstable";
-    }
+    const ClassCheck confirmed = ConfirmPeriodicClass(system, drive_period_s, x, code, o);
+    c.refined_code = confirmed.refined_code;
+    c.converged = confirmed.converged;
+    c.orbit_period = confirmed.orbit_period;
+    c.stable = confirmed.stable;
+    c.max_multiplier = confirmed.max_multiplier;
+    c.residual = confirmed.residual;
+    c.outcome = confirmed.outcome;
     return c;
   }
   OrbitSearchOptions so;

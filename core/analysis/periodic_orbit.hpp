@@ -94,6 +94,9 @@ struct PeriodicOrbit {
   double min_component0 = 0.0;                    // min of it
   std::vector<double> maxima;                     // local maxima of component 0 (component 1
                                                   // crossing zero downwards), one period
+  double half_frequency_amplitude = 0.0;  // the f/2 component of component 0 (θm of Fig 13):
+                                          // √(a² + b²), a, b = (2/nT) ∫ θ cos, sin(πf t) dt over
+                                          // the period from the samples; 0 for odd n (no f/2)
 };
 
 // y(t0 + duration) and Φ = ∂y(t0 + duration)/∂y0 from (t0, y0).
@@ -203,6 +206,13 @@ struct ClassCheck {
   std::string outcome;  // "confirmed", "periodic orbit unstable", "settles on period n",
                         // "no stable orbit found", "not converged"
 };
+// The periodic class n of a strobe point confirmed by shooting, whatever λ₁ says: the orbit of
+// period n shot from there converges and is stable ("confirmed"; refined_code its minimal
+// period), converges unstable ("periodic orbit unstable", refined_code 11) or does not converge
+// ("not converged", the class kept). CheckClassByShooting's test for periodic classes.
+ClassCheck ConfirmPeriodicClass(const OdeSystem& system, double drive_period_s,
+                                const std::vector<double>& strobe_state, int code,
+                                const ClassCheckOptions& options);
 ClassCheck CheckClassByShooting(const OdeSystem& system, double drive_period_s,
                                 const std::vector<double>& strobe_state, int code,
                                 double lyapunov_per_s, const ClassCheckOptions& options);

@@ -227,24 +227,27 @@ const TableSchema kOrbitSamples{"orbit_samples",
                                 Exact({"orbit", "strobe"})};
 
 TableSchema ContinuationBranch(const std::string& parameter_column) {
-  return {"branch",
-          {"point", "branch", parameter_column, "period", "stable", "theta_max_rad",
-           "theta_min_rad", "theta0_rad", "velocity0_rad_per_s", "mu1_real", "mu1_imag", "mu2_real",
-           "mu2_imag", "max_abs_multiplier", "test_fold", "test_period_doubling", "residual"},
-          true,
-          "one point of a continued branch (the orbit's strobe point, extent and multipliers); "
-          "branch 0 is the one started from, k > 0 the k-th switched at a period doubling",
-          kNumericTolerance,
-          Exact({"point", "branch", "period", "stable"}, {{"residual", {1e-6, 0}}})};
+  return {
+      "branch",
+      {"point", "branch", parameter_column, "period", "stable", "theta_max_rad", "theta_min_rad",
+       "theta0_rad", "velocity0_rad_per_s", "mu1_real", "mu1_imag", "mu2_real", "mu2_imag",
+       "max_abs_multiplier", "test_fold", "test_period_doubling", "residual", "theta_half_rad"},
+      true,
+      "one point of a continued branch (the orbit's strobe point, extent, multipliers and f/2 "
+      "amplitude theta_m, 0 for odd periods); branch 0 is the one started from, k > 0 the "
+      "k-th switched at a period doubling",
+      kNumericTolerance,
+      Exact({"point", "branch", "period", "stable"}, {{"residual", {1e-6, 0}}})};
 }
 
 TableSchema ContinuationEvents(const std::string& parameter_column) {
   return {"branch_events",
           {"event", "branch", "kind", parameter_column, "period", "theta_max_rad", "theta0_rad",
-           "velocity0_rad_per_s", "mu1_real", "mu1_imag", "mu2_real", "mu2_imag", "located"},
+           "velocity0_rad_per_s", "mu1_real", "mu1_imag", "mu2_real", "mu2_imag", "located",
+           "theta_half_rad"},
           true,
           "one bifurcation point: kind 0 fold, 1 branch point, 2 period doubling, 3 "
-          "Neimark–Sacker",
+          "Neimark–Sacker (theta_half_rad: the orbit's f/2 amplitude)",
           kNumericTolerance,
           Exact({"event", "branch", "kind", "period", "located"})};
 }

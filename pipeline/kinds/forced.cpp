@@ -502,12 +502,19 @@ AnalysisOutput BifurcationAnalysis::Run(const RunContext& ctx) const {
     struct Candidate {
       std::size_t branch, point;
     };
-    std::vector<Candidate> candidates;
-    int disagreeing = 0, unstable_rest = 0;
+    std::vector<Candidate> candidates, robust;
+    int disagreeing = 0, unstable_rest = 0, robust_count = 0;
     for (std::size_t b = 0; b < r.branches.size(); ++b)
       for (std::size_t k = 0; k < r.branches[b].points.size(); ++k) {
         const BifurcationPoint& q = r.branches[b].points[k];
-        if (!q.ok || LyapunovAgreesWithPeriod(q.period_code, q.lyapunov_per_s)) continue;
+        if (!q.ok) continue;
+        // Periodic and robust (λ₁ agrees: clearly negative): confirmed by shooting too.
+        if (q.period_code >= 1 && q.period_code <= kMaxOrbitPeriod &&
+            LyapunovAgreesWithPeriod(q.period_code, q.lyapunov_per_s)) {
+          ++robust_count;
+          if (static_cast<int>(robust.size()) < a.max_checks) robust.push_back({b, k});
+        }
+        if (LyapunovAgreesWithPeriod(q.period_code, q.lyapunov_per_s)) continue;
         // At rest with λ₁ > 0: the state sits on an unstable equilibrium (θ = 0 is one exactly in
         // phase by symmetry, and a chain that reached it to rounding stays); no orbit to shoot.
         if (q.period_code == 0) {
@@ -528,6 +535,29 @@ AnalysisOutput BifurcationAnalysis::Run(const RunContext& ctx) const {
                                        {q.final_state[0], q.final_state[1]}, q.period_code,
                                        q.lyapunov_per_s, co);
     });
+    // The robust periodic values: each must have a stable orbit of its period.
+    std::vector<ClassCheck> confirmations(robust.size());
+    RunParallel(robust.size(), o.threads, [&](std::size_t i) {
+      const BifurcationPoint& q = r.branches[robust[i].branch].points[robust[i].point];
+      const SweptSystem sys = at(q.value);
+      confirmations[i] = ConfirmPeriodicClass(
+          *sys.system, sys.drive_period_s, {q.final_state[0], q.final_state[1]}, q.period_code, co);
+    });
+    int robust_stable = 0, robust_unstable = 0, robust_failed = 0, robust_shorter = 0;
+    double robust_worst = 0.0;  // the largest |μ| of a confirmed orbit
+    for (const ClassCheck& c : confirmations) {
+      if (!c.converged) {
+        ++robust_failed;
+        continue;
+      }
+      if (!c.stable) {
+        ++robust_unstable;
+        continue;
+      }
+      ++robust_stable;
+      robust_shorter += c.orbit_period != c.code;
+      robust_worst = std::max(robust_worst, c.max_multiplier);
+    }
     BifurcationResult refined = r;
     Table ct = tables::BifurcationClassChecks(a.parameter).Make();
     std::map<std::string, int> outcomes;
@@ -571,6 +601,18 @@ AnalysisOutput BifurcationAnalysis::Run(const RunContext& ctx) const {
         {"stable_orbit_found", stable_orbit},
         {"branches_after", t2.branches},
         {"claim_8_after", claim},
+        {"robust_periodic",
+         {{"values", robust_count},
+          {"shot", robust.size()},
+          {"stable_orbit", robust_stable},
+          {"shorter_period", robust_shorter},
+          {"unstable_orbit", robust_unstable},
+          {"not_converged", robust_failed},
+          {"largest_multiplier", robust_worst},
+          {"method",
+           "every value of a periodic class n whose lambda1 agrees with it (below -kLyapunovZero) "
+           "is shot at period n from its last strobe point: a stable orbit confirms it "
+           "(shorter_period: its minimal period divides n)"}}},
         {"seconds",
          std::chrono::duration<double>(std::chrono::steady_clock::now() - check_start).count()},
         {"method",

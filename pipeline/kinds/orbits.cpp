@@ -390,6 +390,56 @@ std::vector<Doubling> BruteForceDoublings(const Table& points, const std::string
   return out;
 }
 
+// A harmonic-balance experiment's simulations (its `simulated` table) of `model` against a
+// continued branch in Im (its `branch` table): at each simulated Im inside the branch, the nearest
+// θm of a stable stretch of the branch there (linear between the stretch's points); on the branch
+// when within 0.01 rad. A simulation that settled elsewhere (another orbit, rest) is off it.
+nlohmann::json SimulationCheck(const Table& sim, const Table& branch, ModelKind model) {
+  const double code = model == ModelKind::kApproximate ? 0.0
+                      : model == ModelKind::kCharges   ? 1.0
+                                                       : 2.0;
+  constexpr double kOnBranch = 0.01;
+  const auto im = Column(branch, "amplitude_a"), th = Column(branch, "theta_half_rad"),
+             st = Column(branch, "stable"), bi = Column(branch, "branch");
+  int compared = 0, on = 0;
+  double worst_on = 0.0;
+  nlohmann::json rows = nlohmann::json::array();
+  const auto a = Column(sim, "amplitude_a"), m = Column(sim, "model"),
+             t = Column(sim, "theta_m_rad");
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    if (m[k] != code || !std::isfinite(t[k])) continue;
+    double best = kNaN;
+    for (std::size_t j = 0; j + 1 < im.size(); ++j) {
+      if (bi[j] != bi[j + 1] || st[j] < 0.5 || st[j + 1] < 0.5) continue;
+      const double lo = std::min(im[j], im[j + 1]), hi = std::max(im[j], im[j + 1]);
+      if (a[k] < lo || a[k] > hi) continue;
+      const double u = hi > lo ? (a[k] - im[j]) / (im[j + 1] - im[j]) : 0.0;
+      const double v = th[j] + u * (th[j + 1] - th[j]);
+      if (!(std::abs(v - t[k]) >= std::abs(best - t[k]))) best = v;
+    }
+    if (!std::isfinite(best)) continue;
+    ++compared;
+    const double d = std::abs(best - t[k]);
+    if (d <= kOnBranch) {
+      ++on;
+      worst_on = std::max(worst_on, d);
+    }
+    rows.push_back({{"amplitude_a", a[k]},
+                    {"simulated_theta_m_rad", t[k]},
+                    {"branch_theta_m_rad", best},
+                    {"difference_rad", t[k] - best}});
+  }
+  return {{"model", code},
+          {"compared", compared},
+          {"on_branch", on},
+          {"tolerance_rad", kOnBranch},
+          {"largest_difference_on_branch_rad", worst_on},
+          {"values", rows},
+          {"method",
+           "each simulated theta_m of the over experiment at an Im where the branch has a stable "
+           "stretch, against the stretch's theta_m there (linear between its points)"}};
+}
+
 }  // namespace
 
 AnalysisOutput ContinuationAnalysis::Run(const RunContext& ctx) const {
@@ -453,7 +503,7 @@ AnalysisOutput ContinuationAnalysis::Run(const RunContext& ctx) const {
                    q.min_component0, q.state[0], q.state[1], Mu(q, 0).real(), Mu(q, 0).imag(),
                    Mu(q, 1).real(), Mu(q, 1).imag(),
                    q.multipliers.empty() ? kNaN : std::abs(q.multipliers.front()), b.test_fold,
-                   b.test_period_doubling, q.residual});
+                   b.test_period_doubling, q.residual, q.half_frequency_amplitude});
   };
   for (std::size_t k = 0; k < pts.size(); ++k) add_point(double(k), 0.0, *pts[k]);
   Table ev = tables::ContinuationEvents(column).Make();
@@ -462,7 +512,8 @@ AnalysisOutput ContinuationAnalysis::Run(const RunContext& ctx) const {
     const PeriodicOrbit& q = e.orbit;
     ev.AddRow({double(ev.rows.size()), index, double(EventCode(e.kind)), e.parameter,
                double(q.period), q.max_component0, q.state[0], q.state[1], Mu(q, 0).real(),
-               Mu(q, 0).imag(), Mu(q, 1).real(), Mu(q, 1).imag(), e.located ? 1.0 : 0.0});
+               Mu(q, 0).imag(), Mu(q, 1).real(), Mu(q, 1).imag(), e.located ? 1.0 : 0.0,
+               q.half_frequency_amplitude});
     ev_json.push_back({{"kind", e.kind},
                        {"name", BranchEventName(e.kind)},
                        {"branch", static_cast<int>(index)},
@@ -551,7 +602,18 @@ AnalysisOutput ContinuationAnalysis::Run(const RunContext& ctx) const {
                    {"switch_offset", cascade.offset}}}};
   // Against the brute-force diagram named by `over`: each period doubling found here and the
   // nearest doubling of the diagram's period codes.
-  if (!over.empty()) {
+  const std::filesystem::path simulated = ctx.out_root / over / "data" / "simulated.csv";
+  if (!over.empty() && parameter == "amplitude_a" && std::filesystem::exists(simulated)) {
+    // Over a harmonic balance (Fig 13): its simulations of this model against the branch's f/2
+    // amplitude θm at the same Im, on the stable stretches.
+    out.summary["over"] = over;
+    try {
+      out.summary["simulation_check"] =
+          SimulationCheck(ReadTable(simulated, tables::kSimulated), branch, ctx.spec.model);
+    } catch (const std::exception& ex) {
+      out.summary["over_error"] = ex.what();
+    }
+  } else if (!over.empty()) {
     out.summary["over"] = over;
     const std::filesystem::path file = ctx.out_root / over / "data" / "points.csv";
     nlohmann::json check = nlohmann::json::array();

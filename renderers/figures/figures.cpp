@@ -849,7 +849,13 @@ void BranchPanel(const std::filesystem::path& dir, const nlohmann::json& result,
   const nlohmann::json& sum = result["analysis"]["summary"];
   const std::string param = sum.value("parameter", "frequency_hz");
   const Table br = ReadTable(dir, result, tables::ContinuationBranch(param));
-  const auto x = Column(br, param), y = Column(br, "theta_max_rad"), st = Column(br, "stable");
+  // Over a harmonic balance (Fig 13) the branch is drawn as its f/2 amplitude θm, as the balance
+  // and the simulations beneath it are; otherwise as max θ over the brute-force maxima.
+  std::filesystem::path bdir;
+  const nlohmann::json bal = DrawnOverResult(dir, result, "balance", &bdir);
+  const bool amplitude = !bal.is_null();
+  const std::string ycol = amplitude ? "theta_half_rad" : "theta_max_rad";
+  const auto x = Column(br, param), y = Column(br, ycol), st = Column(br, "stable");
   if (x.empty())
     throw FileError("experiment '" + result.value("id", std::string("?")) +
                     "': the branch has no points");
@@ -858,6 +864,7 @@ void BranchPanel(const std::filesystem::path& dir, const nlohmann::json& result,
   const std::string over = sum.value("over", std::string());
   std::filesystem::path odir;
   const nlohmann::json o = DrawnOverResult(dir, result, "maxima", &odir);
+  if (amplitude) BalancePanel(bdir, bal, r, ax);
   if (!o.is_null()) {
     const Table mx = ReadTable(odir, o, tables::BifurcationMaxima(param));
     const char* names[] = {"brute force, fixed initial state", "brute force, increasing",
@@ -921,7 +928,8 @@ void BranchPanel(const std::filesystem::path& dir, const nlohmann::json& result,
       }
       const bool stable = st[rows[i]] > 0.5;
       line.dash = stable ? plot::Dash::kSolid : plot::Dash::kDashed;
-      const std::string name = "period " + std::to_string(period) + where;
+      const std::string name =
+          (amplitude ? "continued orbit, period " : "period ") + std::to_string(period) + where;
       if (stable && !stable_named) {
         line.label = name + ", stable";
         stable_named = true;
@@ -932,7 +940,7 @@ void BranchPanel(const std::filesystem::path& dir, const nlohmann::json& result,
       if (line.x.size() >= 2) ax->Add(line);
       i = e + 1;
     }
-    if (mirrored) {
+    if (mirrored && !amplitude) {  // a mirror orbit has the same θm
       plot::Line mirror{.color = b == 0 ? plot::colors::kGrey : ink,
                         .width_pt = 0.6,
                         .dash = plot::Dash::kDotted};
@@ -949,7 +957,7 @@ void BranchPanel(const std::filesystem::path& dir, const nlohmann::json& result,
   }
   if (HasTable(result, "branch_events")) {
     const Table ev = ReadTable(dir, result, tables::ContinuationEvents(param));
-    const auto kind = Column(ev, "kind"), ex = Column(ev, param), ey = Column(ev, "theta_max_rad");
+    const auto kind = Column(ev, "kind"), ex = Column(ev, param), ey = Column(ev, ycol);
     for (int kd = 0; kd < 4; ++kd) {
       const EventStyle es = EventStyleOf(kd);
       plot::Scatter s{.shape = es.shape, .size_pt = 4.5, .color = es.color, .label = es.name};
@@ -971,7 +979,8 @@ void BranchPanel(const std::filesystem::path& dir, const nlohmann::json& result,
   }
   ax->legend = plot::LegendLocation::kBest;
   ax->title = DriveTitle(result, param);
-  ApplyAxes(r, ParameterLabel(param), "θ<sub>max</sub> (rad)", ax);
+  ApplyAxes(r, ParameterLabel(param), amplitude ? "θ<sub>m</sub> (rad)" : "θ<sub>max</sub> (rad)",
+            ax);
 }
 
 // Curves of folds and period doublings over (Im1 = Im2, f): beneath them, when the spec names

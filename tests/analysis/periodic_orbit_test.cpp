@@ -14,6 +14,7 @@
 #include <gtest/gtest.h>
 
 #include "core/analysis/bifurcation.hpp"
+#include "core/analysis/claims.hpp"
 #include "core/analysis/strobe.hpp"
 #include "core/model/pendulum.hpp"
 #include "fits/sigma_fit.hpp"
@@ -535,6 +536,50 @@ TEST(ClassCheck, ChaosWithANegativeExponentIsASlowlySettlingPeriodFour) {
   EXPECT_EQ(same.refined_code, 11);
   std::printf("5.85 Hz from (0.3, 0): class %d, λ1 = %.4f /s; shooting: %s, |μ| = %.4f\n",
               r.period_code, l.exponent_per_s, c.outcome.c_str(), c.max_multiplier);
+}
+
+// Issue 18's check: every value that the brute force calls periodic and robust (λ₁ below
+// −kLyapunovZero) has a converged shooting solution of its period with every multiplier inside
+// the unit circle. Fig 8a's setup over the period-2 window 2.32–2.66 Hz, both branches.
+TEST(ClassCheck, EveryRobustPeriodicValueOfASweepHasAStableOrbitOfItsPeriod) {
+  PendulumParameters params = PaperParameters();
+  params.alpha_rad = kPi / 10;
+  params.sigma_nm_per_a = FitSigmaToModel2(params, SigmaFitOptions{}).sigma_nm_per_a;
+  const SystemAt at = [&](double f) {
+    return SweptSystem{std::make_shared<Pendulum>(ModelKind::kCharges, params,
+                                                  std::make_shared<SineDrive>(1.0, 1.0, f, 0.0)),
+                       1.0 / f};
+  };
+  BifurcationOptions bo;
+  bo.from = 2.32, bo.to = 2.66, bo.count = 18;
+  bo.continued_down = false;
+  bo.lyapunov_periods = 64;
+  bo.strobe.transient_periods = 200;
+  bo.strobe.sample_periods = 32;
+  bo.strobe.solver.rtol = 1e-10, bo.strobe.solver.atol = 1e-12;
+  const BifurcationResult sweep = Bifurcation(at, bo);
+  ASSERT_TRUE(sweep.ok) << sweep.message;
+  ClassCheckOptions co;
+  int robust = 0, confirmed = 0;
+  for (const BifurcationBranch& b : sweep.branches)
+    for (const BifurcationPoint& q : b.points) {
+      if (!q.ok || q.period_code < 1 || q.period_code > kMaxOrbitPeriod ||
+          !LyapunovAgreesWithPeriod(q.period_code, q.lyapunov_per_s))
+        continue;
+      ++robust;
+      const SweptSystem s = at(q.value);
+      const ClassCheck c = ConfirmPeriodicClass(
+          *s.system, s.drive_period_s, {q.final_state[0], q.final_state[1]}, q.period_code, co);
+      EXPECT_TRUE(c.converged && c.stable) << b.mode << " " << q.value << " Hz: " << c.outcome;
+      EXPECT_EQ(c.orbit_period, q.period_code) << b.mode << " " << q.value << " Hz";
+      EXPECT_LT(c.max_multiplier, 1.0);
+      confirmed += c.converged && c.stable && c.orbit_period == q.period_code;
+    }
+  std::printf(
+      "Fig 8a 2.32-2.66 Hz: %d robust periodic values, %d with a stable orbit of their "
+      "period\n",
+      robust, confirmed);
+  EXPECT_GE(robust, 10);
 }
 
 }  // namespace
