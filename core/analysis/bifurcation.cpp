@@ -29,9 +29,18 @@ bool BifurcationOptions::IsValid(std::string* why) const {
     w = "lyapunov_tolerance_per_s must be >= 0 and lyapunov_max_periods >= lyapunov_periods";
   else if (!engine.IsValid(&w))
     w = "engine: " + w;
+  else if (!(rest_kick_rad >= 0 && rest_kick_rad <= 0.1))
+    w = "rest_kick_rad must be from 0 to 0.1";
   if (w.empty()) return true;
   if (why) *why = w;
   return false;
+}
+
+std::array<double, 2> NextChainStart(const std::array<double, 2>& y, const BifurcationOptions& o) {
+  constexpr double kRest = 1e-9;
+  if (o.rest_kick_rad > 0 && std::abs(y[0]) < kRest && std::abs(y[1]) < kRest)
+    return {y[0] + o.rest_kick_rad, y[1]};
+  return y;
 }
 
 std::vector<double> SweepValues(const BifurcationOptions& o) {
@@ -89,13 +98,13 @@ BifurcationResult Bifurcation(const SystemAt& at, const BifurcationOptions& o) {
     tasks.push_back([&] {
       std::array<double, 2> y = o.initial_state;
       for (std::size_t k = 0; k < n; ++k)
-        y = (up.points[k] = Compute(at, values[k], y, o)).final_state;
+        y = NextChainStart((up.points[k] = Compute(at, values[k], y, o)).final_state, o);
     });
   if (o.continued_down)
     tasks.push_back([&] {
       std::array<double, 2> y = o.initial_state;
       for (std::size_t k = n; k-- > 0;)
-        y = (down.points[k] = Compute(at, values[k], y, o)).final_state;
+        y = NextChainStart((down.points[k] = Compute(at, values[k], y, o)).final_state, o);
     });
   if (o.fixed)
     for (std::size_t k = 0; k < n; ++k)

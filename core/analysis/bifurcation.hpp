@@ -68,6 +68,11 @@ struct BifurcationOptions {
   double lyapunov_tolerance_per_s = 0.0;
   int lyapunov_max_periods = 4096;
   std::uint64_t seed = 1;
+  // A continued chain that ends a value at rest on θ = 0 (|θ|, |θ̇| below 1e-9) starts the next
+  // value this far from it in θ, as a rig's noise would put it: in phase with equal currents
+  // θ = 0 is an equilibrium for every value, exactly, and a chain that reached it stayed there
+  // after it turned unstable (Fig 14's increasing branches). 0: no kick. >= 0.
+  double rest_kick_rad = 1e-6;
   static StrobeCellsOptions DefaultSweepEngine();
   bool IsValid(std::string* why) const;
 };
@@ -82,6 +87,11 @@ struct BifurcationPoint {
   double lyapunov_per_s = std::numeric_limits<double>::quiet_NaN();  // NaN when not computed
   std::array<double, 2> final_state = {0.0, 0.0};
 };
+
+// The start of a continued chain's next value: its last state, kicked off an exact rest at θ = 0
+// by rest_kick_rad.
+std::array<double, 2> NextChainStart(const std::array<double, 2>& final_state,
+                                     const BifurcationOptions& options);
 
 struct BifurcationBranch {
   std::string mode;                      // "fixed", "up" or "down"

@@ -270,7 +270,7 @@ class SweepSource final : public SweptLaneSource {
       p.final_state = l.y0;
     }
     if (l.chain != nullptr) {
-      l.chain->state = p.final_state;
+      l.chain->state = NextChainStart(p.final_state, s_.o);
       l.chain->in_flight = false;
     }
     if (ok && s_.lyapunov) {

@@ -239,6 +239,7 @@ BifurcationAnalysis BifurcationAnalysis::Read(MapReader& m, const ExperimentSpec
     o.lyapunov_on_kernel = *v == "kernel";
   o.maxima_tolerance_rad =
       m.TakeNumber("maxima_tolerance_rad", o.maxima_tolerance_rad, Range{0, 1, true});
+  o.rest_kick_rad = m.TakeNumber("rest_kick_rad", o.rest_kick_rad, Range{0, 0.1});
   ReadStrobeOptions(m, &o.strobe);
   e.velocity_scale_s = o.strobe.velocity_scale_s;
   e.max_period = o.strobe.max_period;
@@ -487,6 +488,7 @@ AnalysisOutput BifurcationAnalysis::Run(const RunContext& ctx) const {
         {"sample_periods", o.strobe.sample_periods},
         {"tolerance_rad", o.strobe.tolerance_rad},
         {"lyapunov_periods", o.lyapunov ? o.lyapunov_periods : 0},
+        {"rest_kick_rad", o.rest_kick_rad},
         {"maxima", a.engine == "ensemble"
                        ? "theta-dot = 0 on each RK4 step's cubic Hermite interpolant"
                        : "events of the integrator: theta-dot crossing zero downwards"}}},

@@ -2,6 +2,7 @@
 // against its scalar build and the table-driven kernel, lane independence, and the ensemble
 // bifurcation sweep against the SUNDIALS sweep.
 #include <cmath>
+#include <cstdio>
 #include <memory>
 #include <numbers>
 #include <vector>
@@ -205,6 +206,53 @@ TEST(EnsembleBifurcation, AgreesWithSundialsSweep) {
     EXPECT_EQ(e.reference.cycles_closed, e.reference.cycles_checked);
     EXPECT_EQ(e.reference.maxima_agree, e.reference.periodic_compared);
   }
+}
+
+// In phase with equal currents θ = 0 is an equilibrium at every Im, exactly. A chain that starts
+// on it (or comes to rest on it) stays there without the kick, with λ₁ > 0 where it is unstable
+// (Fig 14's increasing branches); with the default kick of 1e-6 rad it leaves wherever it is
+// unstable, on both engines.
+TEST(EnsembleBifurcation, AChainAtRestOnTheSymmetricEquilibriumIsKickedOffIt) {
+  PendulumSweep sweep;
+  sweep.parameters = Params(kPi / 10);
+  sweep.by_frequency = false;
+  sweep.frequency_hz = 1.8;
+  BifurcationOptions o;
+  o.from = 0.3, o.to = 2.0, o.count = 6;
+  o.fixed = false, o.continued_down = false;
+  o.initial_state = {0.0, 0.0};
+  o.strobe.transient_periods = 100;
+  o.strobe.sample_periods = 24;
+  o.lyapunov_periods = 16;
+  o.reference_sample = 0;
+  const auto at_rest_unstable = [](const BifurcationResult& r) {
+    int n = 0;
+    for (const BifurcationPoint& q : r.branches.front().points)
+      n += q.period_code == 0 && q.lyapunov_per_s > 0.02;
+    return n;
+  };
+  o.rest_kick_rad = 0.0;
+  const BifurcationResult stays = EnsembleBifurcation(sweep, o);
+  ASSERT_TRUE(stays.ok) << stays.message;
+  for (const BifurcationPoint& q : stays.branches.front().points)
+    EXPECT_EQ(q.period_code, 0) << q.value << " A";
+  EXPECT_GE(at_rest_unstable(stays), 3);
+  o.rest_kick_rad = 1e-6;
+  const BifurcationResult kicked = EnsembleBifurcation(sweep, o);
+  ASSERT_TRUE(kicked.ok) << kicked.message;
+  EXPECT_EQ(at_rest_unstable(kicked), 0);
+  // The SUNDIALS path kicks the same way.
+  const SystemAt at = [&](double v) {
+    const auto [a1, a2, f] = sweep.At(v);
+    return SweptSystem{std::make_shared<Pendulum>(sweep.kind, sweep.parameters,
+                                                  std::make_shared<SineDrive>(a1, a2, f, 0.0)),
+                       1.0 / f};
+  };
+  EXPECT_EQ(at_rest_unstable(Bifurcation(at, o)), 0);
+  std::printf(
+      "chain from rest at 1.8 Hz, Im 0.3-2 A: %d of 6 values at rest with lambda1 > 0 "
+      "without the kick, %d with it\n",
+      at_rest_unstable(stays), at_rest_unstable(kicked));
 }
 
 // The diagram does not depend on the thread count (chains on different workers, lanes shared).
