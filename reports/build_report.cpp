@@ -646,15 +646,15 @@ Table AttractorTable(const std::vector<const Entry*>& runs) {
 // The bifurcation diagrams whose disagreeing values were checked by shooting: how many changed
 // class, and claim 8 before and after.
 Table ClassCheckTable(const std::vector<const Entry*>& runs) {
-  Table t{.columns = {{.header = "experiment", .width = 0.14},
-                      {.header = "class and λ₁ disagree (checked)", .width = 0.12},
-                      {.header = "at rest, λ₁ > 0", .width = 0.08},
+  Table t{.columns = {{.header = "experiment", .width = 0.16},
+                      {.header = "class and λ₁ disagree (checked)", .width = 0.11},
+                      {.header = "at rest, λ₁ > 0", .width = 0.07},
                       {.header = "stable orbit confirmed the class", .width = 0.11},
                       {.header = "11 → periodic", .width = 0.08},
                       {.header = "periodic and λ₁ < 0: stable orbit of the class", .width = 0.13},
-                      {.header = "λ₁ agrees, before → after", .width = 0.13},
-                      {.header = "consistent after", .width = 0.08},
-                      {.header = "claim 8, before → after", .width = 0.13}},
+                      {.header = "λ₁ agrees, before → after", .width = 0.12},
+                      {.header = "consistent after", .width = 0.1},
+                      {.header = "claim 8, before → after", .width = 0.12}},
           .size_pt = 7.0};
   for (const Entry* e : runs) {
     const json& sm = e->r["analysis"]["summary"];
