@@ -320,16 +320,16 @@ PeriodicOrbit ShootNodes(const OdeSystem& system, double drive_period_s, double 
     orbit.residual = residual;
     orbit.iterations = it;
     const bool absolute = o.max_residual <= 0 || residual < o.max_residual;
-    Eigen::MatrixXd monodromy = f[0].phi;
-    double det = f[0].phi.determinant();
-    for (int j = 1; j < m; ++j) {
-      monodromy = f[std::size_t(j)].phi * monodromy;
-      det *= f[std::size_t(j)].phi.determinant();
-    }
+    double det = 1.0;  // Π det Φ_j, with the monodromy at convergence
     const auto converged = [&]() {
       orbit.ok = true;
       orbit.state = x.front();
-      orbit.monodromy = monodromy;
+      orbit.monodromy = f[0].phi;
+      det = f[0].phi.determinant();
+      for (int j = 1; j < m; ++j) {
+        orbit.monodromy = f[std::size_t(j)].phi * orbit.monodromy;
+        det *= f[std::size_t(j)].phi.determinant();
+      }
       orbit.strobe.clear();
       if (m == 1) {
         orbit.strobe = {x.front()};
@@ -538,6 +538,19 @@ OrbitSearchResult FindOrbits(const OdeSystem& system, double drive_period_s, dou
 
 // --- continuation ------------------------------------------------------------------------------
 
+namespace {
+
+// A converged orbit's period, stability, largest |μ| and residual into a check.
+void TakeOrbit(const PeriodicOrbit& q, ClassCheck* c) {
+  c->converged = true;
+  c->orbit_period = q.period;
+  c->stable = q.stable;
+  c->max_multiplier = q.multipliers.empty() ? 0.0 : std::abs(q.multipliers.front());
+  c->residual = q.residual;
+}
+
+}  // namespace
+
 ClassCheck ConfirmPeriodicClass(const OdeSystem& system, double drive_period_s,
                                 const std::vector<double>& x, int code,
                                 const ClassCheckOptions& o) {
@@ -548,11 +561,7 @@ ClassCheck ConfirmPeriodicClass(const OdeSystem& system, double drive_period_s,
     c.outcome = "not converged";
     return c;
   }
-  c.converged = true;
-  c.orbit_period = q.period;
-  c.stable = q.stable;
-  c.max_multiplier = q.multipliers.empty() ? 0.0 : std::abs(q.multipliers.front());
-  c.residual = q.residual;
+  TakeOrbit(q, &c);
   if (q.stable) {
     c.refined_code = q.period;
     c.outcome = "confirmed";
@@ -573,24 +582,12 @@ ClassCheck CheckClassByShooting(const OdeSystem& system, double drive_period_s,
       std::isfinite(lambda) && ((periodic && lambda > o.positive_per_s) ||
                                 (code == kMaxOrbitPeriod + 1 && lambda < -o.negative_per_s));
   if (!c.candidate) return c;
-  const auto take = [&c](const PeriodicOrbit& q) {
-    c.converged = true;
-    c.orbit_period = q.period;
-    c.stable = q.stable;
-    c.max_multiplier = q.multipliers.empty() ? 0.0 : std::abs(q.multipliers.front());
-    c.residual = q.residual;
-  };
   if (periodic) {
-    const ClassCheck confirmed = ConfirmPeriodicClass(system, drive_period_s, x, code, o);
-    c.refined_code = confirmed.refined_code;
-    c.converged = confirmed.converged;
-    c.orbit_period = confirmed.orbit_period;
-    c.stable = confirmed.stable;
-    c.max_multiplier = confirmed.max_multiplier;
-    c.residual = confirmed.residual;
-    c.outcome = confirmed.outcome;
-    return c;
+    ClassCheck confirmed = ConfirmPeriodicClass(system, drive_period_s, x, code, o);
+    confirmed.candidate = true;
+    return confirmed;
   }
+  const auto take = [&c](const PeriodicOrbit& q) { TakeOrbit(q, &c); };
   OrbitSearchOptions so;
   so.transient_periods = 0;
   so.search_periods = o.search_periods;
