@@ -96,6 +96,7 @@ bench: build
 	$(BUILD_DIR)/bench/bench_equilibria
 	$(BUILD_DIR)/bench/bench_integrators
 	$(BUILD_DIR)/bench/bench_plot
+	$(BUILD_DIR)/bench/bench_fits
 	$(BUILD_DIR)/bench/bench_sweeps
 
 # The coverage of the fits' 95 % intervals over 60 synthetic logs (README *Benchmarks*; ~15 min).

@@ -9,6 +9,8 @@ target_link_libraries(bench_plot PRIVATE magpend_app)
 add_executable(bench_sweeps bench_sweeps.cpp)
 target_link_libraries(bench_sweeps PRIVATE magpend_app)
 target_compile_definitions(bench_sweeps PRIVATE MAGPEND_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+add_executable(bench_fits bench_fits.cpp)
+target_link_libraries(bench_fits PRIVATE magpend_app)
 add_executable(bench_coverage bench_coverage.cpp)
 target_link_libraries(bench_coverage PRIVATE magpend_app)
 # The small version of the coverage study: its first three logs (the full one: `make

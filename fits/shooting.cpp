@@ -13,7 +13,7 @@ namespace {
 using namespace fit_slot;  // NOLINT: the slots name the parameters in the equation below
 
 // Integrates one segment from state s0, writing θ residuals (θ + offset − data) and returning
-// the end state.
+// the end state: for doubles, and for jets on the autodiff path (Shared::autodiff).
 template <class T>
 void IntegrateSegment(const Shared& sh, const Segment& seg, bool weighted, const T* x,
                       const T* offset, const T* s0, T* r, T* end) {
@@ -50,8 +50,225 @@ void IntegrateSegment(const Shared& sh, const Segment& seg, bool weighted, const
   end[1] = om;
 }
 
-// Data residuals plus continuity with the next segment's start state.
-struct JoinedSegmentCost {
+// ∂θ̈/∂x[slot] from the partials with respect to the coefficients (P = x × scale; with α₂ tied to
+// α₁, α₁'s slot moves both coil angles and α₂'s moves nothing).
+double SlotPartial(const Shared& sh, const ModelCoefficients<double>& d, int slot) {
+  double p = 0.0;
+  switch (slot) {
+    case kJ:
+      p = d.j;
+      break;
+    case kBeta:
+      p = d.beta;
+      break;
+    case kC:
+      p = d.c;
+      break;
+    case kGamma:
+      p = d.gamma;
+      break;
+    case kMc:
+      p = d.mc;
+      break;
+    case kMs:
+      p = d.ms;
+      break;
+    case kVs:
+      p = d.vs;
+      break;
+    case kChi:
+      p = d.chi;
+      break;
+    case kAlpha1:
+      p = sh.tied_alpha ? d.alpha_1 + d.alpha_2 : d.alpha_1;
+      break;
+    case kAlpha2:
+      p = sh.tied_alpha ? 0.0 : d.alpha_2;
+      break;
+    case kSigma:
+      p = d.sigma;
+      break;
+    case kEpsilon:
+      p = d.epsilon;
+      break;
+    case kA:
+      p = d.a;
+      break;
+    case kB:
+      p = d.b;
+      break;
+    default:
+      break;
+  }
+  return p * sh.scale[slot];
+}
+
+// One segment's residuals (its data, then for a joined segment the continuity with the next
+// segment's start state) and their Jacobian. The Jacobian comes from the forward sensitivities
+// of the RK4 steps: beside (θ, θ̇) each stage carries their derivatives in N directions (the
+// start state's two, then the free slots'), and the stage's θ̈ enters as
+// ∂θ̈/∂θ·∂θ + ∂θ̈/∂θ̇·∂θ̇ + ∂θ̈/∂slot, from eom::AccelerationDerivatives. This is the chain rule
+// that autodiff would apply, with scalar partials in place of jets over all 19 directions of the
+// blocks (14 slots, offset, two start and two end states) through every operation: the fits
+// took 1.5–2.5 times as long that way. The offset and the next start state enter the residuals
+// linearly: their columns are written directly, a fixed slot's column is 0 (the SubsetManifold
+// drops it). The values are IntegrateSegment's to the last bit (the same expressions), so the
+// cost with and without the Jacobian is the same.
+class SegmentCost final : public ceres::CostFunction {
+ public:
+  SegmentCost(const Shared* sh, const Segment& seg, const std::vector<bool>& free_slots)
+      : sh_(sh), seg_(seg), data_rows_(seg.last - seg.first + (seg.final ? 1 : 0)) {
+    for (int k = 0; k < kNumParams; ++k)
+      if (free_slots[static_cast<std::size_t>(k)]) free_.push_back(k);
+    set_num_residuals(data_rows_ + (seg.final ? 0 : 2));
+    mutable_parameter_block_sizes()->push_back(kNumParams);
+    mutable_parameter_block_sizes()->push_back(1);
+    mutable_parameter_block_sizes()->push_back(2);
+    if (!seg.final) mutable_parameter_block_sizes()->push_back(2);
+  }
+
+  bool Evaluate(double const* const* parameters, double* residuals,
+                double** jacobians) const override {
+    if (jacobians == nullptr) {
+      double end[2];
+      IntegrateSegment(*sh_, seg_, true, parameters[0], parameters[1], parameters[2], residuals,
+                       end);
+      if (!seg_.final) {
+        residuals[data_rows_] = (end[0] - parameters[3][0]) * sh_->inv_c_theta;
+        residuals[data_rows_ + 1] = (end[1] - parameters[3][1]) * sh_->inv_c_velocity;
+      }
+      return true;
+    }
+    const std::size_t directions = 2 + free_.size();
+    if (directions <= 4) return EvaluateSensitivities<4>(parameters, residuals, jacobians);
+    if (directions <= 6) return EvaluateSensitivities<6>(parameters, residuals, jacobians);
+    if (directions <= 8) return EvaluateSensitivities<8>(parameters, residuals, jacobians);
+    if (directions <= 12) return EvaluateSensitivities<12>(parameters, residuals, jacobians);
+    return EvaluateSensitivities<2 + kNumParams>(parameters, residuals, jacobians);
+  }
+
+ private:
+  using Partials = eom::AccelerationPartials;
+
+  // θ̈'s derivative in every direction at a stage whose (θ, θ̇) have derivatives dt, dv.
+  template <int N>
+  void StageDerivative(const Partials& p, const double* dt, const double* dv, double* out) const {
+    for (int i = 0; i < N; ++i) out[i] = p.theta * dt[i] + p.velocity * dv[i];
+    for (std::size_t j = 0; j < free_.size(); ++j)
+      out[2 + j] += SlotPartial(*sh_, p.coefficient, free_[j]);
+  }
+
+  template <int N>
+  bool EvaluateSensitivities(double const* const* parameters, double* residuals,
+                             double** jacobians) const {
+    const Shared& sh = *sh_;
+    const double* x = parameters[0];
+    const double offset = parameters[1][0];
+    double P[kNumParams];
+    for (int k = 0; k < kNumParams; ++k) P[k] = x[k] * sh.scale[k];
+    const ModelCoefficients<double> m = CoefficientsFromSlots(P, sh.tied_alpha);
+    const LogData& d = *seg_.data;
+    const int rows = num_residuals();
+    double* jx = jacobians[0];
+    double* js = jacobians[2];
+    if (jx != nullptr) std::fill(jx, jx + rows * kNumParams, 0.0);
+    // θ, θ̇ and their derivatives (direction 0: θ at the start, 1: θ̇ there, 2 + j: free slot j).
+    double th = parameters[2][0], om = parameters[2][1];
+    double st[N] = {1.0}, so[N] = {0.0, 1.0};
+    // A residual row: its derivatives are those of θ (times the row's factor).
+    const auto row = [&](int i, const double* dth, double dval, double factor) {
+      residuals[i] = dval;
+      if (js != nullptr) {
+        js[2 * i] = dth[0] * factor;
+        js[2 * i + 1] = dth[1] * factor;
+      }
+      if (jx != nullptr)
+        for (std::size_t j = 0; j < free_.size(); ++j)
+          jx[i * kNumParams + free_[j]] = dth[2 + j] * factor;
+    };
+    int n = 0;
+    double k1o_d[N], k2t_d[N], k2o_d[N], k3t_d[N], k3o_d[N], k4t_d[N], k4o_d[N], tmp[N];
+    for (int k = seg_.first;; ++k) {
+      const auto kk = static_cast<std::size_t>(k);
+      if (k < seg_.last || seg_.final) {
+        const double w = sh.inv_sigma * d.weight[kk];
+        row(n, st, (th + offset - d.theta[kk]) * w, w);
+        ++n;
+      }
+      if (k == seg_.last) break;
+      const double dt = d.t[kk + 1] - d.t[kk], h = dt / sh.substeps;
+      const double di1 = (d.i1[kk + 1] - d.i1[kk]) / sh.substeps;
+      const double di2 = (d.i2[kk + 1] - d.i2[kk]) / sh.substeps;
+      for (int s = 0; s < sh.substeps; ++s) {
+        const double a1 = d.i1[kk] + s * di1, a2 = d.i2[kk] + s * di2;
+        const double m1 = a1 + 0.5 * di1, m2 = a2 + 0.5 * di2, e1 = a1 + di1, e2 = a2 + di2;
+        // The values: IntegrateSegment's expressions.
+        const double k1t = om;
+        const Partials p1 = eom::AccelerationDerivatives(sh.model, m, th, om, a1, a2);
+        const double k1o = p1.value;
+        const double k2t = om + 0.5 * h * k1o;
+        const Partials p2 =
+            eom::AccelerationDerivatives(sh.model, m, th + 0.5 * h * k1t, k2t, m1, m2);
+        const double k2o = p2.value;
+        const double k3t = om + 0.5 * h * k2o;
+        const Partials p3 =
+            eom::AccelerationDerivatives(sh.model, m, th + 0.5 * h * k2t, k3t, m1, m2);
+        const double k3o = p3.value;
+        const double k4t = om + h * k3o;
+        const Partials p4 = eom::AccelerationDerivatives(sh.model, m, th + h * k3t, k4t, e1, e2);
+        const double k4o = p4.value;
+        // The derivatives (k1t's are so's).
+        StageDerivative<N>(p1, st, so, k1o_d);
+        for (int i = 0; i < N; ++i) {
+          tmp[i] = st[i] + 0.5 * h * so[i];
+          k2t_d[i] = so[i] + 0.5 * h * k1o_d[i];
+        }
+        StageDerivative<N>(p2, tmp, k2t_d, k2o_d);
+        for (int i = 0; i < N; ++i) {
+          tmp[i] = st[i] + 0.5 * h * k2t_d[i];
+          k3t_d[i] = so[i] + 0.5 * h * k2o_d[i];
+        }
+        StageDerivative<N>(p3, tmp, k3t_d, k3o_d);
+        for (int i = 0; i < N; ++i) {
+          tmp[i] = st[i] + h * k3t_d[i];
+          k4t_d[i] = so[i] + h * k3o_d[i];
+        }
+        StageDerivative<N>(p4, tmp, k4t_d, k4o_d);
+        for (int i = 0; i < N; ++i) {
+          st[i] += (h / 6.0) * (so[i] + 2.0 * k2t_d[i] + 2.0 * k3t_d[i] + k4t_d[i]);
+          so[i] += (h / 6.0) * (k1o_d[i] + 2.0 * k2o_d[i] + 2.0 * k3o_d[i] + k4o_d[i]);
+        }
+        th = th + (h / 6.0) * (k1t + 2.0 * k2t + 2.0 * k3t + k4t);
+        om = om + (h / 6.0) * (k1o + 2.0 * k2o + 2.0 * k3o + k4o);
+      }
+    }
+    if (!seg_.final) {
+      row(data_rows_, st, (th - parameters[3][0]) * sh.inv_c_theta, sh.inv_c_theta);
+      row(data_rows_ + 1, so, (om - parameters[3][1]) * sh.inv_c_velocity, sh.inv_c_velocity);
+    }
+    if (double* jo = jacobians[1]; jo != nullptr) {  // ∂(θ + offset − data)·w / ∂offset = w
+      for (int i = 0; i < data_rows_; ++i)
+        jo[i] = sh.inv_sigma * d.weight[static_cast<std::size_t>(seg_.first + i)];
+      for (int i = data_rows_; i < rows; ++i) jo[i] = 0.0;
+    }
+    if (!seg_.final)
+      if (double* jn = jacobians[3]; jn != nullptr) {  // −1/c on the continuity rows
+        std::fill(jn, jn + 2 * rows, 0.0);
+        jn[2 * data_rows_] = -sh.inv_c_theta;
+        jn[2 * (data_rows_ + 1) + 1] = -sh.inv_c_velocity;
+      }
+    return true;
+  }
+
+  const Shared* sh_;
+  Segment seg_;
+  int data_rows_;
+  std::vector<int> free_;  // the free slots, in order: jet directions 2, 3, …
+};
+
+// The reference path (Shared::autodiff): the same residuals with autodiff over all blocks, kept
+// to time and check the sensitivities against (bench/bench_fits.cpp).
+struct JoinedSegmentCost {  // data residuals plus continuity with the next segment's start
   const Shared* sh;
   Segment seg;
   template <class T>
@@ -65,8 +282,7 @@ struct JoinedSegmentCost {
   }
 };
 
-// The last segment of a log: data residuals only.
-struct FinalSegmentCost {
+struct FinalSegmentCost {  // the last segment of a log: data residuals only
   const Shared* sh;
   Segment seg;
   template <class T>
@@ -133,18 +349,23 @@ void BuildProblem(const Shared& sh, const Freedom& f, Shooting* s, ceres::Proble
   }
   for (std::size_t k = 0; k < s->segments.size(); ++k) {
     const Segment& seg = s->segments[k];
-    const int n = seg.last - seg.first + (seg.final ? 1 : 0);
     double* const offset = s->offset(static_cast<std::size_t>(seg.log));
-    if (seg.final) {
+    const int n = seg.last - seg.first + (seg.final ? 1 : 0);
+    if (sh.autodiff && seg.final) {
       problem->AddResidualBlock(
           new ceres::AutoDiffCostFunction<FinalSegmentCost, ceres::DYNAMIC, kNumParams, 1, 2>(
               new FinalSegmentCost{&sh, seg}, n),
           nullptr, x, offset, s->state(k));
-    } else {
+    } else if (sh.autodiff) {
       problem->AddResidualBlock(
           new ceres::AutoDiffCostFunction<JoinedSegmentCost, ceres::DYNAMIC, kNumParams, 1, 2, 2>(
               new JoinedSegmentCost{&sh, seg}, n + 2),
           nullptr, x, offset, s->state(k), s->state(k + 1));
+    } else if (seg.final) {
+      problem->AddResidualBlock(new SegmentCost(&sh, seg, f.slot), nullptr, x, offset, s->state(k));
+    } else {
+      problem->AddResidualBlock(new SegmentCost(&sh, seg, f.slot), nullptr, x, offset, s->state(k),
+                                s->state(k + 1));
     }
   }
 }

@@ -43,7 +43,7 @@ struct Segment {
 
 // What every residual block shares: the model, the scale of each parameter (|start|, or 1 where
 // the start is 0 or not finite), the bounds of the scaled parameters, 1/σ_θ, the RK4 substeps,
-// whether α₂ follows α₁, and the continuity weights.
+// whether α₂ follows α₁, the continuity weights and how the Jacobian is computed.
 struct Shared {
   ModelKind model;
   double scale[kNumParams];
@@ -52,6 +52,8 @@ struct Shared {
   int substeps;
   bool tied_alpha;
   double inv_c_theta, inv_c_velocity;
+  bool autodiff = false;  // the Jacobian by autodiff over all blocks (the reference path), not
+                          // by the segments' forward sensitivities
 };
 
 // The segments and the parameter blocks, in one array: the model parameters x (scaled), one

@@ -28,7 +28,12 @@ constexpr int kNumParams = kCount;
 constexpr double kPi = std::numbers::pi;
 constexpr double kChiSquare95 = 3.841458820694124;  // the χ² quantile of 1 degree at 0.95
 constexpr double kExplainsRatio = 1.2;  // residual / noise above which the data are not explained
-constexpr int kLongRunWindow = 100;     // samples of the Newey–West window of the profiles
+// The drive currents' uncertainty is propagated to first order: from the optimum, this many
+// Levenberg–Marquardt steps with a coefficient moved (the first is nearly a Gauss–Newton step,
+// the response a first-order propagation asks for). Full re-solves took 4–8 steps each and gave
+// the same standard errors to 0.5 % on the AC runs.
+constexpr int kDriveSteps = 2;
+constexpr int kLongRunWindow = 100;  // samples of the Newey–West window of the profiles
 double Get(const PendulumParameters& p, int slot) { return GetFitParameter(p, slot); }
 void Set(PendulumParameters* p, int slot, double v) { SetFitParameter(p, slot, v); }
 bool UsedBy(ModelKind m, int slot) { return FitParameterUsedBy(m, slot); }
@@ -364,6 +369,7 @@ Shared MakeShared(ModelKind model, const PendulumParameters& start, double noise
   sh.tied_alpha = tied;
   sh.inv_c_theta = opt.continuity_weight / noise;
   sh.inv_c_velocity = opt.continuity_weight / (noise * 10.0);
+  sh.autodiff = opt.jacobian == "autodiff";
   for (int k = 0; k < kNumParams; ++k) {
     const double v = Get(start, k);
     sh.scale[k] = v != 0.0 && std::isfinite(v) ? std::abs(v) : 1.0;
@@ -653,7 +659,10 @@ void ProfileIntervals(const Shared& sh, const Freedom& freedom, const Trajectory
   p.optimum = &optimum;
   p.options = so;
   p.options.max_num_iterations = std::min(opt.max_iterations, 50);
-  p.options.function_tolerance = 1e-9;
+  // A bound is accepted where the rise is within 5 % of the threshold (at least χ² × s² ≈ 10²
+  // here): a re-solve may stop once an iteration lowers 2·cost by less than 1e-7 of it (0.03 of
+  // 3·10⁵ on the AC runs), where 1e-9 took 2–3 more iterations of 8–10 for the last 0.1.
+  p.options.function_tolerance = 1e-7;
   p.cost = 2.0 * final_cost;
   for (const LogData& d : data) p.logs.push_back(&d);
   p.chi_square = kChiSquare95;
@@ -715,15 +724,18 @@ void ProfileIntervals(const Shared& sh, const Freedom& freedom, const Trajectory
 // noise, and the torque's strength (a, σ), the coil angles and the offsets inherit it: on a long
 // AC run that error was 2–3 times a's own standard error (a missed its interval in 6 of 10 runs
 // with 2 mA of channel noise, and hit the truth with noiseless channels). Propagated to first
-// order: the fit is re-solved from its optimum with each coefficient of each driven log's series
-// moved by its standard error (FourierSmooth's modes), and the squared moves of every free value
-// are added to both kinds of interval (each side, in quadrature); the interval method says so.
+// order: from its optimum the fit takes kDriveSteps steps with each coefficient of each driven
+// log's series moved by its standard error (FourierSmooth's modes), and the squared moves of every
+// free value are added to both kinds of interval (each side, in quadrature); the interval method
+// says so.
 void PropagateDriveUncertainty(const Shared& sh, const Freedom& freedom,
                                const std::vector<LogData>& data, const ceres::Solver::Options& so,
                                const std::vector<FreeValue>& free, const Shooting& optimum,
                                TrajectoryFitResult* res) {
   std::vector<double> extra(free.size(), 0.0);
   int solves = 0;
+  ceres::Solver::Options steps = so;
+  steps.max_num_iterations = kDriveSteps;
   for (std::size_t l = 0; l < data.size(); ++l)
     for (int coil = 0; coil < 2; ++coil)
       for (const auto& mode : coil == 0 ? data[l].current_modes_1 : data[l].current_modes_2) {
@@ -736,7 +748,7 @@ void PropagateDriveUncertainty(const Shared& sh, const Freedom& freedom,
         ceres::Problem problem;
         shooting::BuildProblem(sh, freedom, &s, &problem);
         ceres::Solver::Summary summary;
-        ceres::Solve(so, &problem, &summary);
+        ceres::Solve(steps, &problem, &summary);
         ++solves;
         if (!summary.IsSolutionUsable()) continue;
         for (std::size_t j = 0; j < free.size(); ++j) {
@@ -813,13 +825,22 @@ void Summarise(ModelKind model, const PendulumParameters& start, const Trajector
   ReportValues(model, start, is_free, tied, free, cov, have_cov, *s, data, sh, opt.bound_factor,
                res);
   res->interval_method = "linearised (covariance x s^2 x AR(1) factor, +-1.96 sigma)";
+  const auto since = [](std::chrono::steady_clock::time_point t) {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+  };
   if (have_cov && opt.intervals == "profile") {
+    const auto t = std::chrono::steady_clock::now();
     ProfileIntervals(sh, freedom, opt, data, so, free, cov, *s, res->cost, res);
+    res->seconds_profile = since(t);
     res->interval_method =
         "profile likelihood (rise of chi2_1(0.95) x the larger of s^2 x AR(1) factor and the "
         "long-run variance along the profile); linearised beside";
   }
-  if (have_cov) PropagateDriveUncertainty(sh, freedom, data, so, free, *s, res);
+  if (have_cov) {
+    const auto t = std::chrono::steady_clock::now();
+    PropagateDriveUncertainty(sh, freedom, data, so, free, *s, res);
+    res->seconds_drive = since(t);
+  }
   for (const FreeValue& v : free) {
     const FittedParameter* fp = ReportedOf(v, res);
     if (v.log < 0 && fp != nullptr && std::isfinite(fp->ci95_lo) &&
@@ -976,6 +997,8 @@ nlohmann::json TrajectoryFitResult::ToJson() const {
           {"segments", segments},
           {"iterations", iterations},
           {"seconds", seconds},
+          {"seconds_profile", seconds_profile},
+          {"seconds_drive_currents", seconds_drive},
           {"logs", traces_json},
           {"options",
            {{"segment_s", options.segment_s},

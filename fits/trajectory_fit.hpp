@@ -137,7 +137,9 @@ struct TrajectoryFitResult {
   std::string interval_method;             // how ci95 was computed, in words
   int profile_solves = 0;                  // re-solves of the profiles, all parameters
   int samples = 0, segments = 0, iterations = 0;
-  double seconds = 0.0;
+  double seconds = 0.0;          // the whole fit, of which:
+  double seconds_profile = 0.0;  // the profile-likelihood intervals' re-solves
+  double seconds_drive = 0.0;    // the re-solves that propagate the drive currents' uncertainty
   TrajectoryFitOptions options;
   std::vector<FittedTrace> traces;
   [[nodiscard]] nlohmann::json ToJson() const;

@@ -127,5 +127,112 @@ T Acceleration(ModelKind kind, const ModelCoefficients<T>& m, const T& theta, co
          m.j;
 }
 
+// θ̈ and its partial derivatives at (θ, θ̇): with respect to θ, θ̇ and every coefficient
+// (`coefficient` holds ∂θ̈/∂ of each field of ModelCoefficients, 0 for those the model does not
+// read). For the fits' Jacobians (fits/shooting.cpp), where they replace jets that would carry a
+// derivative direction per free value through every operation of Acceleration; `value` is
+// Acceleration's result, bit for bit, from the same transcendental calls as the partials. Tested
+// against central differences (tests/model/equation_of_motion_partials_test.cpp).
+struct AccelerationPartials {
+  double value = 0.0;
+  double theta = 0.0, velocity = 0.0;
+  ModelCoefficients<double> coefficient;
+};
+
+inline AccelerationPartials AccelerationDerivatives(ModelKind kind,
+                                                    const ModelCoefficients<double>& m,
+                                                    double theta, double velocity, double i1,
+                                                    double i2) {
+  using std::cos;
+  using std::exp;
+  using std::sin;
+  using std::sqrt;
+  using std::tanh;
+  AccelerationPartials d;
+  // One coil's law at offset x: g, ∂g/∂x and ∂g/∂ of the law's two coefficients (σ, ε; a, b;
+  // η, μ).
+  struct Law {
+    double g, dx, d1, d2;
+  };
+  const auto law = [&](double x) -> Law {
+    switch (kind) {
+      case ModelKind::kCharges: {
+        const double s = sin(x), q = 1.0 + m.epsilon - cos(x), q32 = q * sqrt(q);
+        const double g = m.sigma * s / q32;
+        return {g, m.sigma * (cos(x) / q32 - 1.5 * s * s / (q32 * q)), s / q32,
+                -1.5 * m.sigma * s / (q32 * q)};
+      }
+      case ModelKind::kFitted: {
+        const double e = exp(-x * x / m.b), g = 2.0 * m.a * x / m.b * e;
+        return {g, 2.0 * m.a / m.b * e * (1.0 - 2.0 * x * x / m.b), 2.0 * x / m.b * e,
+                g * (x * x / (m.b * m.b) - 1.0 / m.b)};
+      }
+      case ModelKind::kApproximate:
+        break;
+    }
+    const double den = x * x + m.mu * m.mu;
+    return {m.eta * x / den, m.eta * (m.mu * m.mu - x * x) / (den * den), x / den,
+            -2.0 * m.eta * x * m.mu / (den * den)};
+  };
+  const Law c1 = law(theta - m.alpha_1), c2 = law(theta + m.alpha_2);
+  const double inv_j = 1.0 / m.j;
+  ModelCoefficients<double>& dc = d.coefficient;
+  double torque_theta = i1 * c1.dx + i2 * c2.dx;  // ∂(Γ − R)/∂θ
+  dc.alpha_1 = -i1 * c1.dx * inv_j;
+  dc.alpha_2 = i2 * c2.dx * inv_j;
+  const double law_1 = (i1 * c1.d1 + i2 * c2.d1) * inv_j, law_2 = (i1 * c1.d2 + i2 * c2.d2) * inv_j;
+  switch (kind) {
+    case ModelKind::kCharges:
+      dc.sigma = law_1;
+      dc.epsilon = law_2;
+      break;
+    case ModelKind::kFitted:
+      dc.a = law_1;
+      dc.b = law_2;
+      break;
+    case ModelKind::kApproximate:
+      dc.eta = law_1;
+      dc.mu = law_2;
+      break;
+  }
+  dc.c = -theta * inv_j;
+  double friction_v;       // ∂F/∂θ̇
+  double restoring = 0.0;  // R and F: the expressions of RestoringTorque and FrictionTorque
+  double friction = 0.0;
+  if (kind == ModelKind::kApproximate) {
+    restoring = m.c * theta + m.gamma * (theta - theta * theta * theta / 6.0);
+    friction = LinearFrictionCoefficient(m) * velocity;
+    torque_theta -= m.c + m.gamma * (1.0 - 0.5 * theta * theta);
+    dc.gamma = -(theta - theta * theta * theta / 6.0) * inv_j;
+    friction_v = LinearFrictionCoefficient(m);
+    dc.beta = -velocity * inv_j;
+    dc.chi = -m.ms * velocity * inv_j;
+    dc.ms = -m.chi * velocity * inv_j;
+  } else {
+    const double s = sin(theta);
+    restoring = m.c * theta + m.gamma * s;
+    torque_theta -= m.c + m.gamma * cos(theta);
+    dc.gamma = -s * inv_j;
+    const double e = exp(-velocity * velocity / (m.vs * m.vs));
+    const double th = tanh(m.chi * velocity), sech2 = 1.0 - th * th;
+    const double stribeck = m.mc + (m.ms - m.mc) * e;
+    friction = m.beta * velocity + stribeck * th;
+    friction_v =
+        m.beta - (m.ms - m.mc) * e * 2.0 * velocity / (m.vs * m.vs) * th + stribeck * m.chi * sech2;
+    dc.beta = -velocity * inv_j;
+    dc.mc = -(1.0 - e) * th * inv_j;
+    dc.ms = -e * th * inv_j;
+    dc.vs = -(m.ms - m.mc) * e * 2.0 * velocity * velocity / (m.vs * m.vs * m.vs) * th * inv_j;
+    dc.chi = -stribeck * velocity * sech2 * inv_j;
+  }
+  // θ̈ itself, in Acceleration's operation order (the same bits: every piece above is written
+  // as its function template writes it).
+  d.value = (i1 * c1.g + i2 * c2.g - restoring - friction) / m.j;
+  dc.j = -d.value * inv_j;
+  d.theta = torque_theta * inv_j;
+  d.velocity = -friction_v * inv_j;
+  return d;
+}
+
 }  // namespace eom
 }  // namespace magpend

@@ -167,6 +167,8 @@ bool TrajectoryFitOptions::IsValid(std::string* why) const {
   if (free.empty()) return fail("no parameter is free");
   if (intervals != "profile" && intervals != "linearised")
     return fail("intervals '" + intervals + "' is not one of: profile, linearised");
+  if (jacobian != "sensitivities" && jacobian != "autodiff")
+    return fail("jacobian '" + jacobian + "' is not one of: sensitivities, autodiff");
   bool tied = false, separate = false;
   for (const auto& f : free) {
     if (IsTiedAlpha(f)) {
