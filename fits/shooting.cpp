@@ -109,11 +109,11 @@ double SlotPartial(const Shared& sh, const ModelCoefficients<double>& d, int slo
 // start state's two, then the free slots'), and the stage's θ̈ enters as
 // ∂θ̈/∂θ·∂θ + ∂θ̈/∂θ̇·∂θ̇ + ∂θ̈/∂slot, from eom::AccelerationDerivatives. This is the chain rule
 // that autodiff would apply, with scalar partials in place of jets over all 19 directions of the
-// blocks (14 slots, offset, two start and two end states) through every operation: the fits
-// took 1.5–2.5 times as long that way. The offset and the next start state enter the residuals
-// linearly: their columns are written directly, a fixed slot's column is 0 (the SubsetManifold
-// drops it). The values are IntegrateSegment's to the last bit (the same expressions), so the
-// cost with and without the Jacobian is the same.
+// blocks (14 slots, offset, two start and two end states) through every operation (the reference
+// path, Shared::autodiff: 2.3–3.3 times as long, bench/bench_fits.cpp). The offset and the next
+// start state enter the residuals linearly: their columns are written directly, a fixed slot's
+// column is 0 (the SubsetManifold drops it). The values are IntegrateSegment's to the last bit (the
+// same expressions), so the cost with and without the Jacobian is the same.
 class SegmentCost final : public ceres::CostFunction {
  public:
   SegmentCost(const Shared* sh, const Segment& seg, const std::vector<bool>& free_slots)

@@ -19,7 +19,8 @@
 // (EncoderLog::excluded) carry no weight. σ_θ = q/√12 (uniform quantisation) unless set; σ_c is σ_θ
 // / continuity weight (θ) and σ_θ · 10 s⁻¹ / continuity weight (θ̇). Segments shorter than the
 // inverse of the largest Lyapunov exponent keep the fit well-posed on chaotic records. Derivatives
-// are Ceres' automatic differentiation (jets through the integrator). The coil angles are α₁ and α₂
+// are the segments' forward sensitivities (fits/shooting.cpp; Ceres' jets through the integrator
+// on the reference path, TrajectoryFitOptions::jacobian). The coil angles are α₁ and α₂
 // (coil 1 at +α₁, coil 2 at −α₂; "alpha" frees them as one).
 //
 // The drive: logged currents carry measurement noise, and used raw as the model's input they are
@@ -60,8 +61,9 @@
 // reported as an identifiability warning; a residual above 1.2 × the noise level, as a model that
 // does not explain the data (with what to try).
 //
-// The equation of motion is the one definition of core/model/equation_of_motion.hpp, evaluated
-// with jets; FitModelAcceleration evaluates it in double (equal to Pendulum::Rhs).
+// The equation of motion is the one definition of core/model/equation_of_motion.hpp (with its
+// partials, eom::AccelerationDerivatives, for the Jacobian); FitModelAcceleration evaluates it in
+// double (equal to Pendulum::Rhs).
 //
 //   TrajectoryFitOptions o;  o.free = {"beta", "c", "gamma", "mc", "ms", "vs", "chi"};
 //   TrajectoryFitResult r = FitTrajectories(ModelKind::kFitted, PaperParameters(), logs, o);

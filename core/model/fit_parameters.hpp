@@ -82,8 +82,8 @@ struct TrajectoryFitOptions {
                                     // 2·this + 1 samples before they drive the model; 0: raw
   int threads = 0;                  // Ceres threads; 0: hardware
   // The Jacobian: "sensitivities" (forward sensitivities of the RK4 segments with the analytic
-  // partials of θ̈) or "autodiff" (Ceres' jets over every block: the reference, 2–4 times
-  // slower; bench/bench_fits.cpp times one against the other). Not a spec key.
+  // partials of θ̈) or "autodiff" (Ceres' jets over every block: the reference, 2.3–3.3
+  // times slower; bench/bench_fits.cpp times one against the other). Not a spec key.
   std::string jacobian = "sensitivities";
   // How the 95 % intervals are computed: "profile" (profile likelihood: each free parameter
   // fixed on a search and the others re-solved, the bounds where the cost rises by the χ²₁
