@@ -12,6 +12,21 @@ namespace {
 
 using namespace fit_slot;  // NOLINT: the slots name the parameters in the equation below
 
+// RK4 substep s of sample interval kk: its step h and the coil currents at its start (a), its
+// midpoint (m) and its end (e), linear between the logged samples. Both integrations of a
+// segment (IntegrateSegment and the sensitivities) take them from here.
+struct SubstepDrive {
+  double h, a1, a2, m1, m2, e1, e2;
+};
+
+SubstepDrive Substep(const Shared& sh, const LogData& d, std::size_t kk, int s) {
+  const double dt = d.t[kk + 1] - d.t[kk], h = dt / sh.substeps;
+  const double di1 = (d.i1[kk + 1] - d.i1[kk]) / sh.substeps;
+  const double di2 = (d.i2[kk + 1] - d.i2[kk]) / sh.substeps;
+  const double a1 = d.i1[kk] + s * di1, a2 = d.i2[kk] + s * di2;
+  return {h, a1, a2, a1 + 0.5 * di1, a2 + 0.5 * di2, a1 + di1, a2 + di2};
+}
+
 // Integrates one segment from state s0, writing θ residuals (θ + offset − data) and returning
 // the end state: for doubles, and for jets on the autodiff path (Shared::autodiff).
 template <class T>
@@ -29,12 +44,8 @@ void IntegrateSegment(const Shared& sh, const Segment& seg, bool weighted, const
       r[n++] =
           (th + offset[0] - d.theta[kk]) * (weighted ? sh.inv_sigma * d.weight[kk] : sh.inv_sigma);
     if (k == seg.last) break;
-    const double dt = d.t[kk + 1] - d.t[kk], h = dt / sh.substeps;
-    const double di1 = (d.i1[kk + 1] - d.i1[kk]) / sh.substeps;
-    const double di2 = (d.i2[kk + 1] - d.i2[kk]) / sh.substeps;
     for (int s = 0; s < sh.substeps; ++s) {
-      const double a1 = d.i1[kk] + s * di1, a2 = d.i2[kk] + s * di2;
-      const double m1 = a1 + 0.5 * di1, m2 = a2 + 0.5 * di2, e1 = a1 + di1, e2 = a2 + di2;
+      const auto [h, a1, a2, m1, m2, e1, e2] = Substep(sh, d, kk, s);
       const T k1t = om, k1o = eom::Acceleration(sh.model, m, th, om, a1, a2);
       const T k2t = om + 0.5 * h * k1o,
               k2o = eom::Acceleration(sh.model, m, T(th + 0.5 * h * k1t), k2t, m1, m2);
@@ -196,12 +207,8 @@ class SegmentCost final : public ceres::CostFunction {
         ++n;
       }
       if (k == seg_.last) break;
-      const double dt = d.t[kk + 1] - d.t[kk], h = dt / sh.substeps;
-      const double di1 = (d.i1[kk + 1] - d.i1[kk]) / sh.substeps;
-      const double di2 = (d.i2[kk + 1] - d.i2[kk]) / sh.substeps;
       for (int s = 0; s < sh.substeps; ++s) {
-        const double a1 = d.i1[kk] + s * di1, a2 = d.i2[kk] + s * di2;
-        const double m1 = a1 + 0.5 * di1, m2 = a2 + 0.5 * di2, e1 = a1 + di1, e2 = a2 + di2;
+        const auto [h, a1, a2, m1, m2, e1, e2] = Substep(sh, d, kk, s);
         // The values: IntegrateSegment's expressions.
         const double k1t = om;
         const Partials p1 = eom::AccelerationDerivatives(sh.model, m, th, om, a1, a2);
