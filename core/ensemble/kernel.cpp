@@ -6,6 +6,7 @@
 
 #include <hwy/contrib/math/math-inl.h>
 #include <hwy/highway.h>
+#include <type_traits>
 
 #include "core/ensemble/dopri.hpp"
 #include "core/ensemble/hermite.hpp"
@@ -90,19 +91,22 @@ HWY_INLINE V ExpNonPositive(D d, V x) {
   return hn::Mul(er, hn::BitCast(d, hn::ShiftLeft<52>(bits)));
 }
 
-template <class D, class V = hn::Vec<D>>
+// kLaw is k.law as a template argument (law 2 is the approximate model), so that each kernel below
+// is compiled once per force law with no branch on the law and no unused term in its loop.
+template <int kLaw, class D, class V = hn::Vec<D>>
 HWY_INLINE V Acceleration(D d, const KernelCoefficients& k, V th, V v, V i1, V i2) {
+  constexpr bool kApproximate = kLaw == 2;
   // Only what the model reads: sin θ and cos θ for law 0 (the charges' torque and gravity), sin θ
   // alone for law 1 (gravity), neither for law 2 (the approximate model's cubic restoring torque).
   V s = hn::Zero(d), c = hn::Zero(d);
-  if (k.law == 0)
+  if constexpr (kLaw == 0)
     SinCos(d, th, &s, &c);
-  else if (!k.approximate)
+  else if constexpr (!kApproximate)
     SinCos<false>(d, th, &s, &c);
   // Stribeck friction (models 1, 2): tanh(χθ̇) = sign · (1 − e)/(1 + e), e = exp(−2χ|θ̇|); the
   // division is shared with model 1's torque below.
   V tanh_num = hn::Zero(d), tanh_den = hn::Set(d, 1.0), level = hn::Zero(d);
-  if (!k.approximate) {
+  if constexpr (!kApproximate) {
     const V cv = hn::Mul(hn::Set(d, k.chi), v);
     const V e2 = ExpNonPositive(d, hn::Mul(hn::Set(d, -2.0), hn::Abs(cv)));
     tanh_num = hn::CopySign(hn::Sub(hn::Set(d, 1.0), e2), cv);
@@ -111,7 +115,7 @@ HWY_INLINE V Acceleration(D d, const KernelCoefficients& k, V th, V v, V i1, V i
     level = hn::MulAdd(hn::Set(d, k.dm), e, hn::Set(d, k.mc));
   }
   V magnetic, tanh;
-  if (k.law == 0) {
+  if constexpr (kLaw == 0) {
     const V ca = hn::Set(d, k.cos_a), sa = hn::Set(d, k.sin_a);
     // sin(θ ∓ α) and cos(θ ∓ α) from one sine and cosine of θ.
     const V sx1 = hn::MulSub(s, ca, hn::Mul(c, sa));
@@ -130,7 +134,7 @@ HWY_INLINE V Acceleration(D d, const KernelCoefficients& k, V th, V v, V i1, V i
     const V g2 = hn::Mul(hn::Mul(sx2, p1), rg);
     tanh = hn::Mul(tanh_num, hn::Mul(p12, r));
     magnetic = hn::Mul(hn::Set(d, k.sigma), hn::MulAdd(i1, g1, hn::Mul(i2, g2)));
-  } else if (k.law == 1) {
+  } else if constexpr (kLaw == 1) {
     const V x1 = hn::Sub(th, hn::Set(d, k.alpha));
     const V x2 = hn::Add(th, hn::Set(d, k.alpha));
     const V nb = hn::Set(d, -k.inv_b);
@@ -148,7 +152,7 @@ HWY_INLINE V Acceleration(D d, const KernelCoefficients& k, V th, V v, V i1, V i
     tanh = hn::Zero(d);
   }
   V restoring, friction;
-  if (k.approximate) {
+  if constexpr (kApproximate) {
     const V cubic = hn::Mul(hn::Set(d, 1.0 / 6.0), hn::Mul(th, hn::Mul(th, th)));
     restoring = hn::MulAdd(hn::Set(d, k.c), th, hn::Mul(hn::Set(d, k.gamma), hn::Sub(th, cubic)));
     friction = hn::Mul(hn::Set(d, k.linear_friction), v);
@@ -159,7 +163,24 @@ HWY_INLINE V Acceleration(D d, const KernelCoefficients& k, V th, V v, V i1, V i
   return hn::Mul(hn::Set(d, k.inv_j), hn::Sub(hn::Sub(magnetic, restoring), friction));
 }
 
-void RunLanesImpl(const KernelCoefficients& k, const ChunkPlan& plan, LaneSource* source) {
+// Calls f with the force law as a std::integral_constant.
+template <class F>
+HWY_INLINE void ForLaw(int law, const F& f) {
+  switch (law) {
+    case 0:
+      f(std::integral_constant<int, 0>{});
+      break;
+    case 1:
+      f(std::integral_constant<int, 1>{});
+      break;
+    default:
+      f(std::integral_constant<int, 2>{});
+      break;
+  }
+}
+
+template <int kLaw>
+void RunLanesBody(const KernelCoefficients& k, const ChunkPlan& plan, LaneSource* source) {
   const hn::ScalableTag<double> d;
   using V = hn::Vec<decltype(d)>;
   const int w = static_cast<int>(hn::Lanes(d));
@@ -210,16 +231,17 @@ void RunLanesImpl(const KernelCoefficients& k, const ChunkPlan& plan, LaneSource
       const V s20 = hn::Set(d, d2[0]), s21 = hn::Set(d, d2[1]), s22 = hn::Set(d, d2[2]);
       for (int u = 0; u < kUnroll; ++u) {
         const V i1m = hn::Mul(a1[u], s11), i2m = hn::Mul(a2[u], s21);
-        const V k1 = Acceleration(d, k, th[u], v[u], hn::Mul(a1[u], s10), hn::Mul(a2[u], s20));
+        const V k1 =
+            Acceleration<kLaw>(d, k, th[u], v[u], hn::Mul(a1[u], s10), hn::Mul(a2[u], s20));
         const V th2 = hn::MulAdd(half, v[u], th[u]);
         const V v2 = hn::MulAdd(half, k1, v[u]);
-        const V k2 = Acceleration(d, k, th2, v2, i1m, i2m);
+        const V k2 = Acceleration<kLaw>(d, k, th2, v2, i1m, i2m);
         const V th3 = hn::MulAdd(half, v2, th[u]);
         const V v3 = hn::MulAdd(half, k2, v[u]);
-        const V k3 = Acceleration(d, k, th3, v3, i1m, i2m);
+        const V k3 = Acceleration<kLaw>(d, k, th3, v3, i1m, i2m);
         const V th4 = hn::MulAdd(full, v3, th[u]);
         const V v4 = hn::MulAdd(full, k3, v[u]);
-        const V k4 = Acceleration(d, k, th4, v4, hn::Mul(a1[u], s12), hn::Mul(a2[u], s22));
+        const V k4 = Acceleration<kLaw>(d, k, th4, v4, hn::Mul(a1[u], s12), hn::Mul(a2[u], s22));
         th[u] = hn::MulAdd(sixth, hn::Add(hn::MulAdd(two, hn::Add(v2, v3), v[u]), v4), th[u]);
         v[u] = hn::MulAdd(sixth, hn::Add(hn::MulAdd(two, hn::Add(k2, k3), k1), k4), v[u]);
         lo[u] = hn::Min(lo[u], th[u]);
@@ -239,7 +261,12 @@ void RunLanesImpl(const KernelCoefficients& k, const ChunkPlan& plan, LaneSource
   }
 }
 
-void AccelerationsImpl(const KernelCoefficients& k, std::size_t n, const double* theta,
+void RunLanesImpl(const KernelCoefficients& k, const ChunkPlan& plan, LaneSource* source) {
+  ForLaw(k.law, [&](auto law) { RunLanesBody<decltype(law)::value>(k, plan, source); });
+}
+
+template <int kLaw>
+void AccelerationsBody(const KernelCoefficients& k, std::size_t n, const double* theta,
                        const double* velocity, const double* i1, const double* i2, double* out) {
   const hn::ScalableTag<double> d;
   const std::size_t w = hn::Lanes(d);
@@ -254,17 +281,25 @@ void AccelerationsImpl(const KernelCoefficients& k, std::size_t n, const double*
       i1_a[l] = l < m ? i1[j + l] : 0.0;
       i2_a[l] = l < m ? i2[j + l] : 0.0;
     }
-    hn::StoreU(Acceleration(d, k, hn::LoadU(d, th_a), hn::LoadU(d, v_a), hn::LoadU(d, i1_a),
-                            hn::LoadU(d, i2_a)),
+    hn::StoreU(Acceleration<kLaw>(d, k, hn::LoadU(d, th_a), hn::LoadU(d, v_a), hn::LoadU(d, i1_a),
+                                  hn::LoadU(d, i2_a)),
                d, a_a);
     for (std::size_t l = 0; l < m; ++l) out[j + l] = a_a[l];
   }
 }
 
+void AccelerationsImpl(const KernelCoefficients& k, std::size_t n, const double* theta,
+                       const double* velocity, const double* i1, const double* i2, double* out) {
+  ForLaw(k.law, [&](auto law) {
+    AccelerationsBody<decltype(law)::value>(k, n, theta, velocity, i1, i2, out);
+  });
+}
+
 // RunSweptLanes: lanes with their own drive (see kernel.hpp). Steps run in lockstep until some
 // lane ends a period; then every vector is stored, those lanes are reported (and reloaded when
 // finished), and the run goes on.
-void RunSweptLanesImpl(const KernelCoefficients& k, SweptLaneSource* source) {
+template <int kLaw>
+void RunSweptLanesBody(const KernelCoefficients& k, SweptLaneSource* source) {
   const hn::ScalableTag<double> d;
   using V = hn::Vec<decltype(d)>;
   const int w = static_cast<int>(hn::Lanes(d));
@@ -364,16 +399,16 @@ void RunSweptLanesImpl(const KernelCoefficients& k, SweptLaneSource* source) {
         const V i2m = hn::Mul(a2[u], hn::MulSub(sh, cp[u], hn::Mul(ch, sp[u])));
         const V i11 = hn::Mul(a1[u], s1);
         const V i21 = hn::Mul(a2[u], hn::MulSub(s1, cp[u], hn::Mul(c1, sp[u])));
-        const V k1 = Acceleration(d, k, th[u], v[u], i10, i20);
+        const V k1 = Acceleration<kLaw>(d, k, th[u], v[u], i10, i20);
         const V th2 = hn::MulAdd(half, v[u], th[u]);
         const V v2 = hn::MulAdd(half, k1, v[u]);
-        const V k2 = Acceleration(d, k, th2, v2, i1m, i2m);
+        const V k2 = Acceleration<kLaw>(d, k, th2, v2, i1m, i2m);
         const V th3 = hn::MulAdd(half, v2, th[u]);
         const V v3 = hn::MulAdd(half, k2, v[u]);
-        const V k3 = Acceleration(d, k, th3, v3, i1m, i2m);
+        const V k3 = Acceleration<kLaw>(d, k, th3, v3, i1m, i2m);
         const V th4 = hn::MulAdd(h[u], v3, th[u]);
         const V v4 = hn::MulAdd(h[u], k3, v[u]);
-        const V k4 = Acceleration(d, k, th4, v4, i11, i21);
+        const V k4 = Acceleration<kLaw>(d, k, th4, v4, i11, i21);
         const V sixth = hn::Mul(sixth_c, h[u]);
         const V th_new =
             hn::MulAdd(sixth, hn::Add(hn::MulAdd(two, hn::Add(v2, v3), v[u]), v4), th[u]);
@@ -425,11 +460,16 @@ void RunSweptLanesImpl(const KernelCoefficients& k, SweptLaneSource* source) {
   }
 }
 
+void RunSweptLanesImpl(const KernelCoefficients& k, SweptLaneSource* source) {
+  ForLaw(k.law, [&](auto law) { RunSweptLanesBody<decltype(law)::value>(k, source); });
+}
+
 // RunSweptLanesAdaptive: the Dormand–Prince 5(4) pair with a step per lane (see kernel.hpp and
 // dopri.hpp, whose scalar formulas this mirrors). Steps run in lockstep, each lane accepting or
 // rejecting its own, until some lane ends a period; then every vector is stored, those lanes are
 // reported (and reloaded when finished), and the run goes on.
-void RunSweptLanesAdaptiveImpl(const KernelCoefficients& k, const StepControl& c,
+template <int kLaw>
+void RunSweptLanesAdaptiveBody(const KernelCoefficients& k, const StepControl& c,
                                SweptLaneSource* source, StepCounts* counts) {
   const hn::ScalableTag<double> d;
   using V = hn::Vec<decltype(d)>;
@@ -519,8 +559,8 @@ void RunSweptLanesAdaptiveImpl(const KernelCoefficients& k, const StepControl& c
       // θ̈ at the start state of lanes just loaded (drive phase 0: i1 = 0, i2 = −A2 sin φ).
       const auto fresh = hn::Ne(f[kFresh][u], zero);
       if (!hn::AllFalse(d, fresh)) {
-        const V a0 = Acceleration(d, k, f[kTh][u], f[kV][u], zero,
-                                  hn::Neg(hn::Mul(f[kAmp2][u], f[kSinPhi][u])));
+        const V a0 = Acceleration<kLaw>(d, k, f[kTh][u], f[kV][u], zero,
+                                        hn::Neg(hn::Mul(f[kAmp2][u], f[kSinPhi][u])));
         f[kAcc][u] = hn::IfThenElse(fresh, a0, f[kAcc][u]);
         f[kFresh][u] = zero;
       }
@@ -538,8 +578,8 @@ void RunSweptLanesAdaptiveImpl(const KernelCoefficients& k, const StepControl& c
         const auto acc = [&](V th_i, V v_i, double ci) {
           V sx, cx;
           SinCos(d, hn::Mul(om, hn::MulAdd(C(ci), h, tau)), &sx, &cx);
-          return Acceleration(d, k, th_i, v_i, hn::Mul(amp1, sx),
-                              hn::Mul(amp2, hn::MulSub(sx, cp, hn::Mul(cx, sp))));
+          return Acceleration<kLaw>(d, k, th_i, v_i, hn::Mul(amp1, sx),
+                                    hn::Mul(amp2, hn::MulSub(sx, cp, hn::Mul(cx, sp))));
         };
         const V v1 = v;
         const V th2 = hn::MulAdd(h, hn::Mul(C(dopri::kA21), v1), th);
@@ -581,7 +621,7 @@ void RunSweptLanesAdaptiveImpl(const KernelCoefficients& k, const StepControl& c
         SinCos(d, hn::Mul(om, hn::Add(h, tau)), &sx, &cx);
         const V i1e = hn::Mul(amp1, sx);
         const V i2e = hn::Mul(amp2, hn::MulSub(sx, cp, hn::Mul(cx, sp)));
-        const V a6 = Acceleration(d, k, th6, v6, i1e, i2e);
+        const V a6 = Acceleration<kLaw>(d, k, th6, v6, i1e, i2e);
         const V th7 = hn::MulAdd(
             h,
             hn::MulAdd(C(dopri::kA76), v6,
@@ -594,7 +634,7 @@ void RunSweptLanesAdaptiveImpl(const KernelCoefficients& k, const StepControl& c
                        hn::MulAdd(C(dopri::kA75), a5,
                                   sum3(dopri::kA71, a1, dopri::kA73, a3, dopri::kA74, a4))),
             v);
-        const V a7 = Acceleration(d, k, th7, v7, i1e, i2e);
+        const V a7 = Acceleration<kLaw>(d, k, th7, v7, i1e, i2e);
         const V e_th = hn::Mul(
             h, hn::MulAdd(
                    C(dopri::kE7), v7,
@@ -682,6 +722,12 @@ void RunSweptLanesAdaptiveImpl(const KernelCoefficients& k, const StepControl& c
       counts->rejected += row(kNRejected)[lane];
     }
   }
+}
+
+void RunSweptLanesAdaptiveImpl(const KernelCoefficients& k, const StepControl& c,
+                               SweptLaneSource* source, StepCounts* counts) {
+  ForLaw(k.law,
+         [&](auto law) { RunSweptLanesAdaptiveBody<decltype(law)::value>(k, c, source, counts); });
 }
 
 int LanesImpl() { return kUnroll * static_cast<int>(hn::Lanes(hn::ScalableTag<double>())); }
