@@ -22,12 +22,16 @@ BUILD_DIR  ?= build
 BUILD_TYPE ?= Release
 JOBS       ?= $(shell nproc 2>/dev/null || echo 2)
 NPROC      := $(shell nproc 2>/dev/null || echo 2)
-# Threads of each run under `make report`: the cores divided among make's parallel jobs (-jN: N
-# jobs; -j without N: unlimited, 1 thread each; no -j: every core), so `make -j2 report` on 2
-# cores runs 2 jobs of 1 thread, not 2 of 2. Read in the recipe, where MAKEFLAGS holds -jN. A
-# MAGPEND_THREADS set by the caller wins.
+# Jobs and threads of the runs under `make report` and `make fig-ID`: make's -jN gives N jobs (-j
+# without N: unlimited); without -j the runs still go one job per core (many kinds integrate on one
+# thread, so one job of every core would leave cores idle), or one job under MPI=N (its ranks
+# share the cores). Each job's threads are the cores divided among the jobs, so `make report` and
+# `make -j2 report` on 2 cores both run 2 jobs of 1 thread, not 2 of 2. Read in the recipe, where
+# MAKEFLAGS holds -jN. A MAGPEND_THREADS set by the caller wins.
 JOBS_FLAG   = $(lastword $(filter -j%,$(MAKEFLAGS)))
-MAKE_JOBS   = $(if $(JOBS_FLAG),$(or $(patsubst -j%,%,$(JOBS_FLAG)),$(NPROC)),1)
+MAKE_JOBS   = $(if $(JOBS_FLAG),$(or $(patsubst -j%,%,$(JOBS_FLAG)),$(NPROC)),$(if $(MPI),1,$(NPROC)))
+# The sub-make's -j when the caller gave none (with one, the sub-make shares its job server).
+RUN_JFLAG   = $(if $(JOBS_FLAG),,-j$(MAKE_JOBS))
 # With MPI=N each job's N ranks share its cores too.
 RUN_THREADS = $(shell t=$$(( $(NPROC) / $(MAKE_JOBS) / $(or $(MPI),1) )); [ $$t -ge 1 ] || t=1; echo $$t)
 # Several jobs at once print one line each when they finish ("id: ok -> …") and no progress bars
@@ -68,9 +72,10 @@ report: build
 	@mkdir -p $(OUT)
 	$(MAGPEND) deps --out $(OUT) --profile $(PROFILE) --magpend $(MAGPEND) \
 	  --makefile $(OUT)/rules.mk $(SPECS)
-	@echo "runs: $${MAGPEND_THREADS:-$(RUN_THREADS)} thread(s) each (MAGPEND_THREADS)"
+	@echo "runs: $(MAKE_JOBS) job(s) at once, $${MAGPEND_THREADS:-$(RUN_THREADS)} thread(s) each (MAGPEND_THREADS)"
 	@status=0; MAGPEND_THREADS=$${MAGPEND_THREADS:-$(RUN_THREADS)} $(PROGRESS) \
-	  $(MAKE) --no-print-directory -k -f $(OUT)/rules.mk MPIRUN="$(MPIRUN)" all || status=1; \
+	  $(MAKE) $(RUN_JFLAG) --no-print-directory -k -f $(OUT)/rules.mk MPIRUN="$(MPIRUN)" all \
+	  || status=1; \
 	  $(MAGPEND) index $(OUT) >/dev/null || true; \
 	  $(MAGPEND) report --results $(OUT) --report $(REPORT_DIR) || status=1; \
 	  if [ -f $(REPORT_DIR)/manifest.previous.json ]; then \
@@ -90,7 +95,8 @@ fig-%: build
 	@$(MAGPEND) deps --out $(OUT) --profile $(PROFILE) --magpend $(MAGPEND) \
 	  --makefile $(OUT)/rules.mk $(SPECS)
 	@MAGPEND_THREADS=$${MAGPEND_THREADS:-$(RUN_THREADS)} $(PROGRESS) \
-	  $(MAKE) --no-print-directory -f $(OUT)/rules.mk MPIRUN="$(MPIRUN)" $(OUT)/$*/result.json
+	  $(MAKE) $(RUN_JFLAG) --no-print-directory -f $(OUT)/rules.mk MPIRUN="$(MPIRUN)" \
+	  $(OUT)/$*/result.json
 
 bench: build
 	$(BUILD_DIR)/bench/bench_equilibria
