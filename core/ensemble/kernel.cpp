@@ -779,7 +779,6 @@ KernelCoefficients KernelCoefficientsFor(const Pendulum& pendulum) {
       break;
     case ModelKind::kApproximate: {
       k.law = 2;
-      k.approximate = true;
       const auto rc = ApproximateModelCoefficients(p.sigma_nm_per_a, p.Epsilon(), p.eta_reading);
       k.eta = rc.eta;
       k.mu2 = rc.mu_rad * rc.mu_rad;

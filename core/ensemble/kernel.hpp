@@ -29,8 +29,9 @@ namespace magpend {
 
 // The model flattened into the numbers the kernel needs (one struct for all three models).
 struct KernelCoefficients {
-  int law = 0;               // 0 charges (model 1), 1 fitted (model 2), 2 rational (model hb)
-  bool approximate = false;  // model hb: γ(θ − θ³/6) and linear friction (β + χ Ms) θ̇
+  // 0 charges (model 1), 1 fitted (model 2), 2 rational (model hb, which also has γ(θ − θ³/6) and
+  // the linear friction (β + χ Ms) θ̇)
+  int law = 0;
   double inv_j = 0, c = 0, gamma = 0, beta = 0, mc = 0, dm = 0, inv_vs2 = 0, chi = 0;
   double linear_friction = 0;  // β + χ Ms
   double alpha = 0, sin_a = 0, cos_a = 0;
