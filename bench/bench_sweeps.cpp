@@ -9,9 +9,10 @@
 //     rtol 1e-8; a subset of cells, extrapolated, because it takes ~10 s a cell); ratios against
 //     the ensemble.
 //  3. The full-size sweeps of the report: a 200 × 200 period map (Fig 6a) and 1000 × 1000 basins
-//     (Fig 5a, 5d), on all cores, in cells per second.
-//     The period map also on the adaptive engine (dopri5 at its default tolerances), with its
-//     SUNDIALS sample check beside the RK4 map's; ratio against RK4.
+//     (the worst case of Fig 5 for each model: 5a for model 1, 5b for model 2), on all cores, in
+//     cells per second, each on fixed-step RK4 and on the adaptive engine (dopri5 at its default
+//     tolerances) with its SUNDIALS sample check; ratios against RK4. With --basin-reference the
+//     basins also at dopri5's rtol 1e-10, and how many labels of either method differ from those.
 //  4. A bifurcation diagram of Fig 8a's settings (1000 values, 0.2–7 Hz, fixed + up + down
 //     branches, 200 + 32 periods, λ over 32 periods at every value) on the ensemble engine with
 //     fixed-step RK4 and with adaptive Dormand–Prince 5(4), and through SUNDIALS (arkode-erk,
@@ -19,9 +20,10 @@
 //     steps taken, and each ensemble run's own SUNDIALS sample check (rtol 1e-10).
 //
 // Options: --quick skips parts 3 and 4; --no-scipy skips SciPy; --bifurcation runs part 4 only;
-// --maps runs part 3 only; --count N sets part 4's values (default 1000); --map-size N part 3's
-// N × N period map (default 200); --no-sundials skips part 4's SUNDIALS sweep; --tolerance X sets
-// dopri5's rtol and atol. The load average
+// --maps runs part 3's period maps only, --basins its basins only; --count N sets part 4's values
+// (default 1000); --map-size N part 3's N × N period map (default 200), --basin-size N its basins
+// (default 1000); --no-sundials skips part 4's SUNDIALS sweep; --tolerance X sets dopri5's rtol
+// and atol. The load average
 // is printed before and after: on a shared machine the ratios, measured in one run, are what
 // carries over, not the seconds.
 #include <algorithm>
@@ -137,11 +139,16 @@ std::string LoadAverage() {
 
 int main(int argc, char** argv) {
   bool quick = false, scipy = true, only_bifurcation = false, only_maps = false, sundials = true;
-  int count = 1000, map_size = 200;
+  bool only_basins = false, basin_reference = false;
+  int count = 1000, map_size = 200, basin_size = 1000;
   double tolerance = 0;  // > 0: dopri5's rtol and atol instead of the defaults
   for (int i = 1; i < argc; ++i) {
     only_bifurcation = only_bifurcation || std::strcmp(argv[i], "--bifurcation") == 0;
     only_maps = only_maps || std::strcmp(argv[i], "--maps") == 0;
+    only_basins = only_basins || std::strcmp(argv[i], "--basins") == 0;
+    basin_reference = basin_reference || std::strcmp(argv[i], "--basin-reference") == 0;
+    if (std::strcmp(argv[i], "--basin-size") == 0 && i + 1 < argc)
+      basin_size = std::atoi(argv[++i]);
     quick = quick || std::strcmp(argv[i], "--quick") == 0;
     scipy = scipy && std::strcmp(argv[i], "--no-scipy") != 0;
     sundials = sundials && std::strcmp(argv[i], "--no-sundials") != 0;
@@ -151,6 +158,7 @@ int main(int argc, char** argv) {
   }
   count = std::max(count, 2);
   map_size = std::max(map_size, 2);
+  basin_size = std::max(basin_size, 2);
   std::printf("load average at start: %s\n", LoadAverage().c_str());
   PendulumParameters p = PaperParameters();
   p.alpha_rad = kPi / 10;
@@ -162,7 +170,7 @@ int main(int argc, char** argv) {
   std::printf("; %d hardware threads, %d used\n\n", HardwareThreads(), DefaultThreads());
 
   // 1. Right-hand sides per second per core.
-  if (!only_bifurcation && !only_maps) {
+  if (!only_bifurcation && !only_maps && !only_basins) {
     const Pendulum pend(ModelKind::kCharges, p, std::make_shared<SineDrive>(1.0, 1.0, 1.8, 0.0));
     const KernelCoefficients k = KernelCoefficientsFor(pend);
     std::vector<StrobeCell> cells;
@@ -193,7 +201,7 @@ int main(int argc, char** argv) {
   }
 
   // 2. One 8 × 8 grid through every method.
-  if (!only_bifurcation && !only_maps) {
+  if (!only_bifurcation && !only_maps && !only_basins) {
     std::printf("\n2. an 8 x 8 grid of Fig 6a (f 0.5..8 Hz, Im 0.25..3 A, 300 + 64 periods)\n");
     std::vector<double> fs, ims;
     for (int i = 0; i < 8; ++i)
@@ -302,53 +310,95 @@ int main(int argc, char** argv) {
   // 3. The report's full-size sweeps on every core.
   if (!only_bifurcation) {
     std::printf("\n3. full-size sweeps, %d threads\n", DefaultThreads());
-    const Pendulum proto(ModelKind::kCharges, p, std::make_shared<ConstantDrive>(Currents{}));
-    PeriodMapOptions mo;  // Fig 6a: 200 x 200, 300 + 64 periods, early exit on
-    mo.frequency_count = mo.amplitude_count = map_size;
-    mo.sensitivity_sample = 0;
-    mo.reference_sample = 24;
-    mo.engine.max_step_s = 1e-3;
-    const auto map_row = [&](const char* name, const PeriodMapResult& m, double rk4_seconds) {
-      int exits = 0;
-      for (int e : m.exit_period) exits += e > 0;
-      std::printf(
-          "   period map %d x %d (Fig 6a), %-7s %7.1f s  %9.0f cells/s  ratio to RK4 %5.2f  "
-          "(%.0f%% "
-          "exited early; SUNDIALS sample: %d of %d same class, %d of %d cycles closed, worst "
-          "%.2g rad)\n",
-          map_size, map_size, name, m.seconds, m.codes.size() / m.seconds, m.seconds / rk4_seconds,
-          100.0 * exits / m.codes.size(), m.reference_same_class, m.reference_compared,
-          m.reference_closed, m.reference_closures, m.reference_max_closure_rad);
-    };
-    const PeriodMapResult m = ComputePeriodMap(proto, 0.0, mo);
-    map_row("rk4", m, m.seconds);
-    mo.engine.method = StepMethod::kDopri5;
-    if (tolerance > 0) mo.engine.control.rtol = mo.engine.control.atol = tolerance;
-    const PeriodMapResult ma = ComputePeriodMap(proto, 0.0, mo);
-    map_row("dopri5", ma, m.seconds);
-    int same = 0;
-    for (std::size_t c = 0; c < m.codes.size(); ++c) same += m.codes[c] == ma.codes[c];
-    std::printf("   dopri5 and rk4 maps: %d of %zu cells the same class\n", same, m.codes.size());
-    mo.engine.method = StepMethod::kRk4;
+    if (!only_basins) {
+      const Pendulum proto(ModelKind::kCharges, p, std::make_shared<ConstantDrive>(Currents{}));
+      PeriodMapOptions mo;  // Fig 6a: 200 x 200, 300 + 64 periods, early exit on
+      mo.frequency_count = mo.amplitude_count = map_size;
+      mo.sensitivity_sample = 0;
+      mo.reference_sample = 24;
+      mo.engine.max_step_s = 1e-3;
+      const auto map_row = [&](const char* name, const PeriodMapResult& m, double rk4_seconds) {
+        int exits = 0;
+        for (int e : m.exit_period) exits += e > 0;
+        std::printf(
+            "   period map %d x %d (Fig 6a), %-7s %7.1f s  %9.0f cells/s  ratio to RK4 %5.2f  "
+            "(%.0f%% "
+            "exited early; SUNDIALS sample: %d of %d same class, %d of %d cycles closed, worst "
+            "%.2g rad)\n",
+            map_size, map_size, name, m.seconds, m.codes.size() / m.seconds,
+            m.seconds / rk4_seconds, 100.0 * exits / m.codes.size(), m.reference_same_class,
+            m.reference_compared, m.reference_closed, m.reference_closures,
+            m.reference_max_closure_rad);
+      };
+      const PeriodMapResult m = ComputePeriodMap(proto, 0.0, mo);
+      map_row("rk4", m, m.seconds);
+      mo.engine.method = StepMethod::kDopri5;
+      if (tolerance > 0) mo.engine.control.rtol = mo.engine.control.atol = tolerance;
+      const PeriodMapResult ma = ComputePeriodMap(proto, 0.0, mo);
+      map_row("dopri5", ma, m.seconds);
+      int same = 0;
+      for (std::size_t c = 0; c < m.codes.size(); ++c) same += m.codes[c] == ma.codes[c];
+      std::printf("   dopri5 and rk4 maps: %d of %zu cells the same class\n", same, m.codes.size());
+    }
     PendulumParameters p6 = p;
     p6.alpha_rad = kPi / 6;
     p6.sigma_nm_per_a = FitSigmaToModel2(p6, {}).sigma_nm_per_a;
-    for (Currents c : {Currents{-1, -1}, Currents{1, 1}}) {
-      if (only_maps) break;  // the basins run RK4 only: unchanged by the method
-      const Pendulum pend(ModelKind::kCharges, p6, std::make_shared<ConstantDrive>(c));
-      BasinOptions bo;  // Fig 5: 1000 x 1000
-      bo.exit_check_sample = bo.reference_sample = 0;
-      const BasinResult b = ComputeBasins(pend, bo);
-      std::printf(
-          "   basins 1000 x 1000 (I = %+g, %+g A): %7.1f s  %9.0f cells/s  (target <= 30 s; "
-          "%.0f%% labelled at once, mean %.2f s simulated per cell)\n",
-          c.i1_a, c.i2_a, b.seconds, b.labels.size() / b.seconds, 100 * b.instant_fraction,
-          b.mean_capture_time_s);
+    struct BasinCase {
+      ModelKind model;
+      Currents currents;
+      const char* figure;
+    };
+    // The worst of Fig 5's four cases for each model (the longest mean capture times).
+    for (const BasinCase& bc : {BasinCase{ModelKind::kCharges, {-1, -1}, "5a, model 1"},
+                                BasinCase{ModelKind::kFitted, {-1, 1}, "5b, model 2"}}) {
+      if (only_maps) break;
+      const Pendulum pend(bc.model, p6, std::make_shared<ConstantDrive>(bc.currents));
+      BasinOptions bo;  // Fig 5's settings, basin_size x basin_size
+      bo.theta_count = bo.velocity_count = basin_size;
+      bo.exit_check_sample = 0;
+      bo.reference_sample = 64;
+      const auto basin_row = [&](const char* name, const BasinResult& b, double rk4_seconds) {
+        std::printf(
+            "   basins %d x %d (Fig %s), %-7s %7.1f s  %9.0f cells/s  ratio to RK4 %5.2f  "
+            "(SUNDIALS sample: %d of %d labels the same; %.0f%% labelled at once, mean %.2f s "
+            "simulated per cell",
+            basin_size, basin_size, bc.figure, name, b.seconds, b.labels.size() / b.seconds,
+            b.seconds / rk4_seconds, b.reference_agree, b.reference_compared,
+            100 * b.instant_fraction, b.mean_capture_time_s);
+        if (b.accepted_steps > 0)
+          std::printf("; %.3g steps, %.0f%% rejected", b.accepted_steps + b.rejected_steps,
+                      100 * b.rejected_steps / (b.accepted_steps + b.rejected_steps));
+        std::printf(")\n");
+      };
+      bo.method = StepMethod::kRk4;
+      const BasinResult rk4 = ComputeBasins(pend, bo);
+      basin_row("rk4", rk4, rk4.seconds);
+      bo.method = StepMethod::kDopri5;
+      if (tolerance > 0) bo.control.rtol = bo.control.atol = tolerance;
+      const BasinResult ad = ComputeBasins(pend, bo);
+      basin_row("dopri5", ad, rk4.seconds);
+      const auto differ = [](const BasinResult& a, const BasinResult& b) {
+        int n = 0;
+        for (std::size_t c = 0; c < a.labels.size(); ++c) n += a.labels[c] != b.labels[c];
+        return n;
+      };
+      std::printf("   dopri5 and rk4 basins: %d of %zu cells labelled differently\n",
+                  differ(ad, rk4), rk4.labels.size());
+      if (basin_reference) {
+        // The same pair at rtol 1e-10 as the reference map (its SUNDIALS sample is printed).
+        bo.control.rtol = bo.control.atol = 1e-10;
+        const BasinResult ref = ComputeBasins(pend, bo);
+        std::printf(
+            "   reference: dopri5 at rtol 1e-10 %.1f s (SUNDIALS sample %d of %d): rk4 differs "
+            "at %d cells, dopri5 at %d\n",
+            ref.seconds, ref.reference_agree, ref.reference_compared, differ(rk4, ref),
+            differ(ad, ref));
+      }
     }
   }
   // 4. A bifurcation diagram of Fig 8a's settings: the ensemble on RK4 and on dopri5, and
   // SUNDIALS.
-  if (!only_maps) {
+  if (!only_maps && !only_basins) {
     std::printf(
         "\n4. bifurcation diagram, %d values 0.2..7 Hz, fixed + up + down, 200 + 32 "
         "periods, lambda over 32 periods, %d threads\n",

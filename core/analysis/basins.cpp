@@ -38,6 +38,11 @@ bool BasinOptions::IsValid(std::string* why) const {
     ss << "max_time_s and reference_time_s must be > 0";
   } else if (exit_check_sample < 0 || reference_sample < 0) {
     ss << "sample sizes must be >= 0";
+  } else if (method == StepMethod::kDopri5 &&
+             !(check_interval_s > 0 && check_interval_s <= max_time_s)) {
+    ss << "check_interval_s = " << check_interval_s << " must be in (0, max_time_s]";
+  } else if (method == StepMethod::kDopri5 && !control.IsValid(&sub)) {
+    ss << "control." << sub;
   } else if (!equilibria.IsValid(&sub)) {
     ss << "equilibria." << sub;
   } else if (!reference_solver.IsValid(&sub)) {
@@ -46,6 +51,10 @@ bool BasinOptions::IsValid(std::string* why) const {
   if (ss.str().empty()) return true;
   if (why != nullptr) *why = ss.str();
   return false;
+}
+
+double BasinOptions::CheckInterval() const {
+  return method == StepMethod::kDopri5 ? check_interval_s : check_steps * step_s;
 }
 
 namespace {
@@ -109,7 +118,7 @@ class BasinSource final : public LaneSource {
   BasinSource(const std::vector<CellStart>& cells, const Wells& wells, const BasinOptions& o,
               Currents c, std::vector<int>* labels, std::vector<float>* times)
       : cells_(cells), wells_(wells), o_(o), c_(c), labels_(labels), times_(times) {
-    max_chunks_ = static_cast<long>(std::ceil(o.max_time_s / (o.step_s * o.check_steps) - 1e-9));
+    max_chunks_ = static_cast<long>(std::ceil(o.max_time_s / o.CheckInterval() - 1e-9));
   }
 
   bool Load(int lane, LaneStart* start) override {
@@ -138,7 +147,7 @@ class BasinSource final : public LaneSource {
   bool AfterChunk(int lane, double th, double v, double, double) override {
     auto& [cell, chunks] = lanes_[lane];
     ++chunks;
-    (*times_)[cell] = static_cast<float>(chunks * o_.check_steps * o_.step_s);
+    (*times_)[cell] = static_cast<float>(static_cast<double>(chunks) * o_.CheckInterval());
     if (!std::isfinite(th) || !std::isfinite(v) || !(std::abs(th) < 1e3)) {
       (*labels_)[cell] = kBasinDiverged;
       return true;
@@ -166,13 +175,20 @@ class BasinSource final : public LaneSource {
   std::vector<std::pair<std::size_t, long>> lanes_;
 };
 
-// Labels of `cells` on the calling thread.
+// Labels of `cells` on the calling thread; adaptive step counts are added to *counts.
 void RunCells(const KernelCoefficients& k, const Wells& wells, const BasinOptions& o, Currents c,
               const std::vector<CellStart>& cells, std::vector<int>* labels,
-              std::vector<float>* times) {
+              std::vector<float>* times, StepCounts* counts = nullptr) {
   labels->assign(cells.size(), kBasinNone);
   times->assign(cells.size(), 0.0f);
   BasinSource source(cells, wells, o, c, labels, times);
+  if (o.method == StepMethod::kDopri5) {
+    if (o.scalar)
+      RunLanesAdaptiveScalar(k, o.control, o.check_interval_s, &source, counts);
+    else
+      RunLanesAdaptive(k, o.control, o.check_interval_s, &source, counts);
+    return;
+  }
   const ChunkPlan plan = ChunkPlan::Constant(o.step_s, o.check_steps);
   if (o.scalar)
     RunLanesScalar(k, plan, &source);
@@ -234,6 +250,7 @@ BasinResult ComputeBasins(const Pendulum& pendulum, const BasinOptions& o) {
     b.mirrored = o.use_symmetry && Symmetric(c, o, b);
     // With the mirror symmetry only the rows θ̇0 < 0 (and a middle row) are integrated.
     const std::size_t rows = b.mirrored ? (nv + 1) / 2 : nv;
+    std::vector<double> accepted(rows, 0.0), rejected(rows, 0.0);  // per row (stores run at once)
     // Rows may run in other processes (MPI): each travels back as its labels and times.
     RunDistributedTiles(
         rows, o.threads,
@@ -243,18 +260,27 @@ BasinResult ComputeBasins(const Pendulum& pendulum, const BasinOptions& o) {
             cells[ti] = {b.thetas_rad[ti], b.velocities_rad_per_s[vi]};
           std::vector<int> labels;
           std::vector<float> times;
-          RunCells(k, wells, o, c, cells, &labels, &times);
+          StepCounts counts;
+          RunCells(k, wells, o, c, cells, &labels, &times, &counts);
           result->PutVector(labels);
           result->PutVector(times);
+          result->Put<double>(counts.accepted);
+          result->Put<double>(counts.rejected);
         },
         [&](std::size_t vi, TileBuffer* result) {
           const auto labels = result->GetVector<int>();
           const auto times = result->GetVector<float>();
+          accepted[vi] = result->Get<double>();
+          rejected[vi] = result->Get<double>();
           std::copy(labels.begin(), labels.end(), b.labels.begin() + static_cast<long>(vi * nt));
           std::copy(times.begin(), times.end(),
                     b.capture_time_s.begin() + static_cast<long>(vi * nt));
           if (bar) bar->Add(b.mirrored && vi != nv - 1 - vi ? 2 * nt : nt);
         });
+    for (std::size_t vi = 0; vi < rows; ++vi) {
+      b.accepted_steps += accepted[vi];
+      b.rejected_steps += rejected[vi];
+    }
     if (b.mirrored) {
       // (θ, θ̇) → (−θ, −θ̇) maps the system onto itself and stable equilibrium l onto S − 1 − l.
       const int last = static_cast<int>(b.stable.size()) - 1;

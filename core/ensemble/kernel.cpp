@@ -12,6 +12,36 @@
 #include "core/ensemble/hermite.hpp"
 #include "core/ensemble/kernel.hpp"
 
+// foreach_target includes this file once per target: what lies outside HWY_NAMESPACE is guarded.
+#ifndef MAGPEND_KERNEL_CONSTANT_CURRENT_SOURCE
+#define MAGPEND_KERNEL_CONSTANT_CURRENT_SOURCE
+namespace magpend::kernel_detail {
+
+// A LaneSource (constant currents) as the adaptive kernel's SweptLaneSource: each lane's period is
+// the report interval, its amplitudes are its currents, and it has no extrema to report.
+class ConstantCurrentSource final : public SweptLaneSource {
+ public:
+  ConstantCurrentSource(LaneSource* source, double interval_s)
+      : source_(source), frequency_hz_(1.0 / interval_s) {}
+  bool Load(int lane, SweptLaneStart* out) override {
+    LaneStart s;
+    if (!source_->Load(lane, &s)) return false;
+    *out = SweptLaneStart{s.amplitude_1, s.amplitude_2, frequency_hz_, 0.0, 1, s.theta, s.velocity};
+    return true;
+  }
+  void OnExtremum(int, double, bool) override {}
+  bool AfterPeriod(int lane, double theta, double velocity, double lo, double hi) override {
+    return source_->AfterChunk(lane, theta, velocity, lo, hi);
+  }
+
+ private:
+  LaneSource* source_;
+  double frequency_hz_;
+};
+
+}  // namespace magpend::kernel_detail
+#endif
+
 HWY_BEFORE_NAMESPACE();
 namespace magpend {
 namespace HWY_NAMESPACE {
@@ -467,8 +497,10 @@ void RunSweptLanesImpl(const KernelCoefficients& k, SweptLaneSource* source) {
 // RunSweptLanesAdaptive: the Dormand–Prince 5(4) pair with a step per lane (see kernel.hpp and
 // dopri.hpp, whose scalar formulas this mirrors). Steps run in lockstep, each lane accepting or
 // rejecting its own, until some lane ends a period; then every vector is stored, those lanes are
-// reported (and reloaded when finished), and the run goes on.
-template <int kLaw>
+// reported (and reloaded when finished), and the run goes on. With kConstant (RunLanesAdaptive)
+// the currents are the amplitudes themselves, no sine is formed, the period is only the report
+// interval (so it does not bound the step) and no extrema are located.
+template <int kLaw, bool kConstant>
 void RunSweptLanesAdaptiveBody(const KernelCoefficients& k, const StepControl& c,
                                SweptLaneSource* source, StepCounts* counts) {
   const hn::ScalableTag<double> d;
@@ -527,7 +559,7 @@ void RunSweptLanesAdaptiveBody(const KernelCoefficients& k, const StepControl& c
     row(kAmp2)[lane] = s.amplitude_2;
     row(kOmega)[lane] = 2.0 * 3.14159265358979323846 * s.frequency_hz;
     row(kPeriod)[lane] = period;
-    row(kMaxStep)[lane] = std::min(c.max_step_s, period / 8.0);
+    row(kMaxStep)[lane] = kConstant ? c.max_step_s : dopri::MaxStep(c, period);
     row(kCosPhi)[lane] = std::cos(s.phase_rad);
     row(kSinPhi)[lane] = std::sin(s.phase_rad);
     row(kTau)[lane] = 0.0;
@@ -559,8 +591,10 @@ void RunSweptLanesAdaptiveBody(const KernelCoefficients& k, const StepControl& c
       // θ̈ at the start state of lanes just loaded (drive phase 0: i1 = 0, i2 = −A2 sin φ).
       const auto fresh = hn::Ne(f[kFresh][u], zero);
       if (!hn::AllFalse(d, fresh)) {
-        const V a0 = Acceleration<kLaw>(d, k, f[kTh][u], f[kV][u], zero,
-                                        hn::Neg(hn::Mul(f[kAmp2][u], f[kSinPhi][u])));
+        const V a0 = kConstant
+                         ? Acceleration<kLaw>(d, k, f[kTh][u], f[kV][u], f[kAmp1][u], f[kAmp2][u])
+                         : Acceleration<kLaw>(d, k, f[kTh][u], f[kV][u], zero,
+                                              hn::Neg(hn::Mul(f[kAmp2][u], f[kSinPhi][u])));
         f[kAcc][u] = hn::IfThenElse(fresh, a0, f[kAcc][u]);
         f[kFresh][u] = zero;
       }
@@ -576,6 +610,7 @@ void RunSweptLanesAdaptiveBody(const KernelCoefficients& k, const StepControl& c
         const V cp = f[kCosPhi][u], sp = f[kSinPhi][u];
         // θ̈ at stage (θ_i, θ̇_i) and time τ + c_i h; sin(x − φ) = sin x cos φ − cos x sin φ.
         const auto acc = [&](V th_i, V v_i, double ci) {
+          if constexpr (kConstant) return Acceleration<kLaw>(d, k, th_i, v_i, amp1, amp2);
           V sx, cx;
           SinCos(d, hn::Mul(om, hn::MulAdd(C(ci), h, tau)), &sx, &cx);
           return Acceleration<kLaw>(d, k, th_i, v_i, hn::Mul(amp1, sx),
@@ -617,10 +652,13 @@ void RunSweptLanesAdaptiveBody(const KernelCoefficients& k, const StepControl& c
                                   sum3(dopri::kA61, a1, dopri::kA62, a2, dopri::kA63, a3))),
             v);
         // Stages 6 and 7 are both at the step's end: one drive evaluation for the two.
-        V sx, cx;
-        SinCos(d, hn::Mul(om, hn::Add(h, tau)), &sx, &cx);
-        const V i1e = hn::Mul(amp1, sx);
-        const V i2e = hn::Mul(amp2, hn::MulSub(sx, cp, hn::Mul(cx, sp)));
+        V i1e = amp1, i2e = amp2;
+        if constexpr (!kConstant) {
+          V sx, cx;
+          SinCos(d, hn::Mul(om, hn::Add(h, tau)), &sx, &cx);
+          i1e = hn::Mul(amp1, sx);
+          i2e = hn::Mul(amp2, hn::MulSub(sx, cp, hn::Mul(cx, sp)));
+        }
         const V a6 = Acceleration<kLaw>(d, k, th6, v6, i1e, i2e);
         const V th7 = hn::MulAdd(
             h,
@@ -675,7 +713,7 @@ void RunSweptLanesAdaptiveBody(const KernelCoefficients& k, const StepControl& c
         // Accepted lanes move on.
         const auto turns = hn::And(accepted, hn::Or(hn::And(hn::Gt(v, zero), hn::Le(v7, zero)),
                                                     hn::And(hn::Lt(v, zero), hn::Ge(v7, zero))));
-        if (!hn::AllFalse(d, turns)) {
+        if (!kConstant && !hn::AllFalse(d, turns)) {
           hn::StoreU(th, d, old_th.data());
           hn::StoreU(v, d, old_v.data());
           hn::StoreU(th7, d, new_th.data());
@@ -726,8 +764,17 @@ void RunSweptLanesAdaptiveBody(const KernelCoefficients& k, const StepControl& c
 
 void RunSweptLanesAdaptiveImpl(const KernelCoefficients& k, const StepControl& c,
                                SweptLaneSource* source, StepCounts* counts) {
-  ForLaw(k.law,
-         [&](auto law) { RunSweptLanesAdaptiveBody<decltype(law)::value>(k, c, source, counts); });
+  ForLaw(k.law, [&](auto law) {
+    RunSweptLanesAdaptiveBody<decltype(law)::value, false>(k, c, source, counts);
+  });
+}
+
+void RunLanesAdaptiveImpl(const KernelCoefficients& k, const StepControl& c, double interval_s,
+                          LaneSource* source, StepCounts* counts) {
+  kernel_detail::ConstantCurrentSource swept(source, interval_s);
+  ForLaw(k.law, [&](auto law) {
+    RunSweptLanesAdaptiveBody<decltype(law)::value, true>(k, c, &swept, counts);
+  });
 }
 
 int LanesImpl() { return kUnroll * static_cast<int>(hn::Lanes(hn::ScalableTag<double>())); }
@@ -748,6 +795,7 @@ HWY_EXPORT(LanesImpl);
 HWY_EXPORT(AccelerationsImpl);
 HWY_EXPORT(RunSweptLanesImpl);
 HWY_EXPORT(RunSweptLanesAdaptiveImpl);
+HWY_EXPORT(RunLanesAdaptiveImpl);
 
 KernelCoefficients KernelCoefficientsFor(const Pendulum& pendulum) {
   const PendulumParameters& p = pendulum.parameters();
@@ -890,17 +938,22 @@ void RunSweptLanesScalar(const KernelCoefficients& k, SweptLaneSource* source) {
   }
 }
 
-void RunSweptLanesAdaptiveScalar(const KernelCoefficients& k, const StepControl& c,
-                                 SweptLaneSource* source, StepCounts* counts) {
+namespace {
+
+// RunSweptLanesAdaptiveScalar, and with kConstant RunLanesAdaptiveScalar (see the vector body).
+template <bool kConstant>
+void AdaptiveScalar(const KernelCoefficients& k, const StepControl& c, SweptLaneSource* source,
+                    StepCounts* counts) {
   SweptLaneStart s;
   StepCounts n;
   while (source->Load(0, &s)) {
     const double period = 1.0 / s.frequency_hz;
     const double omega = 2.0 * std::numbers::pi * s.frequency_hz;
-    const double max_step = dopri::MaxStep(c, period);
+    const double max_step = kConstant ? c.max_step_s : dopri::MaxStep(c, period);
     double tau = 0.0, h = 0.0;
     // θ̈ at (θ, θ̇) and time t within the period.
     const auto acc_at = [&](double th, double v, double t) {
+      if constexpr (kConstant) return ScalarAcceleration(k, th, v, s.amplitude_1, s.amplitude_2);
       const double phase = omega * t;
       return ScalarAcceleration(k, th, v, s.amplitude_1 * std::sin(phase),
                                 s.amplitude_2 * std::sin(phase - s.phase_rad));
@@ -924,7 +977,7 @@ void RunSweptLanesAdaptiveScalar(const KernelCoefficients& k, const StepControl&
         }
         ++n.accepted;
         double extremum = 0.0;
-        if (HermiteExtremum(th, v, r.theta, r.velocity, h, &extremum, nullptr))
+        if (!kConstant && HermiteExtremum(th, v, r.theta, r.velocity, h, &extremum, nullptr))
           source->OnExtremum(0, extremum, v > 0);
         th = r.theta;
         v = r.velocity;
@@ -941,6 +994,24 @@ void RunSweptLanesAdaptiveScalar(const KernelCoefficients& k, const StepControl&
     counts->accepted += n.accepted;
     counts->rejected += n.rejected;
   }
+}
+
+}  // namespace
+
+void RunSweptLanesAdaptiveScalar(const KernelCoefficients& k, const StepControl& c,
+                                 SweptLaneSource* source, StepCounts* counts) {
+  AdaptiveScalar<false>(k, c, source, counts);
+}
+
+void RunLanesAdaptiveScalar(const KernelCoefficients& k, const StepControl& c, double interval_s,
+                            LaneSource* source, StepCounts* counts) {
+  kernel_detail::ConstantCurrentSource swept(source, interval_s);
+  AdaptiveScalar<true>(k, c, &swept, counts);
+}
+
+void RunLanesAdaptive(const KernelCoefficients& k, const StepControl& control, double interval_s,
+                      LaneSource* source, StepCounts* counts) {
+  HWY_DYNAMIC_DISPATCH(RunLanesAdaptiveImpl)(k, control, interval_s, source, counts);
 }
 
 void RunSweptLanesAdaptive(const KernelCoefficients& k, const StepControl& control,

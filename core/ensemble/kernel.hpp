@@ -13,7 +13,8 @@
 // own trajectory (no reduction across lanes), so results do not depend on which lane, batch, tile
 // or thread computed them; they can differ in the last bits between vector units (FMA contraction,
 // vector math), so the chosen target is reported with every result. For per-lane drives there is
-// also an adaptive method (RunSweptLanesAdaptive below: Dormand–Prince 5(4), a step per lane).
+// also an adaptive method (RunSweptLanesAdaptive below: Dormand–Prince 5(4), a step per lane), and
+// for constant currents RunLanesAdaptive.
 //
 //   KernelCoefficients k = KernelCoefficientsFor(pendulum);
 //   ChunkPlan plan = ChunkPlan::Periodic(drive_frequency_hz, phase_rad, 256);
@@ -115,7 +116,7 @@ void RunSweptLanes(const KernelCoefficients& k, SweptLaneSource* source);
 void RunSweptLanesScalar(const KernelCoefficients& k, SweptLaneSource* source);
 
 // The kernels' integration methods: fixed-step RK4 (RunLanes, RunSweptLanes) or the adaptive
-// Dormand–Prince 5(4) pair (RunSweptLanesAdaptive).
+// Dormand–Prince 5(4) pair (RunSweptLanesAdaptive, RunLanesAdaptive).
 enum class StepMethod { kRk4, kDopri5 };
 // "rk4" or "dopri5" (the spec's and result.json's spelling).
 const char* StepMethodName(StepMethod method);
@@ -158,6 +159,18 @@ void RunSweptLanesAdaptive(const KernelCoefficients& k, const StepControl& contr
 // controller one trajectory at a time.
 void RunSweptLanesAdaptiveScalar(const KernelCoefficients& k, const StepControl& control,
                                  SweptLaneSource* source, StepCounts* counts = nullptr);
+
+// --- constant currents, adaptive steps -------------------------------------------------------
+//
+// RunLanes' sources under constant currents (i1 = amplitude_1, i2 = amplitude_2) on the adaptive
+// pair and controller of RunSweptLanesAdaptive, a step per lane. The source sees each lane after
+// every interval_s of its time (a step end exactly, as a period end above) with min/max θ over the
+// interval's step points. With no drive to resolve, the longest step is control.max_step_s alone.
+void RunLanesAdaptive(const KernelCoefficients& k, const StepControl& control, double interval_s,
+                      LaneSource* source, StepCounts* counts = nullptr);
+// Its scalar baseline (eom::Acceleration), one trajectory at a time.
+void RunLanesAdaptiveScalar(const KernelCoefficients& k, const StepControl& control,
+                            double interval_s, LaneSource* source, StepCounts* counts = nullptr);
 
 // θ̈ of the vector kernel's right-hand side, as RunLanes evaluates it on the dispatched target, at
 // n states (θ, θ̇) with coil currents (i1, i2): out[j] for state j. For the tests that hold the

@@ -229,7 +229,7 @@ BifurcationAnalysis BifurcationAnalysis::Read(MapReader& m, const ExperimentSpec
   e.exit_tolerance_rad =
       m.TakeNumber("exit_tolerance_rad", e.exit_tolerance_rad, Range{0, 1e-3, true});
   if (auto v = m.TakeInteger("exit_repeats", 2, 1000)) e.exit_repeats = int(*v);
-  ReadKernelMethod(m, &e);
+  ReadKernelMethod(m, &e.method, &e.control);
   if (auto v = m.TakeInteger("reference_sample", 0, 100000)) o.reference_sample = int(*v);
   o.lyapunov_tolerance_per_s =
       m.TakeNumber("lyapunov_tolerance_per_s", o.lyapunov_tolerance_per_s, Range{0, 100});

@@ -19,8 +19,11 @@ using spec_detail::Range;
 
 namespace {
 
-nlohmann::json EngineJson(const std::string& target, int lanes, int threads) {
-  return {{"integrator", "fixed-step RK4, SIMD across trajectories (ensemble kernel)"},
+nlohmann::json EngineJson(StepMethod method, const std::string& target, int lanes, int threads) {
+  return {{"integrator", method == StepMethod::kDopri5
+                             ? "Dormand-Prince 5(4) with a step per lane, SIMD across "
+                               "trajectories (ensemble kernel)"
+                             : "fixed-step RK4, SIMD across trajectories (ensemble kernel)"},
           {"simd_target", target},
           {"lanes", lanes},
           {"threads", threads}};
@@ -49,7 +52,7 @@ PeriodMapAnalysis PeriodMapAnalysis::Read(MapReader& m, const ExperimentSpec&) {
   e.exit_tolerance_rad =
       m.TakeNumber("exit_tolerance_rad", e.exit_tolerance_rad, Range{0, 1e-3, true});
   if (auto v = m.TakeInteger("exit_repeats", 2, 1000)) e.exit_repeats = int(*v);
-  ReadKernelMethod(m, &e);
+  ReadKernelMethod(m, &e.method, &e.control);
   o.classify.tolerance_rad =
       m.TakeNumber("tolerance_rad", o.classify.tolerance_rad, Range{0, 1, true});
   o.classify.still_threshold_rad =
@@ -224,7 +227,7 @@ nlohmann::json MapMethodJson(const PeriodMapOptions& o, const PeriodMapResult& m
           {"tolerance_rad", o.classify.tolerance_rad},
           {"still_threshold_rad", o.classify.still_threshold_rad},
           {"velocity_scale_s", o.classify.velocity_scale_s},
-          {"engine", EngineJson(m.target, m.lanes, m.threads)}};
+          {"engine", EngineJson(e.method, m.target, m.lanes, m.threads)}};
 }
 
 }  // namespace
@@ -306,6 +309,8 @@ BasinsAnalysis BasinsAnalysis::Read(MapReader& m, const ExperimentSpec&) {
            &o.velocity_max_rad_per_s, &o.velocity_count);
   o.step_s = m.TakeNumber("step_s", o.step_s, Range{0, 0.1, true});
   if (auto v = m.TakeInteger("check_steps", 1, 100000)) o.check_steps = static_cast<int>(*v);
+  ReadKernelMethod(m, &o.method, &o.control);
+  o.check_interval_s = m.TakeNumber("check_interval_s", o.check_interval_s, Range{0, 1e5, true});
   o.max_time_s = m.TakeNumber("max_time_s", o.max_time_s, Range{0, 1e5, true});
   if (auto v = m.TakeBool("energy_exit")) o.energy_exit = *v;
   if (auto v = m.TakeBool("use_symmetry")) o.use_symmetry = *v;
@@ -324,12 +329,15 @@ Cost BasinsAnalysis::Estimate(const ExperimentSpec& s) const {
   const BasinOptions& o = options;
   const double cells = static_cast<double>(o.theta_count) * o.velocity_count;
   // At most: every cell to max_time_s (the energy exit ends most of them early).
-  const double per_cell = std::ceil(o.max_time_s / o.step_s);
+  const bool adaptive = o.method == StepMethod::kDopri5;
+  const double per_cell =
+      adaptive ? Cost::AdaptiveSteps(o.max_time_s, 0) : std::ceil(o.max_time_s / o.step_s);
   const bool times = std::find(s.tables.begin(), s.tables.end(), "capture_times") != s.tables.end();
   return {.steps = (cells + o.exit_check_sample) * per_cell +
                    o.reference_sample * Cost::AdaptiveSteps(o.reference_time_s, 0),
           .bytes = cells * 8.0 + Cost::TableBytes(cells, 3) * (times ? 2 : 1),
-          .what = Cost::Num(cells) + " cells × at most " + Cost::Num(per_cell) + " RK4 steps"};
+          .what = Cost::Num(cells) + " cells × at most " + Cost::Num(per_cell) +
+                  (adaptive ? " adaptive steps at about one per ms" : " RK4 steps")};
 }
 
 void BasinsAnalysis::Quick() {
@@ -381,18 +389,26 @@ AnalysisOutput BasinsAnalysis::Run(const RunContext& ctx) const {
     eq.AddRow({e.theta_rad, e.stable ? 1.0 : 0.0, label, p.Potential(e.theta_rad, c), fraction});
   }
   const double n = static_cast<double>(b.labels.size());
+  const bool adaptive = o.method == StepMethod::kDopri5;
   out.summary = {{"grid",
                   {{"theta_rad", {o.theta_min_rad, o.theta_max_rad, o.theta_count}},
                    {"velocity_rad_per_s",
                     {o.velocity_min_rad_per_s, o.velocity_max_rad_per_s, o.velocity_count}},
                    {"cells", "cell centres: from + (to - from) (index + 0.5) / count"}}},
                  {"currents_a", {c.i1_a, c.i2_a}},
-                 {"step_s", o.step_s},
-                 {"check_steps", o.check_steps},
+                 {"method", StepMethodName(o.method)},
+                 {"step_s", adaptive ? nullptr : nlohmann::json(o.step_s)},
+                 {"check_steps", adaptive ? nullptr : nlohmann::json(o.check_steps)},
+                 {"check_interval_s", o.CheckInterval()},
+                 {"rtol", adaptive ? nlohmann::json(o.control.rtol) : nullptr},
+                 {"atol", adaptive ? nlohmann::json(o.control.atol) : nullptr},
+                 {"max_step_s", adaptive ? nlohmann::json(o.control.max_step_s) : nullptr},
+                 {"accepted_steps", adaptive ? nlohmann::json(b.accepted_steps) : nullptr},
+                 {"rejected_steps", adaptive ? nlohmann::json(b.rejected_steps) : nullptr},
                  {"max_time_s", o.max_time_s},
                  {"energy_exit", o.energy_exit},
                  {"mirror_symmetry_used", b.mirrored},
-                 {"engine", EngineJson(b.target, b.lanes, b.threads)},
+                 {"engine", EngineJson(o.method, b.target, b.lanes, b.threads)},
                  {"cells", b.labels.size()},
                  {"seconds", b.seconds},
                  {"cells_per_second", n / b.seconds},

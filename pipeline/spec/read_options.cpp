@@ -36,10 +36,10 @@ void ReadStrobeOptions(MapReader& m, StrobeOptions* o) {
   if (!o->IsValid(&why)) m.Error("sample_periods", why);
 }
 
-void ReadKernelMethod(MapReader& m, StrobeCellsOptions* e) {
+void ReadKernelMethod(MapReader& m, StepMethod* method, StepControl* control) {
   if (auto v = m.TakeChoice("kernel_method", {"rk4", "dopri5"}))
-    e->method = *v == "dopri5" ? StepMethod::kDopri5 : StepMethod::kRk4;
-  StepControl& c = e->control;
+    *method = *v == "dopri5" ? StepMethod::kDopri5 : StepMethod::kRk4;
+  StepControl& c = *control;
   c.rtol = m.TakeNumber("kernel_rtol", c.rtol, Range{0, 1e-2, true});
   c.atol = m.TakeNumber("kernel_atol", c.atol, Range{0, 1, true});
   c.max_step_s = m.TakeNumber("kernel_max_step_s", c.max_step_s, Range{0, 1, true});

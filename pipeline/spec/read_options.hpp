@@ -34,7 +34,7 @@ void ReadEquilibriaOptions(MapReader& m, EquilibriaOptions* o);
 void ReadStrobeOptions(MapReader& m, StrobeOptions* o);
 // The ensemble kernel's method: kernel_method (rk4, dopri5), and for dopri5 kernel_rtol,
 // kernel_atol and kernel_max_step_s.
-void ReadKernelMethod(MapReader& m, StrobeCellsOptions* e);
+void ReadKernelMethod(MapReader& m, StepMethod* method, StepControl* control);
 // A grid axis {from, to, count}.
 void ReadAxis(MapReader m, Range range, long max_count, double* from, double* to, int* count);
 // A state [theta_rad, velocity_rad_per_s] under `key`, or v.

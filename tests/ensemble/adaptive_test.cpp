@@ -1,4 +1,5 @@
-// The adaptive sweep kernel (Dormand–Prince 5(4), a step per lane): against its scalar build, the
+// The adaptive sweep kernel (Dormand–Prince 5(4), a step per lane) and its constant-current form
+// (RunLanesAdaptive, the basins' engine): against its scalar build, the
 // damped linear oscillator's closed form (strobe times hit exactly, extrema on the Hermite
 // interpolant), SUNDIALS on driven trajectories, lane independence, the sweeps on it against
 // SUNDIALS and against the RK4 engine, and λ on its steps against SUNDIALS' augmented system,
@@ -26,6 +27,7 @@ namespace {
 
 constexpr double kPi = std::numbers::pi;
 
+using test::ChunkRecorder;
 using test::Params;
 using test::Recorder;
 
@@ -177,6 +179,121 @@ TEST(AdaptiveLanes, AgreesWithSundials) {
 }
 
 // A trajectory's numbers do not depend on the lane or the company it runs in.
+// --- constant currents (RunLanesAdaptive)
+// ---------------------------------------------------------
+
+std::vector<LaneStart> ConstantStarts() {
+  std::vector<LaneStart> s;
+  for (int i = 0; i < 11; ++i)
+    s.push_back({i % 3 == 0 ? -1.0 : 1.0, i % 2 ? -1.0 : 1.0, -2.5 + 0.5 * i, 8.0 - 1.5 * i});
+  return s;
+}
+
+// Every vector target against the scalar build over 20 report intervals of 0.1 s: the same
+// controller on the same states, so they agree to the method's error at rtol 1e-10 (not bit for
+// bit, as for the sine drives above).
+TEST(AdaptiveConstantLanes, VectorTargetsAgreeWithScalarBuild) {
+  StepControl c;
+  c.rtol = 1e-10;
+  c.atol = 1e-10;
+  for (ModelKind kind : {ModelKind::kCharges, ModelKind::kFitted, ModelKind::kApproximate}) {
+    const Pendulum p(kind, Params(kPi / 6), std::make_shared<ConstantDrive>(Currents{1, 1}));
+    const KernelCoefficients k = KernelCoefficientsFor(p);
+    ChunkRecorder ref(ConstantStarts(), 20);
+    StepCounts scalar_counts;
+    RunLanesAdaptiveScalar(k, c, 0.1, &ref, &scalar_counts);
+    EXPECT_GT(scalar_counts.accepted, 0);
+    for (const std::string& target : EnsembleTargets()) {
+      ASSERT_TRUE(ForceEnsembleTarget(target));
+      ChunkRecorder got(ConstantStarts(), 20);
+      StepCounts counts;
+      RunLanesAdaptive(k, c, 0.1, &got, &counts);
+      EXPECT_NEAR(counts.accepted, scalar_counts.accepted, 0.01 * scalar_counts.accepted);
+      for (std::size_t i = 0; i < ref.starts_.size(); ++i) {
+        ASSERT_EQ(got.states_[i].size(), 20u);
+        if (!std::isfinite(ref.states_[i][19][0])) continue;  // model hb's runaway swings
+        for (int q = 0; q < 20; ++q) {
+          EXPECT_NEAR(got.states_[i][q][0], ref.states_[i][q][0], 1e-7) << target << " " << i;
+          EXPECT_NEAR(got.states_[i][q][1], ref.states_[i][q][1], 1e-6) << target << " " << i;
+        }
+      }
+    }
+    ForceEnsembleTarget("");
+  }
+}
+
+// No current and swings of 1e-6 rad: the damped linear oscillator's closed form at every report
+// time k·Δ (Δ = 0.137 s, no multiple of any step), to 1e-9 of the amplitude: the reports fall on
+// step ends exactly.
+TEST(AdaptiveConstantLanes, DampedLinearOscillatorClosedForm) {
+  const PendulumParameters params = Params(kPi / 10);
+  const Pendulum p(ModelKind::kApproximate, params, std::make_shared<ConstantDrive>(Currents{}));
+  const double c =
+      (params.beta_nm_s_per_rad + params.chi_s_per_rad * params.ms_nm) / params.j_kg_m2;
+  const double w0_2 = (params.c_nm_per_rad + params.gamma_nm) / params.j_kg_m2;
+  const double wd = std::sqrt(w0_2 - 0.25 * c * c);
+  const double th0 = 1e-6, v0 = 3e-6, interval = 0.137;
+  const double bq = (v0 + 0.5 * c * th0) / wd;
+  const auto theta = [&](double t) {
+    return std::exp(-0.5 * c * t) * (th0 * std::cos(wd * t) + bq * std::sin(wd * t));
+  };
+  StepControl sc;
+  sc.rtol = 1e-11;
+  sc.atol = 1e-19;
+  const int chunks = 30;
+  ChunkRecorder got({{0, 0, th0, v0}}, chunks);
+  RunLanesAdaptive(KernelCoefficientsFor(p), sc, interval, &got);
+  ASSERT_EQ(got.states_[0].size(), std::size_t(chunks));
+  for (int q = 1; q <= chunks; ++q)
+    EXPECT_NEAR(got.states_[0][q - 1][0], theta(q * interval), 1e-9 * th0) << q;
+}
+
+// Trajectories through the coils under constant currents (I1 = −I2 and I1 = I2, both models)
+// against SUNDIALS at rtol 1e-12 at each report time over 3 s: within 1e-4 rad at rtol 1e-8 and
+// within 1e-7 rad at rtol 1e-11 (measured: 1.3e-5 and 2.4e-8 rad at worst, model 1 at I1 = I2),
+// the sum of the errors falling by more than 100 between the two.
+TEST(AdaptiveConstantLanes, AgreesWithSundials) {
+  for (ModelKind kind : {ModelKind::kCharges, ModelKind::kFitted}) {
+    for (const Currents currents : {Currents{-1, 1}, Currents{1, 1}}) {
+      const Pendulum p(kind, Params(kPi / 6), std::make_shared<ConstantDrive>(currents));
+      std::vector<LaneStart> starts;
+      for (int i = 0; i < 6; ++i)
+        starts.push_back({currents.i1_a, currents.i2_a, -2.0 + 0.8 * i, 9.0 - 3.0 * i});
+      std::vector<TrajectoryResult> reference;
+      for (const LaneStart& s : starts) {
+        IntegratorOptions io;
+        io.rtol = 1e-12;
+        io.atol = 1e-14;
+        TrajectoryRequest req;
+        req.y0 = {s.theta, s.velocity};
+        req.t_end = 3.0;
+        for (int q = 1; q <= 30; ++q) req.output_times.push_back(0.1 * q);
+        req.output_times.back() = req.t_end;
+        reference.push_back(Integrate(p, req, io));
+        ASSERT_TRUE(reference.back().ok()) << reference.back().message;
+        ASSERT_EQ(reference.back().states.size(), 30u);
+      }
+      double error_sum[2] = {0, 0};
+      for (int t = 0; t < 2; ++t) {
+        StepControl c;
+        c.rtol = c.atol = t == 0 ? 1e-8 : 1e-11;
+        const double tolerance = t == 0 ? 1e-4 : 1e-7;
+        ChunkRecorder got(starts, 30);
+        RunLanesAdaptive(KernelCoefficientsFor(p), c, 0.1, &got);
+        for (std::size_t i = 0; i < starts.size(); ++i) {
+          for (int q = 0; q < 30; ++q) {
+            const auto& r = reference[i].states[q];
+            EXPECT_NEAR(got.states_[i][q][0], r[0], tolerance) << i << " " << q;
+            EXPECT_NEAR(got.states_[i][q][1], r[1], 20 * tolerance) << i << " " << q;
+            error_sum[t] += std::abs(got.states_[i][q][0] - r[0]);
+          }
+        }
+      }
+      EXPECT_LT(error_sum[1], 0.01 * error_sum[0]) << int(kind) << " " << currents.i1_a;
+    }
+  }
+}
+
 TEST(AdaptiveLanes, ResultsIndependentOfLane) {
   const Pendulum p(ModelKind::kCharges, Params(kPi / 10), std::make_shared<SineDrive>(1, 1, 1, 0));
   const KernelCoefficients k = KernelCoefficientsFor(p);

@@ -303,6 +303,30 @@ TEST(Basins, SymmetricCurrentsGiveMirroredBasins) {
   EXPECT_GE(mirrored, static_cast<int>(0.97 * nt * nv));
 }
 
+// The two methods label the same grid alike but for cells on a basin boundary, and the adaptive
+// one takes fewer steps than RK4's 1 ms (its step counts are reported; RK4's are not).
+TEST(Basins, AdaptiveAndRk4Agree) {
+  const Pendulum p(ModelKind::kFitted, Params(kPi / 6),
+                   std::make_shared<ConstantDrive>(Currents{-1.0, 1.0}));
+  BasinOptions o = SmallBasins();
+  o.exit_check_sample = o.reference_sample = 0;
+  ASSERT_EQ(o.method, StepMethod::kDopri5);  // the default
+  const BasinResult adaptive = ComputeBasins(p, o);
+  o.method = StepMethod::kRk4;
+  const BasinResult rk4 = ComputeBasins(p, o);
+  int same = 0;
+  for (std::size_t i = 0; i < rk4.labels.size(); ++i) same += rk4.labels[i] == adaptive.labels[i];
+  EXPECT_GE(same, static_cast<int>(0.98 * rk4.labels.size()));
+  EXPECT_EQ(rk4.accepted_steps, 0.0);
+  double simulated = 0;  // s, over the integrated cells
+  for (float t : adaptive.capture_time_s) simulated += t;
+  EXPECT_GT(adaptive.accepted_steps, 0.0);
+  EXPECT_LT(adaptive.accepted_steps + adaptive.rejected_steps, simulated / 1e-3);
+  // Capture times are multiples of the check interval.
+  for (float t : adaptive.capture_time_s)
+    EXPECT_NEAR(t / o.check_interval_s, std::round(t / o.check_interval_s), 1e-4);
+}
+
 // Zero currents: one well, every state is captured at once by θ = 0.
 TEST(Basins, SingleWellLabelsEverythingAtOnce) {
   const Pendulum p(ModelKind::kFitted, Params(kPi / 6),

@@ -157,10 +157,11 @@ TEST(HostileSpec, ARunawayEstimateIsRefusedWithItsNumbersAndTheLimitCanBeRaised)
       "analysis: {kind: basins, theta_rad: {from: -3, to: 3, count: 100000}, "
       "velocity_rad_per_s: {from: -1, to: 1, count: 100000}}\n";
   std::string d = Only(basins);
-  EXPECT_TRUE(StartsWith(d,
-                         "t.yaml:5:11: analysis: estimated at about 6e+14 integration steps "
-                         "(1e+10 cells × at most 6e+04 RK4 steps), more than the limit of "
-                         "2e+11"))
+  EXPECT_TRUE(StartsWith(
+      d,
+      "t.yaml:5:11: analysis: estimated at about 6e+14 integration steps "
+      "(1e+10 cells × at most 6e+04 adaptive steps at about one per ms), more than the limit of "
+      "2e+11"))
       << d;
   EXPECT_NE(d.find("MAGPEND_MAX_STEPS"), std::string::npos);
   // Raised for the steps, the memory (10^10 table rows) is still too much.

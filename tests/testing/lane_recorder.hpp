@@ -1,6 +1,7 @@
 // lane_recorder.hpp: what the ensemble tests share: the paper's parameters at a coil angle (σ from
 // its fit to model 2) and a swept-lane source that records every trajectory's strobe points and
-// extrema for a fixed list of starts, each run for a fixed number of periods.
+// extrema for a fixed list of starts, each run for a fixed number of periods, and its counterpart
+// for constant currents (ChunkRecorder).
 //
 //   test::Recorder r(starts, 2);  RunSweptLanes(k, &r, options);  use(r.strobe_[i], r.maxima_[i]);
 #pragma once
@@ -52,6 +53,30 @@ class Recorder final : public SweptLaneSource {
   std::vector<std::size_t> lane_item_;
   std::vector<std::vector<std::array<double, 2>>> strobe_;
   std::vector<std::vector<double>> maxima_, minima_;
+};
+
+// The same for RunLanes' sources (constant currents): every trajectory's state after each chunk.
+class ChunkRecorder final : public LaneSource {
+ public:
+  ChunkRecorder(std::vector<LaneStart> starts, int chunks)
+      : starts_(std::move(starts)), chunks_(chunks), states_(starts_.size()) {}
+  bool Load(int lane, LaneStart* start) override {
+    if (next_ >= starts_.size()) return false;
+    if (lane_item_.size() <= std::size_t(lane)) lane_item_.resize(std::size_t(lane) + 1);
+    lane_item_[std::size_t(lane)] = next_;
+    *start = starts_[next_++];
+    return true;
+  }
+  bool AfterChunk(int lane, double theta, double velocity, double, double) override {
+    auto& s = states_[lane_item_[std::size_t(lane)]];
+    s.push_back({theta, velocity});
+    return static_cast<int>(s.size()) == chunks_;
+  }
+  std::vector<LaneStart> starts_;
+  int chunks_;
+  std::size_t next_ = 0;
+  std::vector<std::size_t> lane_item_;
+  std::vector<std::vector<std::array<double, 2>>> states_;
 };
 
 }  // namespace magpend::test
