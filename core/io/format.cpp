@@ -26,7 +26,8 @@ std::string FormatNumber(double v, int significant, Sign sign) {
 }
 
 std::string DisplayNumber(double v, int significant) {
-  std::string s = FormatNumber(v, significant);
+  // −0 (e.g. a root at −1e-17 rounded for a label) reads as zero.
+  std::string s = FormatNumber(v == 0.0 ? 0.0 : v, significant);
   if (!s.empty() && s[0] == '-') s.replace(0, 1, "\u2212");
   return s;
 }

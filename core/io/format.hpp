@@ -24,7 +24,7 @@ enum class Sign { kNegativeOnly, kAlways };
 std::string FormatNumber(double v, int significant = 6, Sign sign = Sign::kNegativeOnly);
 
 // FormatNumber for a reader: the same digits with a true minus sign (U+2212), as figures and the
-// report print numbers.
+// report print numbers; −0 is written "0".
 std::string DisplayNumber(double v, int significant = 6);
 
 // v with `decimals` digits after the point (printf "%.*f").
