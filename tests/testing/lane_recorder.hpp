@@ -24,58 +24,62 @@ inline PendulumParameters Params(double alpha) {
   return p;
 }
 
-class Recorder final : public SweptLaneSource {
+// The fixed list of starts both recorders hand out, and which start each lane holds.
+template <class Start>
+class LaneStarts {
  public:
-  Recorder(std::vector<SweptLaneStart> starts, int periods)
-      : starts_(std::move(starts)),
-        periods_(periods),
-        strobe_(starts_.size()),
-        maxima_(starts_.size()),
-        minima_(starts_.size()) {}
-  bool Load(int lane, SweptLaneStart* start) override {
+  explicit LaneStarts(std::vector<Start> starts) : starts_(std::move(starts)) {}
+  // The next start into `lane`, or false when none is left.
+  bool Next(int lane, Start* start) {
     if (next_ >= starts_.size()) return false;
     if (lane_item_.size() <= std::size_t(lane)) lane_item_.resize(std::size_t(lane) + 1);
     lane_item_[std::size_t(lane)] = next_;
     *start = starts_[next_++];
     return true;
   }
+  // The index in starts_ of the trajectory `lane` holds.
+  [[nodiscard]] std::size_t Item(int lane) const { return lane_item_[std::size_t(lane)]; }
+  std::vector<Start> starts_;
+
+ private:
+  std::size_t next_ = 0;
+  std::vector<std::size_t> lane_item_;
+};
+
+class Recorder final : public SweptLaneSource, public LaneStarts<SweptLaneStart> {
+ public:
+  Recorder(std::vector<SweptLaneStart> starts, int periods)
+      : LaneStarts(std::move(starts)),
+        periods_(periods),
+        strobe_(starts_.size()),
+        maxima_(starts_.size()),
+        minima_(starts_.size()) {}
+  bool Load(int lane, SweptLaneStart* start) override { return Next(lane, start); }
   void OnExtremum(int lane, double theta, bool maximum) override {
-    (maximum ? maxima_ : minima_)[lane_item_[std::size_t(lane)]].push_back(theta);
+    (maximum ? maxima_ : minima_)[Item(lane)].push_back(theta);
   }
   bool AfterPeriod(int lane, double theta, double velocity, double, double) override {
-    auto& s = strobe_[lane_item_[std::size_t(lane)]];
+    auto& s = strobe_[Item(lane)];
     s.push_back({theta, velocity});
     return static_cast<int>(s.size()) == periods_;
   }
-  std::vector<SweptLaneStart> starts_;
   int periods_;
-  std::size_t next_ = 0;
-  std::vector<std::size_t> lane_item_;
   std::vector<std::vector<std::array<double, 2>>> strobe_;
   std::vector<std::vector<double>> maxima_, minima_;
 };
 
 // The same for RunLanes' sources (constant currents): every trajectory's state after each chunk.
-class ChunkRecorder final : public LaneSource {
+class ChunkRecorder final : public LaneSource, public LaneStarts<LaneStart> {
  public:
   ChunkRecorder(std::vector<LaneStart> starts, int chunks)
-      : starts_(std::move(starts)), chunks_(chunks), states_(starts_.size()) {}
-  bool Load(int lane, LaneStart* start) override {
-    if (next_ >= starts_.size()) return false;
-    if (lane_item_.size() <= std::size_t(lane)) lane_item_.resize(std::size_t(lane) + 1);
-    lane_item_[std::size_t(lane)] = next_;
-    *start = starts_[next_++];
-    return true;
-  }
+      : LaneStarts(std::move(starts)), chunks_(chunks), states_(starts_.size()) {}
+  bool Load(int lane, LaneStart* start) override { return Next(lane, start); }
   bool AfterChunk(int lane, double theta, double velocity, double, double) override {
-    auto& s = states_[lane_item_[std::size_t(lane)]];
+    auto& s = states_[Item(lane)];
     s.push_back({theta, velocity});
     return static_cast<int>(s.size()) == chunks_;
   }
-  std::vector<LaneStart> starts_;
   int chunks_;
-  std::size_t next_ = 0;
-  std::vector<std::size_t> lane_item_;
   std::vector<std::vector<std::array<double, 2>>> states_;
 };
 
