@@ -2,7 +2,7 @@
 # A 1000 × 1000 period map (Fig 6a's setup, 25 times the paper's number of cells) on a Slurm
 # cluster: 4 nodes × 32 ranks of one core each. Submit with `sbatch docs/slurm/period-map.sbatch`
 # from a checkout whose build/magpend was built on the cluster with MPI (CMake prints
-# "magpend: MPI ON"); README, "Several processes and machines (MPI)", says how long it takes.
+# "magpend: MPI ON"); docs/mpi.md says how long it takes.
 #SBATCH --job-name=magpend-map
 #SBATCH --nodes=4
 #SBATCH --ntasks-per-node=32
