@@ -1,3 +1,4 @@
 # libmagpend_fits: every Ceres problem of the project (only this folder includes Ceres).
-add_library(magpend_fits STATIC sigma_fit.cpp trajectory_fit.cpp shooting.cpp profile.cpp)
+file(GLOB MAGPEND_FITS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_library(magpend_fits STATIC ${MAGPEND_FITS_SOURCES})
 target_link_libraries(magpend_fits PUBLIC magpend_core PRIVATE Ceres::ceres)
