@@ -27,7 +27,8 @@ endfunction()
 set(S ${PROJECT_SOURCE_DIR})
 file(GLOB MAGPEND_FUZZ_IO CONFIGURE_DEPENDS ${S}/core/io/*.cpp)
 
-magpend_fuzzer(expression_fuzzer expression_fuzzer.cpp ${S}/core/model/expression.cpp)
+magpend_fuzzer(expression_fuzzer expression_fuzzer.cpp ${S}/core/model/expression.cpp
+  ${S}/core/io/number.cpp)
 magpend_fuzzer(csv_log_fuzzer csv_log_fuzzer.cpp ${MAGPEND_FUZZ_IO})
 magpend_fuzzer(lvm_log_fuzzer lvm_log_fuzzer.cpp ${MAGPEND_FUZZ_IO})
 

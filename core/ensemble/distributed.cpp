@@ -19,6 +19,7 @@
 
 #include "core/ensemble/thread_pool.hpp"
 #include "core/ensemble/tiles.hpp"
+#include "core/io/number.hpp"
 
 #ifdef MAGPEND_HAVE_MPI
 #include <mpi.h>
@@ -123,9 +124,8 @@ bool LaunchedAsRank() {
 
 double TimeoutSeconds() {
   if (const char* v = std::getenv("MAGPEND_MPI_TIMEOUT_S")) {
-    char* end = nullptr;
-    const double s = std::strtod(v, &end);
-    if (end != v && s > 0) return s;
+    const std::optional<double> s = ParseNumber(v);
+    if (s && *s > 0) return *s;
   }
   return 600.0;
 }

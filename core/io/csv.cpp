@@ -3,11 +3,13 @@
 #include <cassert>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <limits>
+#include <optional>
 #include <sstream>
 
 #include "core/io/atomic_file.hpp"
+#include "core/io/number.hpp"
+#include "core/io/text_encoding.hpp"
 
 namespace magpend {
 
@@ -81,13 +83,12 @@ Table ReadCsv(const std::filesystem::path& path) {
         row.push_back(std::numeric_limits<double>::quiet_NaN());
         continue;
       }
-      char* end = nullptr;
-      const double v = std::strtod(cells[c].c_str(), &end);
-      if (end != cells[c].c_str() + cells[c].size()) {
+      const std::optional<double> v = ParseNumber(cells[c]);
+      if (!v) {
         throw FileError(path.string() + ":" + std::to_string(line_no) + ": column '" +
-                        t.columns[c] + "': '" + cells[c] + "' is not a number");
+                        t.columns[c] + "': '" + PrintableUtf8(cells[c]) + "' is not a number");
       }
-      row.push_back(v);
+      row.push_back(*v);
     }
     t.rows.push_back(std::move(row));
   }

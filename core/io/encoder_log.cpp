@@ -6,7 +6,6 @@
 
 #include <algorithm>
 #include <cerrno>
-#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -14,6 +13,7 @@
 #include <sstream>
 
 #include "core/io/atomic_file.hpp"
+#include "core/io/number.hpp"
 #include "core/io/text_encoding.hpp"
 
 namespace magpend {
@@ -61,32 +61,24 @@ std::vector<std::string> Split(const std::string& line, char sep) {
   return out;
 }
 
-bool ParsesAsNumber(const std::string& cell) {
-  double v = 0.0;
-  const char* end = cell.data() + cell.size();
-  const auto r = std::from_chars(cell.data(), end, v);
-  return !cell.empty() && r.ec == std::errc() && r.ptr == end;
-}
-
 // A finite number, or a LogError naming the line and the column (with a hint when the cell would
 // be a number with '.' for its ',').
 double Number(const std::string& cell, const std::string& file, int line,
               const std::string& column) {
-  double v = 0.0;
-  const char* end = cell.data() + cell.size();
-  const auto r = std::from_chars(cell.data(), end, v);
-  if (cell.empty() || r.ec != std::errc() || r.ptr != end) {
+  NumberError why = NumberError::kNotANumber;
+  const std::optional<double> v = ParseNumber(cell, &why);
+  if (!v && why == NumberError::kNotFinite)
+    ThrowLogError(file, line, "column '" + column + "': " + cell + " is not finite");
+  if (!v) {
     std::string comma = cell;
     std::replace(comma.begin(), comma.end(), ',', '.');
-    const std::string hint = comma != cell && ParsesAsNumber(comma)
+    const std::string hint = comma != cell && ParseNumber(comma)
                                  ? " (a decimal comma: magpend logs write '.' as the decimal point)"
                                  : "";
     ThrowLogError(file, line,
                   "column '" + column + "': '" + PrintableUtf8(cell) + "' is not a number" + hint);
   }
-  if (!std::isfinite(v))
-    ThrowLogError(file, line, "column '" + column + "': " + cell + " is not finite");
-  return v;
+  return *v;
 }
 
 double HeaderNumber(const std::map<std::string, std::string>& meta,
@@ -327,9 +319,9 @@ EncoderLog ParseEncoderLog(const std::string& input, const std::string& file) {
       const auto colon = body.find(':');
       if (colon == std::string::npos) continue;  // a plain comment
       // Header values are kept (metadata) and printed: they must be text in UTF-8.
-      if (std::size_t bad = 0; !IsValidUtf8(body, &bad)) {
+      if (const std::optional<Utf8Problem> bad = FindInvalidUtf8(body)) {
         char hex[8];
-        std::snprintf(hex, sizeof hex, "0x%02X", static_cast<unsigned char>(body[bad]));
+        std::snprintf(hex, sizeof hex, "0x%02X", bad->byte);
         ThrowLogError(file, number,
                       std::string("the header line '")
                           .append(PrintableUtf8(body))

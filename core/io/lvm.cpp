@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include "core/io/atomic_file.hpp"
+#include "core/io/number.hpp"
 #include "core/io/text_encoding.hpp"
 
 namespace magpend {
@@ -148,10 +149,9 @@ std::string Parser::Text(std::size_t k) const {
   const std::string& raw = lines_[k];
   const int line = static_cast<int>(k) + 1;
   if (encoding_ == TextEncoding::kUtf8) {
-    std::size_t bad = 0;
-    if (!IsValidUtf8(raw, &bad)) {
+    if (const std::optional<Utf8Problem> bad = FindInvalidUtf8(raw)) {
       char hex[8];
-      std::snprintf(hex, sizeof hex, "0x%02X", static_cast<unsigned char>(raw[bad]));
+      std::snprintf(hex, sizeof hex, "0x%02X", bad->byte);
       Fail(line, "the text '" + PrintableUtf8(Trim(raw)) + "' is not valid UTF-8 (byte " + hex +
                      "): the file was written in a Windows code page; name it with encoding: "
                      "windows-1250 (Polish, Czech, Hungarian, ... systems) or windows-1252 "
@@ -176,17 +176,16 @@ double Parser::NumberCell(const std::string& cell, int line, const std::string& 
                      "' has a '.', but the file's Decimal_Separator is ','");
     std::replace(c.begin(), c.end(), ',', '.');
   }
-  double v = 0.0;
-  const char* end = c.data() + c.size();
-  const auto r = std::from_chars(c.data(), end, v);
-  if (c.empty() || r.ec != std::errc() || r.ptr != end) {
+  NumberError why = NumberError::kNotANumber;
+  const std::optional<double> v = ParseNumber(c, &why);
+  if (!v && why == NumberError::kNotFinite) Fail(line, what + ": " + cell + " is not finite");
+  if (!v) {
     std::string hint;
     if (decimal_ == '.' && cell.find(',') != std::string::npos)
       hint = " (the file's Decimal_Separator is '.', so a ',' cannot be in a number)";
     Fail(line, what + ": '" + PrintableUtf8(cell) + "' is not a number" + hint);
   }
-  if (!std::isfinite(v)) Fail(line, what + ": " + cell + " is not finite");
-  return v;
+  return *v;
 }
 
 // A count of the header (Channels, Samples): a whole number from 0 to 2^53, the largest
@@ -205,9 +204,8 @@ bool Parser::IsDataRow(const std::string& line) const {
   if (first.empty()) return true;  // X_Columns No: an empty X cell
   std::string c = first;
   if (decimal_ == ',') std::replace(c.begin(), c.end(), ',', '.');
-  double v = 0.0;
-  const auto r = std::from_chars(c.data(), c.data() + c.size(), v);
-  return r.ec == std::errc() && r.ptr == c.data() + c.size();
+  NumberError why = NumberError::kNotANumber;
+  return ParseNumber(c, &why) || why == NumberError::kNotFinite;
 }
 
 // The file header from line `first` (its "LabVIEW Measurement" line) to its end marker; returns

@@ -4,6 +4,10 @@
 #include <cctype>
 #include <cstdint>
 #include <cstdio>
+#include <optional>
+#include <string>
+
+#include "core/io/utf8.hpp"
 
 namespace magpend {
 
@@ -51,32 +55,6 @@ void AppendUtf8(std::uint32_t cp, std::string* out) {
   }
 }
 
-// The length of the valid UTF-8 sequence at s[i], or 0 when the bytes there are not one.
-std::size_t SequenceLength(std::string_view s, std::size_t i) {
-  const auto b = [&](std::size_t k) { return static_cast<unsigned char>(s[k]); };
-  const unsigned char c = b(i);
-  if (c < 0x80) return 1;
-  std::size_t n;
-  std::uint32_t cp;
-  if (c >= 0xC2 && c <= 0xDF) {
-    n = 2, cp = c & 0x1F;
-  } else if (c >= 0xE0 && c <= 0xEF) {
-    n = 3, cp = c & 0x0F;
-  } else if (c >= 0xF0 && c <= 0xF4) {
-    n = 4, cp = c & 0x07;
-  } else {
-    return 0;  // a continuation byte, an overlong lead (C0, C1) or beyond U+10FFFF (F5..FF)
-  }
-  if (i + n > s.size()) return 0;
-  for (std::size_t k = 1; k < n; ++k) {
-    if ((b(i + k) & 0xC0) != 0x80) return 0;
-    cp = (cp << 6) | (b(i + k) & 0x3F);
-  }
-  if ((n == 3 && cp < 0x800) || (n == 4 && (cp < 0x10000 || cp > 0x10FFFF))) return 0;
-  if (cp >= 0xD800 && cp <= 0xDFFF) return 0;  // surrogates are not characters
-  return n;
-}
-
 std::string Hex(unsigned char c) {
   char buf[8];
   std::snprintf(buf, sizeof buf, "0x%02X", c);
@@ -108,24 +86,11 @@ const char* TextEncodingName(TextEncoding e) {
 
 const char* TextEncodingChoices() { return "utf-8, windows-1250, windows-1252"; }
 
-bool IsValidUtf8(std::string_view s, std::size_t* first_bad) {
-  for (std::size_t i = 0; i < s.size();) {
-    const std::size_t n = SequenceLength(s, i);
-    if (n == 0) {
-      if (first_bad != nullptr) *first_bad = i;
-      return false;
-    }
-    i += n;
-  }
-  return true;
-}
-
 std::string ToUtf8(std::string_view s, TextEncoding from) {
   if (from == TextEncoding::kUtf8) {
-    std::size_t bad = 0;
-    if (!IsValidUtf8(s, &bad))
-      throw EncodingError("byte " + Hex(static_cast<unsigned char>(s[bad])) + " at offset " +
-                          std::to_string(bad) + " is not valid UTF-8");
+    if (const std::optional<Utf8Problem> bad = FindInvalidUtf8(s))
+      throw EncodingError("byte " + Hex(bad->byte) + " at offset " + std::to_string(bad->offset) +
+                          " is not valid UTF-8");
     return std::string(s);
   }
   const auto& table = from == TextEncoding::kWindows1250 ? kWindows1250 : kWindows1252;
@@ -148,7 +113,7 @@ std::string ToUtf8(std::string_view s, TextEncoding from) {
 std::string PrintableUtf8(std::string_view s) {
   std::string out;
   for (std::size_t i = 0; i < s.size();) {
-    const std::size_t n = SequenceLength(s, i);
+    const std::size_t n = Utf8SequenceLength(s, i);
     if (n == 0) {
       out += "\\x" + Hex(static_cast<unsigned char>(s[i])).substr(2);
       ++i;

@@ -5,8 +5,9 @@
 // Europe; a file does not say which. A byte sequence that is not valid UTF-8 is the cue that the
 // text is in a code page; the reader then asks the user to name it (there is no reliable guess).
 //
-//   std::size_t bad;
-//   if (!IsValidUtf8(name, &bad)) ...                       // bad: offset of the first bad byte
+// Whether a text is valid UTF-8, and where it stops being so, is core/io/utf8.hpp's (one
+// validator for the project).
+//
 //   std::string utf8 = ToUtf8("K\xB9t", TextEncoding::kWindows1250);   // "Kąt"
 #pragma once
 
@@ -14,6 +15,8 @@
 #include <stdexcept>
 #include <string>
 #include <string_view>
+
+#include "core/io/utf8.hpp"
 
 namespace magpend {
 
@@ -25,10 +28,6 @@ std::optional<TextEncoding> ParseTextEncoding(std::string_view name);
 const char* TextEncodingName(TextEncoding e);  // "utf-8", "windows-1250", "windows-1252"
 // The names ParseTextEncoding accepts, for messages: "utf-8, windows-1250, windows-1252".
 const char* TextEncodingChoices();
-
-// Whether s is well-formed UTF-8 (no overlong forms, surrogates or code points above U+10FFFF);
-// when not, *first_bad (if given) is the offset of the first byte that is not.
-bool IsValidUtf8(std::string_view s, std::size_t* first_bad = nullptr);
 
 // Thrown by ToUtf8 for a byte the code page leaves undefined (e.g. 0x81 in Windows-1252) or for
 // invalid UTF-8 when the encoding is UTF-8; the message names the byte and the encoding.

@@ -7,6 +7,7 @@
 #include <numbers>
 #include <string>
 
+#include "core/io/number.hpp"
 #include "core/io/utf8.hpp"
 
 namespace magpend {
@@ -139,12 +140,11 @@ class Parser {
     }
     if (pos_ < s_.size() &&
         (std::isdigit(static_cast<unsigned char>(s_[pos_])) || s_[pos_] == '.')) {
-      const std::string rest(s_.substr(pos_));
-      char* end = nullptr;
-      const double v = std::strtod(rest.c_str(), &end);
-      if (end == rest.c_str()) Fail("malformed number");
-      pos_ += static_cast<std::size_t>(end - rest.c_str());
-      return v;
+      const NumberPrefix n = ParseNumberPrefix(s_.substr(pos_));
+      if (n.out_of_range) Fail("number out of the range of a double");
+      if (n.length == 0) Fail("malformed number");
+      pos_ += n.length;
+      return n.value;
     }
     if (pos_ >= s_.size()) Fail("unexpected end of expression");
     Fail("unexpected '" + Character() + "'");

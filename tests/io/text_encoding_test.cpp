@@ -8,10 +8,11 @@ namespace magpend {
 namespace {
 
 TEST(TextEncoding, ValidatesUtf8) {
-  std::size_t bad = 99;
   EXPECT_TRUE(IsValidUtf8("Kąt ° π €"));
-  EXPECT_FALSE(IsValidUtf8("K\xB9t", &bad));
-  EXPECT_EQ(bad, 1u);
+  const std::optional<Utf8Problem> bad = FindInvalidUtf8("K\xB9t");
+  ASSERT_TRUE(bad.has_value());
+  EXPECT_EQ(bad->offset, 1u);
+  EXPECT_EQ(bad->byte, 0xB9);
   EXPECT_FALSE(IsValidUtf8("\xC0\xAF"));          // overlong '/'
   EXPECT_FALSE(IsValidUtf8("\xED\xA0\x80"));      // a surrogate
   EXPECT_FALSE(IsValidUtf8("\xE2\x82"));          // truncated €
