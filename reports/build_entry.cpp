@@ -241,16 +241,21 @@ Group EntryCard(const Entry& e, const fs::path& out_dir) {
                                    .Add(" (" + a.value("method", "") + ")"),
                        .style = "small"},
              Media::kHtml);
-    const std::string kind = e.Kind();
-    if (kind == "equilibrium_ramp" || kind == "small_oscillations")
-      card.Add(QuasiStaticAgreement(a, kind == "equilibrium_ramp"), rest);
-    else if (kind == "stepped_sine")
-      card.Add(
-          SteppedSineAgreement(
-              a, e.r["analysis"]["summary"].value("parameter", "") == "frequency_hz" ? "Hz" : "A"),
-          rest);
-    else
-      card.Add(Agreement(a), rest);
+    switch (e.role.agreement) {
+      case AgreementTable::kRamp:
+      case AgreementTable::kTaps:
+        card.Add(QuasiStaticAgreement(a, e.role.agreement == AgreementTable::kRamp), rest);
+        break;
+      case AgreementTable::kSteppedSine:
+        card.Add(SteppedSineAgreement(
+                     a, e.r["analysis"]["summary"].value("parameter", "") == "frequency_hz" ? "Hz"
+                                                                                            : "A"),
+                 rest);
+        break;
+      case AgreementTable::kGeneric:
+        card.Add(Agreement(a), rest);
+        break;
+    }
   }
   card.Add(FilesAndProvenance(e), Media::kHtml);
   return card;

@@ -425,7 +425,7 @@ List FigureClaims(const std::vector<GroupClaim>& claims) {
 Text FigureColumns(const std::vector<const Entry*>& group, const PaperFigure& figure) {
   std::vector<const Entry*> cols[3];  // model 1 (and the approximate model), model 2, experiment
   for (const Entry* e : group) {
-    if (e->Kind() == "composite") continue;
+    if (e->Composite()) continue;
     const std::string label = e->Label();
     const int c = label.rfind("experiment", 0) == 0 ? 2 : (e->ModelTwo() ? 1 : 0);
     cols[c].push_back(e);
@@ -489,17 +489,17 @@ void AddFigureSection(const std::vector<Entry>& entries, const PaperFigure& figu
 // The experiments on periodic orbits: the two orbit kinds, and the brute-force diagrams their
 // continuations are drawn over (`over`).
 bool IsOrbitEntry(const Entry& e, const std::set<std::string>& overs) {
-  const std::string k = e.Kind();
-  const bool attractor_map =
-      k == "period_map" && e.ok() && e.r["analysis"]["summary"].contains("attractor_map");
-  return e.figure == 0 && (k == "continuation" || k == "periodic_orbit" ||
-                           k == "bifurcation_curves" || attractor_map || overs.count(e.id) > 0);
+  const Structure k = e.role.structure;
+  const bool attractor_map = k == Structure::kAttractorMap && e.ok() &&
+                             e.r["analysis"]["summary"].contains("attractor_map");
+  return e.figure == 0 && (k == Structure::kContinuation || k == Structure::kOrbit ||
+                           k == Structure::kCurves || attractor_map || overs.count(e.id) > 0);
 }
 
 std::set<std::string> OrbitOvers(const std::vector<Entry>& entries) {
   std::set<std::string> overs;
   for (const Entry& e : entries)
-    if (e.ok() && e.Kind() == "continuation") {
+    if (e.ok() && e.role.structure == Structure::kContinuation) {
       const std::string o = e.r["analysis"]["summary"].value("over", std::string());
       if (!o.empty()) overs.insert(o);
     }
@@ -689,58 +689,53 @@ Table ClassCheckTable(const std::vector<const Entry*>& runs) {
   return t;
 }
 
-void AddBifurcationStructure(const std::vector<Entry>& entries, const fs::path& out_dir,
-                             Document* doc) {
+// The experiments of the section "Beyond the paper: the bifurcation structure", by their part.
+struct StructureEntries {
+  std::vector<const Entry*> all, continuations, upos, curves, attractors, checked;
+};
+
+StructureEntries GatherStructure(const std::vector<Entry>& entries) {
   const std::set<std::string> overs = OrbitOvers(entries);
-  std::vector<const Entry*> all, continuations, upos, curves, attractors;
+  StructureEntries s;
   for (const Entry& e : entries) {
+    if (e.ok() && e.role.structure == Structure::kClassChecks &&
+        e.r["analysis"]["summary"].contains("class_checks"))
+      s.checked.push_back(&e);
     if (!IsOrbitEntry(e, overs)) continue;
-    all.push_back(&e);
+    s.all.push_back(&e);
     if (!e.ok()) continue;
-    if (e.Kind() == "continuation") continuations.push_back(&e);
-    if (e.Kind() == "bifurcation_curves") curves.push_back(&e);
-    if (e.Kind() == "period_map") attractors.push_back(&e);
-    if (e.Kind() == "periodic_orbit" &&
+    if (e.role.structure == Structure::kContinuation) s.continuations.push_back(&e);
+    if (e.role.structure == Structure::kCurves) s.curves.push_back(&e);
+    if (e.role.structure == Structure::kAttractorMap) s.attractors.push_back(&e);
+    if (e.role.structure == Structure::kOrbit &&
         e.r["analysis"]["summary"].value("search", std::string()) == "close_returns")
-      upos.push_back(&e);
+      s.upos.push_back(&e);
   }
-  std::vector<const Entry*> checked;
-  for (const Entry& e : entries)
-    if (e.ok() && e.Kind() == "bifurcation" && e.r["analysis"]["summary"].contains("class_checks"))
-      checked.push_back(&e);
-  if (all.empty() && checked.empty()) return;
-  doc->Add(Heading{.title = "Beyond the paper: the bifurcation structure",
-                   .id = "bifurcation-structure",
-                   .short_title = "Bifurcation structure"});
-  doc->Add(Paragraph{
-      .text = "The paper reads its diagrams by brute force: integrate, strobe, count. Here the "
-              "periodic orbits are computed as roots of Pⁿ(x) − x (Newton shooting, the monodromy "
-              "from the variational equations), stable and unstable alike, with their Floquet "
-              "multipliers; continued in one parameter by pseudo-arclength with folds, period "
-              "doublings (PD) and Neimark–Sacker points located by their test functions; switched "
-              "at each period doubling onto the period-2n branch (predictor along the eigenvector "
-              "of the multiplier −1), so that a cascade is followed; and found inside the chaos "
-              "from the close returns of a long chaotic trajectory.",
-      .style = "small"});
+  return s;
+}
+
+void AddDoublings(const std::vector<const Entry*>& continuations, Document* doc) {
   bool any_pd = false;
   for (const Entry* e : continuations)
     any_pd |= !e->r["analysis"]["summary"].value("period_doubling_check", json::array()).empty();
-  if (any_pd) {
-    int compared = 0, within = 0;
-    for (const Entry* e : continuations) {
-      compared += e->r["analysis"]["summary"].value("doublings_compared", 0);
-      within += e->r["analysis"]["summary"].value("doublings_within_step", 0);
-    }
-    doc->Add(Paragraph{
-        .text = Text()
-                    .Bold("Period doublings against the brute force")
-                    .Add(": " + std::to_string(within) + " of " + std::to_string(compared) +
-                         " doublings found by continuation lie within one sweep "
-                         "step of the nearest n → 2n change of the diagram's "
-                         "period codes (same n)."),
-        .style = "small"});
-    doc->Add(DoublingTable(continuations));
+  if (!any_pd) return;
+  int compared = 0, within = 0;
+  for (const Entry* e : continuations) {
+    compared += e->r["analysis"]["summary"].value("doublings_compared", 0);
+    within += e->r["analysis"]["summary"].value("doublings_within_step", 0);
   }
+  doc->Add(
+      Paragraph{.text = Text()
+                            .Bold("Period doublings against the brute force")
+                            .Add(": " + std::to_string(within) + " of " + std::to_string(compared) +
+                                 " doublings found by continuation lie within one sweep "
+                                 "step of the nearest n → 2n change of the diagram's "
+                                 "period codes (same n)."),
+                .style = "small"});
+  doc->Add(DoublingTable(continuations));
+}
+
+void AddSimulationChecks(const std::vector<const Entry*>& continuations, Document* doc) {
   for (const Entry* e : continuations) {
     const json& sm = e->r["analysis"]["summary"];
     if (!sm.contains("simulation_check") || !sm["simulation_check"].is_object()) continue;
@@ -760,78 +755,110 @@ void AddBifurcationStructure(const std::vector<Entry>& entries, const fs::path& 
                          " rad); the others settled on another response."),
         .style = "small"});
   }
-  if (!upos.empty()) {
-    doc->Add(Paragraph{
-        .text = Text()
-                    .Bold("Unstable periodic orbits inside the chaos")
-                    .Add(": every orbit of period 1–6 that Newton shooting finds from the close "
-                         "returns of one long chaotic trajectory, counted once up to a cyclic "
-                         "shift of its strobe points, when its residual is below the absolute "
-                         "bound (max_residual). With multiple shooting (nodes_per_period) the "
-                         "residual is the largest mismatch of a segment's end and the next "
-                         "node, so orbits whose |μ| reaches 1e8 converge; single shooting's "
-                         "‖Pⁿ(x) − x‖ carries the integration error times ‖M‖ and stops near "
-                         "|μ| = 1e3. The paper's closing section names chaos "
-                         "control as future work: these are the orbits such control would "
-                         "stabilise."),
-        .style = "small"});
-    doc->Add(UpoTable(upos));
+}
+
+void AddUnstableOrbits(const std::vector<const Entry*>& upos, Document* doc) {
+  if (upos.empty()) return;
+  doc->Add(Paragraph{
+      .text = Text()
+                  .Bold("Unstable periodic orbits inside the chaos")
+                  .Add(": every orbit of period 1–6 that Newton shooting finds from the close "
+                       "returns of one long chaotic trajectory, counted once up to a cyclic "
+                       "shift of its strobe points, when its residual is below the absolute "
+                       "bound (max_residual). With multiple shooting (nodes_per_period) the "
+                       "residual is the largest mismatch of a segment's end and the next "
+                       "node, so orbits whose |μ| reaches 1e8 converge; single shooting's "
+                       "‖Pⁿ(x) − x‖ carries the integration error times ‖M‖ and stops near "
+                       "|μ| = 1e3. The paper's closing section names chaos "
+                       "control as future work: these are the orbits such control would "
+                       "stabilise."),
+      .style = "small"});
+  doc->Add(UpoTable(upos));
+}
+
+void AddCurves(const std::vector<const Entry*>& curves, Document* doc) {
+  if (curves.empty()) return;
+  Text t = Text()
+               .Bold("Curves of folds and period doublings over the period maps")
+               .Add(
+                   ": each located fold and period doubling of a seed orbit's branch in f is "
+                   "followed in (Im, f) by two-parameter continuation of "
+                   "(Pⁿ(x) − x, det(M ∓ I)) = 0. A curve separates classes where the map's "
+                   "cells 1.5 cells to either side of it differ.");
+  for (const Entry* e : curves) {
+    const json mc = e->r["analysis"]["summary"].value("map_comparison", json::object());
+    if (mc.empty()) continue;
+    t.Add(" " + e->id + ": " + std::to_string(mc.value("boundaries_near_a_curve", 0)) + " of " +
+          std::to_string(mc.value("boundaries_with_periodic_side", 0)) +
+          " class boundaries with a periodic side lie within 2 cells of a curve (" +
+          std::to_string(mc.value("periodic_periodic_near_a_curve", 0)) + " of " +
+          std::to_string(mc.value("periodic_periodic_boundaries", 0)) +
+          " between two periodic classes); the others are not explained by the curves "
+          "followed.");
   }
-  if (!curves.empty()) {
-    Text t = Text()
-                 .Bold("Curves of folds and period doublings over the period maps")
-                 .Add(
-                     ": each located fold and period doubling of a seed orbit's branch in f is "
-                     "followed in (Im, f) by two-parameter continuation of "
-                     "(Pⁿ(x) − x, det(M ∓ I)) = 0. A curve separates classes where the map's "
-                     "cells 1.5 cells to either side of it differ.");
-    for (const Entry* e : curves) {
-      const json mc = e->r["analysis"]["summary"].value("map_comparison", json::object());
-      if (mc.empty()) continue;
-      t.Add(" " + e->id + ": " + std::to_string(mc.value("boundaries_near_a_curve", 0)) + " of " +
-            std::to_string(mc.value("boundaries_with_periodic_side", 0)) +
-            " class boundaries with a periodic side lie within 2 cells of a curve (" +
-            std::to_string(mc.value("periodic_periodic_near_a_curve", 0)) + " of " +
-            std::to_string(mc.value("periodic_periodic_boundaries", 0)) +
-            " between two periodic classes); the others are not explained by the curves "
-            "followed.");
-    }
-    doc->Add(Paragraph{.text = t, .style = "small"});
-    doc->Add(CurveTable(curves));
-  }
-  if (!attractors.empty()) {
-    doc->Add(Paragraph{
-        .text =
-            Text()
-                .Bold("Attractor maps")
-                .Add(": the paper's maps classify after a fixed transient, so a long chaotic "
-                     "transient counts as chaos. Beside each map below, every cell still of "
-                     "class 11 (more than 10 or chaotic) goes on from the same initial state up "
-                     "to the cap (the early exit stops it once its strobe repeats) and is "
-                     "classified again; claims 5–7 are read on both maps."),
-        .style = "small"});
-    doc->Add(AttractorTable(attractors));
-  }
-  if (!checked.empty()) {
-    doc->Add(Paragraph{
-        .text = Text()
-                    .Bold("Classes checked by shooting")
-                    .Add(": on the bifurcation diagrams, every value whose period class and λ₁ "
-                         "disagree (a periodic class with λ₁ ≥ 0.02 s⁻¹, or class 11 with λ₁ ≤ "
-                         "−0.02 s⁻¹) is shot from its last strobe point. A stable orbit of the "
-                         "class confirms it (λ₁ over the short accumulation was wrong); class 11 "
-                         "takes the period of a stable orbit found from the close returns there (a "
-                         "transient still contracting); an unstable orbit turns a periodic class "
-                         "into 11. A value at rest with λ₁ > 0 sits on an unstable equilibrium "
-                         "(θ = 0 in phase, exactly, by symmetry): no orbit to shoot, counted "
-                         "apart. Claim 8 is read again on the classes after the check. The "
-                         "values whose periodic class λ₁ confirms (λ₁ ≤ −0.02 s⁻¹) are shot too: "
-                         "each should have a stable orbit of its period there."),
-        .style = "small"});
-    doc->Add(ClassCheckTable(checked));
-  }
+  doc->Add(Paragraph{.text = t, .style = "small"});
+  doc->Add(CurveTable(curves));
+}
+
+void AddAttractorMaps(const std::vector<const Entry*>& attractors, Document* doc) {
+  if (attractors.empty()) return;
+  doc->Add(Paragraph{
+      .text = Text()
+                  .Bold("Attractor maps")
+                  .Add(": the paper's maps classify after a fixed transient, so a long chaotic "
+                       "transient counts as chaos. Beside each map below, every cell still of "
+                       "class 11 (more than 10 or chaotic) goes on from the same initial state up "
+                       "to the cap (the early exit stops it once its strobe repeats) and is "
+                       "classified again; claims 5–7 are read on both maps."),
+      .style = "small"});
+  doc->Add(AttractorTable(attractors));
+}
+
+void AddClassChecks(const std::vector<const Entry*>& checked, Document* doc) {
+  if (checked.empty()) return;
+  doc->Add(Paragraph{
+      .text = Text()
+                  .Bold("Classes checked by shooting")
+                  .Add(": on the bifurcation diagrams, every value whose period class and λ₁ "
+                       "disagree (a periodic class with λ₁ ≥ 0.02 s⁻¹, or class 11 with λ₁ ≤ "
+                       "−0.02 s⁻¹) is shot from its last strobe point. A stable orbit of the "
+                       "class confirms it (λ₁ over the short accumulation was wrong); class 11 "
+                       "takes the period of a stable orbit found from the close returns there (a "
+                       "transient still contracting); an unstable orbit turns a periodic class "
+                       "into 11. A value at rest with λ₁ > 0 sits on an unstable equilibrium "
+                       "(θ = 0 in phase, exactly, by symmetry): no orbit to shoot, counted "
+                       "apart. Claim 8 is read again on the classes after the check. The "
+                       "values whose periodic class λ₁ confirms (λ₁ ≤ −0.02 s⁻¹) are shot too: "
+                       "each should have a stable orbit of its period there."),
+      .style = "small"});
+  doc->Add(ClassCheckTable(checked));
+}
+
+void AddBifurcationStructure(const std::vector<Entry>& entries, const fs::path& out_dir,
+                             Document* doc) {
+  const StructureEntries s = GatherStructure(entries);
+  if (s.all.empty() && s.checked.empty()) return;
+  doc->Add(Heading{.title = "Beyond the paper: the bifurcation structure",
+                   .id = "bifurcation-structure",
+                   .short_title = "Bifurcation structure"});
+  doc->Add(Paragraph{
+      .text = "The paper reads its diagrams by brute force: integrate, strobe, count. Here the "
+              "periodic orbits are computed as roots of Pⁿ(x) − x (Newton shooting, the monodromy "
+              "from the variational equations), stable and unstable alike, with their Floquet "
+              "multipliers; continued in one parameter by pseudo-arclength with folds, period "
+              "doublings (PD) and Neimark–Sacker points located by their test functions; switched "
+              "at each period doubling onto the period-2n branch (predictor along the eigenvector "
+              "of the multiplier −1), so that a cascade is followed; and found inside the chaos "
+              "from the close returns of a long chaotic trajectory.",
+      .style = "small"});
+  AddDoublings(s.continuations, doc);
+  AddSimulationChecks(s.continuations, doc);
+  AddUnstableOrbits(s.upos, doc);
+  AddCurves(s.curves, doc);
+  AddAttractorMaps(s.attractors, doc);
+  AddClassChecks(s.checked, doc);
   Group grid{.kind = GroupKind::kGrid};
-  for (const Entry* e : all) grid.Add(EntryCard(*e, out_dir));
+  for (const Entry* e : s.all) grid.Add(EntryCard(*e, out_dir));
   doc->Add(std::move(grid));
 }
 

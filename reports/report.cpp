@@ -44,7 +44,7 @@ ReportSummary WriteReport(const ReportOptions& o) {
   namespace fs = std::filesystem;
   ReportSummary s;
   if (!fs::is_directory(o.out_dir)) throw FileError("no output folder " + o.out_dir.string());
-  const std::vector<Entry> entries = report::LoadEntries(o.out_dir);
+  const std::vector<Entry> entries = report::LoadEntries(o.out_dir, o.roles);
   const report::Claims claims = report::CollectClaims(entries);
   const std::string profile = Count(entries, claims, &s);
 

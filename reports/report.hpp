@@ -14,13 +14,16 @@
 //                  replaces is kept as manifest.previous.json, not listed in the new one);
 //   experiments/<id>/  the figures, data tables and result.json the pages link to.
 // Every verdict is the one an experiment computed (result.json "claims"); the checklist only
-// combines them (rules in README). All files are written atomically.
+// combines them (the rules: results.hpp). All files are written atomically.
 //
 //   ReportSummary s = WriteReport({.out_dir = "build/out", .report_dir = "build/report"});
 #pragma once
 
 #include <filesystem>
 #include <string>
+#include <vector>
+
+#include "reports/kind_roles.hpp"
 
 namespace magpend {
 
@@ -28,6 +31,7 @@ struct ReportOptions {
   std::filesystem::path out_dir = "build/out";        // the runs' folders
   std::filesystem::path report_dir = "build/report";  // written here
   bool pdf = true;                                    // also report.pdf
+  std::vector<report::KindRole> roles;  // how each kind is presented (pipeline: ReportRoles())
 };
 
 struct ReportSummary {

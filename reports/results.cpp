@@ -78,29 +78,37 @@ std::string EvidenceText(const json& ev, int depth) {
 
 bool Entry::ok() const { return problem.empty() && r.value("status", "") == "ok"; }
 
+bool Entry::Composite() const { return !r.is_null() && r.value("kind", "") == "composite"; }
+
 std::string Entry::Kind() const {
   if (r.is_null()) return "";
-  if (r.value("kind", "") == "composite") return "composite";
+  if (Composite()) return "composite";
   return r.contains("analysis") ? r["analysis"].value("kind", "") : "";
 }
 
 bool Entry::ModelTwo() const {
   return (id.size() > 3 && id.compare(id.size() - 3, 3, "_m2") == 0) ||
-         (!r.is_null() && r.value("model", "") == "2" && Kind() != "fit");
+         (!r.is_null() && r.value("model", "") == "2" && role.source != Source::kFit);
 }
 
 std::string Entry::Label() const {
   if (r.is_null()) return "";
-  const std::string k = Kind();
-  if (k == "composite") return ModelTwo() ? "model 2, composite" : "composite";
-  if (k == "rig") return "experiment (virtual rig)";
-  if (k == "logs") return "experiment (logs)";
-  if (k == "equilibrium_ramp" || k == "small_oscillations" || k == "stepped_sine" ||
-      k == "stepped_sine_map")
-    return r["analysis"]["summary"].value("source", "") == "rig" ? "experiment (virtual rig)"
-                                                                 : "experiment (logs)";
-  if (k == "fit") return "fit of model " + r.value("model", std::string("?")) + " to logs";
-  if (k == "rig_view") return "the rig, rendered";
+  if (Composite()) return ModelTwo() ? "model 2, composite" : "composite";
+  switch (role.source) {
+    case Source::kRig:
+      return "experiment (virtual rig)";
+    case Source::kLogs:
+      return "experiment (logs)";
+    case Source::kProtocol:
+      return r["analysis"]["summary"].value("source", "") == "rig" ? "experiment (virtual rig)"
+                                                                   : "experiment (logs)";
+    case Source::kFit:
+      return "fit of model " + r.value("model", std::string("?")) + " to logs";
+    case Source::kDrawing:
+      return "the rig, rendered";
+    case Source::kModel:
+      break;
+  }
   std::string m = r.value("model", std::string());
   std::string s = m == "hb" ? "approximate model (hb)" : "model " + m;
   if (r.contains("parameter_sources")) s += ", fitted parameters";
@@ -109,7 +117,7 @@ std::string Entry::Label() const {
 
 std::string Entry::Title() const { return r.is_null() ? id : r.value("title", id); }
 
-std::vector<Entry> LoadEntries(const fs::path& out) {
+std::vector<Entry> LoadEntries(const fs::path& out, const std::vector<KindRole>& roles) {
   std::error_code ec;
   std::vector<fs::path> dirs;
   for (const auto& d : fs::directory_iterator(out, ec))
@@ -117,7 +125,10 @@ std::vector<Entry> LoadEntries(const fs::path& out) {
   if (ec) throw FileError("cannot read " + out.string() + ": " + ec.message());
   std::sort(dirs.begin(), dirs.end());
   std::vector<Entry> entries;
-  for (const fs::path& d : dirs) entries.push_back(LoadEntry(d));
+  for (const fs::path& d : dirs) {
+    entries.push_back(LoadEntry(d));
+    entries.back().role = RoleOf(roles, entries.back().Kind());
+  }
   return entries;
 }
 
@@ -206,7 +217,7 @@ const Entry* TableOneSource(const std::vector<Entry>& entries) {
 std::vector<const Entry*> FitEntries(const std::vector<Entry>& entries) {
   std::vector<const Entry*> out;
   for (const Entry& e : entries)
-    if (e.Kind() == "fit") out.push_back(&e);
+    if (e.role.source == Source::kFit) out.push_back(&e);
   return out;
 }
 

@@ -1,12 +1,12 @@
 // results.hpp: the finished outputs a report reads, and the verdicts it combines.
 //
 // An Entry is one folder of the output folder: its result.json (null when missing or unreadable)
-// and why it is not usable. Claims gathers every experiment's verdict per claim and combines them
-// (rules in README): all alike gives that verdict; holds and does-not-hold mixed give partly;
-// "not computed" counts only when nothing else is there. Model 1 (with the experiment) and model 2
+// and why it is not usable. Claims gathers every experiment's verdict per claim and combines them:
+// all alike gives that verdict; holds and does-not-hold mixed give partly; "not computed" counts
+// only when nothing else is there. Model 1 (with the experiment) and model 2
 // are combined separately.
 //
-//   const std::vector<Entry> entries = LoadEntries("build/out");
+//   const std::vector<Entry> entries = LoadEntries("build/out", ReportRoles());
 //   const Claims claims = CollectClaims(entries);
 //   claims.Overall(3, /*model_two=*/false);   // "holds"
 #pragma once
@@ -18,6 +18,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "reports/kind_roles.hpp"
+
 namespace magpend::report {
 
 struct Entry {
@@ -27,8 +29,11 @@ struct Entry {
   std::string problem;  // why there is no usable result ("" when read)
   int figure = 0;       // paper figure number, 0 when none
   std::string panel;    // "a", "b,d", "" (the figure itself)
+  Role role;            // how its analysis kind is presented (kind_roles.hpp)
 
   [[nodiscard]] bool ok() const;
+  // A multi-panel figure (result.json "kind": "composite"), not one analysis.
+  [[nodiscard]] bool Composite() const;
   // "composite", the analysis kind ("fit", "rig", "logs", "rig_view", …) or "".
   [[nodiscard]] std::string Kind() const;
   [[nodiscard]] bool ModelTwo() const;
@@ -37,8 +42,10 @@ struct Entry {
   [[nodiscard]] std::string Title() const;
 };
 
-// Every folder of `out`, sorted by name. Throws FileError when `out` cannot be listed.
-std::vector<Entry> LoadEntries(const std::filesystem::path& out);
+// Every folder of `out`, sorted by name, each with the role of its kind in `roles`. Throws
+// FileError when `out` cannot be listed.
+std::vector<Entry> LoadEntries(const std::filesystem::path& out,
+                               const std::vector<KindRole>& roles);
 
 // The combined verdict of several experiments on one claim.
 std::string Combine(const std::vector<std::string>& verdicts);

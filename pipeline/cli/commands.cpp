@@ -18,6 +18,7 @@
 #include "core/model/expression.hpp"
 #include "pipeline/cli/make_rules.hpp"
 #include "pipeline/cli/runner.hpp"
+#include "pipeline/kinds/registry.hpp"
 #include "pipeline/spec/profile.hpp"
 #include "pipeline/spec/schema.hpp"
 #include "reports/index.hpp"
@@ -138,8 +139,8 @@ struct ReportArgs {
 };
 
 int WriteReportPages(const ReportArgs& o) {
-  const ReportSummary s =
-      WriteReport({.out_dir = o.out_dir, .report_dir = o.report_dir, .pdf = !o.no_pdf});
+  const ReportSummary s = WriteReport(
+      {.out_dir = o.out_dir, .report_dir = o.report_dir, .pdf = !o.no_pdf, .roles = ReportRoles()});
   std::cout << o.report_dir << "/index.html: " << s.experiments << " experiments, " << s.failed
             << " failed, " << s.missing << " missing, " << s.claims << " of 12 claims computed";
   if (!o.no_pdf) std::cout << "; report.pdf: " << s.pdf_pages << " pages";

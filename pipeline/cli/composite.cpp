@@ -1,5 +1,6 @@
 #include "pipeline/cli/composite.hpp"
 
+#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -9,6 +10,7 @@
 #include "core/analysis/tables.hpp"
 #include "core/io/atomic_file.hpp"
 #include "core/io/table_schema.hpp"
+#include "pipeline/kinds/registry.hpp"
 #include "renderers/figures/figures.hpp"
 
 namespace magpend {
@@ -77,13 +79,20 @@ ResponseSet LoadResponses(const std::filesystem::path& dir) {
   if (result.value("status", "") != "ok")
     throw std::runtime_error("'" + dir.filename().string() +
                              "' failed: " + result.value("message", ""));
-  const std::string kind = result["analysis"].value("kind", "");
-  if (kind != "forced_response" && kind != "rig" && kind != "logs")
+  // A response set is what a kind writes with the responses table (forced_response, rig, logs);
+  // its descriptor says whether it is a model's or a measurement.
+  const nlohmann::json& written = result.value("tables", nlohmann::json::array());
+  const bool responses = std::any_of(written.begin(), written.end(), [](const nlohmann::json& t) {
+    return t.value("name", "") == tables::kResponses.name;
+  });
+  const KindInfo* kind = FindKind(result["analysis"].value("kind", ""));
+  if (!responses || kind == nullptr)
     throw std::runtime_error("'" + dir.filename().string() +
                              "' is neither a forced response nor a rig experiment");
   ResponseSet set;
   set.id = dir.filename().string();
-  set.model = kind == "forced_response" ? result.value("model", "") : "experiment";
+  set.model =
+      kind->role.source == report::Source::kModel ? result.value("model", "") : "experiment";
   set.paper_parameters = !result.contains("parameter_sources");
   set.distinct_attractors = result["analysis"]["summary"].value("distinct_attractors", 0);
   const Table resp = ReadTable(dir / "data/responses.csv", tables::kResponses);

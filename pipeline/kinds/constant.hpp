@@ -23,7 +23,8 @@ struct EquilibriaAnalysis {
                                   "equilibria and their stability at constant currents",
                                   "model: 1\n"
                                   "drive: {kind: constant, current_1_a: 1, current_2_a: -1}\n"
-                                  "analysis: {kind: equilibria}\n"};
+                                  "analysis: {kind: equilibria}\n",
+                                  {}};
   EquilibriaOptions options;
 
   static EquilibriaAnalysis Read(spec_detail::MapReader& m, const ExperimentSpec& s);
@@ -44,7 +45,8 @@ struct EquilibriumSweepAnalysis {
       "equilibria, eigenvalues and EQUAT13's roots along one current",
       "model: 1\n"
       "drive: {kind: constant, current_1_a: 1, current_2_a: -1}\n"
-      "analysis: {kind: equilibrium_sweep, from_a: -1, to_a: 1, count: 5}\n"};
+      "analysis: {kind: equilibrium_sweep, from_a: -1, to_a: 1, count: 5}\n",
+      {}};
   std::string parameter = "current_2_a";  // "current_1_a" or "current_2_a"
   double from_a = -2.5;                   // first value, A
   double to_a = 2.5;                      // last value, A
@@ -67,7 +69,8 @@ struct PotentialAnalysis {
                                   "the potential U(θ) and its extrema at constant currents",
                                   "model: 2\n"
                                   "drive: {kind: constant, current_1_a: 1, current_2_a: -1}\n"
-                                  "analysis: {kind: potential}\n"};
+                                  "analysis: {kind: potential}\n",
+                                  {}};
   PotentialOptions options;
 
   static PotentialAnalysis Read(spec_detail::MapReader& m, const ExperimentSpec& s);
@@ -87,7 +90,8 @@ struct RigViewAnalysis {
                                   "the rig's geometry and torques at one pose, drawn in 3-D",
                                   "model: 1\n"
                                   "drive: {kind: constant, current_1_a: 1, current_2_a: -1}\n"
-                                  "analysis: {kind: rig_view}\n"};
+                                  "analysis: {kind: rig_view}\n",
+                                  {report::Source::kDrawing}};
   double theta_rad = 0.35;  // pendulum angle drawn, rad
 
   static RigViewAnalysis Read(spec_detail::MapReader& m, const ExperimentSpec& s);

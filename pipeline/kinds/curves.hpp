@@ -41,7 +41,8 @@ struct BifurcationCurvesAnalysis {
       "analysis: {kind: bifurcation_curves, frequency_hz: {from: 2.2, to: 2.8}, amplitude_a: "
       "{from: 0.9, to: 1.1}, seeds: [{frequency_hz: 2.5, amplitude_a: 1, period: 2, "
       "initial_state: [0.57, 5.0]}], transient_periods: 100, max_points: 40, "
-      "curve_max_points: 4, max_curves: 1}\n"};
+      "curve_max_points: 4, max_curves: 1}\n",
+      {.structure = report::Structure::kCurves}};
   std::array<double, 2> frequency_hz = {0.2, 10.0};  // the plane's box: from, to
   std::array<double, 2> amplitude_a = {0.0, 5.0};
   std::vector<CurveSeed> seeds;

@@ -33,7 +33,8 @@ struct RigAnalysis {
                                   "like a measurement",
                                   "model: 1\n"
                                   "drive: {kind: constant}\n"
-                                  "analysis: {kind: rig}\n"};
+                                  "analysis: {kind: rig}\n",
+                                  {report::Source::kRig}};
   std::vector<std::array<double, 2>> initial_states = {{0.0, 0.0}};  // (θ0 rad, θ̇0 rad/s) each
   double duration_s = 30.0;                                          // each run, s
   bool ramp = false;                           // a current ramp instead of the drive
@@ -64,7 +65,8 @@ struct LogsAnalysis {
                                   "measurement",
                                   "model: 1\n"
                                   "drive: {kind: constant}\n"
-                                  "analysis: {kind: logs, logs: [{experiment: rig_decay}]}\n"};
+                                  "analysis: {kind: logs, logs: [{experiment: rig_decay}]}\n",
+                                  {report::Source::kLogs}};
   std::vector<LogSource> logs;
   LogResponseOptions response;
   ResponseClaimSpec claims;  // claims 9 and 10 from the measured responses
@@ -87,7 +89,8 @@ struct FitAnalysis {
       "model 1 or 2 fitted to logs by multiple shooting (Ceres), "
       "with intervals",
       "model: 2\n"
-      "analysis: {kind: fit, logs: [{experiment: rig_decay}], free: [beta]}\n"};
+      "analysis: {kind: fit, logs: [{experiment: rig_decay}], free: [beta]}\n",
+      {report::Source::kFit}};
   std::vector<LogSource> logs;
   TrajectoryFitOptions options;
 

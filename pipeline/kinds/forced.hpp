@@ -33,7 +33,8 @@ struct ForcedResponseAnalysis {
       "period codes, spectra, Lyapunov exponents, attractors",
       "model: 1\n"
       "drive: {kind: sine, amplitude_1_a: 1, amplitude_2_a: 1, frequency_hz: 1.8}\n"
-      "analysis: {kind: forced_response}\n"};
+      "analysis: {kind: forced_response}\n",
+      {}};
   std::vector<std::array<double, 2>> initial_states = {{0.57, 5.0}};  // (θ0 rad, θ̇0 rad/s) each
   StrobeOptions strobe;        // transient, window, tolerances; samples_per_period >= 16 here
   bool lyapunov = true;        // largest exponent per initial state
@@ -60,7 +61,8 @@ struct BifurcationAnalysis {
       "branches, period codes, Lyapunov exponents",
       "model: 1\n"
       "drive: {kind: sine, amplitude_1_a: 1, amplitude_2_a: 1, frequency_hz: 1.8}\n"
-      "analysis: {kind: bifurcation, from: 1, to: 2}\n"};
+      "analysis: {kind: bifurcation, from: 1, to: 2}\n",
+      {.structure = report::Structure::kClassChecks}};
   // The ensemble engine's fixed branch and SUNDIALS samples over MPI ranks (the continued chains
   // run on every rank; engine: sundials is not tiled).
   static constexpr bool kTiled = true;
@@ -91,7 +93,8 @@ struct HarmonicBalanceAnalysis {
       "simulations",
       "model: hb\n"
       "drive: {kind: sine, amplitude_1_a: 1, amplitude_2_a: 1, frequency_hz: 1.8}\n"
-      "analysis: {kind: harmonic_balance}\n"};
+      "analysis: {kind: harmonic_balance}\n",
+      {}};
   double from_a = 0.1;           // first Im, A
   double to_a = 2.0;             // last Im, A, > from_a
   int count = 40;                // values, >= 2

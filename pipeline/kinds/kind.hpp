@@ -4,7 +4,8 @@
 // An analysis kind is one struct (its options, as the spec gives them) with a descriptor beside
 // it, in the manner of pbrt-v4's `Shape::Create` by name: the spec name, the drive it needs, how
 // it reads its keys, how the quick profile cuts it, how it runs, the tables it writes, what a run
-// will cost (estimated before it starts), the figure kinds that draw it and the claims it computes.
+// will cost (estimated before it starts), the figure kinds that draw it, the claims it computes
+// and how the report presents it.
 // Every list of kinds (the spec reader's choices, the profile, the runner's dispatch, the tables a
 // spec may ask for, the figures it may draw) is derived from the descriptors through
 // pipeline/kinds/registry.hpp; a kind that lacks a member fails the `AnalysisKind` concept there,
@@ -32,6 +33,7 @@
 
 #include "core/io/csv.hpp"
 #include "core/io/table_schema.hpp"
+#include "reports/kind_roles.hpp"
 
 namespace magpend {
 
@@ -55,8 +57,9 @@ struct KindInfo {
   DriveNeed drive;                             // checked before the kind reads its keys
   std::initializer_list<const char*> figures;  // figure kinds, the first is the default
   std::initializer_list<int> claims;           // claims it can compute (docs/model.md §5)
-  const char* summary;                         // one line for --help and the README
+  const char* summary;                         // one line for --help and docs/specs.md
   const char* sample;  // the smallest valid spec of the kind (model, drive, analysis): tests, docs
+  report::Role role;   // how the report presents its results (reports/kind_roles.hpp)
 };
 
 // What a run will cost, estimated from the options alone before anything runs, so that a spec

@@ -32,7 +32,8 @@ struct EquilibriumRampAnalysis {
                                   "model: 1\n"
                                   "drive: {kind: constant, current_1_a: 1, current_2_a: -1}\n"
                                   "analysis: {kind: equilibrium_ramp, from_a: -1, to_a: 1, "
-                                  "ramp_s: 4, hold_s: 1, rig: {seed: 1}}\n"};
+                                  "ramp_s: 4, hold_s: 1, rig: {seed: 1}}\n",
+                                  {report::Source::kProtocol, report::AgreementTable::kRamp}};
   std::string parameter = "current_2_a";  // the swept coil: current_1_a or current_2_a
   double from_a = -2.5, to_a = 2.5;       // the ramp's ends, A
   double ramp_s = 40.0;                   // each direction, s
@@ -61,7 +62,8 @@ struct SmallOscillationsAnalysis {
                                   "model: 1\n"
                                   "drive: {kind: constant, current_1_a: 1, current_2_a: -1}\n"
                                   "analysis: {kind: small_oscillations, from_a: -1, to_a: 1, "
-                                  "levels: 2, settle_s: 1, decay_s: 1, rig: {seed: 1}}\n"};
+                                  "levels: 2, settle_s: 1, decay_s: 1, rig: {seed: 1}}\n",
+                                  {report::Source::kProtocol, report::AgreementTable::kTaps}};
   std::string parameter = "current_2_a";
   double from_a = -2.5, to_a = 2.5;  // first and last level, A
   int levels = 11;                   // >= 2, visited up then down (the top once)

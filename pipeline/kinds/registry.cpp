@@ -45,6 +45,12 @@ std::vector<std::string> AnalysisKindNames() {
   return out;
 }
 
+std::vector<report::KindRole> ReportRoles() {
+  std::vector<report::KindRole> out;
+  for (const KindInfo* k : Kinds::kInfos) out.push_back({k->name, k->role});
+  return out;
+}
+
 bool SpreadsTiles(const AnalysisSpec& a) {
   return std::visit(
       []<class K>(const K&) {

@@ -26,7 +26,7 @@
 
 namespace magpend {
 
-// One line per kind; the order is the order of `magpend --help` and of the README's list.
+// One line per kind; the order is the order of `magpend --help` and of docs/specs.md.
 using AnalysisSpec = std::variant<EquilibriaAnalysis,         //
                                   EquilibriumSweepAnalysis,   //
                                   PotentialAnalysis,          //
@@ -66,6 +66,8 @@ const KindInfo* FindKind(const std::string& name);
 std::vector<std::string> AnalysisKindNames();
 // The tables the kind held can write (schemas), in order.
 std::vector<TableSchema> AnalysisTables(const AnalysisSpec& a);
+// How the report presents each kind (reports/kind_roles.hpp), from the descriptors.
+std::vector<report::KindRole> ReportRoles();
 // The figure kinds the named analysis kind can draw; the first is its default. Empty: no figure.
 std::vector<std::string> FigureKinds(const std::string& analysis_kind);
 

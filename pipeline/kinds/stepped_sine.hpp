@@ -32,7 +32,8 @@ struct SteppedSineAnalysis {
       "drive: {kind: sine, amplitude_1_a: 1, amplitude_2_a: 1, "
       "frequency_hz: 1.8}\n"
       "analysis: {kind: stepped_sine, from: 2, to: 3, count: 2, "
-      "settle_s: 1, sample_periods: 4, max_period: 2, rig: {seed: 1}}\n"};
+      "settle_s: 1, sample_periods: 4, max_period: 2, rig: {seed: 1}}\n",
+      {report::Source::kProtocol, report::AgreementTable::kSteppedSine}};
   std::string parameter = "frequency_hz";  // or amplitude_a (Im1 = Im2)
   SteppedSineSetup setup;                  // from, to, count, down, settle_s, sample_periods
   std::vector<double> initial_state = {0.0, 0.0};  // (θ rad, θ̇ rad/s) at the start
@@ -64,7 +65,8 @@ struct SteppedSineMapAnalysis {
       "drive: {kind: sine, amplitude_1_a: 1, amplitude_2_a: 1, frequency_hz: 1.8}\n"
       "analysis: {kind: stepped_sine_map, frequency_hz: {from: 2, to: 3, count: 2}, amplitude_a: "
       "{from: 0.5, to: 1, count: 2}, settle_s: 1, sample_periods: 4, max_period: 2, rig: {seed: "
-      "1}}\n"};
+      "1}}\n",
+      {report::Source::kProtocol}};
   SteppedSineSetup setup;  // the frequency ladder and rows_a, down, settle_s, sample_periods
   std::vector<double> initial_state = {0.0, 0.0};
   SineReadOptions reading;

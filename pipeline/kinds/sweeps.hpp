@@ -27,7 +27,8 @@ struct PeriodMapAnalysis {
       "model: 2\n"
       "drive: {kind: sine, amplitude_1_a: 1, amplitude_2_a: 1, frequency_hz: 1.8}\n"
       "analysis: {kind: period_map, frequency_hz: {from: 1, to: 2, count: 2}, amplitude_a: {from: "
-      "0, to: 1, count: 2}}\n"};
+      "0, to: 1, count: 2}}\n",
+      {.structure = report::Structure::kAttractorMap}};
   static constexpr bool kTiled = true;  // cells, sensitivity and SUNDIALS samples over MPI ranks
   PeriodMapOptions options;
   double small_amplitude_a = 0.5;   // claims 5, 6: "small current amplitudes" are (0, this]
@@ -50,7 +51,8 @@ struct BasinsAnalysis {
                                   "(θ0, θ̇0) on the ensemble integrator",
                                   "model: 1\n"
                                   "drive: {kind: constant, current_1_a: 1, current_2_a: -1}\n"
-                                  "analysis: {kind: basins}\n"};
+                                  "analysis: {kind: basins}\n",
+                                  {}};
   static constexpr bool kTiled = true;  // rows and SUNDIALS samples over MPI ranks
   BasinOptions options;
 

@@ -12,6 +12,7 @@
 #include "core/analysis/tables.hpp"
 #include "core/io/atomic_file.hpp"
 #include "pipeline/cli/runner.hpp"
+#include "pipeline/kinds/registry.hpp"
 #include "pipeline/spec/spec.hpp"
 #include "reports/compare.hpp"
 #include "reports/report.hpp"
@@ -105,14 +106,17 @@ TEST_F(Compare, ListsVerdictsAndClassesAndAddedFiles) {
 }
 
 TEST_F(Compare, ReportFoldersAndTheirManifests) {
-  WriteReport({.out_dir = dir_ / "a", .report_dir = dir_ / "ra", .pdf = false});
-  WriteReport({.out_dir = dir_ / "same", .report_dir = dir_ / "ra", .pdf = false});
+  WriteReport(
+      {.out_dir = dir_ / "a", .report_dir = dir_ / "ra", .pdf = false, .roles = ReportRoles()});
+  WriteReport(
+      {.out_dir = dir_ / "same", .report_dir = dir_ / "ra", .pdf = false, .roles = ReportRoles()});
   ASSERT_TRUE(fs::is_regular_file(dir_ / "ra" / "manifest.previous.json"));
   // A rerun that computed the same numbers: its result.json differs only in run time.
   EXPECT_FALSE(report::CompareManifests(dir_ / "ra" / "manifest.previous.json",
                                         dir_ / "ra" / "manifest.json")
                    .Changed());
-  WriteReport({.out_dir = dir_ / "b", .report_dir = dir_ / "rb", .pdf = false});
+  WriteReport(
+      {.out_dir = dir_ / "b", .report_dir = dir_ / "rb", .pdf = false, .roles = ReportRoles()});
   EXPECT_TRUE(report::CompareFolders(dir_ / "ra", dir_ / "rb").Changed());
   EXPECT_FALSE(report::CompareFolders(dir_ / "ra", dir_ / "a").Changed());
 }

@@ -13,6 +13,7 @@
 #include "fits/trajectory_fit.hpp"
 #include "pipeline/cli/make_rules.hpp"
 #include "pipeline/cli/runner.hpp"
+#include "pipeline/kinds/registry.hpp"
 #include "pipeline/spec/profile.hpp"
 #include "pipeline/spec/spec.hpp"
 #include "reports/build_report.hpp"
@@ -66,7 +67,8 @@ compose: {panels: [fig04a], columns: 1}
 render: {formats: [png], width_mm: 80, height_mm: 60, dpi: 100}
 )")
                   .ok);
-  const ReportSummary s = WriteReport({.out_dir = dir_ / "out", .report_dir = dir_ / "report"});
+  const ReportSummary s =
+      WriteReport({.out_dir = dir_ / "out", .report_dir = dir_ / "report", .roles = ReportRoles()});
   EXPECT_EQ(s.experiments, 3);
   EXPECT_EQ(s.failed, 1);
   EXPECT_EQ(s.missing, 19);  // paper figures with no experiment here
@@ -113,7 +115,7 @@ render: {formats: [png], width_mm: 80, height_mm: 60, dpi: 100}
   EXPECT_TRUE(has_pdf);
   EXPECT_GE(checked, 8);
   // Same results in, same report out.
-  WriteReport({.out_dir = dir_ / "out", .report_dir = dir_ / "report2"});
+  WriteReport({.out_dir = dir_ / "out", .report_dir = dir_ / "report2", .roles = ReportRoles()});
   EXPECT_EQ(ReadFile(dir_ / "report2" / "index.html"), html);
   EXPECT_EQ(ReadFile(dir_ / "report2" / "report.pdf"), pdf);
 }
@@ -168,6 +170,7 @@ TEST(ReportFits, TheFitTableShowsOffsetCoilAnglesIntervalMethodAndResidualToNois
   e.id = "fit_x";
   e.r = {
       {"status", "ok"}, {"model", "2"}, {"analysis", {{"kind", "fit"}, {"summary", r.ToJson()}}}};
+  e.role = report::RoleOf(ReportRoles(), "fit");
   const std::vector<report::Entry> entries = {e};
   const std::string html = report::WriteHtml(
       report::BuildReport(entries, report::CollectClaims(entries), "quick", "unused"));
