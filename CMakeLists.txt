@@ -46,14 +46,18 @@ add_subdirectory(reports)
 add_subdirectory(pipeline)
 
 # `cmake --install build [--prefix P]` (DESTDIR honoured): the binary, the bash completion, the
-# example specs, the model's documentation, the licence and the citation.
+# example specs, the model's documentation, the README with the docs tree, the changelog, the
+# licence and the citation.
 install(TARGETS magpend RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY experiments/ DESTINATION ${CMAKE_INSTALL_DATADIR}/magpend/experiments
         FILES_MATCHING PATTERN "*.yaml")
 install(FILES docs/model.md DESTINATION ${CMAKE_INSTALL_DATADIR}/magpend/docs)
 install(DIRECTORY schemas/ DESTINATION ${CMAKE_INSTALL_DATADIR}/magpend/schemas
         FILES_MATCHING PATTERN "*.json")
-install(FILES README.md LICENSE CITATION.cff DESTINATION ${CMAKE_INSTALL_DOCDIR})
+install(FILES README.md LICENSE CITATION.cff CHANGELOG.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
+# The docs tree beside the README, so that its links resolve in the installed copy too.
+install(DIRECTORY docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR}/docs FILES_MATCHING PATTERN "*.md"
+        PATTERN "*.png")
 # The manual page magpend(1), from the binary's own --help (scripts/make-man, help2man); without
 # help2man the build goes on without it.
 find_program(HELP2MAN help2man)

@@ -105,7 +105,7 @@ bench: build
 	$(BUILD_DIR)/bench/bench_fits
 	$(BUILD_DIR)/bench/bench_sweeps
 
-# The coverage of the fits' 95 % intervals over 60 synthetic logs (README *Benchmarks*; ~15 min).
+# The coverage of the fits' 95 % intervals over 60 synthetic logs (docs/benchmarks.md; ~15 min).
 bench-coverage: build
 	$(BUILD_DIR)/bench/bench_coverage --logs 60
 

@@ -14,7 +14,7 @@ target_link_libraries(bench_fits PRIVATE magpend_app)
 add_executable(bench_coverage bench_coverage.cpp)
 target_link_libraries(bench_coverage PRIVATE magpend_app)
 # The small version of the coverage study: its first three logs (the full one: `make
-# bench-coverage`, README *Benchmarks*).
+# bench-coverage`, docs/benchmarks.md).
 add_test(NAME Coverage.ASmallStudysProfileIntervalsContainTheTruth
          COMMAND bench_coverage --logs 3 --min-coverage 0.8)
 set_tests_properties(Coverage.ASmallStudysProfileIntervalsContainTheTruth PROPERTIES TIMEOUT 300)

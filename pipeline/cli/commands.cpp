@@ -21,6 +21,7 @@
 #include "pipeline/kinds/registry.hpp"
 #include "pipeline/spec/profile.hpp"
 #include "pipeline/spec/schema.hpp"
+#include "pipeline/spec/spec_docs.hpp"
 #include "reports/index.hpp"
 #include "reports/report.hpp"
 
@@ -198,23 +199,33 @@ Command AddValidateCommand(CLI::App& app) {
 
 Command AddSchemaCommand(CLI::App& app) {
   auto dir = std::make_shared<std::string>();
+  auto docs = std::make_shared<std::string>();
   CLI::App* schema = app.add_subcommand(
       "schema",
       "Print the JSON Schema of specs, or write it with those of result.json and "
-      "manifest.json into a folder");
+      "manifest.json into a folder, and the spec reference page");
   schema->add_option("--out", *dir,
                      "folder for spec.schema.json, result.schema.json and manifest.schema.json "
                      "(the repository keeps them in schemas/)");
-  return {schema, [dir] {
-            if (dir->empty()) {
+  schema->add_option("--docs", *docs,
+                     "file for the reference of every spec key, in Markdown (the repository "
+                     "keeps it as docs/specs.md)");
+  return {schema, [dir, docs] {
+            if (dir->empty() && docs->empty()) {
               std::cout << SpecSchema().dump(2) << "\n";
               return kOk;
             }
-            const std::filesystem::path d(*dir);
-            WriteFileAtomically(d / "spec.schema.json", SpecSchema().dump(2) + "\n");
-            WriteFileAtomically(d / "result.schema.json", ResultSchema().dump(2) + "\n");
-            WriteFileAtomically(d / "manifest.schema.json", ManifestSchema().dump(2) + "\n");
-            std::cout << *dir << ": spec.schema.json, result.schema.json, manifest.schema.json\n";
+            if (!dir->empty()) {
+              const std::filesystem::path d(*dir);
+              WriteFileAtomically(d / "spec.schema.json", SpecSchema().dump(2) + "\n");
+              WriteFileAtomically(d / "result.schema.json", ResultSchema().dump(2) + "\n");
+              WriteFileAtomically(d / "manifest.schema.json", ManifestSchema().dump(2) + "\n");
+              std::cout << *dir << ": spec.schema.json, result.schema.json, manifest.schema.json\n";
+            }
+            if (!docs->empty()) {
+              WriteFileAtomically(*docs, SpecReferenceMarkdown());
+              std::cout << *docs << ": the spec reference\n";
+            }
             return kOk;
           }};
 }

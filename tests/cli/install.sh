@@ -13,7 +13,8 @@ root=$work/stage/usr/local
 status=0
 for f in bin/magpend share/magpend/experiments/fig04a.yaml share/magpend/schemas/spec.schema.json \
   share/magpend/docs/model.md share/doc/magpend/README.md share/doc/magpend/LICENSE \
-  share/doc/magpend/CITATION.cff share/bash-completion/completions/magpend; do
+  share/doc/magpend/CITATION.cff share/doc/magpend/CHANGELOG.md share/doc/magpend/docs/specs.md \
+  share/doc/magpend/docs/guide.md share/bash-completion/completions/magpend; do
   [ -f "$root/$f" ] || { echo "FAIL: $f is not installed"; status=1; }
 done
 if command -v help2man >/dev/null && [ ! -f "$root/share/man/man1/magpend.1" ]; then
