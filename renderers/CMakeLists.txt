@@ -21,6 +21,8 @@ add_library(magpend_scene STATIC
 target_link_libraries(magpend_scene PUBLIC magpend_plot magpend_core PRIVATE PkgConfig::OSMESA
                       PkgConfig::WEBPMUX)
 
-# magpend_figures: experiment outputs → plot Figures (no Cairo here).
-add_library(magpend_figures STATIC figures/figures.cpp figures/scenes.cpp)
+# magpend_figures: experiment outputs → plot Figures (no Cairo here): every figures/*.cpp, one file
+# per family of analysis kinds with its panel builders and its rows of the panel table.
+file(GLOB MAGPEND_FIGURES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/figures/*.cpp)
+add_library(magpend_figures STATIC ${MAGPEND_FIGURES})
 target_link_libraries(magpend_figures PUBLIC magpend_plot magpend_scene magpend_core)

@@ -1,10 +1,12 @@
 // The 3-D figure kinds: the rig (rig_view, snapshot, filmstrip, multi_exposure, animation) and
 // the attractor on the drive-phase torus (attractor_3d), rendered off-screen by renderers/scene
 // and placed as pictures in plot Axes with 2-D labels at projected points; and the signal-flow
-// diagram of the measurement chain (signal_flow), drawn with the 2-D layer alone.
+// diagram of the measurement chain (signal_flow), drawn with the 2-D layer alone. The rig_view
+// kind's rows of the panel table are here too.
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <span>
 #include <stdexcept>
 
 #include "core/analysis/strobe.hpp"
@@ -467,6 +469,69 @@ void AttractorPanel(const std::filesystem::path& dir, const nlohmann::json& resu
               " periods; ● strobe points on the section ωt = 0</small>";
 }
 
+// A box of the signal-flow diagram: its lower left corner, size, text and fill.
+struct FlowBox {
+  double x, y, w, h;
+  std::string text;
+  plot::Rgba fill;
+};
+
+// Box `b`, filled and outlined in `edge`, its text centred.
+void AddFlowBox(const FlowBox& b, plot::Rgba edge, plot::Axes* ax) {
+  ax->Add(plot::FilledBand{.x = {b.x, b.x + b.w},
+                           .y_low = {b.y, b.y},
+                           .y_high = {b.y + b.h, b.y + b.h},
+                           .color = b.fill});
+  ax->Add(plot::Line{.x = {b.x, b.x + b.w, b.x + b.w, b.x, b.x},
+                     .y = {b.y, b.y, b.y + b.h, b.y + b.h, b.y},
+                     .color = edge,
+                     .width_pt = 0.7});
+  ax->Add(plot::Text{.markup = b.text,
+                     .x = b.x + b.w / 2,
+                     .y = b.y + b.h / 2,
+                     .h_align = plot::HAlign::kCenter,
+                     .v_align = plot::VAlign::kCenter,
+                     .size_pt = 5.2,
+                     .color = kLabel});
+}
+
+// An arrow between box edges in `edge`: horizontal (dx) or vertical (dy), head at (x1, y1), its
+// label (when not "") beside it, above or below a horizontal one.
+void AddFlowArrow(plot::Axes* ax, plot::Rgba edge, double x0, double y0, double x1, double y1,
+                  const std::string& label, bool label_above) {
+  ax->Add(plot::Line{.x = {x0, x1}, .y = {y0, y1}, .color = edge, .width_pt = 0.9});
+  const double a = 1.6, hw = 1.1;
+  if (y0 == y1) {
+    const double sgn = x1 > x0 ? 1 : -1;
+    const double xb = x1 - sgn * a;
+    ax->Add(plot::FilledBand{
+        .x = {std::min(xb, x1), std::max(xb, x1)},
+        .y_low = sgn > 0 ? std::vector<double>{y1 - hw, y1} : std::vector<double>{y1, y1 - hw},
+        .y_high = sgn > 0 ? std::vector<double>{y1 + hw, y1} : std::vector<double>{y1, y1 + hw},
+        .color = edge});
+  } else {
+    const double sgn = y1 > y0 ? 1 : -1;
+    const double yb = y1 - sgn * a;
+    ax->Add(plot::FilledBand{
+        .x = {x1 - hw, x1, x1 + hw},
+        .y_low = sgn > 0 ? std::vector<double>{yb, yb, yb} : std::vector<double>{yb, y1, yb},
+        .y_high = sgn > 0 ? std::vector<double>{yb, y1, yb} : std::vector<double>{yb, yb, yb},
+        .color = edge});
+  }
+  if (!label.empty()) {
+    const bool vertical = y0 != y1;
+    ax->Add(plot::Text{.markup = label,
+                       .x = (x0 + x1) / 2 + (vertical ? 1.2 : 0.0),
+                       .y = (y0 + y1) / 2 + (vertical ? 0.0 : (label_above ? 0.8 : -0.8)),
+                       .h_align = vertical ? plot::HAlign::kLeft : plot::HAlign::kCenter,
+                       .v_align = vertical      ? plot::VAlign::kCenter
+                                  : label_above ? plot::VAlign::kBottom
+                                                : plot::VAlign::kTop,
+                       .size_pt = 5.5,
+                       .color = kLabel});
+  }
+}
+
 // The measurement chain of the paper's rig (docs/model.md §6), as a loop of boxes: commands out
 // along the top, the coils and the pendulum down the right, the encoder back along the bottom.
 void SignalFlowPanel(plot::Axes* ax) {
@@ -474,16 +539,11 @@ void SignalFlowPanel(plot::Axes* ax) {
   ax->x.min = 0, ax->x.max = 100, ax->y.min = 0, ax->y.max = 64;
   ax->x.margin = ax->y.margin = 0;
   const plot::Rgba edge = plot::FromHex(0x3C4048);
-  struct Box {
-    double x, y, w, h;
-    std::string text;
-    plot::Rgba fill;
-  };
   const plot::Rgba cmd = plot::FromHex(0xFBE3D6), meas = plot::FromHex(0xDCEAF7),
                    phys = plot::FromHex(0xE8E8E8), pc = plot::FromHex(0xFFF4CC);
   const double bw = 22, bh = 13;
   const double cx[4] = {2, 27, 52, 77}, ry[3] = {50, 31, 12};
-  const std::vector<Box> boxes = {
+  const std::vector<FlowBox> boxes = {
       {cx[0], ry[0], bw, bh, "<b>LabVIEW</b>\nsine commands", pc},
       {cx[1], ry[0], bw, bh, "<b>NI DAQ</b>\nanalog out\nAO0, AO1", cmd},
       {cx[2], ry[0], bw, bh, "<b>OPA541</b> ×2\nvoltage → current", cmd},
@@ -495,57 +555,10 @@ void SignalFlowPanel(plot::Axes* ax) {
       {cx[0], ry[1], bw, bh, "<b>LabVIEW</b> log\n.lvm: t, counts,\nI<sub>1</sub>, I<sub>2</sub>",
        pc},
   };
-  for (const Box& b : boxes) {
-    ax->Add(plot::FilledBand{.x = {b.x, b.x + b.w},
-                             .y_low = {b.y, b.y},
-                             .y_high = {b.y + b.h, b.y + b.h},
-                             .color = b.fill});
-    ax->Add(plot::Line{.x = {b.x, b.x + b.w, b.x + b.w, b.x, b.x},
-                       .y = {b.y, b.y, b.y + b.h, b.y + b.h, b.y},
-                       .color = edge,
-                       .width_pt = 0.7});
-    ax->Add(plot::Text{.markup = b.text,
-                       .x = b.x + b.w / 2,
-                       .y = b.y + b.h / 2,
-                       .h_align = plot::HAlign::kCenter,
-                       .v_align = plot::VAlign::kCenter,
-                       .size_pt = 5.2,
-                       .color = kLabel});
-  }
-  // Arrows between box edges: horizontal (dx) or vertical (dy), head at (x1, y1).
+  for (const FlowBox& b : boxes) AddFlowBox(b, edge, ax);
   auto arrow = [&](double x0, double y0, double x1, double y1, const std::string& label,
                    bool label_above) {
-    ax->Add(plot::Line{.x = {x0, x1}, .y = {y0, y1}, .color = edge, .width_pt = 0.9});
-    const double a = 1.6, hw = 1.1;
-    if (y0 == y1) {
-      const double sgn = x1 > x0 ? 1 : -1;
-      const double xb = x1 - sgn * a;
-      ax->Add(plot::FilledBand{
-          .x = {std::min(xb, x1), std::max(xb, x1)},
-          .y_low = sgn > 0 ? std::vector<double>{y1 - hw, y1} : std::vector<double>{y1, y1 - hw},
-          .y_high = sgn > 0 ? std::vector<double>{y1 + hw, y1} : std::vector<double>{y1, y1 + hw},
-          .color = edge});
-    } else {
-      const double sgn = y1 > y0 ? 1 : -1;
-      const double yb = y1 - sgn * a;
-      ax->Add(plot::FilledBand{
-          .x = {x1 - hw, x1, x1 + hw},
-          .y_low = sgn > 0 ? std::vector<double>{yb, yb, yb} : std::vector<double>{yb, y1, yb},
-          .y_high = sgn > 0 ? std::vector<double>{yb, y1, yb} : std::vector<double>{yb, yb, yb},
-          .color = edge});
-    }
-    if (!label.empty()) {
-      const bool vertical = y0 != y1;
-      ax->Add(plot::Text{.markup = label,
-                         .x = (x0 + x1) / 2 + (vertical ? 1.2 : 0.0),
-                         .y = (y0 + y1) / 2 + (vertical ? 0.0 : (label_above ? 0.8 : -0.8)),
-                         .h_align = vertical ? plot::HAlign::kLeft : plot::HAlign::kCenter,
-                         .v_align = vertical      ? plot::VAlign::kCenter
-                                    : label_above ? plot::VAlign::kBottom
-                                                  : plot::VAlign::kTop,
-                         .size_pt = 5.5,
-                         .color = kLabel});
-    }
+    AddFlowArrow(ax, edge, x0, y0, x1, y1, label, label_above);
   };
   const double top = ry[0] + bh / 2, bottom = ry[2] + bh / 2;
   arrow(cx[0] + bw, top, cx[1], top, "", true);
@@ -568,7 +581,17 @@ void SignalFlowPanel(plot::Axes* ax) {
   ax->title = "measurement chain";  // its own title; the spec's names the rig panel
 }
 
+constexpr PanelEntry kScenePanels[] = {
+    {"rig_view", "rig_view", ScenePanel},
+    {"rig_view", "signal_flow", ScenePanel},
+};
+
 }  // namespace
+namespace detail {
+
+std::span<const PanelEntry> ScenePanels() { return kScenePanels; }
+
+}  // namespace detail
 
 bool IsSceneFigure(const std::string& kind) {
   return kind == "rig_view" || kind == "signal_flow" || kind == "snapshot" || kind == "filmstrip" ||

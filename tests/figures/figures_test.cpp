@@ -1,5 +1,8 @@
 // Figures from experiment outputs: what each figure kind draws, by value; files and composites.
 #include <filesystem>
+#include <set>
+#include <string>
+#include <utility>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -8,6 +11,7 @@
 #include "core/io/csv.hpp"
 #include "pipeline/cli/runner.hpp"
 #include "renderers/figures/figures.hpp"
+#include "renderers/figures/panels.hpp"
 #include "tests/testing/scratch_dir.hpp"
 
 namespace magpend {
@@ -162,6 +166,22 @@ TEST_F(Figures, RenderSettingsSurviveTheRoundTripThroughResultJson) {
   EXPECT_TRUE(std::isnan(back.x_max));
   EXPECT_EQ(back.y_label, "λ");
   EXPECT_EQ(back.formats, std::vector<std::string>{"pdf"});
+}
+
+// The panel table is split by family of analysis kinds (renderers/figures/*_panels.cpp): a pair
+// in two families' tables would be drawn by the first one found alone.
+TEST(FigurePanels, EachPairOfAnalysisAndFigureKindIsInOneFamilysTableOnly) {
+  std::set<std::pair<std::string, std::string>> pairs;
+  std::size_t rows = 0;
+  for (const figures::detail::PanelFamily family : figures::detail::PanelFamilies())
+    for (const figures::detail::PanelEntry& e : family()) {
+      ++rows;
+      EXPECT_TRUE(pairs.insert({e.analysis, e.figure}).second) << e.analysis << ", " << e.figure;
+      EXPECT_NE(e.build, nullptr) << e.analysis << ", " << e.figure;
+      EXPECT_TRUE(figures::HasFigure(e.analysis, e.figure)) << e.analysis << ", " << e.figure;
+    }
+  EXPECT_EQ(rows, pairs.size());
+  EXPECT_FALSE(pairs.empty());
 }
 
 }  // namespace
