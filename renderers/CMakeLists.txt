@@ -1,23 +1,12 @@
-# renderers/: the only code that talks to Cairo/Pango (plot/), OSMesa and libwebp (scene/).
-add_library(magpend_plot STATIC
-  plot/color.cpp
-  plot/figure.cpp
-  plot/layout.cpp
-  plot/lint.cpp
-  plot/document.cpp
-  plot/output.cpp
-  plot/renderer.cpp
-  plot/ticks.cpp)
+# renderers/: the only code that talks to Cairo/Pango (plot/), OSMesa and libwebp (scene/). Each
+# library takes every source of its folder (CMake finds them: a new file needs no list).
+file(GLOB MAGPEND_PLOT CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/plot/*.cpp)
+add_library(magpend_plot STATIC ${MAGPEND_PLOT})
 target_link_libraries(magpend_plot PUBLIC magpend_core PkgConfig::PANGOCAIRO PkgConfig::CAIRO)
 
 # magpend_scene: 3-D scenes drawn off-screen by OSMesa, and animated WebP output.
-add_library(magpend_scene STATIC
-  scene/animation.cpp
-  scene/camera.cpp
-  scene/mesh.cpp
-  scene/phase_scene.cpp
-  scene/render.cpp
-  scene/rig_scene.cpp)
+file(GLOB MAGPEND_SCENE CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/scene/*.cpp)
+add_library(magpend_scene STATIC ${MAGPEND_SCENE})
 target_link_libraries(magpend_scene PUBLIC magpend_plot magpend_core PRIVATE PkgConfig::OSMESA
                       PkgConfig::WEBPMUX)
 
