@@ -9,6 +9,7 @@
 #include "core/io/format.hpp"
 #include "pipeline/cli/probe.hpp"
 #include "pipeline/kinds/experiment.hpp"
+#include "pipeline/kinds/registry.hpp"
 #include "pipeline/spec/spec.hpp"
 
 namespace magpend {
@@ -79,12 +80,12 @@ bool LoadLogSources(const std::vector<LogSource>& list, const std::filesystem::p
           throw std::runtime_error("logs: experiment '" + src.experiment + "' has not run (no " +
                                    (dir / "result.json").string() + ")");
         const nlohmann::json result = nlohmann::json::parse(ReadFile(dir / "result.json"));
-        // A rig experiment: the rig kind, or a protocol kind that the rig ran (summary.truth).
-        const std::string kind = result["analysis"].value("kind", "");
+        // A rig experiment: a kind of the rig, or a protocol kind that the rig ran.
+        const KindInfo* kind = FindKind(result["analysis"].value("kind", ""));
         const bool rig_ran =
             result["analysis"].value("summary", nlohmann::json::object()).value("source", "") ==
             "rig";
-        if (kind != "rig" && !rig_ran)
+        if ((kind == nullptr || kind->role.source != report::Source::kRig) && !rig_ran)
           throw std::runtime_error("logs: experiment '" + src.experiment +
                                    "' is not a rig experiment (analysis kind rig, or a protocol "
                                    "kind run by the rig: equilibrium_ramp, small_oscillations, "

@@ -83,7 +83,7 @@ struct LogsAnalysis {
 struct FitAnalysis {
   static constexpr KindInfo kInfo{
       "fit",
-      DriveNeed::kAny,
+      DriveNeed::kFromLogs,
       {"fit_trace", "fit_residual"},
       {},
       "model 1 or 2 fitted to logs by multiple shooting (Ceres), "

@@ -49,6 +49,7 @@ enum class DriveNeed {
   kAny,       // constant or sine
   kConstant,  // constant currents (drive.kind: constant)
   kSine,      // a sinusoidal drive (drive.kind: sine)
+  kFromLogs,  // the drive is in the logs it reads: a drive section is optional, of any kind
 };
 
 // The static part of a descriptor.

@@ -251,6 +251,18 @@ void ReadPage(MapReader& m, RenderSpec* r) {
   }
 }
 
+// Whether an analysis kind draws snapshots (so a run of it can be animated), and which do.
+bool DrawsSnapshots(const std::string& analysis_kind) {
+  const std::vector<std::string> f = FigureKinds(analysis_kind);
+  return std::find(f.begin(), f.end(), "snapshot") != f.end();
+}
+std::string SnapshotKinds() {
+  std::string out;
+  for (const std::string& k : AnalysisKindNames())
+    if (DrawsSnapshots(k)) out.append(out.empty() ? "" : ", ").append(k);
+  return out;
+}
+
 // The camera and contents of the 3-D figure kinds.
 void ReadScene(MapReader sc, const std::string& analysis_kind, SceneView* view) {
   SceneView& v = *view;
@@ -272,8 +284,9 @@ void ReadScene(MapReader sc, const std::string& analysis_kind, SceneView* view) 
   if (auto x = sc.TakeInteger("supersample", 1, 4)) v.supersample = static_cast<int>(*x);
   if (auto b = sc.TakeBool("current_hints")) v.current_hints = *b;
   if (auto b = sc.TakeBool("animation")) v.animation = *b;
-  if (v.animation && analysis_kind != "trajectory" && analysis_kind != "forced_response")
-    sc.Error("animation", "an animation needs a trajectory or forced_response analysis");
+  if (v.animation && !DrawsSnapshots(analysis_kind))
+    sc.Error("animation", "an animation needs an analysis whose figures include snapshots (" +
+                              SnapshotKinds() + ")");
   if (auto x = sc.TakeInteger("animation_frames", 4, 240))
     v.animation_frames = static_cast<int>(*x);
   sc.Finish();
@@ -373,10 +386,12 @@ void ReadExperiment(YAML::Node root, MapReader& top, ExperimentSpec* s) {
   if (s->model == ModelKind::kFitted) s->sigma_from_fit = false;
   ReadParameters(top.TakeMap("parameters"), s);
   if (s->model == ModelKind::kFitted) s->sigma_from_fit = false;
-  // A fit's drive is in its logs.
-  const bool is_fit = root["analysis"].IsMap() && root["analysis"]["kind"].IsScalar() &&
-                      root["analysis"]["kind"].Scalar() == "fit";
-  if (!top.Has("drive") && !is_fit) top.Error("drive", "required drive section is missing");
+  // A kind whose drive is in its logs (a fit) needs no drive section.
+  const KindInfo* kind = root["analysis"].IsMap() && root["analysis"]["kind"].IsScalar()
+                             ? FindKind(root["analysis"]["kind"].Scalar())
+                             : nullptr;
+  if (!top.Has("drive") && (kind == nullptr || kind->drive != DriveNeed::kFromLogs))
+    top.Error("drive", "required drive section is missing");
   ReadDrive(top.TakeMap("drive"), &s->drive);
   ReadSolver(top.TakeMap("solver"), &s->solver);
   if (!top.Has("analysis")) top.Error("analysis", "required analysis section is missing");

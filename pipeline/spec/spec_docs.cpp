@@ -126,6 +126,8 @@ std::string DriveText(DriveNeed d) {
       return "constant currents (`drive.kind: constant`)";
     case DriveNeed::kSine:
       return "a sinusoidal drive (`drive.kind: sine`)";
+    case DriveNeed::kFromLogs:
+      return "the one in its logs (a `drive` section is optional)";
     case DriveNeed::kAny:
       break;
   }

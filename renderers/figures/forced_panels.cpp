@@ -181,5 +181,28 @@ namespace detail {
 
 std::span<const PanelEntry> ForcedPanels() { return kForcedPanels; }
 
+// The title of a forced run, a rig run or a log: this family's kinds, and its drive.
+std::string ForcedTitle(const nlohmann::json& result) {
+  const nlohmann::json& d = result.value("drive", nlohmann::json::object());
+  if (result["analysis"].value("kind", "") == "logs") {
+    if (!d.contains("frequency_hz")) return "logs: not driven";
+    return "logs: f = " + Num(d.value("frequency_hz", 0.0)) +
+           " Hz, I<sub>m</sub> = " + Num(d.value("amplitude_1_a", 0.0)) +
+           " A, φ = " + AngleText(d.value("phase_rad", 0.0));
+  }
+  if (result["analysis"].value("kind", "") == "rig") {
+    const std::string drive = result["analysis"]["summary"].value("drive", "");
+    if (drive == "none") return "virtual rig: free decays";
+    if (drive == "ramp") return "virtual rig: quasi-static current ramp";
+    return "rig: f = " + Num(d.value("frequency_hz", 0.0)) +
+           " Hz, I<sub>m</sub> = " + Num(d.value("amplitude_1_a", 0.0)) +
+           " A, φ = " + AngleText(d.value("phase_rad", 0.0));
+  }
+  const double phase = d.value("phase_rad", 0.0);
+  const std::string phi = AngleText(phase);
+  return "f = " + Num(d.value("frequency_hz", 0.0)) +
+         " Hz, I<sub>m</sub> = " + Num(d.value("amplitude_1_a", 0.0)) + " A, φ = " + phi;
+}
+
 }  // namespace detail
 }  // namespace magpend::figures

@@ -48,7 +48,7 @@ plot::Rgba ResponseColor(const RenderSpec& r, std::size_t k);
 // Rows of `table` whose column `key` equals `value`, as columns.
 std::vector<std::vector<double>> Select(const Table& t, const std::string& key, double value,
                                         const std::vector<std::string>& columns);
-// "f = 1.35 Hz, Im = 1 A, φ = 0" (and the rig's and logs' variants).
+// "f = 1.35 Hz, Im = 1 A, φ = 0" (and the rig's and logs' variants); forced_panels.cpp.
 std::string ForcedTitle(const nlohmann::json& result);
 // The axis labels (the spec's when it names them, else these), the spec's limits and title.
 void ApplyAxes(const RenderSpec& r, const std::string& x_label, const std::string& y_label,

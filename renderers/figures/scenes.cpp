@@ -156,10 +156,11 @@ struct Motion {
 Motion ReadMotion(const std::filesystem::path& dir, const nlohmann::json& result,
                   const RenderSpec& r) {
   Motion m;
-  const std::string kind = result["analysis"].value("kind", "");
+  // A trajectory's one run, or one of a forced response's runs (its responses table).
+  const bool trajectory = HasTable(result, tables::kTrajectory.name);
   const double f = DriveFrequency(result);
   m.period_s = f > 0.0 ? 1.0 / f : 0.0;
-  if (kind == "trajectory") {
+  if (trajectory) {
     const Table tr = ReadTable(dir, result, tables::kTrajectory);
     const std::size_t ct = ColumnIndex(tr, "t_s"), cth = ColumnIndex(tr, "theta_rad");
     for (const auto& row : tr.rows) m.t_s.push_back(row[ct]), m.theta_rad.push_back(row[cth]);
@@ -180,7 +181,7 @@ Motion ReadMotion(const std::filesystem::path& dir, const nlohmann::json& result
   }
   if (m.t_s.size() < 2) throw std::invalid_argument("the run has fewer than two samples to draw");
   m.start_s = m.t_s.front();
-  if (kind == "trajectory" && m.period_s > 0.0)
+  if (trajectory && m.period_s > 0.0)
     m.start_s = std::max(m.t_s.front(), m.t_s.back() - m.period_s);
   return m;
 }
@@ -295,7 +296,7 @@ void RigViewPanel(const nlohmann::json& result, const RenderSpec& r, plot::Axes*
 }
 
 std::string MotionTitle(const nlohmann::json& result, const Motion& m) {
-  if (result["analysis"].value("kind", "") == "trajectory") return "";
+  if (HasTable(result, tables::kTrajectory.name)) return "";  // a trajectory: no drive to name
   return ForcedTitle(result) + (m.period_code > 0 ? ", " + PeriodCodeName(m.period_code) : "");
 }
 

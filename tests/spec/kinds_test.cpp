@@ -93,7 +93,7 @@ TEST(Kinds, TheDriveAKindNeedsIsEnforced) {
   for (const std::string& kind : AnalysisKindNames()) {
     SCOPED_TRACE(kind);
     const DriveNeed need = FindKind(kind)->drive;
-    if (need == DriveNeed::kAny) continue;
+    if (need == DriveNeed::kAny || need == DriveNeed::kFromLogs) continue;
     std::string text = FindKind(kind)->sample;
     const std::string wrong = need == DriveNeed::kConstant ? kSine : kConstant;
     const std::string right = need == DriveNeed::kConstant ? kConstant : kSine;

@@ -374,7 +374,7 @@ TEST(Spec, SceneSettingsAreReadAndCheckedLikeEveryOtherKey) {
   EXPECT_EQ(d[0].key_path, "render.scene.frames");
   d = Diagnose(Replace(kRigView, "frames: 4", "animation: true"));
   ASSERT_EQ(d.size(), 1u);
-  EXPECT_NE(d[0].message.find("trajectory or forced_response"), std::string::npos);
+  EXPECT_NE(d[0].message.find("snapshots (trajectory, forced_response)"), std::string::npos);
   d = Diagnose(Replace(kRigView, "kind: constant, current_1_a: 1, current_2_a: 0",
                        "kind: sine, amplitude_1_a: 1, amplitude_2_a: 1, frequency_hz: 1"));
   ASSERT_FALSE(d.empty());
