@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
+#include <limits>
 #include <numbers>
 #include <sstream>
 
@@ -1191,6 +1193,131 @@ std::string BranchEventName(const std::string& kind) {
   if (kind == "period_doubling") return "period doubling";
   if (kind == "neimark_sacker") return "Neimark–Sacker";
   return kind;
+}
+
+const PeriodicOrbit* StartingOrbit(const std::vector<PeriodicOrbit>& orbits) {
+  if (orbits.empty()) return nullptr;
+  for (const PeriodicOrbit& q : orbits)
+    if (q.stable) return &q;
+  return &orbits.front();
+}
+
+JoinedBranch JoinBranches(const ContinuationResult& down, const ContinuationResult& up) {
+  JoinedBranch b;
+  for (auto it = down.points.rbegin(); it != down.points.rend(); ++it)
+    if (std::next(it) != down.points.rend()) b.points.push_back(&*it);
+  for (const BranchPoint& p : up.points) b.points.push_back(&p);
+  for (auto it = down.events.rbegin(); it != down.events.rend(); ++it) b.events.push_back(&*it);
+  for (const BranchEvent& e : up.events) b.events.push_back(&e);
+  return b;
+}
+
+BranchCoverage CoverageOf(const std::vector<const BranchPoint*>& points) {
+  BranchCoverage c;
+  c.from = c.to = std::numeric_limits<double>::quiet_NaN();
+  for (const BranchPoint* b : points) {
+    c.stable_points += b->orbit.stable;
+    c.from = std::isnan(c.from) ? b->parameter : std::min(c.from, b->parameter);
+    c.to = std::isnan(c.to) ? b->parameter : std::max(c.to, b->parameter);
+  }
+  return c;
+}
+
+BranchCoverage CoverageOf(const std::vector<BranchPoint>& points) {
+  std::vector<const BranchPoint*> p;
+  for (const BranchPoint& b : points) p.push_back(&b);
+  return CoverageOf(p);
+}
+
+DiagramDoublings DoublingsOfDiagram(const std::vector<double>& branch,
+                                    const std::vector<double>& value,
+                                    const std::vector<double>& period_code) {
+  DiagramDoublings out;
+  out.sweep_step = std::numeric_limits<double>::quiet_NaN();
+  const auto name = [](double b) { return b == 0 ? "fixed" : b == 1 ? "up" : "down"; };
+  for (std::size_t k = 0; k + 1 < value.size(); ++k) {
+    if (branch[k] != branch[k + 1]) continue;
+    if (std::isnan(out.sweep_step)) out.sweep_step = value[k + 1] - value[k];
+    const int c0 = int(period_code[k]), c1 = int(period_code[k + 1]);
+    const double mid = 0.5 * (value[k] + value[k + 1]);
+    if (c0 >= 1 && c0 <= 5 && c1 == 2 * c0) out.doublings.push_back({mid, c0, name(branch[k])});
+    if (c1 >= 1 && c1 <= 5 && c0 == 2 * c1) out.doublings.push_back({mid, c1, name(branch[k])});
+  }
+  return out;
+}
+
+DoublingComparison CompareDoublings(const std::vector<std::pair<int, const BranchEvent*>>& events,
+                                    const DiagramDoublings& diagram) {
+  DoublingComparison out;
+  const double step = diagram.sweep_step;
+  std::vector<std::pair<int, double>> seen;
+  for (const auto& item : events) {
+    // Not a structured binding: clang 14 (the fuzz build) cannot capture one in a lambda.
+    const int index = item.first;
+    const BranchEvent* e = item.second;
+    if (e->kind != "period_doubling") continue;
+    const double p = e->parameter;
+    if (std::any_of(seen.begin(), seen.end(), [&](const std::pair<int, double>& q) {
+          return q.first == index && std::abs(q.second - p) < 1e-5 * (1.0 + std::abs(p));
+        }))
+      continue;
+    seen.emplace_back(index, p);
+    const DiagramDoubling* best = nullptr;
+    for (const DiagramDoubling& d : diagram.doublings)
+      if (d.from_period == e->orbit.period &&
+          (!best || std::abs(d.value - p) < std::abs(best->value - p)))
+        best = &d;
+    DoublingMatch m;
+    m.branch = index;
+    m.parameter = p;
+    m.period = e->orbit.period;
+    if (best) {
+      m.matched = true;
+      m.brute_force = best->value;
+      m.brute_force_branch = best->branch;
+      m.difference = p - best->value;
+      m.within_step = std::abs(p - best->value) <= step;
+      ++out.compared;
+      out.within_step += m.within_step;
+    }
+    out.matches.push_back(m);
+  }
+  return out;
+}
+
+std::vector<OrbitsOfPeriod> OrbitsPerPeriod(const OrbitSearchResult& r, int max_period) {
+  constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+  std::vector<OrbitsOfPeriod> out;
+  for (int n = 1; n <= max_period; ++n) {
+    OrbitsOfPeriod p;
+    p.period = n;
+    double lo = kNaN, hi = kNaN;
+    for (const PeriodicOrbit& q : r.orbits) {
+      if (q.period != n) continue;
+      ++p.orbits;
+      p.unstable += !q.stable;
+      const double mu = q.multipliers.empty() ? kNaN : std::abs(q.multipliers.front());
+      lo = std::isnan(lo) ? mu : std::min(lo, mu);
+      hi = std::isnan(hi) ? mu : std::max(hi, mu);
+      p.max_residual = std::max(p.max_residual, q.residual);
+    }
+    for (const OrbitGuess& g : r.guesses) p.guesses += g.period == n;
+    p.min_abs_multiplier = lo;
+    p.max_abs_multiplier = hi;
+    out.push_back(p);
+  }
+  return out;
+}
+
+NearestOrbit OrbitNearest(const std::vector<PeriodicOrbit>& orbits,
+                          const std::vector<double>& point) {
+  NearestOrbit n;
+  for (const PeriodicOrbit& o : orbits)
+    for (const auto& x : o.strobe) {
+      const double dist = std::hypot(x[0] - point[0], x[1] - point[1]);
+      if (!n.orbit || dist < n.distance) n.orbit = &o, n.distance = dist;
+    }
+  return n;
 }
 
 }  // namespace magpend

@@ -44,6 +44,7 @@
 
 #include <complex>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Core>
@@ -175,6 +176,26 @@ struct OrbitSearchResult {
 };
 OrbitSearchResult FindOrbits(const OdeSystem& system, double drive_period_s, double t0_s,
                              const std::vector<double>& y0, const OrbitSearchOptions& options);
+
+// Per period n = 1..max_period: the guesses shot and the orbits found of that period, how many of
+// them are unstable, the range of their largest |μ| and their largest residual.
+struct OrbitsOfPeriod {
+  int period = 1;
+  int guesses = 0, orbits = 0, unstable = 0;
+  double min_abs_multiplier = 0.0;  // of the orbits' largest |μ| (NaN: no orbit)
+  double max_abs_multiplier = 0.0;  // NaN: no orbit
+  double max_residual = 0.0;        // 0: no orbit
+};
+std::vector<OrbitsOfPeriod> OrbitsPerPeriod(const OrbitSearchResult& r, int max_period);
+
+// The orbit of `orbits` with a strobe point nearest `point` (Euclidean in the first two state
+// components), of orbits equally near the first; orbit nullptr when none has a strobe point.
+struct NearestOrbit {
+  const PeriodicOrbit* orbit = nullptr;  // points into `orbits`
+  double distance = 0.0;
+};
+NearestOrbit OrbitNearest(const std::vector<PeriodicOrbit>& orbits,
+                          const std::vector<double>& point);
 
 // --- classes checked by shooting ----------------------------------------------------------------
 //
@@ -332,5 +353,80 @@ std::vector<CascadeBranch> FollowCascade(const SystemAt& at, const ContinuationR
 
 // "fold", "period doubling", ... for an event kind, as the figures name them.
 std::string BranchEventName(const std::string& kind);
+
+// --- a continued branch read ---------------------------------------------------------------------
+//
+// What a continuation run reports of its branches: the orbit it starts from, the runs down and up
+// from it joined into one branch, the parameter range covered, and its period doublings against
+// those of a brute-force diagram (the midpoints of the sweep steps where the period code goes
+// from n to 2n on one branch of the sweep).
+//
+//   const PeriodicOrbit* start = StartingOrbit(found.orbits);
+//   const JoinedBranch b = JoinBranches(down, up);
+//   const BranchCoverage c = CoverageOf(b.points);   // c.stable_points, c.from, c.to
+//   const DiagramDoublings d = DoublingsOfDiagram(branch, value, period_code);
+//   const DoublingComparison m = CompareDoublings(events, d);   // m.compared, m.within_step
+
+// The orbit a continuation starts from: the first stable one of `orbits`, else the first; nullptr
+// when there is none.
+const PeriodicOrbit* StartingOrbit(const std::vector<PeriodicOrbit>& orbits);
+
+// The runs down (direction −1) and up (+1) from one start as one branch in increasing arclength:
+// down's points reversed without its first (the start, up's first too), then up's; down's events
+// reversed, then up's. The pointers point into `down` and `up`.
+struct JoinedBranch {
+  std::vector<const BranchPoint*> points;
+  std::vector<const BranchEvent*> events;
+};
+JoinedBranch JoinBranches(const ContinuationResult& down, const ContinuationResult& up);
+
+// The parameter range of a branch's points and how many of them are stable; from and to are NaN
+// for a branch without points.
+struct BranchCoverage {
+  int stable_points = 0;
+  double from = 0.0;  // the smallest parameter of a point (NaN: no points)
+  double to = 0.0;    // the largest
+};
+BranchCoverage CoverageOf(const std::vector<const BranchPoint*>& points);
+BranchCoverage CoverageOf(const std::vector<BranchPoint>& points);
+
+// A period doubling of a brute-force diagram: where the period code (1..5) of one branch of the
+// sweep goes from n to 2n, or from 2n back to n, between two sweep values.
+struct DiagramDoubling {
+  double value = 0.0;   // the midpoint of the two sweep values
+  int from_period = 0;  // n
+  std::string branch;   // the sweep's branch: "fixed" (0), "up" (1), "down" (2)
+};
+struct DiagramDoublings {
+  std::vector<DiagramDoubling> doublings;  // in the order of the rows
+  double sweep_step = 0.0;  // the first step between two rows of one branch (NaN: none)
+};
+// From the diagram's columns, one value per row: the branch code (0, 1, 2), the swept parameter
+// and the period code (1..10, other codes never double).
+DiagramDoublings DoublingsOfDiagram(const std::vector<double>& branch,
+                                    const std::vector<double>& value,
+                                    const std::vector<double>& period_code);
+
+// Each period doubling of the continued branches (index 0: the main branch, c: the c-th switched
+// one) against the diagram's doubling of the same period n nearest it. A branch that passes
+// through a pitchfork onto its shifted copy meets the same doubling twice: a doubling of one
+// branch within 1e-5·(1 + |p|) of one already compared is skipped.
+struct DoublingMatch {
+  int branch = 0;                  // the continued branch's index
+  double parameter = 0.0;          // the continuation's doubling
+  int period = 0;                  // n: the period of the orbit that doubles
+  bool matched = false;            // the diagram has a doubling of period n
+  double brute_force = 0.0;        // its value (matched only)
+  std::string brute_force_branch;  // its sweep branch
+  double difference = 0.0;         // parameter − brute_force
+  bool within_step = false;        // |difference| <= the sweep step
+};
+struct DoublingComparison {
+  std::vector<DoublingMatch> matches;  // one per doubling compared or unmatched, in order
+  int compared = 0;                    // matched ones
+  int within_step = 0;                 // matched within one sweep step
+};
+DoublingComparison CompareDoublings(const std::vector<std::pair<int, const BranchEvent*>>& events,
+                                    const DiagramDoublings& diagram);
 
 }  // namespace magpend

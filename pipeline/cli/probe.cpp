@@ -117,6 +117,55 @@ void CheckAc(const AcDrive& d, const AcSettings& s) {
     fail("rtol = " + FormatNumber(s.rtol) + " must be in (0, 1e-2]");
 }
 
+// The orbit of the window: close returns of its strobe points shot at their periods, the orbit
+// with a strobe point nearest the window's last one.
+nlohmann::json ProbeOrbit(const Pendulum& p, double period_s, const StrobeResult& st,
+                          const IntegratorOptions& solver) {
+  std::vector<std::vector<double>> seq;
+  for (const auto& y : st.strobe) seq.push_back({y[0], y[1]});
+  ShootingOptions sh;
+  sh.solver.method = solver.method;
+  sh.solver.rtol = std::min(solver.rtol, 1e-10);
+  sh.solver.atol = std::min(solver.atol, 1e-12);
+  sh.samples_per_period = 2;
+  const std::vector<OrbitGuess> guesses =
+      CloseReturns(seq, std::min(kMaxOrbitPeriod, int(seq.size()) - 1), 0.5, 20);
+  const std::vector<PeriodicOrbit> found = OrbitsFromGuesses(p, period_s, 0.0, guesses, sh);
+  const NearestOrbit near = OrbitNearest(found, seq.back());
+  const PeriodicOrbit* best = near.orbit;
+  nlohmann::json orbit = {
+      {"found", best != nullptr}, {"guesses", guesses.size()}, {"orbits", found.size()}};
+  if (best) {
+    orbit["period"] = best->period;
+    orbit["stable"] = best->stable;
+    orbit["residual"] = best->residual;
+    orbit["distance"] = near.distance;
+    orbit["multipliers"] = nlohmann::json::array();
+    for (const auto& m : best->multipliers) orbit["multipliers"].push_back({m.real(), m.imag()});
+    orbit["strobe"] = nlohmann::json::array();
+    for (const auto& x : best->strobe) orbit["strobe"].push_back({x[0], x[1]});
+  }
+  return orbit;
+}
+
+nlohmann::json AcSettingsJson(const AcSettings& s, const StrobeOptions& so,
+                              const SpectrumResult& sp, double period_s,
+                              const IntegratorOptions& solver) {
+  return {{"transient_periods", s.transient_periods},
+          {"sample_periods", s.sample_periods},
+          {"samples_per_period", s.samples_per_period},
+          {"tolerance_rad", s.tolerance_rad},
+          {"velocity_scale_s", so.velocity_scale_s},
+          {"still_threshold_rad", so.still_threshold_rad},
+          {"max_period", so.max_period},
+          {"lyapunov_periods", s.lyapunov_periods},
+          {"lyapunov_renormalization_s", period_s},
+          {"spectrum_window", sp.window},
+          {"method", MethodName(s.method)},
+          {"rtol", solver.rtol},
+          {"atol", solver.atol}};
+}
+
 nlohmann::json ProbeAc(const ProbeRequest& q) {
   const AcDrive& d = *q.ac;
   const AcSettings& s = q.ac_settings;
@@ -149,43 +198,9 @@ nlohmann::json ProbeAc(const ProbeRequest& q) {
   const LyapunovResult ly = LyapunovAfterStrobe(p, st, period_s, s.lyapunov_periods, solver);
   if (!ly.ok) throw std::runtime_error("lyapunov exponent: " + ly.message);
 
-  nlohmann::json orbit;
-  if (s.orbit) {
-    // Close returns of the window's strobe points, shot at their periods; the orbit with a
-    // strobe point nearest the last one of the window.
-    std::vector<std::vector<double>> seq;
-    for (const auto& y : st.strobe) seq.push_back({y[0], y[1]});
-    ShootingOptions sh;
-    sh.solver.method = solver.method;
-    sh.solver.rtol = std::min(solver.rtol, 1e-10);
-    sh.solver.atol = std::min(solver.atol, 1e-12);
-    sh.samples_per_period = 2;
-    const std::vector<OrbitGuess> guesses =
-        CloseReturns(seq, std::min(kMaxOrbitPeriod, int(seq.size()) - 1), 0.5, 20);
-    const std::vector<PeriodicOrbit> found = OrbitsFromGuesses(p, period_s, 0.0, guesses, sh);
-    const PeriodicOrbit* best = nullptr;
-    double best_d = 0.0;
-    for (const PeriodicOrbit& o : found)
-      for (const auto& x : o.strobe) {
-        const double dist = std::hypot(x[0] - seq.back()[0], x[1] - seq.back()[1]);
-        if (!best || dist < best_d) best = &o, best_d = dist;
-      }
-    orbit = {{"found", best != nullptr}, {"guesses", guesses.size()}, {"orbits", found.size()}};
-    if (best) {
-      orbit["period"] = best->period;
-      orbit["stable"] = best->stable;
-      orbit["residual"] = best->residual;
-      orbit["distance"] = best_d;
-      orbit["multipliers"] = nlohmann::json::array();
-      for (const auto& m : best->multipliers) orbit["multipliers"].push_back({m.real(), m.imag()});
-      orbit["strobe"] = nlohmann::json::array();
-      for (const auto& x : best->strobe) orbit["strobe"].push_back({x[0], x[1]});
-    }
-  }
-
   nlohmann::json j;
   AddCommon(q, r, &j);
-  if (s.orbit) j["orbit"] = orbit;
+  if (s.orbit) j["orbit"] = ProbeOrbit(p, period_s, st, solver);
   j["drive"] = {{"kind", "sine"},
                 {"amplitudes_a", {d.amplitude_1_a, d.amplitude_2_a}},
                 {"frequency_hz", d.frequency_hz},
@@ -215,19 +230,7 @@ nlohmann::json ProbeAc(const ProbeRequest& q) {
   j["window_end_state"] = {st.final_state[0], st.final_state[1]};
   j["t_window_end_s"] = st.t_final_s;
   j["solver_steps"] = st.stats.steps;
-  j["settings"] = {{"transient_periods", s.transient_periods},
-                   {"sample_periods", s.sample_periods},
-                   {"samples_per_period", s.samples_per_period},
-                   {"tolerance_rad", s.tolerance_rad},
-                   {"velocity_scale_s", so.velocity_scale_s},
-                   {"still_threshold_rad", so.still_threshold_rad},
-                   {"max_period", so.max_period},
-                   {"lyapunov_periods", s.lyapunov_periods},
-                   {"lyapunov_renormalization_s", period_s},
-                   {"spectrum_window", sp.window},
-                   {"method", MethodName(s.method)},
-                   {"rtol", solver.rtol},
-                   {"atol", solver.atol}};
+  j["settings"] = AcSettingsJson(s, so, sp, period_s, solver);
   return j;
 }
 

@@ -220,26 +220,14 @@ AnalysisOutput PeriodicOrbitAnalysis::Run(const RunContext& ctx) const {
   for (const auto& q : r.orbits) stable += q.stable;
   // Per period: how many orbits, how many unstable, the range of their largest |μ|.
   nlohmann::json per_period = nlohmann::json::array();
-  for (int n = 1; n <= o.max_period; ++n) {
-    int count = 0, unstable = 0, guesses = 0;
-    double lo = kNaN, hi = kNaN, worst_residual = 0.0;
-    for (const auto& q : r.orbits) {
-      if (q.period != n) continue;
-      ++count;
-      unstable += !q.stable;
-      const double mu = q.multipliers.empty() ? kNaN : std::abs(q.multipliers.front());
-      lo = std::isnan(lo) ? mu : std::min(lo, mu);
-      hi = std::isnan(hi) ? mu : std::max(hi, mu);
-      worst_residual = std::max(worst_residual, q.residual);
-    }
-    for (const auto& g : r.guesses) guesses += g.period == n;
-    per_period.push_back({{"period", n},
-                          {"guesses", guesses},
-                          {"orbits", count},
-                          {"unstable", unstable},
-                          {"max_abs_multiplier_range", {lo, hi}},
-                          {"max_residual", worst_residual}});
-  }
+  for (const OrbitsOfPeriod& n : OrbitsPerPeriod(r, o.max_period))
+    per_period.push_back(
+        {{"period", n.period},
+         {"guesses", n.guesses},
+         {"orbits", n.orbits},
+         {"unstable", n.unstable},
+         {"max_abs_multiplier_range", {n.min_abs_multiplier, n.max_abs_multiplier}},
+         {"max_residual", n.max_residual}});
   out.summary = {{"orbits", list},
                  {"search", search_mode},
                  {"per_period", per_period},
@@ -363,33 +351,6 @@ Cost ContinuationAnalysis::Estimate(const ExperimentSpec& s) const {
 
 namespace {
 
-// The brute-force diagram's doublings: parameter values (midpoints of the sweep step) where the
-// period code goes from n to 2n along a branch, with the sweep step.
-struct Doubling {
-  double value = 0.0;
-  int from_period = 0;
-  std::string branch;
-};
-
-std::vector<Doubling> BruteForceDoublings(const Table& points, const std::string& column,
-                                          double* step) {
-  std::vector<Doubling> out;
-  const auto b = Column(points, "branch");
-  const auto v = Column(points, column);
-  const auto code = Column(points, "period_code");
-  *step = kNaN;
-  for (std::size_t k = 0; k + 1 < v.size(); ++k) {
-    if (b[k] != b[k + 1]) continue;
-    if (std::isnan(*step)) *step = v[k + 1] - v[k];
-    const int c0 = int(code[k]), c1 = int(code[k + 1]);
-    if (c0 >= 1 && c0 <= 5 && c1 == 2 * c0)
-      out.push_back({0.5 * (v[k] + v[k + 1]), c0, b[k] == 0 ? "fixed" : b[k] == 1 ? "up" : "down"});
-    if (c1 >= 1 && c1 <= 5 && c0 == 2 * c1)
-      out.push_back({0.5 * (v[k] + v[k + 1]), c1, b[k] == 0 ? "fixed" : b[k] == 1 ? "up" : "down"});
-  }
-  return out;
-}
-
 // A harmonic-balance experiment's simulations (its `simulated` table) of `model` against a
 // continued branch in Im (its `branch` table): at each simulated Im inside the branch, the nearest
 // θm of a stable stretch of the branch there (linear between the stretch's points); on the branch
@@ -440,6 +401,148 @@ nlohmann::json SimulationCheck(const Table& sim, const Table& branch, ModelKind 
            "stretch, against the stretch's theta_m there (linear between its points)"}};
 }
 
+// The branch and events tables of a continuation and its events' summary.
+struct ContinuationTables {
+  Table branch, events;
+  nlohmann::json events_json = nlohmann::json::array();
+  std::string parameter;
+
+  explicit ContinuationTables(const std::string& column)
+      : branch(tables::ContinuationBranch(column).Make()),
+        events(tables::ContinuationEvents(column).Make()),
+        parameter(column) {}
+  void AddPoint(double k, double index, const BranchPoint& b) {
+    const PeriodicOrbit& q = b.orbit;
+    branch.AddRow({k, index, b.parameter, double(q.period), q.stable ? 1.0 : 0.0, q.max_component0,
+                   q.min_component0, q.state[0], q.state[1], Mu(q, 0).real(), Mu(q, 0).imag(),
+                   Mu(q, 1).real(), Mu(q, 1).imag(),
+                   q.multipliers.empty() ? kNaN : std::abs(q.multipliers.front()), b.test_fold,
+                   b.test_period_doubling, q.residual, q.half_frequency_amplitude});
+  }
+  void AddEvent(double index, const BranchEvent& e) {
+    const PeriodicOrbit& q = e.orbit;
+    events.AddRow({double(events.rows.size()), index, double(EventCode(e.kind)), e.parameter,
+                   double(q.period), q.max_component0, q.state[0], q.state[1], Mu(q, 0).real(),
+                   Mu(q, 0).imag(), Mu(q, 1).real(), Mu(q, 1).imag(), e.located ? 1.0 : 0.0,
+                   q.half_frequency_amplitude});
+    events_json.push_back({{"kind", e.kind},
+                           {"name", BranchEventName(e.kind)},
+                           {"branch", static_cast<int>(index)},
+                           {parameter, e.parameter},
+                           {"period", q.period},
+                           {"theta_max_rad", q.max_component0},
+                           {"state", q.state},
+                           {"multipliers", MultipliersJson(q.multipliers)},
+                           {"located", e.located}});
+  }
+};
+
+nlohmann::json CascadeJson(const std::vector<CascadeBranch>& switched) {
+  nlohmann::json out = nlohmann::json::array();
+  for (std::size_t c = 0; c < switched.size(); ++c) {
+    const BranchSwitch& sw = switched[c].sw;
+    const BranchCoverage cov = CoverageOf(sw.branch.points);
+    out.push_back({{"branch", c + 1},
+                   {"level", switched[c].level},
+                   {"parent_branch", switched[c].parent + 1},
+                   {"from_period", sw.from_period},
+                   {"period", 2 * sw.from_period},
+                   {"at", sw.parameter},
+                   {"multiplier_at_switch", {sw.multiplier.real(), sw.multiplier.imag()}},
+                   {"offset", sw.offset},
+                   {"ok", sw.ok},
+                   {"message", sw.message},
+                   {"points", sw.branch.points.size()},
+                   {"stable_points", cov.stable_points},
+                   {"covered", {cov.from, cov.to}},
+                   {"events", sw.branch.events.size()},
+                   {"end", sw.branch.end_reason},
+                   {"shots", sw.branch.shots}});
+  }
+  return out;
+}
+
+nlohmann::json ContinuationMethodJson(const ContinuationOptions& o, const CascadeOptions& cascade) {
+  return {{"continuation", "pseudo-arclength, tangent from the bordered Jacobian"},
+          {"shooting", ShootingText(o.shooting)},
+          {"nodes_per_period", o.shooting.nodes_per_period},
+          {"max_residual", o.shooting.max_residual},
+          {"max_multiplier", o.max_multiplier},
+          {"tolerance", o.shooting.tolerance},
+          {"steps", {o.min_step, o.initial_step, o.max_step}},
+          {"max_points", o.max_points},
+          {"solver", o.shooting.solver.Describe()},
+          {"test_functions",
+           "det(M - I) fold/branch point, det(M + I) period "
+           "doubling, prod(mu_i mu_j - 1) Neimark-Sacker"},
+          {"switch_at_period_doubling", cascade.levels},
+          {"branch_switching",
+           "predictor (x_pd + s v, p_pd), v the eigenvector of the multiplier -1, "
+           "corrector on P^2n(x) - x with v.(x - x_pd) = s"},
+          {"switch_offset", cascade.offset}};
+}
+
+// Each period doubling found (the main branch's and the switched branches') against the nearest
+// doubling of the period codes of the brute-force diagram in `file`: into summary.
+void DoublingCheck(const std::filesystem::path& file, const std::string& column,
+                   const std::vector<const BranchEvent*>& events,
+                   const std::vector<CascadeBranch>& switched, nlohmann::json* summary) {
+  const Table pts = ReadTable(file, tables::BifurcationPoints(column));
+  const DiagramDoublings bf =
+      DoublingsOfDiagram(Column(pts, "branch"), Column(pts, column), Column(pts, "period_code"));
+  std::vector<std::pair<int, const BranchEvent*>> all;
+  for (const BranchEvent* e : events) all.emplace_back(0, e);
+  for (std::size_t c = 0; c < switched.size(); ++c)
+    for (const BranchEvent& e : switched[c].sw.branch.events) all.emplace_back(int(c + 1), &e);
+  const DoublingComparison cmp = CompareDoublings(all, bf);
+  nlohmann::json& check = (*summary)["period_doubling_check"];
+  for (const DoublingMatch& m : cmp.matches) {
+    nlohmann::json c = {{"continuation", m.parameter}, {"period", m.period}, {"branch", m.branch}};
+    if (m.matched) {
+      c["brute_force"] = m.brute_force;
+      c["brute_force_branch"] = m.brute_force_branch;
+      c["difference"] = m.difference;
+      c["sweep_step"] = bf.sweep_step;
+      c["within_step"] = m.within_step;
+    }
+    check.push_back(c);
+  }
+  (*summary)["brute_force_doublings"] = bf.doublings.size();
+  (*summary)["doublings_compared"] = cmp.compared;
+  (*summary)["doublings_within_step"] = cmp.within_step;
+}
+
+// Against the experiment named by `over`: a harmonic balance's simulations (Fig 13: its
+// simulations of this model against the branch's f/2 amplitude θm at the same Im, on the stable
+// stretches), else a brute-force diagram's period doublings.
+void OverCheck(const RunContext& ctx, const std::string& over, const std::string& parameter,
+               const Table& branch, const std::vector<const BranchEvent*>& events,
+               const std::vector<CascadeBranch>& switched, nlohmann::json* summary) {
+  nlohmann::json& s = *summary;
+  s["over"] = over;
+  const std::filesystem::path simulated = ctx.out_root / over / "data" / "simulated.csv";
+  if (parameter == "amplitude_a" && std::filesystem::exists(simulated)) {
+    try {
+      s["simulation_check"] =
+          SimulationCheck(ReadTable(simulated, tables::kSimulated), branch, ctx.spec.model);
+    } catch (const std::exception& ex) {
+      s["over_error"] = ex.what();
+    }
+    return;
+  }
+  const std::filesystem::path file = ctx.out_root / over / "data" / "points.csv";
+  s["period_doubling_check"] = nlohmann::json::array();
+  if (!std::filesystem::exists(file)) {
+    s["over_error"] = "no " + file.string() + " (run " + over + " first)";
+    return;
+  }
+  try {
+    DoublingCheck(file, parameter, events, switched, summary);
+  } catch (const std::exception& ex) {
+    s["over_error"] = ex.what();
+  }
+}
+
 }  // namespace
 
 AnalysisOutput ContinuationAnalysis::Run(const RunContext& ctx) const {
@@ -453,18 +556,12 @@ AnalysisOutput ContinuationAnalysis::Run(const RunContext& ctx) const {
   const OrbitSearchResult found =
       FindOrbits(*s0.system, s0.drive_period_s, 0.0, {initial_state[0], initial_state[1]}, so);
   if (!found.ok) return AnalysisOutput::Failed(found.message);
-  if (found.orbits.empty())
+  const PeriodicOrbit* first = StartingOrbit(found.orbits);
+  if (!first)
     return AnalysisOutput::Failed(
         "no periodic orbit of period up to " +
         std::to_string(so.only_period > 0 ? so.only_period : so.max_period) +
         " found at the start (" + std::to_string(found.guesses.size()) + " close returns shot)");
-  // The first stable orbit, else the first.
-  const PeriodicOrbit* first = &found.orbits.front();
-  for (const auto& q : found.orbits)
-    if (q.stable) {
-      first = &q;
-      break;
-    }
   ContinuationOptions o = options;
   o.shooting.solver = so.shooting.solver;
   o.direction = +1;
@@ -476,93 +573,27 @@ AnalysisOutput ContinuationAnalysis::Run(const RunContext& ctx) const {
     down = ContinueOrbit(at, p0, *first, o);
     if (!down.ok) return AnalysisOutput::Failed(down.message);
   }
-  // One branch in increasing arclength: the down run reversed, then the up run.
-  std::vector<const BranchPoint*> pts;
-  for (auto it = down.points.rbegin(); it != down.points.rend(); ++it)
-    if (std::next(it) != down.points.rend()) pts.push_back(&*it);
-  for (const auto& b : up.points) pts.push_back(&b);
-  std::vector<const BranchEvent*> events;
-  for (auto it = down.events.rbegin(); it != down.events.rend(); ++it) events.push_back(&*it);
-  for (const auto& e : up.events) events.push_back(&e);
-
+  const JoinedBranch joined = JoinBranches(down, up);
   // The period-2n branches switched onto at the period doublings, level by level.
   std::vector<CascadeBranch> switched;
   if (cascade.levels > 0) {
     ContinuationResult root;
     root.ok = true;
     root.period = up.period;
-    for (const BranchEvent* e : events) root.events.push_back(*e);
+    for (const BranchEvent* e : joined.events) root.events.push_back(*e);
     switched = FollowCascade(at, root, o, cascade);
   }
-
-  const std::string column = parameter;
-  Table branch = tables::ContinuationBranch(column).Make();
-  const auto add_point = [&](double k, double index, const BranchPoint& b) {
-    const PeriodicOrbit& q = b.orbit;
-    branch.AddRow({k, index, b.parameter, double(q.period), q.stable ? 1.0 : 0.0, q.max_component0,
-                   q.min_component0, q.state[0], q.state[1], Mu(q, 0).real(), Mu(q, 0).imag(),
-                   Mu(q, 1).real(), Mu(q, 1).imag(),
-                   q.multipliers.empty() ? kNaN : std::abs(q.multipliers.front()), b.test_fold,
-                   b.test_period_doubling, q.residual, q.half_frequency_amplitude});
-  };
-  for (std::size_t k = 0; k < pts.size(); ++k) add_point(double(k), 0.0, *pts[k]);
-  Table ev = tables::ContinuationEvents(column).Make();
-  nlohmann::json ev_json = nlohmann::json::array();
-  const auto add_event = [&](double index, const BranchEvent& e) {
-    const PeriodicOrbit& q = e.orbit;
-    ev.AddRow({double(ev.rows.size()), index, double(EventCode(e.kind)), e.parameter,
-               double(q.period), q.max_component0, q.state[0], q.state[1], Mu(q, 0).real(),
-               Mu(q, 0).imag(), Mu(q, 1).real(), Mu(q, 1).imag(), e.located ? 1.0 : 0.0,
-               q.half_frequency_amplitude});
-    ev_json.push_back({{"kind", e.kind},
-                       {"name", BranchEventName(e.kind)},
-                       {"branch", static_cast<int>(index)},
-                       {parameter, e.parameter},
-                       {"period", q.period},
-                       {"theta_max_rad", q.max_component0},
-                       {"state", q.state},
-                       {"multipliers", MultipliersJson(q.multipliers)},
-                       {"located", e.located}});
-  };
-  for (const BranchEvent* e : events) add_event(0.0, *e);
-  nlohmann::json cascade_json = nlohmann::json::array();
+  ContinuationTables t(parameter);
+  for (std::size_t k = 0; k < joined.points.size(); ++k)
+    t.AddPoint(double(k), 0.0, *joined.points[k]);
+  for (const BranchEvent* e : joined.events) t.AddEvent(0.0, *e);
   for (std::size_t c = 0; c < switched.size(); ++c) {
-    const BranchSwitch& sw = switched[c].sw;
-    const double index = double(c + 1);
-    for (std::size_t k = 0; k < sw.branch.points.size(); ++k)
-      add_point(double(k), index, sw.branch.points[k]);
-    for (const BranchEvent& e : sw.branch.events) add_event(index, e);
-    int st = 0;
-    double blo = kNaN, bhi = kNaN;
-    for (const BranchPoint& b : sw.branch.points) {
-      st += b.orbit.stable;
-      blo = std::isnan(blo) ? b.parameter : std::min(blo, b.parameter);
-      bhi = std::isnan(bhi) ? b.parameter : std::max(bhi, b.parameter);
-    }
-    cascade_json.push_back({{"branch", c + 1},
-                            {"level", switched[c].level},
-                            {"parent_branch", switched[c].parent + 1},
-                            {"from_period", sw.from_period},
-                            {"period", 2 * sw.from_period},
-                            {"at", sw.parameter},
-                            {"multiplier_at_switch", {sw.multiplier.real(), sw.multiplier.imag()}},
-                            {"offset", sw.offset},
-                            {"ok", sw.ok},
-                            {"message", sw.message},
-                            {"points", sw.branch.points.size()},
-                            {"stable_points", st},
-                            {"covered", {blo, bhi}},
-                            {"events", sw.branch.events.size()},
-                            {"end", sw.branch.end_reason},
-                            {"shots", sw.branch.shots}});
+    const ContinuationResult& b = switched[c].sw.branch;
+    for (std::size_t k = 0; k < b.points.size(); ++k)
+      t.AddPoint(double(k), double(c + 1), b.points[k]);
+    for (const BranchEvent& e : b.events) t.AddEvent(double(c + 1), e);
   }
-  int stable = 0;
-  double lo = pts.front()->parameter, hi = lo;
-  for (const BranchPoint* b : pts) {
-    stable += b->orbit.stable;
-    lo = std::min(lo, b->parameter);
-    hi = std::max(hi, b->parameter);
-  }
+  const BranchCoverage cov = CoverageOf(joined.points);
   AnalysisOutput out;
   out.summary = {{"parameter", parameter},
                  {"start", p0},
@@ -573,105 +604,19 @@ AnalysisOutput ContinuationAnalysis::Run(const RunContext& ctx) const {
                  {"start_stable", first->stable},
                  {"start_multipliers", MultipliersJson(first->multipliers)},
                  {"orbits_at_start", found.orbits.size()},
-                 {"points", pts.size()},
-                 {"stable_points", stable},
-                 {"covered", {lo, hi}},
-                 {"events", ev_json},
+                 {"points", joined.points.size()},
+                 {"stable_points", cov.stable_points},
+                 {"covered", {cov.from, cov.to}},
+                 {"events", t.events_json},
                  {"end_up", up.end_reason},
                  {"end_down", both_directions ? down.end_reason : std::string("not run")},
                  {"shots", up.shots + down.shots},
-                 {"cascade", cascade_json},
+                 {"cascade", CascadeJson(switched)},
                  {"run_time_s", Seconds(t_start)},
-                 {"method",
-                  {{"continuation", "pseudo-arclength, tangent from the bordered Jacobian"},
-                   {"shooting", ShootingText(o.shooting)},
-                   {"nodes_per_period", o.shooting.nodes_per_period},
-                   {"max_residual", o.shooting.max_residual},
-                   {"max_multiplier", o.max_multiplier},
-                   {"tolerance", o.shooting.tolerance},
-                   {"steps", {o.min_step, o.initial_step, o.max_step}},
-                   {"max_points", o.max_points},
-                   {"solver", o.shooting.solver.Describe()},
-                   {"test_functions",
-                    "det(M - I) fold/branch point, det(M + I) period "
-                    "doubling, prod(mu_i mu_j - 1) Neimark-Sacker"},
-                   {"switch_at_period_doubling", cascade.levels},
-                   {"branch_switching",
-                    "predictor (x_pd + s v, p_pd), v the eigenvector of the multiplier -1, "
-                    "corrector on P^2n(x) - x with v.(x - x_pd) = s"},
-                   {"switch_offset", cascade.offset}}}};
-  // Against the brute-force diagram named by `over`: each period doubling found here and the
-  // nearest doubling of the diagram's period codes.
-  const std::filesystem::path simulated = ctx.out_root / over / "data" / "simulated.csv";
-  if (!over.empty() && parameter == "amplitude_a" && std::filesystem::exists(simulated)) {
-    // Over a harmonic balance (Fig 13): its simulations of this model against the branch's f/2
-    // amplitude θm at the same Im, on the stable stretches.
-    out.summary["over"] = over;
-    try {
-      out.summary["simulation_check"] =
-          SimulationCheck(ReadTable(simulated, tables::kSimulated), branch, ctx.spec.model);
-    } catch (const std::exception& ex) {
-      out.summary["over_error"] = ex.what();
-    }
-  } else if (!over.empty()) {
-    out.summary["over"] = over;
-    const std::filesystem::path file = ctx.out_root / over / "data" / "points.csv";
-    nlohmann::json check = nlohmann::json::array();
-    if (std::filesystem::exists(file)) {
-      try {
-        const Table pts_bf = ReadTable(file, tables::BifurcationPoints(column));
-        double step = kNaN;
-        const std::vector<Doubling> bf = BruteForceDoublings(pts_bf, column, &step);
-        std::vector<std::pair<int, const BranchEvent*>> all;
-        for (const BranchEvent* e : events) all.emplace_back(0, e);
-        for (std::size_t c = 0; c < switched.size(); ++c)
-          for (const BranchEvent& e : switched[c].sw.branch.events)
-            all.emplace_back(int(c + 1), &e);
-        int compared = 0, within = 0;
-        std::vector<std::pair<int, double>> seen;
-        for (const auto& item : all) {
-          // Not a structured binding: clang 14 (the fuzz build) cannot capture one in a lambda.
-          const int index = item.first;
-          const BranchEvent* e = item.second;
-          if (e->kind != "period_doubling") continue;
-          // A branch that passes through a pitchfork onto its shifted copy meets the same doubling
-          // twice: compared once.
-          const double p = e->parameter;
-          if (std::any_of(seen.begin(), seen.end(), [&](const std::pair<int, double>& q) {
-                return q.first == index && std::abs(q.second - p) < 1e-5 * (1.0 + std::abs(p));
-              }))
-            continue;
-          seen.emplace_back(index, p);
-          const Doubling* best = nullptr;
-          for (const Doubling& d : bf)
-            if (d.from_period == e->orbit.period &&
-                (!best || std::abs(d.value - e->parameter) < std::abs(best->value - e->parameter)))
-              best = &d;
-          nlohmann::json c = {
-              {"continuation", e->parameter}, {"period", e->orbit.period}, {"branch", index}};
-          if (best) {
-            ++compared;
-            within += std::abs(e->parameter - best->value) <= step;
-            c["brute_force"] = best->value;
-            c["brute_force_branch"] = best->branch;
-            c["difference"] = e->parameter - best->value;
-            c["sweep_step"] = step;
-            c["within_step"] = std::abs(e->parameter - best->value) <= step;
-          }
-          check.push_back(c);
-        }
-        out.summary["brute_force_doublings"] = bf.size();
-        out.summary["doublings_compared"] = compared;
-        out.summary["doublings_within_step"] = within;
-      } catch (const std::exception& ex) {
-        out.summary["over_error"] = ex.what();
-      }
-    } else {
-      out.summary["over_error"] = "no " + file.string() + " (run " + over + " first)";
-    }
-    out.summary["period_doubling_check"] = check;
-  }
-  out.tables = {std::move(branch), std::move(ev)};
+                 {"method", ContinuationMethodJson(o, cascade)}};
+  if (!over.empty())
+    OverCheck(ctx, over, parameter, t.branch, joined.events, switched, &out.summary);
+  out.tables = {std::move(t.branch), std::move(t.events)};
   return out;
 }
 
