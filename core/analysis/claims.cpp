@@ -84,6 +84,12 @@ Claim EquilibriumCountClaim(const EquilibriaResult& eq, Currents c,
   return claim;
 }
 
+int ClaimOfCurrents(double i1_a, double i2_a) {
+  const bool p1 = i1_a > 0, p2 = i2_a > 0;
+  if (!p1 && !p2) return 1;
+  return p1 != p2 ? 2 : 3;
+}
+
 Claim RampCoexistenceClaim(int number, int compared, int coexisting) {
   Claim c;
   c.number = number;

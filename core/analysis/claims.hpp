@@ -58,6 +58,9 @@ std::vector<Claim> AggregateSweepClaims(const std::vector<Claim>& per_point,
 // confirmed. Where both directions stay on one branch the ramp cannot tell, and the claim is not
 // computed (with that note), as it is with fewer than 3 compared currents.
 Claim RampCoexistenceClaim(int number, int compared, int coexisting);
+// The claim (1, 2 or 3) that the signs of the two currents select, EquilibriumCountClaim's rule:
+// 1 when neither is positive, 2 when one is, 3 when both are.
+int ClaimOfCurrents(double i1_a, double i2_a);
 
 // Claim 4 from a sweep: where the exact count equals the count of the paper's case, each exact root
 // is paired with the approximate root of the same letter; the largest |θ_approx − θ_exact| is

@@ -271,4 +271,149 @@ double DecayCurve(const DecayFit& f, double tau_s) {
                                                           f.sin_rad * std::sin(f.im_per_s * tau_s));
 }
 
+double RampAngleAt(const RampReading& r, int direction, double current_a, double tol_a) {
+  double best = kNaN, dist = tol_a;
+  for (const RampPoint& p : r.points)
+    if (p.settled && p.direction == direction && std::abs(p.current_a - current_a) <= dist)
+      dist = std::abs(p.current_a - current_a), best = p.theta_rad;
+  return best;
+}
+
+std::vector<double> SettledCurrentGrid(const RampReading& r, double step_a) {
+  double lo = 1e300, hi = -1e300;
+  for (const RampPoint& p : r.points)
+    if (p.settled) lo = std::min(lo, p.current_a), hi = std::max(hi, p.current_a);
+  std::vector<double> grid;
+  for (double c = std::ceil(lo / step_a) * step_a; c <= hi + 1e-12; c += step_a) grid.push_back(c);
+  return grid;
+}
+
+const RampPoint* FirstSettled(const RampReading& r) {
+  for (const RampPoint& p : r.points)
+    if (p.settled) return &p;
+  return nullptr;
+}
+
+std::vector<RampFold> RampModelComparison::ModelFolds() const {
+  std::vector<RampFold> f = first.folds;
+  f.insert(f.end(), second.folds.begin(), second.folds.end());
+  return f;
+}
+
+RampModelComparison CompareRampToModel(const RampReading& r, const BranchSet& model,
+                                       const RampModelOptions& o) {
+  RampModelComparison c;
+  c.first_direction = o.to_a > o.from_a ? 1 : -1;
+  // The ramp's range only: a model does not jump at a current the ramp never reaches.
+  BranchSet in;
+  for (std::size_t k = 0; k < model.current_a.size(); ++k)
+    if (model.current_a[k] >= std::min(o.from_a, o.to_a) - 1e-9 &&
+        model.current_a[k] <= std::max(o.from_a, o.to_a) + 1e-9) {
+      in.current_a.push_back(model.current_a[k]);
+      in.stable_theta_rad.push_back(model.stable_theta_rad[k]);
+    }
+  const RampPoint* start = FirstSettled(r);
+  c.first = FollowStableBranch(in, start ? start->theta_rad : 0.0, c.first_direction, o.jump_rad);
+  c.second = FollowStableBranch(in, c.first.theta_rad.empty() ? 0.0 : c.first.theta_rad.back(),
+                                -c.first_direction, o.jump_rad);
+  double ss = 0.0;
+  for (const RampPoint& p : r.points) {
+    if (!p.settled) continue;
+    const double th = PathAngleAt(c.PathOf(p.direction), p.current_a);
+    if (std::isnan(th)) continue;
+    ss += (p.theta_rad - th) * (p.theta_rad - th);
+    c.max_abs_theta_rad = std::max(c.max_abs_theta_rad, std::abs(p.theta_rad - th));
+    ++c.compared_windows;
+  }
+  c.rms_theta_rad = c.compared_windows ? std::sqrt(ss / c.compared_windows) : kNaN;
+  // Folds paired by direction, nearest current.
+  const std::vector<RampFold> mf = c.ModelFolds();
+  std::vector<bool> used(mf.size(), false);
+  for (const RampFold& f : r.folds) {
+    int best = -1;
+    for (std::size_t k = 0; k < mf.size(); ++k) {
+      if ((mf[k].direction > 0) != (f.direction > 0) || used[k]) continue;
+      if (best < 0 || std::abs(mf[k].current_a - f.current_a) <
+                          std::abs(mf[std::size_t(best)].current_a - f.current_a))
+        best = static_cast<int>(k);
+    }
+    FoldPair pr{.direction = f.direction, .experiment_a = f.current_a};
+    if (best >= 0) {
+      used[std::size_t(best)] = true;
+      pr.matched = true;
+      pr.model_a = mf[std::size_t(best)].current_a;
+      pr.difference_a = f.current_a - pr.model_a;
+    }
+    c.folds.push_back(pr);
+  }
+  for (std::size_t k = 0; k < mf.size(); ++k)
+    if (!used[k]) c.unmatched_model_folds.push_back(mf[k]);
+  return c;
+}
+
+std::map<int, CoexistenceCount> CountCoexistence(const std::vector<double>& up,
+                                                 const std::vector<double>& down,
+                                                 const std::vector<int>& group, double jump_rad) {
+  std::map<int, CoexistenceCount> out;
+  for (std::size_t k = 0; k < up.size(); ++k) {
+    if (std::isnan(up[k]) || std::isnan(down[k])) continue;
+    CoexistenceCount& e = out[group[k]];
+    ++e.compared;
+    if (std::abs(up[k] - down[k]) > jump_rad) ++e.two_states;
+  }
+  return out;
+}
+
+SampleWindow WindowOf(const std::vector<double>& t_s, const std::vector<double>& theta_rad,
+                      const std::vector<double>& current_a, double begin_s, double end_s) {
+  SampleWindow w;
+  double sum_i = 0;
+  int n_i = 0;
+  for (std::size_t k = 0; k < t_s.size(); ++k) {
+    if (t_s[k] < begin_s || t_s[k] >= end_s) continue;
+    w.t_s.push_back(t_s[k]);
+    w.theta_rad.push_back(theta_rad[k]);
+    if (std::isfinite(current_a[k])) sum_i += current_a[k], ++n_i;
+  }
+  w.mean_current_a = n_i ? sum_i / n_i : kNaN;
+  return w;
+}
+
+DecayComparison CompareDecays(const std::vector<MeasuredDecay>& decays, const ModelEquilibria& m) {
+  DecayComparison c;
+  double ss_re = 0, ss_im = 0, sum_re = 0, ss_rel = 0;
+  for (const MeasuredDecay& e : decays) {
+    std::size_t best = m.current_a.size();
+    double best_c = 1e300, best_th = 1e300;
+    for (std::size_t k = 0; k < m.current_a.size(); ++k) {
+      if (m.stable[k] < 0.5) continue;
+      const double dc = std::abs(m.current_a[k] - e.current_a);
+      const double dth = std::abs(m.theta_rad[k] - e.theta_rad);
+      if (dc < best_c - 1e-12 || (std::abs(dc - best_c) <= 1e-12 && dth < best_th))
+        best = k, best_c = dc, best_th = dth;
+    }
+    if (best == m.current_a.size()) continue;
+    const double im = std::max(std::abs(m.im1_per_s[best]), std::abs(m.im2_per_s[best]));
+    const double re = std::max(m.re1_per_s[best], m.re2_per_s[best]);
+    const double d_re = e.re_per_s - re, d_im = e.im_per_s - im;
+    ss_re += d_re * d_re;
+    ss_im += d_im * d_im;
+    sum_re += d_re;
+    if (im > 0) {
+      c.max_relative_frequency_difference =
+          std::max(c.max_relative_frequency_difference, std::abs(d_im) / im);
+      ss_rel += (d_im / im) * (d_im / im);
+    }
+    ++c.compared;
+    c.pairs.push_back({e, m.theta_rad[best], re, im});
+  }
+  const int n = c.compared;
+  c.rms_re_difference_per_s = n ? std::sqrt(ss_re / n) : kNaN;
+  c.mean_re_difference_per_s = n ? sum_re / n : kNaN;
+  c.rms_im_difference_per_s = n ? std::sqrt(ss_im / n) : kNaN;
+  c.rms_frequency_difference_hz = n ? std::sqrt(ss_im / n) / (2.0 * std::numbers::pi) : kNaN;
+  c.rms_relative_frequency_difference = n ? std::sqrt(ss_rel / n) : kNaN;
+  return c;
+}
+
 }  // namespace magpend

@@ -43,7 +43,7 @@ std::string Signals(const EncoderLog& log, bool coil_1, std::vector<double>* the
 // One compared model: its equilibria along the sweep.
 struct ModelSweep {
   std::string id, label;
-  std::vector<double> current_a, theta_rad, stable, re1, im1, re2, im2;
+  ModelEquilibria eq;
   BranchSet branches;
 };
 
@@ -65,17 +65,18 @@ std::string LoadModels(const RunContext& ctx, const std::vector<std::string>& id
     if (r.contains("parameter_sources")) m.label += ", fitted";
     Table t;
     if (std::string why = ReadComparedTable(ctx, id, r, "equilibria", &t); !why.empty()) return why;
-    m.current_a = Column(t, t.columns.front());
-    m.theta_rad = Column(t, "theta_rad");
-    m.stable = Column(t, "stable");
-    m.re1 = Column(t, "eig1_re_per_s");
-    m.im1 = Column(t, "eig1_im_per_s");
-    m.re2 = Column(t, "eig2_re_per_s");
-    m.im2 = Column(t, "eig2_im_per_s");
+    ModelEquilibria& e = m.eq;
+    e.current_a = Column(t, t.columns.front());
+    e.theta_rad = Column(t, "theta_rad");
+    e.stable = Column(t, "stable");
+    e.re1_per_s = Column(t, "eig1_re_per_s");
+    e.im1_per_s = Column(t, "eig1_im_per_s");
+    e.re2_per_s = Column(t, "eig2_re_per_s");
+    e.im2_per_s = Column(t, "eig2_im_per_s");
     std::map<double, std::vector<double>> by_current;
-    for (std::size_t k = 0; k < m.current_a.size(); ++k) {
-      auto& v = by_current[m.current_a[k]];
-      if (m.stable[k] > 0.5) v.push_back(m.theta_rad[k]);
+    for (std::size_t k = 0; k < e.current_a.size(); ++k) {
+      auto& v = by_current[e.current_a[k]];
+      if (e.stable[k] > 0.5) v.push_back(e.theta_rad[k]);
     }
     for (auto& [c, v] : by_current) {
       m.branches.current_a.push_back(c);
@@ -89,10 +90,10 @@ std::string LoadModels(const RunContext& ctx, const std::vector<std::string>& id
 
 void AddModelEquilibria(const std::vector<ModelSweep>& models, Table* t) {
   for (std::size_t m = 0; m < models.size(); ++m) {
-    const ModelSweep& s = models[m];
+    const ModelEquilibria& s = models[m].eq;
     for (std::size_t k = 0; k < s.current_a.size(); ++k)
-      t->AddRow({static_cast<double>(m), s.current_a[k], s.theta_rad[k], s.stable[k], s.re1[k],
-                 s.im1[k], s.re2[k], s.im2[k]});
+      t->AddRow({static_cast<double>(m), s.current_a[k], s.theta_rad[k], s.stable[k],
+                 s.re1_per_s[k], s.im1_per_s[k], s.re2_per_s[k], s.im2_per_s[k]});
   }
 }
 
@@ -103,20 +104,82 @@ nlohmann::json FoldJson(const RampFold& f) {
           {"theta_after_rad", f.theta_after_rad}};
 }
 
-// The angle of the settled windows of one direction nearest `current_a` (within tol), else NaN.
-double ReadingAt(const RampReading& r, int direction, double current_a, double tol) {
-  double best = kNaN, dist = tol;
-  for (const RampPoint& p : r.points)
-    if (p.settled && p.direction == direction && std::abs(p.current_a - current_a) <= dist)
-      dist = std::abs(p.current_a - current_a), best = p.theta_rad;
-  return best;
+// The ramp's protocol: hold_s at from_a, to to_a in ramp_s and back in ramp_s, the other coil held.
+RigRun RampRun(const EquilibriumRampAnalysis& a, std::size_t swept, double held) {
+  RigRun run;
+  run.drive = "profile";
+  run.duration_s = a.hold_s + 2 * a.ramp_s;
+  for (const auto& [t, i] :
+       {std::pair{0.0, a.from_a}, std::pair{a.hold_s, a.from_a},
+        std::pair{a.hold_s + a.ramp_s, a.to_a}, std::pair{a.hold_s + 2 * a.ramp_s, a.from_a}}) {
+    if (!run.profile_t_s.empty() && t <= run.profile_t_s.back()) continue;  // hold_s = 0
+    std::array<double, 2> knot{};
+    knot[swept] = i;
+    knot[1 - swept] = held;
+    run.profile_t_s.push_back(t);
+    run.profile_a.push_back(knot);
+  }
+  return run;
 }
 
-// The claim (1, 2 or 3) that the signs of the two currents select (claims.cpp's rule).
-int ClaimOfSigns(double i1_a, double i2_a) {
-  const bool p1 = i1_a > 0, p2 = i2_a > 0;
-  if (!p1 && !p2) return 1;
-  return p1 != p2 ? 2 : 3;
+nlohmann::json SharesJson(const std::map<int, CoexistenceCount>& share) {
+  nlohmann::json shares = nlohmann::json::object();
+  for (const auto& [claim, e] : share) shares[std::to_string(claim)] = e.Share();
+  return shares;
+}
+
+// One model against the ramp: its paths and folds into the tables, its agreement as JSON.
+nlohmann::json RampModelJson(const RampReading& reading, const ModelSweep& model, double index,
+                             const RampModelOptions& o, const std::vector<double>& grid,
+                             const std::vector<int>& claims, Table* paths, Table* model_folds) {
+  const RampModelComparison c = CompareRampToModel(reading, model.branches, o);
+  for (const QuasiStaticPath* p : {&c.first, &c.second}) {
+    const double dir = p == &c.first ? c.first_direction : -c.first_direction;
+    for (std::size_t k = 0; k < p->current_a.size(); ++k)
+      paths->AddRow({index, dir, p->current_a[k], p->theta_rad[k]});
+    for (const RampFold& f : p->folds)
+      model_folds->AddRow({index, static_cast<double>(f.direction), f.current_a, f.theta_before_rad,
+                           f.theta_after_rad});
+  }
+  nlohmann::json pairs = nlohmann::json::array();
+  for (const FoldPair& f : c.folds) {
+    nlohmann::json pr = {{"direction", f.direction > 0 ? "rising" : "falling"},
+                         {"experiment_a", f.experiment_a}};
+    pr["model_a"] = f.matched ? nlohmann::json(f.model_a) : nlohmann::json(nullptr);
+    pr["difference_a"] = f.matched ? nlohmann::json(f.difference_a) : nlohmann::json(nullptr);
+    pairs.push_back(pr);
+  }
+  nlohmann::json unmatched = nlohmann::json::array();
+  for (const RampFold& f : c.unmatched_model_folds) unmatched.push_back(FoldJson(f));
+  // Where the model's own paths would show two states (the experiment's grid).
+  std::vector<double> up, down;
+  for (double i : grid) {
+    up.push_back(PathAngleAt(c.PathOf(1), i));
+    down.push_back(PathAngleAt(c.PathOf(-1), i));
+  }
+  return {
+      {"id", model.id},
+      {"model", model.label},
+      {"rms_theta_rad", c.rms_theta_rad},
+      {"max_abs_theta_rad", c.max_abs_theta_rad},
+      {"compared_windows", c.compared_windows},
+      {"folds", pairs},
+      {"model_folds_unmatched", unmatched},
+      {"two_states_share_by_claim", SharesJson(CountCoexistence(up, down, claims, o.jump_rad))}};
+}
+
+// Claims 1–3 of one sign region from the ramp, with the models' shares of two states there.
+nlohmann::json RampClaimJson(int claim, const CoexistenceCount& e, const nlohmann::json& per_model,
+                             double held, const std::string& swept) {
+  nlohmann::json model_shares = nlohmann::json::object();
+  for (const auto& pm : per_model)
+    model_shares[pm["id"].get<std::string>()] =
+        pm["two_states_share_by_claim"].value(std::to_string(claim), kNaN);
+  Claim c = RampCoexistenceClaim(claim, e.compared, e.two_states);
+  c.evidence["held_current_a"] = held;
+  c.evidence["swept"] = swept;
+  c.evidence["models_two_states_share"] = model_shares;
+  return c.ToJson();
 }
 
 }  // namespace
@@ -161,23 +224,8 @@ AnalysisOutput EquilibriumRampAnalysis::Run(const RunContext& ctx) const {
   const auto& a = *this;
   const ExperimentSpec& s = ctx.spec;
   const bool coil_1 = a.parameter == "current_1_a";
-  const std::size_t swept = coil_1 ? 0 : 1, other = 1 - swept;
   const double held = coil_1 ? s.drive.constant.i2_a : s.drive.constant.i1_a;
-  RigRun run;
-  {
-    run.drive = "profile";
-    run.duration_s = a.hold_s + 2 * a.ramp_s;
-    for (const auto& [t, i] :
-         {std::pair{0.0, a.from_a}, std::pair{a.hold_s, a.from_a},
-          std::pair{a.hold_s + a.ramp_s, a.to_a}, std::pair{a.hold_s + 2 * a.ramp_s, a.from_a}}) {
-      if (!run.profile_t_s.empty() && t <= run.profile_t_s.back()) continue;  // hold_s = 0
-      std::array<double, 2> knot{};
-      knot[swept] = i;
-      knot[other] = held;
-      run.profile_t_s.push_back(t);
-      run.profile_a.push_back(knot);
-    }
-  }
+  const RigRun run = RampRun(a, coil_1 ? 0 : 1, held);
   ProtocolLog logged;
   bool bad_input = false;
   if (const std::string why = LoadProtocolLog(ctx, a.source, run, &logged, &bad_input);
@@ -189,7 +237,6 @@ AnalysisOutput EquilibriumRampAnalysis::Run(const RunContext& ctx) const {
   const RampReading reading = ReadRamp(logged.log.t_s, theta, current, a.reading);
   if (reading.points.size() < 4)
     return AnalysisOutput::BadInput("the log is too short for the ramp's windows");
-
   std::vector<ModelSweep> models;
   if (const std::string why = LoadModels(ctx, a.source.models, a.parameter, &models); !why.empty())
     return AnalysisOutput::BadInput(why);
@@ -198,12 +245,9 @@ AnalysisOutput EquilibriumRampAnalysis::Run(const RunContext& ctx) const {
   Table ramp = tables::kRamp.Make(), folds = tables::kRampFolds.Make(),
         model_eq = tables::kModelEquilibria.Make(), paths = tables::kModelPaths.Make(),
         model_folds = tables::kModelFolds.Make();
-  double lo = 1e300, hi = -1e300;
-  for (const RampPoint& p : reading.points) {
+  for (const RampPoint& p : reading.points)
     ramp.AddRow(
         {p.t_s, p.current_a, p.theta_rad, static_cast<double>(p.direction), p.settled ? 1.0 : 0.0});
-    if (p.settled) lo = std::min(lo, p.current_a), hi = std::max(hi, p.current_a);
-  }
   nlohmann::json exp_folds = nlohmann::json::array();
   for (const RampFold& f : reading.folds) {
     folds.AddRow({static_cast<double>(f.direction), f.current_a, f.theta_before_rad,
@@ -211,128 +255,24 @@ AnalysisOutput EquilibriumRampAnalysis::Run(const RunContext& ctx) const {
     exp_folds.push_back(FoldJson(f));
   }
   AddModelEquilibria(models, &model_eq);
-
   // Coexisting states: the grid of currents where both directions have a settled reading.
   const double tol = 0.05;  // A: about two windows of the full profile's ramp
-  const int first_dir = a.to_a > a.from_a ? 1 : -1;
-  std::vector<double> grid;
-  for (double c = std::ceil(lo / tol) * tol; c <= hi + 1e-12; c += tol) grid.push_back(c);
-  auto claim_of = [&](double c) { return coil_1 ? ClaimOfSigns(c, held) : ClaimOfSigns(held, c); };
-  std::map<int, std::array<int, 2>> exp_share;  // claim → {compared, coexisting}
+  const std::vector<double> grid = SettledCurrentGrid(reading, tol);
+  std::vector<double> up, down;
+  std::vector<int> claims;
   for (double c : grid) {
-    const double up = ReadingAt(reading, 1, c, tol), down = ReadingAt(reading, -1, c, tol);
-    if (std::isnan(up) || std::isnan(down)) continue;
-    auto& e = exp_share[claim_of(c)];
-    ++e[0];
-    if (std::abs(up - down) > a.reading.jump_rad) ++e[1];
+    up.push_back(RampAngleAt(reading, 1, c, tol));
+    down.push_back(RampAngleAt(reading, -1, c, tol));
+    claims.push_back(coil_1 ? ClaimOfCurrents(c, held) : ClaimOfCurrents(held, c));
   }
-
+  const auto exp_share = CountCoexistence(up, down, claims, a.reading.jump_rad);
+  const RampModelOptions mo{.from_a = a.from_a, .to_a = a.to_a, .jump_rad = a.reading.jump_rad};
   nlohmann::json per_model = nlohmann::json::array();
-  const RampPoint* start = nullptr;
-  for (const RampPoint& p : reading.points)
-    if (p.settled) {
-      start = &p;
-      break;
-    }
-  for (std::size_t m = 0; m < models.size(); ++m) {
-    BranchSet b = models[m].branches;
-    // The ramp's range only: a model does not jump at a current the ramp never reaches.
-    BranchSet in;
-    for (std::size_t k = 0; k < b.current_a.size(); ++k)
-      if (b.current_a[k] >= std::min(a.from_a, a.to_a) - 1e-9 &&
-          b.current_a[k] <= std::max(a.from_a, a.to_a) + 1e-9) {
-        in.current_a.push_back(b.current_a[k]);
-        in.stable_theta_rad.push_back(b.stable_theta_rad[k]);
-      }
-    const QuasiStaticPath p1 =
-        FollowStableBranch(in, start ? start->theta_rad : 0.0, first_dir, a.reading.jump_rad);
-    const QuasiStaticPath p2 = FollowStableBranch(
-        in, p1.theta_rad.empty() ? 0.0 : p1.theta_rad.back(), -first_dir, a.reading.jump_rad);
-    nlohmann::json mf = nlohmann::json::array();
-    for (const QuasiStaticPath* p : {&p1, &p2}) {
-      const double dir = p == &p1 ? first_dir : -first_dir;
-      for (std::size_t k = 0; k < p->current_a.size(); ++k)
-        paths.AddRow({static_cast<double>(m), dir, p->current_a[k], p->theta_rad[k]});
-      for (const RampFold& f : p->folds) {
-        model_folds.AddRow({static_cast<double>(m), static_cast<double>(f.direction), f.current_a,
-                            f.theta_before_rad, f.theta_after_rad});
-        mf.push_back(FoldJson(f));
-      }
-    }
-    auto path_of = [&](int dir) -> const QuasiStaticPath& { return dir == first_dir ? p1 : p2; };
-    // RMS angle difference over the settled windows.
-    double ss = 0.0, worst = 0.0;
-    int n = 0;
-    for (const RampPoint& p : reading.points) {
-      if (!p.settled) continue;
-      const double th = PathAngleAt(path_of(p.direction), p.current_a);
-      if (std::isnan(th)) continue;
-      ss += (p.theta_rad - th) * (p.theta_rad - th);
-      worst = std::max(worst, std::abs(p.theta_rad - th));
-      ++n;
-    }
-    // Folds paired by direction, nearest current.
-    nlohmann::json pairs = nlohmann::json::array();
-    std::vector<bool> used_model(mf.size(), false);
-    for (const RampFold& f : reading.folds) {
-      int best = -1;
-      for (std::size_t k = 0; k < mf.size(); ++k) {
-        const bool same = (mf[k]["direction"] == "rising") == (f.direction > 0);
-        if (!same || used_model[k]) continue;
-        if (best < 0 || std::abs(mf[k]["current_a"].get<double>() - f.current_a) <
-                            std::abs(mf[best]["current_a"].get<double>() - f.current_a))
-          best = static_cast<int>(k);
-      }
-      nlohmann::json pr = {{"direction", f.direction > 0 ? "rising" : "falling"},
-                           {"experiment_a", f.current_a}};
-      if (best >= 0) {
-        used_model[static_cast<std::size_t>(best)] = true;
-        const double mc = mf[best]["current_a"].get<double>();
-        pr["model_a"] = mc;
-        pr["difference_a"] = f.current_a - mc;
-      } else {
-        pr["model_a"] = nullptr;
-        pr["difference_a"] = nullptr;
-      }
-      pairs.push_back(pr);
-    }
-    nlohmann::json unmatched = nlohmann::json::array();
-    for (std::size_t k = 0; k < mf.size(); ++k)
-      if (!used_model[k]) unmatched.push_back(mf[k]);
-    // Where the model's own paths would show two states (the experiment's grid).
-    std::map<int, std::array<int, 2>> share;
-    for (double c : grid) {
-      const double up = PathAngleAt(path_of(1), c), down = PathAngleAt(path_of(-1), c);
-      if (std::isnan(up) || std::isnan(down)) continue;
-      auto& e = share[claim_of(c)];
-      ++e[0];
-      if (std::abs(up - down) > a.reading.jump_rad) ++e[1];
-    }
-    nlohmann::json shares = nlohmann::json::object();
-    for (const auto& [claim, e] : share)
-      shares[std::to_string(claim)] = e[0] ? static_cast<double>(e[1]) / e[0] : 0.0;
-    per_model.push_back({{"id", models[m].id},
-                         {"model", models[m].label},
-                         {"rms_theta_rad", n ? std::sqrt(ss / n) : kNaN},
-                         {"max_abs_theta_rad", worst},
-                         {"compared_windows", n},
-                         {"folds", pairs},
-                         {"model_folds_unmatched", unmatched},
-                         {"two_states_share_by_claim", shares}});
-  }
-  nlohmann::json exp_shares = nlohmann::json::object();
-  for (const auto& [claim, e] : exp_share) {
-    exp_shares[std::to_string(claim)] = e[0] ? static_cast<double>(e[1]) / e[0] : 0.0;
-    nlohmann::json model_shares = nlohmann::json::object();
-    for (const auto& pm : per_model)
-      model_shares[pm["id"].get<std::string>()] =
-          pm["two_states_share_by_claim"].value(std::to_string(claim), kNaN);
-    Claim c = RampCoexistenceClaim(claim, e[0], e[1]);
-    c.evidence["held_current_a"] = held;
-    c.evidence["swept"] = a.parameter;
-    c.evidence["models_two_states_share"] = model_shares;
-    out.claims.push_back(c.ToJson());
-  }
+  for (std::size_t m = 0; m < models.size(); ++m)
+    per_model.push_back(RampModelJson(reading, models[m], static_cast<double>(m), mo, grid, claims,
+                                      &paths, &model_folds));
+  for (const auto& [claim, e] : exp_share)
+    out.claims.push_back(RampClaimJson(claim, e, per_model, held, a.parameter));
   const std::string method =
       "window means of theta and the logged current; a step of the window mean > jump_rad is a "
       "jump (fold: the current before it); windows < settle_s after a jump left out; models: the "
@@ -351,7 +291,7 @@ AnalysisOutput EquilibriumRampAnalysis::Run(const RunContext& ctx) const {
                  {"jump_rad", a.reading.jump_rad},
                  {"settle_s", a.reading.settle_s},
                  {"folds", exp_folds},
-                 {"two_states_share_by_claim", exp_shares},
+                 {"two_states_share_by_claim", SharesJson(exp_share)},
                  {"agreement", per_model}};
   AddProtocolSource(a.source, &logged, &out);
   for (Table* t : {&ramp, &folds, &model_eq, &paths, &model_folds})
@@ -404,41 +344,77 @@ Cost SmallOscillationsAnalysis::Estimate(const ExperimentSpec&) const {
       .what = Cost::Num(2.0 * levels - 1) + " taps, " + Cost::Num(samples) + " encoder samples"};
 }
 
+namespace {
+
+// The taps' protocol: each visit steps to its current, settles, then both coils' commands move by
+// tap_a towards zero (up from zero) for tap_s, so that the tap moves the pendulum whichever coil
+// it sits at.
+RigRun TapRun(const SmallOscillationsAnalysis& a, std::size_t swept, double held,
+              const std::vector<double>& visits) {
+  const double len = a.VisitLength();
+  constexpr double kEdge_s = 0.005;  // the tap's rise and fall
+  RigRun run;
+  run.drive = "profile";
+  run.duration_s = static_cast<double>(visits.size()) * len;
+  auto knot = [&](double t, double i, double tap = 0.0) {
+    std::array<double, 2> k{};
+    k[swept] = i + (i > 0 ? -tap : tap);
+    k[1 - swept] = held + (held > 0 ? -tap : tap);
+    if (!run.profile_t_s.empty() && t <= run.profile_t_s.back()) return;
+    run.profile_t_s.push_back(t);
+    run.profile_a.push_back(k);
+  };
+  for (std::size_t v = 0; v < visits.size(); ++v) {
+    const double t0 = static_cast<double>(v) * len, c = visits[v];
+    const double t_tap = t0 + a.step_s + a.settle_s;
+    knot(t0, v == 0 ? c : visits[v - 1]);
+    knot(t0 + a.step_s, c);
+    knot(t_tap, c);
+    knot(t_tap + kEdge_s, c, a.tap_a);
+    knot(t_tap + a.tap_s - kEdge_s, c, a.tap_a);
+    knot(t_tap + a.tap_s, c);
+  }
+  knot(run.duration_s, visits.back());
+  return run;
+}
+
+constexpr const char* kDecayMethod =
+    "each free decay fitted from fit_skip_s after its tap to theta_eq + exp(sigma t) (a cos "
+    "omega t + b sin omega t) (variable projection); against each model's stable equilibrium "
+    "at the nearest sweep value nearest theta_eq: Re = the larger real part, Im = |Im|";
+
+nlohmann::json DecayModelJson(const ModelSweep& m, const std::vector<MeasuredDecay>& measured) {
+  const DecayComparison c = CompareDecays(measured, m.eq);
+  nlohmann::json rows = nlohmann::json::array();
+  for (const DecayPair& p : c.pairs)
+    rows.push_back(
+        {{"current_a", p.experiment.current_a},
+         {"theta_eq_rad", p.experiment.theta_rad},
+         {"model_theta_rad", p.model_theta_rad},
+         {"re_per_s", {{"experiment", p.experiment.re_per_s}, {"model", p.model_re_per_s}}},
+         {"im_per_s", {{"experiment", p.experiment.im_per_s}, {"model", p.model_im_per_s}}}});
+  return {{"id", m.id},
+          {"model", m.label},
+          {"compared_decays", c.compared},
+          {"rms_re_difference_per_s", c.rms_re_difference_per_s},
+          {"mean_re_difference_per_s", c.mean_re_difference_per_s},
+          {"rms_im_difference_per_s", c.rms_im_difference_per_s},
+          {"rms_frequency_difference_hz", c.rms_frequency_difference_hz},
+          {"rms_relative_frequency_difference", c.rms_relative_frequency_difference},
+          {"max_relative_frequency_difference", c.max_relative_frequency_difference},
+          {"per_decay", rows}};
+}
+
+}  // namespace
+
 AnalysisOutput SmallOscillationsAnalysis::Run(const RunContext& ctx) const {
   const auto& a = *this;
   const ExperimentSpec& s = ctx.spec;
   const bool coil_1 = a.parameter == "current_1_a";
-  const std::size_t swept = coil_1 ? 0 : 1, other = 1 - swept;
   const double held = coil_1 ? s.drive.constant.i2_a : s.drive.constant.i1_a;
   const std::vector<double> visits = a.VisitCurrents();
   const double len = a.VisitLength();
-  constexpr double kEdge_s = 0.005;  // the tap's rise and fall
-  RigRun run;
-  {
-    run.drive = "profile";
-    run.duration_s = static_cast<double>(visits.size()) * len;
-    // The tap: both coils' commands moved by tap_a towards zero (up from zero) for tap_s, so
-    // that it moves the pendulum whichever coil it sits at.
-    auto knot = [&](double t, double i, double tap = 0.0) {
-      std::array<double, 2> k{};
-      k[swept] = i + (i > 0 ? -tap : tap);
-      k[other] = held + (held > 0 ? -tap : tap);
-      if (!run.profile_t_s.empty() && t <= run.profile_t_s.back()) return;
-      run.profile_t_s.push_back(t);
-      run.profile_a.push_back(k);
-    };
-    for (std::size_t v = 0; v < visits.size(); ++v) {
-      const double t0 = static_cast<double>(v) * len, c = visits[v];
-      const double t_tap = t0 + a.step_s + a.settle_s;
-      knot(t0, v == 0 ? c : visits[v - 1]);
-      knot(t0 + a.step_s, c);
-      knot(t_tap, c);
-      knot(t_tap + kEdge_s, c, a.tap_a);
-      knot(t_tap + a.tap_s - kEdge_s, c, a.tap_a);
-      knot(t_tap + a.tap_s, c);
-    }
-    knot(run.duration_s, visits.back());
-  }
+  const RigRun run = TapRun(a, coil_1 ? 0 : 1, held, visits);
   ProtocolLog logged;
   bool bad_input = false;
   if (const std::string why = LoadProtocolLog(ctx, a.source, run, &logged, &bad_input);
@@ -460,32 +436,21 @@ AnalysisOutput SmallOscillationsAnalysis::Run(const RunContext& ctx) const {
   Table decays = tables::kDecays.Make(), samples = tables::kDecaySamples.Make(),
         model_eq = tables::kModelEquilibria.Make();
   AddModelEquilibria(models, &model_eq);
-  struct Measured {
-    double current_a, theta_rad, re, im;
-    int direction;
-  };
-  std::vector<Measured> measured;
+  std::vector<MeasuredDecay> measured;
   nlohmann::json per_decay = nlohmann::json::array();
+  int ok = 0;
   for (std::size_t v = 0; v < visits.size(); ++v) {
     const double from = static_cast<double>(v) * len + a.step_s + a.settle_s + a.tap_s;
-    const double begin = from + a.fit_skip_s, end = static_cast<double>(v + 1) * len;
-    std::vector<double> wt, wth;
-    double sum_i = 0;
-    int n_i = 0;
-    for (std::size_t k = 0; k < t.size(); ++k) {
-      if (t[k] < begin || t[k] >= end) continue;
-      wt.push_back(t[k]);
-      wth.push_back(theta[k]);
-      if (std::isfinite(current[k])) sum_i += current[k], ++n_i;
-    }
-    const DecayFit f = FitFreeDecay(wt, wth);
-    const double ci = n_i ? sum_i / n_i : kNaN;
+    const SampleWindow w =
+        WindowOf(t, theta, current, from + a.fit_skip_s, static_cast<double>(v + 1) * len);
+    const DecayFit f = FitFreeDecay(w.t_s, w.theta_rad);
+    const double ci = w.mean_current_a;
     const int dir = v < static_cast<std::size_t>(a.levels) ? 1 : -1;
     decays.AddRow({static_cast<double>(v), static_cast<double>(dir), ci, f.theta_eq_rad, f.re_per_s,
                    f.im_per_s, f.amplitude_rad, f.rms_residual_rad, f.ok ? 1.0 : 0.0});
-    for (std::size_t k = 0; k < wt.size(); k += 10)
-      samples.AddRow(
-          {static_cast<double>(v), wt[k], wth[k], f.ok ? DecayCurve(f, wt[k] - wt.front()) : kNaN});
+    for (std::size_t k = 0; k < w.t_s.size(); k += 10)
+      samples.AddRow({static_cast<double>(v), w.t_s[k], w.theta_rad[k],
+                      f.ok ? DecayCurve(f, w.t_s[k] - w.t_s.front()) : kNaN});
     nlohmann::json d = {{"level", v},
                         {"current_a", ci},
                         {"ok", f.ok},
@@ -496,60 +461,12 @@ AnalysisOutput SmallOscillationsAnalysis::Run(const RunContext& ctx) const {
                         {"amplitude_rad", f.amplitude_rad}};
     if (!f.ok) d["message"] = f.message;
     per_decay.push_back(d);
-    if (f.ok) measured.push_back({ci, f.theta_eq_rad, f.re_per_s, f.im_per_s, dir});
+    if (f.ok) measured.push_back({ci, f.theta_eq_rad, f.re_per_s, f.im_per_s}), ++ok;
   }
   // Each decay against each model's stable equilibrium nearest it (current, then angle).
   nlohmann::json per_model = nlohmann::json::array();
-  for (const ModelSweep& m : models) {
-    double ss_re = 0, ss_im = 0, sum_re = 0, worst_f = 0, ss_rel = 0;
-    int n = 0;
-    nlohmann::json rows = nlohmann::json::array();
-    for (const Measured& e : measured) {
-      std::size_t best = m.current_a.size();
-      double best_c = 1e300, best_th = 1e300;
-      for (std::size_t k = 0; k < m.current_a.size(); ++k) {
-        if (m.stable[k] < 0.5) continue;
-        const double dc = std::abs(m.current_a[k] - e.current_a);
-        const double dth = std::abs(m.theta_rad[k] - e.theta_rad);
-        if (dc < best_c - 1e-12 || (std::abs(dc - best_c) <= 1e-12 && dth < best_th))
-          best = k, best_c = dc, best_th = dth;
-      }
-      if (best == m.current_a.size()) continue;
-      const double im = std::max(std::abs(m.im1[best]), std::abs(m.im2[best]));
-      const double re = std::max(m.re1[best], m.re2[best]);
-      const double d_re = e.re - re, d_im = e.im - im;
-      ss_re += d_re * d_re;
-      ss_im += d_im * d_im;
-      sum_re += d_re;
-      if (im > 0) {
-        worst_f = std::max(worst_f, std::abs(d_im) / im);
-        ss_rel += (d_im / im) * (d_im / im);
-      }
-      ++n;
-      rows.push_back({{"current_a", e.current_a},
-                      {"theta_eq_rad", e.theta_rad},
-                      {"model_theta_rad", m.theta_rad[best]},
-                      {"re_per_s", {{"experiment", e.re}, {"model", re}}},
-                      {"im_per_s", {{"experiment", e.im}, {"model", im}}}});
-    }
-    per_model.push_back({{"id", m.id},
-                         {"model", m.label},
-                         {"compared_decays", n},
-                         {"rms_re_difference_per_s", n ? std::sqrt(ss_re / n) : kNaN},
-                         {"mean_re_difference_per_s", n ? sum_re / n : kNaN},
-                         {"rms_im_difference_per_s", n ? std::sqrt(ss_im / n) : kNaN},
-                         {"rms_frequency_difference_hz", n ? std::sqrt(ss_im / n) / kTwoPi : kNaN},
-                         {"rms_relative_frequency_difference", n ? std::sqrt(ss_rel / n) : kNaN},
-                         {"max_relative_frequency_difference", worst_f},
-                         {"per_decay", rows}});
-  }
-  const std::string method =
-      "each free decay fitted from fit_skip_s after its tap to theta_eq + exp(sigma t) (a cos "
-      "omega t + b sin omega t) (variable projection); against each model's stable equilibrium "
-      "at the nearest sweep value nearest theta_eq: Re = the larger real part, Im = |Im|";
-  out.top_level["agreement"] = {{"models", per_model}, {"method", method}};
-  int ok = 0;
-  for (const auto& d : per_decay) ok += d.value("ok", false) ? 1 : 0;
+  for (const ModelSweep& m : models) per_model.push_back(DecayModelJson(m, measured));
+  out.top_level["agreement"] = {{"models", per_model}, {"method", std::string(kDecayMethod)}};
   out.summary = {{"parameter", a.parameter},
                  {"held_current_a", held},
                  {"from_a", a.from_a},
