@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <limits>
 
 #include <Eigen/Dense>
@@ -313,6 +314,73 @@ BifurcationCurve ContinueBifurcationCurve(const SystemAt2& at, CurveKind kind, i
   res.shots = c.shots;
   res.ok = true;
   return res;
+}
+
+FollowedCurve JoinCurve(const BifurcationCurve& down, const BifurcationCurve& up) {
+  FollowedCurve fc;
+  fc.shots = down.shots + up.shots;
+  if (!down.ok || !up.ok) {
+    fc.message = !down.ok ? down.message : up.message;
+    return fc;
+  }
+  for (auto it = down.points.rbegin(); it != down.points.rend(); ++it)
+    if (std::next(it) != down.points.rend()) fc.points.push_back(*it);
+  fc.points.insert(fc.points.end(), up.points.begin(), up.points.end());
+  fc.end_first = down.end_reason;
+  fc.end_last = up.end_reason;
+  return fc;
+}
+
+double DistanceToCurve(const std::vector<CurvePoint>& points, double f, double a, double sf,
+                       double sa) {
+  double best = std::numeric_limits<double>::infinity();
+  for (std::size_t k = 0; k < points.size(); ++k) {
+    const double x0 = points[k].p[0] / sf, y0 = points[k].p[1] / sa;
+    if (k + 1 == points.size()) {
+      best = std::min(best, std::hypot(f / sf - x0, a / sa - y0));
+      break;
+    }
+    const double x1 = points[k + 1].p[0] / sf, y1 = points[k + 1].p[1] / sa;
+    const double dx = x1 - x0, dy = y1 - y0, len2 = dx * dx + dy * dy;
+    double t = len2 > 0 ? ((f / sf - x0) * dx + (a / sa - y0) * dy) / len2 : 0.0;
+    t = std::clamp(t, 0.0, 1.0);
+    best = std::min(best, std::hypot(f / sf - (x0 + t * dx), a / sa - (y0 + t * dy)));
+  }
+  return best;
+}
+
+int CurveNear(const std::vector<FollowedCurve>& curves, CurveKind kind, int period, double p1,
+              double p2, double scale1, double scale2, double tolerance) {
+  for (std::size_t c = 0; c < curves.size(); ++c)
+    if (curves[c].kind == kind && curves[c].period == period &&
+        DistanceToCurve(curves[c].points, p1, p2, scale1, scale2) < tolerance)
+      return int(c);
+  return -1;
+}
+
+CurveStartEvents CurveStarts(const std::vector<const ContinuationResult*>& branches,
+                             double max_residual) {
+  CurveStartEvents out;
+  for (const ContinuationResult* r : branches)
+    for (const BranchEvent& e : r->events) {
+      if (!e.located || (e.kind != "fold" && e.kind != "period_doubling")) continue;
+      if (e.orbit.residual < max_residual)
+        out.events.push_back(e);
+      else
+        ++out.above_max_residual;
+    }
+  return out;
+}
+
+std::array<std::array<double, 2>, 2> CurveRange(const std::vector<CurvePoint>& points) {
+  constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+  std::array<std::array<double, 2>, 2> r = {{{kNaN, kNaN}, {kNaN, kNaN}}};
+  for (const CurvePoint& q : points)
+    for (std::size_t i = 0; i < 2; ++i) {
+      r[i][0] = std::isnan(r[i][0]) ? q.p[i] : std::min(r[i][0], q.p[i]);
+      r[i][1] = std::isnan(r[i][1]) ? q.p[i] : std::max(r[i][1], q.p[i]);
+    }
+  return r;
 }
 
 }  // namespace magpend

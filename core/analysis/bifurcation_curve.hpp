@@ -25,9 +25,16 @@
 // stalls: many points on which only the state moves (seen on the pendulum where a fold curve
 // creeps along the state at fixed (f, Im), at a near-singular extended Jacobian).
 //
+// Curves from seeds (FollowedCurve and the functions after it): the located folds and period
+// doublings of one-parameter branches start curves, an event within 2e-3 (box units) of a curve of
+// its kind and period already followed is not followed again, and a curve's two halves from its
+// start are joined in order along it.
+//
 //   const SystemAt2 at = [](double w, double g) { return SweptSystem{...(w, g)..., 2 * kPi / w}; };
 //   BifurcationCurve c = ContinueBifurcationCurve(at, CurveKind::kFold, 1, {w0, g0}, x0, +1, {});
 //   for (const CurvePoint& q : c.points) use(q.p[0], q.p[1]);
+//   const CurveStartEvents s = CurveStarts({&down_in_f, &up_in_f}, CurveOptions{}.max_residual);
+//   const FollowedCurve f = JoinCurve(c_down, c_up);   // f.points, f.end_first, f.end_last
 #pragma once
 
 #include <array>
@@ -37,6 +44,7 @@
 #include <vector>
 
 #include "core/analysis/bifurcation.hpp"
+#include "core/analysis/periodic_orbit.hpp"
 #include "core/solve/integrator.hpp"
 
 namespace magpend {
@@ -100,5 +108,44 @@ struct BifurcationCurve {
 BifurcationCurve ContinueBifurcationCurve(const SystemAt2& at, CurveKind kind, int period,
                                           std::array<double, 2> p, const std::vector<double>& x,
                                           int direction, const CurveOptions& options);
+
+// --- curves from seeds ---------------------------------------------------------------------------
+
+// One curve, both directions from its start joined in order along it.
+struct FollowedCurve {
+  CurveKind kind = CurveKind::kFold;
+  int period = 1;
+  int seed = 0;                     // the seed whose branch gave its start
+  std::array<double, 2> start{};    // (p1, p2) of the event it started from
+  std::vector<CurvePoint> points;   // empty when a half failed
+  std::string end_first, end_last;  // the ends' reasons (first point's end, last point's end)
+  long shots = 0;
+  std::string message;  // when a half did not converge (the first half's message first)
+};
+// The halves followed from one start in directions −1 (`down`) and +1 (`up`): down's points
+// reversed without its first (the start, up's first too), then up's; the ends' reasons and both
+// halves' shots. kind, period, seed and start are the caller's to set.
+FollowedCurve JoinCurve(const BifurcationCurve& down, const BifurcationCurve& up);
+
+// The distance in box units (p1 divided by scale1, p2 by scale2) from (p1, p2) to the polyline of
+// `points` (its segments, or the one point); infinity without points.
+double DistanceToCurve(const std::vector<CurvePoint>& points, double p1, double p2, double scale1,
+                       double scale2);
+// The first of `curves` of this kind and period within `tolerance` box units of (p1, p2), else −1.
+int CurveNear(const std::vector<FollowedCurve>& curves, CurveKind kind, int period, double p1,
+              double p2, double scale1, double scale2, double tolerance);
+
+// The events of one-parameter branches (in p1) that start curves: the located folds and period
+// doublings whose orbit's residual is below max_residual (CurveOptions::max_residual), in order.
+struct CurveStartEvents {
+  std::vector<BranchEvent> events;
+  int above_max_residual = 0;  // located folds and period doublings left out for their residual
+};
+CurveStartEvents CurveStarts(const std::vector<const ContinuationResult*>& branches,
+                             double max_residual);
+
+// The range of each parameter over a curve's points: {{p1 min, p1 max}, {p2 min, p2 max}}, NaN
+// without points.
+std::array<std::array<double, 2>, 2> CurveRange(const std::vector<CurvePoint>& points);
 
 }  // namespace magpend

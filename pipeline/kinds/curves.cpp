@@ -41,36 +41,6 @@ std::array<double, 2> ReadBox(MapReader& m, const std::string& key, Range r,
 // The code of a curve's kind, as the branch events number them.
 int KindCode(CurveKind k) { return EventCode(CurveKindName(k)); }
 
-// One curve, both directions from its start joined in order along it.
-struct FollowedCurve {
-  CurveKind kind = CurveKind::kFold;
-  int period = 1;
-  int seed = 0;
-  std::array<double, 2> start{};
-  std::vector<CurvePoint> points;
-  std::string end_first, end_last;  // the ends' reasons (first point's end, last point's end)
-  long shots = 0;
-  std::string message;  // when the start did not converge
-};
-
-// Distance in the box's units (each axis scaled to 1) from (f, a) to the polyline of a curve.
-double DistanceToCurve(const FollowedCurve& c, double f, double a, double sf, double sa) {
-  double best = std::numeric_limits<double>::infinity();
-  for (std::size_t k = 0; k < c.points.size(); ++k) {
-    const double x0 = c.points[k].p[0] / sf, y0 = c.points[k].p[1] / sa;
-    if (k + 1 == c.points.size()) {
-      best = std::min(best, std::hypot(f / sf - x0, a / sa - y0));
-      break;
-    }
-    const double x1 = c.points[k + 1].p[0] / sf, y1 = c.points[k + 1].p[1] / sa;
-    const double dx = x1 - x0, dy = y1 - y0, len2 = dx * dx + dy * dy;
-    double t = len2 > 0 ? ((f / sf - x0) * dx + (a / sa - y0) * dy) / len2 : 0.0;
-    t = std::clamp(t, 0.0, 1.0);
-    best = std::min(best, std::hypot(f / sf - (x0 + t * dx), a / sa - (y0 + t * dy)));
-  }
-  return best;
-}
-
 // The period map of `over` as a grid of codes: rows frequencies, columns amplitudes.
 struct MapGrid {
   std::vector<double> f, a;  // the axes' values, increasing
@@ -160,7 +130,7 @@ nlohmann::json CompareWithMap(const MapGrid& g, const std::vector<FollowedCurve>
         const double f = f0 + df * (double(i + i2) / 2), a = a0 + da * (double(j + j2) / 2);
         bool close = false;
         for (const FollowedCurve& c : curves)
-          if (DistanceToCurve(c, f, a, sf, sa) <= 2.0) {
+          if (DistanceToCurve(c.points, f, a, sf, sa) <= 2.0) {
             close = true;
             break;
           }
@@ -285,167 +255,184 @@ Cost BifurcationCurvesAnalysis::Estimate(const ExperimentSpec&) const {
                   " points each way"};
 }
 
-AnalysisOutput BifurcationCurvesAnalysis::Run(const RunContext& ctx) const {
-  const auto t_start = std::chrono::steady_clock::now();
-  const SystemAt2 plane = PendulumPlane(ctx.pendulum);
-  const IntegratorOptions solver = ShootingSolver(ctx.spec.solver);
-  const double sf = frequency_hz[1] - frequency_hz[0], sa = amplitude_a[1] - amplitude_a[0];
+namespace {
+
+// What the seeds give: the curves followed, the starts table, the seeds' summaries.
+struct CurveSearch {
   std::vector<FollowedCurve> curves;
   Table starts = tables::kCurveStarts.Make();
   nlohmann::json seeds_json = nlohmann::json::array();
   long shots = 0;
-  int skipped = 0;
-  for (std::size_t si = 0; si < seeds.size(); ++si) {
-    const CurveSeed& seed = seeds[si];
-    const SystemAt line = [&plane, a = seed.amplitude_a](double f) { return plane(f, a); };
-    OrbitSearchOptions so = search;
-    so.only_period = seed.period;
-    so.max_period = std::max(so.max_period, seed.period);
-    so.search_periods = std::max(so.search_periods, so.max_period + 1);
-    so.shooting.solver = solver;
-    const SweptSystem s0 = line(seed.frequency_hz);
-    const OrbitSearchResult found = FindOrbits(*s0.system, s0.drive_period_s, 0.0,
-                                               {seed.initial_state[0], seed.initial_state[1]}, so);
-    nlohmann::json sj = {{"frequency_hz", seed.frequency_hz},
-                         {"amplitude_a", seed.amplitude_a},
-                         {"period", seed.period},
-                         {"initial_state", seed.initial_state}};
-    const PeriodicOrbit* first = nullptr;
-    for (const auto& q : found.orbits)
-      if (!first || (q.stable && !first->stable)) first = &q;
-    if (!found.ok || !first) {
-      sj["found"] = false;
-      sj["message"] = found.ok ? "no orbit of period " + std::to_string(seed.period) +
-                                     " found from the seed's trajectory"
-                               : found.message;
-      seeds_json.push_back(sj);
-      continue;
-    }
-    ContinuationOptions o = options;
-    o.from = frequency_hz[0];
-    o.to = frequency_hz[1];
-    o.shooting = so.shooting;
-    // Down and up in f side by side (each half is independent of the other).
-    std::array<ContinuationResult, 2> branch;
-    RunParallel(2, 0, [&](std::size_t k) {
-      ContinuationOptions ok = o;
-      ok.direction = k == 0 ? -1 : +1;
-      branch[k] = ContinueOrbit(line, seed.frequency_hz, *first, ok);
-    });
-    std::vector<BranchEvent> events;
-    std::vector<std::string> ends;
-    int inaccurate = 0;  // events whose orbit's residual is above the curves' max_residual
-    for (const ContinuationResult& r : branch) {
-      shots += r.shots;
-      ends.push_back(r.ok ? r.end_reason : r.message);
-      for (const BranchEvent& e : r.events) {
-        if (!e.located || (e.kind != "fold" && e.kind != "period_doubling")) continue;
-        if (e.orbit.residual < curve.max_residual)
-          events.push_back(e);
-        else
-          ++inaccurate;
-      }
-    }
-    sj["found"] = true;
-    sj["orbit_period"] = first->period;
-    sj["stable"] = first->stable;
-    sj["multipliers"] = MultipliersJson(first->multipliers);
-    sj["branch_ends"] = ends;
-    sj["events"] = events.size();
-    sj["events_above_max_residual"] = inaccurate;
-    seeds_json.push_back(sj);
-    for (const BranchEvent& e : events) {
-      const CurveKind kind = e.kind == "fold" ? CurveKind::kFold : CurveKind::kPeriodDoubling;
-      const int period = e.orbit.period;
-      // An event on a curve already followed (its mirror orbit's, or another seed's) is not
-      // followed again.
-      int on = -1;
-      for (std::size_t c = 0; c < curves.size() && on < 0; ++c)
-        if (curves[c].kind == kind && curves[c].period == period &&
-            DistanceToCurve(curves[c], e.parameter, seed.amplitude_a, sf, sa) < 2e-3)
-          on = int(c);
-      if (on < 0 && int(curves.size()) >= max_curves) {
-        ++skipped;
-        starts.AddRow({double(si), double(KindCode(kind)), double(period), e.parameter,
-                       seed.amplitude_a, -2.0, 1.0});
-        continue;
-      }
-      if (on >= 0) {
-        starts.AddRow({double(si), double(KindCode(kind)), double(period), e.parameter,
-                       seed.amplitude_a, -1.0, 1.0});
-        continue;
-      }
-      CurveOptions co = curve;
-      co.from = {frequency_hz[0], amplitude_a[0]};
-      co.to = {frequency_hz[1], amplitude_a[1]};
-      co.solver = solver;
-      FollowedCurve fc;
-      fc.kind = kind;
-      fc.period = period;
-      fc.seed = int(si);
-      fc.start = {e.parameter, seed.amplitude_a};
-      // Both directions from the start side by side.
-      std::array<BifurcationCurve, 2> half;
-      RunParallel(2, 0, [&](std::size_t k) {
-        half[k] = ContinueBifurcationCurve(plane, kind, period, {e.parameter, seed.amplitude_a},
-                                           e.orbit.state, k == 0 ? -1 : +1, co);
-      });
-      const BifurcationCurve& down = half[0];
-      const BifurcationCurve& up = half[1];
-      fc.shots = down.shots + up.shots;
-      shots += fc.shots;
-      if (!down.ok || !up.ok) {
-        fc.message = !down.ok ? down.message : up.message;
-      } else {
-        for (auto it = down.points.rbegin(); it != down.points.rend(); ++it)
-          if (std::next(it) != down.points.rend()) fc.points.push_back(*it);
-        fc.points.insert(fc.points.end(), up.points.begin(), up.points.end());
-        fc.end_first = down.end_reason;
-        fc.end_last = up.end_reason;
-      }
-      starts.AddRow({double(si), double(KindCode(kind)), double(period), e.parameter,
-                     seed.amplitude_a, fc.points.empty() ? -3.0 : double(curves.size()), 1.0});
-      curves.push_back(std::move(fc));
-    }
+  int skipped = 0;  // events not followed: max_curves reached
+};
+
+// A curve from one event of a seed's branch, unless one of its kind already passes there or
+// max_curves are followed.
+void StartCurve(const BifurcationCurvesAnalysis& a, const SystemAt2& plane,
+                const IntegratorOptions& solver, std::size_t si, const BranchEvent& e,
+                CurveSearch* cs) {
+  const CurveSeed& seed = a.seeds[si];
+  const double sf = a.frequency_hz[1] - a.frequency_hz[0], sa = a.amplitude_a[1] - a.amplitude_a[0];
+  const CurveKind kind = e.kind == "fold" ? CurveKind::kFold : CurveKind::kPeriodDoubling;
+  const int period = e.orbit.period;
+  const auto start_row = [&](double status) {
+    cs->starts.AddRow({double(si), double(KindCode(kind)), double(period), e.parameter,
+                       seed.amplitude_a, status, 1.0});
+  };
+  // An event on a curve already followed (its mirror orbit's, or another seed's) is not
+  // followed again.
+  const int on = CurveNear(cs->curves, kind, period, e.parameter, seed.amplitude_a, sf, sa, 2e-3);
+  if (on < 0 && int(cs->curves.size()) >= a.max_curves) {
+    ++cs->skipped;
+    start_row(-2.0);
+    return;
   }
-  Table points = tables::kCurvePoints.Make();
-  nlohmann::json curves_json = nlohmann::json::array();
+  if (on >= 0) {
+    start_row(-1.0);
+    return;
+  }
+  CurveOptions co = a.curve;
+  co.from = {a.frequency_hz[0], a.amplitude_a[0]};
+  co.to = {a.frequency_hz[1], a.amplitude_a[1]};
+  co.solver = solver;
+  // Both directions from the start side by side.
+  std::array<BifurcationCurve, 2> half;
+  RunParallel(2, 0, [&](std::size_t k) {
+    half[k] = ContinueBifurcationCurve(plane, kind, period, {e.parameter, seed.amplitude_a},
+                                       e.orbit.state, k == 0 ? -1 : +1, co);
+  });
+  FollowedCurve fc = JoinCurve(half[0], half[1]);
+  fc.kind = kind;
+  fc.period = period;
+  fc.seed = int(si);
+  fc.start = {e.parameter, seed.amplitude_a};
+  cs->shots += fc.shots;
+  start_row(fc.points.empty() ? -3.0 : double(cs->curves.size()));
+  cs->curves.push_back(std::move(fc));
+}
+
+// The seed's orbit continued in f both ways, each located fold and period doubling of its
+// branches the start of a curve unless one of its kind already passes there.
+void FollowSeed(const BifurcationCurvesAnalysis& a, const SystemAt2& plane,
+                const IntegratorOptions& solver, std::size_t si, CurveSearch* cs) {
+  const CurveSeed& seed = a.seeds[si];
+  const SystemAt line = [&plane, amp = seed.amplitude_a](double f) { return plane(f, amp); };
+  OrbitSearchOptions so = a.search;
+  so.only_period = seed.period;
+  so.max_period = std::max(so.max_period, seed.period);
+  so.search_periods = std::max(so.search_periods, so.max_period + 1);
+  so.shooting.solver = solver;
+  const SweptSystem s0 = line(seed.frequency_hz);
+  const OrbitSearchResult found = FindOrbits(*s0.system, s0.drive_period_s, 0.0,
+                                             {seed.initial_state[0], seed.initial_state[1]}, so);
+  nlohmann::json sj = {{"frequency_hz", seed.frequency_hz},
+                       {"amplitude_a", seed.amplitude_a},
+                       {"period", seed.period},
+                       {"initial_state", seed.initial_state}};
+  const PeriodicOrbit* first = StartingOrbit(found.orbits);
+  if (!found.ok || !first) {
+    sj["found"] = false;
+    sj["message"] = found.ok ? "no orbit of period " + std::to_string(seed.period) +
+                                   " found from the seed's trajectory"
+                             : found.message;
+    cs->seeds_json.push_back(sj);
+    return;
+  }
+  ContinuationOptions o = a.options;
+  o.from = a.frequency_hz[0];
+  o.to = a.frequency_hz[1];
+  o.shooting = so.shooting;
+  // Down and up in f side by side (each half is independent of the other).
+  std::array<ContinuationResult, 2> branch;
+  RunParallel(2, 0, [&](std::size_t k) {
+    ContinuationOptions ok = o;
+    ok.direction = k == 0 ? -1 : +1;
+    branch[k] = ContinueOrbit(line, seed.frequency_hz, *first, ok);
+  });
+  std::vector<std::string> ends;
+  for (const ContinuationResult& r : branch) {
+    cs->shots += r.shots;
+    ends.push_back(r.ok ? r.end_reason : r.message);
+  }
+  const CurveStartEvents ev = CurveStarts({&branch[0], &branch[1]}, a.curve.max_residual);
+  sj["found"] = true;
+  sj["orbit_period"] = first->period;
+  sj["stable"] = first->stable;
+  sj["multipliers"] = MultipliersJson(first->multipliers);
+  sj["branch_ends"] = ends;
+  sj["events"] = ev.events.size();
+  sj["events_above_max_residual"] = ev.above_max_residual;
+  cs->seeds_json.push_back(sj);
+  for (const BranchEvent& e : ev.events) StartCurve(a, plane, solver, si, e, cs);
+}
+
+nlohmann::json CurvesJson(const std::vector<FollowedCurve>& curves, Table* points) {
+  nlohmann::json out = nlohmann::json::array();
   for (std::size_t c = 0; c < curves.size(); ++c) {
     const FollowedCurve& fc = curves[c];
-    double flo = kNaN, fhi = kNaN, alo = kNaN, ahi = kNaN;
     for (std::size_t k = 0; k < fc.points.size(); ++k) {
       const CurvePoint& q = fc.points[k];
       const auto mu = [&q](std::size_t i) { return MultiplierAt(q.multipliers, i); };
-      points.AddRow({double(c), double(k), double(KindCode(fc.kind)), double(fc.period), q.p[0],
-                     q.p[1], q.state[0], q.state[1], mu(0).real(), mu(0).imag(), mu(1).real(),
-                     mu(1).imag(), q.other_modulus, q.residual, q.test});
-      flo = std::isnan(flo) ? q.p[0] : std::min(flo, q.p[0]);
-      fhi = std::isnan(fhi) ? q.p[0] : std::max(fhi, q.p[0]);
-      alo = std::isnan(alo) ? q.p[1] : std::min(alo, q.p[1]);
-      ahi = std::isnan(ahi) ? q.p[1] : std::max(ahi, q.p[1]);
+      points->AddRow({double(c), double(k), double(KindCode(fc.kind)), double(fc.period), q.p[0],
+                      q.p[1], q.state[0], q.state[1], mu(0).real(), mu(0).imag(), mu(1).real(),
+                      mu(1).imag(), q.other_modulus, q.residual, q.test});
     }
-    curves_json.push_back({{"curve", c},
-                           {"kind", CurveKindName(fc.kind)},
-                           {"name", BranchEventName(CurveKindName(fc.kind))},
-                           {"period", fc.period},
-                           {"seed", fc.seed},
-                           {"start", {{"frequency_hz", fc.start[0]}, {"amplitude_a", fc.start[1]}}},
-                           {"points", fc.points.size()},
-                           {"frequency_range", {flo, fhi}},
-                           {"amplitude_range", {alo, ahi}},
-                           {"ends", {fc.end_first, fc.end_last}},
-                           {"shots", fc.shots},
-                           {"message", fc.message}});
+    const auto range = CurveRange(fc.points);
+    out.push_back({{"curve", c},
+                   {"kind", CurveKindName(fc.kind)},
+                   {"name", BranchEventName(CurveKindName(fc.kind))},
+                   {"period", fc.period},
+                   {"seed", fc.seed},
+                   {"start", {{"frequency_hz", fc.start[0]}, {"amplitude_a", fc.start[1]}}},
+                   {"points", fc.points.size()},
+                   {"frequency_range", {range[0][0], range[0][1]}},
+                   {"amplitude_range", {range[1][0], range[1][1]}},
+                   {"ends", {fc.end_first, fc.end_last}},
+                   {"shots", fc.shots},
+                   {"message", fc.message}});
   }
+  return out;
+}
+
+// Against the period map named by `over`: into summary.
+void MapCheck(const RunContext& ctx, const std::string& over,
+              const std::vector<FollowedCurve>& curves, nlohmann::json* summary) {
+  (*summary)["over"] = over;
+  const std::filesystem::path file = ctx.out_root / over / "data" / "map.csv";
+  if (!std::filesystem::exists(file)) {
+    (*summary)["over_error"] = "no " + file.string() + " (run " + over + " first)";
+    return;
+  }
+  try {
+    MapGrid g;
+    std::string why;
+    if (ReadMapGrid(file, &g, &why))
+      (*summary)["map_comparison"] = CompareWithMap(g, curves);
+    else
+      (*summary)["over_error"] = why;
+  } catch (const std::exception& ex) {
+    (*summary)["over_error"] = ex.what();
+  }
+}
+
+}  // namespace
+
+AnalysisOutput BifurcationCurvesAnalysis::Run(const RunContext& ctx) const {
+  const auto t_start = std::chrono::steady_clock::now();
+  const SystemAt2 plane = PendulumPlane(ctx.pendulum);
+  const IntegratorOptions solver = ShootingSolver(ctx.spec.solver);
+  CurveSearch cs;
+  for (std::size_t si = 0; si < seeds.size(); ++si) FollowSeed(*this, plane, solver, si, &cs);
+  Table points = tables::kCurvePoints.Make();
   AnalysisOutput out;
   out.summary = {
       {"frequency_hz", frequency_hz},
       {"amplitude_a", amplitude_a},
-      {"seeds", seeds_json},
-      {"curves", curves_json},
-      {"curves_followed", curves.size()},
-      {"events_not_followed", skipped},
-      {"shots", shots},
+      {"seeds", cs.seeds_json},
+      {"curves", CurvesJson(cs.curves, &points)},
+      {"curves_followed", cs.curves.size()},
+      {"events_not_followed", cs.skipped},
+      {"shots", cs.shots},
       {"run_time_s",
        std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count()},
       {"method",
@@ -461,25 +448,8 @@ AnalysisOutput BifurcationCurvesAnalysis::Run(const RunContext& ctx) const {
         {"max_points", curve.max_points},
         {"max_curves", max_curves},
         {"solver", solver.Describe()}}}};
-  if (!over.empty()) {
-    out.summary["over"] = over;
-    const std::filesystem::path file = ctx.out_root / over / "data" / "map.csv";
-    if (std::filesystem::exists(file)) {
-      try {
-        MapGrid g;
-        std::string why;
-        if (ReadMapGrid(file, &g, &why))
-          out.summary["map_comparison"] = CompareWithMap(g, curves);
-        else
-          out.summary["over_error"] = why;
-      } catch (const std::exception& ex) {
-        out.summary["over_error"] = ex.what();
-      }
-    } else {
-      out.summary["over_error"] = "no " + file.string() + " (run " + over + " first)";
-    }
-  }
-  out.tables = {std::move(points), std::move(starts)};
+  if (!over.empty()) MapCheck(ctx, over, cs.curves, &out.summary);
+  out.tables = {std::move(points), std::move(cs.starts)};
   return out;
 }
 
