@@ -1,8 +1,10 @@
 #include "core/analysis/bifurcation.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 
+#include "core/analysis/claims.hpp"
 #include "core/ensemble/thread_pool.hpp"
 
 namespace magpend {
@@ -121,6 +123,37 @@ BifurcationResult Bifurcation(const SystemAt& at, const BifurcationOptions& o) {
     r.branches.push_back(std::move(*b));
   }
   return r;
+}
+
+BranchDifference CompareFixedAndContinued(const BifurcationBranch& fixed,
+                                          const BifurcationBranch& up) {
+  BranchDifference d;
+  for (std::size_t k = 0; k < fixed.points.size(); ++k) {
+    const auto& x = fixed.points[k];
+    const auto& y = up.points[k];
+    if (!x.ok || !y.ok) continue;
+    ++d.compared;
+    const bool amp_differs = std::abs(x.amplitude_rad - y.amplitude_rad) >
+                             0.05 * std::max(x.amplitude_rad, y.amplitude_rad) + 1e-3;
+    d.differ += x.period_code != y.period_code || amp_differs;
+  }
+  return d;
+}
+
+BranchClassCounts CountClasses(const BifurcationResult& r) {
+  BranchClassCounts c;
+  for (const BifurcationBranch& br : r.branches) {
+    std::array<int, 12> histogram{};
+    for (const BifurcationPoint& q : br.points) {
+      if (q.ok && q.period_code >= 0) ++histogram[q.period_code];
+      if (q.ok && !std::isnan(q.lyapunov_per_s)) {
+        ++c.lyapunov_compared;
+        c.lyapunov_agree += LyapunovAgreesWithPeriod(q.period_code, q.lyapunov_per_s);
+      }
+    }
+    c.period_code_counts.push_back(histogram);
+  }
+  return c;
 }
 
 }  // namespace magpend

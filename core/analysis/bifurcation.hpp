@@ -158,4 +158,29 @@ BifurcationResult Bifurcation(const SystemAt& at, const BifurcationOptions& opti
 BifurcationResult EnsembleBifurcation(const PendulumSweep& sweep,
                                       const BifurcationOptions& options);
 
+// --- reading a diagram
+// -----------------------------------------------------------------------------
+//
+//   const BranchDifference d = CompareFixedAndContinued(r.branches[0], r.branches[1]);
+//   const BranchClassCounts c = CountClasses(r);   // c.period_code_counts[b][n], c.lyapunov_agree
+
+// The values where the fixed-IC and the continued-up branch (same values, same order) differ in
+// class, or in amplitude by more than 5 % of the larger + 1e-3 rad, of those where both ran.
+struct BranchDifference {
+  int differ = 0;
+  int compared = 0;  // values where both points are ok
+};
+BranchDifference CompareFixedAndContinued(const BifurcationBranch& fixed,
+                                          const BifurcationBranch& up);
+
+// Per branch (in r's order) the ok values of each period code 0..11; over all branches the ok
+// values with an exponent, and those whose exponent agrees with the class
+// (LyapunovAgreesWithPeriod, claims.hpp).
+struct BranchClassCounts {
+  std::vector<std::array<int, 12>> period_code_counts;
+  int lyapunov_agree = 0;
+  int lyapunov_compared = 0;
+};
+BranchClassCounts CountClasses(const BifurcationResult& r);
+
 }  // namespace magpend

@@ -10,6 +10,8 @@
 #include <Eigen/Dense>
 #include <Eigen/Eigenvalues>
 
+#include "core/analysis/claims.hpp"
+
 namespace magpend {
 
 namespace {
@@ -1281,6 +1283,66 @@ DoublingComparison CompareDoublings(const std::vector<std::pair<int, const Branc
       out.within_step += m.within_step;
     }
     out.matches.push_back(m);
+  }
+  return out;
+}
+
+ClassCheckSelection SelectClassChecks(const BifurcationResult& r, int max_checks) {
+  ClassCheckSelection s;
+  for (std::size_t b = 0; b < r.branches.size(); ++b)
+    for (std::size_t k = 0; k < r.branches[b].points.size(); ++k) {
+      const BifurcationPoint& q = r.branches[b].points[k];
+      if (!q.ok) continue;
+      const bool agrees = LyapunovAgreesWithPeriod(q.period_code, q.lyapunov_per_s);
+      if (q.period_code >= 1 && q.period_code <= kMaxOrbitPeriod && agrees) {
+        ++s.robust_periodic;
+        if (static_cast<int>(s.robust.size()) < max_checks) s.robust.push_back({b, k});
+      }
+      if (agrees) continue;
+      if (q.period_code == 0) {
+        ++s.unstable_rest;
+        continue;
+      }
+      ++s.disagreeing;
+      if (static_cast<int>(s.candidates.size()) < max_checks) s.candidates.push_back({b, k});
+    }
+  return s;
+}
+
+ConfirmationTally TallyConfirmations(const std::vector<ClassCheck>& confirmations) {
+  ConfirmationTally t;
+  for (const ClassCheck& c : confirmations) {
+    if (!c.converged) {
+      ++t.not_converged;
+      continue;
+    }
+    if (!c.stable) {
+      ++t.unstable;
+      continue;
+    }
+    ++t.stable;
+    t.shorter_period += c.orbit_period != c.code;
+    t.largest_multiplier = std::max(t.largest_multiplier, c.max_multiplier);
+  }
+  return t;
+}
+
+RefinedDiagram ApplyClassChecks(const BifurcationResult& r,
+                                const std::vector<DiagramPointRef>& checked,
+                                const std::vector<ClassCheck>& checks) {
+  RefinedDiagram out;
+  out.diagram = r;
+  for (std::size_t i = 0; i < checked.size(); ++i) {
+    const ClassCheck& c = checks[i];
+    BifurcationPoint& q = out.diagram.branches[checked[i].branch].points[checked[i].point];
+    out.changed += c.refined_code != q.period_code;
+    out.stable_orbit +=
+        c.converged && c.stable && !LyapunovAgreesWithPeriod(c.refined_code, q.lyapunov_per_s);
+    const std::string key = c.outcome.rfind("settles on period", 0) == 0
+                                ? std::string("settles on a stable orbit")
+                                : c.outcome;
+    ++out.outcomes[key];
+    q.period_code = c.refined_code;
   }
   return out;
 }

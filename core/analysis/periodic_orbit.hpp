@@ -43,6 +43,7 @@
 #pragma once
 
 #include <complex>
+#include <map>
 #include <string>
 #include <utility>
 #include <vector>
@@ -237,6 +238,50 @@ ClassCheck ConfirmPeriodicClass(const OdeSystem& system, double drive_period_s,
 ClassCheck CheckClassByShooting(const OdeSystem& system, double drive_period_s,
                                 const std::vector<double>& strobe_state, int code,
                                 double lyapunov_per_s, const ClassCheckOptions& options);
+
+// The class checks of a whole diagram (a bifurcation kind's check_by_shooting): which values are
+// shot, the confirmations of the robust periodic ones tallied, the classes after the checks.
+//
+//   const ClassCheckSelection sel = SelectClassChecks(diagram, 200);
+//   // checks[i] = CheckClassByShooting(... sel.candidates[i] ...)
+//   const RefinedDiagram after = ApplyClassChecks(diagram, sel.candidates, checks);
+
+// A value of a diagram: its branch and its index on the branch.
+struct DiagramPointRef {
+  std::size_t branch = 0, point = 0;
+};
+// The ok values whose class and λ₁ disagree (LyapunovAgreesWithPeriod, claims.hpp) are the
+// candidates, except at rest (class 0: the state sits on an unstable equilibrium, no orbit to
+// shoot); the ok values of a periodic class 1..10 whose λ₁ agrees are robust. Each list keeps its
+// first max_checks, in branch and value order.
+struct ClassCheckSelection {
+  std::vector<DiagramPointRef> candidates;  // shot by CheckClassByShooting
+  std::vector<DiagramPointRef> robust;      // shot by ConfirmPeriodicClass
+  int disagreeing = 0;                      // all candidates, before the cap
+  int unstable_rest = 0;                    // class 0 with λ₁ disagreeing
+  int robust_periodic = 0;                  // all robust values, before the cap
+};
+ClassCheckSelection SelectClassChecks(const BifurcationResult& r, int max_checks);
+
+// The robust values' confirmations: stable orbits (of them, those whose minimal period is shorter
+// than the class), unstable ones, and shootings that did not converge.
+struct ConfirmationTally {
+  int stable = 0, unstable = 0, not_converged = 0, shorter_period = 0;
+  double largest_multiplier = 0.0;  // the largest |μ| of a stable orbit (0: none)
+};
+ConfirmationTally TallyConfirmations(const std::vector<ClassCheck>& confirmations);
+
+// The diagram with each checked value's class replaced by checks[i].refined_code.
+struct RefinedDiagram {
+  BifurcationResult diagram;
+  int changed = 0;       // values whose class changed
+  int stable_orbit = 0;  // a stable orbit of the refined class was shot where λ₁ still disagrees
+  std::map<std::string, int> outcomes;  // per ClassCheck::outcome, every "settles on period n"
+                                        // counted as "settles on a stable orbit"
+};
+RefinedDiagram ApplyClassChecks(const BifurcationResult& r,
+                                const std::vector<DiagramPointRef>& checked,
+                                const std::vector<ClassCheck>& checks);
 
 // --- continuation ------------------------------------------------------------------------------
 

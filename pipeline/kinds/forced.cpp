@@ -301,21 +301,6 @@ std::vector<TableSchema> BifurcationAnalysis::Tables(const BifurcationAnalysis& 
 
 namespace {
 
-// The values where the fixed-IC and the continued-up branch differ (class, or amplitude by more
-// than 5 % + 1e-3 rad), of those where both ran.
-void CompareBranches(const BifurcationBranch& fixed, const BifurcationBranch& up, int* differ,
-                     int* both) {
-  for (std::size_t k = 0; k < fixed.points.size(); ++k) {
-    const auto& x = fixed.points[k];
-    const auto& y = up.points[k];
-    if (!x.ok || !y.ok) continue;
-    ++*both;
-    const bool amp_differs = std::abs(x.amplitude_rad - y.amplitude_rad) >
-                             0.05 * std::max(x.amplitude_rad, y.amplitude_rad) + 1e-3;
-    *differ += x.period_code != y.period_code || amp_differs;
-  }
-}
-
 // The maxima and points rows of every branch, its class histogram, and the exponents that agree
 // with the class.
 struct BranchTables {
@@ -324,28 +309,28 @@ struct BranchTables {
   const BifurcationBranch* fixed = nullptr;
   const BifurcationBranch* up = nullptr;
   int agree = 0, compared = 0;
+  BranchDifference difference{};  // fixed against up (both present)
 };
 
 BranchTables TabulateBranches(const BifurcationResult& r, const std::string& column) {
   BranchTables t{tables::BifurcationMaxima(column).Make(),
                  tables::BifurcationPoints(column).Make()};
-  for (const BifurcationBranch& br : r.branches) {
+  const BranchClassCounts counts = CountClasses(r);
+  for (std::size_t b = 0; b < r.branches.size(); ++b) {
+    const BifurcationBranch& br = r.branches[b];
     const double code = br.mode == "fixed" ? 0 : br.mode == "up" ? 1 : 2;
     if (br.mode == "fixed") t.fixed = &br;
     if (br.mode == "up") t.up = &br;
-    std::array<int, 12> histogram{};
     for (const BifurcationPoint& q : br.points) {
       for (double m : q.maxima_rad) t.maxima.AddRow({code, q.value, m});
       t.points.AddRow({code, q.value, static_cast<double>(q.period_code), q.amplitude_rad,
                        q.lyapunov_per_s, q.ok ? 1.0 : 0.0});
-      if (q.ok && q.period_code >= 0) ++histogram[q.period_code];
-      if (q.ok && !std::isnan(q.lyapunov_per_s)) {
-        ++t.compared;
-        t.agree += LyapunovAgreesWithPeriod(q.period_code, q.lyapunov_per_s);
-      }
     }
-    t.branches.push_back({{"mode", br.mode}, {"period_code_counts", histogram}});
+    t.branches.push_back({{"mode", br.mode}, {"period_code_counts", counts.period_code_counts[b]}});
   }
+  t.agree = counts.lyapunov_agree;
+  t.compared = counts.lyapunov_compared;
+  if (t.fixed && t.up) t.difference = CompareFixedAndContinued(*t.fixed, *t.up);
   return t;
 }
 
@@ -431,6 +416,90 @@ nlohmann::json SweepReferenceJson(const BifurcationOptions& o, const SweepRefere
           {"rows", rows}};
 }
 
+// Every value whose class and λ₁ disagree, shot from its last strobe point (the window ends at a
+// strobe time, so t0 = 0 is its phase), and the robust periodic values confirmed; the classes
+// after the check, and claim 8 read on them: into summary["class_checks"] and the checks' table.
+void CheckClasses(const BifurcationAnalysis& a, const SystemAt& at, const BifurcationResult& r,
+                  const IntegratorOptions& spec_solver, int threads, AnalysisOutput* out) {
+  const ClassCheckSelection sel = SelectClassChecks(r, a.max_checks);
+  ClassCheckOptions co;
+  co.shooting.solver = ShootingSolver(spec_solver);
+  std::vector<ClassCheck> checks(sel.candidates.size());
+  const auto check_start = std::chrono::steady_clock::now();
+  RunParallel(sel.candidates.size(), threads, [&](std::size_t i) {
+    const BifurcationPoint& q =
+        r.branches[sel.candidates[i].branch].points[sel.candidates[i].point];
+    const SweptSystem sys = at(q.value);
+    checks[i] =
+        CheckClassByShooting(*sys.system, sys.drive_period_s, {q.final_state[0], q.final_state[1]},
+                             q.period_code, q.lyapunov_per_s, co);
+  });
+  // The robust periodic values: each must have a stable orbit of its period.
+  std::vector<ClassCheck> confirmations(sel.robust.size());
+  RunParallel(sel.robust.size(), threads, [&](std::size_t i) {
+    const BifurcationPoint& q = r.branches[sel.robust[i].branch].points[sel.robust[i].point];
+    const SweptSystem sys = at(q.value);
+    confirmations[i] = ConfirmPeriodicClass(
+        *sys.system, sys.drive_period_s, {q.final_state[0], q.final_state[1]}, q.period_code, co);
+  });
+  const ConfirmationTally robust = TallyConfirmations(confirmations);
+  Table ct = tables::BifurcationClassChecks(a.parameter).Make();
+  for (std::size_t i = 0; i < sel.candidates.size(); ++i) {
+    const ClassCheck& c = checks[i];
+    const BifurcationPoint& q =
+        r.branches[sel.candidates[i].branch].points[sel.candidates[i].point];
+    const std::string& mode = r.branches[sel.candidates[i].branch].mode;
+    ct.AddRow({mode == "fixed" ? 0.0
+               : mode == "up"  ? 1.0
+                               : 2.0,
+               q.value, double(q.period_code), q.lyapunov_per_s, double(c.refined_code),
+               c.converged ? 1.0 : 0.0, double(c.orbit_period), c.stable ? 1.0 : 0.0,
+               c.max_multiplier, c.residual});
+  }
+  const RefinedDiagram after = ApplyClassChecks(r, sel.candidates, checks);
+  const BranchTables t2 = TabulateBranches(
+      after.diagram, a.parameter == "frequency_hz" ? "frequency_hz" : "amplitude_a");
+  nlohmann::json claim = nullptr;
+  if (t2.fixed && t2.up && t2.compared > 0)
+    claim = MultistabilityClaim(t2.difference.differ, t2.difference.compared, t2.agree, t2.compared)
+                .ToJson();
+  out->summary["class_checks"] = {
+      {"disagreeing", sel.disagreeing},
+      {"at_rest_on_an_unstable_equilibrium", sel.unstable_rest},
+      {"checked", sel.candidates.size()},
+      {"changed", after.changed},
+      {"outcomes", after.outcomes},
+      {"lyapunov_agrees_with_period_after", t2.agree},
+      // Values consistent after the check: λ₁ agrees with the refined class, or a stable orbit
+      // of the refined class was shot there (λ₁ over the short accumulation is then wrong).
+      {"consistent_after", t2.agree + after.stable_orbit},
+      {"stable_orbit_found", after.stable_orbit},
+      {"branches_after", t2.branches},
+      {"claim_8_after", claim},
+      {"robust_periodic",
+       {{"values", sel.robust_periodic},
+        {"shot", sel.robust.size()},
+        {"stable_orbit", robust.stable},
+        {"shorter_period", robust.shorter_period},
+        {"unstable_orbit", robust.unstable},
+        {"not_converged", robust.not_converged},
+        {"largest_multiplier", robust.largest_multiplier},
+        {"method",
+         "every value of a periodic class n whose lambda1 agrees with it (below -kLyapunovZero) "
+         "is shot at period n from its last strobe point: a stable orbit confirms it "
+         "(shorter_period: its minimal period divides n)"}}},
+      {"seconds",
+       std::chrono::duration<double>(std::chrono::steady_clock::now() - check_start).count()},
+      {"method",
+       "values of a periodic class or class 11 whose class and lambda1 disagree (claims.hpp: "
+       "kLyapunovZero) are shot from "
+       "their last strobe point: a periodic class n must have a stable orbit of period n there "
+       "(else it becomes 11); class 11 gets the period of the first stable orbit found from the "
+       "close returns of 24 strobe points (else it stays 11); Newton: 12 iterations, residual "
+       "below 1e-6"}};
+  out->tables.push_back(std::move(ct));
+}
+
 }  // namespace
 
 AnalysisOutput BifurcationAnalysis::Run(const RunContext& ctx) const {
@@ -467,8 +536,7 @@ AnalysisOutput BifurcationAnalysis::Run(const RunContext& ctx) const {
       a.engine == "ensemble" ? EnsembleBifurcation(sweep, o) : Bifurcation(at, o);
   if (!r.ok) return AnalysisOutput::Failed(r.message);
   BranchTables t = TabulateBranches(r, by_frequency ? "frequency_hz" : "amplitude_a");
-  int differ = 0, both = 0;
-  if (t.fixed && t.up) CompareBranches(*t.fixed, *t.up, &differ, &both);
+  const int differ = t.difference.differ, both = t.difference.compared;
   out.summary = {
       {"parameter", a.parameter},
       {"from", o.from},
@@ -497,135 +565,7 @@ AnalysisOutput BifurcationAnalysis::Run(const RunContext& ctx) const {
   if (t.fixed && t.up && o.lyapunov && t.compared > 0)
     out.claims.push_back(MultistabilityClaim(differ, both, t.agree, t.compared).ToJson());
   out.tables = {std::move(t.maxima), std::move(t.points)};
-  if (a.check_by_shooting) {
-    // Every value whose class and λ₁ disagree, shot from its last strobe point (the window ends
-    // at a strobe time, so t0 = 0 is its phase); the classes after the check, and claim 8 read
-    // on them.
-    struct Candidate {
-      std::size_t branch, point;
-    };
-    std::vector<Candidate> candidates, robust;
-    int disagreeing = 0, unstable_rest = 0, robust_count = 0;
-    for (std::size_t b = 0; b < r.branches.size(); ++b)
-      for (std::size_t k = 0; k < r.branches[b].points.size(); ++k) {
-        const BifurcationPoint& q = r.branches[b].points[k];
-        if (!q.ok) continue;
-        // Periodic and robust (λ₁ agrees: clearly negative): confirmed by shooting too.
-        if (q.period_code >= 1 && q.period_code <= kMaxOrbitPeriod &&
-            LyapunovAgreesWithPeriod(q.period_code, q.lyapunov_per_s)) {
-          ++robust_count;
-          if (static_cast<int>(robust.size()) < a.max_checks) robust.push_back({b, k});
-        }
-        if (LyapunovAgreesWithPeriod(q.period_code, q.lyapunov_per_s)) continue;
-        // At rest with λ₁ > 0: the state sits on an unstable equilibrium (θ = 0 is one exactly in
-        // phase by symmetry, and a chain that reached it to rounding stays); no orbit to shoot.
-        if (q.period_code == 0) {
-          ++unstable_rest;
-          continue;
-        }
-        ++disagreeing;
-        if (static_cast<int>(candidates.size()) < a.max_checks) candidates.push_back({b, k});
-      }
-    ClassCheckOptions co;
-    co.shooting.solver = ShootingSolver(s.solver);
-    std::vector<ClassCheck> checks(candidates.size());
-    const auto check_start = std::chrono::steady_clock::now();
-    RunParallel(candidates.size(), o.threads, [&](std::size_t i) {
-      const BifurcationPoint& q = r.branches[candidates[i].branch].points[candidates[i].point];
-      const SweptSystem sys = at(q.value);
-      checks[i] = CheckClassByShooting(*sys.system, sys.drive_period_s,
-                                       {q.final_state[0], q.final_state[1]}, q.period_code,
-                                       q.lyapunov_per_s, co);
-    });
-    // The robust periodic values: each must have a stable orbit of its period.
-    std::vector<ClassCheck> confirmations(robust.size());
-    RunParallel(robust.size(), o.threads, [&](std::size_t i) {
-      const BifurcationPoint& q = r.branches[robust[i].branch].points[robust[i].point];
-      const SweptSystem sys = at(q.value);
-      confirmations[i] = ConfirmPeriodicClass(
-          *sys.system, sys.drive_period_s, {q.final_state[0], q.final_state[1]}, q.period_code, co);
-    });
-    int robust_stable = 0, robust_unstable = 0, robust_failed = 0, robust_shorter = 0;
-    double robust_worst = 0.0;  // the largest |μ| of a confirmed orbit
-    for (const ClassCheck& c : confirmations) {
-      if (!c.converged) {
-        ++robust_failed;
-        continue;
-      }
-      if (!c.stable) {
-        ++robust_unstable;
-        continue;
-      }
-      ++robust_stable;
-      robust_shorter += c.orbit_period != c.code;
-      robust_worst = std::max(robust_worst, c.max_multiplier);
-    }
-    BifurcationResult refined = r;
-    Table ct = tables::BifurcationClassChecks(a.parameter).Make();
-    std::map<std::string, int> outcomes;
-    int changed = 0, stable_orbit = 0;
-    for (std::size_t i = 0; i < candidates.size(); ++i) {
-      const ClassCheck& c = checks[i];
-      BifurcationPoint& q = refined.branches[candidates[i].branch].points[candidates[i].point];
-      const std::string& mode = r.branches[candidates[i].branch].mode;
-      ct.AddRow({mode == "fixed" ? 0.0
-                 : mode == "up"  ? 1.0
-                                 : 2.0,
-                 q.value, double(q.period_code), q.lyapunov_per_s, double(c.refined_code),
-                 c.converged ? 1.0 : 0.0, double(c.orbit_period), c.stable ? 1.0 : 0.0,
-                 c.max_multiplier, c.residual});
-      changed += c.refined_code != q.period_code;
-      // A stable orbit of the class after the check, where λ₁ still disagrees with it.
-      stable_orbit +=
-          c.converged && c.stable && !LyapunovAgreesWithPeriod(c.refined_code, q.lyapunov_per_s);
-      const std::string key = c.outcome.rfind("settles on period", 0) == 0
-                                  ? std::string("settles on a stable orbit")
-                                  : c.outcome;
-      ++outcomes[key];
-      q.period_code = c.refined_code;
-    }
-    BranchTables t2 = TabulateBranches(refined, by_frequency ? "frequency_hz" : "amplitude_a");
-    int differ2 = 0, both2 = 0;
-    if (t2.fixed && t2.up) CompareBranches(*t2.fixed, *t2.up, &differ2, &both2);
-    nlohmann::json claim = nullptr;
-    if (t2.fixed && t2.up && t2.compared > 0)
-      claim = MultistabilityClaim(differ2, both2, t2.agree, t2.compared).ToJson();
-    out.summary["class_checks"] = {
-        {"disagreeing", disagreeing},
-        {"at_rest_on_an_unstable_equilibrium", unstable_rest},
-        {"checked", candidates.size()},
-        {"changed", changed},
-        {"outcomes", outcomes},
-        {"lyapunov_agrees_with_period_after", t2.agree},
-        // Values consistent after the check: λ₁ agrees with the refined class, or a stable orbit
-        // of the refined class was shot there (λ₁ over the short accumulation is then wrong).
-        {"consistent_after", t2.agree + stable_orbit},
-        {"stable_orbit_found", stable_orbit},
-        {"branches_after", t2.branches},
-        {"claim_8_after", claim},
-        {"robust_periodic",
-         {{"values", robust_count},
-          {"shot", robust.size()},
-          {"stable_orbit", robust_stable},
-          {"shorter_period", robust_shorter},
-          {"unstable_orbit", robust_unstable},
-          {"not_converged", robust_failed},
-          {"largest_multiplier", robust_worst},
-          {"method",
-           "every value of a periodic class n whose lambda1 agrees with it (below -kLyapunovZero) "
-           "is shot at period n from its last strobe point: a stable orbit confirms it "
-           "(shorter_period: its minimal period divides n)"}}},
-        {"seconds",
-         std::chrono::duration<double>(std::chrono::steady_clock::now() - check_start).count()},
-        {"method",
-         "values of a periodic class or class 11 whose class and lambda1 disagree (claims.hpp: "
-         "kLyapunovZero) are shot from "
-         "their last strobe point: a periodic class n must have a stable orbit of period n there "
-         "(else it becomes 11); class 11 gets the period of the first stable orbit found from the "
-         "close returns of 24 strobe points (else it stays 11); Newton: 12 iterations, residual "
-         "below 1e-6"}};
-    out.tables.push_back(std::move(ct));
-  }
+  if (a.check_by_shooting) CheckClasses(a, at, r, s.solver, o.threads, &out);
   return out;
 }
 
