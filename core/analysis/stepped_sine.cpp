@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <stdexcept>
+#include <utility>
 
 #include "core/analysis/differentiate.hpp"
 #include "core/analysis/strobe.hpp"
@@ -314,6 +316,161 @@ std::vector<std::array<double, 2>> ValueRanges(const std::vector<double>& values
     last = i;
   }
   return out;
+}
+
+std::vector<double> LadderValues(const SteppedSineProtocol& protocol) {
+  std::vector<double> ladder;
+  for (int k = 0; k < protocol.setup.count; ++k)
+    ladder.push_back(protocol.visits[static_cast<std::size_t>(k)].value);
+  std::sort(ladder.begin(), ladder.end());
+  return ladder;
+}
+
+ReadingAgreement CompareReadings(const std::vector<SineReading>& experiment,
+                                 const std::vector<SineReading>& model) {
+  constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+  ReadingAgreement a;
+  double ss_h = 0, ss_m = 0;
+  for (std::size_t v = 0; v < experiment.size(); ++v) {
+    const SineReading &e = experiment[v], &m = model[v];
+    if (!e.ok || !m.ok) continue;
+    ++a.compared;
+    a.same_class += e.period_code == m.period_code ? 1 : 0;
+    ss_h += (e.half_range_rad - m.half_range_rad) * (e.half_range_rad - m.half_range_rad);
+    ss_m += (e.theta_m_rad - m.theta_m_rad) * (e.theta_m_rad - m.theta_m_rad);
+  }
+  const int n = a.compared;
+  a.same_class_share = n ? static_cast<double>(a.same_class) / n : kNaN;
+  a.rms_half_range_difference_rad = n ? std::sqrt(ss_h / n) : kNaN;
+  a.rms_theta_m_difference_rad = n ? std::sqrt(ss_m / n) : kNaN;
+  return a;
+}
+
+double NearestStableRoot(const BalanceCurve& c, double im, double theta_m) {
+  constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+  const auto& a = c.amplitude_a;
+  std::vector<double> grid;
+  for (std::size_t n = 0; n < a.size(); ++n)
+    if (c.kind[n] == 0) grid.push_back(a[n]);
+  std::sort(grid.begin(), grid.end());
+  grid.erase(std::unique(grid.begin(), grid.end()), grid.end());
+  if (grid.empty()) return kNaN;
+  double spacing = grid.size() > 1 ? grid.back() - grid.front() : 0.0;
+  for (std::size_t n = 1; n < grid.size(); ++n) spacing = std::min(spacing, grid[n] - grid[n - 1]);
+  double at = grid.front();
+  for (double g : grid)
+    if (std::abs(g - im) < std::abs(at - im)) at = g;
+  if (std::abs(at - im) > 0.5 * spacing + 1e-9) return kNaN;
+  double best = kNaN;
+  for (std::size_t n = 0; n < a.size(); ++n) {
+    if (c.kind[n] != 0 || c.stable[n] < 0.5 || a[n] != at) continue;
+    if (std::isnan(best) || std::abs(c.theta_m_rad[n] - theta_m) < std::abs(best - theta_m))
+      best = c.theta_m_rad[n];
+  }
+  return best;
+}
+
+BalanceAgreement CompareWithBalance(const std::vector<SineReading>& experiment,
+                                    const BalanceCurve& curve) {
+  BalanceAgreement b;
+  double ss = 0;
+  for (const SineReading& e : experiment) {
+    if (!e.ok) continue;
+    const double root = NearestStableRoot(curve, e.visit.value, e.theta_m_rad);
+    if (std::isnan(root)) continue;
+    ++b.compared;
+    ss += (root - e.theta_m_rad) * (root - e.theta_m_rad);
+    b.within_10_percent += std::abs(root - e.theta_m_rad) <= 0.1 * std::max(root, 0.05) ? 1 : 0;
+  }
+  b.rms_theta_m_difference_rad =
+      b.compared ? std::sqrt(ss / b.compared) : std::numeric_limits<double>::quiet_NaN();
+  return b;
+}
+
+SineMapGrid GridOfMap(const std::vector<SineReading>& readings, const SteppedSineSetup& setup,
+                      double tolerance_rad) {
+  constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+  SineMapGrid g;
+  const std::size_t nf = static_cast<std::size_t>(setup.count), na = setup.rows_a.size();
+  const bool ascending = setup.to > setup.from;
+  auto fi_of = [&](std::size_t level) { return ascending ? level : nf - 1 - level; };
+  g.up.assign(nf * na, nullptr);
+  g.down.assign(nf * na, nullptr);
+  for (const SineReading& r : readings) {
+    const std::size_t c = fi_of(r.visit.level) * na + r.visit.row;
+    (r.visit.direction > 0 ? g.up : g.down)[c] = &r;
+  }
+  for (std::size_t c = 0; c < g.up.size(); ++c)
+    if (g.down[c] == nullptr) g.down[c] = g.up[c];  // the top of each ladder is visited once
+  auto code = [](const SineReading* r) { return r != nullptr && r->ok ? r->period_code : -1; };
+  auto half = [](const SineReading* r) { return r != nullptr && r->ok ? r->half_range_rad : kNaN; };
+  for (std::size_t fi = 0; fi < nf; ++fi)
+    g.frequencies_hz.push_back(setup.from +
+                               (setup.to - setup.from) * static_cast<double>(fi_of(fi)) / (nf - 1));
+  g.amplitudes_a = setup.rows_a;
+  for (std::size_t c = 0; c < nf * na; ++c) {
+    const SineReading *u = g.up[c], *d = g.down[c];
+    const bool both = code(u) >= 0 && code(d) >= 0 && u != d;
+    const bool differ = both && ReadingsDiffer(*u, *d, tolerance_rad);
+    g.cells_compared += both ? 1 : 0;
+    g.cells_that_differ += differ ? 1 : 0;
+    g.differ.push_back(differ);
+    g.up_codes.push_back(code(u));
+    g.down_codes.push_back(code(d));
+    g.up_half_range_rad.push_back(half(u));
+    g.down_half_range_rad.push_back(half(d));
+  }
+  return g;
+}
+
+SimulatedMapCells MakeSimulatedMapCells(std::vector<double> frequency_hz,
+                                        std::vector<double> amplitude_a,
+                                        std::vector<double> period_code) {
+  SimulatedMapCells m;
+  m.frequency_hz = std::move(frequency_hz);
+  m.amplitude_a = std::move(amplitude_a);
+  m.period_code = std::move(period_code);
+  const auto& f = m.frequency_hz;
+  const auto& a = m.amplitude_a;
+  m.f_span = std::max(1e-12, f.empty() ? 1.0 : *std::max_element(f.begin(), f.end()));
+  m.a_span = std::max(1e-12, a.empty() ? 1.0 : *std::max_element(a.begin(), a.end()));
+  return m;
+}
+
+int SimulatedMapCells::At(double fq, double im) const {
+  double best = INFINITY;
+  int c = -1;
+  for (std::size_t k = 0; k < frequency_hz.size(); ++k) {
+    const double d = std::hypot((frequency_hz[k] - fq) / f_span, (amplitude_a[k] - im) / a_span);
+    if (d < best) best = d, c = static_cast<int>(period_code[k]);
+  }
+  return c;
+}
+
+int CoarseClass(int code) { return code <= 1 ? code : (code <= 10 ? 2 : 3); }
+
+double MapAgreement::Share(int k) const {
+  return cells_compared > 0 ? static_cast<double>(k) / cells_compared
+                            : std::numeric_limits<double>::quiet_NaN();
+}
+
+MapAgreement CompareWithSimulatedMap(const SineMapGrid& g, const SimulatedMapCells& map) {
+  MapAgreement m;
+  const std::size_t na = g.amplitudes_a.size();
+  for (std::size_t fi = 0; fi < g.frequencies_hz.size(); ++fi)
+    for (std::size_t ai = 0; ai < na; ++ai) {
+      const std::size_t c = fi * na + ai;
+      if (g.up_codes[c] < 0) continue;
+      const int mc = map.At(g.frequencies_hz[fi], g.amplitudes_a[ai]);
+      const int up = g.up_codes[c], down = g.down_codes[c];
+      ++m.cells_compared;
+      m.same_rising += mc == up;
+      m.same_falling += mc == down;
+      m.coarse_rising += CoarseClass(mc) == CoarseClass(up);
+      m.coarse_falling += CoarseClass(mc) == CoarseClass(down);
+      m.coarse_either += CoarseClass(mc) == CoarseClass(up) || CoarseClass(mc) == CoarseClass(down);
+    }
+  return m;
 }
 
 }  // namespace magpend

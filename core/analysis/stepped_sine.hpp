@@ -30,8 +30,18 @@
 // more than 5 % + tolerance_rad; two chaotic visits are not told apart (their half ranges over a
 // window differ by chance even on one attractor).
 //
+// Against models (CompareReadings, CompareWithBalance, GridOfMap, CompareWithSimulatedMap): a
+// model simulated through the protocol is compared visit by visit (class, half range, θm); a
+// harmonic balance by its stable root nearest each visit's θm at the balance's amplitude nearest
+// the visit's (within half its grid spacing), within 10 % when |root − θm| <= 0.1·max(root,
+// 0.05); a stepped-sine map's cells (its rising and falling visits per frequency and row) by the
+// class of a simulated map's nearest cell, exactly and coarsened to what a measurement of 16
+// periods can tell (rest, period 1, periods 2–10, longer or chaotic).
+//
 //   SteppedSineProtocol p = MakeSteppedSineProtocol(setup);
 //   std::vector<SineReading> r = ReadSteppedSine(t, theta, i1, p, SineReadOptions{});
+//   ReadingAgreement a = CompareReadings(r, ReadSteppedSine(t_model, theta_model, {}, p, {}));
+//   SineMapGrid g = GridOfMap(r, setup, 0.03);   // g.up_codes, g.cells_that_differ
 #pragma once
 
 #include <array>
@@ -142,5 +152,79 @@ bool ReadingsDiffer(const SineReading& a, const SineReading& b, double tolerance
 // ladder `ladder` (sorted) follow each other.
 std::vector<std::array<double, 2>> ValueRanges(const std::vector<double>& values,
                                                const std::vector<double>& ladder);
+
+// --- against models ---------------------------------------------------------------------------
+
+// The ladder's values (the first `count` visits'), sorted.
+std::vector<double> LadderValues(const SteppedSineProtocol& protocol);
+
+// A model's readings of the same protocol (visit k against visit k) against the experiment's, on
+// the visits both read (ok).
+struct ReadingAgreement {
+  int compared = 0;
+  int same_class = 0;
+  double same_class_share = 0.0;               // NaN when none is compared
+  double rms_half_range_difference_rad = 0.0;  // NaN when none is compared
+  double rms_theta_m_difference_rad = 0.0;     // NaN when none is compared
+};
+ReadingAgreement CompareReadings(const std::vector<SineReading>& experiment,
+                                 const std::vector<SineReading>& model);
+
+// One harmonic-balance curve: its roots, one a row (kind 0: the f/2 root, θm; stable > 0.5).
+struct BalanceCurve {
+  std::vector<double> amplitude_a, kind, theta_m_rad, stable;
+};
+// The stable f/2 root nearest theta_m_rad at the curve's amplitude nearest im_a (within half the
+// curve's smallest grid spacing + 1e-9), NaN when none.
+double NearestStableRoot(const BalanceCurve& curve, double im_a, double theta_m_rad);
+struct BalanceAgreement {
+  int compared = 0;                         // read visits with a root
+  int within_10_percent = 0;                // |root − θm| <= 0.1·max(root, 0.05)
+  double rms_theta_m_difference_rad = 0.0;  // NaN when none is compared
+};
+// The experiment's read visits (amplitude sweeps) against a balance curve.
+BalanceAgreement CompareWithBalance(const std::vector<SineReading>& experiment,
+                                    const BalanceCurve& curve);
+
+// A stepped-sine map's readings on its grid: frequency-major (the frequencies increasing, the
+// rows in SteppedSineSetup::rows_a's order), each cell's rising and falling visit (the top of a
+// ladder is visited once: its falling visit is the rising one).
+struct SineMapGrid {
+  std::vector<double> frequencies_hz;                          // increasing
+  std::vector<double> amplitudes_a;                            // rows_a
+  std::vector<const SineReading*> up, down;                    // per cell, nullptr: not visited
+  std::vector<int> up_codes, down_codes;                       // the class per cell, −1: not read
+  std::vector<double> up_half_range_rad, down_half_range_rad;  // NaN: not read
+  std::vector<bool> differ;  // both read, two visits, and ReadingsDiffer
+  int cells_compared = 0;    // cells read both ways on two visits
+  int cells_that_differ = 0;
+};
+// The pointers point into `readings`.
+SineMapGrid GridOfMap(const std::vector<SineReading>& readings, const SteppedSineSetup& setup,
+                      double tolerance_rad);
+
+// A simulated period map's cells (one a row): the class at the cell nearest (f, Im), f scaled by
+// the largest frequency and Im by the largest amplitude (each at least 1e-12), of cells equally
+// near the first; −1 without cells. MakeSimulatedMapCells sets the scales.
+struct SimulatedMapCells {
+  std::vector<double> frequency_hz, amplitude_a, period_code;
+  double f_span = 1.0, a_span = 1.0;  // the distance's scales (1 without cells)
+  [[nodiscard]] int At(double f_hz, double im_a) const;
+};
+SimulatedMapCells MakeSimulatedMapCells(std::vector<double> frequency_hz,
+                                        std::vector<double> amplitude_a,
+                                        std::vector<double> period_code);
+// Classes coarsened to what a measurement of 16 periods can tell: at rest (0), period 1 (1),
+// periods 2–10 (2), longer or chaotic (3); −1 stays.
+int CoarseClass(int code);
+// The map's cells read rising against the simulated map's class there.
+struct MapAgreement {
+  int cells_compared = 0;
+  int same_rising = 0, same_falling = 0;                         // the same class
+  int coarse_rising = 0, coarse_falling = 0, coarse_either = 0;  // the same coarse class
+  // k of the compared cells, NaN when none is compared.
+  [[nodiscard]] double Share(int k) const;
+};
+MapAgreement CompareWithSimulatedMap(const SineMapGrid& grid, const SimulatedMapCells& map);
 
 }  // namespace magpend

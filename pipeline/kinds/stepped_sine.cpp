@@ -53,30 +53,20 @@ std::string LoadBalances(const RunContext& ctx, const std::vector<std::string>& 
   return "";
 }
 
-// The stable balance root nearest θm at the balance's amplitude nearest im (within half the
-// balance's grid spacing), NaN when none.
-double NearestStableRoot(const Table& balance, double model, double im, double theta_m) {
+// The curve of balance `model` (its index among the compared balances) of the sine_balance table.
+BalanceCurve BalanceOf(const Table& balance, double model) {
   const auto m = Column(balance, "model"), a = Column(balance, "amplitude_a"),
              k = Column(balance, "kind"), th = Column(balance, "theta_m_rad"),
              st = Column(balance, "stable");
-  std::vector<double> grid;
-  for (std::size_t n = 0; n < a.size(); ++n)
-    if (m[n] == model && k[n] == 0) grid.push_back(a[n]);
-  std::sort(grid.begin(), grid.end());
-  grid.erase(std::unique(grid.begin(), grid.end()), grid.end());
-  if (grid.empty()) return kNaN;
-  double spacing = grid.size() > 1 ? grid.back() - grid.front() : 0.0;
-  for (std::size_t n = 1; n < grid.size(); ++n) spacing = std::min(spacing, grid[n] - grid[n - 1]);
-  double at = grid.front();
-  for (double g : grid)
-    if (std::abs(g - im) < std::abs(at - im)) at = g;
-  if (std::abs(at - im) > 0.5 * spacing + 1e-9) return kNaN;
-  double best = kNaN;
+  BalanceCurve c;
   for (std::size_t n = 0; n < a.size(); ++n) {
-    if (m[n] != model || k[n] != 0 || st[n] < 0.5 || a[n] != at) continue;
-    if (std::isnan(best) || std::abs(th[n] - theta_m) < std::abs(best - theta_m)) best = th[n];
+    if (m[n] != model) continue;
+    c.amplitude_a.push_back(a[n]);
+    c.kind.push_back(k[n]);
+    c.theta_m_rad.push_back(th[n]);
+    c.stable.push_back(st[n]);
   }
-  return best;
+  return c;
 }
 
 nlohmann::json RangesJson(const DirectionComparison& d, const std::vector<double>& ladder) {
@@ -218,46 +208,117 @@ Cost SteppedSineAnalysis::Estimate(const ExperimentSpec&) const {
               " samples), read and simulated for " + Cost::Num(sims) + " model(s)"};
 }
 
-AnalysisOutput SteppedSineAnalysis::Run(const RunContext& ctx) const {
-  const auto& a = *this;
-  const SteppedSineProtocol protocol = MakeSteppedSineProtocol(a.setup);
-  const SteppedSineDrive drive = protocol.Drive();
-  ProtocolLog logged;
-  double rate = 0.0;
-  if (AnalysisOutput failed;
-      !RunOrReadProtocol(ctx, a.source, protocol, a.initial_state, &logged, &rate, &failed))
-    return failed;
+namespace {
 
-  std::vector<Source> sources;
-  sources.push_back({"experiment",
-                     ReadSteppedSine(logged.log.t_s, ProtocolTheta(logged.log), logged.log.i1_a,
-                                     protocol, a.reading),
-                     {}});
-  const auto shared_drive = std::make_shared<SteppedSineDrive>(drive);
+// The models simulated through the protocol from the same start, read by the same code: into
+// *sources; an error message when a simulation fails.
+std::string SimulateSources(const RunContext& ctx, const SteppedSineAnalysis& a,
+                            const SteppedSineProtocol& protocol, double rate,
+                            std::vector<Source>* sources) {
+  const auto shared_drive = std::make_shared<SteppedSineDrive>(protocol.Drive());
   for (ModelKind k : a.simulated) {
     std::vector<double> t, th;
     std::string why;
     try {
       const Pendulum model(k, ctx.parameters, shared_drive);
       if (!SimulateProtocol(model, protocol, a.initial_state, rate, ctx.spec.solver, &t, &th, &why))
-        return AnalysisOutput::Failed("model " + std::string(ModelName(k)) + ": " + why);
+        return "model " + std::string(ModelName(k)) + ": " + why;
     } catch (const std::exception& e) {
-      return AnalysisOutput::Failed("model " + std::string(ModelName(k)) + ": " + e.what());
+      return "model " + std::string(ModelName(k)) + ": " + e.what();
     }
-    sources.push_back({std::string("model ") + ModelName(k),
-                       ReadSteppedSine(t, th, {}, protocol, a.reading),
-                       {}});
+    sources->push_back({std::string("model ") + ModelName(k),
+                        ReadSteppedSine(t, th, {}, protocol, a.reading),
+                        {}});
   }
-  std::vector<double> ladder;
-  for (int k = 0; k < a.setup.count; ++k)
-    ladder.push_back(protocol.visits[static_cast<std::size_t>(k)].value);
-  std::sort(ladder.begin(), ladder.end());
+  return "";
+}
+
+// Each model against the experiment visit by visit, each balance against it, and every source's
+// hysteresis.
+struct SineAgreement {
+  nlohmann::json models = nlohmann::json::array();
+  nlohmann::json balances = nlohmann::json::array();
+  nlohmann::json hysteresis;
+};
+SineAgreement AgreementOf(const std::vector<Source>& sources, const std::vector<double>& ladder,
+                          const Table& balance, const std::vector<std::string>& balance_ids) {
+  SineAgreement g;
+  const Source& exp = sources.front();
+  for (std::size_t src = 1; src < sources.size(); ++src) {
+    const ReadingAgreement m = CompareReadings(exp.readings, sources[src].readings);
+    g.models.push_back({{"model", sources[src].label + ", simulated through the protocol"},
+                        {"compared_visits", m.compared},
+                        {"same_class", m.same_class},
+                        {"same_class_share", m.same_class_share},
+                        {"rms_half_range_difference_rad", m.rms_half_range_difference_rad},
+                        {"rms_theta_m_difference_rad", m.rms_theta_m_difference_rad},
+                        {"hysteresis_values", sources[src].directions.differ.size()},
+                        {"hysteresis_ranges", RangesJson(sources[src].directions, ladder)}});
+  }
+  for (std::size_t b = 0; b < balance_ids.size(); ++b) {
+    const BalanceAgreement m = CompareWithBalance(exp.readings, BalanceOf(balance, double(b)));
+    g.balances.push_back({{"id", balance_ids[b]},
+                          {"compared_visits", m.compared},
+                          {"within_10_percent", m.within_10_percent},
+                          {"rms_theta_m_difference_rad", m.rms_theta_m_difference_rad}});
+  }
+  for (std::size_t src = 0; src < sources.size(); ++src) {
+    const DirectionComparison& d = sources[src].directions;
+    g.hysteresis[src == 0 ? std::string("experiment") : sources[src].label] = {
+        {"compared_values", d.compared},
+        {"values_that_differ", d.differ.size()},
+        {"ranges", RangesJson(d, ladder)}};
+  }
+  return g;
+}
+
+// Claim 8 from the experiment's hysteresis, with the models' counts beside it.
+nlohmann::json HysteresisClaimJson(const std::vector<Source>& sources, bool sweep_frequency) {
+  const DirectionComparison& ed = sources.front().directions;
+  Claim c = HysteresisClaim(static_cast<int>(ed.differ.size()), ed.compared,
+                            sweep_frequency ? "frequency" : "amplitude");
+  nlohmann::json models = nlohmann::json::object();
+  for (std::size_t src = 1; src < sources.size(); ++src)
+    models[sources[src].label] = sources[src].directions.differ.size();
+  c.evidence["models_values_that_differ"] = models;
+  return c.ToJson();
+}
+
+constexpr const char* kSteppedSineMethod =
+    "each visit read over its last sample_periods drive periods: strobe points at the drive "
+    "phase's zeros (shifted by the logged current's lag), Savitzky-Golay theta and theta-dot, "
+    "period class with tolerance_rad, maxima by a zig-zag detector of prominence_rad, half "
+    "range and f/2 amplitude; models 1 and 2 simulated through the same protocol from the same "
+    "start and read by the same code; classes and amplitudes compared visit by visit; a value's "
+    "rising and falling visits differ (hysteresis) when classes differ or, both periodic, half "
+    "ranges differ by > 5 % + tolerance_rad (two chaotic visits are not told apart)";
+
+}  // namespace
+
+AnalysisOutput SteppedSineAnalysis::Run(const RunContext& ctx) const {
+  const auto& a = *this;
+  const SteppedSineProtocol protocol = MakeSteppedSineProtocol(a.setup);
+  ProtocolLog logged;
+  double rate = 0.0;
+  if (AnalysisOutput failed;
+      !RunOrReadProtocol(ctx, a.source, protocol, a.initial_state, &logged, &rate, &failed))
+    return failed;
+  std::vector<Source> sources;
+  sources.push_back({"experiment",
+                     ReadSteppedSine(logged.log.t_s, ProtocolTheta(logged.log), logged.log.i1_a,
+                                     protocol, a.reading),
+                     {}});
+  if (const std::string why = SimulateSources(ctx, a, protocol, rate, &sources); !why.empty())
+    return AnalysisOutput::Failed(why);
+  const std::vector<double> ladder = LadderValues(protocol);
   for (Source& s : sources) s.directions = CompareDirections(s.readings, a.reading.tolerance_rad);
 
   AnalysisOutput out;
   Table steps = tables::kSineSteps.Make(), maxima = tables::kSineMaxima.Make(),
         balance = tables::kSineBalance.Make();
-  for (std::size_t src = 0; src < sources.size(); ++src)
+  nlohmann::json labels = nlohmann::json::array();
+  for (std::size_t src = 0; src < sources.size(); ++src) {
+    labels.push_back(sources[src].label);
     for (std::size_t v = 0; v < sources[src].readings.size(); ++v) {
       const SineReading& r = sources[src].readings[v];
       AddStepRow(src, v, r, &steps);
@@ -265,86 +326,20 @@ AnalysisOutput SteppedSineAnalysis::Run(const RunContext& ctx) const {
         maxima.AddRow({static_cast<double>(src), static_cast<double>(v),
                        static_cast<double>(r.visit.direction), r.visit.value, mx});
     }
+  }
   std::vector<std::string> balance_ids;
   if (const std::string why = LoadBalances(ctx, a.source.models, &balance, &balance_ids);
       !why.empty())
     return AnalysisOutput::BadInput(why);
-
-  // Each model against the experiment, visit by visit.
-  const Source& exp = sources.front();
   int exp_ok = 0;
-  for (const SineReading& r : exp.readings) exp_ok += r.ok ? 1 : 0;
-  nlohmann::json per_model = nlohmann::json::array();
-  for (std::size_t src = 1; src < sources.size(); ++src) {
-    int compared = 0, same = 0;
-    double ss_h = 0, ss_m = 0;
-    for (std::size_t v = 0; v < exp.readings.size(); ++v) {
-      const SineReading &e = exp.readings[v], &m = sources[src].readings[v];
-      if (!e.ok || !m.ok) continue;
-      ++compared;
-      same += e.period_code == m.period_code ? 1 : 0;
-      ss_h += (e.half_range_rad - m.half_range_rad) * (e.half_range_rad - m.half_range_rad);
-      ss_m += (e.theta_m_rad - m.theta_m_rad) * (e.theta_m_rad - m.theta_m_rad);
-    }
-    per_model.push_back(
-        {{"model", sources[src].label + ", simulated through the protocol"},
-         {"compared_visits", compared},
-         {"same_class", same},
-         {"same_class_share", compared ? static_cast<double>(same) / compared : kNaN},
-         {"rms_half_range_difference_rad", compared ? std::sqrt(ss_h / compared) : kNaN},
-         {"rms_theta_m_difference_rad", compared ? std::sqrt(ss_m / compared) : kNaN},
-         {"hysteresis_values", sources[src].directions.differ.size()},
-         {"hysteresis_ranges", RangesJson(sources[src].directions, ladder)}});
-  }
-  nlohmann::json per_balance = nlohmann::json::array();
-  for (std::size_t b = 0; b < balance_ids.size(); ++b) {
-    int compared = 0, within = 0;
-    double ss = 0;
-    for (const SineReading& e : exp.readings) {
-      if (!e.ok) continue;
-      const double root =
-          NearestStableRoot(balance, static_cast<double>(b), e.visit.value, e.theta_m_rad);
-      if (std::isnan(root)) continue;
-      ++compared;
-      ss += (root - e.theta_m_rad) * (root - e.theta_m_rad);
-      within += std::abs(root - e.theta_m_rad) <= 0.1 * std::max(root, 0.05) ? 1 : 0;
-    }
-    per_balance.push_back(
-        {{"id", balance_ids[b]},
-         {"compared_visits", compared},
-         {"within_10_percent", within},
-         {"rms_theta_m_difference_rad", compared ? std::sqrt(ss / compared) : kNaN}});
-  }
-  const DirectionComparison& ed = exp.directions;
-  nlohmann::json hysteresis = {{"experiment",
-                                {{"compared_values", ed.compared},
-                                 {"values_that_differ", ed.differ.size()},
-                                 {"ranges", RangesJson(ed, ladder)}}}};
-  for (std::size_t src = 1; src < sources.size(); ++src)
-    hysteresis[sources[src].label] = {{"compared_values", sources[src].directions.compared},
-                                      {"values_that_differ", sources[src].directions.differ.size()},
-                                      {"ranges", RangesJson(sources[src].directions, ladder)}};
-  const std::string method =
-      "each visit read over its last sample_periods drive periods: strobe points at the drive "
-      "phase's zeros (shifted by the logged current's lag), Savitzky-Golay theta and theta-dot, "
-      "period class with tolerance_rad, maxima by a zig-zag detector of prominence_rad, half "
-      "range and f/2 amplitude; models 1 and 2 simulated through the same protocol from the same "
-      "start and read by the same code; classes and amplitudes compared visit by visit; a value's "
-      "rising and falling visits differ (hysteresis) when classes differ or, both periodic, half "
-      "ranges differ by > 5 % + tolerance_rad (two chaotic visits are not told apart)";
-  out.top_level["agreement"] = {{"models", per_model},
-                                {"balances", per_balance},
-                                {"hysteresis", hysteresis},
-                                {"method", method}};
-  if (a.setup.down) {  // Fig 8 against f; the caption reading of Figs 14-15 against Im
-    Claim c = HysteresisClaim(static_cast<int>(ed.differ.size()), ed.compared,
-                              a.setup.sweep_frequency ? "frequency" : "amplitude");
-    nlohmann::json models = nlohmann::json::object();
-    for (std::size_t src = 1; src < sources.size(); ++src)
-      models[sources[src].label] = sources[src].directions.differ.size();
-    c.evidence["models_values_that_differ"] = models;
-    out.claims.push_back(c.ToJson());
-  }
+  for (const SineReading& r : sources.front().readings) exp_ok += r.ok ? 1 : 0;
+  const SineAgreement g = AgreementOf(sources, ladder, balance, balance_ids);
+  out.top_level["agreement"] = {{"models", g.models},
+                                {"balances", g.balances},
+                                {"hysteresis", g.hysteresis},
+                                {"method", std::string(kSteppedSineMethod)}};
+  // Fig 8 against f; the caption reading of Figs 14-15 against Im.
+  if (a.setup.down) out.claims.push_back(HysteresisClaimJson(sources, a.setup.sweep_frequency));
   out.summary = {{"parameter", a.parameter},
                  {"from", a.setup.from},
                  {"to", a.setup.to},
@@ -359,14 +354,9 @@ AnalysisOutput SteppedSineAnalysis::Run(const RunContext& ctx) const {
                  {"prominence_rad", a.reading.prominence_rad},
                  {"max_period", a.reading.max_period},
                  {"initial_state", a.initial_state},
-                 {"sources",
-                  [&] {
-                    nlohmann::json j = nlohmann::json::array();
-                    for (const Source& s : sources) j.push_back(s.label);
-                    return j;
-                  }()},
-                 {"hysteresis", hysteresis},
-                 {"agreement", per_model}};
+                 {"sources", labels},
+                 {"hysteresis", g.hysteresis},
+                 {"agreement", g.models}};
   AddProtocolSource(a.source, &logged, &out);
   out.tables.push_back(std::move(steps));
   out.tables.push_back(std::move(maxima));
@@ -422,53 +412,56 @@ Cost SteppedSineMapAnalysis::Estimate(const ExperimentSpec&) const {
 
 namespace {
 
-// A period_map experiment's class at the cell nearest (f, Im), by the map table.
+// A compared period_map experiment: its id, model and cells.
 struct ComparedMap {
-  ComparedMap(std::string id_, std::string model_, std::vector<double> f_, std::vector<double> a_,
-              std::vector<double> code_)
-      : id(std::move(id_)),
-        model(std::move(model_)),
-        f(std::move(f_)),
-        a(std::move(a_)),
-        code(std::move(code_)),
-        f_span(std::max(1e-12, f.empty() ? 1.0 : *std::max_element(f.begin(), f.end()))),
-        a_span(std::max(1e-12, a.empty() ? 1.0 : *std::max_element(a.begin(), a.end()))) {}
   std::string id, model;
-  std::vector<double> f, a, code;
-  double f_span, a_span;  // the distance's scales
-  [[nodiscard]] int At(double fq, double im) const {
-    double best = INFINITY;
-    int c = -1;
-    for (std::size_t k = 0; k < f.size(); ++k) {
-      const double d = std::hypot((f[k] - fq) / f_span, (a[k] - im) / a_span);
-      if (d < best) best = d, c = static_cast<int>(code[k]);
-    }
-    return c;
-  }
+  SimulatedMapCells cells;
 };
 
-// Classes coarsened to what a measurement of 16 periods can tell: at rest, period 1, periods
-// 2–10, and longer or chaotic.
-int Coarse(int code) { return code <= 1 ? code : (code <= 10 ? 2 : 3); }
+// The simulated maps compared (read before the rig runs): an error message when one is not at
+// the spec's phase or cannot be read.
+std::string LoadMaps(const RunContext& ctx, const std::vector<std::string>& ids,
+                     std::vector<ComparedMap>* out) {
+  for (const std::string& id : ids) {
+    nlohmann::json r;
+    if (std::string why = LoadCompared(ctx, id, "period_map", &r); !why.empty()) return why;
+    Table t;
+    if (std::string why = ReadComparedTable(ctx, id, r, tables::kPeriodMap.name, &t); !why.empty())
+      return why;
+    if (std::abs(r["drive"].value("phase_rad", kNaN) - ctx.spec.drive.phase_rad) > 1e-9)
+      return "model experiment '" + id + "' is at another phase";
+    out->push_back({id, r.value("model", ""),
+                    MakeSimulatedMapCells(Column(t, "frequency_hz"), Column(t, "amplitude_a"),
+                                          Column(t, "period_code"))});
+  }
+  return "";
+}
+
+// Each simulated map against the measured one, cell by cell.
+nlohmann::json MapAgreementJson(const SineMapGrid& g, const std::vector<ComparedMap>& maps) {
+  nlohmann::json per_model = nlohmann::json::array();
+  for (const ComparedMap& cm : maps) {
+    const MapAgreement m = CompareWithSimulatedMap(g, cm.cells);
+    per_model.push_back({{"id", cm.id},
+                         {"model", cm.model},
+                         {"cells_compared", m.cells_compared},
+                         {"same_class_rising", m.same_rising},
+                         {"same_class_falling", m.same_falling},
+                         {"same_class_share_rising", m.Share(m.same_rising)},
+                         {"same_coarse_class_share_rising", m.Share(m.coarse_rising)},
+                         {"same_coarse_class_share_falling", m.Share(m.coarse_falling)},
+                         {"same_coarse_class_share_either", m.Share(m.coarse_either)}});
+  }
+  return per_model;
+}
 
 }  // namespace
 
 AnalysisOutput SteppedSineMapAnalysis::Run(const RunContext& ctx) const {
   const auto& a = *this;
-  // The simulated maps compared, read before the rig runs.
   std::vector<ComparedMap> compared_maps;
-  for (const std::string& id : a.source.models) {
-    nlohmann::json r;
-    if (std::string why = LoadCompared(ctx, id, "period_map", &r); !why.empty())
-      return AnalysisOutput::BadInput(why);
-    Table t;
-    if (std::string why = ReadComparedTable(ctx, id, r, tables::kPeriodMap.name, &t); !why.empty())
-      return AnalysisOutput::BadInput(why);
-    if (std::abs(r["drive"].value("phase_rad", kNaN) - ctx.spec.drive.phase_rad) > 1e-9)
-      return AnalysisOutput::BadInput("model experiment '" + id + "' is at another phase");
-    compared_maps.emplace_back(id, r.value("model", ""), Column(t, "frequency_hz"),
-                               Column(t, "amplitude_a"), Column(t, "period_code"));
-  }
+  if (const std::string why = LoadMaps(ctx, a.source.models, &compared_maps); !why.empty())
+    return AnalysisOutput::BadInput(why);
   const SteppedSineProtocol protocol = MakeSteppedSineProtocol(a.setup);
   ProtocolLog logged;
   double rate = 0.0;
@@ -479,68 +472,22 @@ AnalysisOutput SteppedSineMapAnalysis::Run(const RunContext& ctx) const {
       logged.log.t_s, ProtocolTheta(logged.log), logged.log.i1_a, protocol, a.reading);
 
   // The grid, frequency-major like a simulated map: up and down readings per cell.
-  const std::size_t nf = static_cast<std::size_t>(a.setup.count), na = a.setup.rows_a.size();
-  const bool ascending = a.setup.to > a.setup.from;
-  auto fi_of = [&](std::size_t level) { return ascending ? level : nf - 1 - level; };
-  std::vector<const SineReading*> up(nf * na, nullptr), down(nf * na, nullptr);
-  for (const SineReading& r : readings) {
-    const std::size_t c = fi_of(r.visit.level) * na + r.visit.row;
-    (r.visit.direction > 0 ? up : down)[c] = &r;
-  }
-  for (std::size_t c = 0; c < up.size(); ++c)
-    if (down[c] == nullptr) down[c] = up[c];  // the top of each ladder is visited once
-  auto code = [](const SineReading* r) { return r != nullptr && r->ok ? r->period_code : -1; };
-  auto half = [](const SineReading* r) { return r != nullptr && r->ok ? r->half_range_rad : kNaN; };
+  const SineMapGrid g = GridOfMap(readings, a.setup, a.reading.tolerance_rad);
+  const std::size_t nf = g.frequencies_hz.size(), na = g.amplitudes_a.size();
   PeriodMapResult up_map, down_map;
-  for (std::size_t fi = 0; fi < nf; ++fi)
-    up_map.frequencies_hz.push_back(a.setup.from + (a.setup.to - a.setup.from) *
-                                                       static_cast<double>(fi_of(fi)) / (nf - 1));
-  up_map.amplitudes_a = a.setup.rows_a;
+  up_map.frequencies_hz = g.frequencies_hz;
+  up_map.amplitudes_a = g.amplitudes_a;
   down_map = up_map;
+  up_map.codes = g.up_codes;
+  down_map.codes = g.down_codes;
   Table map = tables::kSineMap.Make();
-  int hysteresis = 0, compared = 0;
   for (std::size_t fi = 0; fi < nf; ++fi)
     for (std::size_t ai = 0; ai < na; ++ai) {
       const std::size_t c = fi * na + ai;
-      const bool both = code(up[c]) >= 0 && code(down[c]) >= 0 && up[c] != down[c];
-      const bool differ = both && ReadingsDiffer(*up[c], *down[c], a.reading.tolerance_rad);
-      compared += both ? 1 : 0;
-      hysteresis += differ ? 1 : 0;
-      up_map.codes.push_back(code(up[c]));
-      down_map.codes.push_back(code(down[c]));
-      map.AddRow({up_map.frequencies_hz[fi], a.setup.rows_a[ai], static_cast<double>(code(up[c])),
-                  static_cast<double>(code(down[c])), half(up[c]), half(down[c]),
-                  differ ? 1.0 : 0.0});
+      map.AddRow({g.frequencies_hz[fi], g.amplitudes_a[ai], static_cast<double>(g.up_codes[c]),
+                  static_cast<double>(g.down_codes[c]), g.up_half_range_rad[c],
+                  g.down_half_range_rad[c], g.differ[c] ? 1.0 : 0.0});
     }
-
-  // Each simulated map against the measured one, cell by cell.
-  nlohmann::json per_model = nlohmann::json::array();
-  for (const ComparedMap& cm : compared_maps) {
-    int n = 0, same_up = 0, same_down = 0, coarse_up = 0, coarse_down = 0, either = 0;
-    for (std::size_t fi = 0; fi < nf; ++fi)
-      for (std::size_t ai = 0; ai < na; ++ai) {
-        const std::size_t c = fi * na + ai;
-        if (up_map.codes[c] < 0) continue;
-        const int mc = cm.At(up_map.frequencies_hz[fi], a.setup.rows_a[ai]);
-        ++n;
-        same_up += mc == up_map.codes[c];
-        same_down += mc == down_map.codes[c];
-        coarse_up += Coarse(mc) == Coarse(up_map.codes[c]);
-        coarse_down += Coarse(mc) == Coarse(down_map.codes[c]);
-        either += Coarse(mc) == Coarse(up_map.codes[c]) || Coarse(mc) == Coarse(down_map.codes[c]);
-      }
-    auto share = [&](int k) { return n > 0 ? static_cast<double>(k) / n : kNaN; };
-    per_model.push_back({{"id", cm.id},
-                         {"model", cm.model},
-                         {"cells_compared", n},
-                         {"same_class_rising", same_up},
-                         {"same_class_falling", same_down},
-                         {"same_class_share_rising", share(same_up)},
-                         {"same_coarse_class_share_rising", share(coarse_up)},
-                         {"same_coarse_class_share_falling", share(coarse_down)},
-                         {"same_coarse_class_share_either", share(either)}});
-  }
-
   AnalysisOutput out;
   for (const Claim& c :
        MapClaimsAt(up_map, a.setup.phase_rad, a.small_amplitude_a, a.sensitive_above_hz)) {
@@ -553,28 +500,30 @@ AnalysisOutput SteppedSineMapAnalysis::Run(const RunContext& ctx) const {
   out.tables.push_back(std::move(map));
   out.tables.push_back(std::move(steps));
   const double f_lo = std::min(a.setup.from, a.setup.to), f_hi = std::max(a.setup.from, a.setup.to);
-  out.summary = {{"grid",
-                  {{"frequency_hz", {f_lo, f_hi, nf}},
-                   {"amplitude_a", {a.setup.rows_a.front(), a.setup.rows_a.back(), na}}}},
-                 {"initial_state", a.initial_state},
-                 {"tolerance_rad", a.reading.tolerance_rad},
-                 {"phase_rad", a.setup.phase_rad},
-                 {"alpha_rad", ctx.pendulum.parameters().alpha_rad},
-                 {"settle_s", a.setup.settle_s},
-                 {"sample_periods", a.setup.sample_periods},
-                 {"down", a.setup.down},
-                 {"visits", readings.size()},
-                 {"duration_s", protocol.Duration()},
-                 {"class_shares_rising", ClassShares(up_map.codes)},
-                 {"class_shares_falling", ClassShares(down_map.codes)},
-                 {"hysteresis", {{"cells_compared", compared}, {"cells_that_differ", hysteresis}}},
-                 {"agreement", per_model},
-                 {"method",
-                  "one continuous run: at each Im row the frequency ladder stepped up and down, "
-                  "each visit held settle_s and read over sample_periods periods as in "
-                  "stepped_sine; a model's class at its map's nearest cell compared with the "
-                  "visit's (exactly, and coarsened to rest / period 1 / periods 2-10 / longer or "
-                  "chaotic, what 16 read periods can tell)"}};
+  out.summary = {
+      {"grid",
+       {{"frequency_hz", {f_lo, f_hi, nf}},
+        {"amplitude_a", {a.setup.rows_a.front(), a.setup.rows_a.back(), na}}}},
+      {"initial_state", a.initial_state},
+      {"tolerance_rad", a.reading.tolerance_rad},
+      {"phase_rad", a.setup.phase_rad},
+      {"alpha_rad", ctx.pendulum.parameters().alpha_rad},
+      {"settle_s", a.setup.settle_s},
+      {"sample_periods", a.setup.sample_periods},
+      {"down", a.setup.down},
+      {"visits", readings.size()},
+      {"duration_s", protocol.Duration()},
+      {"class_shares_rising", ClassShares(up_map.codes)},
+      {"class_shares_falling", ClassShares(down_map.codes)},
+      {"hysteresis",
+       {{"cells_compared", g.cells_compared}, {"cells_that_differ", g.cells_that_differ}}},
+      {"agreement", MapAgreementJson(g, compared_maps)},
+      {"method",
+       "one continuous run: at each Im row the frequency ladder stepped up and down, "
+       "each visit held settle_s and read over sample_periods periods as in "
+       "stepped_sine; a model's class at its map's nearest cell compared with the "
+       "visit's (exactly, and coarsened to rest / period 1 / periods 2-10 / longer or "
+       "chaotic, what 16 read periods can tell)"}};
   // As a simulated map's, for claim 5's second half (a composite's
   // no_oscillation_grows_with_alpha).
   const Claim c5 = NoOscillationClaim(up_map, a.small_amplitude_a);
