@@ -358,4 +358,15 @@ BasinResult ComputeBasins(const Pendulum& pendulum, const BasinOptions& o) {
   return b;
 }
 
+EquilibriumBasin BasinOf(const BasinResult& b, std::size_t i) {
+  EquilibriumBasin e;
+  e.fraction = std::numeric_limits<double>::quiet_NaN();
+  for (std::size_t l = 0; l < b.stable.size(); ++l)
+    if (b.stable[l] == i) {
+      e.label = static_cast<int>(l);
+      e.fraction = b.fractions[l];
+    }
+  return e;
+}
+
 }  // namespace magpend

@@ -24,6 +24,7 @@
 //
 //   BasinResult b = ComputeBasins(pendulum, BasinOptions{});   // pendulum with a ConstantDrive
 //   b.labels[vi * b.thetas_rad.size() + ti];  b.fractions;
+//   BasinOf(b, i).fraction   // equilibrium i's share of the grid
 #pragma once
 
 #include <cstdint>
@@ -94,5 +95,13 @@ struct BasinResult {
 // The currents are those of the pendulum's drive, which must be constant. Throws
 // std::invalid_argument when the options are invalid or the drive is not constant.
 BasinResult ComputeBasins(const Pendulum& pendulum, const BasinOptions& options);
+
+// The basin of equilibrium i (an index into b.equilibria.equilibria): its label and the label's
+// share of the cells; label −1 and a NaN share for an equilibrium without one (unstable).
+struct EquilibriumBasin {
+  int label = -1;
+  double fraction = 0.0;  // NaN without a basin
+};
+EquilibriumBasin BasinOf(const BasinResult& b, std::size_t i);
 
 }  // namespace magpend

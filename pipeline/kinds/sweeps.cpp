@@ -378,15 +378,11 @@ AnalysisOutput BasinsAnalysis::Run(const RunContext& ctx) const {
   nlohmann::json stable = nlohmann::json::array();
   for (std::size_t i = 0; i < b.equilibria.equilibria.size(); ++i) {
     const Equilibrium& e = b.equilibria.equilibria[i];
-    double label = -1, fraction = NAN;
-    for (std::size_t l = 0; l < b.stable.size(); ++l) {
-      if (b.stable[l] == i) {
-        label = double(l);
-        fraction = b.fractions[l];
-        stable.push_back({{"label", l}, {"theta_rad", e.theta_rad}, {"fraction", fraction}});
-      }
-    }
-    eq.AddRow({e.theta_rad, e.stable ? 1.0 : 0.0, label, p.Potential(e.theta_rad, c), fraction});
+    const EquilibriumBasin w = BasinOf(b, i);
+    if (w.label >= 0)
+      stable.push_back({{"label", w.label}, {"theta_rad", e.theta_rad}, {"fraction", w.fraction}});
+    eq.AddRow({e.theta_rad, e.stable ? 1.0 : 0.0, double(w.label), p.Potential(e.theta_rad, c),
+               w.fraction});
   }
   const double n = static_cast<double>(b.labels.size());
   const bool adaptive = o.method == StepMethod::kDopri5;
