@@ -46,6 +46,12 @@ if(MAGPEND_HAVE_MPI AND MPIEXEC_EXECUTABLE)
   endforeach()
 endif()
 
+# The orchestration stays thin: no function of pipeline/, reports/ or renderers/figures/ is over
+# 80 lines (the analysis it would hold belongs in core/analysis, with tests of its own).
+add_test(NAME Style.NoFunctionOfTheOrchestrationIsOver80Lines
+         COMMAND ${CMAKE_SOURCE_DIR}/scripts/long-functions 80 ${CMAKE_SOURCE_DIR}/pipeline
+                 ${CMAKE_SOURCE_DIR}/reports ${CMAKE_SOURCE_DIR}/renderers/figures)
+
 # The manual page from --help (help2man; skipped without it).
 add_test(NAME Cli.ManPageHoldsEverySubcommand
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/man_page.sh $<TARGET_FILE:magpend> ${CMAKE_SOURCE_DIR}
