@@ -56,7 +56,7 @@ deps:
 	@if [ -n "$(NO_DEPS)" ] && [ "$(NO_DEPS)" != 0 ]; then \
 	  echo "NO_DEPS=$(NO_DEPS): not checking Debian packages"; \
 	elif ! command -v dpkg-query >/dev/null 2>&1; then \
-	  echo "no dpkg-query (not Debian): not checking packages; see README, Dependencies"; \
+	  echo "no dpkg-query (not Debian): not checking packages; see README.md, section Dependencies"; \
 	else scripts/install-deps; fi
 
 $(BUILD_DIR)/CMakeCache.txt: | deps
