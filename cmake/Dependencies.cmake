@@ -33,6 +33,7 @@ magpend_require(PKG_CONFIG_FOUND "pkg-config" pkg-config)
 pkg_check_modules(CAIRO QUIET IMPORTED_TARGET cairo)
 magpend_require(CAIRO_FOUND "Cairo" libcairo2-dev)
 pkg_check_modules(PANGOCAIRO QUIET IMPORTED_TARGET pangocairo)
+pkg_check_modules(PANGO QUIET IMPORTED_TARGET pango)  # its markup parser alone: the spec fuzzer
 magpend_require(PANGOCAIRO_FOUND "Pango (pangocairo)" libpango1.0-dev)
 pkg_check_modules(GLIB QUIET IMPORTED_TARGET glib-2.0)  # with Pango; SHA-256 of the manifest
 magpend_require(GLIB_FOUND "GLib" libglib2.0-dev)

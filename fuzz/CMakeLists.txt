@@ -4,7 +4,9 @@
 # kind's file, whose Run needs the physics, the fits and the renderers; rather than build those,
 # the linker drops what the target never reaches (--gc-sections) and leaves the run paths' symbols
 # unresolved. ParseSpec never calls them; if it ever did, the call would crash at address 0 and
-# the fuzzer would report it as a finding.
+# the fuzzer would report it as a finding. The spec side needs no Cairo, OSMesa, libwebp or Ceres
+# (labels are checked by Pango's markup parser alone, renderers/plot/markup); it still links
+# SUNDIALS, which the integrator's options and the shared option blocks reach.
 if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
   message(FATAL_ERROR "MAGPEND_FUZZ needs clang (libFuzzer): configure with -DCMAKE_CXX_COMPILER=clang++")
 endif()
@@ -47,9 +49,7 @@ magpend_fuzzer(spec_fuzzer spec_fuzzer.cpp
   ${S}/core/analysis/bifurcation_curve.cpp
   ${S}/core/analysis/basins.cpp ${S}/core/analysis/spectrum.cpp ${S}/core/analysis/lyapunov.cpp
   ${S}/core/analysis/stepped_sine.cpp
-  ${S}/core/ensemble/strobe_cells.cpp ${S}/renderers/figures/scenes.cpp ${S}/renderers/plot/color.cpp
-  ${S}/renderers/plot/renderer.cpp)
+  ${S}/core/ensemble/strobe_cells.cpp ${S}/renderers/plot/markup.cpp)
 target_link_options(spec_fuzzer PRIVATE -Wl,--unresolved-symbols=ignore-all)
 target_link_libraries(spec_fuzzer PRIVATE yaml-cpp SUNDIALS::cvode_shared SUNDIALS::arkode_shared
-                      SUNDIALS::nvecserial_shared Ceres::ceres
-                      PkgConfig::PANGOCAIRO PkgConfig::CAIRO PkgConfig::OSMESA PkgConfig::WEBPMUX)
+                      SUNDIALS::nvecserial_shared PkgConfig::PANGO)

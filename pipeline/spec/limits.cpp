@@ -4,7 +4,6 @@
 #include <cstdlib>
 
 #include "core/model/expression.hpp"
-#include "renderers/figures/figures.hpp"
 #include "renderers/figures/render_spec.hpp"
 
 namespace magpend {

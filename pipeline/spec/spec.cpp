@@ -13,8 +13,8 @@
 #include "core/io/utf8.hpp"
 #include "pipeline/spec/read_options.hpp"
 #include "pipeline/spec/yaml_reader.hpp"
-#include "renderers/figures/figures.hpp"
-#include "renderers/plot/renderer.hpp"
+#include "renderers/figures/render_spec.hpp"
+#include "renderers/plot/markup.hpp"
 
 namespace magpend {
 

@@ -50,9 +50,7 @@ std::vector<std::string> RenderComposite(const std::vector<std::filesystem::path
 // True when figure kind `figure_kind` can draw an experiment of analysis kind `analysis_kind`.
 bool HasFigure(const std::string& analysis_kind, const std::string& figure_kind);
 
-// The 3-D figure kinds (drawn by renderers/scene): rig_view, signal_flow, snapshot, filmstrip,
-// multi_exposure, attractor_3d.
-bool IsSceneFigure(const std::string& kind);
+// IsSceneFigure (the 3-D figure kinds) is in render_spec.hpp.
 // The OpenGL that draws them, e.g. "4.5 (Compatibility Profile) Mesa 22.3.6 (llvmpipe …)", for
 // provenance. Throws scene::SceneError when no context can be created.
 std::string SceneRenderer();

@@ -7,6 +7,7 @@
 
 #include <limits>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace magpend {
@@ -54,4 +55,16 @@ struct RenderSpec {
   SceneView scene;                  // the 3-D figure kinds
 };
 
+namespace figures {
+
+// The 3-D figure kinds (drawn by renderers/scene): rig_view, signal_flow, snapshot, filmstrip,
+// multi_exposure, attractor_3d. Plain data, so that the spec reader needs no renderer.
+inline bool IsSceneFigure(std::string_view kind) {
+  for (std::string_view k :
+       {"rig_view", "signal_flow", "snapshot", "filmstrip", "multi_exposure", "attractor_3d"})
+    if (kind == k) return true;
+  return false;
+}
+
+}  // namespace figures
 }  // namespace magpend

@@ -594,11 +594,6 @@ std::span<const PanelEntry> ScenePanels() { return kScenePanels; }
 
 }  // namespace detail
 
-bool IsSceneFigure(const std::string& kind) {
-  return kind == "rig_view" || kind == "signal_flow" || kind == "snapshot" || kind == "filmstrip" ||
-         kind == "multi_exposure" || kind == "attractor_3d";
-}
-
 std::string SceneRenderer() { return scene::RendererDescription(); }
 
 void ScenePanel(const std::filesystem::path& dir, const nlohmann::json& result, const RenderSpec& r,

@@ -565,16 +565,6 @@ std::string SourceDate() {
   return "2026-01-01T00:00:00Z";
 }
 
-std::string MarkupProblem(const std::string& markup) {
-  GError* error = nullptr;
-  if (pango_parse_markup(markup.c_str(), static_cast<int>(markup.size()), 0, nullptr, nullptr,
-                         nullptr, &error))
-    return "";
-  std::string why = error != nullptr ? error->message : "not valid markup";
-  if (error != nullptr) g_error_free(error);
-  return why;
-}
-
 std::string LibraryVersions() {
   return std::string("Cairo ") + cairo_version_string() + ", Pango " + pango_version_string();
 }

@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "renderers/plot/layout.hpp"
+#include "renderers/plot/markup.hpp"
 
 namespace magpend::plot {
 
@@ -102,9 +103,7 @@ std::string SourceDate();
 // "Cairo 1.16.0, Pango 1.50.12": the libraries that draw every figure, for provenance.
 std::string LibraryVersions();
 
-// "" when `markup` is valid Pango markup (every label and title is), else Pango's reason; the
-// spec reader checks a spec's labels with it before anything is drawn.
-std::string MarkupProblem(const std::string& markup);
+// MarkupProblem (whether a label is valid Pango markup) is in markup.hpp.
 
 // Reads a PNG file (e.g. one written by pdftoppm). Throws std::runtime_error.
 RasterImage ReadPng(const std::string& path);
