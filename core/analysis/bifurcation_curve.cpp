@@ -4,6 +4,7 @@
 #include <cmath>
 #include <iterator>
 #include <limits>
+#include <string>
 
 #include <Eigen/Dense>
 
@@ -381,6 +382,92 @@ std::array<std::array<double, 2>, 2> CurveRange(const std::vector<CurvePoint>& p
       r[i][1] = std::isnan(r[i][1]) ? q.p[i] : std::max(r[i][1], q.p[i]);
     }
   return r;
+}
+
+bool GridOfCells(const std::vector<double>& f, const std::vector<double>& a,
+                 const std::vector<double>& c, MapGrid* g, std::string* why) {
+  std::vector<double> fs = f, as = a;
+  std::sort(fs.begin(), fs.end());
+  fs.erase(std::unique(fs.begin(), fs.end()), fs.end());
+  std::sort(as.begin(), as.end());
+  as.erase(std::unique(as.begin(), as.end()), as.end());
+  if (fs.size() < 2 || as.size() < 2 || fs.size() * as.size() != c.size()) {
+    *why = "the period map does not fill a grid";
+    return false;
+  }
+  g->f = fs;
+  g->a = as;
+  g->code.assign(c.size(), -1);
+  for (std::size_t k = 0; k < c.size(); ++k) {
+    const auto i = std::lower_bound(fs.begin(), fs.end(), f[k]) - fs.begin();
+    const auto j = std::lower_bound(as.begin(), as.end(), a[k]) - as.begin();
+    g->code[std::size_t(i) * as.size() + std::size_t(j)] = int(c[k]);
+  }
+  return true;
+}
+
+namespace {
+bool Periodic(int code) { return code >= 1 && code <= 10; }
+}  // namespace
+
+CurveMapComparison CompareCurvesWithMap(const MapGrid& g,
+                                        const std::vector<FollowedCurve>& curves) {
+  const double f0 = g.f.front(), df = (g.f.back() - f0) / double(g.f.size() - 1);
+  const double a0 = g.a.front(), da = (g.a.back() - a0) / double(g.a.size() - 1);
+  const auto cell = [&](double u, double v, int* code) {  // u: amplitude index, v: frequency
+    const long j = std::lround(u), i = std::lround(v);
+    if (i < 0 || j < 0 || i >= long(g.f.size()) || j >= long(g.a.size())) return false;
+    *code = g.At(i, j);
+    return true;
+  };
+  CurveMapComparison out;
+  for (const FollowedCurve& c : curves) {
+    long samples = 0, separating = 0;
+    for (std::size_t k = 0; k + 1 < c.points.size(); ++k) {
+      const double u0 = (c.points[k].p[1] - a0) / da, v0 = (c.points[k].p[0] - f0) / df;
+      const double u1 = (c.points[k + 1].p[1] - a0) / da, v1 = (c.points[k + 1].p[0] - f0) / df;
+      const double len = std::hypot(u1 - u0, v1 - v0);
+      if (!(len > 0)) continue;
+      const double nu = -(v1 - v0) / len, nv = (u1 - u0) / len;
+      const int steps = std::max(1, int(std::ceil(len / 0.5)));
+      for (int s = 0; s < steps; ++s) {
+        const double t = (s + 0.5) / steps, u = u0 + t * (u1 - u0), v = v0 + t * (v1 - v0);
+        int cp = 0, cm = 0;
+        if (!cell(u + 1.5 * nu, v + 1.5 * nv, &cp) || !cell(u - 1.5 * nu, v - 1.5 * nv, &cm))
+          continue;
+        ++samples;
+        separating += cp != cm;
+      }
+    }
+    out.samples += samples;
+    out.separating += separating;
+    out.per_curve.push_back({samples, separating});
+  }
+  // Boundaries of the map near a curve: in cell units.
+  const double sf = df, sa = da;
+  const long nf = long(g.f.size()), na = long(g.a.size());
+  for (long i = 0; i < nf; ++i)
+    for (long j = 0; j < na; ++j)
+      for (int dir = 0; dir < 2; ++dir) {
+        const long i2 = i + (dir == 0), j2 = j + (dir == 1);
+        if (i2 >= nf || j2 >= na) continue;
+        const int c1 = g.At(i, j), c2 = g.At(i2, j2);
+        if (c1 == c2 || c1 < 0 || c2 < 0 || !(Periodic(c1) || Periodic(c2))) continue;
+        const double f = f0 + df * (double(i + i2) / 2), a = a0 + da * (double(j + j2) / 2);
+        bool close = false;
+        for (const FollowedCurve& c : curves)
+          if (DistanceToCurve(c.points, f, a, sf, sa) <= 2.0) {
+            close = true;
+            break;
+          }
+        ++out.boundaries;
+        out.boundaries_near += close;
+        if (Periodic(c1) && Periodic(c2)) {
+          ++out.periodic_periodic;
+          out.periodic_periodic_near += close;
+        }
+      }
+  return out;
 }
 
 }  // namespace magpend

@@ -135,6 +135,38 @@ double DistanceToCurve(const std::vector<CurvePoint>& points, double p1, double 
 int CurveNear(const std::vector<FollowedCurve>& curves, CurveKind kind, int period, double p1,
               double p2, double scale1, double scale2, double tolerance);
 
+// --- curves against a period map -----------------------------------------------------------------
+
+// A period map as a grid of class codes: rows frequencies, columns amplitudes.
+struct MapGrid {
+  std::vector<double> f, a;  // the axes' values, increasing
+  std::vector<int> code;     // f-major
+  [[nodiscard]] int At(long i, long j) const {
+    return code[std::size_t(i) * a.size() + std::size_t(j)];
+  }
+};
+// The grid of a map's cells (frequency, amplitude, class code), in any order; false with *why
+// when they do not fill a grid of at least 2 × 2.
+bool GridOfCells(const std::vector<double>& frequency_hz, const std::vector<double>& amplitude_a,
+                 const std::vector<double>& code, MapGrid* grid, std::string* why);
+
+// How curves in (f, Im) sit on a map: (1) along each curve, sampled every half cell, whether the
+// cells 1.5 cells to either side (normal to the curve) differ in class; (2) of the map's
+// boundaries between neighbouring cells of different classes with a periodic class (1–10) on at
+// least one side, how many lie within 2 cells of some curve (all such boundaries, and those
+// between two periodic classes). Curve points are (f, Im) in p[0], p[1].
+struct CurveMapComparison {
+  struct PerCurve {
+    long samples = 0, separating = 0;
+  };
+  std::vector<PerCurve> per_curve;
+  long samples = 0, separating = 0;
+  long boundaries = 0, boundaries_near = 0;                // a periodic side
+  long periodic_periodic = 0, periodic_periodic_near = 0;  // both sides periodic
+};
+CurveMapComparison CompareCurvesWithMap(const MapGrid& grid,
+                                        const std::vector<FollowedCurve>& curves);
+
 // The events of one-parameter branches (in p1) that start curves: the located folds and period
 // doublings whose orbit's residual is below max_residual (CurveOptions::max_residual), in order.
 struct CurveStartEvents {

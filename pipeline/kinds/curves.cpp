@@ -41,116 +41,31 @@ std::array<double, 2> ReadBox(MapReader& m, const std::string& key, Range r,
 // The code of a curve's kind, as the branch events number them.
 int KindCode(CurveKind k) { return EventCode(CurveKindName(k)); }
 
-// The period map of `over` as a grid of codes: rows frequencies, columns amplitudes.
-struct MapGrid {
-  std::vector<double> f, a;  // the axes' values, increasing
-  std::vector<int> code;     // f-major
-  [[nodiscard]] int At(long i, long j) const {
-    return code[std::size_t(i) * a.size() + std::size_t(j)];
-  }
-};
-
+// The period map of `over` as a grid of codes.
 bool ReadMapGrid(const std::filesystem::path& file, MapGrid* g, std::string* why) {
   const Table t = ReadTable(file, tables::kPeriodMap);
-  const auto f = Column(t, "frequency_hz"), a = Column(t, "amplitude_a"),
-             c = Column(t, "period_code");
-  std::vector<double> fs = f, as = a;
-  std::sort(fs.begin(), fs.end());
-  fs.erase(std::unique(fs.begin(), fs.end()), fs.end());
-  std::sort(as.begin(), as.end());
-  as.erase(std::unique(as.begin(), as.end()), as.end());
-  if (fs.size() < 2 || as.size() < 2 || fs.size() * as.size() != c.size()) {
-    *why = "the period map does not fill a grid";
-    return false;
-  }
-  g->f = fs;
-  g->a = as;
-  g->code.assign(c.size(), -1);
-  for (std::size_t k = 0; k < c.size(); ++k) {
-    const auto i = std::lower_bound(fs.begin(), fs.end(), f[k]) - fs.begin();
-    const auto j = std::lower_bound(as.begin(), as.end(), a[k]) - as.begin();
-    g->code[std::size_t(i) * as.size() + std::size_t(j)] = int(c[k]);
-  }
-  return true;
+  return GridOfCells(Column(t, "frequency_hz"), Column(t, "amplitude_a"), Column(t, "period_code"),
+                     g, why);
 }
 
-bool Periodic(int code) { return code >= 1 && code <= 10; }
+double Share(long part, long all) { return all > 0 ? double(part) / double(all) : kNaN; }
 
-// How the curves sit on the map: (1) along each curve, sampled every half cell, whether the cells
-// 1.5 cells to either side (normal to the curve) differ in class; (2) of the map's boundaries
-// between neighbouring cells of different classes with a periodic class on at least one side,
-// the share within 2 cells of some curve (all such boundaries, and those between two periodic
-// classes).
-nlohmann::json CompareWithMap(const MapGrid& g, const std::vector<FollowedCurve>& curves) {
-  const double f0 = g.f.front(), df = (g.f.back() - f0) / double(g.f.size() - 1);
-  const double a0 = g.a.front(), da = (g.a.back() - a0) / double(g.a.size() - 1);
-  const auto cell = [&](double u, double v, int* code) {  // u: amplitude index, v: frequency
-    const long j = std::lround(u), i = std::lround(v);
-    if (i < 0 || j < 0 || i >= long(g.f.size()) || j >= long(g.a.size())) return false;
-    *code = g.At(i, j);
-    return true;
-  };
+nlohmann::json MapComparisonJson(const CurveMapComparison& m) {
   nlohmann::json per = nlohmann::json::array();
-  long samples_all = 0, separating_all = 0;
-  for (const FollowedCurve& c : curves) {
-    long samples = 0, separating = 0;
-    for (std::size_t k = 0; k + 1 < c.points.size(); ++k) {
-      const double u0 = (c.points[k].p[1] - a0) / da, v0 = (c.points[k].p[0] - f0) / df;
-      const double u1 = (c.points[k + 1].p[1] - a0) / da, v1 = (c.points[k + 1].p[0] - f0) / df;
-      const double len = std::hypot(u1 - u0, v1 - v0);
-      if (!(len > 0)) continue;
-      const double nu = -(v1 - v0) / len, nv = (u1 - u0) / len;
-      const int steps = std::max(1, int(std::ceil(len / 0.5)));
-      for (int s = 0; s < steps; ++s) {
-        const double t = (s + 0.5) / steps, u = u0 + t * (u1 - u0), v = v0 + t * (v1 - v0);
-        int cp = 0, cm = 0;
-        if (!cell(u + 1.5 * nu, v + 1.5 * nv, &cp) || !cell(u - 1.5 * nu, v - 1.5 * nv, &cm))
-          continue;
-        ++samples;
-        separating += cp != cm;
-      }
-    }
-    samples_all += samples;
-    separating_all += separating;
-    per.push_back({{"samples", samples},
-                   {"separating", separating},
-                   {"separating_share", samples > 0 ? double(separating) / samples : kNaN}});
-  }
-  // Boundaries of the map near a curve: in cell units.
-  const double sf = df, sa = da;
-  long boundaries = 0, near = 0, pp = 0, pp_near = 0;
-  const long nf = long(g.f.size()), na = long(g.a.size());
-  for (long i = 0; i < nf; ++i)
-    for (long j = 0; j < na; ++j)
-      for (int dir = 0; dir < 2; ++dir) {
-        const long i2 = i + (dir == 0), j2 = j + (dir == 1);
-        if (i2 >= nf || j2 >= na) continue;
-        const int c1 = g.At(i, j), c2 = g.At(i2, j2);
-        if (c1 == c2 || c1 < 0 || c2 < 0 || !(Periodic(c1) || Periodic(c2))) continue;
-        const double f = f0 + df * (double(i + i2) / 2), a = a0 + da * (double(j + j2) / 2);
-        bool close = false;
-        for (const FollowedCurve& c : curves)
-          if (DistanceToCurve(c.points, f, a, sf, sa) <= 2.0) {
-            close = true;
-            break;
-          }
-        ++boundaries;
-        near += close;
-        if (Periodic(c1) && Periodic(c2)) {
-          ++pp;
-          pp_near += close;
-        }
-      }
+  for (const CurveMapComparison::PerCurve& c : m.per_curve)
+    per.push_back({{"samples", c.samples},
+                   {"separating", c.separating},
+                   {"separating_share", Share(c.separating, c.samples)}});
   return {{"per_curve", per},
-          {"samples", samples_all},
-          {"separating", separating_all},
-          {"separating_share", samples_all > 0 ? double(separating_all) / samples_all : kNaN},
-          {"boundaries_with_periodic_side", boundaries},
-          {"boundaries_near_a_curve", near},
-          {"boundaries_near_share", boundaries > 0 ? double(near) / boundaries : kNaN},
-          {"periodic_periodic_boundaries", pp},
-          {"periodic_periodic_near_a_curve", pp_near},
-          {"periodic_periodic_near_share", pp > 0 ? double(pp_near) / pp : kNaN},
+          {"samples", m.samples},
+          {"separating", m.separating},
+          {"separating_share", Share(m.separating, m.samples)},
+          {"boundaries_with_periodic_side", m.boundaries},
+          {"boundaries_near_a_curve", m.boundaries_near},
+          {"boundaries_near_share", Share(m.boundaries_near, m.boundaries)},
+          {"periodic_periodic_boundaries", m.periodic_periodic},
+          {"periodic_periodic_near_a_curve", m.periodic_periodic_near},
+          {"periodic_periodic_near_share", Share(m.periodic_periodic_near, m.periodic_periodic)},
           {"method",
            "a curve separates where the cells 1.5 cells to either side of it (normal to the "
            "curve, sampled every half cell) differ in class; a boundary (neighbouring cells of "
@@ -407,7 +322,7 @@ void MapCheck(const RunContext& ctx, const std::string& over,
     MapGrid g;
     std::string why;
     if (ReadMapGrid(file, &g, &why))
-      (*summary)["map_comparison"] = CompareWithMap(g, curves);
+      (*summary)["map_comparison"] = MapComparisonJson(CompareCurvesWithMap(g, curves));
     else
       (*summary)["over_error"] = why;
   } catch (const std::exception& ex) {

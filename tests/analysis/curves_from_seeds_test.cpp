@@ -109,5 +109,59 @@ TEST(CurvesFromSeeds, ACurvesRangeIsTheSpanOfEachParameter) {
   EXPECT_TRUE(std::isnan(none[0][0]) && std::isnan(none[1][1]));
 }
 
+// A 10 × 10 map (f = 1…10 Hz, Im = 0…9 A) of period 1 below Im = 4.5 A and class 11 above it,
+// its cells in a shuffled order, and a straight curve (f, Im) = (1…10, Im).
+MapGrid HalfMap() {
+  std::vector<double> f, a, c;
+  for (int k = 0; k < 100; ++k) {
+    const int m = (k * 37) % 100;  // every cell once, not in grid order
+    f.push_back(1.0 + m / 10);
+    a.push_back(double(m % 10));
+    c.push_back(m % 10 < 5 ? 1.0 : 11.0);
+  }
+  MapGrid g;
+  std::string why;
+  EXPECT_TRUE(GridOfCells(f, a, c, &g, &why)) << why;
+  return g;
+}
+
+FollowedCurve StraightCurve(double amplitude_a) {
+  FollowedCurve c;
+  for (int i = 1; i <= 10; ++i) {
+    CurvePoint q;
+    q.p = {double(i), amplitude_a};
+    c.points.push_back(q);
+  }
+  return c;
+}
+
+TEST(CurvesOnAMap, ACurveOnTheClassBoundarySeparatesAndExplainsEveryBoundary) {
+  const MapGrid g = HalfMap();
+  ASSERT_EQ(g.f.size(), 10u);
+  EXPECT_EQ(g.At(3, 4), 1);
+  EXPECT_EQ(g.At(3, 5), 11);
+  const CurveMapComparison on = CompareCurvesWithMap(g, {StraightCurve(4.5)});
+  ASSERT_EQ(on.per_curve.size(), 1u);
+  EXPECT_EQ(on.samples, 18);  // 9 segments of 2 half-cell samples
+  EXPECT_EQ(on.separating, on.samples);
+  EXPECT_EQ(on.boundaries, 10);  // one between Im = 4 and 5 A at each frequency
+  EXPECT_EQ(on.boundaries_near, 10);
+  EXPECT_EQ(on.periodic_periodic, 0);
+}
+
+TEST(CurvesOnAMap, ACurveThreeCellsAwayNeitherSeparatesNorExplains) {
+  const CurveMapComparison off = CompareCurvesWithMap(HalfMap(), {StraightCurve(7.5)});
+  EXPECT_EQ(off.separating, 0);
+  EXPECT_EQ(off.boundaries, 10);
+  EXPECT_EQ(off.boundaries_near, 0);
+}
+
+TEST(CurvesOnAMap, CellsThatDoNotFillAGridAreRefused) {
+  MapGrid g;
+  std::string why;
+  EXPECT_FALSE(GridOfCells({1, 2, 3}, {0, 0, 1}, {1, 1, 1}, &g, &why));
+  EXPECT_EQ(why, "the period map does not fill a grid");
+}
+
 }  // namespace
 }  // namespace magpend
