@@ -1382,4 +1382,32 @@ NearestOrbit OrbitNearest(const std::vector<PeriodicOrbit>& orbits,
   return n;
 }
 
+BranchSimulationCheck CompareSimulationsWithBranch(const std::vector<double>& a,
+                                                   const std::vector<double>& t,
+                                                   const BranchStretches& b, double tolerance_rad) {
+  BranchSimulationCheck out;
+  out.tolerance_rad = tolerance_rad;
+  const std::vector<double>&im = b.parameter, &th = b.value, &st = b.stable, &bi = b.branch;
+  for (std::size_t k = 0; k < a.size() && k < t.size(); ++k) {
+    if (!std::isfinite(t[k])) continue;
+    double best = std::numeric_limits<double>::quiet_NaN();
+    for (std::size_t j = 0; j + 1 < im.size(); ++j) {
+      if (bi[j] != bi[j + 1] || st[j] < 0.5 || st[j + 1] < 0.5) continue;
+      const double lo = std::min(im[j], im[j + 1]), hi = std::max(im[j], im[j + 1]);
+      if (a[k] < lo || a[k] > hi) continue;
+      const double u = hi > lo ? (a[k] - im[j]) / (im[j + 1] - im[j]) : 0.0;
+      const double v = th[j] + u * (th[j + 1] - th[j]);
+      if (!(std::abs(v - t[k]) >= std::abs(best - t[k]))) best = v;
+    }
+    if (!std::isfinite(best)) continue;
+    const double d = std::abs(best - t[k]);
+    if (d <= tolerance_rad) {
+      ++out.on_branch;
+      out.largest_difference_on_branch_rad = std::max(out.largest_difference_on_branch_rad, d);
+    }
+    out.values.push_back({a[k], t[k], best});
+  }
+  return out;
+}
+
 }  // namespace magpend

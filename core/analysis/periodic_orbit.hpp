@@ -474,4 +474,29 @@ struct DoublingComparison {
 DoublingComparison CompareDoublings(const std::vector<std::pair<int, const BranchEvent*>>& events,
                                     const DiagramDoublings& diagram);
 
+// Simulated responses against a continued branch (Fig 13: the f/2 amplitude θm of simulations at
+// given Im against a branch continued in Im): each simulation at an Im where the branch has a
+// stable stretch (two consecutive stable points of one branch around it) is compared with the
+// stretch's θm there, linear between its points; where several stretches cover that Im, the one
+// nearest the simulation. On the branch: within tolerance_rad.
+struct BranchStretches {
+  std::vector<double> parameter;  // the branch's points, in order
+  std::vector<double> value;      // θm at each point, rad
+  std::vector<double> stable;     // 1 stable, 0 not
+  std::vector<double> branch;     // the branch each point belongs to
+};
+struct SimulatedOnBranch {
+  double parameter = 0.0, simulated = 0.0, branch = 0.0;  // Im, its θm, the stretch's θm there
+};
+struct BranchSimulationCheck {
+  std::vector<SimulatedOnBranch> values;  // the simulations at an Im with a stable stretch
+  int on_branch = 0;                      // of those, within the tolerance
+  double tolerance_rad = 0.0;
+  double largest_difference_on_branch_rad = 0.0;
+};
+BranchSimulationCheck CompareSimulationsWithBranch(const std::vector<double>& parameter,
+                                                   const std::vector<double>& simulated,
+                                                   const BranchStretches& branch,
+                                                   double tolerance_rad = 0.01);
+
 }  // namespace magpend

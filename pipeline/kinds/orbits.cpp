@@ -359,42 +359,26 @@ nlohmann::json SimulationCheck(const Table& sim, const Table& branch, ModelKind 
   const double code = model == ModelKind::kApproximate ? 0.0
                       : model == ModelKind::kCharges   ? 1.0
                                                        : 2.0;
-  constexpr double kOnBranch = 0.01;
-  const auto im = Column(branch, "amplitude_a"), th = Column(branch, "theta_half_rad"),
-             st = Column(branch, "stable"), bi = Column(branch, "branch");
-  int compared = 0, on = 0;
-  double worst_on = 0.0;
+  std::vector<double> a, t;  // this model's simulations
+  const auto am = Column(sim, "amplitude_a"), m = Column(sim, "model"),
+             tm = Column(sim, "theta_m_rad");
+  for (std::size_t k = 0; k < am.size(); ++k)
+    if (m[k] == code) a.push_back(am[k]), t.push_back(tm[k]);
+  const BranchSimulationCheck c =
+      CompareSimulationsWithBranch(a, t,
+                                   {Column(branch, "amplitude_a"), Column(branch, "theta_half_rad"),
+                                    Column(branch, "stable"), Column(branch, "branch")});
   nlohmann::json rows = nlohmann::json::array();
-  const auto a = Column(sim, "amplitude_a"), m = Column(sim, "model"),
-             t = Column(sim, "theta_m_rad");
-  for (std::size_t k = 0; k < a.size(); ++k) {
-    if (m[k] != code || !std::isfinite(t[k])) continue;
-    double best = kNaN;
-    for (std::size_t j = 0; j + 1 < im.size(); ++j) {
-      if (bi[j] != bi[j + 1] || st[j] < 0.5 || st[j + 1] < 0.5) continue;
-      const double lo = std::min(im[j], im[j + 1]), hi = std::max(im[j], im[j + 1]);
-      if (a[k] < lo || a[k] > hi) continue;
-      const double u = hi > lo ? (a[k] - im[j]) / (im[j + 1] - im[j]) : 0.0;
-      const double v = th[j] + u * (th[j + 1] - th[j]);
-      if (!(std::abs(v - t[k]) >= std::abs(best - t[k]))) best = v;
-    }
-    if (!std::isfinite(best)) continue;
-    ++compared;
-    const double d = std::abs(best - t[k]);
-    if (d <= kOnBranch) {
-      ++on;
-      worst_on = std::max(worst_on, d);
-    }
-    rows.push_back({{"amplitude_a", a[k]},
-                    {"simulated_theta_m_rad", t[k]},
-                    {"branch_theta_m_rad", best},
-                    {"difference_rad", t[k] - best}});
-  }
+  for (const SimulatedOnBranch& v : c.values)
+    rows.push_back({{"amplitude_a", v.parameter},
+                    {"simulated_theta_m_rad", v.simulated},
+                    {"branch_theta_m_rad", v.branch},
+                    {"difference_rad", v.simulated - v.branch}});
   return {{"model", code},
-          {"compared", compared},
-          {"on_branch", on},
-          {"tolerance_rad", kOnBranch},
-          {"largest_difference_on_branch_rad", worst_on},
+          {"compared", c.values.size()},
+          {"on_branch", c.on_branch},
+          {"tolerance_rad", c.tolerance_rad},
+          {"largest_difference_on_branch_rad", c.largest_difference_on_branch_rad},
           {"values", rows},
           {"method",
            "each simulated theta_m of the over experiment at an Im where the branch has a stable "

@@ -178,5 +178,25 @@ TEST(OrbitSearch, TheNearestOrbitHasTheStrobePointClosestToThePointTheFirstOfEqu
   EXPECT_EQ(OrbitNearest(std::vector<PeriodicOrbit>(2), {0.0, 0.0}).orbit, nullptr);
 }
 
+// A branch θm = 0.1·Im, stable for Im in [0, 1] and unstable on [1, 2], and a second branch
+// θm = 0.5 stable on [0.4, 0.6]: simulations are compared with the nearest stable stretch.
+TEST(BranchSimulations, AreComparedWithTheNearestStableStretchAtTheirCurrent) {
+  const BranchStretches b{.parameter = {0, 0.5, 1, 1.5, 2, 0.4, 0.6},
+                          .value = {0, 0.05, 0.1, 0.15, 0.2, 0.5, 0.5},
+                          .stable = {1, 1, 1, 0, 0, 1, 1},
+                          .branch = {0, 0, 0, 0, 0, 1, 1}};
+  const BranchSimulationCheck c = CompareSimulationsWithBranch(
+      {0.25, 0.5, 0.5, 1.5, 3.0, 0.7}, {0.03, 0.45, std::nan(""), 0.15, 0.3, 0.2}, b, 0.01);
+  // 0.25 A: on branch 0 (0.025, off by 0.005); 0.5 A: branch 1's 0.5 is nearer than 0.05 (off by
+  // 0.05); NaN, 1.5 A (unstable only) and 3 A (no branch) are skipped; 0.7 A: 0.07, off by 0.13.
+  ASSERT_EQ(c.values.size(), 3u);
+  EXPECT_NEAR(c.values[0].branch, 0.025, 1e-12);
+  EXPECT_NEAR(c.values[1].branch, 0.5, 1e-12);
+  EXPECT_NEAR(c.values[2].branch, 0.07, 1e-12);
+  EXPECT_EQ(c.on_branch, 1);
+  EXPECT_NEAR(c.largest_difference_on_branch_rad, 0.005, 1e-12);
+  EXPECT_EQ(c.tolerance_rad, 0.01);
+}
+
 }  // namespace
 }  // namespace magpend
