@@ -92,8 +92,8 @@ void Rows(const json& object, const std::string& prefix, std::string* out) {
   std::vector<std::string> required;
   for (const json& r : object.value("required", json::array())) required.push_back(r);
   for (const auto& [key, node] : object["properties"].items()) {
-    if (key == "kind" && !prefix.empty() && prefix.find('.') == prefix.size() - 1)
-      continue;  // analysis.kind, drive.kind: the section's own heading
+    if (key == "kind" && (prefix == "analysis." || prefix == "drive."))
+      continue;  // the section's own heading names it
     const bool req = std::find(required.begin(), required.end(), key) != required.end();
     const json* inner = ObjectOf(node);
     const bool list = node.value("type", json()) == "array" && inner != nullptr;
