@@ -1,12 +1,10 @@
 # libFuzzer targets (clang only), each built with AddressSanitizer and UndefinedBehaviorSanitizer
 # from the sources it exercises: configured by `make fuzz` as its own build (build-fuzz/, clang++,
-# -DMAGPEND_FUZZ=ON), where nothing else is built. The spec reader's sources include each analysis
-# kind's file, whose Run needs the physics, the fits and the renderers; rather than build those,
-# the linker drops what the target never reaches (--gc-sections) and leaves the run paths' symbols
-# unresolved. ParseSpec never calls them; if it ever did, the call would crash at address 0 and
-# the fuzzer would report it as a finding. The spec side needs no Cairo, OSMesa, libwebp or Ceres
-# (labels are checked by Pango's markup parser alone, renderers/plot/markup); it still links
-# SUNDIALS, which the integrator's options and the shared option blocks reach.
+# -DMAGPEND_FUZZ=ON), where nothing else is built. The spec fuzzer builds the spec side alone:
+# each kind's *_spec.cpp (Read, Quick, Tables, Estimate), the registry, the option blocks' checks
+# (core/*/*_options.cpp) and the model's parameter tables. It links yaml-cpp and Pango (labels are
+# checked by Pango's markup parser, renderers/plot/markup) and no solver, Ceres, Cairo or OSMesa;
+# a spec-side call into a run would fail the link.
 if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
   message(FATAL_ERROR "MAGPEND_FUZZ needs clang (libFuzzer): configure with -DCMAKE_CXX_COMPILER=clang++")
 endif()
@@ -34,22 +32,18 @@ magpend_fuzzer(expression_fuzzer expression_fuzzer.cpp ${S}/core/model/expressio
 magpend_fuzzer(csv_log_fuzzer csv_log_fuzzer.cpp ${MAGPEND_FUZZ_IO})
 magpend_fuzzer(lvm_log_fuzzer lvm_log_fuzzer.cpp ${MAGPEND_FUZZ_IO})
 
-file(GLOB MAGPEND_FUZZ_KINDS CONFIGURE_DEPENDS ${S}/pipeline/kinds/*.cpp)
+# The spec side of every kind: its *_spec.cpp (Read, Quick, Tables, Estimate), the registry and
+# the log checks; the kinds' runs are in other files.
+file(GLOB MAGPEND_FUZZ_KINDS CONFIGURE_DEPENDS ${S}/pipeline/kinds/*_spec.cpp)
+# Each option block's defaults and checks, apart from the computation they configure.
+file(GLOB MAGPEND_FUZZ_OPTIONS CONFIGURE_DEPENDS ${S}/core/*/*_options.cpp
+     ${S}/core/analysis/stepped_sine_protocol.cpp)
 magpend_fuzzer(spec_fuzzer spec_fuzzer.cpp
   ${S}/pipeline/spec/yaml_reader.cpp ${S}/pipeline/spec/spec.cpp ${S}/pipeline/spec/profile.cpp
   ${S}/pipeline/spec/read_options.cpp ${S}/pipeline/spec/limits.cpp ${MAGPEND_FUZZ_KINDS}
+  ${S}/pipeline/kinds/registry.cpp ${S}/pipeline/kinds/log_source.cpp
   ${MAGPEND_FUZZ_IO}
   ${S}/core/model/expression.cpp ${S}/core/model/parameters.cpp ${S}/core/model/fit_parameters.cpp
-  ${S}/core/model/drive.cpp ${S}/core/model/pendulum.cpp ${S}/core/model/torque.cpp
-  ${S}/core/solve/integrator.cpp
-  ${S}/core/analysis/tables.cpp ${S}/core/analysis/strobe.cpp ${S}/core/analysis/equilibria.cpp
-  ${S}/core/analysis/potential.cpp ${S}/core/analysis/bifurcation.cpp
-  ${S}/core/analysis/harmonic_balance.cpp ${S}/core/analysis/period_map.cpp
-  ${S}/core/analysis/bifurcation_ensemble.cpp ${S}/core/analysis/periodic_orbit.cpp
-  ${S}/core/analysis/bifurcation_curve.cpp
-  ${S}/core/analysis/basins.cpp ${S}/core/analysis/spectrum.cpp ${S}/core/analysis/lyapunov.cpp
-  ${S}/core/analysis/stepped_sine.cpp
-  ${S}/core/ensemble/strobe_cells.cpp ${S}/renderers/plot/markup.cpp)
-target_link_options(spec_fuzzer PRIVATE -Wl,--unresolved-symbols=ignore-all)
-target_link_libraries(spec_fuzzer PRIVATE yaml-cpp SUNDIALS::cvode_shared SUNDIALS::arkode_shared
-                      SUNDIALS::nvecserial_shared PkgConfig::PANGO)
+  ${S}/core/model/drive.cpp ${S}/core/model/model_kind.cpp ${MAGPEND_FUZZ_OPTIONS}
+  ${S}/core/analysis/tables.cpp ${S}/renderers/plot/markup.cpp)
+target_link_libraries(spec_fuzzer PRIVATE yaml-cpp PkgConfig::PANGO)

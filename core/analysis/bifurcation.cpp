@@ -9,35 +9,6 @@
 
 namespace magpend {
 
-bool BifurcationOptions::IsValid(std::string* why) const {
-  std::string w;
-  if (!(to > from))
-    w = "to must exceed from";
-  else if (count < 2)
-    w = "count = " + std::to_string(count) + " violates count >= 2";
-  else if (!fixed && !continued_up && !continued_down)
-    w = "at least one branch (fixed, up, down) is needed";
-  else if (lyapunov_periods < 1)
-    w = "lyapunov_periods must be >= 1";
-  else if (threads < 0)
-    w = "threads must be >= 0";
-  else if (!strobe.IsValid(&w))
-    w = "strobe: " + w;
-  else if (reference_sample < 0)
-    w = "reference_sample must be >= 0";
-  else if (!(maxima_tolerance_rad > 0))
-    w = "maxima_tolerance_rad must be > 0";
-  else if (!(lyapunov_tolerance_per_s >= 0) || lyapunov_max_periods < lyapunov_periods)
-    w = "lyapunov_tolerance_per_s must be >= 0 and lyapunov_max_periods >= lyapunov_periods";
-  else if (!engine.IsValid(&w))
-    w = "engine: " + w;
-  else if (!(rest_kick_rad >= 0 && rest_kick_rad <= 0.1))
-    w = "rest_kick_rad must be from 0 to 0.1";
-  if (w.empty()) return true;
-  if (why) *why = w;
-  return false;
-}
-
 std::array<double, 2> NextChainStart(const std::array<double, 2>& y, const BifurcationOptions& o) {
   constexpr double kRest = 1e-9;
   if (o.rest_kick_rad > 0 && std::abs(y[0]) < kRest && std::abs(y[1]) < kRest)

@@ -29,17 +29,6 @@
 
 namespace magpend {
 
-// RK4 by default: on Fig 8a's full 1000 values (bench_sweeps part 4) dopri5 at rtol 1e-7 took 0.58
-// of RK4's time but its SUNDIALS sample agreed less (33 of 36 same class against 36 of 36; README,
-// Benchmarks), so the adaptive engine is `kernel_method: dopri5` on request.
-StrobeCellsOptions BifurcationOptions::DefaultSweepEngine() {
-  StrobeCellsOptions e;
-  e.method = StepMethod::kRk4;
-  e.steps_per_period = 64;
-  e.max_step_s = 1e-3;
-  return e;
-}
-
 std::array<double, 3> PendulumSweep::At(double value) const {
   if (by_frequency) return {amplitude_1_a, amplitude_2_a, value};
   return {value, value, frequency_hz};

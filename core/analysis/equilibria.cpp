@@ -9,21 +9,6 @@
 
 namespace magpend {
 
-bool EquilibriaOptions::IsValid(std::string* why) const {
-  std::ostringstream ss;
-  if (!(theta_max_rad > theta_min_rad))
-    ss << "theta_max_rad must exceed theta_min_rad";
-  else if (grid_points < 3)
-    ss << "grid_points = " << grid_points << " violates grid_points >= 3";
-  else if (!(degenerate_torque_nm > 0))
-    ss << "degenerate_torque_nm must be > 0";
-  else if (max_iterations < 10)
-    ss << "max_iterations = " << max_iterations << " violates >= 10";
-  if (ss.str().empty()) return true;
-  if (why) *why = ss.str();
-  return false;
-}
-
 int EquilibriaResult::StableCount() const {
   return static_cast<int>(std::count_if(equilibria.begin(), equilibria.end(),
                                         [](const Equilibrium& e) { return e.stable; }));

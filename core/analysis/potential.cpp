@@ -5,18 +5,6 @@
 
 namespace magpend {
 
-bool PotentialOptions::IsValid(std::string* why) const {
-  if (!(theta_max_rad > theta_min_rad)) {
-    if (why) *why = "theta_max_rad must exceed theta_min_rad";
-    return false;
-  }
-  if (points < 3) {
-    if (why) *why = "points = " + std::to_string(points) + " violates points >= 3";
-    return false;
-  }
-  return equilibria.IsValid(why);
-}
-
 PotentialResult ComputePotential(const Pendulum& pendulum, Currents c,
                                  const PotentialOptions& opt) {
   PotentialResult r;

@@ -5,32 +5,6 @@
 
 namespace magpend {
 
-const char* ModelName(ModelKind kind) {
-  switch (kind) {
-    case ModelKind::kCharges:
-      return "1";
-    case ModelKind::kFitted:
-      return "2";
-    case ModelKind::kApproximate:
-      return "hb";
-  }
-  return "?";
-}
-
-bool ParseModel(const std::string& name, ModelKind* out) {
-  if (name == "1")
-    *out = ModelKind::kCharges;
-  else if (name == "2")
-    *out = ModelKind::kFitted;
-  else if (name == "hb")
-    *out = ModelKind::kApproximate;
-  else
-    return false;
-  return true;
-}
-
-bool ModelNeedsSigma(ModelKind kind) { return kind != ModelKind::kFitted; }
-
 ModelCoefficients<double> ModelCoefficientsFor(ModelKind kind, const PendulumParameters& p) {
   ModelCoefficients<double> m;
   m.j = p.j_kg_m2;

@@ -24,6 +24,8 @@
 #include <utility>
 #include <vector>
 
+#include "core/io/format.hpp"
+
 // SUNDIALS 7.1 deprecated the ERKStep* spellings in favour of the shared ARKode* ones. They still
 // work there; keep the one spelling that also builds against 6.4 (Debian 12) and silence only the
 // deprecation notice, only on the versions that emit it.
@@ -89,12 +91,6 @@ std::string FlagName(FlagNamer namer, int flag) {
   return name.get();
 }
 
-std::string FormatNumber(double x) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.10g", x);
-  return buf;
-}
-
 // ---- callbacks ---------------------------------------------------------------------------------
 
 // What the C callbacks need, plus what they learned: SUNDIALS only sees a return code, so the
@@ -140,18 +136,19 @@ int RhsCallback(sunrealtype t, N_Vector y, N_Vector ydot, void* user_data) {
   try {
     data->system->Rhs(t, N_VGetArrayPointer(y), dydt);
   } catch (const std::exception& e) {
-    data->NoteProblem("right-hand side threw at t = " + FormatNumber(t) + ": " + e.what());
+    data->NoteProblem("right-hand side threw at t = " + FormatNumber(t, 10) + ": " + e.what());
     data->rhs_fatal = true;
     return -1;
   } catch (...) {
-    data->NoteProblem("right-hand side threw a non-standard exception at t = " + FormatNumber(t));
+    data->NoteProblem("right-hand side threw a non-standard exception at t = " +
+                      FormatNumber(t, 10));
     data->rhs_fatal = true;
     return -1;
   }
   const std::size_t bad = FirstNonFinite(dydt, data->n);
   if (bad != data->n) {
     data->NoteProblem("right-hand side returned a non-finite value (component " +
-                      std::to_string(bad) + ") at t = " + FormatNumber(t));
+                      std::to_string(bad) + ") at t = " + FormatNumber(t, 10));
     if (++data->non_finite_rhs >= kNonFiniteRhsBudget) {
       data->rhs_fatal = true;
       return -1;
@@ -170,17 +167,17 @@ int RootCallback(sunrealtype t, N_Vector y, sunrealtype* gout, void* user_data) 
     try {
       gout[i] = events[i].g(t, yv);
     } catch (const std::exception& e) {
-      data->NoteProblem("event " + std::to_string(i) + " threw at t = " + FormatNumber(t) + ": " +
-                        e.what());
+      data->NoteProblem("event " + std::to_string(i) + " threw at t = " + FormatNumber(t, 10) +
+                        ": " + e.what());
       return -1;
     } catch (...) {
       data->NoteProblem("event " + std::to_string(i) +
-                        " threw a non-standard exception at t = " + FormatNumber(t));
+                        " threw a non-standard exception at t = " + FormatNumber(t, 10));
       return -1;
     }
     if (!std::isfinite(gout[i])) {
       data->NoteProblem("event " + std::to_string(i) +
-                        " returned a non-finite value at t = " + FormatNumber(t));
+                        " returned a non-finite value at t = " + FormatNumber(t, 10));
       return -1;
     }
   }
@@ -196,14 +193,14 @@ int JacobianCallback(sunrealtype t, N_Vector y, N_Vector /*fy*/, SUNMatrix jac, 
   try {
     data->system->Jacobian(t, N_VGetArrayPointer(y), buf.data());
   } catch (const std::exception& e) {
-    data->NoteProblem("Jacobian threw at t = " + FormatNumber(t) + ": " + e.what());
+    data->NoteProblem("Jacobian threw at t = " + FormatNumber(t, 10) + ": " + e.what());
     return -1;
   } catch (...) {
-    data->NoteProblem("Jacobian threw a non-standard exception at t = " + FormatNumber(t));
+    data->NoteProblem("Jacobian threw a non-standard exception at t = " + FormatNumber(t, 10));
     return -1;
   }
   if (FirstNonFinite(buf.data(), n * n) != n * n) {
-    data->NoteProblem("Jacobian returned a non-finite entry at t = " + FormatNumber(t));
+    data->NoteProblem("Jacobian returned a non-finite entry at t = " + FormatNumber(t, 10));
     return 1;  // recoverable: CVODE retries with a smaller step, as for the right-hand side
   }
   for (std::size_t j = 0; j < n; ++j) {
@@ -251,26 +248,26 @@ bool ValidateRequest(const OdeSystem& system, const TrajectoryRequest& req, std:
   }
   if (!std::isfinite(req.t0) || !std::isfinite(req.t_end)) {
     *why = "t0 and t_end must be finite (t0 = " + FormatNumber(req.t0) +
-           ", t_end = " + FormatNumber(req.t_end) + ")";
+           ", t_end = " + FormatNumber(req.t_end, 10) + ")";
     return false;
   }
   if (!(req.t_end > req.t0)) {
-    *why = "t_end = " + FormatNumber(req.t_end) + " must be > t0 = " + FormatNumber(req.t0);
+    *why = "t_end = " + FormatNumber(req.t_end, 10) + " must be > t0 = " + FormatNumber(req.t0);
     return false;
   }
   double previous = req.t0;
   for (std::size_t k = 0; k < req.output_times.size(); ++k) {
     const double t = req.output_times[k];
     if (!(t > req.t0 && t <= req.t_end)) {
-      *why = "output_times[" + std::to_string(k) + "] = " + FormatNumber(t) +
-             " is outside (t0, t_end] = (" + FormatNumber(req.t0) + ", " + FormatNumber(req.t_end) +
-             "]";
+      *why = "output_times[" + std::to_string(k) + "] = " + FormatNumber(t, 10) +
+             " is outside (t0, t_end] = (" + FormatNumber(req.t0) + ", " +
+             FormatNumber(req.t_end, 10) + "]";
       return false;
     }
     if (k > 0 && !(t > previous)) {
       *why = "output_times must be strictly increasing: output_times[" + std::to_string(k) +
-             "] = " + FormatNumber(t) + " <= output_times[" + std::to_string(k - 1) +
-             "] = " + FormatNumber(previous);
+             "] = " + FormatNumber(t, 10) + " <= output_times[" + std::to_string(k - 1) +
+             "] = " + FormatNumber(previous, 10);
       return false;
     }
     previous = t;
@@ -347,14 +344,14 @@ class Run {
         const int flag = s.evolve(s.mem, target, y, &t_reached, s.normal_task);
         if (flag < 0) {
           std::string msg = std::string(s.evolve_name) + ": " + FlagName(s.flag_name, flag) +
-                            " at t = " + FormatNumber(t_reached);
+                            " at t = " + FormatNumber(t_reached, 10);
           Fail(std::move(msg));
           return;
         }
         const std::size_t bad = FirstNonFinite(yv, n);
         if (bad != n) {
           Fail(std::string(s.evolve_name) + " produced a non-finite state (component " +
-               std::to_string(bad) + ") at t = " + FormatNumber(t_reached));
+               std::to_string(bad) + ") at t = " + FormatNumber(t_reached, 10));
           return;
         }
         last_t_ = t_reached;
@@ -614,57 +611,10 @@ void IntegrateErk(const TrajectoryRequest& req, const IntegratorOptions& opt, SU
 
 }  // namespace
 
-const char* MethodName(Method m) {
-  switch (m) {
-    case Method::kCvodeAdams:
-      return "cvode-adams";
-    case Method::kCvodeBdf:
-      return "cvode-bdf";
-    case Method::kArkodeErk:
-      return "arkode-erk";
-  }
-  return "unknown";
-}
-
 std::string IntegratorOptions::Describe() const {
   char buf[96];
   std::snprintf(buf, sizeof buf, "SUNDIALS %s, rtol %g, atol %g", MethodName(method), rtol, atol);
   return buf;
-}
-
-bool ParseMethod(const std::string& name, Method* out) {
-  for (Method m : {Method::kCvodeAdams, Method::kCvodeBdf, Method::kArkodeErk}) {
-    if (name == MethodName(m)) {
-      *out = m;
-      return true;
-    }
-  }
-  return false;
-}
-
-bool IntegratorOptions::IsValid(std::string* why) const {
-  std::string reason;
-  // Written as !(in range) so that NaN fails every test.
-  if (!(rtol > 0.0 && rtol <= 1e-2)) {
-    reason = "rtol = " + FormatNumber(rtol) + " must be in (0, 1e-2]";
-  } else if (!(atol > 0.0 && std::isfinite(atol))) {
-    reason = "atol = " + FormatNumber(atol) + " must be finite and > 0";
-  } else if (max_steps < 1) {
-    reason = "max_steps = " + std::to_string(max_steps) + " must be >= 1";
-  } else if (!(max_step >= 0.0 && std::isfinite(max_step))) {
-    reason = "max_step = " + FormatNumber(max_step) + " must be finite and >= 0 (0 = no limit)";
-  } else if (erk_order < 2 || erk_order > 8) {
-    reason = "erk_order = " + std::to_string(erk_order) + " must be in 2..8";
-  } else if (erk_order == 7) {
-    // ERKStepSetOrder only selects among ARKODE's default tables; 6.4 has none of order 7 and
-    // quietly runs the order-8 table instead, which would misreport the method used.
-    reason =
-        "erk_order = 7 is not available: ARKODE 6.4 has default explicit tables of order 2, "
-        "3, 4, 5, 6 and 8 only (ERKStepSetOrder(7) would silently use order 8)";
-  }
-  if (reason.empty()) return true;
-  if (why != nullptr) *why = std::move(reason);
-  return false;
 }
 
 TrajectoryResult Integrate(const OdeSystem& system, const TrajectoryRequest& req,

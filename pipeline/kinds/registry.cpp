@@ -106,10 +106,6 @@ void ApplyQuick(AnalysisSpec* a) {
   std::visit([](auto& k) { k.Quick(); }, *a);
 }
 
-AnalysisOutput RunKind(const AnalysisSpec& a, const RunContext& c) {
-  return std::visit([&](const auto& k) { return k.Run(c); }, a);
-}
-
 Cost EstimateKind(const AnalysisSpec& a, const ExperimentSpec& s) {
   return std::visit([&](const auto& k) { return k.Estimate(s); }, a);
 }
