@@ -3,6 +3,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/analysis/summaries/stepped_sine.hpp"
+#include "core/analysis/summaries/summary_of.hpp"
 #include "renderers/figures/figures.hpp"
 #include "reports/build_report.hpp"
 #include "reports/format.hpp"
@@ -247,10 +249,10 @@ Group EntryCard(const Entry& e, const fs::path& out_dir) {
         card.Add(QuasiStaticAgreement(a, e.role.agreement == AgreementTable::kRamp), rest);
         break;
       case AgreementTable::kSteppedSine:
-        card.Add(SteppedSineAgreement(
-                     a, e.r["analysis"]["summary"].value("parameter", "") == "frequency_hz" ? "Hz"
-                                                                                            : "A"),
-                 rest);
+        card.Add(
+            SteppedSineAgreement(
+                a, SummaryOf<SteppedSineSummary>(e.r).parameter == "frequency_hz" ? "Hz" : "A"),
+            rest);
         break;
       case AgreementTable::kGeneric:
         card.Add(Agreement(a), rest);

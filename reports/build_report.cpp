@@ -9,6 +9,12 @@
 #include <nlohmann/json.hpp>
 
 #include "core/analysis/claims.hpp"
+#include "core/analysis/summaries/curves.hpp"
+#include "core/analysis/summaries/experiment.hpp"
+#include "core/analysis/summaries/forced.hpp"
+#include "core/analysis/summaries/orbits.hpp"
+#include "core/analysis/summaries/summary_of.hpp"
+#include "core/analysis/summaries/sweeps.hpp"
 #include "core/version.hpp"
 #include "reports/format.hpp"
 #include "reports/paper_text.hpp"
@@ -122,7 +128,7 @@ std::pair<int, int> FitsCoverTruth(const std::vector<Entry>& entries) {
   int inside = 0, compared = 0;
   for (const Entry* f : FitEntries(entries)) {
     if (!f->ok()) continue;
-    const json truth = f->r["analysis"]["summary"].value("against_rig_truth", json::object());
+    const json truth = SummaryOf<FitSummary>(f->r).against_rig_truth;
     for (const auto& [key, t] : truth.items()) {
       if (!t.is_object() || !t.contains("inside_ci95")) continue;
       ++compared;
@@ -290,7 +296,7 @@ void AddTableOne(const Entry& t1, Document* doc) {
 // A fit's free parameters, then the coil angles α₁ and α₂ where they were held, then each log's
 // angle offset: start, estimate, the reported 95 % interval (profile likelihood where computed),
 // the linearised one, the rig's truth and the error.
-Table FitTable(const json& summary) {
+Table FitTable(const FitSummary& summary) {
   Table t{.columns = {{.header = "parameter", .width = 0.16},
                       {.header = "start (Table 1)", .width = 0.11},
                       {.header = "fitted", .width = 0.12},
@@ -298,7 +304,7 @@ Table FitTable(const json& summary) {
                       {.header = "linearised", .width = 0.19},
                       {.header = "rig truth", .width = 0.11},
                       {.header = "error", .width = 0.11}}};
-  const json truth = summary.value("against_rig_truth", json::object());
+  const json& truth = summary.against_rig_truth;
   const auto interval = [](const json& ci) {
     return ci.is_array() && ci.size() == 2 && !ci[0].is_null()
                ? "[" + JsonNum(ci[0]) + ", " + JsonNum(ci[1]) + "]"
@@ -325,14 +331,14 @@ Table FitTable(const json& summary) {
                    {.text = JsonNum(tr.value("truth", json(nullptr)))},
                    {.text = error}}});
   };
-  const json params = summary.value("parameters", json::object());
+  const json& params = summary.parameters;
   for (auto it = params.begin(); it != params.end(); ++it)
     if (it.value().value("free", false))
       row(it.value().value("symbol", it.key()), it.value(), truth.value(it.key(), json::object()));
   for (const char* key : {"alpha_1", "alpha_2"})
     if (params.contains(key) && !params[key].value("free", false))
       row(params[key].value("symbol", key), params[key], json::object());
-  const json offsets = summary.value("offsets", json::array());
+  const json& offsets = summary.offsets;
   for (std::size_t l = 0; l < offsets.size(); ++l) {
     const std::string name = offsets.size() == 1 ? "offset" : "offset[" + std::to_string(l) + "]";
     const std::string source = offsets[l].value("source", std::string());
@@ -344,13 +350,13 @@ Table FitTable(const json& summary) {
 }
 
 // How the intervals were computed and how the residual compares with the encoder's noise.
-Text FitQuality(const json& summary) {
-  const double ratio = summary.value("residual_to_noise", NAN);
-  const double noise = summary.value("noise_rad", NAN);
-  Text q = Text("Intervals: " + summary.value("interval_method", std::string("–")) + ". Residual " +
-                Num(1e3 * summary.value("rms_residual_rad", NAN), 3) + " mrad rms, " +
-                Num(ratio, 3) + " × the encoder's noise (" + Num(1e3 * noise, 3) + " mrad)");
-  q.Add(summary.value("explains_data_to_noise", true)
+Text FitQuality(const FitSummary& summary) {
+  const double ratio = summary.residual_to_noise;
+  const double noise = summary.noise_rad;
+  Text q = Text("Intervals: " + summary.interval_method + ". Residual " +
+                Num(1e3 * summary.rms_residual_rad, 3) + " mrad rms, " + Num(ratio, 3) +
+                " × the encoder's noise (" + Num(1e3 * noise, 3) + " mrad)");
+  q.Add(summary.explains_data_to_noise
             ? std::string(".")
             : std::string(": the model does not explain the data to the noise level."));
   return q;
@@ -366,12 +372,12 @@ void AddFits(const std::vector<Entry>& entries, Document* doc) {
       doc->Add(Box{.text = Text().Bold(f->id).Add(": " + f->problem)});
       continue;
     }
-    const json& sm = f->r["analysis"]["summary"];
+    const FitSummary sm = SummaryOf<FitSummary>(f->r);
     doc->Add(Paragraph{.text = Text().Link("#" + f->id, f->id, kBold).Add(" (" + f->Label() + ")"),
                        .style = "small"});
     doc->Add(FitTable(sm));
     doc->Add(Paragraph{.text = FitQuality(sm), .style = "small"});
-    for (const auto& w : sm.value("warnings", json::array()))
+    for (const auto& w : sm.warnings)
       doc->Add(Paragraph{.text = "⚠ " + (w.is_string() ? w.get<std::string>() : w.dump()),
                          .style = "small fails"},
                Media::kHtml);
@@ -491,7 +497,7 @@ void AddFigureSection(const std::vector<Entry>& entries, const PaperFigure& figu
 bool IsOrbitEntry(const Entry& e, const std::set<std::string>& overs) {
   const Structure k = e.role.structure;
   const bool attractor_map = k == Structure::kAttractorMap && e.ok() &&
-                             e.r["analysis"]["summary"].contains("attractor_map");
+                             SummaryOf<PeriodMapSummary>(e.r).attractor_map.has_value();
   return e.figure == 0 && (k == Structure::kContinuation || k == Structure::kOrbit ||
                            k == Structure::kCurves || attractor_map || overs.count(e.id) > 0);
 }
@@ -500,7 +506,7 @@ std::set<std::string> OrbitOvers(const std::vector<Entry>& entries) {
   std::set<std::string> overs;
   for (const Entry& e : entries)
     if (e.ok() && e.role.structure == Structure::kContinuation) {
-      const std::string o = e.r["analysis"]["summary"].value("over", std::string());
+      const std::string o = SummaryOf<ContinuationSummary>(e.r).over.value_or("");
       if (!o.empty()) overs.insert(o);
     }
   return overs;
@@ -517,9 +523,9 @@ Table DoublingTable(const std::vector<const Entry*>& runs) {
                       {.header = "sweep step", .width = 0.1}},
           .size_pt = 7.0};
   for (const Entry* e : runs) {
-    const json& sm = e->r["analysis"]["summary"];
-    const json cascade = sm.value("cascade", json::array());
-    for (const json& c : sm.value("period_doubling_check", json::array())) {
+    const ContinuationSummary sm = SummaryOf<ContinuationSummary>(e->r);
+    const json& cascade = sm.cascade;
+    for (const json& c : sm.period_doubling_check.value_or(json::array())) {
       const int b = c.value("branch", 0);
       const int n = c.value("period", 0);
       std::string branch = "started from";
@@ -554,8 +560,8 @@ Table UpoTable(const std::vector<const Entry*>& runs) {
                       {.header = "largest residual", .width = 0.14}},
           .size_pt = 7.0};
   for (const Entry* e : runs) {
-    const json& sm = e->r["analysis"]["summary"];
-    for (const json& p : sm.value("per_period", json::array())) {
+    const PeriodicOrbitSummary sm = SummaryOf<PeriodicOrbitSummary>(e->r);
+    for (const json& p : sm.per_period) {
       const json range = p.value("max_abs_multiplier_range", json::array());
       const bool any = p.value("orbits", 0) > 0 && range.size() == 2;
       t.rows.push_back(
@@ -586,10 +592,10 @@ Table CurveTable(const std::vector<const Entry*>& runs) {
                                          : std::string("–");
   };
   for (const Entry* e : runs) {
-    const json& sm = e->r["analysis"]["summary"];
-    const json per = sm.value("map_comparison", json::object()).value("per_curve", json::array());
+    const BifurcationCurvesSummary sm = SummaryOf<BifurcationCurvesSummary>(e->r);
+    const json per = sm.map_comparison.value_or(json::object()).value("per_curve", json::array());
     std::size_t k = 0;
-    for (const json& c : sm.value("curves", json::array())) {
+    for (const json& c : sm.curves) {
       const json ends = c.value("ends", json::array());
       std::string end = ends.size() == 2
                             ? ends[0].get<std::string>() + "; " + ends[1].get<std::string>()
@@ -629,7 +635,7 @@ Table AttractorTable(const std::vector<const Entry*>& runs) {
     return out;
   };
   for (const Entry* e : runs) {
-    const json& a = e->r["analysis"]["summary"]["attractor_map"];
+    const json a = SummaryOf<PeriodMapSummary>(e->r).attractor_map.value_or(json::object());
     t.rows.push_back(
         {.cells = {{.text = Text().Link("#" + e->id, e->id)},
                    {.text = std::to_string(a.value("settle_cap_periods", 0))},
@@ -657,11 +663,11 @@ Table ClassCheckTable(const std::vector<const Entry*>& runs) {
                       {.header = "claim 8, before → after", .width = 0.12}},
           .size_pt = 7.0};
   for (const Entry* e : runs) {
-    const json& sm = e->r["analysis"]["summary"];
-    const json& c = sm["class_checks"];
+    const BifurcationSummary sm = SummaryOf<BifurcationSummary>(e->r);
+    const json c = sm.class_checks.value_or(json::object());
     const json outcomes = c.value("outcomes", json::object());
     const json robust = c.value("robust_periodic", json(nullptr));
-    const int compared = sm.value("lyapunov_compared", 0);
+    const int compared = static_cast<int>(sm.lyapunov_compared);
     const auto share = [compared](int n) {
       return compared > 0 ? JsonNum(json(double(n) / compared), 3) : std::string("–");
     };
@@ -681,7 +687,7 @@ Table ClassCheckTable(const std::vector<const Entry*>& runs) {
              {.text = robust.is_object() ? std::to_string(robust.value("stable_orbit", 0)) +
                                                " of " + std::to_string(robust.value("shot", 0))
                                          : std::string("–")},
-             {.text = share(sm.value("lyapunov_agrees_with_period", 0)) + " → " +
+             {.text = share(static_cast<int>(sm.lyapunov_agrees_with_period)) + " → " +
                       share(c.value("lyapunov_agrees_with_period_after", 0))},
              {.text = share(c.value("consistent_after", 0))},
              {.text = before + " → " + after}}});
@@ -699,7 +705,7 @@ StructureEntries GatherStructure(const std::vector<Entry>& entries) {
   StructureEntries s;
   for (const Entry& e : entries) {
     if (e.ok() && e.role.structure == Structure::kClassChecks &&
-        e.r["analysis"]["summary"].contains("class_checks"))
+        SummaryOf<BifurcationSummary>(e.r).class_checks.has_value())
       s.checked.push_back(&e);
     if (!IsOrbitEntry(e, overs)) continue;
     s.all.push_back(&e);
@@ -708,7 +714,7 @@ StructureEntries GatherStructure(const std::vector<Entry>& entries) {
     if (e.role.structure == Structure::kCurves) s.curves.push_back(&e);
     if (e.role.structure == Structure::kAttractorMap) s.attractors.push_back(&e);
     if (e.role.structure == Structure::kOrbit &&
-        e.r["analysis"]["summary"].value("search", std::string()) == "close_returns")
+        SummaryOf<PeriodicOrbitSummary>(e.r).search == "close_returns")
       s.upos.push_back(&e);
   }
   return s;
@@ -716,14 +722,14 @@ StructureEntries GatherStructure(const std::vector<Entry>& entries) {
 
 void AddDoublings(const std::vector<const Entry*>& continuations, Document* doc) {
   bool any_pd = false;
-  for (const Entry* e : continuations)
-    any_pd |= !e->r["analysis"]["summary"].value("period_doubling_check", json::array()).empty();
-  if (!any_pd) return;
-  int compared = 0, within = 0;
+  std::int64_t compared = 0, within = 0;
   for (const Entry* e : continuations) {
-    compared += e->r["analysis"]["summary"].value("doublings_compared", 0);
-    within += e->r["analysis"]["summary"].value("doublings_within_step", 0);
+    const ContinuationSummary sm = SummaryOf<ContinuationSummary>(e->r);
+    any_pd |= !sm.period_doubling_check.value_or(json::array()).empty();
+    compared += sm.doublings_compared.value_or(0);
+    within += sm.doublings_within_step.value_or(0);
   }
+  if (!any_pd) return;
   doc->Add(
       Paragraph{.text = Text()
                             .Bold("Period doublings against the brute force")
@@ -737,9 +743,9 @@ void AddDoublings(const std::vector<const Entry*>& continuations, Document* doc)
 
 void AddSimulationChecks(const std::vector<const Entry*>& continuations, Document* doc) {
   for (const Entry* e : continuations) {
-    const json& sm = e->r["analysis"]["summary"];
-    if (!sm.contains("simulation_check") || !sm["simulation_check"].is_object()) continue;
-    const json& c = sm["simulation_check"];
+    const ContinuationSummary sm = SummaryOf<ContinuationSummary>(e->r);
+    if (!sm.simulation_check.has_value() || !sm.simulation_check->is_object()) continue;
+    const json& c = *sm.simulation_check;
     doc->Add(Paragraph{
         .text = Text()
                     .Bold("Simulations on the continued branch")
@@ -747,7 +753,7 @@ void AddSimulationChecks(const std::vector<const Entry*>& continuations, Documen
                     .Link("#" + e->id, e->id)
                     .Add("): " + std::to_string(c.value("on_branch", 0)) + " of " +
                          std::to_string(c.value("compared", 0)) + " simulated θm of " +
-                         sm.value("over", std::string()) +
+                         sm.over.value_or("") +
                          " at an Im where the branch has a stable stretch lie on it (within " +
                          JsonNum(c.value("tolerance_rad", json(nullptr)), 2) +
                          " rad; the largest difference of those " +
@@ -786,7 +792,8 @@ void AddCurves(const std::vector<const Entry*>& curves, Document* doc) {
                    "(Pⁿ(x) − x, det(M ∓ I)) = 0. A curve separates classes where the map's "
                    "cells 1.5 cells to either side of it differ.");
   for (const Entry* e : curves) {
-    const json mc = e->r["analysis"]["summary"].value("map_comparison", json::object());
+    const json mc =
+        SummaryOf<BifurcationCurvesSummary>(e->r).map_comparison.value_or(json::object());
     if (mc.empty()) continue;
     t.Add(" " + e->id + ": " + std::to_string(mc.value("boundaries_near_a_curve", 0)) + " of " +
           std::to_string(mc.value("boundaries_with_periodic_side", 0)) +

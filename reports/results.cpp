@@ -5,6 +5,8 @@
 #include <set>
 
 #include "core/analysis/claims.hpp"
+#include "core/analysis/summaries/shared.hpp"
+#include "core/analysis/summaries/summary_of.hpp"
 #include "core/io/atomic_file.hpp"
 #include "reports/format.hpp"
 
@@ -100,8 +102,8 @@ std::string Entry::Label() const {
     case Source::kLogs:
       return "experiment (logs)";
     case Source::kProtocol:
-      return r["analysis"]["summary"].value("source", "") == "rig" ? "experiment (virtual rig)"
-                                                                   : "experiment (logs)";
+      return SummaryOf<ProtocolSourceView>(r, kView).source == "rig" ? "experiment (virtual rig)"
+                                                                     : "experiment (logs)";
     case Source::kFit:
       return "fit of model " + r.value("model", std::string("?")) + " to logs";
     case Source::kDrawing:

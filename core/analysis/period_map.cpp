@@ -436,21 +436,22 @@ Claim SensitivityClaim(const PeriodMapResult& m, double split_hz) {
   return c;
 }
 
-Claim NoOscillationGrowsClaim(const nlohmann::json& smaller, const nlohmann::json& larger) {
+Claim NoOscillationGrowsClaim(const NoOscillationView& smaller, const NoOscillationView& larger) {
   Claim c;
   c.number = 5;
-  const double s_share = smaller.value("no_oscillation_share", -1.0);
-  const double l_share = larger.value("no_oscillation_share", -1.0);
-  const double s_small = smaller.value("small_amplitude_no_oscillation_share", -1.0);
-  const double l_small = larger.value("small_amplitude_no_oscillation_share", -1.0);
-  if (s_share < 0 || l_share < 0 || s_small < 0 || l_small < 0) return c;
+  const double s_share = smaller.no_oscillation_share;
+  const double l_share = larger.no_oscillation_share;
+  const double s_small = smaller.small_amplitude_no_oscillation_share;
+  const double l_small = larger.small_amplitude_no_oscillation_share;
+  // A share that is not defined (NaN) decides nothing.
+  if (!(s_share >= 0 && l_share >= 0 && s_small >= 0 && l_small >= 0)) return c;
   const bool none_at_small = s_small >= 0.9 && l_small >= 0.9;
   const bool grows = l_share > s_share;
   c.verdict = none_at_small && grows     ? "holds"
               : (none_at_small || grows) ? "partly"
                                          : "does not hold";
-  c.evidence = {{"alpha_smaller_rad", smaller.value("alpha_rad", 0.0)},
-                {"alpha_larger_rad", larger.value("alpha_rad", 0.0)},
+  c.evidence = {{"alpha_smaller_rad", smaller.alpha_rad},
+                {"alpha_larger_rad", larger.alpha_rad},
                 {"no_oscillation_share_smaller_alpha", s_share},
                 {"no_oscillation_share_larger_alpha", l_share},
                 {"small_amplitude_no_oscillation_share_smaller_alpha", s_small},

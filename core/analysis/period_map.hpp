@@ -30,6 +30,7 @@
 
 #include "core/analysis/claims.hpp"
 #include "core/analysis/strobe.hpp"
+#include "core/analysis/summaries/shared.hpp"
 #include "core/ensemble/strobe_cells.hpp"
 #include "core/model/pendulum.hpp"
 #include "core/solve/integrator.hpp"
@@ -123,9 +124,9 @@ std::vector<Claim> MapClaimsAt(const PeriodMapResult& m, double phase_rad, doubl
 nlohmann::json ClassShares(const std::vector<int>& codes);
 Claim PeriodOneClaim(const PeriodMapResult& m, double small_a);
 Claim SensitivityClaim(const PeriodMapResult& m, double split_hz);
-// Claim 5's second half from two in-phase maps' summaries ("no_oscillation_share"): the region
-// grows with α.
-Claim NoOscillationGrowsClaim(const nlohmann::json& smaller_alpha,
-                              const nlohmann::json& larger_alpha);
+// Claim 5's second half from two in-phase maps' summaries (period maps' or stepped-sine maps':
+// their no_oscillation_share): the region grows with α.
+Claim NoOscillationGrowsClaim(const NoOscillationView& smaller_alpha,
+                              const NoOscillationView& larger_alpha);
 
 }  // namespace magpend

@@ -7,6 +7,8 @@
 #include "core/analysis/agreement.hpp"
 #include "core/analysis/claims.hpp"
 #include "core/analysis/period_map.hpp"
+#include "core/analysis/summaries/shared.hpp"
+#include "core/analysis/summaries/summary_of.hpp"
 #include "core/analysis/tables.hpp"
 #include "core/io/atomic_file.hpp"
 #include "core/io/table_schema.hpp"
@@ -58,14 +60,14 @@ std::string PanelDirs(const CompositeSpec& c, const fs::path& out_root, std::vec
 // Claim 5's second half compares two in-phase maps' summaries; "" or why it cannot.
 std::string AddGrowsClaim(const CompositeSpec& c, const fs::path& out_root, nlohmann::json* j,
                           bool* missing) {
-  std::vector<nlohmann::json> summaries;
+  std::vector<NoOscillationView> summaries;
   for (const std::string& id : c.no_oscillation_grows_with_alpha) {
     const auto file = out_root / id / "result.json";
     if (!fs::exists(file)) {
       *missing = true;
       return "claim 5 needs '" + id + "', which has no result; run its spec first";
     }
-    summaries.push_back(nlohmann::json::parse(ReadFile(file))["analysis"]["summary"]);
+    summaries.push_back(SummaryOf<NoOscillationView>(nlohmann::json::parse(ReadFile(file)), kView));
   }
   Claim claim = NoOscillationGrowsClaim(summaries[0], summaries[1]);
   claim.evidence["maps"] = c.no_oscillation_grows_with_alpha;
@@ -94,7 +96,8 @@ ResponseSet LoadResponses(const std::filesystem::path& dir) {
   set.model =
       kind->role.source == report::Source::kModel ? result.value("model", "") : "experiment";
   set.paper_parameters = !result.contains("parameter_sources");
-  set.distinct_attractors = result["analysis"]["summary"].value("distinct_attractors", 0);
+  set.distinct_attractors =
+      static_cast<int>(SummaryOf<ResponsesView>(result, kView).distinct_attractors);
   const Table resp = ReadTable(dir / "data/responses.csv", tables::kResponses);
   const Table peaks = ReadTable(dir / "data/peaks.csv", tables::kPeaks);
   const Table spec = ReadTable(dir / "data/spectrum.csv", tables::kSpectrum);

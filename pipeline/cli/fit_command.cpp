@@ -4,6 +4,8 @@
 #include <cmath>
 #include <sstream>
 
+#include "core/analysis/summaries/shared.hpp"
+#include "core/analysis/summaries/summary_of.hpp"
 #include "core/analysis/tables.hpp"
 #include "core/io/atomic_file.hpp"
 #include "core/io/format.hpp"
@@ -82,9 +84,8 @@ bool LoadLogSources(const std::vector<LogSource>& list, const std::filesystem::p
         const nlohmann::json result = nlohmann::json::parse(ReadFile(dir / "result.json"));
         // A rig experiment: a kind of the rig, or a protocol kind that the rig ran.
         const KindInfo* kind = FindKind(result["analysis"].value("kind", ""));
-        const bool rig_ran =
-            result["analysis"].value("summary", nlohmann::json::object()).value("source", "") ==
-            "rig";
+        const bool rig_ran = kind != nullptr && kind->role.source == report::Source::kProtocol &&
+                             SummaryOf<ProtocolSourceView>(result, kView).source == "rig";
         if ((kind == nullptr || kind->role.source != report::Source::kRig) && !rig_ran)
           throw std::runtime_error("logs: experiment '" + src.experiment +
                                    "' is not a rig experiment (analysis kind rig, or a protocol "

@@ -209,7 +209,13 @@ AnalysisOutput RunAnalysis(const ExperimentSpec& spec, const std::filesystem::pa
   if (!out.ok) return out;
   try {
     const Pendulum pendulum(spec.model, params, spec.drive.Make());
-    return RunKind(spec.analysis, RunContext{pendulum, params, spec, out_root});
+    AnalysisOutput run = RunKind(spec.analysis, RunContext{pendulum, params, spec, out_root});
+    // A summary that does not fit its kind's declaration is a fault of the kind, never of the
+    // input: the run fails with the key, so no reader meets it.
+    if (const std::string bad = run.ok ? SummaryMismatch(spec.analysis, run.summary) : "";
+        !bad.empty())
+      return AnalysisOutput::Failed("internal: " + bad + " (core/analysis/summaries)");
+    return run;
   } catch (const std::invalid_argument& e) {  // parameters the model refuses
     return AnalysisOutput::BadInput(e.what());
   }

@@ -10,6 +10,7 @@
 
 #include "core/analysis/equilibria.hpp"
 #include "core/analysis/potential.hpp"
+#include "core/analysis/summaries/constant.hpp"
 #include "pipeline/kinds/kind.hpp"
 
 namespace magpend {
@@ -25,6 +26,7 @@ struct EquilibriaAnalysis {
                                   "drive: {kind: constant, current_1_a: 1, current_2_a: -1}\n"
                                   "analysis: {kind: equilibria}\n",
                                   {}};
+  using Summary = EquilibriaSummary;
   EquilibriaOptions options;
 
   static EquilibriaAnalysis Read(spec_detail::MapReader& m, const ExperimentSpec& s);
@@ -47,6 +49,7 @@ struct EquilibriumSweepAnalysis {
       "drive: {kind: constant, current_1_a: 1, current_2_a: -1}\n"
       "analysis: {kind: equilibrium_sweep, from_a: -1, to_a: 1, count: 5}\n",
       {}};
+  using Summary = EquilibriumSweepSummary;
   std::string parameter = "current_2_a";  // "current_1_a" or "current_2_a"
   double from_a = -2.5;                   // first value, A
   double to_a = 2.5;                      // last value, A
@@ -71,6 +74,7 @@ struct PotentialAnalysis {
                                   "drive: {kind: constant, current_1_a: 1, current_2_a: -1}\n"
                                   "analysis: {kind: potential}\n",
                                   {}};
+  using Summary = PotentialSummary;
   PotentialOptions options;
 
   static PotentialAnalysis Read(spec_detail::MapReader& m, const ExperimentSpec& s);
@@ -92,6 +96,7 @@ struct RigViewAnalysis {
                                   "drive: {kind: constant, current_1_a: 1, current_2_a: -1}\n"
                                   "analysis: {kind: rig_view}\n",
                                   {report::Source::kDrawing}};
+  using Summary = RigViewSummary;
   double theta_rad = 0.35;  // pendulum angle drawn, rad
 
   static RigViewAnalysis Read(spec_detail::MapReader& m, const ExperimentSpec& s);

@@ -14,6 +14,7 @@
 
 #include "core/analysis/bifurcation_curve.hpp"
 #include "core/analysis/periodic_orbit.hpp"
+#include "core/analysis/summaries/curves.hpp"
 #include "pipeline/kinds/kind.hpp"
 
 namespace magpend {
@@ -43,6 +44,7 @@ struct BifurcationCurvesAnalysis {
       "initial_state: [0.57, 5.0]}], transient_periods: 100, max_points: 40, "
       "curve_max_points: 4, max_curves: 1}\n",
       {.structure = report::Structure::kCurves}};
+  using Summary = BifurcationCurvesSummary;
   std::array<double, 2> frequency_hz = {0.2, 10.0};  // the plane's box: from, to
   std::array<double, 2> amplitude_a = {0.0, 5.0};
   std::vector<CurveSeed> seeds;

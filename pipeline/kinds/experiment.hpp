@@ -13,6 +13,7 @@
 
 #include "core/analysis/claims.hpp"
 #include "core/analysis/responses.hpp"
+#include "core/analysis/summaries/experiment.hpp"
 #include "fits/trajectory_fit.hpp"
 #include "pipeline/kinds/kind.hpp"
 #include "pipeline/kinds/log_source.hpp"
@@ -35,6 +36,7 @@ struct RigAnalysis {
                                   "drive: {kind: constant}\n"
                                   "analysis: {kind: rig}\n",
                                   {report::Source::kRig}};
+  using Summary = RigSummary;
   std::vector<std::array<double, 2>> initial_states = {{0.0, 0.0}};  // (θ0 rad, θ̇0 rad/s) each
   double duration_s = 30.0;                                          // each run, s
   bool ramp = false;                           // a current ramp instead of the drive
@@ -67,6 +69,7 @@ struct LogsAnalysis {
                                   "drive: {kind: constant}\n"
                                   "analysis: {kind: logs, logs: [{experiment: rig_decay}]}\n",
                                   {report::Source::kLogs}};
+  using Summary = LogsSummary;
   std::vector<LogSource> logs;
   LogResponseOptions response;
   ResponseClaimSpec claims;  // claims 9 and 10 from the measured responses
@@ -91,6 +94,7 @@ struct FitAnalysis {
       "model: 2\n"
       "analysis: {kind: fit, logs: [{experiment: rig_decay}], free: [beta]}\n",
       {report::Source::kFit}};
+  using Summary = FitSummary;
   std::vector<LogSource> logs;
   TrajectoryFitOptions options;
 

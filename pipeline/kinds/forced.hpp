@@ -15,6 +15,7 @@
 #include "core/analysis/harmonic_balance.hpp"
 #include "core/analysis/spectrum.hpp"
 #include "core/analysis/strobe.hpp"
+#include "core/analysis/summaries/forced.hpp"
 #include "pipeline/kinds/kind.hpp"
 
 namespace magpend {
@@ -35,6 +36,7 @@ struct ForcedResponseAnalysis {
       "drive: {kind: sine, amplitude_1_a: 1, amplitude_2_a: 1, frequency_hz: 1.8}\n"
       "analysis: {kind: forced_response}\n",
       {}};
+  using Summary = ForcedResponseSummary;
   std::vector<std::array<double, 2>> initial_states = {{0.57, 5.0}};  // (θ0 rad, θ̇0 rad/s) each
   StrobeOptions strobe;        // transient, window, tolerances; samples_per_period >= 16 here
   bool lyapunov = true;        // largest exponent per initial state
@@ -63,6 +65,7 @@ struct BifurcationAnalysis {
       "drive: {kind: sine, amplitude_1_a: 1, amplitude_2_a: 1, frequency_hz: 1.8}\n"
       "analysis: {kind: bifurcation, from: 1, to: 2}\n",
       {.structure = report::Structure::kClassChecks}};
+  using Summary = BifurcationSummary;
   // The ensemble engine's fixed branch and SUNDIALS samples over MPI ranks (the continued chains
   // run on every rank; engine: sundials is not tiled).
   static constexpr bool kTiled = true;
@@ -95,6 +98,7 @@ struct HarmonicBalanceAnalysis {
       "drive: {kind: sine, amplitude_1_a: 1, amplitude_2_a: 1, frequency_hz: 1.8}\n"
       "analysis: {kind: harmonic_balance}\n",
       {}};
+  using Summary = HarmonicBalanceSummary;
   double from_a = 0.1;           // first Im, A
   double to_a = 2.0;             // last Im, A, > from_a
   int count = 40;                // values, >= 2

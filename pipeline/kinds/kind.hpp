@@ -18,6 +18,7 @@
 //     AnalysisOutput Run(const RunContext& c) const;
 //     static std::vector<TableSchema> Tables(const MyAnalysis& a);
 //     Cost Estimate(const ExperimentSpec& s) const;
+//     using Summary = MySummary;  // core/analysis/summaries/<family>.hpp
 //   };
 #pragma once
 
@@ -32,6 +33,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/io/csv.hpp"
+#include "core/io/json_fields.hpp"
 #include "core/io/table_schema.hpp"
 #include "reports/kind_roles.hpp"
 
@@ -136,6 +138,11 @@ concept AnalysisKind = requires(K& k, const K& ck, spec_detail::MapReader& m,
   { ck.Run(c) } -> std::same_as<AnalysisOutput>;
   { K::Tables(ck) } -> std::same_as<std::vector<TableSchema>>;
   { ck.Estimate(s) } -> std::same_as<Cost>;
+  // The typed summary its Run writes (core/analysis/summaries/): checked by the runner, in
+  // result.schema.json, read back by the figures and the report.
+  {
+    K::Summary::Fields()
+    } -> std::convertible_to<const std::vector<JsonField<typename K::Summary>>&>;
 };
 
 }  // namespace magpend

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "core/analysis/periodic_orbit.hpp"
+#include "core/analysis/summaries/orbits.hpp"
 #include "pipeline/kinds/kind.hpp"
 
 namespace magpend {
@@ -51,6 +52,7 @@ struct PeriodicOrbitAnalysis {
       "analysis: {kind: periodic_orbit, transient_periods: 20, search_periods: 24, "
       "max_period: 4}\n",
       {.structure = report::Structure::kOrbit}};
+  using Summary = PeriodicOrbitSummary;
   std::array<double, 2> initial_state = {0.57, 5.0};  // (θ0 rad, θ̇0 rad/s) of the trajectory
   OrbitSearchOptions search;
   // "attractor": the orbits the trajectory settles near; "close_returns": every orbit Newton
@@ -77,6 +79,7 @@ struct ContinuationAnalysis {
       "drive: {kind: sine, amplitude_1_a: 1, amplitude_2_a: 1, frequency_hz: 1.8}\n"
       "analysis: {kind: continuation, from: 1.7, to: 1.9, max_points: 6}\n",
       {.structure = report::Structure::kContinuation}};
+  using Summary = ContinuationSummary;
   std::string parameter = "frequency_hz";  // frequency_hz, amplitude_a, phase_rad, alpha_rad
   double start = 0.0;                      // where the orbit is found (set: the drive's value)
   bool start_set = false;

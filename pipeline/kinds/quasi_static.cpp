@@ -7,6 +7,7 @@
 #include <numbers>
 
 #include "core/analysis/claims.hpp"
+#include "core/analysis/summaries/summary_of.hpp"
 #include "core/analysis/tables.hpp"
 #include "core/io/atomic_file.hpp"
 #include "core/io/lvm.hpp"
@@ -55,7 +56,7 @@ std::string LoadModels(const RunContext& ctx, const std::vector<std::string>& id
   for (const std::string& id : ids) {
     nlohmann::json r;
     if (std::string why = LoadCompared(ctx, id, "equilibrium_sweep", &r); !why.empty()) return why;
-    if (r["analysis"]["summary"].value("parameter", "") != parameter)
+    if (SummaryOf<EquilibriumSweepSummary>(r).parameter != parameter)
       return "model experiment '" + id + "' sweeps another current than " + parameter;
     if (std::abs(r["drive"].value(held_key, kNaN) - held) > 1e-9)
       return "model experiment '" + id + "' holds " + held_key + " at another value";

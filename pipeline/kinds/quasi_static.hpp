@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "core/analysis/quasi_static.hpp"
+#include "core/analysis/summaries/quasi_static.hpp"
 #include "pipeline/kinds/kind.hpp"
 #include "pipeline/kinds/protocol_source.hpp"
 
@@ -34,6 +35,7 @@ struct EquilibriumRampAnalysis {
                                   "analysis: {kind: equilibrium_ramp, from_a: -1, to_a: 1, "
                                   "ramp_s: 4, hold_s: 1, rig: {seed: 1}}\n",
                                   {report::Source::kProtocol, report::AgreementTable::kRamp}};
+  using Summary = EquilibriumRampSummary;
   std::string parameter = "current_2_a";  // the swept coil: current_1_a or current_2_a
   double from_a = -2.5, to_a = 2.5;       // the ramp's ends, A
   double ramp_s = 40.0;                   // each direction, s
@@ -64,6 +66,7 @@ struct SmallOscillationsAnalysis {
                                   "analysis: {kind: small_oscillations, from_a: -1, to_a: 1, "
                                   "levels: 2, settle_s: 1, decay_s: 1, rig: {seed: 1}}\n",
                                   {report::Source::kProtocol, report::AgreementTable::kTaps}};
+  using Summary = SmallOscillationsSummary;
   std::string parameter = "current_2_a";
   double from_a = -2.5, to_a = 2.5;  // first and last level, A
   int levels = 11;                   // >= 2, visited up then down (the top once)

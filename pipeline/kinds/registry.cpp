@@ -23,6 +23,10 @@ struct EveryKind<std::variant<K...>> {
     if (!found) throw std::invalid_argument("unknown analysis kind '" + name + "'");
     return out;
   }
+
+  static std::vector<std::pair<std::string, nlohmann::json>> Summaries() {
+    return {{K::kInfo.name, JsonSchemaOf<typename K::Summary>(K::kInfo.summary)}...};
+  }
 };
 
 using Kinds = EveryKind<AnalysisSpec>;
@@ -105,6 +109,18 @@ AnalysisSpec ReadKind(const std::string& name, spec_detail::MapReader& m, const 
 void ApplyQuick(AnalysisSpec* a) {
   std::visit([](auto& k) { k.Quick(); }, *a);
 }
+
+std::string SummaryMismatch(const AnalysisSpec& a, const nlohmann::json& summary) {
+  return std::visit(
+      [&](const auto& k) {
+        using K = std::decay_t<decltype(k)>;
+        return JsonMismatch<typename K::Summary>(
+            summary, std::string("the summary of kind ") + K::kInfo.name);
+      },
+      a);
+}
+
+std::vector<std::pair<std::string, nlohmann::json>> SummarySchemas() { return Kinds::Summaries(); }
 
 Cost EstimateKind(const AnalysisSpec& a, const ExperimentSpec& s) {
   return std::visit([&](const auto& k) { return k.Estimate(s); }, a);

@@ -58,6 +58,11 @@ std::string DrawnOver(const AnalysisSpec& a);
 
 // The descriptor of the kind held.
 const KindInfo& Info(const AnalysisSpec& a);
+
+// Why `summary` does not fit the summary declared by a's kind ("" when it does).
+std::string SummaryMismatch(const AnalysisSpec& a, const nlohmann::json& summary);
+// Each kind's name with the JSON Schema of its summary, in the order of the variant.
+std::vector<std::pair<std::string, nlohmann::json>> SummarySchemas();
 // Its spec name, e.g. "period_map".
 const char* AnalysisKindName(const AnalysisSpec& a);
 // The descriptor of the kind named `name`; nullptr when none is.

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "core/analysis/stepped_sine.hpp"
+#include "core/analysis/summaries/stepped_sine.hpp"
 #include "core/model/equation_of_motion.hpp"
 #include "pipeline/kinds/kind.hpp"
 #include "pipeline/kinds/protocol_source.hpp"
@@ -34,6 +35,7 @@ struct SteppedSineAnalysis {
       "analysis: {kind: stepped_sine, from: 2, to: 3, count: 2, "
       "settle_s: 1, sample_periods: 4, max_period: 2, rig: {seed: 1}}\n",
       {report::Source::kProtocol, report::AgreementTable::kSteppedSine}};
+  using Summary = SteppedSineSummary;
   std::string parameter = "frequency_hz";  // or amplitude_a (Im1 = Im2)
   SteppedSineSetup setup;                  // from, to, count, down, settle_s, sample_periods
   std::vector<double> initial_state = {0.0, 0.0};  // (θ rad, θ̇ rad/s) at the start
@@ -67,6 +69,7 @@ struct SteppedSineMapAnalysis {
       "{from: 0.5, to: 1, count: 2}, settle_s: 1, sample_periods: 4, max_period: 2, rig: {seed: "
       "1}}\n",
       {report::Source::kProtocol}};
+  using Summary = SteppedSineMapSummary;
   SteppedSineSetup setup;  // the frequency ladder and rows_a, down, settle_s, sample_periods
   std::vector<double> initial_state = {0.0, 0.0};
   SineReadOptions reading;

@@ -9,6 +9,7 @@
 
 #include "core/analysis/basins.hpp"
 #include "core/analysis/period_map.hpp"
+#include "core/analysis/summaries/sweeps.hpp"
 #include "pipeline/kinds/kind.hpp"
 
 namespace magpend {
@@ -29,6 +30,7 @@ struct PeriodMapAnalysis {
       "analysis: {kind: period_map, frequency_hz: {from: 1, to: 2, count: 2}, amplitude_a: {from: "
       "0, to: 1, count: 2}}\n",
       {.structure = report::Structure::kAttractorMap}};
+  using Summary = PeriodMapSummary;
   static constexpr bool kTiled = true;  // cells, sensitivity and SUNDIALS samples over MPI ranks
   PeriodMapOptions options;
   double small_amplitude_a = 0.5;   // claims 5, 6: "small current amplitudes" are (0, this]
@@ -53,6 +55,7 @@ struct BasinsAnalysis {
                                   "drive: {kind: constant, current_1_a: 1, current_2_a: -1}\n"
                                   "analysis: {kind: basins}\n",
                                   {}};
+  using Summary = BasinsSummary;
   static constexpr bool kTiled = true;  // rows and SUNDIALS samples over MPI ranks
   BasinOptions options;
 

@@ -7,6 +7,7 @@
 #include <array>
 #include <vector>
 
+#include "core/analysis/summaries/trajectory.hpp"
 #include "pipeline/kinds/kind.hpp"
 
 namespace magpend {
@@ -22,6 +23,7 @@ struct TrajectoryAnalysis {
       "drive: {kind: sine, amplitude_1_a: 1, amplitude_2_a: 1, frequency_hz: 1.8}\n"
       "analysis: {kind: trajectory, initial_state: [0.5, 0], duration_s: 1}\n",
       {}};
+  using Summary = TrajectorySummary;
   std::array<double, 2> initial_state = {0.0, 0.0};  // (θ0 rad, θ̇0 rad/s)
   double duration_s = 10.0;                          // integration time, > 0
   double sample_rate_hz = 200.0;                     // output samples per second, > 0

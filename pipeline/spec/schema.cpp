@@ -199,7 +199,9 @@ nlohmann::json SpecSchema() {
   return s;
 }
 
-nlohmann::json ResultSchema() {
+namespace {
+
+nlohmann::json ResultSchemaCommon() {
   const nlohmann::json text = {{"type", "string"}};
   const nlohmann::json list = {{"type", "array"}};
   return {
@@ -252,6 +254,30 @@ nlohmann::json ResultSchema() {
          {{"type", "object"},
           {"required", {"magpend_version", "git_revision", "run_time_s"}},
           {"properties", {{"run_time_s", {{"type", "number"}, {"minimum", 0}}}}}}}}}};
+}
+
+}  // namespace
+
+nlohmann::json ResultSchema() {
+  nlohmann::json schema = ResultSchemaCommon();
+  // A successful run's summary, by its kind: `if` the status is ok and the kind K, `then` the
+  // summary is K's (pipeline/kinds/registry: SummarySchemas).
+  nlohmann::json& defs = schema["definitions"];
+  nlohmann::json& all = schema["allOf"];
+  for (const auto& [kind, summary] : SummarySchemas()) {
+    defs["summary_" + kind] = summary;
+    const nlohmann::json is_kind = {
+        {"required", {"status", "analysis"}},
+        {"properties",
+         {{"status", {{"const", "ok"}}},
+          {"analysis", {{"properties", {{"kind", {{"const", kind}}}}}}}}}};
+    const nlohmann::json summary_is = {
+        {"properties",
+         {{"analysis",
+           {{"properties", {{"summary", {{"$ref", "#/definitions/summary_" + kind}}}}}}}}}};
+    all.push_back({{"if", is_kind}, {"then", summary_is}});
+  }
+  return schema;
 }
 
 nlohmann::json ManifestSchema() {

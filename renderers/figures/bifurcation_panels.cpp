@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "core/analysis/summaries/forced.hpp"
+#include "core/analysis/summaries/summary_of.hpp"
 #include "core/analysis/tables.hpp"
 #include "core/io/csv.hpp"
 #include "renderers/figures/panels.hpp"
@@ -17,7 +19,7 @@ using namespace detail;
 
 void BifurcationPanel(const std::filesystem::path& dir, const nlohmann::json& result,
                       const RenderSpec& r, const std::string& kind, plot::Axes* ax) {
-  const std::string param = result["analysis"]["summary"].value("parameter", "frequency_hz");
+  const std::string param = SummaryOf<BifurcationSummary>(result).parameter;
   const std::string xlabel = param == "frequency_hz" ? "f (Hz)" : "I<sub>m</sub> (A)";
   // Branch codes 0 fixed, 1 up, 2 down; the paper draws fixed in black and continued in blue.
   const plot::Rgba colors[] = {SeriesColor(r, 0, plot::colors::kBlack),

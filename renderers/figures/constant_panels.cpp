@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "core/analysis/summaries/constant.hpp"
+#include "core/analysis/summaries/summary_of.hpp"
 #include "core/analysis/tables.hpp"
 #include "core/io/csv.hpp"
 #include "renderers/figures/panels.hpp"
@@ -84,7 +86,7 @@ void EquilibriaPanel(const std::filesystem::path& dir, const nlohmann::json& res
   for (auto& l : approximations) ax->Add(std::move(l));  // on top: θb = −α, θc = α lie on the roots
   ax->legend = plot::LegendLocation::kBest;
   ax->x.margin = 0.02;
-  ax->title = CurrentsTitle(result, true);
+  ax->title = CurrentsTitle(result, SummaryOf<EquilibriumSweepSummary>(result).parameter);
   ApplyAxes(r, SweepLabel(column), eigenvalues ? "Re λ (s<sup>−1</sup>)" : "θ (rad)", ax);
 }
 
@@ -119,7 +121,7 @@ void PotentialPanel(const std::filesystem::path& dir, const nlohmann::json& resu
   }
   ax->x.margin = 0.0;
   ax->legend = plot::LegendLocation::kBest;
-  ax->title = CurrentsTitle(result, false);
+  ax->title = CurrentsTitle(result);
   ApplyAxes(r, "θ (rad)", "U (mJ)", ax);
 }
 
@@ -152,7 +154,7 @@ void EigenvaluePlanePanel(const std::filesystem::path& dir, const nlohmann::json
   ax->Add(st);
   ax->Add(un);
   ax->legend = plot::LegendLocation::kBest;
-  ax->title = CurrentsTitle(result, false);
+  ax->title = CurrentsTitle(result);
   ApplyAxes(r, "Re λ (s<sup>−1</sup>)", "Im λ (s<sup>−1</sup>)", ax);
 }
 

@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "core/analysis/summaries/experiment.hpp"
+#include "core/analysis/summaries/summary_of.hpp"
 #include "core/analysis/tables.hpp"
 #include "core/io/csv.hpp"
 #include "renderers/figures/panels.hpp"
@@ -20,10 +22,10 @@ using namespace detail;
 void FitPanel(const std::filesystem::path& dir, const nlohmann::json& result, const RenderSpec& r,
               bool residual, plot::Axes* ax) {
   const Table tr = ReadTable(dir, result, tables::kFitTrace);
-  const auto& sm = result["analysis"]["summary"];
+  const FitSummary sm = SummaryOf<FitSummary>(result);
   char buf[160];
-  std::snprintf(buf, sizeof buf, "residual %.3g mrad rms (noise %.3g)",
-                1e3 * sm.value("rms_residual_rad", 0.0), 1e3 * sm.value("noise_rad", 0.0));
+  std::snprintf(buf, sizeof buf, "residual %.3g mrad rms (noise %.3g)", 1e3 * sm.rms_residual_rad,
+                1e3 * sm.noise_rad);
   ax->title = residual ? std::string(buf)
                        : "model " + result.value("model", std::string("?")) + " fitted to the logs";
   if (residual) {

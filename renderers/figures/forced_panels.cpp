@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "core/analysis/summaries/experiment.hpp"
+#include "core/analysis/summaries/summary_of.hpp"
 #include "core/analysis/tables.hpp"
 #include "core/io/csv.hpp"
 #include "renderers/figures/panels.hpp"
@@ -77,7 +79,7 @@ void AddPeakNames(const Table& pk, double ic, double f, double top, plot::Axes* 
 
 // The spectrum of initial state `ic` (the first one), up to 4f, with its peaks named.
 void SpectrumPanel(const std::filesystem::path& dir, const nlohmann::json& result,
-                   const RenderSpec& r, double ic, plot::Axes* ax) {
+                   ForcedSource source, const RenderSpec& r, double ic, plot::Axes* ax) {
   const Table sp = ReadTable(dir, result, tables::kSpectrum);
   const auto cols = Select(sp, "ic", ic, {"frequency_hz", "amplitude_rad"});
   const double f = result["drive"].value("frequency_hz", 1.0);
@@ -93,15 +95,15 @@ void SpectrumPanel(const std::filesystem::path& dir, const nlohmann::json& resul
   ax->x.max = 4 * f;
   ax->y.min = 0;
   ax->y.max = 1.15 * top;
-  ax->title = ForcedTitle(result);
+  ax->title = ForcedTitle(result, source);
   ApplyAxes(r, "frequency (Hz)", "amplitude of θ (rad)", ax);
 }
 
 // Every initial state's phase portrait (kind "phase_portrait", strobe points on top) or time
 // series.
 void ResponsesPanel(const std::filesystem::path& dir, const nlohmann::json& result,
-                    const RenderSpec& r, const std::string& kind, const Responses& s,
-                    plot::Axes* ax) {
+                    ForcedSource source, const RenderSpec& r, const std::string& kind,
+                    const Responses& s, plot::Axes* ax) {
   const std::vector<double>& ics = s.ics;
   const Table pt = ReadTable(dir, result, tables::kPortrait);
   const Table st = ReadTable(dir, result, tables::kStrobe);
@@ -141,7 +143,7 @@ void ResponsesPanel(const std::filesystem::path& dir, const nlohmann::json& resu
     }
   }
   ax->legend = plot::LegendLocation::kBest;
-  ax->title = ForcedTitle(result);
+  ax->title = ForcedTitle(result, source);
   if (kind == "time_series") {
     ax->x.margin = 0;
     ApplyAxes(r, "t (s)", "θ (rad)", ax);
@@ -150,30 +152,31 @@ void ResponsesPanel(const std::filesystem::path& dir, const nlohmann::json& resu
   }
 }
 
+template <ForcedSource source>
 void ForcedPanel(const std::filesystem::path& dir, const nlohmann::json& result,
                  const RenderSpec& r, const std::string& kind, plot::Axes* ax) {
   const Responses s = ReadResponses(dir, result);
   if (kind == "spectrum")
-    SpectrumPanel(dir, result, r, s.ics.front(), ax);
+    SpectrumPanel(dir, result, source, r, s.ics.front(), ax);
   else
-    ResponsesPanel(dir, result, r, kind, s, ax);
+    ResponsesPanel(dir, result, source, r, kind, s, ax);
 }
 
 constexpr PanelEntry kForcedPanels[] = {
-    {"forced_response", "phase_portrait", ForcedPanel},
-    {"forced_response", "spectrum", ForcedPanel},
-    {"forced_response", "time_series", ForcedPanel},
+    {"forced_response", "phase_portrait", ForcedPanel<ForcedSource::kSimulation>},
+    {"forced_response", "spectrum", ForcedPanel<ForcedSource::kSimulation>},
+    {"forced_response", "time_series", ForcedPanel<ForcedSource::kSimulation>},
     // The 3-D kinds (scenes.cpp).
     {"forced_response", "snapshot", ScenePanel},
     {"forced_response", "filmstrip", ScenePanel},
     {"forced_response", "multi_exposure", ScenePanel},
     {"forced_response", "attractor_3d", ScenePanel},
-    {"rig", "phase_portrait", ForcedPanel},
-    {"rig", "time_series", ForcedPanel},
-    {"rig", "spectrum", ForcedPanel},
-    {"logs", "phase_portrait", ForcedPanel},
-    {"logs", "time_series", ForcedPanel},
-    {"logs", "spectrum", ForcedPanel},
+    {"rig", "phase_portrait", ForcedPanel<ForcedSource::kRig>},
+    {"rig", "time_series", ForcedPanel<ForcedSource::kRig>},
+    {"rig", "spectrum", ForcedPanel<ForcedSource::kRig>},
+    {"logs", "phase_portrait", ForcedPanel<ForcedSource::kLogs>},
+    {"logs", "time_series", ForcedPanel<ForcedSource::kLogs>},
+    {"logs", "spectrum", ForcedPanel<ForcedSource::kLogs>},
 };
 
 }  // namespace
@@ -182,16 +185,16 @@ namespace detail {
 std::span<const PanelEntry> ForcedPanels() { return kForcedPanels; }
 
 // The title of a forced run, a rig run or a log: this family's kinds, and its drive.
-std::string ForcedTitle(const nlohmann::json& result) {
+std::string ForcedTitle(const nlohmann::json& result, ForcedSource source) {
   const nlohmann::json& d = result.value("drive", nlohmann::json::object());
-  if (result["analysis"].value("kind", "") == "logs") {
+  if (source == ForcedSource::kLogs) {
     if (!d.contains("frequency_hz")) return "logs: not driven";
     return "logs: f = " + Num(d.value("frequency_hz", 0.0)) +
            " Hz, I<sub>m</sub> = " + Num(d.value("amplitude_1_a", 0.0)) +
            " A, φ = " + AngleText(d.value("phase_rad", 0.0));
   }
-  if (result["analysis"].value("kind", "") == "rig") {
-    const std::string drive = result["analysis"]["summary"].value("drive", "");
+  if (source == ForcedSource::kRig) {
+    const std::string drive = SummaryOf<RigSummary>(result).drive;
     if (drive == "none") return "virtual rig: free decays";
     if (drive == "ramp") return "virtual rig: quasi-static current ramp";
     return "rig: f = " + Num(d.value("frequency_hz", 0.0)) +

@@ -11,6 +11,9 @@
 #include <string>
 #include <vector>
 
+#include "core/analysis/summaries/stepped_sine.hpp"
+#include "core/analysis/summaries/summary_of.hpp"
+#include "core/analysis/summaries/sweeps.hpp"
 #include "core/analysis/tables.hpp"
 #include "core/io/csv.hpp"
 #include "renderers/figures/panels.hpp"
@@ -19,12 +22,22 @@ namespace magpend::figures {
 namespace {
 using namespace detail;
 
+// What a class panel reads of a map's summary: a period map's or a stepped-sine map's.
+struct ClassGrid {
+  nlohmann::json grid, initial_state;
+  double tolerance_rad = 0.0, phase_rad = 0.0, alpha_rad = 0.0;
+};
+
+template <class Summary>
+ClassGrid ClassGridOf(const Summary& s) {
+  return {s.grid, s.initial_state, s.tolerance_rad, s.phase_rad, s.alpha_rad};
+}
+
 // Figs 6–7: the period class over (Im, f), the paper's colours, the settings under the title;
 // `code` in the map table's order (frequency-major).
-void PeriodClassPanel(const nlohmann::json& result, const std::vector<double>& code,
+void PeriodClassPanel(const ClassGrid& sum, const std::vector<double>& code,
                       const std::string& window, const RenderSpec& r, plot::Axes* ax) {
-  const nlohmann::json& sum = result["analysis"]["summary"];
-  const auto& g = sum["grid"];
+  const auto& g = sum.grid;
   const std::size_t nf = g["frequency_hz"][2].get<std::size_t>();
   const std::size_t na = g["amplitude_a"][2].get<std::size_t>();
   if (code.size() != nf * na)
@@ -52,10 +65,10 @@ void PeriodClassPanel(const nlohmann::json& result, const std::vector<double>& c
   std::snprintf(settings, sizeof settings,
                 "<span size='small'>(θ<sub>0</sub>, θ\u0307<sub>0</sub>) = (%s, %s), %s, "
                 "tol %s rad</span>",
-                Num(sum["initial_state"][0]).c_str(), Num(sum["initial_state"][1]).c_str(),
-                window.c_str(), Num(sum.value("tolerance_rad", 0.0)).c_str());
-  ax->title = "φ = " + AngleText(sum.value("phase_rad", 0.0)) +
-              ", α = " + AngleText(sum.value("alpha_rad", 0.0)) + "\n" + settings;
+                Num(sum.initial_state[0]).c_str(), Num(sum.initial_state[1]).c_str(),
+                window.c_str(), Num(sum.tolerance_rad).c_str());
+  ax->title =
+      "φ = " + AngleText(sum.phase_rad) + ", α = " + AngleText(sum.alpha_rad) + "\n" + settings;
   ApplyAxes(r, "I<sub>m1</sub> = I<sub>m2</sub> (A)", "f (Hz)", ax);
 }
 
@@ -64,23 +77,21 @@ void PeriodClassPanel(const nlohmann::json& result, const std::vector<double>& c
 void AttractorMapPanel(const std::filesystem::path& dir, const nlohmann::json& result,
                        const RenderSpec& r, plot::Axes* ax) {
   const Table map = ReadTable(dir, result, tables::kAttractorMap);
-  const nlohmann::json& sum = result["analysis"]["summary"];
+  const PeriodMapSummary sum = SummaryOf<PeriodMapSummary>(result);
   const int cap =
-      sum.value("attractor_map", nlohmann::json::object()).value("settle_cap_periods", 0);
-  PeriodClassPanel(result, Column(map, "period_code"),
-                   "up to " + std::to_string(cap) + " + " +
-                       std::to_string(sum.value("sample_periods", 0)) + " T",
-                   r, ax);
+      sum.attractor_map.value_or(nlohmann::json::object()).value("settle_cap_periods", 0);
+  PeriodClassPanel(
+      ClassGridOf(sum), Column(map, "period_code"),
+      "up to " + std::to_string(cap) + " + " + std::to_string(sum.sample_periods) + " T", r, ax);
   ax->title += "\n<span size='small'>(where class 11 after " +
-               std::to_string(sum.value("transient_periods", 0)) + " T)</span>";
+               std::to_string(sum.transient_periods) + " T)</span>";
   const auto f = Column(map, "frequency_hz"), a = Column(map, "amplitude_a"),
              late = Column(map, "settled_late");
   // Mid grey shows on every class a settled cell can have (white, black, the colours).
-  plot::Scatter s{
-      .shape = plot::MarkerShape::kCircle,
-      .size_pt = 1.6,
-      .color = plot::FromHex(0x808080),
-      .label = "settled after " + std::to_string(sum.value("transient_periods", 0)) + " T"};
+  plot::Scatter s{.shape = plot::MarkerShape::kCircle,
+                  .size_pt = 1.6,
+                  .color = plot::FromHex(0x808080),
+                  .label = "settled after " + std::to_string(sum.transient_periods) + " T"};
   for (std::size_t k = 0; k < late.size(); ++k)
     if (late[k] > 0.5) {
       s.x.push_back(a[k]);
@@ -97,13 +108,13 @@ void AttractorMapPanel(const std::filesystem::path& dir, const nlohmann::json& r
 void SineMapPanel(const std::filesystem::path& dir, const nlohmann::json& result,
                   const RenderSpec& r, const std::string& f, plot::Axes* ax) {
   const Table map = ReadTable(dir, result, tables::kSineMap);
-  const nlohmann::json& sum = result["analysis"]["summary"];
+  const SteppedSineMapSummary sum = SummaryOf<SteppedSineMapSummary>(result);
   const bool rising = f == "sine_map_up";
   char window[96];
-  std::snprintf(window, sizeof window, "%s s + %d T a visit",
-                Num(sum.value("settle_s", 0.0)).c_str(), sum.value("sample_periods", 0));
-  PeriodClassPanel(result, Column(map, rising ? "period_code_up" : "period_code_down"), window, r,
-                   ax);
+  std::snprintf(window, sizeof window, "%s s + %d T a visit", Num(sum.settle_s).c_str(),
+                static_cast<int>(sum.sample_periods));
+  PeriodClassPanel(ClassGridOf(sum), Column(map, rising ? "period_code_up" : "period_code_down"),
+                   window, r, ax);
   ax->title = std::string(rising ? "rising f, " : "falling f, ") + ax->title;
   const auto fq = Column(map, "frequency_hz"), a = Column(map, "amplitude_a"),
              differ = Column(map, "hysteresis");
@@ -127,8 +138,8 @@ void BasinsPanel(const std::filesystem::path& dir, const nlohmann::json& result,
                  const RenderSpec& r, plot::Axes* ax) {
   const Table basins = ReadTable(dir, result, tables::kBasins);
   const Table eq = ReadTable(dir, result, tables::kBasinEquilibria);
-  const nlohmann::json& sum = result["analysis"]["summary"];
-  const auto& g = sum["grid"];
+  const BasinsSummary sum = SummaryOf<BasinsSummary>(result);
+  const auto& g = sum.grid;
   const double t0 = g["theta_rad"][0], t1 = g["theta_rad"][1];
   const double v0 = g["velocity_rad_per_s"][0], v1 = g["velocity_rad_per_s"][1];
   const std::size_t nt = g["theta_rad"][2].get<std::size_t>();
@@ -158,7 +169,7 @@ void BasinsPanel(const std::filesystem::path& dir, const nlohmann::json& result,
   if (present[labels]) {
     slot[labels] = static_cast<int>(palette.colors.size());
     palette.colors.push_back(plot::colors::kLightGrey);
-    palette.names.push_back("none in " + Num(sum.value("max_time_s", 0.0)) + " s");
+    palette.names.push_back("none in " + Num(sum.max_time_s) + " s");
   }
   plot::Heatmap h{.nx = nt,
                   .ny = nv,
@@ -193,7 +204,7 @@ void BasinsPanel(const std::filesystem::path& dir, const nlohmann::json& result,
   ax->Add(stable);
   ax->Add(unstable);
   ax->x.margin = ax->y.margin = 0.0;
-  ax->title = CurrentsTitle(result, false);
+  ax->title = CurrentsTitle(result);
   ApplyAxes(r, "θ<sub>0</sub> (rad)", "θ\u0307<sub>0</sub> (rad/s)", ax);
 }
 
@@ -224,11 +235,11 @@ namespace detail {
 void PeriodMapPanel(const std::filesystem::path& dir, const nlohmann::json& result,
                     const RenderSpec& r, plot::Axes* ax) {
   const Table map = ReadTable(dir, result, tables::kPeriodMap);
-  const nlohmann::json& sum = result["analysis"]["summary"];
-  PeriodClassPanel(result, Column(map, "period_code"),
-                   std::to_string(sum.value("transient_periods", 0)) + " + " +
-                       std::to_string(sum.value("sample_periods", 0)) + " T",
-                   r, ax);
+  const PeriodMapSummary sum = SummaryOf<PeriodMapSummary>(result);
+  PeriodClassPanel(
+      ClassGridOf(sum), Column(map, "period_code"),
+      std::to_string(sum.transient_periods) + " + " + std::to_string(sum.sample_periods) + " T", r,
+      ax);
 }
 
 std::span<const PanelEntry> MapPanels() { return kMapPanels; }

@@ -15,6 +15,9 @@
 #include <utility>
 #include <vector>
 
+#include "core/analysis/summaries/curves.hpp"
+#include "core/analysis/summaries/orbits.hpp"
+#include "core/analysis/summaries/summary_of.hpp"
 #include "core/analysis/tables.hpp"
 #include "core/io/atomic_file.hpp"
 #include "core/io/csv.hpp"
@@ -70,9 +73,10 @@ std::string DriveTitle(const nlohmann::json& result, const std::string& swept) {
 // The result of the experiment that the summary's `over` names (a sibling folder of `dir`), when
 // it has run and has `table`; null otherwise (the figure is then drawn without it). *odir: its
 // folder.
-nlohmann::json DrawnOverResult(const std::filesystem::path& dir, const nlohmann::json& result,
-                               const std::string& table, std::filesystem::path* odir) {
-  const std::string over = result["analysis"]["summary"].value("over", std::string());
+nlohmann::json DrawnOverResult(const std::filesystem::path& dir,
+                               const std::optional<std::string>& over_id, const std::string& table,
+                               std::filesystem::path* odir) {
+  const std::string over = over_id.value_or("");
   if (over.empty()) return nullptr;
   *odir = dir.parent_path() / over;
   std::ifstream in(*odir / "result.json");
@@ -168,13 +172,12 @@ void AddMirrorOrbits(const std::vector<std::size_t>& rows, const std::vector<dou
 // Every branch of the continuation (columns x, y, st of the branch table `br`), each in its own
 // colour, with its orbits' mirror images where the equation has that symmetry.
 void AddBranches(const Table& br, const std::vector<double>& x, const std::vector<double>& y,
-                 const std::vector<double>& st, const nlohmann::json& result, const RenderSpec& r,
-                 const std::string& param, bool amplitude, plot::Axes* ax) {
-  const nlohmann::json& sum = result["analysis"]["summary"];
+                 const std::vector<double>& st, const nlohmann::json& result,
+                 const nlohmann::json& cascade, const RenderSpec& r, const std::string& param,
+                 bool amplitude, plot::Axes* ax) {
   // Branch 0 is the one continued from the start; branches k > 0 were switched onto at a period
   // doubling (the summary's cascade lists where), each in its own colour.
   const auto bi = Column(br, "branch"), per = Column(br, "period");
-  const nlohmann::json cascade = sum.value("cascade", nlohmann::json::array());
   const nlohmann::json& drive = result.value("drive", nlohmann::json::object());
   const bool equal =
       std::abs(drive.value("amplitude_1_a", 0.0) - drive.value("amplitude_2_a", 1.0)) < 1e-12;
@@ -235,13 +238,13 @@ void AddBranchEvents(const std::filesystem::path& dir, const nlohmann::json& res
 // `over`, the brute-force maxima of that bifurcation experiment over the branch's range.
 void BranchPanel(const std::filesystem::path& dir, const nlohmann::json& result,
                  const RenderSpec& r, const std::string&, plot::Axes* ax) {
-  const nlohmann::json& sum = result["analysis"]["summary"];
-  const std::string param = sum.value("parameter", "frequency_hz");
+  const ContinuationSummary sum = SummaryOf<ContinuationSummary>(result);
+  const std::string param = sum.parameter;
   const Table br = ReadTable(dir, result, tables::ContinuationBranch(param));
   // Over a harmonic balance (Fig 13) the branch is drawn as its f/2 amplitude θm, as the balance
   // and the simulations beneath it are; otherwise as max θ over the brute-force maxima.
   std::filesystem::path bdir;
-  const nlohmann::json bal = DrawnOverResult(dir, result, "balance", &bdir);
+  const nlohmann::json bal = DrawnOverResult(dir, sum.over, "balance", &bdir);
   const bool amplitude = !bal.is_null();
   const std::string ycol = amplitude ? "theta_half_rad" : "theta_max_rad";
   const auto x = Column(br, param), y = Column(br, ycol), st = Column(br, "stable");
@@ -250,12 +253,12 @@ void BranchPanel(const std::filesystem::path& dir, const nlohmann::json& result,
                     "': the branch has no points");
   const auto [lo_it, hi_it] = std::minmax_element(x.begin(), x.end());
   const double lo = *lo_it, hi = *hi_it, pad = 0.02 * std::max(hi - lo, 1e-9);
-  const std::string over = sum.value("over", std::string());
+  const std::string over = sum.over.value_or("");
   std::filesystem::path odir;
-  const nlohmann::json o = DrawnOverResult(dir, result, "maxima", &odir);
+  const nlohmann::json o = DrawnOverResult(dir, sum.over, "maxima", &odir);
   if (amplitude) BalancePanel(bdir, bal, r, ax);
   if (!o.is_null()) AddBruteForceMaxima(odir, o, param, over, lo, hi, pad, ax);
-  AddBranches(br, x, y, st, result, r, param, amplitude, ax);
+  AddBranches(br, x, y, st, result, sum.cascade, r, param, amplitude, ax);
   if (HasTable(result, "branch_events")) AddBranchEvents(dir, result, param, ycol, ax);
   ax->legend = plot::LegendLocation::kBest;
   ax->title = DriveTitle(result, param);
@@ -268,17 +271,17 @@ void BranchPanel(const std::filesystem::path& dir, const nlohmann::json& result,
 // per orbit period, each with a dark edge so that it shows on every class colour.
 void CurvesPanel(const std::filesystem::path& dir, const nlohmann::json& result,
                  const RenderSpec& r, const std::string&, plot::Axes* ax) {
-  const nlohmann::json& sum = result["analysis"]["summary"];
+  const BifurcationCurvesSummary sum = SummaryOf<BifurcationCurvesSummary>(result);
   std::filesystem::path odir;
-  const nlohmann::json o = DrawnOverResult(dir, result, "map", &odir);
+  const nlohmann::json o = DrawnOverResult(dir, sum.over, "map", &odir);
   const bool drawn_over = !o.is_null();
   if (drawn_over) PeriodMapPanel(odir, o, r, ax);
   const Table pts = ReadTable(dir, result, tables::kCurvePoints);
   const auto curve = Column(pts, "curve"), kind = Column(pts, "kind"), per = Column(pts, "period"),
              f = Column(pts, "frequency_hz"), a = Column(pts, "amplitude_a");
   // The box the curves were followed in: a curve's last step may end past it; it is cut there.
-  const nlohmann::json fb = sum.value("frequency_hz", nlohmann::json::array({0.0, 1e9}));
-  const nlohmann::json ab = sum.value("amplitude_a", nlohmann::json::array({0.0, 1e9}));
+  const nlohmann::json& fb = sum.frequency_hz;
+  const nlohmann::json& ab = sum.amplitude_a;
   const double x0 = ab[0], x1 = ab[1], y0 = fb[0], y1 = fb[1];
   const auto inside = [&](double x, double y) { return x >= x0 && x <= x1 && y >= y0 && y <= y1; };
   // Inks legible on the legend's white and, with their dark edge, on every class colour.
@@ -374,10 +377,11 @@ void AddEventMultipliers(const std::filesystem::path& dir, const nlohmann::json&
 }
 
 // The multipliers of every point of a continued branch (stable, unstable) and of its bifurcation
-// points; `sum`: the experiment's summary.
+// points.
 void BranchMultipliers(const std::filesystem::path& dir, const nlohmann::json& result,
-                       const nlohmann::json& sum, const RenderSpec& r, plot::Axes* ax) {
-  const std::string param = sum.value("parameter", "frequency_hz");
+                       const RenderSpec& r, plot::Axes* ax) {
+  const ContinuationSummary sum = SummaryOf<ContinuationSummary>(result);
+  const std::string& param = sum.parameter;
   const Table br = ReadTable(dir, result, tables::ContinuationBranch(param));
   const auto st = Column(br, "stable");
   plot::Scatter s{.shape = plot::MarkerShape::kCircle,
@@ -410,8 +414,7 @@ void BranchMultipliers(const std::filesystem::path& dir, const nlohmann::json& r
   if (!u.x.empty()) ax->Add(u);
   if (HasTable(result, "branch_events")) AddEventMultipliers(dir, result, param, ax);
   ax->title = DriveTitle(result, param) + ", " + ParameterLabel(param) + " " +
-              Num(sum["covered"][0].get<double>(), 4) + "–" +
-              Num(sum["covered"][1].get<double>(), 4);
+              Num(sum.covered[0].get<double>(), 4) + "–" + Num(sum.covered[1].get<double>(), 4);
 }
 
 // The multipliers of every orbit found by shooting, one series per period and stability.
@@ -454,14 +457,14 @@ void OrbitMultipliers(const std::filesystem::path& dir, const nlohmann::json& re
 }
 
 // Floquet multipliers in the complex plane with the unit circle: every point of a continued
-// branch (stable, unstable) and its bifurcation points; or every orbit found by shooting.
+// branch (stable, unstable) and its bifurcation points (`branch`); or every orbit found by
+// shooting.
+template <bool branch>
 void MultipliersPanel(const std::filesystem::path& dir, const nlohmann::json& result,
                       const RenderSpec& r, const std::string&, plot::Axes* ax) {
   UnitCircle(ax);
-  const std::string kind = result["analysis"].value("kind", std::string());
-  const nlohmann::json& sum = result["analysis"]["summary"];
-  if (kind == "continuation")
-    BranchMultipliers(dir, result, sum, r, ax);
+  if (branch)
+    BranchMultipliers(dir, result, r, ax);
   else
     OrbitMultipliers(dir, result, r, ax);
   ax->legend = plot::LegendLocation::kBest;
@@ -598,12 +601,12 @@ void MultiplierModuliPanel(const std::filesystem::path& dir, const nlohmann::jso
 }
 
 constexpr PanelEntry kOrbitPanels[] = {
-    {"periodic_orbit", "multipliers", MultipliersPanel},
+    {"periodic_orbit", "multipliers", MultipliersPanel<false>},
     {"periodic_orbit", "orbit", OrbitPanel},
     {"periodic_orbit", "orbits_on_attractor", OrbitsOnAttractorPanel},
     {"periodic_orbit", "multiplier_moduli", MultiplierModuliPanel},
     {"continuation", "branch", BranchPanel},
-    {"continuation", "multipliers", MultipliersPanel},
+    {"continuation", "multipliers", MultipliersPanel<true>},
     {"bifurcation_curves", "curves", CurvesPanel},
 };
 

@@ -48,13 +48,12 @@ bool HasTable(const nlohmann::json& result, const std::string& name) {
 }
 
 // The constant currents of the drive as a panel title, e.g. "I₁ = −1 A, I₂ = 1 A".
-std::string CurrentsTitle(const nlohmann::json& result, bool only_fixed) {
+std::string CurrentsTitle(const nlohmann::json& result, const std::string& swept) {
   const nlohmann::json& d = result.value("drive", nlohmann::json::object());
   if (d.value("kind", "") != "constant") return "";
   const std::string i1 = "I<sub>1</sub> = " + Num(d.value("current_1_a", 0.0)) + " A";
   const std::string i2 = "I<sub>2</sub> = " + Num(d.value("current_2_a", 0.0)) + " A";
-  if (!only_fixed) return i1 + ", " + i2;
-  const std::string swept = result["analysis"]["summary"].value("parameter", "current_2_a");
+  if (swept.empty()) return i1 + ", " + i2;
   return swept == "current_2_a" ? i1 : i2;
 }
 

@@ -39,8 +39,9 @@ Table ReadTable(const std::filesystem::path& dir, const nlohmann::json& result,
 Table ReadTable(const std::filesystem::path& dir, const nlohmann::json& result,
                 const TableSchema& schema);
 bool HasTable(const nlohmann::json& result, const std::string& name);
-// The constant currents of the drive as a panel title, e.g. "I₁ = −1 A, I₂ = 1 A".
-std::string CurrentsTitle(const nlohmann::json& result, bool only_fixed);
+// The constant currents of the drive as a panel title, e.g. "I₁ = −1 A, I₂ = 1 A"; with `swept`
+// (current_1_a or current_2_a, a sweep's parameter) only the other one.
+std::string CurrentsTitle(const nlohmann::json& result, const std::string& swept = "");
 // Series `index` of a figure kind: the spec's colour when it names one, else `fallback`.
 plot::Rgba SeriesColor(const RenderSpec& r, std::size_t index, plot::Rgba fallback);
 // The colour of initial state k of a forced response (Fig 9's black, blue, magenta, green…).
@@ -48,8 +49,12 @@ plot::Rgba ResponseColor(const RenderSpec& r, std::size_t k);
 // Rows of `table` whose column `key` equals `value`, as columns.
 std::vector<std::vector<double>> Select(const Table& t, const std::string& key, double value,
                                         const std::vector<std::string>& columns);
+// Whose responses a forced panel draws: a simulation (forced_response), the virtual rig's runs or
+// a user's logs.
+enum class ForcedSource { kSimulation, kRig, kLogs };
 // "f = 1.35 Hz, Im = 1 A, φ = 0" (and the rig's and logs' variants); forced_panels.cpp.
-std::string ForcedTitle(const nlohmann::json& result);
+std::string ForcedTitle(const nlohmann::json& result,
+                        ForcedSource source = ForcedSource::kSimulation);
 // The axis labels (the spec's when it names them, else these), the spec's limits and title.
 void ApplyAxes(const RenderSpec& r, const std::string& x_label, const std::string& y_label,
                plot::Axes* ax);

@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "core/analysis/summaries/quasi_static.hpp"
+#include "core/analysis/summaries/summary_of.hpp"
 #include "core/analysis/tables.hpp"
 #include "core/io/csv.hpp"
 #include "renderers/figures/panels.hpp"
@@ -16,24 +18,35 @@ namespace magpend::figures {
 namespace {
 using namespace detail;
 
-// The models' labels, from the agreement of the experiment's result.
-std::vector<std::string> ModelLabels(const nlohmann::json& result) {
-  std::vector<std::string> out;
-  for (const auto& m : result["analysis"]["summary"].value("agreement", nlohmann::json::array()))
-    out.push_back(m.value("model", std::string("model")));
-  return out;
+// What the panels of both kinds read of their summaries: the swept and the held current, the
+// experiment's source and the models compared.
+struct HeldSweep {
+  std::string parameter, source;
+  double held_current_a = 0.0;
+  std::vector<std::string> models;  // labels, from the agreement
+};
+
+template <class Summary>
+HeldSweep HeldSweepOf(const nlohmann::json& result) {
+  const Summary s = SummaryOf<Summary>(result);
+  HeldSweep h{.parameter = s.parameter,
+              .source = s.source,
+              .held_current_a = s.held_current_a,
+              .models = {}};
+  for (const auto& m : s.agreement) h.models.push_back(m.value("model", std::string("model")));
+  return h;
 }
 
 // The compared models' equilibria (stable: dots; unstable: faded crosses) or, for `quantity`
 // "re"/"hz", their stable equilibria's slowest real part or frequency.
 void ModelEquilibriaSeries(const std::filesystem::path& dir, const nlohmann::json& result,
-                           const RenderSpec& r, const std::string& quantity, plot::Axes* ax) {
+                           const std::vector<std::string>& labels, const RenderSpec& r,
+                           const std::string& quantity, plot::Axes* ax) {
   const Table eq = ReadTable(dir, result, tables::kModelEquilibria);
   const auto model = Column(eq, "model"), c = Column(eq, "current_a"), th = Column(eq, "theta_rad"),
              st = Column(eq, "stable"), re1 = Column(eq, "eig1_re_per_s"),
              re2 = Column(eq, "eig2_re_per_s"), im1 = Column(eq, "eig1_im_per_s"),
              im2 = Column(eq, "eig2_im_per_s");
-  const std::vector<std::string> labels = ModelLabels(result);
   const plot::Rgba palette[] = {plot::colors::kBlack, kApproximate, plot::colors::kGrey};
   for (std::size_t m = 0; m < labels.size(); ++m) {
     const plot::Rgba col = SeriesColor(r, m, palette[std::min<std::size_t>(m, 2)]);
@@ -64,25 +77,22 @@ void ModelEquilibriaSeries(const std::filesystem::path& dir, const nlohmann::jso
   }
 }
 
-std::string SweptLabel(const nlohmann::json& result) {
-  return result["analysis"]["summary"].value("parameter", "") == "current_1_a"
-             ? "I<sub>1</sub> (A)"
-             : "I<sub>2</sub> (A)";
+std::string SweptLabel(const HeldSweep& h) {
+  return h.parameter == "current_1_a" ? "I<sub>1</sub> (A)" : "I<sub>2</sub> (A)";
 }
 
-std::string HeldTitle(const nlohmann::json& result) {
-  const auto& sm = result["analysis"]["summary"];
-  const bool coil_1 = sm.value("parameter", "") == "current_1_a";
-  return std::string(coil_1 ? "I<sub>2</sub> = " : "I<sub>1</sub> = ") +
-         Num(sm.value("held_current_a", 0.0)) +
-         " A, experiment: " + (sm.value("source", "") == "rig" ? "virtual rig" : "logs");
+std::string HeldTitle(const HeldSweep& h) {
+  const bool coil_1 = h.parameter == "current_1_a";
+  return std::string(coil_1 ? "I<sub>2</sub> = " : "I<sub>1</sub> = ") + Num(h.held_current_a) +
+         " A, experiment: " + (h.source == "rig" ? "virtual rig" : "logs");
 }
 
 // Fig 2's experiment: the ramp's settled windows (rising ▲, falling ◆) and its jumps (dashed)
 // over the models' equilibria.
 void RampPanel(const std::filesystem::path& dir, const nlohmann::json& result, const RenderSpec& r,
                const std::string&, plot::Axes* ax) {
-  ModelEquilibriaSeries(dir, result, r, "theta", ax);
+  const HeldSweep h = HeldSweepOf<EquilibriumRampSummary>(result);
+  ModelEquilibriaSeries(dir, result, h.models, r, "theta", ax);
   const Table ramp = ReadTable(dir, result, tables::kRamp);
   const auto c = Column(ramp, "current_a"), th = Column(ramp, "theta_rad"),
              dir_ = Column(ramp, "direction"), settled = Column(ramp, "settled");
@@ -117,8 +127,8 @@ void RampPanel(const std::filesystem::path& dir, const nlohmann::json& result, c
   }
   ax->legend = plot::LegendLocation::kBest;
   ax->x.margin = 0.02;
-  ax->title = HeldTitle(result);
-  ApplyAxes(r, SweptLabel(result), "θ (rad)", ax);
+  ax->title = HeldTitle(h);
+  ApplyAxes(r, SweptLabel(h), "θ (rad)", ax);
 }
 
 // Fig 3's experiment: the free decays' fitted σ (decay_rates) or ω/2π (decay_frequencies) over the
@@ -126,7 +136,8 @@ void RampPanel(const std::filesystem::path& dir, const nlohmann::json& result, c
 void DecayPanel(const std::filesystem::path& dir, const nlohmann::json& result, const RenderSpec& r,
                 const std::string& f, plot::Axes* ax) {
   const bool rates = f == "decay_rates";
-  ModelEquilibriaSeries(dir, result, r, rates ? "re" : "hz", ax);
+  const HeldSweep h = HeldSweepOf<SmallOscillationsSummary>(result);
+  ModelEquilibriaSeries(dir, result, h.models, r, rates ? "re" : "hz", ax);
   const Table d = ReadTable(dir, result, tables::kDecays);
   const auto c = Column(d, "current_a"), re = Column(d, "re_per_s"), im = Column(d, "im_per_s"),
              dd = Column(d, "direction"), ok = Column(d, "ok");
@@ -149,8 +160,8 @@ void DecayPanel(const std::filesystem::path& dir, const nlohmann::json& result, 
   ax->legend = plot::LegendLocation::kBest;
   ax->x.margin = 0.04;
   ax->y.margin = 0.08;
-  ax->title = HeldTitle(result);
-  ApplyAxes(r, SweptLabel(result),
+  ax->title = HeldTitle(h);
+  ApplyAxes(r, SweptLabel(h),
             rates ? "Re λ (s<sup>−1</sup>) of stable equilibria" : "Im λ / 2π (Hz)", ax);
 }
 

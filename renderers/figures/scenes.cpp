@@ -10,6 +10,8 @@
 #include <stdexcept>
 
 #include "core/analysis/strobe.hpp"
+#include "core/analysis/summaries/constant.hpp"
+#include "core/analysis/summaries/summary_of.hpp"
 #include "core/analysis/tables.hpp"
 #include "core/io/atomic_file.hpp"
 #include "core/model/drive.hpp"
@@ -267,7 +269,7 @@ void AddHintLegend(plot::Axes* ax) {
 
 void RigViewPanel(const nlohmann::json& result, const RenderSpec& r, plot::Axes* ax) {
   const scene::RigGeometry g = Geometry(result);
-  const double theta = result["analysis"]["summary"].value("theta_rad", 0.0);
+  const double theta = SummaryOf<RigViewSummary>(result).theta_rad;
   const Currents c = CurrentsAt(result, 0.0);
   const PanelSize ps = Size(r);
   scene::RigStyle st = Style(r);

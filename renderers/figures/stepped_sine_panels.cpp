@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "core/analysis/summaries/stepped_sine.hpp"
+#include "core/analysis/summaries/summary_of.hpp"
 #include "core/analysis/tables.hpp"
 #include "core/io/csv.hpp"
 #include "renderers/figures/panels.hpp"
@@ -19,9 +21,8 @@ using namespace detail;
 // through the same protocol (sources 1..), in one sweep direction (maxima_up / maxima_down: the
 // local maxima of θ against f) or both (amplitude: θm against Im over the balance curves).
 std::string SteppedTitle(const nlohmann::json& result) {
-  const auto& sm = result["analysis"]["summary"];
   const nlohmann::json& d = result.value("drive", nlohmann::json::object());
-  const bool freq = sm.value("parameter", "") == "frequency_hz";
+  const bool freq = SummaryOf<SteppedSineSummary>(result).parameter == "frequency_hz";
   const std::string fixed = freq ? "I<sub>m</sub> = " + Num(d.value("amplitude_1_a", 0.0)) + " A"
                                  : "f = " + Num(d.value("frequency_hz", 0.0)) + " Hz";
   return fixed + ", α = " + AngleText(result["parameters"]["alpha_rad"].value("value", 0.0)) +
@@ -30,7 +31,7 @@ std::string SteppedTitle(const nlohmann::json& result) {
 
 std::vector<std::string> SteppedSources(const nlohmann::json& result) {
   std::vector<std::string> out;
-  for (const auto& s : result["analysis"]["summary"].value("sources", nlohmann::json::array()))
+  for (const auto& s : SummaryOf<SteppedSineSummary>(result).sources)
     out.push_back(s.get<std::string>());
   return out;
 }
@@ -44,7 +45,7 @@ void SteppedMaximaPanel(const std::filesystem::path& dir, const nlohmann::json& 
   const auto src = Column(mx, "source"), dirn = Column(mx, "direction"), x = Column(mx, "value"),
              y = Column(mx, "theta_max_rad");
   const std::vector<std::string> sources = SteppedSources(result);
-  const bool freq = result["analysis"]["summary"].value("parameter", "") == "frequency_hz";
+  const bool freq = SummaryOf<SteppedSineSummary>(result).parameter == "frequency_hz";
   const std::string way = want > 0 ? ", rising" : ", falling";
   // Models first (small dots), the experiment on top.
   for (std::size_t s = sources.size(); s-- > 0;) {
@@ -76,7 +77,7 @@ void SteppedMaximaPanel(const std::filesystem::path& dir, const nlohmann::json& 
 
 void SteppedAmplitudePanel(const std::filesystem::path& dir, const nlohmann::json& result,
                            const RenderSpec& r, const std::string&, plot::Axes* ax) {
-  const bool freq = result["analysis"]["summary"].value("parameter", "") == "frequency_hz";
+  const bool freq = SummaryOf<SteppedSineSummary>(result).parameter == "frequency_hz";
   if (HasTable(result, tables::kSineBalance.name)) {
     const Table bal = ReadTable(dir, result, tables::kSineBalance);
     const auto a = Column(bal, "amplitude_a"), k = Column(bal, "kind"),

@@ -166,10 +166,14 @@ TEST(ReportFits, TheFitTableShowsOffsetCoilAnglesIntervalMethodAndResidualToNois
   const TrajectoryFitResult r =
       FitTrajectories(ModelKind::kFitted, PaperParameters(), {test::MakeSyntheticLog(run)}, o);
   ASSERT_TRUE(r.ok) << r.message;
+  // The summary as the fit kind writes it: the fit's own keys and the kind's (FitSummary).
+  nlohmann::json summary = r.ToJson();
+  summary["id"] = "fit_x";
+  summary["sources"] = nlohmann::json::array();
+  summary["against_rig_truth"] = nlohmann::json::object();
   report::Entry e;
   e.id = "fit_x";
-  e.r = {
-      {"status", "ok"}, {"model", "2"}, {"analysis", {{"kind", "fit"}, {"summary", r.ToJson()}}}};
+  e.r = {{"status", "ok"}, {"model", "2"}, {"analysis", {{"kind", "fit"}, {"summary", summary}}}};
   e.role = report::RoleOf(ReportRoles(), "fit");
   const std::vector<report::Entry> entries = {e};
   const std::string html = report::WriteHtml(

@@ -107,5 +107,27 @@ TEST(Kinds, TheDriveAKindNeedsIsEnforced) {
   }
 }
 
+TEST(Kinds, EveryKindDeclaresItsSummaryAndTheCheckRefusesAnyOther) {
+  const auto schemas = SummarySchemas();
+  ASSERT_EQ(schemas.size(), AnalysisKindNames().size());
+  for (const auto& [kind, schema] : schemas) {
+    SCOPED_TRACE(kind);
+    EXPECT_EQ(schema["additionalProperties"], false);
+    EXPECT_FALSE(schema["properties"].empty());
+    for (const auto& [key, p] : schema["properties"].items())
+      EXPECT_FALSE(p.value("description", std::string()).empty()) << key;
+    for (const auto& key : schema["required"]) EXPECT_TRUE(schema["properties"].contains(key));
+    // The runner's check of a run's summary: an empty object lacks a required key, an
+    // undeclared key is refused, both by name.
+    const AnalysisSpec spec = Sample(kind).analysis;
+    const std::string empty = SummaryMismatch(spec, nlohmann::json::object());
+    if (!schema["required"].empty()) {
+      EXPECT_NE(empty.find("lacks its key"), std::string::npos) << empty;
+    }
+    const std::string extra = SummaryMismatch(spec, {{"no_such_key", 1}});
+    EXPECT_NE(extra.find("kind " + kind), std::string::npos) << extra;
+  }
+}
+
 }  // namespace
 }  // namespace magpend
