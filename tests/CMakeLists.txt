@@ -94,3 +94,11 @@ add_test(NAME Independent.LogsOfOtherSoftwareAreFittedWithinTheirIntervals
                  ${CMAKE_CURRENT_BINARY_DIR}/independent)
 set_tests_properties(Independent.LogsOfOtherSoftwareAreFittedWithinTheirIntervals
                      PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
+
+# The foreign logs that tests/io reads (an Arduino's capture, a DAQ export, a spreadsheet's, LVM
+# appends) are what tests/independent/foreign_logs.py writes from its own pendulum.
+add_test(NAME Independent.ForeignLogsAreTheGeneratorsOutput
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/independent/foreign_logs.sh
+                 ${CMAKE_CURRENT_BINARY_DIR}/foreign-logs)
+set_tests_properties(Independent.ForeignLogsAreTheGeneratorsOutput
+                     PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 60)
