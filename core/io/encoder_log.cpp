@@ -110,7 +110,7 @@ void CheckRate(const EncoderLog& log, const SampleCheck& c) {
   const double header = 1.0 / log.sample_rate_hz;
   if (std::abs(header - median) <= std::max(3.0 * jitter, 1e-3 * median)) return;
   ThrowLogError(c.file, c.rate_line,
-                "the header's " + c.rate_source + " (an interval of " + Str(header) +
+                c.rate_source + " (an interval of " + Str(header) +
                     " s) disagrees with the time column, whose samples are " + Str(median) +
                     " s apart (" + Str(1.0 / median) + " Hz: the median of " +
                     std::to_string(steps.size()) + " intervals, jitter " + Str(jitter, 3) +
@@ -422,8 +422,8 @@ EncoderLog ParseEncoderLog(const std::string& input, const std::string& file) {
   CheckSamples(&log, SampleCheck{.file = file,
                                  .lines = row_lines,
                                  .rate_line = key_lines["sample_rate_hz"],
-                                 .rate_source =
-                                     "sample_rate_hz = " + log.metadata["sample_rate_hz"] + " Hz"});
+                                 .rate_source = "the header's sample_rate_hz = " +
+                                                log.metadata["sample_rate_hz"] + " Hz"});
   return log;
 }
 

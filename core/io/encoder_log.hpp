@@ -107,7 +107,7 @@ struct SampleCheck {
   std::string file;
   std::vector<int> lines;   // the file line of each sample
   int rate_line = 1;        // the header line that gave log->sample_rate_hz
-  std::string rate_source;  // how the header gave it, e.g. "sample_rate_hz = 1000 Hz"
+  std::string rate_source;  // what gave it, e.g. "the header's sample_rate_hz = 1000 Hz"
   bool check_rate = true;   // false when the time column is derived from the rate itself
 };
 void CheckSamples(EncoderLog* log, const SampleCheck& check);

@@ -131,7 +131,7 @@ class Parser {
   std::string ChannelList(const Segment& s) const;
   int Resolve(const Segment& s, const std::string& choice, const std::string& role,
               bool required) const;
-  void CheckCounts(const Segment& s) const;
+  void CheckCounts(const Segment& s);
 
   std::string file_;
   LvmChannels opt_;
@@ -143,6 +143,7 @@ class Parser {
   bool absolute_ = false;
   std::map<std::string, std::string> meta_;
   std::vector<Segment> segments_;
+  std::vector<std::string> notes_;  // appended blocks, a file cut short
 };
 
 std::string Parser::Text(std::size_t k) const {
@@ -405,9 +406,37 @@ void Parser::Row(std::size_t k, Segment* s) {
 }
 
 // X_Columns No: each channel's k-th sample at X0 + k·Delta_X (a segment without its own header
-// goes on from the previous one's last sample).
+// goes on from the previous one's last sample). Rows beyond a channel's Samples are further
+// blocks of Samples rows under the same header (LabVIEW appending with one header only): with
+// X_Columns No their times go on by Delta_X, which is X0 advanced by Samples·Delta_X a block;
+// with X columns the times are the file's, unless a block's X values start again (at or before
+// the block before it ends): then each such block b (from 0) is moved by b·Samples·Delta_X.
 void Parser::Times(Segment* s, const Segment* previous) {
-  if (x_ != XColumns::kNo) return;
+  if (x_ != XColumns::kNo) {
+    int restarted = 0;
+    for (Channel& c : s->channels) {
+      if (c.declared <= 0 || static_cast<long>(c.times.size()) <= c.declared || !(c.delta_x > 0))
+        continue;
+      const auto block = static_cast<std::size_t>(c.declared);
+      int moved = 0;
+      for (std::size_t b = 1; b * block < c.times.size(); ++b) {
+        const std::size_t first = b * block;
+        if (c.times[first] > c.times[first - 1]) continue;
+        const double shift = static_cast<double>(first) * c.delta_x;
+        for (std::size_t k = first; k < std::min(first + block, c.times.size()); ++k)
+          c.times[k] += shift;
+        ++moved;
+      }
+      restarted = std::max(restarted, moved);
+    }
+    if (restarted > 0)
+      notes_.push_back(file_ + ":" + std::to_string(s->heading_line) + ": segment " +
+                       std::to_string(s->number) + ": the X values of " +
+                       std::to_string(restarted) +
+                       " appended block(s) start again; each is taken to follow the block before "
+                       "it (its X values moved by its first sample's index times Delta_X)");
+    return;
+  }
   for (std::size_t j = 0; j < s->channels.size(); ++j) {
     Channel& c = s->channels[j];
     if (!c.has_x0 && previous != nullptr && j < previous->channels.size()) {
@@ -471,14 +500,52 @@ int Parser::Resolve(const Segment& s, const std::string& choice, const std::stri
   return found;
 }
 
-void Parser::CheckCounts(const Segment& s) const {
-  for (const Channel& c : s.channels)
-    if (c.declared >= 0 && c.declared != static_cast<long>(c.values.size()))
+// The rows against the segment header's Samples: more rows are appended blocks of Samples rows
+// each (noted), fewer rows, or a last block short of Samples, a file cut short (noted, read as
+// it is); rows for a channel whose Samples is 0 are refused.
+void Parser::CheckCounts(const Segment& s) {
+  const Channel* appended = nullptr;
+  const Channel* cut = nullptr;
+  for (const Channel& c : s.channels) {
+    if (c.declared < 0 || c.declared == static_cast<long>(c.values.size())) continue;
+    if (c.declared == 0)
       Fail(s.samples_line,
-           "Samples says channel '" + c.name + "' has " + std::to_string(c.declared) +
-               " samples, but the rows of segment " + std::to_string(s.number) + " (lines " +
-               std::to_string(s.first_row_line) + "-" + std::to_string(s.last_row_line) +
-               ") hold " + std::to_string(c.values.size()) + ": the file is cut short or edited");
+           "Samples says channel '" + c.name + "' has 0 samples, but the rows of segment " +
+               std::to_string(s.number) + " (lines " + std::to_string(s.first_row_line) + "-" +
+               std::to_string(s.last_row_line) + ") hold " + std::to_string(c.values.size()) +
+               ": the file is edited");
+    const long n = static_cast<long>(c.values.size());
+    if (n > c.declared && appended == nullptr) appended = &c;
+    if (n % c.declared != 0 && cut == nullptr) cut = &c;
+  }
+  const auto lines = [](const Channel& c, std::size_t from, std::size_t to) {
+    return "lines " + std::to_string(c.lines[from]) + "-" + std::to_string(c.lines[to - 1]);
+  };
+  if (appended != nullptr) {
+    const Channel& c = *appended;
+    const auto block = static_cast<std::size_t>(c.declared);
+    const std::size_t blocks = (c.values.size() + block - 1) / block;
+    notes_.push_back(file_ + ":" + std::to_string(s.samples_line) + ": segment " +
+                     std::to_string(s.number) + " holds " + std::to_string(c.values.size()) +
+                     " samples of channel '" + c.name + "' (" + lines(c, 0, c.values.size()) +
+                     ") under a header whose Samples is " + std::to_string(c.declared) +
+                     ": read as " + std::to_string(blocks) + " blocks of " +
+                     std::to_string(c.declared) +
+                     " under the one header (LabVIEW appending with one header only), in order");
+  }
+  if (cut != nullptr) {
+    const Channel& c = *cut;
+    const auto block = static_cast<std::size_t>(c.declared);
+    const std::size_t from = c.values.size() / block * block;
+    notes_.push_back(
+        file_ + ":" + std::to_string(c.lines.empty() ? s.heading_line : c.lines.back()) +
+        ": warning: the file is cut short: segment " + std::to_string(s.number) +
+        (c.values.size() > block ? "'s last appended block" : "") + " holds " +
+        std::to_string(c.values.size() - from) + " samples of channel '" + c.name + "'" +
+        (c.values.size() > from ? " (" + lines(c, from, c.values.size()) + ")" : "") +
+        ", its header's Samples (line " + std::to_string(s.samples_line) + ") " +
+        std::to_string(c.declared) + "; read as it is");
+  }
 }
 
 EncoderLog Parser::Parse() {
@@ -621,16 +688,37 @@ EncoderLog Parser::Parse() {
                                 Str(delta) + " s: one log has one sample rate");
       if (!std::isfinite(delta)) delta = a.delta_x, delta_line = s->delta_line;
     }
+    // A file cut short may end in a row with some of its cells: the samples read are the
+    // rows that hold every channel used.
+    std::size_t n = a.values.size();
+    const auto cut = [](const Channel& c) {
+      return c.declared > 0 && static_cast<long>(c.values.size()) % c.declared != 0;
+    };
     for (int i : {i1, i2}) {
       if (i < 0) continue;
       const Channel& c = s->channels[static_cast<std::size_t>(i)];
-      if (c.values.size() != a.values.size())
+      const std::size_t m = std::min(n, c.values.size());
+      const Channel& longer = c.values.size() > a.values.size() ? c : a;
+      const bool tail = (cut(a) || cut(c)) && m > 0 && longer.values.size() == m + 1 &&
+                        longer.rows[m] == s->rows - 1;
+      if (c.values.size() != a.values.size() && !tail)
         Fail(s->heading_line, "channel '" + c.name + "' has " + std::to_string(c.values.size()) +
                                   " samples in segment " + std::to_string(s->number) +
                                   ", the angle channel '" + a.name + "' " +
                                   std::to_string(a.values.size()) +
                                   ": angle and currents must be sampled together");
-      for (std::size_t j = 0; j < a.values.size(); ++j) {
+      if (c.values.size() != a.values.size()) {
+        const std::string note = file_ + ":" + std::to_string(longer.lines[m]) +
+                                 ": warning: the last row of segment " + std::to_string(s->number) +
+                                 " is incomplete (the file is cut short): left out";
+        if (notes_.empty() || notes_.back() != note) notes_.push_back(note);
+      }
+      n = std::min(n, m);
+    }
+    for (int i : {i1, i2}) {
+      if (i < 0) continue;
+      const Channel& c = s->channels[static_cast<std::size_t>(i)];
+      for (std::size_t j = 0; j < n; ++j) {
         const double dt = std::isfinite(a.delta_x) ? a.delta_x : 1e-3;
         const bool same = x_ == XColumns::kOne ? c.rows[j] == a.rows[j]
                                                : std::abs(c.times[j] - a.times[j]) <= 0.01 * dt;
@@ -642,7 +730,7 @@ EncoderLog Parser::Parse() {
                                "): angle and currents must be sampled together");
       }
     }
-    for (std::size_t j = 0; j < a.values.size(); ++j) {
+    for (std::size_t j = 0; j < n; ++j) {
       log.t_s.push_back(a.times[j]);
       log.counts.push_back(a.values[j] * to_counts);
       log.i1_a.push_back(i1 >= 0 ? s->channels[static_cast<std::size_t>(i1)].values[j]
@@ -655,6 +743,7 @@ EncoderLog Parser::Parse() {
   if (with_1 != with_2)
     log.notes.push_back(std::string("no channel for coil ") + (with_1 ? "2" : "1") +
                         ": its current is taken as 0 A");
+  log.notes.insert(log.notes.begin(), notes_.begin(), notes_.end());
   if (absolute_ && !log.t_s.empty()) {
     const double t0 = log.t_s.front();
     for (double& t : log.t_s) t -= t0;
@@ -665,7 +754,8 @@ EncoderLog Parser::Parse() {
   if (std::isfinite(delta)) {
     log.sample_rate_hz = 1.0 / delta;
     check.rate_line = delta_line;
-    check.rate_source = "Delta_X = " + Str(delta) + " s of channel '" + angle_name + "'";
+    check.rate_source =
+        "the header's Delta_X = " + Str(delta) + " s of channel '" + angle_name + "'";
     check.check_rate = x_ != XColumns::kNo;
   } else {
     if (log.t_s.size() >= 2) {

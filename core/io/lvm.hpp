@@ -16,8 +16,14 @@
 //     one), a repeated file header (LabVIEW appending to a file) and special blocks
 //     (***Start_Special*** .. ***End_Special***, skipped);
 //   * channels with no samples in a row (empty fields), a trailing Comment column (free text,
-//     never parsed), the Samples counts checked against the rows, CRLF line ends, a UTF-8
-//     byte-order mark;
+//     never parsed), CRLF line ends, a UTF-8 byte-order mark;
+//   * the Samples counts against the rows: more rows are further blocks of Samples rows under the
+//     same header (LabVIEW appending with one header only), read in order and noted: with
+//     X_Columns No each block's X0 is the header's advanced by Samples·Delta_X a block (the k-th
+//     sample of the segment at X0 + k·Delta_X); with X columns the times are the file's, but a
+//     block whose X values start again is moved by its first sample's index times Delta_X.
+//     Fewer rows (or a last block short of Samples) is a file cut short: read with a warning in
+//     the notes naming the lines, a last row without a used channel's cell left out;
 //   * channel names and units in UTF-8 or in the Windows code page of the system that wrote the
 //     file (`encoding`: the file does not say which; names that are not valid UTF-8 are an error
 //     asking for it); messages print names in UTF-8;

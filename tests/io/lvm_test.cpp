@@ -3,13 +3,18 @@
 // CRLF and a byte-order mark, names in a Windows code page, channels by name or index, and every
 // refusal with its file, line and what to do.
 #include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
 #include <numbers>
+#include <sstream>
 #include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
 
 #include "core/io/lvm.hpp"
+#include "core/io/number.hpp"
 
 namespace magpend {
 namespace {
@@ -220,14 +225,108 @@ TEST(Lvm, ReadsChannelsWithNoSamplesAndCountsTheSamples) {
   std::string e = ErrorOf(text, spare);
   EXPECT_NE(e.find("the angle channel 'Spare' has no samples in segment 1"), std::string::npos)
       << e;
-  // Samples that disagree with the rows: the Samples line, the channel and both counts.
-  e = ErrorOf(FileHeader('\t', ".", "One") + SegmentHeader(501, "0", "0.001") + kHeading +
-              Rows(0, 500, "One", "."));
-  EXPECT_EQ(e.rfind("run.lvm:13: Samples says channel 'Angle' has 501 samples, but the rows of "
-                    "segment 1 (lines 20-519) hold 500",
+  // Fewer rows than Samples: the file is cut short, read with a warning naming the lines.
+  const EncoderLog cut = ParseLvm(FileHeader('\t', ".", "One") + SegmentHeader(501, "0", "0.001") +
+                                      kHeading + Rows(0, 500, "One", "."),
+                                  "run.lvm", Channels());
+  ExpectSwing(cut, 500);
+  ASSERT_FALSE(cut.notes.empty());
+  EXPECT_EQ(cut.notes[0],
+            "run.lvm:519: warning: the file is cut short: segment 1 holds 500 samples of channel "
+            "'Angle' (lines 20-519), its header's Samples (line 13) 501; read as it is");
+  // Rows for a channel whose Samples is 0 are refused.
+  e = ErrorOf(FileHeader('\t', ".", "One") + SegmentHeader(0, "0", "0.001") + kHeading +
+              Rows(0, 5, "One", "."));
+  EXPECT_EQ(e.rfind("run.lvm:13: Samples says channel 'Angle' has 0 samples, but the rows of "
+                    "segment 1 (lines 20-24) hold 5: the file is edited",
                     0),
             0u)
       << e;
+}
+
+TEST(Lvm, RowsBeyondSamplesAreBlocksAppendedUnderOneHeader) {
+  // X_Columns No: the blocks' times go on from X0 by Delta_X.
+  const EncoderLog no = ParseLvm(FileHeader('\t', ".", "No") + SegmentHeader(200, "0", "0.001") +
+                                     kHeading + Rows(0, 500, "No", "."),
+                                 "run.lvm", Channels());
+  ExpectSwing(no, 500);
+  ASSERT_EQ(no.notes.size(), 2u);
+  EXPECT_EQ(no.notes[0],
+            "run.lvm:13: segment 1 holds 500 samples of channel 'Angle' (lines 20-519) under a "
+            "header whose Samples is 200: read as 3 blocks of 200 under the one header (LabVIEW "
+            "appending with one header only), in order");
+  EXPECT_EQ(no.notes[1],
+            "run.lvm:519: warning: the file is cut short: segment 1's last appended block holds "
+            "100 samples of channel 'Angle' (lines 420-519), its header's Samples (line 13) 200; "
+            "read as it is");
+  // X_Columns One with each block's X values starting again at X0: moved to follow on.
+  std::string rows;
+  for (int b = 0; b < 3; ++b) {
+    std::string block = Rows(b * 100, 100, "One", ".");
+    // The X values as the block's own: from 0.
+    std::string shifted;
+    std::istringstream in(block);
+    int k = 0;
+    for (std::string line; std::getline(in, line); ++k) {
+      char t[32];
+      std::snprintf(t, sizeof t, "%.6f", k * 1e-3);
+      shifted += t + line.substr(line.find('\t')) + "\n";
+    }
+    rows += shifted;
+  }
+  const EncoderLog one =
+      ParseLvm(FileHeader('\t', ".", "One") + SegmentHeader(100, "0", "0.001") + kHeading + rows,
+               "run.lvm", Channels());
+  ExpectSwing(one, 300);
+  EXPECT_EQ(one.notes.at(0),
+            "run.lvm:19: segment 1: the X values of 2 appended block(s) start again; each is "
+            "taken to follow the block before it (its X values moved by its first sample's index "
+            "times Delta_X)");
+}
+
+// Logs written by tests/independent/foreign_logs.py from a known swing.
+const std::filesystem::path kForeign =
+    std::filesystem::path(MAGPEND_SOURCE_DIR) / "tests" / "independent" / "foreign_logs";
+
+void ExpectForeignTruth(const EncoderLog& log, const std::string& name) {
+  std::ifstream in(kForeign / (name + ".truth.csv"));
+  std::string line;
+  std::getline(in, line);
+  std::size_t k = 0;
+  const std::vector<double> theta = log.ThetaRad();
+  for (; std::getline(in, line); ++k) {
+    ASSERT_LT(k, log.t_s.size()) << name;
+    const auto comma = line.find(',');
+    EXPECT_NEAR(log.t_s[k], *ParseNumber(line.substr(0, comma)), 1e-9) << name << " " << k;
+    // Rounded counts: within half a count.
+    EXPECT_NEAR(theta[k], *ParseNumber(line.substr(comma + 1)), 0.5 * 2 * std::numbers::pi / 4000)
+        << name << " " << k;
+  }
+  EXPECT_EQ(k, log.t_s.size()) << name;
+}
+
+TEST(Lvm, ReadsLabViewsOneHeaderAppendsAndATruncatedFileFromIndependentCode) {
+  const LvmChannels ch = Channels();
+  const EncoderLog no = ReadLvm(kForeign / "append.lvm", ch);
+  ExpectForeignTruth(no, "append");
+  EXPECT_NE(no.notes.at(0).find("read as 3 blocks of 100 under the one header"), std::string::npos)
+      << no.notes.at(0);
+  const EncoderLog one = ReadLvm(kForeign / "append_x.lvm", ch);
+  ExpectForeignTruth(one, "append_x");
+  EXPECT_NE(one.notes.at(0).find("the X values of 2 appended block(s) start again"),
+            std::string::npos)
+      << one.notes.at(0);
+  const EncoderLog cut = ReadLvm(kForeign / "truncated.lvm", ch);
+  ExpectForeignTruth(cut, "truncated");
+  const std::string file = (kForeign / "truncated.lvm").string();
+  ASSERT_EQ(cut.notes.size(), 2u);
+  EXPECT_EQ(cut.notes[0], file +
+                              ":203: warning: the file is cut short: segment 1 holds 180 "
+                              "samples of channel 'Angle' (lines 24-203), its header's Samples "
+                              "(line 15) 250; read as it is");
+  EXPECT_EQ(cut.notes[1], file +
+                              ":203: warning: the last row of segment 1 is incomplete (the "
+                              "file is cut short): left out");
 }
 
 TEST(Lvm, AcceptsCrlfAndAByteOrderMark) {
