@@ -16,6 +16,12 @@ _magpend() {
     --makefile|--log|--trace|--magpend) COMPREPLY=($(compgen -f -- "${cur}")); return ;;
     --profile) COMPREPLY=($(compgen -W "full quick" -- "${cur}")); return ;;
     --model) COMPREPLY=($(compgen -W "1 2 hb" -- "${cur}")); return ;;
+    --angle-unit|--lvm-angle-unit) COMPREPLY=($(compgen -W "counts deg rad" -- "${cur}")); return ;;
+    --time-unit) COMPREPLY=($(compgen -W "s ms" -- "${cur}")); return ;;
+    --delimiter) COMPREPLY=($(compgen -W "comma semicolon tab whitespace" -- "${cur}")); return ;;
+    --decimal) COMPREPLY=($(compgen -W "point comma" -- "${cur}")); return ;;
+    --intervals) COMPREPLY=($(compgen -W "profile linearised" -- "${cur}")); return ;;
+    --lvm-encoding) COMPREPLY=($(compgen -W "utf-8 windows-1250 windows-1252" -- "${cur}")); return ;;
   esac
   local opts=""
   case "${sub}" in
@@ -26,7 +32,12 @@ _magpend() {
     report) opts="--out --report --no-pdf --help" ;;
     probe) opts="--model --alpha --currents --sigma --set --json --frequency --amplitude
                  --amplitudes --phase --ic --help" ;;
-    fit) opts="--log --free --model --set --sigma --segment --window --trace --json --help" ;;
+    fit) opts="--log --free --model --set --sigma --segment --window --trace --json
+               --angle-offset --intervals --lvm-angle --lvm-angle-unit --lvm-current-1
+               --lvm-current-2 --lvm-encoding --lvm-segment --lvm-counts-per-rev --time-column
+               --angle-column --current-1-column --current-2-column --angle-unit --time-unit
+               --counts-per-rev --angle-resolution --sample-rate --delimiter --decimal
+               --skip-lines --skip-non-data --help" ;;
     compare) opts="--diff --json --help" ;;
   esac
   if [[ "${cur}" == -* ]]; then

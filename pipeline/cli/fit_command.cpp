@@ -14,10 +14,15 @@
 
 namespace magpend {
 
-EncoderLog ReadAnyLog(const std::filesystem::path& file, const LvmChannels& lvm) {
+EncoderLog ReadAnyLog(const std::filesystem::path& file, const LvmChannels& lvm,
+                      const TableLogFormat& table) {
   std::string ext = file.extension().string();
   for (auto& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return ext == ".lvm" ? ReadLvm(file, lvm) : ReadEncoderLog(file);
+  if (ext == ".lvm") return ReadLvm(file, lvm);
+  const std::string text = ReadLogText(file);
+  if (IsMagpendLog(text)) return ParseEncoderLog(text, file.string());
+  if (table.Given()) return ParseTableLog(text, file.string(), table);
+  ThrowLogError(file.string(), 1, ForeignTableMessage(text));
 }
 
 namespace {
@@ -48,7 +53,7 @@ TrajectoryFitResult FitLogs(const FitLogRequest& q) {
   if (q.logs.empty()) throw std::invalid_argument("no log given (--log FILE)");
   std::vector<EncoderLog> logs;
   for (const auto& f : q.logs) {
-    logs.push_back(ReadAnyLog(f, q.lvm));
+    logs.push_back(ReadAnyLog(f, q.lvm, q.table));
     logs.back().known_offset_rad = q.angle_offset_rad;
   }
   if (const std::string why = CheckFitWindow(logs, q.options); !why.empty())
@@ -108,7 +113,7 @@ bool LoadLogSources(const std::vector<LogSource>& list, const std::filesystem::p
       } else {
         if (const std::string bad = CheckLogFile(src.file, false); !bad.empty())
           throw LogError(bad);
-        logs->push_back(ReadAnyLog(src.file, src.lvm));
+        logs->push_back(ReadAnyLog(src.file, src.lvm, src.table));
         logs->back().known_offset_rad = src.angle_offset_rad;
         truths->emplace_back(nullptr);
         sources->push_back({{"file", src.file.string()}});

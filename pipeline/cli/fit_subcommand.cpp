@@ -22,6 +22,7 @@ struct FitArgs {
   double segment_s = TrajectoryFitOptions{}.segment_s;
   bool json = false;
   LvmChannels lvm;
+  TableLogFormat table;
   CLI::Option* sigma_option = nullptr;
   CLI::Option* offset_option = nullptr;
 };
@@ -45,6 +46,20 @@ FitLogRequest ParseFitRequest(const FitArgs& o) {
   }
   q.lvm = o.lvm;
   Positive("--lvm-counts-per-rev", q.lvm.counts_per_rev);
+  q.table = o.table;
+  // The delimiter and decimal separator as characters, too.
+  if (q.table.delimiter == ",") q.table.delimiter = "comma";
+  if (q.table.delimiter == ";") q.table.delimiter = "semicolon";
+  if (q.table.decimal == ".") q.table.decimal = "point";
+  if (q.table.decimal == ",") q.table.decimal = "comma";
+  for (const auto& [option, v] : {std::pair{"--counts-per-rev", q.table.counts_per_rev},
+                                  std::pair{"--angle-resolution", q.table.angle_resolution},
+                                  std::pair{"--sample-rate", q.table.sample_rate_hz}})
+    if (v != 0) Positive(option, v);
+  if (q.table.delimiter == "comma" && q.table.decimal == "comma")
+    throw CLI::ValidationError("--decimal",
+                               "comma with --delimiter comma is ambiguous ('1,5': one number or "
+                               "two?)");
   std::stringstream names(o.free);
   for (std::string name; std::getline(names, name, ',');)
     if (!name.empty()) q.options.free.push_back(name);
@@ -79,16 +94,51 @@ int FitAndPrint(const FitArgs& o) {
   return r.ok ? kOk : kComputationFailed;
 }
 
+// A foreign CSV/TSV/text log's format (TableLogFormat; docs/logs.md).
+void AddTableOptions(CLI::App* fit, TableLogFormat* t) {
+  fit->add_option("--time-column", t->time,
+                  "table: the time column, by header name or as #k (the k-th, from 1)");
+  fit->add_option("--angle-column", t->angle, "table: the angle column, by name or as #k");
+  fit->add_option("--current-1-column", t->current_1, "table: coil 1 current column (A)");
+  fit->add_option("--current-2-column", t->current_2, "table: coil 2 current column (A)");
+  fit->add_option("--angle-unit", t->angle_unit, "table: counts, deg or rad")
+      ->check(CLI::IsMember({"counts", "deg", "rad"}))
+      ->capture_default_str();
+  fit->add_option("--time-unit", t->time_unit, "table: s or ms")
+      ->check(CLI::IsMember({"s", "ms"}))
+      ->capture_default_str();
+  AddNumber(fit, "--counts-per-rev", &t->counts_per_rev,
+            "table: encoder counts per revolution (needed for --angle-unit counts)");
+  AddNumber(fit, "--angle-resolution", &t->angle_resolution,
+            "table: the angle's step in its unit (default: read from the data)");
+  AddNumber(fit, "--sample-rate", &t->sample_rate_hz,
+            "table: the sample rate, Hz (needed without --time-column; else checked)");
+  fit->add_option("--delimiter", t->delimiter,
+                  "table: comma, semicolon, tab or whitespace (default: detected)")
+      ->check(CLI::IsMember({"comma", "semicolon", "tab", "whitespace", ",", ";"}));
+  fit->add_option("--decimal", t->decimal, "table: point or comma (default: detected)")
+      ->check(CLI::IsMember({"point", "comma", ".", ","}));
+  fit->add_option("--skip-lines", t->skip_lines, "table: lines to skip at the top")
+      ->check(CLI::NonNegativeNumber);
+  fit->add_flag("--skip-non-data", t->skip_non_data,
+                "table: skip lines that are not data rows (firmware text, blank lines, comments), "
+                "noted");
+}
+
 }  // namespace
 
 Command AddFitCommand(CLI::App& app) {
   auto o = std::make_shared<FitArgs>();
   CLI::App* fit =
-      app.add_subcommand("fit", "Fit model 1 or 2 to encoder logs (magpend CSV or LabVIEW LVM)");
+      app.add_subcommand("fit",
+                         "Fit model 1 or 2 to encoder logs (magpend CSV, LabVIEW LVM or a "
+                         "foreign CSV/TSV/text table)");
   fit->add_option("--model", o->model, "1 or 2")
       ->check(CLI::IsMember({"1", "2"}))
       ->capture_default_str();
-  fit->add_option("--log", o->logs, "log file(s): .csv (magpend log v1) or .lvm")->required();
+  fit->add_option("--log", o->logs,
+                  "log file(s): magpend log v1, .lvm, or a table read with the table options")
+      ->required();
   fit->add_option("--free", o->free,
                   "parameters to fit, comma-separated: J, beta, C, gamma, Mc, Ms, vs, chi, alpha, "
                   "and a, b (model 2) or sigma, epsilon (model 1)")
@@ -126,6 +176,7 @@ Command AddFitCommand(CLI::App& app) {
   AddNumber(fit, "--lvm-counts-per-rev", &o->lvm.counts_per_rev,
             "LVM: encoder counts per revolution")
       ->capture_default_str();
+  AddTableOptions(fit, &o->table);
   return {fit, [o] { return FitAndPrint(*o); }};
 }
 

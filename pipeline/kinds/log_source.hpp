@@ -1,6 +1,6 @@
-// log_source.hpp: a log named by a spec: a rig experiment's runs, or a file (CSV, or LVM with a
-// channel map), with its angle offset when known. Read by spec/read_options, loaded by
-// pipeline/cli/fit_command (LoadLogSources).
+// log_source.hpp: a log named by a spec: a rig experiment's runs, or a file (magpend's CSV, LVM
+// with a channel map, or a foreign table with its format), with its angle offset when known. Read
+// by spec/read_options, loaded by pipeline/cli/fit_command (LoadLogSources).
 #pragma once
 
 #include <filesystem>
@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/io/lvm.hpp"
+#include "core/io/table_log.hpp"
 
 namespace magpend {
 
@@ -17,6 +18,7 @@ struct LogSource {
   std::vector<int> runs;       // ... and which of its runs (empty: all)
   std::filesystem::path file;  // or a log file (relative to the spec's folder)
   LvmChannels lvm;             // for a .lvm file
+  TableLogFormat table;        // for a foreign CSV/TSV/text file (core/io/table_log.hpp)
   // The log's known angle offset (θ_measured − θ), rad: fits hold it fixed, analyses subtract
   // it; without it fits identify the offset and analyses take θ_measured as it is.
   std::optional<double> angle_offset_rad;

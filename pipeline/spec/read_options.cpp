@@ -114,6 +114,41 @@ void ReadResponseClaims(MapReader& m, ResponseClaimSpec* c) {
   cl.Finish();
 }
 
+namespace {
+
+// A logs entry's table section: how a foreign CSV/TSV/text log is read (core/io/table_log.hpp).
+template <class Column>
+void ReadTableFormat(MapReader& l, const Column& column, TableLogFormat* t) {
+  const bool given = l.Has("table");
+  MapReader m = l.TakeMap("table");
+  column(m, "time", &t->time);
+  column(m, "angle", &t->angle);
+  column(m, "current_1", &t->current_1);
+  column(m, "current_2", &t->current_2);
+  if (auto v = m.TakeChoice("angle_unit", {"counts", "deg", "rad"})) t->angle_unit = *v;
+  if (auto v = m.TakeChoice("time_unit", {"s", "ms"})) t->time_unit = *v;
+  t->counts_per_rev = m.TakeNumber("counts_per_rev", t->counts_per_rev, Range{0, 1e9, true});
+  t->angle_resolution = m.TakeNumber("angle_resolution", t->angle_resolution, Range{0, 1e3, true});
+  t->sample_rate_hz = m.TakeNumber("sample_rate_hz", t->sample_rate_hz, Range{0, 1e7, true});
+  if (auto v = m.TakeChoice("delimiter", {"comma", "semicolon", "tab", "whitespace"}))
+    t->delimiter = *v;
+  if (auto v = m.TakeChoice("decimal", {"point", "comma"})) t->decimal = *v;
+  if (auto v = m.TakeInteger("skip_lines", 0, 1000000)) t->skip_lines = static_cast<int>(*v);
+  if (auto v = m.TakeBool("skip_non_data")) t->skip_non_data = *v;
+  if (given && t->angle.empty())
+    m.Error("angle", "required angle column is missing (a name or #k)");
+  if (given && t->angle_unit == "counts" && !(t->counts_per_rev > 0))
+    m.Error("counts_per_rev", "angle_unit counts (the default) needs counts_per_rev");
+  if (given && t->time.empty() && !(t->sample_rate_hz > 0))
+    m.Error("time", "give the time column, or sample_rate_hz for a file without times");
+  if (t->delimiter == "comma" && t->decimal == "comma")
+    m.Error("decimal",
+            "delimiter comma with decimal comma is ambiguous ('1,5': one number or two?)");
+  m.Finish();
+}
+
+}  // namespace
+
 std::vector<LogSource> ReadLogSources(MapReader& m, const ExperimentSpec& s) {
   std::vector<LogSource> out;
   const YAML::Node logs = m.TakeNode("logs");
@@ -141,31 +176,35 @@ std::vector<LogSource> ReadLogSources(MapReader& m, const ExperimentSpec& s) {
     if (l.Has("angle_offset_rad"))
       src.angle_offset_rad = l.TakeNumber("angle_offset_rad", 0.0, Range{-1e6, 1e6});
     MapReader lvm = l.TakeMap("lvm");
-    // A channel by name, or by index: "#2", or a plain YAML integer (2); "2" quoted is a name.
-    const auto channel = [&](const std::string& key, std::string* out) {
-      const YAML::Node n = lvm.TakeNode(key);
+    // A channel or column by name, or by index: "#2", or a plain YAML integer (2); "2" quoted is
+    // a name.
+    const auto channel = [](MapReader& r, const std::string& key, std::string* out) {
+      const YAML::Node n = r.TakeNode(key);
       if (!n.IsDefined()) return;
       if (!n.IsScalar()) {
-        lvm.Error(key, "expected a channel name or index (#2, or 2)");
+        r.Error(key, "expected a name or an index (#2, or 2)");
         return;
       }
       const std::string v = n.Scalar();
       const bool digits = !v.empty() && v.find_first_not_of("0123456789") == std::string::npos;
       *out = n.Tag() == "?" && digits ? "#" + v : v;
-      if (out->empty()) lvm.Error(key, "an empty channel name");
+      if (out->empty()) r.Error(key, "an empty name");
     };
-    channel("angle", &src.lvm.angle);
+    channel(lvm, "angle", &src.lvm.angle);
     if (auto v = lvm.TakeChoice("angle_unit", {"counts", "deg", "rad"})) src.lvm.angle_unit = *v;
-    channel("current_1", &src.lvm.current_1);
-    channel("current_2", &src.lvm.current_2);
+    channel(lvm, "current_1", &src.lvm.current_1);
+    channel(lvm, "current_2", &src.lvm.current_2);
     src.lvm.counts_per_rev =
         lvm.TakeNumber("counts_per_rev", src.lvm.counts_per_rev, Range{0, 1e9, true});
     if (auto v = lvm.TakeChoice("encoding", {"utf-8", "windows-1250", "windows-1252"}))
       src.lvm.encoding = *v;
     if (auto v = lvm.TakeInteger("segment", 0, 1000000)) src.lvm.segment = static_cast<int>(*v);
     lvm.Finish();
+    ReadTableFormat(l, channel, &src.table);
     if (src.experiment.empty() == src.file.empty())
       l.Error("experiment", "give exactly one of experiment (a rig experiment's id) or file");
+    if (src.table.Given() && src.file.extension() == ".lvm")
+      l.Error("table", "a table format is for CSV, TSV and text logs; a .lvm file takes lvm:");
     l.Finish();
     for (const LogSource& o : out)
       if (o.experiment == src.experiment && o.file == src.file &&

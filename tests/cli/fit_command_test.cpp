@@ -114,5 +114,48 @@ TEST_F(FitCommand, TheBinaryPrintsJsonAndExitsNonZeroOnFailure) {
   EXPECT_NE(out.find("bad.csv:1:"), std::string::npos) << out;
 }
 
+TEST_F(FitCommand, ReadAnyLogPicksTheReaderAndAForeignFileNeedsItsFormat) {
+  const fs::path ours = dir_ / "ours.txt", foreign = dir_ / "foreign.csv";
+  WriteFileAtomically(ours,
+                      "# magpend-log: 1\n# encoder_counts_per_rev: 4000\n# sample_rate_hz: 1000\n"
+                      "# drive: none\nt_s,encoder_counts\n0,1\n0.001,2\n0.002,3\n");
+  WriteFileAtomically(foreign, "time;angle\n0,000;1\n0,001;2\n0,002;3\n");
+  EXPECT_EQ(ReadAnyLog(ours, LvmChannels{}, TableLogFormat{}).counts.size(), 3u);
+  try {
+    ReadAnyLog(foreign, LvmChannels{}, TableLogFormat{});
+    ADD_FAILURE() << "a foreign file without a format was read";
+  } catch (const LogError& e) {
+    const std::string m = e.what();
+    EXPECT_EQ(m.rfind(foreign.string() + ":1: not a magpend log (no '# magpend-log: 1' line opens "
+                                         "it) and no table format given: its first line of text "
+                                         "(line 1) is 'time;angle', a header row of 2 columns",
+                      0),
+              0u)
+        << m;
+    EXPECT_NE(m.find("--time-column time --angle-column angle --angle-unit deg"), std::string::npos)
+        << m;
+  }
+  TableLogFormat t;
+  t.time = "time";
+  t.angle = "angle";
+  t.counts_per_rev = 4000;
+  const EncoderLog log = ReadAnyLog(foreign, LvmChannels{}, t);
+  EXPECT_EQ(log.counts, (std::vector<double>{1, 2, 3}));
+  EXPECT_NEAR(log.t_s[2], 0.002, 1e-12);
+  // The command line's table options reach the reader: the log is read, and refused only for
+  // the fitted window outside it.
+  std::string out;
+  EXPECT_EQ(RunMagpend("fit --log " + foreign.string() +
+                           " --time-column time --angle-column angle --counts-per-rev 4000 "
+                           "--delimiter ';' --decimal comma --free beta --window 100,200",
+                       &out),
+            2)
+      << out;
+  EXPECT_NE(out.find("foreign.csv: only 0 samples in the fitted window [100, 200] s (the log "
+                     "spans 0 to 0.002 s)"),
+            std::string::npos)
+      << out;
+}
+
 }  // namespace
 }  // namespace magpend

@@ -247,13 +247,17 @@ analysis:
     - {experiment: rig, runs: [1], angle_offset_rad: 0.25}
     - {file: logs/run.lvm, lvm: {angle: Theta, angle_unit: deg, encoding: windows-1250}}
     - {file: logs/b.lvm, lvm: {angle: 2, current_1: "3", segment: 2}}
+    - file: logs/capture.txt
+      table: {time: ms, time_unit: ms, angle: 2, angle_unit: deg, current_1: "Coil 1",
+              delimiter: semicolon, decimal: comma, skip_lines: 3, skip_non_data: true,
+              sample_rate_hz: 50, angle_resolution: 0.1}
   free: [a, b, alpha_1, alpha_2]
   segment_s: 0.5
   intervals: linearised
 )",
                                        "dir/fit.yaml");
   const auto& f = std::get<FitAnalysis>(fit.analysis);
-  ASSERT_EQ(f.logs.size(), 3u);
+  ASSERT_EQ(f.logs.size(), 4u);
   EXPECT_EQ(f.logs[0].experiment, "rig");
   EXPECT_EQ(f.logs[0].runs, std::vector<int>{1});
   EXPECT_EQ(f.logs[0].angle_offset_rad, 0.25);
@@ -265,6 +269,20 @@ analysis:
   EXPECT_EQ(f.logs[2].lvm.angle, "#2");
   EXPECT_EQ(f.logs[2].lvm.current_1, "3");
   EXPECT_EQ(f.logs[2].lvm.segment, 2);
+  // A foreign table's format.
+  const TableLogFormat& t = f.logs[3].table;
+  EXPECT_EQ(t.time, "ms");
+  EXPECT_EQ(t.time_unit, "ms");
+  EXPECT_EQ(t.angle, "#2");
+  EXPECT_EQ(t.angle_unit, "deg");
+  EXPECT_EQ(t.current_1, "Coil 1");
+  EXPECT_EQ(t.delimiter, "semicolon");
+  EXPECT_EQ(t.decimal, "comma");
+  EXPECT_EQ(t.skip_lines, 3);
+  EXPECT_TRUE(t.skip_non_data);
+  EXPECT_EQ(t.sample_rate_hz, 50);
+  EXPECT_EQ(t.angle_resolution, 0.1);
+  EXPECT_FALSE(f.logs[1].table.Given());
   EXPECT_EQ(f.options.intervals, "linearised");
   EXPECT_EQ(fit.parameters_from_fit, std::vector<std::string>{"decay"});
   EXPECT_EQ(fit.parameter_keys_set, std::vector<std::string>{"alpha_rad"});
