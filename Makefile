@@ -11,8 +11,8 @@
 #   make fig-ID     run one spec and what it reads (a composite's panels…), e.g. make fig-fig04
 #   make bench      run the benchmarks under bench/
 #   make asan-test  the test suite under AddressSanitizer + UndefinedBehaviorSanitizer (build-asan/)
-#   make fuzz       libFuzzer on the expression parser, the spec reader and the CSV and LVM log
-#                   readers, FUZZ_SECONDS (300) each (build-fuzz/, clang; scripts/fuzz)
+#   make fuzz       libFuzzer on the expression parser, the spec reader and the CSV, LVM and
+#                   table log readers, FUZZ_SECONDS (300) each (build-fuzz/, clang; scripts/fuzz)
 #   make format     clang-format every source file
 #   make install    build, then install under PREFIX (default /usr/local; DESTDIR honoured)
 #   make clean      remove the build's binaries (the results in build/out*, build/report* stay)

@@ -33,6 +33,7 @@ magpend_fuzzer(expression_fuzzer expression_fuzzer.cpp ${S}/core/model/expressio
   ${S}/core/io/number.cpp)
 magpend_fuzzer(csv_log_fuzzer csv_log_fuzzer.cpp ${MAGPEND_FUZZ_IO})
 magpend_fuzzer(lvm_log_fuzzer lvm_log_fuzzer.cpp ${MAGPEND_FUZZ_IO})
+magpend_fuzzer(table_log_fuzzer table_log_fuzzer.cpp ${MAGPEND_FUZZ_IO})
 
 file(GLOB MAGPEND_FUZZ_KINDS CONFIGURE_DEPENDS ${S}/pipeline/kinds/*.cpp)
 magpend_fuzzer(spec_fuzzer spec_fuzzer.cpp
