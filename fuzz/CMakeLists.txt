@@ -31,6 +31,7 @@ magpend_fuzzer(expression_fuzzer expression_fuzzer.cpp ${S}/core/model/expressio
   ${S}/core/io/number.cpp)
 magpend_fuzzer(csv_log_fuzzer csv_log_fuzzer.cpp ${MAGPEND_FUZZ_IO})
 magpend_fuzzer(lvm_log_fuzzer lvm_log_fuzzer.cpp ${MAGPEND_FUZZ_IO})
+magpend_fuzzer(table_log_fuzzer table_log_fuzzer.cpp ${MAGPEND_FUZZ_IO})
 
 # The spec side of every kind: its *_spec.cpp (Read, Quick, Tables, Estimate), the registry and
 # the log checks; the kinds' runs are in other files.
