@@ -12,6 +12,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/analysis/summaries/shared.hpp"
 #include "core/io/json_fields.hpp"
 
 namespace magpend {
@@ -35,7 +36,7 @@ struct EquilibriumRampSummary {
   std::optional<std::string> truth;
   static const std::vector<JsonField<EquilibriumRampSummary>>& Fields() {
     using S = EquilibriumRampSummary;
-    static const std::vector<JsonField<S>> f{
+    const std::vector<JsonField<S>> own{
         {"parameter", &S::parameter, "the swept coil current: current_1_a or current_2_a"},
         {"held_current_a", &S::held_current_a, "the other coil's constant current, A"},
         {"from_a", &S::from_a, "the ramp's start and return current, A"},
@@ -58,13 +59,9 @@ struct EquilibriumRampSummary {
          "compared_windows, folds: [{direction, experiment_a, model_a, difference_a}] (null "
          "where unmatched), model_folds_unmatched: [fold], two_states_share_by_claim}]",
          "array"},
-        {"source", &S::source, "where the log comes from: rig or logs"},
-        {"logs", &S::logs,
-         "the log read: [{rig, seed, file}] for the rig, [{experiment, run, file}] or [{file}] "
-         "for logs",
-         "array"},
-        {"models", &S::models, "the ids of the compared equilibrium_sweep experiments", "array"},
-        {"truth", &S::truth, "the rig's truth file (logs/truth.json); only when the rig ran"}};
+    };
+    static const std::vector<JsonField<S>> f =
+        WithProtocolSource(own, "the ids of the compared equilibrium_sweep experiments");
     return f;
   }
 };
@@ -88,7 +85,7 @@ struct SmallOscillationsSummary {
   std::optional<std::string> truth;
   static const std::vector<JsonField<SmallOscillationsSummary>>& Fields() {
     using S = SmallOscillationsSummary;
-    static const std::vector<JsonField<S>> f{
+    const std::vector<JsonField<S>> own{
         {"parameter", &S::parameter, "the swept coil current: current_1_a or current_2_a"},
         {"held_current_a", &S::held_current_a, "the other coil's constant current, A"},
         {"from_a", &S::from_a, "the first level, A"},
@@ -110,13 +107,9 @@ struct SmallOscillationsSummary {
          "[{current_a, theta_eq_rad, model_theta_rad, re_per_s: {experiment, model}, im_per_s: "
          "{experiment, model}}]}]",
          "array"},
-        {"source", &S::source, "where the log comes from: rig or logs"},
-        {"logs", &S::logs,
-         "the log read: [{rig, seed, file}] for the rig, [{experiment, run, file}] or [{file}] "
-         "for logs",
-         "array"},
-        {"models", &S::models, "the ids of the compared equilibrium_sweep experiments", "array"},
-        {"truth", &S::truth, "the rig's truth file (logs/truth.json); only when the rig ran"}};
+    };
+    static const std::vector<JsonField<S>> f =
+        WithProtocolSource(own, "the ids of the compared equilibrium_sweep experiments");
     return f;
   }
 };

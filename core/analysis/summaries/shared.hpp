@@ -26,6 +26,23 @@ struct ProtocolSourceView {
   }
 };
 
+// `own` and the fields of a protocol kind's source (pipeline/kinds/protocol_source:
+// AddProtocolSource), for an S with the members source, logs, models and truth; `models`: what
+// its models are.
+template <class S>
+std::vector<JsonField<S>> WithProtocolSource(std::vector<JsonField<S>> own, const char* models) {
+  own.insert(
+      own.end(),
+      {{"source", &S::source, "where the log comes from: rig or logs"},
+       {"logs", &S::logs,
+        "the log read: [{rig, seed, file}] for the rig, [{experiment, run, file}] or "
+        "[{file}] for logs",
+        "array"},
+       {"models", &S::models, models, "array"},
+       {"truth", &S::truth, "the rig's truth file (logs/truth.json); only when the rig ran"}});
+  return own;
+}
+
 // The response kinds (forced_response, rig, logs): the responses' attractors.
 struct ResponsesView {
   std::int64_t distinct_attractors = 0;

@@ -12,6 +12,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/analysis/summaries/shared.hpp"
 #include "core/io/json_fields.hpp"
 
 namespace magpend {
@@ -40,7 +41,7 @@ struct SteppedSineSummary {
   std::optional<std::string> truth;
   static const std::vector<JsonField<SteppedSineSummary>>& Fields() {
     using S = SteppedSineSummary;
-    static const std::vector<JsonField<S>> f{
+    const std::vector<JsonField<S>> own{
         {"parameter", &S::parameter, "the stepped value: frequency_hz or amplitude_a (Im1 = Im2)"},
         {"from", &S::from, "the ladder's first value, Hz or A"},
         {"to", &S::to, "the ladder's last value, Hz or A"},
@@ -69,13 +70,9 @@ struct SteppedSineSummary {
          "rms_half_range_difference_rad, rms_theta_m_difference_rad, hysteresis_values, "
          "hysteresis_ranges: [[lo, hi]]}]",
          "array"},
-        {"source", &S::source, "where the log comes from: rig or logs"},
-        {"logs", &S::logs,
-         "the log read: [{rig, seed, file}] for the rig, [{experiment, run, file}] or [{file}] "
-         "for logs",
-         "array"},
-        {"models", &S::models, "the ids of the compared harmonic_balance experiments", "array"},
-        {"truth", &S::truth, "the rig's truth file (logs/truth.json); only when the rig ran"}};
+    };
+    static const std::vector<JsonField<S>> f =
+        WithProtocolSource(own, "the ids of the compared harmonic_balance experiments");
     return f;
   }
 };
@@ -104,7 +101,7 @@ struct SteppedSineMapSummary {
   std::optional<std::string> truth;
   static const std::vector<JsonField<SteppedSineMapSummary>>& Fields() {
     using S = SteppedSineMapSummary;
-    static const std::vector<JsonField<S>> f{
+    const std::vector<JsonField<S>> own{
         {"grid", &S::grid,
          "{frequency_hz: [lowest Hz, highest Hz, count], amplitude_a: [first row A, last row A, "
          "count]}",
@@ -133,13 +130,9 @@ struct SteppedSineMapSummary {
          "share of the rising sweeps' cells at rest (code 0)"},
         {"small_amplitude_no_oscillation_share", &S::small_amplitude_no_oscillation_share,
          "the same among cells with 0 < Im <= small_amplitude_a (0 when there are none)"},
-        {"source", &S::source, "where the log comes from: rig or logs"},
-        {"logs", &S::logs,
-         "the log read: [{rig, seed, file}] for the rig, [{experiment, run, file}] or [{file}] "
-         "for logs",
-         "array"},
-        {"models", &S::models, "the ids of the compared period_map experiments", "array"},
-        {"truth", &S::truth, "the rig's truth file (logs/truth.json); only when the rig ran"}};
+    };
+    static const std::vector<JsonField<S>> f =
+        WithProtocolSource(own, "the ids of the compared period_map experiments");
     return f;
   }
 };
