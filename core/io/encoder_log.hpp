@@ -96,6 +96,9 @@ namespace log_text {
 std::string Str(double v, int precision = 6);
 // `s` without leading and trailing spaces, tabs and carriage returns.
 std::string Trim(const std::string& s);
+// The lines of a log's text: a UTF-8 byte-order mark and each line's '\r' dropped, blank lines at
+// the end left out; line k of the file is element k − 1.
+std::vector<std::string> Lines(const std::string& text);
 }  // namespace log_text
 
 // The text of a log file. Throws LogError "file:1: ..." for anything but a readable regular file

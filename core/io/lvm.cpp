@@ -97,16 +97,7 @@ class Parser {
       throw LogError(file_ + ":1: encoding '" + opt.encoding +
                      "' is not one of: " + TextEncodingChoices());
     encoding_ = *enc;
-    std::size_t start = text.rfind("\xEF\xBB\xBF", 0) == 0 ? 3 : 0;
-    while (start <= text.size()) {
-      auto end = text.find('\n', start);
-      if (end == std::string::npos) end = text.size();
-      std::string l = text.substr(start, end - start);
-      if (!l.empty() && l.back() == '\r') l.pop_back();
-      lines_.push_back(std::move(l));
-      start = end + 1;
-    }
-    while (!lines_.empty() && Trim(lines_.back()).empty()) lines_.pop_back();
+    lines_ = log_text::Lines(text);
   }
 
   EncoderLog Parse();

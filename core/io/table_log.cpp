@@ -41,21 +41,6 @@ std::string DialectName(Dialect d) {
          ", decimal " + (d.decimal == '.' ? "point" : "comma") + ")";
 }
 
-std::vector<std::string> SplitLines(const std::string& text) {
-  std::vector<std::string> lines;
-  std::size_t start = text.rfind("\xEF\xBB\xBF", 0) == 0 ? 3 : 0;
-  while (start <= text.size()) {
-    auto end = text.find('\n', start);
-    if (end == std::string::npos) end = text.size();
-    std::string l = text.substr(start, end - start);
-    if (!l.empty() && l.back() == '\r') l.pop_back();
-    lines.push_back(std::move(l));
-    start = end + 1;
-  }
-  while (!lines.empty() && Trim(lines.back()).empty()) lines.pop_back();
-  return lines;
-}
-
 // The cells of a line: trimmed, a pair of enclosing double quotes removed.
 std::vector<std::string> Cells(const std::string& line, char sep) {
   std::vector<std::string> out;
@@ -153,7 +138,7 @@ struct Trial {
 class TableParser {
  public:
   TableParser(const std::string& text, std::string file, const TableLogFormat& f)
-      : file_(std::move(file)), f_(f), lines_(SplitLines(text)) {}
+      : file_(std::move(file)), f_(f), lines_(log_text::Lines(text)) {}
   EncoderLog Parse();
 
  private:
@@ -668,7 +653,7 @@ std::optional<AngleStep> AngleResolution(const std::vector<std::string>& cells) 
 }
 
 bool IsMagpendLog(const std::string& text) {
-  for (const std::string& l : SplitLines(text)) {
+  for (const std::string& l : log_text::Lines(text)) {
     const std::string t = Trim(l);
     if (t.empty()) continue;
     if (t[0] != '#') return false;
@@ -679,7 +664,7 @@ bool IsMagpendLog(const std::string& text) {
 }
 
 std::string ForeignTableMessage(const std::string& text) {
-  const std::vector<std::string> lines = SplitLines(text);
+  const std::vector<std::string> lines = log_text::Lines(text);
   std::size_t first = 0;
   while (first < lines.size() && (Blank(lines[first]) || Comment(lines[first]))) ++first;
   std::string found = "the file is empty";
