@@ -21,15 +21,16 @@ add_compile_options(-Wall -Wextra -Wpedantic)
 include(cmake/Dependencies.cmake)
 
 find_package(Git QUIET)
-set(MAGPEND_GIT_REVISION "unknown")
-if(GIT_FOUND AND EXISTS "${CMAKE_SOURCE_DIR}/.git")
-  execute_process(COMMAND ${GIT_EXECUTABLE} describe --always --dirty --abbrev=12
-                  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
-                  OUTPUT_VARIABLE MAGPEND_GIT_REVISION OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-endif()
 include(GNUInstallDirs)
 set(MAGPEND_DATA_DIR "${CMAKE_INSTALL_FULL_DATADIR}/magpend")
-configure_file(core/version.hpp.in ${CMAKE_BINARY_DIR}/generated/core/version.hpp @ONLY)
+# generated/core/version.hpp: the version, the data folder and the checkout's revision, written
+# now and again by every build (cmake/GitRevision.cmake), so the revision is never the configure
+# time's.
+set(MAGPEND_VERSION_ARGS -DSOURCE_DIR=${CMAKE_SOURCE_DIR}
+    -DOUTPUT=${CMAKE_BINARY_DIR}/generated/core/version.hpp -DPROJECT_VERSION=${PROJECT_VERSION}
+    -DMAGPEND_DATA_DIR=${MAGPEND_DATA_DIR} -DGIT_EXECUTABLE=${GIT_EXECUTABLE})
+execute_process(COMMAND ${CMAKE_COMMAND} ${MAGPEND_VERSION_ARGS} -P
+                ${CMAKE_SOURCE_DIR}/cmake/GitRevision.cmake)
 
 # libFuzzer targets (fuzz/): a build of its own, with clang, that `make fuzz` configures; it
 # builds nothing else.
@@ -38,6 +39,12 @@ if(MAGPEND_FUZZ)
   add_subdirectory(fuzz)
   return()
 endif()
+
+add_custom_target(magpend_revision ALL
+                  COMMAND ${CMAKE_COMMAND} ${MAGPEND_VERSION_ARGS} -P
+                          ${CMAKE_SOURCE_DIR}/cmake/GitRevision.cmake
+                  BYPRODUCTS ${CMAKE_BINARY_DIR}/generated/core/version.hpp
+                  COMMENT "The checkout's revision into version.hpp")
 
 add_subdirectory(core)
 add_subdirectory(fits)

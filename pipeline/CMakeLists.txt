@@ -6,6 +6,7 @@ file(GLOB MAGPEND_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/kind
      ${CMAKE_CURRENT_SOURCE_DIR}/spec/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 list(REMOVE_ITEM MAGPEND_APP_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/cli/main.cpp)
 add_library(magpend_app STATIC ${MAGPEND_APP_SOURCES})
+add_dependencies(magpend_app magpend_revision)  # version.hpp's revision is current
 target_link_libraries(magpend_app PUBLIC magpend_core magpend_fits magpend_reports magpend_figures
                       CLI11::CLI11 PRIVATE yaml-cpp)
 

@@ -3,4 +3,5 @@
 # (pdf_writer), with the manifest.
 file(GLOB MAGPEND_REPORTS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(magpend_reports STATIC ${MAGPEND_REPORTS_SOURCES})
+add_dependencies(magpend_reports magpend_revision)  # version.hpp's revision is current
 target_link_libraries(magpend_reports PUBLIC magpend_core magpend_figures PRIVATE PkgConfig::GLIB)
