@@ -45,6 +45,19 @@ std::string Trim(const std::string& s) {
   return s.substr(a, b - a + 1);
 }
 
+std::vector<std::string> Split(const std::string& line, char sep) {
+  std::vector<std::string> out;
+  std::size_t start = 0;
+  while (true) {
+    const auto at = line.find(sep, start);
+    out.push_back(
+        Trim(line.substr(start, at == std::string::npos ? std::string::npos : at - start)));
+    if (at == std::string::npos) break;
+    start = at + 1;
+  }
+  return out;
+}
+
 std::vector<std::string> Lines(const std::string& text) {
   std::vector<std::string> lines;
   std::size_t start = text.rfind("\xEF\xBB\xBF", 0) == 0 ? 3 : 0;
@@ -66,15 +79,6 @@ namespace {
 
 using log_text::Str;
 using log_text::Trim;
-
-std::vector<std::string> Split(const std::string& line, char sep) {
-  std::vector<std::string> out;
-  std::string cell;
-  std::istringstream ss(line);
-  while (std::getline(ss, cell, sep)) out.push_back(Trim(cell));
-  if (!line.empty() && line.back() == sep) out.emplace_back();
-  return out;
-}
 
 // A finite number, or a LogError naming the line and the column (with a hint when the cell would
 // be a number with '.' for its ',').
@@ -358,7 +362,7 @@ EncoderLog ParseEncoderLog(const std::string& input, const std::string& file) {
     }
     if (columns.empty()) {
       header_line = number;
-      columns = Split(t, ',');
+      columns = log_text::Split(t, ',');
       for (std::size_t a = 0; a < columns.size(); ++a)
         for (std::size_t b = a + 1; b < columns.size(); ++b)
           if (columns[a] == columns[b])
@@ -393,7 +397,7 @@ EncoderLog ParseEncoderLog(const std::string& input, const std::string& file) {
       has_i2 = find("i2_A", false, &i2);
       continue;
     }
-    const auto cells = Split(t, ',');
+    const auto cells = log_text::Split(t, ',');
     if (cells.size() != columns.size()) {
       std::string hint;
       if (cells.size() > columns.size())

@@ -96,6 +96,8 @@ namespace log_text {
 std::string Str(double v, int precision = 6);
 // `s` without leading and trailing spaces, tabs and carriage returns.
 std::string Trim(const std::string& s);
+// The cells of `line` between each `sep`, trimmed (an empty line is one empty cell).
+std::vector<std::string> Split(const std::string& line, char sep);
 // The lines of a log's text: a UTF-8 byte-order mark and each line's '\r' dropped, blank lines at
 // the end left out; line k of the file is element k − 1.
 std::vector<std::string> Lines(const std::string& text);

@@ -19,23 +19,11 @@ namespace magpend {
 
 namespace {
 
+using log_text::Split;
 using log_text::Str;
 using log_text::Trim;
 
 constexpr const char* kEndOfHeader = "***End_of_Header***";
-
-std::vector<std::string> Split(const std::string& line, char sep) {
-  std::vector<std::string> out;
-  std::size_t start = 0;
-  while (true) {
-    const auto at = line.find(sep, start);
-    out.push_back(
-        Trim(line.substr(start, at == std::string::npos ? std::string::npos : at - start)));
-    if (at == std::string::npos) break;
-    start = at + 1;
-  }
-  return out;
-}
 
 // The first cell of a line, whichever of tab or comma ends it (before the separator is known).
 std::string Key(const std::string& line) { return Trim(line.substr(0, line.find_first_of("\t,"))); }

@@ -54,14 +54,7 @@ std::vector<std::string> Cells(const std::string& line, char sep) {
       k = end;
     }
   } else {
-    std::size_t start = 0;
-    while (true) {
-      const auto at = line.find(sep, start);
-      out.push_back(
-          Trim(line.substr(start, at == std::string::npos ? std::string::npos : at - start)));
-      if (at == std::string::npos) break;
-      start = at + 1;
-    }
+    out = log_text::Split(line, sep);
   }
   for (std::string& c : out)
     if (c.size() >= 2 && c.front() == '"' && c.back() == '"') c = Trim(c.substr(1, c.size() - 2));

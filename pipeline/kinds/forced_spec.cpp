@@ -103,13 +103,7 @@ BifurcationAnalysis BifurcationAnalysis::Read(MapReader& m, const ExperimentSpec
   if (auto v = m.TakeInteger("threads", 0, 1024)) o.threads = static_cast<int>(*v);
   if (auto e = m.TakeChoice("engine", {"ensemble", "sundials"})) a.engine = *e;
   StrobeCellsOptions& e = o.engine;
-  if (auto v = m.TakeInteger("steps_per_period", 8, 1000000)) e.steps_per_period = int(*v);
-  e.max_step_s = m.TakeNumber("max_step_s", e.max_step_s, Range{0, 1, true});
-  if (auto v = m.TakeBool("early_exit")) e.early_exit = *v;
-  e.exit_tolerance_rad =
-      m.TakeNumber("exit_tolerance_rad", e.exit_tolerance_rad, Range{0, 1e-3, true});
-  if (auto v = m.TakeInteger("exit_repeats", 2, 1000)) e.exit_repeats = int(*v);
-  ReadKernelMethod(m, &e.method, &e.control);
+  ReadStrobeCellsStepping(m, &e);
   if (auto v = m.TakeInteger("reference_sample", 0, 100000)) o.reference_sample = int(*v);
   o.lyapunov_tolerance_per_s =
       m.TakeNumber("lyapunov_tolerance_per_s", o.lyapunov_tolerance_per_s, Range{0, 100});

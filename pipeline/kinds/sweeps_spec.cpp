@@ -30,13 +30,7 @@ PeriodMapAnalysis PeriodMapAnalysis::Read(MapReader& m, const ExperimentSpec&) {
   StrobeCellsOptions& e = o.engine;
   if (auto v = m.TakeInteger("transient_periods", 0, 10000000)) e.transient_periods = int(*v);
   if (auto v = m.TakeInteger("sample_periods", 2, 100000)) e.sample_periods = int(*v);
-  if (auto v = m.TakeInteger("steps_per_period", 8, 1000000)) e.steps_per_period = int(*v);
-  e.max_step_s = m.TakeNumber("max_step_s", e.max_step_s, Range{0, 1, true});
-  if (auto v = m.TakeBool("early_exit")) e.early_exit = *v;
-  e.exit_tolerance_rad =
-      m.TakeNumber("exit_tolerance_rad", e.exit_tolerance_rad, Range{0, 1e-3, true});
-  if (auto v = m.TakeInteger("exit_repeats", 2, 1000)) e.exit_repeats = int(*v);
-  ReadKernelMethod(m, &e.method, &e.control);
+  ReadStrobeCellsStepping(m, &e);
   o.classify.tolerance_rad =
       m.TakeNumber("tolerance_rad", o.classify.tolerance_rad, Range{0, 1, true});
   o.classify.still_threshold_rad =

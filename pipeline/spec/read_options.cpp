@@ -45,6 +45,17 @@ void ReadKernelMethod(MapReader& m, StepMethod* method, StepControl* control) {
   c.max_step_s = m.TakeNumber("kernel_max_step_s", c.max_step_s, Range{0, 1, true});
 }
 
+void ReadStrobeCellsStepping(MapReader& m, StrobeCellsOptions* engine) {
+  StrobeCellsOptions& e = *engine;
+  if (auto v = m.TakeInteger("steps_per_period", 8, 1000000)) e.steps_per_period = int(*v);
+  e.max_step_s = m.TakeNumber("max_step_s", e.max_step_s, Range{0, 1, true});
+  if (auto v = m.TakeBool("early_exit")) e.early_exit = *v;
+  e.exit_tolerance_rad =
+      m.TakeNumber("exit_tolerance_rad", e.exit_tolerance_rad, Range{0, 1e-3, true});
+  if (auto v = m.TakeInteger("exit_repeats", 2, 1000)) e.exit_repeats = int(*v);
+  ReadKernelMethod(m, &e.method, &e.control);
+}
+
 // A grid axis {from, to, count}; from/to may be required.
 void ReadAxis(MapReader m, Range range, long max_count, double* from, double* to, int* count) {
   *from = m.TakeNumber("from", *from, range);

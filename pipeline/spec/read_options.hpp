@@ -35,6 +35,9 @@ void ReadStrobeOptions(MapReader& m, StrobeOptions* o);
 // The ensemble kernel's method: kernel_method (rk4, dopri5), and for dopri5 kernel_rtol,
 // kernel_atol and kernel_max_step_s.
 void ReadKernelMethod(MapReader& m, StepMethod* method, StepControl* control);
+// How the strobe-cell engine steps (bifurcation sweeps, period maps): steps_per_period,
+// max_step_s, early_exit, exit_tolerance_rad, exit_repeats and the kernel method.
+void ReadStrobeCellsStepping(MapReader& m, StrobeCellsOptions* e);
 // A grid axis {from, to, count}.
 void ReadAxis(MapReader m, Range range, long max_count, double* from, double* to, int* count);
 // A state [theta_rad, velocity_rad_per_s] under `key`, or v.
