@@ -538,6 +538,27 @@ EncoderLog TableParser::Parse() {
   if (f_.angle_unit == "counts") {
     log.counts_per_rev = f_.counts_per_rev;
     log.counter = true;
+    // A counter that wraps (a 12-bit absolute encoder's 4095 → 0): a step of more than half a
+    // revolution between two samples is a wrap, not motion, and is undone.
+    const double rev = f_.counts_per_rev;
+    double shift = 0;
+    int wraps = 0;
+    std::size_t first = 0;
+    for (std::size_t j = 1; j < log.counts.size(); ++j) {
+      const double raw_step = log.counts[j] + shift - log.counts[j - 1];
+      if (std::abs(raw_step) > rev / 2) {
+        const double turns = std::round(raw_step / rev);
+        shift -= turns * rev;
+        if (wraps++ == 0) first = j;
+      }
+      log.counts[j] += shift;
+    }
+    if (wraps > 0)
+      log.notes.push_back(file_ + ": the counter wrapped " + std::to_string(wraps) +
+                          " time(s) at " + Str(rev) + " counts (first at line " +
+                          std::to_string(lines[first]) +
+                          "): unwrapped (a step of more than half a revolution between two "
+                          "samples is taken as a wrap)");
   } else {
     std::string how;
     const double step = Resolution(angle_cells, t.dialect, lines.front(), &how);

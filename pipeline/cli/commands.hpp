@@ -48,6 +48,8 @@ Command AddReportCommand(CLI::App& app);
 Command AddProbeCommand(CLI::App& app);
 // `magpend fit --log FILE… --free NAMES …` (fit_subcommand.cpp).
 Command AddFitCommand(CLI::App& app);
+// `magpend identify LOG… [--out DIR]` (identify_subcommand.cpp).
+Command AddIdentifyCommand(CLI::App& app);
 // `magpend compare OLD NEW [--diff DIR] [--json]` (compare_subcommand.cpp).
 Command AddCompareCommand(CLI::App& app);
 

@@ -10,6 +10,7 @@
 #include "core/model/fit_parameters.hpp"
 #include "pipeline/cli/commands.hpp"
 #include "pipeline/cli/fit_command.hpp"
+#include "pipeline/cli/log_options.hpp"
 
 namespace magpend::cli {
 namespace {
@@ -27,13 +28,6 @@ struct FitArgs {
   CLI::Option* offset_option = nullptr;
 };
 
-// A positive finite number, or a ValidationError naming the option.
-double Positive(const std::string& option, double v) {
-  if (!std::isfinite(v) || v <= 0)
-    throw CLI::ValidationError(option, FormatNumber(v, 6) + " is not a positive finite number");
-  return v;
-}
-
 FitLogRequest ParseFitRequest(const FitArgs& o) {
   FitLogRequest q;
   ParseModel(o.model, &q.model);
@@ -45,27 +39,14 @@ FitLogRequest ParseFitRequest(const FitArgs& o) {
     q.logs.emplace_back(f);
   }
   q.lvm = o.lvm;
-  Positive("--lvm-counts-per-rev", q.lvm.counts_per_rev);
   q.table = o.table;
-  // The delimiter and decimal separator as characters, too.
-  if (q.table.delimiter == ",") q.table.delimiter = "comma";
-  if (q.table.delimiter == ";") q.table.delimiter = "semicolon";
-  if (q.table.decimal == ".") q.table.decimal = "point";
-  if (q.table.decimal == ",") q.table.decimal = "comma";
-  for (const auto& [option, v] : {std::pair{"--counts-per-rev", q.table.counts_per_rev},
-                                  std::pair{"--angle-resolution", q.table.angle_resolution},
-                                  std::pair{"--sample-rate", q.table.sample_rate_hz}})
-    if (v != 0) Positive(option, v);
-  if (q.table.delimiter == "comma" && q.table.decimal == "comma")
-    throw CLI::ValidationError("--decimal",
-                               "comma with --delimiter comma is ambiguous ('1,5': one number or "
-                               "two?)");
+  CheckLogFormat(&q.lvm, &q.table);
   std::stringstream names(o.free);
   for (std::string name; std::getline(names, name, ',');)
     if (!name.empty()) q.options.free.push_back(name);
   ParseOverrides(o.sets, &q.overrides);
-  if (o.sigma_option->count() > 0) q.sigma_nm_per_a = Positive("--sigma", o.sigma_nm_per_a);
-  q.options.segment_s = Positive("--segment", o.segment_s);
+  if (o.sigma_option->count() > 0) q.sigma_nm_per_a = PositiveOption("--sigma", o.sigma_nm_per_a);
+  q.options.segment_s = PositiveOption("--segment", o.segment_s);
   q.options.intervals = o.intervals;
   if (o.offset_option->count() > 0) q.angle_offset_rad = o.offset_rad;
   if (!o.window_s.empty()) {
@@ -92,37 +73,6 @@ int FitAndPrint(const FitArgs& o) {
   std::cout << (o.json ? r.ToJson().dump(2) + "\n" : FormatFit(r));
   if (!r.ok) std::cerr << "magpend: the fit failed: " << r.message << "\n";
   return r.ok ? kOk : kComputationFailed;
-}
-
-// A foreign CSV/TSV/text log's format (TableLogFormat; docs/logs.md).
-void AddTableOptions(CLI::App* fit, TableLogFormat* t) {
-  fit->add_option("--time-column", t->time,
-                  "table: the time column, by header name or as #k (the k-th, from 1)");
-  fit->add_option("--angle-column", t->angle, "table: the angle column, by name or as #k");
-  fit->add_option("--current-1-column", t->current_1, "table: coil 1 current column (A)");
-  fit->add_option("--current-2-column", t->current_2, "table: coil 2 current column (A)");
-  fit->add_option("--angle-unit", t->angle_unit, "table: counts, deg or rad")
-      ->check(CLI::IsMember({"counts", "deg", "rad"}))
-      ->capture_default_str();
-  fit->add_option("--time-unit", t->time_unit, "table: s or ms")
-      ->check(CLI::IsMember({"s", "ms"}))
-      ->capture_default_str();
-  AddNumber(fit, "--counts-per-rev", &t->counts_per_rev,
-            "table: encoder counts per revolution (needed for --angle-unit counts)");
-  AddNumber(fit, "--angle-resolution", &t->angle_resolution,
-            "table: the angle's step in its unit (default: read from the data)");
-  AddNumber(fit, "--sample-rate", &t->sample_rate_hz,
-            "table: the sample rate, Hz (needed without --time-column; else checked)");
-  fit->add_option("--delimiter", t->delimiter,
-                  "table: comma, semicolon, tab or whitespace (default: detected)")
-      ->check(CLI::IsMember({"comma", "semicolon", "tab", "whitespace", ",", ";"}));
-  fit->add_option("--decimal", t->decimal, "table: point or comma (default: detected)")
-      ->check(CLI::IsMember({"point", "comma", ".", ","}));
-  fit->add_option("--skip-lines", t->skip_lines, "table: lines to skip at the top")
-      ->check(CLI::NonNegativeNumber);
-  fit->add_flag("--skip-non-data", t->skip_non_data,
-                "table: skip lines that are not data rows (firmware text, blank lines, comments), "
-                "noted");
 }
 
 }  // namespace
@@ -156,27 +106,7 @@ Command AddFitCommand(CLI::App& app) {
   fit->add_option("--intervals", o->intervals, "profile (profile likelihood) or linearised")
       ->check(CLI::IsMember({"profile", "linearised"}))
       ->capture_default_str();
-  fit->add_option("--lvm-angle", o->lvm.angle,
-                  "LVM: the angle channel, by name or as #k (the k-th channel, from 1)");
-  fit->add_option("--lvm-angle-unit", o->lvm.angle_unit, "LVM: counts, deg or rad")
-      ->check(CLI::IsMember({"counts", "deg", "rad"}))
-      ->capture_default_str();
-  fit->add_option("--lvm-current-1", o->lvm.current_1,
-                  "LVM: coil 1 current channel (A), by name or as #k");
-  fit->add_option("--lvm-current-2", o->lvm.current_2,
-                  "LVM: coil 2 current channel (A), by name or as #k");
-  fit->add_option("--lvm-encoding", o->lvm.encoding,
-                  "LVM: the channel names' encoding: utf-8, windows-1250 (Central Europe) or "
-                  "windows-1252 (Western Europe)")
-      ->check(CLI::IsMember({"utf-8", "windows-1250", "windows-1252"}))
-      ->capture_default_str();
-  fit->add_option("--lvm-segment", o->lvm.segment,
-                  "LVM: the data segment to read (1, 2, ...; 0: all, concatenated)")
-      ->capture_default_str();
-  AddNumber(fit, "--lvm-counts-per-rev", &o->lvm.counts_per_rev,
-            "LVM: encoder counts per revolution")
-      ->capture_default_str();
-  AddTableOptions(fit, &o->table);
+  AddLogFormatOptions(fit, &o->lvm, &o->table);
   return {fit, [o] { return FitAndPrint(*o); }};
 }
 

@@ -63,7 +63,8 @@ Limits, checked against each spec's estimated cost before it runs: MAGPEND_MAX_S
   const std::vector<Command> commands = {
       AddRunCommand(app),    AddDepsCommand(app, self), AddValidateCommand(app),
       AddSchemaCommand(app), AddIndexCommand(app),      AddReportCommand(app),
-      AddProbeCommand(app),  AddFitCommand(app),        AddCompareCommand(app)};
+      AddProbeCommand(app),  AddFitCommand(app),        AddIdentifyCommand(app),
+      AddCompareCommand(app)};
 
   try {
     app.parse(argc, argv);

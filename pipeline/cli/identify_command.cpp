@@ -1,0 +1,253 @@
+// identify_command.cpp: Identify, FormatIdentify, IdentifyJson (identify_command.hpp).
+#include "pipeline/cli/identify_command.hpp"
+
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+#include "core/io/atomic_file.hpp"
+#include "core/io/csv.hpp"
+#include "core/io/format.hpp"
+#include "pipeline/cli/fit_command.hpp"
+#include "renderers/plot/output.hpp"
+#include "reports/html.hpp"
+
+namespace magpend {
+namespace {
+
+std::string Num(double v, int digits = 4) { return FormatNumber(v, digits); }
+
+// A column choice in words: "column 'ms'" or "the 2nd column".
+std::string ColumnWords(const std::string& c) {
+  if (!c.empty() && c[0] == '#') return "column " + c.substr(1) + " (by position)";
+  return "column '" + c + "'";
+}
+
+std::string ReadWords(const std::filesystem::path& file, const EncoderLog& log,
+                      const LvmChannels& lvm, const TableLogFormat& table) {
+  std::string ext = file.extension().string();
+  for (auto& ch : ext) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+  const std::string n = std::to_string(log.t_s.size()) + " samples";
+  if (ext == ".lvm")
+    return "LabVIEW LVM, " + n + ": the angle is channel " + lvm.angle + " in " + lvm.angle_unit +
+           ", the time from the file's X values";
+  if (log.metadata.count("table:dialect") == 0)
+    return "magpend log v1, " + n + ": t_s in s, counts of a " + Num(log.counts_per_rev, 6) +
+           "-count encoder";
+  std::string s = "a table (" + log.metadata.at("table:dialect") + "), " + n + ": ";
+  s += table.time.empty() ? "no time column (" + Num(table.sample_rate_hz, 6) + " Hz declared)"
+                          : "time from " + ColumnWords(table.time) + " in " + table.time_unit;
+  s += ", the angle from " + ColumnWords(table.angle) + " in " + table.angle_unit;
+  if (table.angle_unit == "counts") s += " of " + Num(table.counts_per_rev, 6) + " a revolution";
+  if (!table.current_1.empty() || !table.current_2.empty())
+    s += "; the current columns are read but not used (a free decay)";
+  return s;
+}
+
+plot::Figure MakeFigure(const IdentifyOutcome& o) {
+  const FreeDecayResult& r = o.result;
+  plot::Figure fig({.width_mm = 170, .height_mm = 200}, 3, 1);
+  const bool have = r.chosen >= 0;
+  const FreeDecayFit* best = have ? &r.laws[static_cast<std::size_t>(r.chosen)] : nullptr;
+  // (a) the data and the fitted trajectory, first log.
+  plot::Axes& a = fig.At(0, 0);
+  a.title = "The first log and the fitted trajectory";
+  a.x.label = "t (s)";
+  a.y.label = "θ (rad)";
+  a.legend = plot::LegendLocation::kBest;
+  a.Add(plot::Line{.x = r.t_s[0], .y = r.theta_rad[0], .color = plot::colors::kGrey,
+                   .width_pt = 1.6, .label = "data"});
+  if (have)
+    a.Add(plot::Line{.x = r.t_s[0], .y = best->theta_model_rad[0], .color = plot::CycleStyle(0).color,
+                     .width_pt = 0.7, .label = "fit (" + HtmlEscape(best->law) + ")"});
+  // (b) the residual.
+  plot::Axes& b = fig.At(1, 0);
+  b.title = "Residual (dashed: ±2 × the noise)";
+  b.x.label = "t (s)";
+  b.y.label = "θ<sub>model</sub> − θ<sub>data</sub> (mrad)";
+  if (have) {
+    std::vector<double> res(r.t_s[0].size());
+    for (std::size_t k = 0; k < res.size(); ++k)
+      res[k] = 1e3 * (best->theta_model_rad[0][k] - r.theta_rad[0][k]);
+    b.Add(plot::Line{.x = r.t_s[0], .y = res, .color = plot::CycleStyle(0).color, .width_pt = 0.6});
+    const double t_end = r.t_s[0].back();
+    for (double s : {2.0, -2.0})
+      b.Add(plot::Line{.x = {0.0, t_end}, .y = {s * 1e3 * r.noise_rad, s * 1e3 * r.noise_rad},
+                       .color = plot::colors::kBlack, .width_pt = 0.8,
+                       .dash = plot::Dash::kDashed});
+  }
+  // (c) the envelope: the data's extremes and every converged law's.
+  plot::Axes& c = fig.At(2, 0);
+  c.title = "Decay envelope: |θ − centre| at each extreme";
+  c.x.label = "t (s)";
+  c.y.label = "amplitude (rad)";
+  c.y.scale = plot::Scale::kLog;
+  c.legend = plot::LegendLocation::kBest;
+  for (std::size_t l = 0; l < r.logs.size(); ++l)
+    c.Add(plot::Scatter{.x = r.logs[l].peak_t_s, .y = r.logs[l].peak_amplitude_rad,
+                        .shape = plot::MarkerShape::kCircle, .size_pt = 3.0,
+                        .color = plot::colors::kGrey, .label = l == 0 ? "data" : ""});
+  int style = 0;
+  for (std::size_t i = 0; i < r.laws.size(); ++i) {
+    const FreeDecayFit& f = r.laws[i];
+    if (!f.converged) continue;
+    const bool chosen = static_cast<int>(i) == r.chosen;
+    const plot::CycleEntry e = plot::CycleStyle(style++, true);
+    std::vector<double> x, y;
+    for (std::size_t l = 0; l < f.peak_t_s.size(); ++l) {
+      for (std::size_t k = 0; k < f.peak_t_s[l].size(); ++k)
+        if (f.peak_amplitude_rad[l][k] > 0) {
+          x.push_back(f.peak_t_s[l][k]);
+          y.push_back(f.peak_amplitude_rad[l][k]);
+        }
+      x.push_back(NAN);
+      y.push_back(NAN);
+    }
+    c.Add(plot::Line{.x = x, .y = y, .color = e.color, .width_pt = chosen ? 1.8 : 0.9,
+                     .dash = chosen ? plot::Dash::kSolid : e.dash,
+                     .label = HtmlEscape(f.law) + (chosen ? " (chosen)" : "")});
+  }
+  return fig;
+}
+
+Table TraceTable(const FreeDecayResult& r) {
+  Table t;
+  t.name = "trace";
+  t.columns = {"log", "t_s", "theta_data_rad", "theta_model_rad", "residual_rad"};
+  if (r.chosen < 0) return t;
+  const FreeDecayFit& f = r.laws[static_cast<std::size_t>(r.chosen)];
+  for (std::size_t l = 0; l < r.t_s.size(); ++l)
+    for (std::size_t k = 0; k < r.t_s[l].size(); ++k)
+      t.AddRow({static_cast<double>(l), r.t_s[l][k], r.theta_rad[l][k], f.theta_model_rad[l][k],
+                f.theta_model_rad[l][k] - r.theta_rad[l][k]});
+  return t;
+}
+
+std::string Interval(const FreeDecayValue& v) {
+  if (!std::isfinite(v.ci95_lo)) return "(no interval)";
+  return "[" + Num(v.ci95_lo, 5) + ", " + Num(v.ci95_hi, 5) + "]";
+}
+
+std::string Html(const IdentifyOutcome& o) {
+  const FreeDecayResult& r = o.result;
+  std::ostringstream h;
+  h << "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">"
+       "<title>magpend identify</title><style>body{font-family:'DejaVu Sans',sans-serif;"
+       "max-width:52em;margin:2em auto;line-height:1.45}table{border-collapse:collapse}"
+       "td,th{border-bottom:1px solid #ccc;padding:0.2em 0.6em;text-align:left}"
+       "img{max-width:100%}.bad{color:#a00}</style></head><body>\n";
+  h << "<h1>A free decay identified</h1>\n";
+  h << "<p>" << (r.ok ? "The identification holds." : "<span class=\"bad\">The identification "
+                "does not hold: " + HtmlEscape(r.message) + "</span>")
+    << "</p>\n<h2>What the data determine</h2>\n<ul>\n";
+  for (const std::string& s : r.determined) h << "<li>" << HtmlEscape(s) << "</li>\n";
+  h << "</ul>\n<h2>What they do not</h2>\n<ul>\n";
+  for (const std::string& s : r.undetermined) h << "<li>" << HtmlEscape(s) << "</li>\n";
+  h << "</ul>\n<h2>How the logs were read</h2>\n<ul>\n";
+  for (std::size_t l = 0; l < o.read.size(); ++l) {
+    h << "<li><code>" << HtmlEscape(r.logs[l].source) << "</code>: " << HtmlEscape(o.read[l]);
+    if (!o.notes[l].empty()) h << " " << HtmlEscape(o.notes[l]);
+    h << "</li>\n";
+  }
+  h << "</ul>\n<h2>Friction laws compared</h2>\n<p>Noise σ = " << Num(r.noise_rad, 3)
+    << " rad, from " << HtmlEscape(r.noise_source) << ". A law explains the data when its "
+    << "residual is at most " << Num(r.options.threshold, 3) << " σ.</p>\n"
+    << "<table><tr><th>law</th><th>f(v)</th><th>BIC − best</th><th>residual/σ</th>"
+       "<th>status</th></tr>\n";
+  const double best_bic = r.chosen >= 0 ? r.laws[static_cast<std::size_t>(r.chosen)].bic : 0.0;
+  for (std::size_t i = 0; i < r.laws.size(); ++i) {
+    const FreeDecayFit& f = r.laws[i];
+    std::string status = static_cast<int>(i) == r.chosen
+                             ? "chosen"
+                             : (static_cast<int>(i) == r.runner_up ? "runner-up" : "");
+    for (const std::string& p : f.problems) status += (status.empty() ? "" : "; ") + p;
+    h << "<tr><td>" << HtmlEscape(f.law) << "</td><td>" << HtmlEscape(f.formula) << "</td><td>"
+      << (f.converged ? Num(f.bic - best_bic, 4) : "—") << "</td><td>"
+      << Num(f.residual_to_noise, 3) << "</td><td>" << HtmlEscape(status) << "</td></tr>\n";
+  }
+  h << "</table>\n";
+  if (r.chosen >= 0) {
+    const FreeDecayFit& f = r.laws[static_cast<std::size_t>(r.chosen)];
+    h << "<h2>Parameters (" << HtmlEscape(f.law) << ")</h2>\n<table><tr><th>quantity</th>"
+         "<th>value</th><th>95 % interval</th><th>unit</th></tr>\n";
+    for (const FreeDecayValue& v : f.parameters)
+      h << "<tr><td>" << HtmlEscape(v.symbol) << "</td><td>" << Num(v.value, 6) << "</td><td>"
+        << HtmlEscape(Interval(v)) << "</td><td>" << HtmlEscape(v.unit) << "</td></tr>\n";
+    h << "</table>\n";
+  }
+  h << "<h2>Figure</h2>\n<p><img src=\"identify.png\" alt=\"data and fit, residual, decay "
+       "envelope with each friction law\"></p>\n</body></html>\n";
+  return h.str();
+}
+
+}  // namespace
+
+nlohmann::json IdentifyJson(const IdentifyOutcome& o) {
+  nlohmann::json j = o.result.ToJson();
+  j["read"] = o.read;
+  j["reader_notes"] = o.notes;
+  return j;
+}
+
+IdentifyOutcome Identify(const IdentifyRequest& q) {
+  std::string why;
+  if (!q.options.IsValid(&why)) throw std::invalid_argument(why);
+  IdentifyOutcome o;
+  std::vector<EncoderLog> logs;
+  for (const auto& file : q.logs) {
+    logs.push_back(ReadAnyLog(file, q.lvm, q.table));
+    o.read.push_back(ReadWords(file, logs.back(), q.lvm, q.table));
+    std::string notes;
+    for (const std::string& n : logs.back().notes) notes += (notes.empty() ? "" : " ") + n + ".";
+    o.notes.push_back(notes);
+  }
+  o.result = IdentifyFreeDecay(logs, q.options);
+  if (!q.out.empty()) {
+    std::filesystem::create_directories(q.out);
+    if (!o.result.t_s.empty() && !o.result.t_s[0].empty())
+      plot::Save(MakeFigure(o), q.out / "identify.png");
+    WriteCsv(TraceTable(o.result), q.out / "trace.csv");
+    WriteFileAtomically(q.out / "index.html", Html(o));
+    WriteFileAtomically(q.out / "identify.json", IdentifyJson(o).dump(2) + "\n");
+  }
+  return o;
+}
+
+std::string FormatIdentify(const IdentifyOutcome& o) {
+  const FreeDecayResult& r = o.result;
+  std::ostringstream s;
+  s << "Read:\n";
+  for (std::size_t l = 0; l < o.read.size(); ++l) {
+    s << "  " << r.logs[l].source << ": " << o.read[l] << "\n";
+    if (!o.notes[l].empty()) s << "    " << o.notes[l] << "\n";
+  }
+  s << "Noise: " << Num(r.noise_rad, 3) << " rad (" << r.noise_source << ")\n";
+  s << "Friction laws (BIC: smaller is better; residual in noise units, ok at <= "
+    << Num(r.options.threshold, 3) << "):\n";
+  const double best_bic = r.chosen >= 0 ? r.laws[static_cast<std::size_t>(r.chosen)].bic : 0.0;
+  for (std::size_t i = 0; i < r.laws.size(); ++i) {
+    const FreeDecayFit& f = r.laws[i];
+    s << "  " << PadRight(f.law, 26) << " BIC "
+      << PadLeft(f.converged ? "+" + FormatFixed(f.bic - best_bic, 1) : "-", 9) << "  residual "
+      << PadLeft(FormatFixed(f.residual_to_noise, 2), 7) << " σ";
+    if (static_cast<int>(i) == r.chosen) s << "  chosen";
+    if (static_cast<int>(i) == r.runner_up) s << "  runner-up";
+    for (const std::string& p : f.problems) s << "\n      " << p;
+    s << "\n";
+  }
+  if (r.chosen >= 0) {
+    const FreeDecayFit& f = r.laws[static_cast<std::size_t>(r.chosen)];
+    s << "Parameters (" << f.law << ", 95 % intervals):\n";
+    for (const FreeDecayValue& v : f.parameters)
+      s << "  " << PadRight(v.symbol, 6) << PadLeft(Num(v.value, 6), 12) << "  "
+        << PadRight(Interval(v), 28) << v.unit << (v.at_zero ? "  (at 0)" : "") << "\n";
+  }
+  s << "Determined:\n";
+  for (const std::string& x : r.determined) s << "  " << x << "\n";
+  s << "Not determined:\n";
+  for (const std::string& x : r.undetermined) s << "  " << x << "\n";
+  if (!r.ok) s << "Not identified: " << r.message << "\n";
+  return s.str();
+}
+
+}  // namespace magpend
