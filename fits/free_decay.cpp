@@ -137,9 +137,8 @@ LogData Analyse(const EncoderLog& log) {
   }
   d.info.centre_rad = centre;
   if (s.crossing_t.size() < 5) {
-    d.problem = "swings fewer than twice about its centre (" +
-                std::to_string(s.crossing_t.size()) +
-                " crossings found): a free decay needs several periods";
+    d.problem = "crosses its centre " + std::to_string(s.crossing_t.size()) +
+                " time(s): a free decay needs several periods (at least 5 crossings)";
     return d;
   }
   // ω₀ from full periods, corrected for amplitude.
@@ -161,6 +160,7 @@ LogData Analyse(const EncoderLog& log) {
   const double end_t = s.crossing_t.back() + 0.75 * kPi / d.omega0;
   d.fit_end = static_cast<std::size_t>(
       std::upper_bound(d.t.begin(), d.t.end(), end_t) - d.t.begin());
+  d.info.fitted_samples = d.fit_end;
   for (std::size_t k = 0; k < s.extreme_value.size(); ++k) {
     d.info.peak_t_s.push_back(s.extreme_t[k]);
     d.info.peak_amplitude_rad.push_back(std::abs(s.extreme_value[k]));
@@ -635,12 +635,15 @@ FreeDecayResult IdentifyFreeDecay(const std::vector<EncoderLog>& logs,
     res.noise_source = "given";
   } else if (res.high_frequency_rad > res.quantisation_rad) {
     res.noise_rad = res.high_frequency_rad;
-    res.noise_source = "the residual's high-frequency part (above the resolution's q/√12)";
+    res.noise_source = "the residual's high-frequency part, which exceeds the resolution's q/√12";
   } else {
     res.noise_rad = res.quantisation_rad;
-    res.noise_source = "the resolution, q/√12 (the residual's high-frequency part is below it)";
+    res.noise_source = "the resolution's q/√12; the residual's high-frequency part is below it";
   }
-  for (FreeDecayFit& f : res.laws) f.residual_to_noise = f.rms_residual_rad / res.noise_rad;
+  for (FreeDecayFit& f : res.laws) {
+    f.residual_to_noise = f.rms_residual_rad / res.noise_rad;
+    f.explains_data = f.ok && f.residual_to_noise <= options.threshold;
+  }
 
   // The choice.
   std::vector<int> order;
@@ -755,6 +758,7 @@ nlohmann::json FreeDecayResult::ToJson() const {
               {"resolution_rad", g.resolution_rad},
               {"centre_rad", g.centre_rad},
               {"period_s", g.period_s},
+              {"fitted_samples", g.fitted_samples},
               {"amplitude_start_rad", g.amplitude_start_rad},
               {"amplitude_end_rad", g.amplitude_end_rad}};
     if (chosen >= 0) e["offset_rad"] = laws[static_cast<std::size_t>(chosen)].offset_rad[l];
@@ -765,6 +769,7 @@ nlohmann::json FreeDecayResult::ToJson() const {
     j["laws"].push_back({{"law", f.law},
                          {"formula", f.formula},
                          {"ok", f.ok},
+                         {"explains_data", f.explains_data},
                          {"converged", f.converged},
                          {"problems", f.problems},
                          {"bic", f.bic},

@@ -103,13 +103,17 @@ struct FreeDecayLog {
   double resolution_rad = 0.0;     // q: one count
   double centre_rad = 0.0;         // the swing's centre, θ_measured, from the extremes
   double period_s = 0.0;           // median measured period (all amplitudes)
+  std::size_t fitted_samples = 0;  // samples [0, fitted_samples) are fitted (the rest after the
+                                   // last swing is not)
   double amplitude_start_rad = 0.0, amplitude_end_rad = 0.0;  // first and last extremes
   std::vector<double> peak_t_s, peak_amplitude_rad;  // the envelope: |θ − centre| at extremes
 };
 
 struct FreeDecayFit {
   std::string law, formula;
-  bool converged = false, ok = false;
+  bool converged = false;
+  bool ok = false;             // converged inside its bounds, with intervals: a candidate
+  bool explains_data = false;  // and its residual is at most threshold × the noise
   std::vector<std::string> problems;      // why the law is not ok
   std::vector<FreeDecayValue> parameters; // ω₀² first, then the law's terms
   std::vector<double> offset_rad, theta0_rad, velocity0_rad_s;  // per log

@@ -598,8 +598,11 @@ void ReportValues(ModelKind model, const PendulumParameters& start,
     if (fp.free && fp.start > 0 && k != kAlpha1 && k != kAlpha2 &&
         (fp.value <= fp.start / bound_factor * (1 + 1e-6) ||
          fp.value >= fp.start * bound_factor * (1 - 1e-6)))
+    {
       res->warnings.push_back(std::string(info.name) + " ended at its bound (start ×/÷ " +
                               Fmt(bound_factor) + "): the fit did not find an interior optimum");
+      res->at_bound.push_back(info.name);
+    }
     if (fp.free) linear(&fp, position(k, -1), sh.scale[k]);
     res->parameters.push_back(fp);
   }
@@ -851,7 +854,15 @@ void Summarise(ModelKind model, const PendulumParameters& start, const Trajector
                               "] is wider than its value (" + Fmt(fp->value) + ")");
     }
   }
-  res->ok = have_cov;
+  // A bound guessed from the start values (×/÷ bound_factor) must not decide a fit.
+  res->ok = have_cov && res->at_bound.empty();
+  if (have_cov && !res->at_bound.empty()) {
+    std::string names;
+    for (const std::string& n : res->at_bound) names += (names.empty() ? "" : ", ") + n;
+    res->message = names + " ended at a bound set from the start values (start ×/÷ " +
+                   Fmt(opt.bound_factor) + "), not by physics: the bound, not the data, decided the "
+                   "value; start nearer (--set, a spec's parameters) or hold it fixed";
+  }
 }
 
 }  // namespace

@@ -59,7 +59,10 @@
 // A rank-deficient Jacobian (e.g. J free together with every torque: only ratios are seen), a
 // correlation above 0.99, an interval wider than the estimate or an open profile bound is
 // reported as an identifiability warning; a residual above 1.2 × the noise level, as a model that
-// does not explain the data (with what to try).
+// does not explain the data (with what to try). A free value at its bound (start ×/÷
+// bound_factor: a guess, not physics) fails the fit (ok false, `at_bound`, the message says so):
+// the bound, not the data, decided it. For a pendulum that is not the paper's, `magpend identify`
+// (fits/free_decay.hpp) finds starts from the data.
 //
 // The equation of motion is the one definition of core/model/equation_of_motion.hpp (with its
 // partials, eom::AccelerationDerivatives, for the Jacobian); FitModelAcceleration evaluates it in
@@ -127,6 +130,8 @@ struct TrajectoryFitResult {
   Eigen::MatrixXd correlation;              // of the free parameters
   bool identifiable = true;
   std::vector<std::string> warnings;       // identifiability and data notes
+  std::vector<std::string> at_bound;       // free parameters that ended at a bound (start ×/÷
+                                           // bound_factor): the fit is not ok
   double initial_cost = 0.0, cost = 0.0;   // Ceres cost ½Σr² at the start and the end
   double rms_residual_rad = 0.0;           // over all samples of all logs
   double rms_continuity_rad = 0.0;         // θ mismatch at segment joins

@@ -6,7 +6,7 @@ _magpend() {
   cur="${COMP_WORDS[COMP_CWORD]}"
   prev="${COMP_WORDS[COMP_CWORD-1]}"
   sub="${COMP_WORDS[1]}"
-  local subcommands="run deps validate index report probe fit compare"
+  local subcommands="run deps validate index report probe fit identify compare"
   if [[ ${COMP_CWORD} -eq 1 ]]; then
     COMPREPLY=($(compgen -W "${subcommands} --help --version" -- "${cur}"))
     return
@@ -22,6 +22,8 @@ _magpend() {
     --decimal) COMPREPLY=($(compgen -W "point comma" -- "${cur}")); return ;;
     --intervals) COMPREPLY=($(compgen -W "profile linearised" -- "${cur}")); return ;;
     --lvm-encoding) COMPREPLY=($(compgen -W "utf-8 windows-1250 windows-1252" -- "${cur}")); return ;;
+    --laws) COMPREPLY=($(compgen -W "viscous coulomb quadratic viscous+coulomb viscous+quadratic
+                                     viscous+coulomb+stribeck" -- "${cur}")); return ;;
   esac
   local opts=""
   case "${sub}" in
@@ -38,6 +40,12 @@ _magpend() {
                --angle-column --current-1-column --current-2-column --angle-unit --time-unit
                --counts-per-rev --angle-resolution --sample-rate --delimiter --decimal
                --skip-lines --skip-non-data --help" ;;
+    identify) opts="--out --no-report --json --laws --inertia --noise --threshold --lvm-angle
+                    --lvm-angle-unit --lvm-current-1 --lvm-current-2 --lvm-encoding --lvm-segment
+                    --lvm-counts-per-rev --time-column --angle-column --current-1-column
+                    --current-2-column --angle-unit --time-unit --counts-per-rev
+                    --angle-resolution --sample-rate --delimiter --decimal --skip-lines
+                    --skip-non-data --help" ;;
     compare) opts="--diff --json --help" ;;
   esac
   if [[ "${cur}" == -* ]]; then
@@ -46,6 +54,7 @@ _magpend() {
   fi
   case "${sub}" in
     run|deps|validate) COMPREPLY=($(compgen -f -X '!*.yaml' -- "${cur}") $(compgen -d -- "${cur}")) ;;
+    identify) COMPREPLY=($(compgen -f -- "${cur}")) ;;
     index|compare) COMPREPLY=($(compgen -d -- "${cur}") $(compgen -f -X '!*.json' -- "${cur}")) ;;
   esac
 }

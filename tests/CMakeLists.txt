@@ -90,9 +90,19 @@ set_tests_properties(Experiment.SteppedSineFromIndependentAndRigLogs PROPERTIES 
 # zero many revolutions away, CSV and a Polish LabVIEW's LVM), fitted by `magpend fit`; skipped
 # (exit 77) with a message when SciPy is missing.
 add_test(NAME Independent.LogsOfOtherSoftwareAreFittedWithinTheirIntervals
-         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/independent/run.sh $<TARGET_FILE:magpend>
-                 ${CMAKE_CURRENT_BINARY_DIR}/independent)
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/independent/run.sh independent_fit_test.py
+                 $<TARGET_FILE:magpend> ${CMAKE_CURRENT_BINARY_DIR}/independent)
 set_tests_properties(Independent.LogsOfOtherSoftwareAreFittedWithinTheirIntervals
+                     PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
+
+# Free decays of pendulums that are not ours, written by independent code in other programs'
+# conventions and with friction laws written otherwise than ours, identified by `magpend
+# identify`: the generating law chosen, ω₀² within 0.5 % of the truth and of an independent SciPy
+# fit, the residual within 1.5 × the file's noise, no value at a bound.
+add_test(NAME Independent.IdentifyForeignPendulums
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/independent/run.sh identify_test.py
+                 $<TARGET_FILE:magpend> ${CMAKE_CURRENT_BINARY_DIR}/identify)
+set_tests_properties(Independent.IdentifyForeignPendulums
                      PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
 
 # The foreign logs that tests/io reads (an Arduino's capture, a DAQ export, a spreadsheet's, LVM

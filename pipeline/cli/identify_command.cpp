@@ -34,7 +34,7 @@ std::string ReadWords(const std::filesystem::path& file, const EncoderLog& log,
   if (log.metadata.count("table:dialect") == 0)
     return "magpend log v1, " + n + ": t_s in s, counts of a " + Num(log.counts_per_rev, 6) +
            "-count encoder";
-  std::string s = "a table (" + log.metadata.at("table:dialect") + "), " + n + ": ";
+  std::string s = "a table, " + log.metadata.at("table:dialect") + ", " + n + ": ";
   s += table.time.empty() ? "no time column (" + Num(table.sample_rate_hz, 6) + " Hz declared)"
                           : "time from " + ColumnWords(table.time) + " in " + table.time_unit;
   s += ", the angle from " + ColumnWords(table.angle) + " in " + table.angle_unit;
@@ -66,10 +66,21 @@ plot::Figure MakeFigure(const IdentifyOutcome& o) {
   b.x.label = "t (s)";
   b.y.label = "θ<sub>model</sub> − θ<sub>data</sub> (mrad)";
   if (have) {
-    std::vector<double> res(r.t_s[0].size());
-    for (std::size_t k = 0; k < res.size(); ++k)
-      res[k] = 1e3 * (best->theta_model_rad[0][k] - r.theta_rad[0][k]);
-    b.Add(plot::Line{.x = r.t_s[0], .y = res, .color = plot::CycleStyle(0).color, .width_pt = 0.6});
+    // The fitted window in colour, the rest after the last swing (not fitted) in grey.
+    const std::size_t fitted = r.logs[0].fitted_samples;
+    std::vector<double> t_in, res_in, t_out, res_out;
+    for (std::size_t k = 0; k < r.t_s[0].size(); ++k) {
+      const double v = 1e3 * (best->theta_model_rad[0][k] - r.theta_rad[0][k]);
+      (k < fitted ? t_in : t_out).push_back(r.t_s[0][k]);
+      (k < fitted ? res_in : res_out).push_back(v);
+    }
+    b.Add(plot::Line{.x = t_in, .y = res_in, .color = plot::CycleStyle(0).color, .width_pt = 0.6,
+                     .label = "fitted"});
+    if (!t_out.empty()) {
+      b.Add(plot::Line{.x = t_out, .y = res_out, .color = plot::colors::kGrey, .width_pt = 0.6,
+                       .label = "at rest, not fitted"});
+      b.legend = plot::LegendLocation::kBest;
+    }
     const double t_end = r.t_s[0].back();
     for (double s : {2.0, -2.0})
       b.Add(plot::Line{.x = {0.0, t_end}, .y = {s * 1e3 * r.noise_rad, s * 1e3 * r.noise_rad},
@@ -146,7 +157,7 @@ std::string Html(const IdentifyOutcome& o) {
   h << "</ul>\n<h2>How the logs were read</h2>\n<ul>\n";
   for (std::size_t l = 0; l < o.read.size(); ++l) {
     h << "<li><code>" << HtmlEscape(r.logs[l].source) << "</code>: " << HtmlEscape(o.read[l]);
-    if (!o.notes[l].empty()) h << " " << HtmlEscape(o.notes[l]);
+    for (const std::string& n : o.notes[l]) h << "<br>" << HtmlEscape(n);
     h << "</li>\n";
   }
   h << "</ul>\n<h2>Friction laws compared</h2>\n<p>Noise σ = " << Num(r.noise_rad, 3)
@@ -160,9 +171,11 @@ std::string Html(const IdentifyOutcome& o) {
     std::string status = static_cast<int>(i) == r.chosen
                              ? "chosen"
                              : (static_cast<int>(i) == r.runner_up ? "runner-up" : "");
+    if (f.ok && !f.explains_data)
+      status += std::string(status.empty() ? "" : "; ") + "does not explain the data";
     for (const std::string& p : f.problems) status += (status.empty() ? "" : "; ") + p;
     h << "<tr><td>" << HtmlEscape(f.law) << "</td><td>" << HtmlEscape(f.formula) << "</td><td>"
-      << (f.converged ? Num(f.bic - best_bic, 4) : "—") << "</td><td>"
+      << (f.converged ? FormatFixed(f.bic - best_bic, 1) : "—") << "</td><td>"
       << Num(f.residual_to_noise, 3) << "</td><td>" << HtmlEscape(status) << "</td></tr>\n";
   }
   h << "</table>\n";
@@ -197,9 +210,7 @@ IdentifyOutcome Identify(const IdentifyRequest& q) {
   for (const auto& file : q.logs) {
     logs.push_back(ReadAnyLog(file, q.lvm, q.table));
     o.read.push_back(ReadWords(file, logs.back(), q.lvm, q.table));
-    std::string notes;
-    for (const std::string& n : logs.back().notes) notes += (notes.empty() ? "" : " ") + n + ".";
-    o.notes.push_back(notes);
+    o.notes.push_back(logs.back().notes);
   }
   o.result = IdentifyFreeDecay(logs, q.options);
   if (!q.out.empty()) {
@@ -219,7 +230,7 @@ std::string FormatIdentify(const IdentifyOutcome& o) {
   s << "Read:\n";
   for (std::size_t l = 0; l < o.read.size(); ++l) {
     s << "  " << r.logs[l].source << ": " << o.read[l] << "\n";
-    if (!o.notes[l].empty()) s << "    " << o.notes[l] << "\n";
+    for (const std::string& n : o.notes[l]) s << "    " << n << "\n";
   }
   s << "Noise: " << Num(r.noise_rad, 3) << " rad (" << r.noise_source << ")\n";
   s << "Friction laws (BIC: smaller is better; residual in noise units, ok at <= "

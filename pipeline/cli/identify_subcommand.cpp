@@ -1,9 +1,11 @@
 // `magpend identify LOG...`: any pendulum's free decay identified, with a small report
 // (Identify, identify_command.hpp).
+#include <cmath>
 #include <iostream>
 #include <memory>
 #include <sstream>
 
+#include "core/io/format.hpp"
 #include "pipeline/cli/commands.hpp"
 #include "pipeline/cli/identify_command.hpp"
 #include "pipeline/cli/log_options.hpp"
@@ -37,6 +39,9 @@ int IdentifyAndPrint(IdentifyArgs o) {
   if (o.inertia != 0) q.options.inertia_kg_m2 = PositiveOption("--inertia", o.inertia);
   if (o.noise != 0) q.options.noise_rad = PositiveOption("--noise", o.noise);
   q.options.threshold = o.threshold;
+  if (!(o.threshold >= 1) || !std::isfinite(o.threshold))
+    throw CLI::ValidationError("--threshold", "must be >= 1 (noise units), got " +
+                                                  FormatNumber(o.threshold, 6));
   std::string why;
   if (!q.options.IsValid(&why)) throw CLI::ValidationError("--laws", why);
   if (!o.no_report) q.out = o.out;

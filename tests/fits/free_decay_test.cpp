@@ -133,7 +133,7 @@ TEST(FreeDecay, TooFewSwingsIsRefusedWithAReason) {
   const Truth truth(20.0, 0.15, 0.0, 0.0);
   const FreeDecayResult r = IdentifyFreeDecay({Decay(truth, 1.0, 1.2)}, {});
   EXPECT_FALSE(r.ok);
-  EXPECT_NE(r.message.find("crossings"), std::string::npos) << r.message;
+  EXPECT_NE(r.message.find("a free decay needs several periods"), std::string::npos) << r.message;
   std::string why;
   FreeDecayOptions o;
   o.laws = {"dry"};

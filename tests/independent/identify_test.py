@@ -10,13 +10,13 @@ that relies on them. This script integrates four other pendulums itself (SciPy's
 DOP853, rtol 1e-10, atol 1e-12, dense output evaluated at the file's own sample times), with
 friction written in conventions other than magpend's, and writes each log as other software does:
 
-  arduino_deg.csv          an Arduino's serial capture: boot messages before the header row
+  arduino_deg.csv          an Arduino's serial capture (CRLF): boot messages before the header row
                            "ms,angle_deg", firmware messages among the data rows, millis() times
                            20-38 ms apart, the angle in degrees from a sensor with 0.1° steps
                            (0.05° Gaussian noise, then rounded); viscous friction given as a
                            damping ratio ζ; T ≈ 1.6 s;
   as5600_counts.txt        the raw counts of a 12-bit magnetic encoder (4096 a revolution) at
-                           100 Hz, its zero a few counts above the rest angle so that the swing
+                           100 Hz, its zero about 20 counts above the rest angle so that the swing
                            crosses the counter's wrap (4095 -> 0 and back) every half period
                            until late in the record; Gaussian noise of 0.4 count, then rounded;
                            dry (Coulomb) friction with a true sign and sticking (integrated half
@@ -37,21 +37,23 @@ friction written in conventions other than magpend's, and writes each log as oth
                            a quality factor Q and Coulomb friction regularised as
                            (2/π)·arctan(θ'/v₀), in N m with the pendulum's J; T ≈ 2.3 s.
 
-Each log has NAME.truth.json: ω₀², the friction law magpend should choose and its coefficients per
-J (beta_over_J_per_s: θ'' gets −β/J·θ'; Mc_over_J_per_s2: −Mc/J·sign θ'; d_over_J_per_rad:
+Each log has NAME.truth.json (NAME the log's name without its extension): ω₀², the friction law
+magpend should choose and its coefficients per J, named as magpend's JSON names them
+(viscous_per_s: θ'' gets −β/J·θ'; coulomb_per_s2: −Mc/J·sign θ'; quadratic_per_rad:
 −d/J·θ'|θ'|), the friction in the truth's own convention, the share of the energy each term
 dissipates, the angle's noise (√(σ² + q²/12): σ the Gaussian noise, q the sensor's step) and the
-offset (modulo a revolution). The script then fits each log independently (scipy.optimize
-.least_squares, single shooting over the whole record reached through windows of 3, 6, 12, ...
-periods, θ(0), θ'(0), the offset, ω₀² and the truth's friction coefficients, ω₀² started from the
-zero-crossing period) and stores that fit's ω₀² as independent_omega0_sq_per_s2.
+offset (modulo a revolution). The script then reads each log back and fits it independently
+(scipy.optimize.least_squares, single shooting over the whole record, reached through windows of
+3, 6, 12, ... periods; θ(0), θ'(0), the offset, ω₀² and the truth law's friction coefficients
+free, ω₀² started from the zero-crossing period) and stores that fit's ω₀² as
+independent_omega0_sq_per_s2.
 
 Then it runs `magpend identify FILE <the file's format options> --json --out WORKDIR/NAME.out` on
 each and checks: exit status 0 and "ok"; the chosen law is the truth's; ω₀² within 0.5 % of the
 truth and of the independent fit; the rms residual at most 1.5 x the file's noise; no parameter
 of the chosen law at a bound. It prints one line per log (law chosen / expected, ω₀²'s error
 against the truth and the independent fit, rms residual / noise, the tool's noise estimate /
-noise).
+noise), and before it each parameter of the chosen law against the truth and each law's verdict.
 
   identify_test.py MAGPEND WORKDIR      generate, fit independently, run magpend, check (exit 0 / 1)
   identify_test.py --generate WORKDIR   only write the logs, the truth files and independent fits
@@ -225,11 +227,11 @@ def arduino(workdir, rng):
     write(os.path.join(workdir, name), "\n".join(lines) + "\n", crlf=True)
     return name, dict(
         case, expected_law="viscous", omega0_sq_per_s2=w2, coeffs=[c],
-        friction_per_J={"beta_over_J_per_s": c},
+        friction_per_J={"viscous_per_s": c},
         truth_convention={"form": "theta'' + 2 zeta omega0 theta' + omega0^2 sin(theta) = 0",
                           "zeta": zeta, "period_small_s": period},
         gaussian_sigma_rad=sigma, step_rad=q, offset_rad=offset, y0=y0, t=t,
-        measured=np.radians(shown), theta=theta,
+        theta=theta,
         options=["--time-column", "ms", "--time-unit", "ms", "--angle-column", "angle_deg",
                  "--angle-unit", "deg", "--skip-non-data"])
 
@@ -262,15 +264,15 @@ def as5600(workdir, rng):
     stuck_at = float(t[int(moving[-1]) + 1])
     return name, dict(
         case, expected_law="coulomb", omega0_sq_per_s2=w2, coeffs=[mu],
-        friction_per_J={"Mc_over_J_per_s2": mu},
+        friction_per_J={"coulomb_per_s2": mu},
         truth_convention={"form": "theta'' = -omega0^2 sin(theta) - mu sign(theta'), a true sign: "
                                   "stuck for good at a turning point where "
-                                  "|omega0^2 sin(theta)| <= mu",
-                          "amplitude_lost_per_half_swing_rad": loss,
-                          "mu_per_s2 = loss * omega0^2 / 2": mu, "sticks_at_s": stuck_at,
-                          "period_small_s": period},
+                                  "|omega0^2 sin(theta)| <= mu; mu = loss omega0^2 / 2 with loss "
+                                  "the amplitude a half swing loses in linear theory",
+                          "amplitude_lost_per_half_swing_rad": loss, "mu_per_s2": mu,
+                          "sticks_at_s": stuck_at, "period_small_s": period},
         gaussian_sigma_rad=sigma_counts * q, step_rad=q, offset_rad=offset, y0=y0, t=t,
-        counts_per_rev=n_counts, measured=None, theta=theta,
+        counts_per_rev=n_counts, theta=theta,
         options=["--time-column", "t_s", "--angle-column", "raw", "--angle-unit", "counts",
                  "--counts-per-rev", str(n_counts)])
 
@@ -302,7 +304,7 @@ def quadrature(workdir, rng):
     write(os.path.join(workdir, name), "\n".join(lines) + "\n", crlf=True)
     return name, dict(
         case, expected_law="viscous+quadratic", omega0_sq_per_s2=w2, coeffs=[c, d],
-        friction_per_J={"beta_over_J_per_s": c, "d_over_J_per_rad": d},
+        friction_per_J={"viscous_per_s": c, "quadratic_per_rad": d},
         truth_convention={"form": "J theta'' = -m g L sin(theta) - b theta' "
                                   "- 1/2 rho C_d pi r^2 L^3 theta'|theta'|, J = m L^2, "
                                   "L = g / omega0^2",
@@ -312,7 +314,7 @@ def quadrature(workdir, rng):
         gaussian_sigma_rad=0.0, step_rad=q,
         # a counter that floors reads q/2 low on average: that is the offset a fit finds
         offset_rad=counter_offset - q / 2, counter_zero_rad=counter_offset, y0=y0, t=t,
-        measured=rad, theta=theta,
+        theta=theta,
         options=["--time-column", "Zeit [s]", "--angle-column", "Winkel [rad]", "--angle-unit",
                  "rad", "--delimiter", "semicolon", "--decimal", "comma"])
 
@@ -357,13 +359,12 @@ def lvm(workdir, rng):
     write(os.path.join(workdir, name), text)
     return name, dict(
         case, expected_law="viscous+coulomb", omega0_sq_per_s2=w2, coeffs=[c, mu],
-        friction_per_J={"beta_over_J_per_s": c, "Mc_over_J_per_s2": mu},
+        friction_per_J={"viscous_per_s": c, "coulomb_per_s2": mu},
         truth_convention={"form": "J theta'' = -J omega0^2 sin(theta) - J omega0/Q theta' "
                                   "- Mc (2/pi) arctan(theta'/v0)",
                           "J_kg_m2": j, "Q": quality, "Mc_N_m": mc, "v0_rad_per_s": v0,
                           "period_small_s": period},
-        gaussian_sigma_rad=0.0, step_rad=q, offset_rad=offset, y0=y0, t=t, measured=deg,
-        theta=theta,
+        gaussian_sigma_rad=0.0, step_rad=q, offset_rad=offset, y0=y0, t=t, theta=theta,
         options=["--lvm-angle", "#1", "--lvm-angle-unit", "deg", "--lvm-counts-per-rev",
                  str(n_counts)])
 
@@ -457,6 +458,10 @@ def independent_fit(truth, t, measured):
 
 # ---- generate -----------------------------------------------------------------------------------
 
+def stem(name):
+    return name.rsplit(".", 1)[0]
+
+
 def wrap(x):
     w = math.remainder(x, 2 * math.pi)
     return w + 2 * math.pi if w <= -math.pi else w
@@ -487,9 +492,9 @@ def generate(workdir):
             "duration_s": float(t_file[-1]),
             "final_amplitude_rad": float(np.max(np.abs(tr["theta"][-int(len(t_file) / 20):]))),
             "independent_omega0_sq_per_s2": fit["omega0_sq_per_s2"],
-            "independent_fit": {k: v for k, v in fit.items()},
+            "independent_fit": fit,
         }
-        with open(os.path.join(workdir, name + ".truth.json"), "w") as f:
+        with open(os.path.join(workdir, stem(name) + ".truth.json"), "w") as f:
             json.dump(out, f, indent=2)
         truths[name] = out
         rel = (fit["omega0_sq_per_s2"] - w2) / w2
@@ -508,7 +513,7 @@ def check(magpend, workdir, truths):
     failures, table = [], []
     for name, tr in truths.items():
         cmd = [magpend, "identify", os.path.join(workdir, name)] + tr["options"] + [
-            "--json", "--out", os.path.join(workdir, name.rsplit(".", 1)[0] + ".out")]
+            "--json", "--out", os.path.join(workdir, stem(name) + ".out")]
         print("$ " + " ".join(f"'{c}'" if " " in c or "#" in c else c for c in cmd))
         try:
             run = subprocess.run(cmd, capture_output=True, text=True, timeout=600)
@@ -529,13 +534,21 @@ def check(magpend, workdir, truths):
         true_w2, ind_w2, true_noise = (tr["omega0_sq_per_s2"], tr["independent_omega0_sq_per_s2"],
                                        tr["angle_noise_rad"])
         e_truth, e_ind = (w2 - true_w2) / true_w2, (w2 - ind_w2) / ind_w2
-        table.append(f"{name:26s} {law + ' / ' + tr['expected_law']:40s} {100 * e_truth:+9.4f} "
+        table.append(f"{name:26s} {law + ' / ' + tr['expected_law']:44s} {100 * e_truth:+9.4f} "
                      f"{100 * e_ind:+9.4f} {rms / true_noise:8.3f} {noise / true_noise:8.3f}")
         print(f"{name}: chosen {law}, runner-up {got.get('runner_up_law')}, delta "
-              f"{got.get('criterion')} {got.get('delta_bic')}; parameters: "
-              + ", ".join(f"{k} {v.get('value')}" for k, v in params.items())
-              + "; truth per J: " + ", ".join(f"{k} {v:.5g}"
-                                              for k, v in tr["friction_per_J"].items()))
+              f"{got.get('criterion')} {got.get('delta_bic')}")
+        for k, v in params.items():
+            true = tr["friction_per_J"].get(k, true_w2 if k == "omega0_sq_per_s2" else None)
+            if isinstance(v, dict) and true is not None and v.get("value") is not None:
+                print(f"  {k:24s} {v['value']:.6g}  truth {true:.6g} "
+                      f"({100 * (v['value'] - true) / true:+.3f} %)  95 % {v.get('ci95')}")
+            else:
+                print(f"  {k:24s} {v.get('value') if isinstance(v, dict) else v}")
+        for entry in got.get("laws", []):
+            if isinstance(entry, dict):
+                print(f"  law {entry.get('law')}: ok {entry.get('ok')}, BIC {entry.get('bic')}, "
+                      f"residual/noise {entry.get('residual_to_noise')} {entry.get('problems')}")
         if got.get("ok") is not True:
             failures.append(f"{name}: ok is {got.get('ok')}")
         if law != tr["expected_law"]:
@@ -553,7 +566,7 @@ def check(magpend, workdir, truths):
             if isinstance(v, dict) and v.get("at_bound"):
                 failures.append(f"{name}: parameter {k} of '{law}' is at a bound "
                                 f"({v.get('value')})")
-    print(f"{'case':26s} {'law chosen / expected':40s} {'w0^2 %':>9s} {'vs ind %':>9s} "
+    print(f"{'case':26s} {'law chosen / expected':44s} {'w0^2 %':>9s} {'vs ind %':>9s} "
           f"{'rms/σ':>8s} {'σ̂/σ':>8s}")
     for row in table:
         print(row)
