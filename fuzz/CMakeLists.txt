@@ -32,6 +32,8 @@ magpend_fuzzer(expression_fuzzer expression_fuzzer.cpp ${S}/core/model/expressio
 magpend_fuzzer(csv_log_fuzzer csv_log_fuzzer.cpp ${MAGPEND_FUZZ_IO})
 magpend_fuzzer(lvm_log_fuzzer lvm_log_fuzzer.cpp ${MAGPEND_FUZZ_IO})
 magpend_fuzzer(table_log_fuzzer table_log_fuzzer.cpp ${MAGPEND_FUZZ_IO})
+# The JSON reader (results, manifests, fit JSON) and every kind's summary check on its document.
+magpend_fuzzer(json_fuzzer json_fuzzer.cpp ${MAGPEND_FUZZ_IO})
 
 # The spec side of every kind: its *_spec.cpp (Read, Quick, Tables, Estimate), the registry and
 # the log checks; the kinds' runs are in other files.

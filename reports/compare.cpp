@@ -11,6 +11,7 @@
 #include "core/io/atomic_file.hpp"
 #include "core/io/csv.hpp"
 #include "core/io/format.hpp"
+#include "core/io/json_file.hpp"
 #include "renderers/plot/renderer.hpp"
 #include "reports/html.hpp"
 
@@ -137,13 +138,7 @@ void CompareJson(const json& a, const json& b, const std::string& where, const s
   }
 }
 
-json ReadJson(const fs::path& p) {
-  try {
-    return json::parse(ReadFile(p));
-  } catch (const json::exception& e) {
-    throw FileError(p.string() + ": not JSON: " + e.what());
-  }
-}
+json ReadJson(const fs::path& p) { return ReadJsonObject(p); }
 
 void CompareTables(const fs::path& a_path, const fs::path& b_path, FileComparison* f,
                    Collector* out) {

@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/io/atomic_file.hpp"
+#include "core/io/json_file.hpp"
 #include "reports/html.hpp"
 
 namespace magpend {
@@ -98,12 +99,7 @@ IndexSummary WriteIndex(const fs::path& dir) {
       ++summary.incomplete;
       l = ListIncomplete(id);
     } else {
-      json r;
-      try {
-        r = json::parse(ReadFile(result_path));
-      } catch (const json::exception& e) {
-        throw FileError("'" + result_path.string() + "' is not valid JSON: " + e.what());
-      }
+      const json r = ReadJsonObject(result_path);
       ++summary.experiments;
       if (r.value("status", "unknown") != "ok") ++summary.failed;
       l = ListResult(id, r);

@@ -1,6 +1,7 @@
 #include "reports/manifest.hpp"
 
 #include "core/io/atomic_file.hpp"
+#include "core/io/json_file.hpp"
 #include "reports/compare.hpp"
 #include "reports/sha256.hpp"
 
@@ -43,8 +44,7 @@ void CopyArtifacts(const std::vector<Entry>& entries, const fs::path& report_dir
       WriteFileAtomically(report_dir / rel, bytes);
       std::string content;
       if (f == "result.json") {
-        const json r = json::parse(bytes, nullptr, false);
-        if (!r.is_discarded()) content = Sha256Hex(StableResult(r));
+        if (const std::optional<json> r = TryParseJson(bytes)) content = Sha256Hex(StableResult(*r));
       }
       manifest->Add(rel, bytes, "magpend run " + e.id, inputs, content);
     }

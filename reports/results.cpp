@@ -8,6 +8,7 @@
 #include "core/analysis/summaries/shared.hpp"
 #include "core/analysis/summaries/summary_of.hpp"
 #include "core/io/atomic_file.hpp"
+#include "core/io/json_file.hpp"
 #include "reports/format.hpp"
 
 namespace magpend::report {
@@ -37,7 +38,7 @@ Entry LoadEntry(const fs::path& d) {
     return e;
   }
   try {
-    e.r = json::parse(ReadFile(d / "result.json"));
+    e.r = ReadJsonObject(d / "result.json");
     ParseFigure(e.r.value("paper_figure", ""), &e);
     if (e.r.value("status", "") != "ok")
       e.problem = "the computation failed: " + e.r.value("message", std::string("?"));

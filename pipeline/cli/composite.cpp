@@ -12,6 +12,7 @@
 #include "core/analysis/tables.hpp"
 #include "core/io/atomic_file.hpp"
 #include "core/io/table_schema.hpp"
+#include "core/io/json_file.hpp"
 #include "pipeline/kinds/registry.hpp"
 #include "renderers/figures/figures.hpp"
 
@@ -49,7 +50,7 @@ std::string PanelDirs(const CompositeSpec& c, const fs::path& out_root, std::vec
       *missing = true;
       return "panel '" + id + "' has no result in " + out_root.string() + "; run its spec first";
     }
-    const nlohmann::json panel_result = nlohmann::json::parse(ReadFile(dir / "result.json"));
+    const nlohmann::json panel_result = ReadJsonObject(dir / "result.json");
     if (panel_result.value("status", "") != "ok")
       return "panel '" + id + "' failed: " + panel_result.value("message", "");
     dirs->push_back(dir);
@@ -67,7 +68,7 @@ std::string AddGrowsClaim(const CompositeSpec& c, const fs::path& out_root, nloh
       *missing = true;
       return "claim 5 needs '" + id + "', which has no result; run its spec first";
     }
-    summaries.push_back(SummaryOf<NoOscillationView>(nlohmann::json::parse(ReadFile(file)), kView));
+    summaries.push_back(SummaryOf<NoOscillationView>(ReadJsonObject(file), kView));
   }
   Claim claim = NoOscillationGrowsClaim(summaries[0], summaries[1]);
   claim.evidence["maps"] = c.no_oscillation_grows_with_alpha;
@@ -77,7 +78,7 @@ std::string AddGrowsClaim(const CompositeSpec& c, const fs::path& out_root, nloh
 
 // A forced-response or rig experiment's responses, read back from its folder for comparison.
 ResponseSet LoadResponses(const std::filesystem::path& dir) {
-  const nlohmann::json result = nlohmann::json::parse(ReadFile(dir / "result.json"));
+  const nlohmann::json result = ReadJsonObject(dir / "result.json");
   if (result.value("status", "") != "ok")
     throw std::runtime_error("'" + dir.filename().string() +
                              "' failed: " + result.value("message", ""));

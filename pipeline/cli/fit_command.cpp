@@ -9,6 +9,7 @@
 #include "core/analysis/tables.hpp"
 #include "core/io/atomic_file.hpp"
 #include "core/io/format.hpp"
+#include "core/io/json_file.hpp"
 #include "pipeline/cli/probe.hpp"
 #include "pipeline/kinds/experiment.hpp"
 #include "pipeline/kinds/registry.hpp"
@@ -86,7 +87,7 @@ bool LoadLogSources(const std::vector<LogSource>& list, const std::filesystem::p
         if (!std::filesystem::exists(dir / "result.json", ec))
           throw std::runtime_error("logs: experiment '" + src.experiment + "' has not run (no " +
                                    (dir / "result.json").string() + ")");
-        const nlohmann::json result = nlohmann::json::parse(ReadFile(dir / "result.json"));
+        const nlohmann::json result = ReadJsonObject(dir / "result.json");
         // A rig experiment: a kind of the rig, or a protocol kind that the rig ran.
         const KindInfo* kind = FindKind(result["analysis"].value("kind", ""));
         const bool rig_ran = kind != nullptr && kind->role.source == report::Source::kProtocol &&
@@ -96,7 +97,7 @@ bool LoadLogSources(const std::vector<LogSource>& list, const std::filesystem::p
                                    "' is not a rig experiment (analysis kind rig, or a protocol "
                                    "kind run by the rig: equilibrium_ramp, small_oscillations, "
                                    "stepped_sine)");
-        const nlohmann::json truth = nlohmann::json::parse(ReadFile(dir / "logs/truth.json"));
+        const nlohmann::json truth = ReadJsonObject(dir / "logs/truth.json");
         const int n = static_cast<int>(truth["runs"].size());
         std::vector<int> runs = src.runs;
         if (runs.empty())

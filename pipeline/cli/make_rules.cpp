@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/io/atomic_file.hpp"
+#include "core/io/json_file.hpp"
 #include "pipeline/kinds/registry.hpp"
 
 namespace magpend {
@@ -20,7 +21,7 @@ bool Writable(const std::string& path) {
 // The last run of `id` finished with status ok.
 bool Succeeded(const std::filesystem::path& result) {
   try {
-    return nlohmann::json::parse(ReadFile(result)).value("status", "") == "ok";
+    return ReadJsonObject(result).value("status", "") == "ok";
   } catch (const std::exception&) {
     return false;
   }

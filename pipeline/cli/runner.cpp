@@ -20,6 +20,7 @@
 #include "core/io/encoder_log.hpp"
 #include "core/solve/integrator.hpp"
 #include "core/version.hpp"
+#include "core/io/json_file.hpp"
 #include "fits/sigma_fit.hpp"
 #include "fits/trajectory_fit.hpp"
 #include "pipeline/cli/composite.hpp"
@@ -48,7 +49,7 @@ bool ApplyFitSources(const ExperimentSpec& spec, const std::filesystem::path& ou
       return false;
     }
     try {
-      const nlohmann::json fit = nlohmann::json::parse(ReadFile(file));
+      const nlohmann::json fit = ReadJsonObject(file);
       if (!fit.value("ok", false)) {
         *why = "parameters.from_fit: fit '" + id + "' failed: " + fit.value("message", "");
         return false;

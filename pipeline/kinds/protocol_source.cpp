@@ -6,6 +6,7 @@
 #include "core/io/atomic_file.hpp"
 #include "core/io/lvm.hpp"
 #include "core/model/pendulum.hpp"
+#include "core/io/json_file.hpp"
 #include "pipeline/kinds/experiment.hpp"
 #include "pipeline/spec/read_options.hpp"
 #include "pipeline/spec/spec.hpp"
@@ -75,7 +76,7 @@ std::string LoadCompared(const RunContext& ctx, const std::string& id, const std
   std::error_code ec;
   if (!std::filesystem::exists(file, ec))
     return std::string(name).append(" has not run (no ").append(file.string()).append(")");
-  *result = nlohmann::json::parse(ReadFile(file));
+  *result = ReadJsonObject(file);
   if (result->value("status", "") != "ok") return std::string(name).append(" failed");
   if ((*result)["analysis"].value("kind", "") != kind)
     return std::string(name)

@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "core/io/atomic_file.hpp"
+#include "core/io/json_file.hpp"
 #include "renderers/figures/panels.hpp"
 #include "renderers/plot/lint.hpp"
 #include "renderers/plot/output.hpp"
@@ -112,7 +113,7 @@ plot::Figure CompositeFigure(const std::vector<std::filesystem::path>& panel_dir
   const int cols = std::min(columns, n), rows = (n + cols - 1) / cols;
   plot::Figure fig(Options(r), rows, cols);
   for (int k = 0; k < n; ++k) {
-    const nlohmann::json result = nlohmann::json::parse(ReadFile(panel_dirs[k] / "result.json"));
+    const nlohmann::json result = ReadJsonObject(panel_dirs[k] / "result.json");
     const RenderSpec own = RenderFromJson(result.value("render", nlohmann::json::object()));
     const std::string kind = !panel_kinds[k].empty() ? panel_kinds[k]
                              : own.figures.empty()   ? ""

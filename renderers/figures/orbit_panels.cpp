@@ -8,7 +8,6 @@
 #include <cstdint>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <set>
 #include <span>
 #include <string>
@@ -21,6 +20,7 @@
 #include "core/analysis/tables.hpp"
 #include "core/io/atomic_file.hpp"
 #include "core/io/csv.hpp"
+#include "core/io/json_file.hpp"
 #include "renderers/figures/panels.hpp"
 
 namespace magpend::figures {
@@ -79,11 +79,11 @@ nlohmann::json DrawnOverResult(const std::filesystem::path& dir,
   const std::string over = over_id.value_or("");
   if (over.empty()) return nullptr;
   *odir = dir.parent_path() / over;
-  std::ifstream in(*odir / "result.json");
-  if (!in) return nullptr;
-  nlohmann::json o = nlohmann::json::parse(in, nullptr, false);
-  if (o.is_discarded() || !HasTable(o, table)) return nullptr;
-  return o;
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(*odir / "result.json", ec)) return nullptr;
+  std::optional<nlohmann::json> o = TryParseJson(ReadFile(*odir / "result.json"));
+  if (!o || !HasTable(*o, table)) return nullptr;
+  return *o;
 }
 
 // Beneath a continued branch, over its range [lo − pad, hi + pad]: the brute-force maxima of the
