@@ -61,6 +61,11 @@ struct StrobeCellResult {
 
 // RK4 steps per drive period at frequency f: max(steps_per_period, ⌈1/(f·max_step_s)⌉).
 int StepsPerPeriod(double frequency_hz, const StrobeCellsOptions& options);
+// Steps a cost estimate counts: of dopri5 per simulated second at `control` (about one per ms
+// at rtol 1e-7, growing as rtol^(−1/5) for a fifth-order method, and at least 1/max_step_s), and
+// per drive period of either method (dopri5: at least 8, its steps never exceed T/8).
+double EstimatedStepsPerSecond(const StepControl& control);
+double EstimatedStepsPerPeriod(double frequency_hz, const StrobeCellsOptions& options);
 
 // Runs `cells` on the calling thread. Results are in cell order and independent of lane width.
 // With method dopri5 the cells run on RunSweptLanesAdaptive (every lane the same drive); the

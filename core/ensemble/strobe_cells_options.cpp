@@ -58,4 +58,13 @@ int StepsPerPeriod(double frequency_hz, const StrobeCellsOptions& options) {
   return std::max(options.steps_per_period, static_cast<int>(needed));
 }
 
+double EstimatedStepsPerSecond(const StepControl& control) {
+  return std::max(1e3 * std::pow(1e-7 / control.rtol, 0.2), 1.0 / control.max_step_s);
+}
+
+double EstimatedStepsPerPeriod(double frequency_hz, const StrobeCellsOptions& options) {
+  if (options.method == StepMethod::kRk4) return StepsPerPeriod(frequency_hz, options);
+  return std::max(8.0, EstimatedStepsPerSecond(options.control) / frequency_hz);
+}
+
 }  // namespace magpend

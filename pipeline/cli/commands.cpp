@@ -2,6 +2,7 @@
 // subcommand shares.
 #include "pipeline/cli/commands.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
@@ -192,7 +193,8 @@ Command AddValidateCommand(CLI::App& app) {
             if (!LoadAll(*files, &specs)) return kBadInput;
             for (const auto& s : specs)
               std::cout << s.source_file.string() << ": ok (" << s.id << "; estimated "
-                        << DescribeCost(EstimateSpecCost(s)) << ")\n";
+                        << DescribeCost(EstimateSpecCost(s)) << ValidateNotes(s, specs)
+                        << ")\n";
             return kOk;
           }};
 }
@@ -296,7 +298,48 @@ bool LoadAll(const std::vector<std::string>& files, std::vector<ExperimentSpec>*
       ok = false;
     }
   }
+  // What the specs given together say of each other: a cycle, and an `over` experiment that
+  // does not write what the figure draws beneath it. References to specs not given are checked
+  // when they run (ValidateNotes says so).
+  std::string cycle;
+  (void)OrderByDependencies(*specs, &cycle);
+  if (!cycle.empty()) {
+    std::cerr << "specs " << cycle << ": they read each other's results (a cycle): none of them "
+              << "can run first\n";
+    ok = false;
+  }
+  for (const ExperimentSpec& s : *specs) {
+    const std::string over = DrawnOver(s.analysis);
+    if (over.empty()) continue;
+    for (const ExperimentSpec& o : *specs) {
+      if (o.id != over) continue;
+      const std::vector<std::string> wanted = DrawnOverTables(s.analysis);
+      bool writes = false;
+      for (const TableSchema& t : AnalysisTables(o.analysis))
+        writes = writes || std::find(wanted.begin(), wanted.end(), t.name) != wanted.end();
+      if (!writes) {
+        std::string names;
+        for (const std::string& w : wanted) names += (names.empty() ? "" : " or ") + w;
+        std::cerr << s.source_file.string() << ": analysis.over: '" << over << "' is a "
+                  << AnalysisKindName(o.analysis) << ", which writes no " << names
+                  << " table to draw beneath this " << AnalysisKindName(s.analysis) << "\n";
+        ok = false;
+      }
+    }
+  }
   return ok;
+}
+
+std::string ValidateNotes(const ExperimentSpec& spec, const std::vector<ExperimentSpec>& given) {
+  std::string missing;
+  for (const std::string& id : SpecDependencies(spec)) {
+    bool found = false;
+    for (const ExperimentSpec& g : given) found = found || g.id == id;
+    if (!found) missing += (missing.empty() ? "" : ", ") + id;
+  }
+  if (missing.empty()) return "";
+  return "; reads " + missing +
+         ", not among the specs given: checked when it runs (give them too to check them now)";
 }
 
 double ParseNumber(const std::string& option, const std::string& text) {

@@ -61,6 +61,11 @@ int RunAction(const std::function<int()>& action);
 // Loads every spec; prints all diagnostics (and ids used twice) on stderr. Returns false when any
 // spec is invalid.
 bool LoadAll(const std::vector<std::string>& files, std::vector<ExperimentSpec>* specs);
+// Specs given together are also checked against each other: a cycle of specs that read each
+// other's results, an `over` experiment that writes no table the figure draws beneath it.
+// "; reads X, Y, not among the specs given: ..." for the experiments `spec` reads that are not
+// in `given` ("" when all are): what `validate` adds to a spec's ok line.
+std::string ValidateNotes(const ExperimentSpec& spec, const std::vector<ExperimentSpec>& given);
 
 // An option's value as a number expression ("pi/6", "7e-4"); throws CLI::ValidationError naming
 // the option when it does not parse.

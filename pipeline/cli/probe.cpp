@@ -94,10 +94,14 @@ nlohmann::json ProbeConstant(const ProbeRequest& q) {
 
 void CheckAc(const AcDrive& d, const AcSettings& s) {
   const auto fail = [](const std::string& what) { throw std::invalid_argument(what); };
-  if (!std::isfinite(d.amplitude_1_a) || !std::isfinite(d.amplitude_2_a))
-    fail("amplitudes must be finite");
-  if (!(d.frequency_hz > 0 && std::isfinite(d.frequency_hz)))
-    fail("frequency = " + FormatNumber(d.frequency_hz) + " Hz must be finite and > 0");
+  // The bounds of a spec's drive (pipeline/spec/spec.cpp): currents within ±10 A, frequencies in
+  // (0, 1000] Hz; beyond them the model is far outside what the rig (or any coil) can do and the
+  // integrator fails on the stiffness instead.
+  for (const double a : {d.amplitude_1_a, d.amplitude_2_a})
+    if (!(std::abs(a) <= 10.0))
+      fail("amplitude = " + FormatNumber(a) + " A violates -10 <= amplitude <= 10 (A)");
+  if (!(d.frequency_hz > 0 && d.frequency_hz <= 1e3))
+    fail("frequency = " + FormatNumber(d.frequency_hz) + " Hz violates 0 < frequency <= 1000");
   if (!std::isfinite(d.phase_rad)) fail("phase must be finite");
   if (!std::isfinite(d.initial_state[0]) || !std::isfinite(d.initial_state[1]))
     fail("initial state must be finite");
@@ -113,8 +117,10 @@ void CheckAc(const AcDrive& d, const AcSettings& s) {
   // The exponent's convergence measure compares the run with its first half: two periods at least.
   if (s.lyapunov_periods < 2)
     fail("lyapunov-periods = " + std::to_string(s.lyapunov_periods) + " must be >= 2");
-  if (!(s.rtol > 0 && s.rtol <= 1e-2))
-    fail("rtol = " + FormatNumber(s.rtol) + " must be in (0, 1e-2]");
+  // Below 1e-13 (a few hundred ulps) SUNDIALS cannot meet the tolerance in double precision.
+  if (!(s.rtol >= 1e-13 && s.rtol <= 1e-2))
+    fail("rtol = " + FormatNumber(s.rtol) +
+         " violates 1e-13 <= rtol <= 1e-2 (below 1e-13 double precision cannot deliver it)");
 }
 
 // The orbit of the window: close returns of its strobe points shot at their periods, the orbit

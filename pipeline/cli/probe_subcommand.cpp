@@ -5,6 +5,7 @@
 #include <iostream>
 #include <memory>
 
+#include "core/io/format.hpp"
 #include "pipeline/cli/commands.hpp"
 #include "pipeline/cli/probe.hpp"
 #include "pipeline/spec/limits.hpp"
@@ -72,6 +73,11 @@ int RunProbe(const ProbeArgs& o) {
   if (o.alpha_option->count() > 0) q.alpha_rad = o.alpha_rad;
   if (o.frequency_option->count() == 0) {
     const auto c = NumberPair("--currents", o.currents_a, "I1,I2, e.g. 1,-1");
+    for (const double i : c)
+      if (!(std::abs(i) <= 10.0))
+        throw CLI::ValidationError("--currents", FormatNumber(i) +
+                                                     " A violates -10 <= current <= 10 (A), the "
+                                                     "bound of a spec's drive");
     q.currents = {c[0], c[1]};
   } else {
     ParseAc(o, &q);

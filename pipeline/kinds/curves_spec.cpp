@@ -57,6 +57,12 @@ BifurcationCurvesAnalysis BifurcationCurvesAnalysis::Read(MapReader& m, const Ex
       s.Error("frequency_hz", "the seed lies outside the box's frequency_hz range");
     if (!(seed.amplitude_a >= a.amplitude_a[0] && seed.amplitude_a <= a.amplitude_a[1]))
       s.Error("amplitude_a", "the seed lies outside the box's amplitude_a range");
+    for (std::size_t j = 0; j < a.seeds.size(); ++j)
+      if (a.seeds[j].frequency_hz == seed.frequency_hz &&
+          a.seeds[j].amplitude_a == seed.amplitude_a && a.seeds[j].period == seed.period)
+        s.Error("frequency_hz", "the same seed as seeds[" + std::to_string(j) +
+                                    "] (frequency, amplitude and period): it would trace the "
+                                    "same curve twice");
     s.Finish();
     a.seeds.push_back(seed);
   }

@@ -118,7 +118,12 @@ BifurcationAnalysis BifurcationAnalysis::Read(MapReader& m, const ExperimentSpec
   e.velocity_scale_s = o.strobe.velocity_scale_s;
   e.max_period = o.strobe.max_period;
   if (auto v = m.TakeBool("check_by_shooting")) a.check_by_shooting = *v;
-  if (auto v = m.TakeInteger("max_checks", 1, 100000)) a.max_checks = static_cast<int>(*v);
+  if (auto v = m.TakeInteger("max_checks", 1, 100000)) {
+    a.max_checks = static_cast<int>(*v);
+    if (!a.check_by_shooting)
+      m.Error("max_checks", "max_checks bounds the checks by shooting, which are off: set "
+                            "check_by_shooting: true or drop max_checks");
+  }
   if (a.check_by_shooting && !o.lyapunov)
     m.Error("check_by_shooting", "the check compares classes with λ1: it needs lyapunov: true");
   return a;
@@ -142,14 +147,16 @@ Cost BifurcationAnalysis::Estimate(const ExperimentSpec& s) const {
     for (int k = 0; k < o.count; ++k) {
       const double v = o.from + (o.to - o.from) * k / std::max(1, o.count - 1);
       const double f = parameter == "frequency_hz" && v > 0 ? v : 1.0 / DrivePeriod(s);
-      rk4 += window * StepsPerPeriod(f, o.engine);
+      rk4 += window * EstimatedStepsPerPeriod(f, o.engine);
       lyapunov_s += (o.lyapunov ? o.lyapunov_periods : 0) / f;
     }
     const double reference = 3.0 * o.reference_sample * Cost::AdaptiveSteps(seconds / o.count, 0);
     return {.steps = branches * (rk4 + Cost::AdaptiveSteps(2.0 * lyapunov_s, 0)) + reference,
             .bytes = branches * o.count * Cost::TableBytes(o.strobe.sample_periods + 1.0, 6),
             .what = Cost::Num(branches) + " branches × " + Cost::Num(o.count) + " values × " +
-                    Cost::Num(window) + " periods of RK4 lanes (ensemble)"};
+                    Cost::Num(window) + " periods of " +
+                    (o.engine.method == StepMethod::kDopri5 ? "dopri5" : "RK4") +
+                    " lanes (ensemble)"};
   }
   return {.steps = branches * Cost::AdaptiveSteps(seconds, 0),
           .bytes = branches * o.count * Cost::TableBytes(o.strobe.sample_periods + 1.0, 6),

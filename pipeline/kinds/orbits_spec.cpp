@@ -19,7 +19,8 @@ using spec_detail::Range;
 void ReadOrbitSearch(MapReader& m, OrbitSearchOptions* o) {
   if (auto v = m.TakeInteger("transient_periods", 0, 1000000)) o->transient_periods = int(*v);
   if (auto v = m.TakeInteger("search_periods", 2, 100000)) o->search_periods = int(*v);
-  if (auto v = m.TakeInteger("max_period", 1, kMaxOrbitPeriod)) o->max_period = int(*v);
+  const auto max_period = m.TakeInteger("max_period", 1, kMaxOrbitPeriod);
+  if (max_period) o->max_period = int(*max_period);
   o->radius = m.TakeNumber("radius", o->radius, Range{0, 100, true});
   if (auto v = m.TakeInteger("max_guesses", 1, 1000)) o->max_guesses = int(*v);
   if (auto v = m.TakeInteger("period", 1, kMaxOrbitPeriod)) o->only_period = int(*v);
@@ -30,6 +31,12 @@ void ReadOrbitSearch(MapReader& m, OrbitSearchOptions* o) {
   s.max_residual = m.TakeNumber("max_residual", s.max_residual, Range{0, 1});
   if (auto v = m.TakeInteger("nodes_per_period", 0, kMaxNodesPerPeriod))
     s.nodes_per_period = int(*v);
+  // `period` asks for that period only; a max_period given beside it must allow it.
+  if (max_period && o->only_period > o->max_period)
+    m.Error("period", "period " + std::to_string(o->only_period) + " exceeds max_period " +
+                          std::to_string(o->max_period) +
+                          ": the search looks for orbits of period 1 .. max_period; raise "
+                          "max_period, lower period, or drop max_period");
   if (o->search_periods <= o->max_period)
     m.Error("search_periods", "search_periods must exceed max_period");
 }
@@ -181,14 +188,16 @@ Cost ContinuationAnalysis::Estimate(const ExperimentSpec& s) const {
   const int directions = both_directions ? 2 : 1;
   // Per point: about 4 corrector iterations, each with the variational equation (≈ 3 times the
   // state's work) and one more integration for ∂F/∂p, plus the sampled period.
-  const double per_point = (4.0 * 4.0 + 1.0) * search.max_period * period;
+  // The orbit continued has `period` drive periods when given, else at most max_period.
+  const int orbit_periods = search.only_period > 0 ? search.only_period : search.max_period;
+  const double per_point = (4.0 * 4.0 + 1.0) * orbit_periods * period;
   // Each level of switched branches: about as many points again.
   const double points = double(directions + cascade.levels) * options.max_points;
   return {.steps = Cost::AdaptiveSteps(Simulated(search, period) + points * per_point,
-                                       points * options.shooting.samples_per_period),
-          .bytes = Cost::TableBytes(points, 16),
+                                       points * orbit_periods * options.shooting.samples_per_period),
+          .bytes = Cost::TableBytes(points * orbit_periods, 16),
           .what = Cost::Num(points) + " branch points × ~5 shootings of " +
-                  Cost::Num(search.max_period) + " periods"};
+                  Cost::Num(orbit_periods) + " periods"};
 }
 
 }  // namespace magpend

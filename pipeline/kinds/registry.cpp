@@ -79,6 +79,12 @@ std::string DrawnOver(const AnalysisSpec& a) {
       a);
 }
 
+std::vector<std::string> DrawnOverTables(const AnalysisSpec& a) {
+  if (std::holds_alternative<ContinuationAnalysis>(a)) return {"maxima", "balance"};
+  if (std::holds_alternative<BifurcationCurvesAnalysis>(a)) return {"map"};
+  return {};
+}
+
 const ProtocolSource* ProtocolSourceOf(const AnalysisSpec& a) {
   return std::visit(
       []<class K>(const K& k) -> const ProtocolSource* {

@@ -55,6 +55,10 @@ const ProtocolSource* ProtocolSourceOf(const AnalysisSpec& a);
 // The experiment a kind draws beneath its figure and compares with (a member `std::string over`:
 // continuation over a bifurcation diagram, bifurcation_curves over a period map); empty if none.
 std::string DrawnOver(const AnalysisSpec& a);
+// The tables of the `over` experiment that the figure draws beneath it, any of which will do
+// (continuation: a bifurcation diagram's maxima or a harmonic balance; bifurcation_curves: a
+// period map); empty for a kind without `over`.
+std::vector<std::string> DrawnOverTables(const AnalysisSpec& a);
 
 // The descriptor of the kind held.
 const KindInfo& Info(const AnalysisSpec& a);

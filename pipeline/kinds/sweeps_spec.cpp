@@ -59,14 +59,15 @@ Cost PeriodMapAnalysis::Estimate(const ExperimentSpec&) const {
   const PeriodMapOptions& o = options;
   const StrobeCellsOptions& e = o.engine;
   const double periods = static_cast<double>(e.transient_periods) + e.sample_periods;
-  // RK4 steps per cell, summed over the frequency axis: at least steps_per_period per period, and
-  // no step longer than max_step_s (slow drives need many).
+  // Steps per cell, summed over the frequency axis. RK4: at least steps_per_period per period, and
+  // no step longer than max_step_s (slow drives need many). dopri5: its tolerance's rate, at
+  // least 8 steps a period (EstimatedStepsPerPeriod).
+  const bool adaptive = e.method == StepMethod::kDopri5;
   double per_amplitude = 0.0;
   for (int k = 0; k < o.frequency_count; ++k) {
     const double f = o.frequency_from_hz + (o.frequency_to_hz - o.frequency_from_hz) * k /
                                                std::max(1, o.frequency_count - 1);
-    per_amplitude +=
-        periods * std::max<double>(e.steps_per_period, std::ceil(1.0 / (f * e.max_step_s)));
+    per_amplitude += periods * EstimatedStepsPerPeriod(f, e);
   }
   const double cells = static_cast<double>(o.frequency_count) * o.amplitude_count;
   const double per_cell = per_amplitude / std::max(1, o.frequency_count);
@@ -81,7 +82,14 @@ Cost PeriodMapAnalysis::Estimate(const ExperimentSpec&) const {
   return {.steps = per_amplitude * o.amplitude_count + checks + settle,
           .bytes = cells * 40.0 + Cost::TableBytes(cells, 7),
           .what = Cost::Num(cells) + " cells × " + Cost::Num(periods) + " periods × " +
-                  Cost::Num(per_cell / std::max(1.0, periods)) + " RK4 steps (mean)"};
+                  Cost::Num(per_cell / std::max(1.0, periods)) +
+                  (adaptive ? " dopri5 steps (mean, at kernel_rtol " +
+                                  Cost::Num(e.control.rtol) + ")"
+                            : " RK4 steps (mean)") +
+                  (o.settle_cap_periods > 0
+                       ? ", and the attractor map's settling, at most " +
+                             Cost::Num(o.settle_cap_periods) + " periods a cell"
+                       : "")};
 }
 
 void PeriodMapAnalysis::Quick() {
@@ -140,13 +148,16 @@ Cost BasinsAnalysis::Estimate(const ExperimentSpec& s) const {
   // At most: every cell to max_time_s (the energy exit ends most of them early).
   const bool adaptive = o.method == StepMethod::kDopri5;
   const double per_cell =
-      adaptive ? Cost::AdaptiveSteps(o.max_time_s, 0) : std::ceil(o.max_time_s / o.step_s);
+      adaptive ? o.max_time_s * EstimatedStepsPerSecond(o.control)
+               : std::ceil(o.max_time_s / o.step_s);
   const bool times = std::find(s.tables.begin(), s.tables.end(), "capture_times") != s.tables.end();
   return {.steps = (cells + o.exit_check_sample) * per_cell +
                    o.reference_sample * Cost::AdaptiveSteps(o.reference_time_s, 0),
           .bytes = cells * 8.0 + Cost::TableBytes(cells, 3) * (times ? 2 : 1),
           .what = Cost::Num(cells) + " cells × at most " + Cost::Num(per_cell) +
-                  (adaptive ? " adaptive steps at about one per ms" : " RK4 steps")};
+                  (adaptive ? " dopri5 steps (at kernel_rtol " + Cost::Num(o.control.rtol) +
+                                  ", kernel_max_step_s " + Cost::Num(o.control.max_step_s) + ")"
+                            : " RK4 steps")};
 }
 
 void BasinsAnalysis::Quick() {

@@ -40,9 +40,24 @@ void ReadKernelMethod(MapReader& m, StepMethod* method, StepControl* control) {
   if (auto v = m.TakeChoice("kernel_method", {"rk4", "dopri5"}))
     *method = *v == "dopri5" ? StepMethod::kDopri5 : StepMethod::kRk4;
   StepControl& c = *control;
-  c.rtol = m.TakeNumber("kernel_rtol", c.rtol, Range{0, 1e-2, true});
-  c.atol = m.TakeNumber("kernel_atol", c.atol, Range{0, 1, true});
-  c.max_step_s = m.TakeNumber("kernel_max_step_s", c.max_step_s, Range{0, 1, true});
+  // The step control is dopri5's: with the fixed-step rk4 these keys would mean nothing. The
+  // bounds are what double precision can deliver: a relative tolerance below 1e-13 (a few hundred
+  // ulps) or a step bound below 1 µs makes the step size control take steps without end.
+  const auto rtol = m.TakeNumber("kernel_rtol", Range{1e-13, 1e-2});
+  const auto atol = m.TakeNumber("kernel_atol", Range{1e-15, 1});
+  const auto max_step = m.TakeNumber("kernel_max_step_s", Range{1e-6, 1});
+  if (*method == StepMethod::kRk4)
+    for (const auto& [key, given] : {std::pair{"kernel_rtol", rtol.has_value()},
+                                     std::pair{"kernel_atol", atol.has_value()},
+                                     std::pair{"kernel_max_step_s", max_step.has_value()}})
+      if (given)
+        m.Error(key, std::string(key) +
+                         " sets dopri5's step control; with kernel_method rk4 (fixed steps, "
+                         "steps_per_period) it means nothing: drop it or set kernel_method: "
+                         "dopri5");
+  if (rtol) c.rtol = *rtol;
+  if (atol) c.atol = *atol;
+  if (max_step) c.max_step_s = *max_step;
 }
 
 void ReadStrobeCellsStepping(MapReader& m, StrobeCellsOptions* engine) {

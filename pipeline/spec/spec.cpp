@@ -641,6 +641,12 @@ ExperimentSpec ParseSpec(const std::string& text, const std::string& file) {
   else
     ReadExperiment(root, top, &s);
   ReadLimits(top.TakeMap("limits"), &diag, &s.limits);
+  // An experiment cannot read its own result (a composite's panel, a fit's rig run, a
+  // continuation's `over`, a from_fit source).
+  for (const std::string& dep : SpecDependencies(s))
+    if (!s.id.empty() && dep == s.id)
+      top.Error(s.composite ? "compose" : "analysis",
+                "'" + dep + "' is this experiment itself: it cannot read its own result");
   top.Finish();
   if (!diag.empty()) throw SpecError(diag.Take());
   // The scene and the cost are checked on valid options only.
