@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <limits>
 #include <numbers>
 #include <sstream>
 
@@ -102,13 +103,19 @@ double Number(const std::string& cell, const std::string& file, int line,
 
 double HeaderNumber(const std::map<std::string, std::string>& meta,
                     const std::map<std::string, int>& lines, const std::string& key,
-                    const std::string& file, double min_exclusive) {
+                    const std::string& file, double min_exclusive,
+                    double max = std::numeric_limits<double>::infinity(),
+                    const std::string& why_max = "") {
   const auto it = meta.find(key);
   if (it == meta.end()) ThrowLogError(file, 1, "required header key '" + key + "' is missing");
   const double v = Number(it->second, file, lines.at(key), key);
   if (!(v > min_exclusive))
     ThrowLogError(file, lines.at(key),
                   "header key '" + key + "' = " + Str(v) + " must be > " + Str(min_exclusive));
+  if (v > max)
+    ThrowLogError(file, lines.at(key),
+                  "header key '" + key + "' = " + Str(v) + " violates " + key + " <= " + Str(max) +
+                      ": " + why_max);
   return v;
 }
 
@@ -410,8 +417,22 @@ EncoderLog ParseEncoderLog(const std::string& input, const std::string& file) {
     }
     log.t_s.push_back(Number(cells[it], file, number, "t_s"));
     log.counts.push_back(Number(cells[ic], file, number, "encoder_counts"));
+    // A count is a whole number below 2^53, where doubles still hold every integer; a current
+    // beyond ±100 A is no coil's (a spec's drive stays within ±10 A).
+    if (std::abs(log.counts.back()) > 9007199254740992.0)
+      ThrowLogError(file, number,
+                    "column 'encoder_counts': " + cells[ic] +
+                        " violates |encoder_counts| <= 2^53 (9.007e+15), beyond which counts are "
+                        "no longer whole numbers");
     log.i1_a.push_back(has_i1 ? Number(cells[i1], file, number, "i1_A") : NAN);
     log.i2_a.push_back(has_i2 ? Number(cells[i2], file, number, "i2_A") : NAN);
+    for (const auto& [name, v] :
+         {std::pair{"i1_A", log.i1_a.back()}, std::pair{"i2_A", log.i2_a.back()}})
+      if (std::abs(v) > 100.0)
+        ThrowLogError(file, number,
+                      "column '" + std::string(name) + "': " + Str(v) + " A violates |" + name +
+                          "| <= 100 (A): no coil of a pendulum rig "
+                          "carries it (a spec's drive stays within ±10 A)");
     row_lines.push_back(number);
   }
   if (!log.metadata.count("magpend-log"))
@@ -421,8 +442,17 @@ EncoderLog ParseEncoderLog(const std::string& input, const std::string& file) {
                   "magpend-log version '" + log.metadata["magpend-log"] +
                       "' is not supported (this reader knows version 1)");
   if (columns.empty()) ThrowLogError(file, number, "no column names (t_s,encoder_counts,...)");
-  log.counts_per_rev = HeaderNumber(log.metadata, key_lines, "encoder_counts_per_rev", file, 0);
-  log.sample_rate_hz = HeaderNumber(log.metadata, key_lines, "sample_rate_hz", file, 0);
+  // Counts a revolution between a 1-count "encoder" and 2^32 (no counter has more), a rate
+  // below 10 MHz, a drive within a spec's bounds (±10 A, 1 kHz).
+  log.counts_per_rev = HeaderNumber(log.metadata, key_lines, "encoder_counts_per_rev", file, 0,
+                                    4294967296.0, "no encoder counts more than 2^32 a revolution");
+  if (log.counts_per_rev < 4)
+    ThrowLogError(file, key_lines["encoder_counts_per_rev"],
+                  "header key 'encoder_counts_per_rev' = " + Str(log.counts_per_rev) +
+                      " violates 4 <= encoder_counts_per_rev: an encoder counts at least one "
+                      "quadrature cycle (4 counts) a revolution");
+  log.sample_rate_hz = HeaderNumber(log.metadata, key_lines, "sample_rate_hz", file, 0, 1e7,
+                                    "no encoder log is sampled faster than 10 MHz");
   if (!log.metadata.count("drive"))
     ThrowLogError(file, 1, "required header key 'drive' is missing");
   log.drive = log.metadata["drive"];
@@ -431,11 +461,17 @@ EncoderLog ParseEncoderLog(const std::string& input, const std::string& file) {
     ThrowLogError(file, key_lines["drive"],
                   "drive '" + log.drive + "' is not one of: none, constant, sine, recorded");
   if (log.drive == "sine") {
-    log.drive_frequency_hz = HeaderNumber(log.metadata, key_lines, "drive_frequency_hz", file, 0);
-    log.drive_amplitude_1_a =
-        HeaderNumber(log.metadata, key_lines, "drive_amplitude_1_A", file, -1e9);
-    log.drive_amplitude_2_a =
-        HeaderNumber(log.metadata, key_lines, "drive_amplitude_2_A", file, -1e9);
+    log.drive_frequency_hz = HeaderNumber(log.metadata, key_lines, "drive_frequency_hz", file, 0,
+                                          1e3, "a spec's drive is at most 1000 Hz");
+    for (const auto& [key, value] : {std::pair{"drive_amplitude_1_A", &log.drive_amplitude_1_a},
+                                     std::pair{"drive_amplitude_2_A", &log.drive_amplitude_2_a}}) {
+      *value = HeaderNumber(log.metadata, key_lines, key, file, -1e9);
+      if (std::abs(*value) > 10.0)
+        ThrowLogError(file, key_lines[key],
+                      "header key '" + std::string(key) + "' = " + Str(*value) +
+                          " violates -10 <= " + key +
+                          " <= 10 (A), a spec's bound on the coil currents");
+    }
     log.drive_phase_rad = HeaderNumber(log.metadata, key_lines, "drive_phase_rad", file, -1e9);
   }
   CheckSamples(&log, SampleCheck{.file = file,

@@ -1,5 +1,6 @@
 #include "core/model/parameters.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <sstream>
@@ -62,6 +63,48 @@ bool PendulumParameters::IsValid(std::string* why) const {
     if (why) *why = "epsilon = " + std::to_string(*epsilon_override) + " violates 0 < epsilon";
     return false;
   }
+  // Bounds that no single field shows. Model 1's coil torque σ sin x/(1+ε−cos x)^{3/2} is
+  // singular at the coil as ε → 0: below 1e-9 (r tiny, or ℓ huge) it overflows within a
+  // micro-radian of the coil and no integrator gets past.
+  std::ostringstream ss;
+  ss.precision(4);
+  const double eps = epsilon_override ? *epsilon_override : Epsilon();
+  if (!(eps >= 1e-9)) {
+    ss << "epsilon = r^2/(2 ell (ell + r)) = " << eps << " (r_m = " << r_m << ", ell_m = " << ell_m
+       << ") violates 1e-09 <= epsilon: model 1's coil torque is singular at the coil below it";
+    if (why) *why = ss.str();
+    return false;
+  }
+  // The pendulum's own torques over J are angular accelerations (and β/J a rate); above
+  // 1e8 s^-2 (a swing of 1.6 kHz) the equation is too stiff for any of the integrators and for
+  // a fit's Jacobian. (The coils' torques scale with the currents, which are bounded apart.)
+  constexpr double kMaxRate = 1e8;
+  for (const auto& [key, torque] :
+       {std::pair{"gamma_nm", gamma_nm}, std::pair{"c_nm_per_rad", c_nm_per_rad},
+        std::pair{"mc_nm", mc_nm}, std::pair{"ms_nm", ms_nm},
+        std::pair{"beta_nm_s_per_rad", beta_nm_s_per_rad}})
+    if (torque / j_kg_m2 > kMaxRate) {
+      ss << key << " / j_kg_m2 = " << torque << " / " << j_kg_m2 << " = " << torque / j_kg_m2
+         << " violates " << key << " / j_kg_m2 <= 1e+08: no pendulum is that fast, and the "
+         << "equation is too stiff to integrate";
+      if (why) *why = ss.str();
+      return false;
+    }
+  // The coils' peak torque at the 10 A a spec's drive allows, over J: model 1's law peaks near
+  // x = √ε at 0.544 σ/ε; model 2's at x = √(b/2), or within the turn either side of the coil
+  // (|x| <= 2π, where a wide law is linear) at x = 2π.
+  const double x2 = std::min(std::sqrt(b_rad2 / 2.0), 2.0 * std::numbers::pi);
+  const std::pair<const char*, double> coils[] = {
+      {"sigma_nm_per_a", HasSigma() ? 10.0 * 0.544 * sigma_nm_per_a / eps : 0.0},
+      {"a_nm_rad_per_a", 10.0 * 2.0 * a_nm_rad_per_a * x2 / b_rad2 * std::exp(-x2 * x2 / b_rad2)}};
+  for (const auto& [key, peak] : coils)
+    if (peak / j_kg_m2 > kMaxRate) {
+      ss << key << " gives a coil torque over J of " << peak / j_kg_m2
+         << " s^-2 at 10 A, which violates <= 1e+08: no coil drives a pendulum that hard, and "
+         << "the equation is too stiff to integrate";
+      if (why) *why = ss.str();
+      return false;
+    }
   return true;
 }
 

@@ -171,17 +171,13 @@ TEST(ProbeAc, TheBinaryRejectsBadAcOptionsWithExitTwo) {
   EXPECT_EQ(RunProbe("--frequency 2 --amplitude 1 --method euler").exit_code, 2);
 }
 
-TEST(ProbeAc, AFailedIntegrationExitsWithOneAndTheSolversMessage) {
-  // Currents of 1e308 A make the torque overflow: the integrator reports a non-finite derivative.
-  EXPECT_EQ(RunProbe("--frequency 2 --amplitude 1e308 --sigma 1e10").exit_code, 1);
-  ProbeRequest q = Short(1e308, 0.0);
-  q.sigma_nm_per_a = 1e10;
-  try {
-    Probe(q);
-    ADD_FAILURE() << "no exception";
-  } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find("non-finite"), std::string::npos) << e.what();
-  }
+TEST(ProbeAc, CurrentsAndStrengthsNoCoilHasAreRefusedBeforeIntegrating) {
+  // 1e308 A, or a σ that drives the pendulum at 1e300 s⁻², once made the integrator fail on a
+  // non-finite derivative (exit 1, the solver's message); they are refused first as bad input,
+  // with the bound (the messages: tests/corpus, cli_probe_amplitude_huge and cli_probe_sigma_huge).
+  EXPECT_EQ(RunProbe("--frequency 2 --amplitude 1e308 --sigma 1e10").exit_code, 2);
+  EXPECT_EQ(RunProbe("--frequency 2 --amplitude 1 --sigma 1e300").exit_code, 2);
+  EXPECT_EQ(RunProbe("--frequency 2 --amplitude 1 --sigma 1e-3").exit_code, 0);
 }
 
 TEST(ProbeAc, TheConstantCurrentProbeStillGivesItsOldKeys) {

@@ -160,7 +160,8 @@ TEST(HostileSpec, ARunawayEstimateIsRefusedWithItsNumbersAndTheLimitCanBeRaised)
   EXPECT_TRUE(StartsWith(
       d,
       "t.yaml:5:11: analysis: estimated at about 6e+14 integration steps "
-      "(1e+10 cells × at most 6e+04 adaptive steps at about one per ms), more than the limit of "
+      "(1e+10 cells × at most 6e+04 dopri5 steps (at kernel_rtol 1e-07, kernel_max_step_s 0.02)), "
+      "more than the limit of "
       "2e+11"))
       << d;
   EXPECT_NE(d.find("MAGPEND_MAX_STEPS"), std::string::npos);
