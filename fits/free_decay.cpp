@@ -10,9 +10,9 @@
 #include <numeric>
 #include <sstream>
 
-#include <Eigen/Dense>
 #include <ceres/ceres.h>
 #include <ceres/dynamic_autodiff_cost_function.h>
+#include <Eigen/Dense>
 
 #include "core/io/format.hpp"
 
@@ -54,7 +54,7 @@ struct Swings {
 Swings FindSwings(const std::vector<double>& t, const std::vector<double>& theta, double centre,
                   double h, std::size_t end) {
   Swings s;
-  int side = 0;             // +1 above centre + h, −1 below centre − h
+  int side = 0;  // +1 above centre + h, −1 below centre − h
   std::size_t last_non_positive = 0, last_non_negative = 0;
   double best = 0, best_t = 0;
   for (std::size_t k = 0; k < end; ++k) {
@@ -87,14 +87,14 @@ Swings FindSwings(const std::vector<double>& t, const std::vector<double>& theta
 // What the data of one log says before any fit.
 struct LogData {
   std::vector<double> t, theta;
-  std::vector<char> used;  // 0: excluded by the reader
-  std::size_t fit_end = 0; // samples [0, fit_end) are fitted
-  double q = 0;            // resolution, rad
+  std::vector<char> used;   // 0: excluded by the reader
+  std::size_t fit_end = 0;  // samples [0, fit_end) are fitted
+  double q = 0;             // resolution, rad
   FreeDecayLog info;
-  double omega0 = 0;       // start
+  double omega0 = 0;  // start
   double theta0 = 0, velocity0 = 0;
   double b = 0, c = 0, d = 0;  // envelope starts
-  std::string problem;     // why this log cannot be identified
+  std::string problem;         // why this log cannot be identified
 };
 
 LogData Analyse(const EncoderLog& log) {
@@ -129,8 +129,8 @@ LogData Analyse(const EncoderLog& log) {
   std::vector<double> centres;
   for (std::size_t k = 1; k + 1 < s.extreme_value.size(); ++k)
     if (std::abs(s.extreme_value[k]) > 5 * h)
-      centres.push_back(centre + (s.extreme_value[k - 1] + 2 * s.extreme_value[k] +
-                                  s.extreme_value[k + 1]) / 4);
+      centres.push_back(
+          centre + (s.extreme_value[k - 1] + 2 * s.extreme_value[k] + s.extreme_value[k + 1]) / 4);
   if (!centres.empty()) {
     centre = Median(centres);
     s = FindSwings(d.t, d.theta, centre, h, n);
@@ -158,8 +158,8 @@ LogData Analyse(const EncoderLog& log) {
   // The fitted window: up to half a period after the last swing (the rest after it tells
   // nothing of ω₀ or the friction, and a dry friction's sticking is not in the models).
   const double end_t = s.crossing_t.back() + 0.75 * kPi / d.omega0;
-  d.fit_end = static_cast<std::size_t>(
-      std::upper_bound(d.t.begin(), d.t.end(), end_t) - d.t.begin());
+  d.fit_end =
+      static_cast<std::size_t>(std::upper_bound(d.t.begin(), d.t.end(), end_t) - d.t.begin());
   d.info.fitted_samples = d.fit_end;
   for (std::size_t k = 0; k < s.extreme_value.size(); ++k) {
     d.info.peak_t_s.push_back(s.extreme_t[k]);
@@ -256,7 +256,7 @@ void TieStatic(const std::vector<int>& terms, T* x) {
 // Ceres residuals of one log: the law's coefficients (one block each), then (θ0, v0, offset).
 struct LogCost {
   const LogData* d;
-  std::vector<int> terms;  // block b < terms.size() is coefficient terms[b]
+  std::vector<int> terms;     // block b < terms.size() is coefficient terms[b]
   std::vector<double> fixed;  // values of the terms not fitted
   std::size_t end;
   int substeps;
@@ -270,8 +270,7 @@ struct LogCost {
     const T* s = p[terms.size()];
     std::vector<T> model(end);
     Simulate(x, s[0], s[1], s[2], *d, end, substeps, epsilon, model.data());
-    for (std::size_t k = 0; k < end; ++k)
-      r[k] = d->used[k] ? T(model[k] - d->theta[k]) : T(0.0);
+    for (std::size_t k = 0; k < end; ++k) r[k] = d->used[k] ? T(model[k] - d->theta[k]) : T(0.0);
     return true;
   }
 };
@@ -357,7 +356,8 @@ FreeDecayFit FitLaw(const FrictionLaw& law, std::vector<LogData>& data, double e
       LogData& d = data[l];
       const auto end = static_cast<std::size_t>(
           std::upper_bound(d.t.begin(), d.t.begin() + static_cast<std::ptrdiff_t>(d.fit_end),
-                           window) - d.t.begin());
+                           window) -
+          d.t.begin());
       auto* cost = new LogCost{&d, terms, fixed, end, substeps, epsilon};
       auto* f = new ceres::DynamicAutoDiffCostFunction<LogCost, 10>(cost);
       std::vector<double*> blocks;
@@ -391,7 +391,8 @@ FreeDecayFit FitLaw(const FrictionLaw& law, std::vector<LogData>& data, double e
 
   // Residuals, the trajectory over each whole log, the envelope.
   std::vector<double> all(kFreeDecayTerms);
-  for (int k = 0; k < kFreeDecayTerms; ++k) all[static_cast<std::size_t>(k)] = fixed[static_cast<std::size_t>(k)];
+  for (int k = 0; k < kFreeDecayTerms; ++k)
+    all[static_cast<std::size_t>(k)] = fixed[static_cast<std::size_t>(k)];
   for (std::size_t b = 0; b < terms.size(); ++b) all[static_cast<std::size_t>(terms[b])] = x[b];
   TieStatic(terms, all.data());
   std::vector<double> residual;
@@ -399,8 +400,8 @@ FreeDecayFit FitLaw(const FrictionLaw& law, std::vector<LogData>& data, double e
   for (std::size_t l = 0; l < data.size(); ++l) {
     const LogData& d = data[l];
     std::vector<double> model(d.t.size());
-    Simulate(all.data(), states[l][0], states[l][1], states[l][2], d, d.t.size(), substeps,
-             epsilon, model.data());
+    Simulate(all.data(), states[l][0], states[l][1], states[l][2], d, d.t.size(), substeps, epsilon,
+             model.data());
     for (std::size_t k = 0; k < d.fit_end; ++k)
       if (d.used[k]) {
         residual.push_back(model[k] - d.theta[k]);
@@ -443,7 +444,8 @@ FreeDecayFit FitLaw(const FrictionLaw& law, std::vector<LogData>& data, double e
   if (fit.converged && problem->Evaluate(eo, nullptr, nullptr, nullptr, &crs)) {
     Eigen::MatrixXd jac = Eigen::MatrixXd::Zero(crs.num_rows, crs.num_cols);
     for (int r = 0; r < crs.num_rows; ++r)
-      for (int i = crs.rows[static_cast<std::size_t>(r)]; i < crs.rows[static_cast<std::size_t>(r) + 1]; ++i)
+      for (int i = crs.rows[static_cast<std::size_t>(r)];
+           i < crs.rows[static_cast<std::size_t>(r) + 1]; ++i)
         jac(r, crs.cols[static_cast<std::size_t>(i)]) = crs.values[static_cast<std::size_t>(i)];
     Eigen::VectorXd norm = jac.colwise().norm();
     for (Eigen::Index c = 0; c < norm.size(); ++c)
@@ -459,8 +461,9 @@ FreeDecayFit FitLaw(const FrictionLaw& law, std::vector<LogData>& data, double e
     }
   }
   if (fit.converged && !have_cov)
-    fit.problems.push_back("no intervals: the Jacobian is rank deficient (the law's terms are not "
-                           "told apart by this data)");
+    fit.problems.push_back(
+        "no intervals: the Jacobian is rank deficient (the law's terms are not "
+        "told apart by this data)");
   fit.parameters.clear();
   for (std::size_t b = 0; b < terms.size(); ++b) {
     const auto t = static_cast<std::size_t>(terms[b]);
@@ -481,7 +484,8 @@ FreeDecayFit FitLaw(const FrictionLaw& law, std::vector<LogData>& data, double e
       if (v.physical_lower) v.ci95_lo = std::max(v.ci95_lo, 0.0);
     }
     const double tol = 1e-6;
-    const bool at_lower = v.value <= v.lower + tol * std::max(std::abs(v.lower), 1e-12 + 1e-6 * v.start);
+    const bool at_lower =
+        v.value <= v.lower + tol * std::max(std::abs(v.lower), 1e-12 + 1e-6 * v.start);
     const bool at_upper = std::isfinite(v.upper) && v.value >= v.upper * (1 - tol);
     v.at_zero = v.physical_lower && at_lower;
     v.at_bound = (at_lower && !v.physical_lower) || at_upper;
@@ -612,7 +616,8 @@ FreeDecayResult IdentifyFreeDecay(const std::vector<EncoderLog>& logs,
   res.quantisation_rad = q / std::sqrt(12.0);
   int reference = -1;
   for (std::size_t i = 0; i < res.laws.size(); ++i)
-    if (res.laws[i].converged && (reference < 0 || res.laws[i].rss < res.laws[static_cast<std::size_t>(reference)].rss))
+    if (res.laws[i].converged &&
+        (reference < 0 || res.laws[i].rss < res.laws[static_cast<std::size_t>(reference)].rss))
       reference = static_cast<int>(i);
   if (reference >= 0) {
     const FreeDecayFit& f = res.laws[static_cast<std::size_t>(reference)];
@@ -677,13 +682,12 @@ FreeDecayResult IdentifyFreeDecay(const std::vector<EncoderLog>& logs,
   // In words.
   const FreeDecayValue& w = best.parameters.front();
   const double t0 = 2 * kPi / std::sqrt(w.value);
-  res.determined.push_back("ω₀² = γ/J = " + Num(w.value, 6) + " s⁻² (95 %: " +
-                           Num(w.ci95_lo, 6) + " to " + Num(w.ci95_hi, 6) +
-                           "): a small swing's period of " + Num(t0, 5) +
-                           " s, that of a simple pendulum " + Num(kGravity / w.value, 4) +
-                           " m long.");
-  std::string law = "The friction is best described as " + best.law + " (f = " + best.formula +
-                    ", BIC)";
+  res.determined.push_back("ω₀² = γ/J = " + Num(w.value, 6) + " s⁻² (95 %: " + Num(w.ci95_lo, 6) +
+                           " to " + Num(w.ci95_hi, 6) + "): a small swing's period of " +
+                           Num(t0, 5) + " s, that of a simple pendulum " +
+                           Num(kGravity / w.value, 4) + " m long.");
+  std::string law =
+      "The friction is best described as " + best.law + " (f = " + best.formula + ", BIC)";
   if (res.runner_up >= 0) {
     const FreeDecayFit& ru = res.laws[static_cast<std::size_t>(res.runner_up)];
     law += "; the runner-up, " + ru.law + ", has a BIC higher by " + Num(res.delta_bic, 3) +
@@ -695,13 +699,13 @@ FreeDecayResult IdentifyFreeDecay(const std::vector<EncoderLog>& logs,
   for (std::size_t i = 1; i < best.parameters.size(); ++i) {
     const FreeDecayValue& v = best.parameters[i];
     if (v.at_zero)
-      res.undetermined.push_back(v.symbol + " is at 0, its physical bound: this law's term adds "
+      res.undetermined.push_back(v.symbol +
+                                 " is at 0, its physical bound: this law's term adds "
                                  "nothing the data show.");
   }
   if (options.inertia_kg_m2 > 0) {
     const double j = options.inertia_kg_m2;
-    std::string s = "With J = " + Num(j, 5) + " kg m² (given): γ = " + Num(w.value * j, 5) +
-                    " N m";
+    std::string s = "With J = " + Num(j, 5) + " kg m² (given): γ = " + Num(w.value * j, 5) + " N m";
     for (std::size_t i = 1; i < best.parameters.size(); ++i) {
       const FreeDecayValue& v = best.parameters[i];
       if (v.key == "stribeck_velocity_rad_s") continue;

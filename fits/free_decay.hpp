@@ -57,42 +57,42 @@ namespace magpend {
 
 // The coefficients a law may use, in this order.
 enum FreeDecayTerm : int {
-  kOmega0Squared,    // ω₀² = γ/J, s⁻²
-  kViscousPerJ,      // β/J, s⁻¹
-  kCoulombPerJ,      // Mc/J, s⁻²
-  kQuadraticPerJ,    // drag/J, rad⁻¹
-  kStaticPerJ,       // Ms/J, s⁻²
-  kStribeckVelocity, // vs, rad/s
+  kOmega0Squared,     // ω₀² = γ/J, s⁻²
+  kViscousPerJ,       // β/J, s⁻¹
+  kCoulombPerJ,       // Mc/J, s⁻²
+  kQuadraticPerJ,     // drag/J, rad⁻¹
+  kStaticPerJ,        // Ms/J, s⁻²
+  kStribeckVelocity,  // vs, rad/s
   kFreeDecayTerms
 };
 
 struct FrictionLaw {
-  std::string name;         // "viscous+coulomb"
-  std::vector<int> terms;   // FreeDecayTerm values besides ω₀²
-  std::string formula;      // f(v) in words, e.g. "b v + c tanh(v/ε)"
+  std::string name;        // "viscous+coulomb"
+  std::vector<int> terms;  // FreeDecayTerm values besides ω₀²
+  std::string formula;     // f(v) in words, e.g. "b v + c tanh(v/ε)"
 };
 const std::vector<FrictionLaw>& FrictionLaws();
 // The law named `name`, or nullptr.
 const FrictionLaw* FindFrictionLaw(const std::string& name);
 
 struct FreeDecayOptions {
-  std::vector<std::string> laws;   // names of FrictionLaws(); empty: all of them
-  double inertia_kg_m2 = 0.0;      // J when known (> 0): torques in N m as well
-  double noise_rad = 0.0;          // σ when known (> 0); 0: estimated from the data
-  double threshold = 1.5;          // a law explains the data when residual/noise ≤ this
-  int max_iterations = 60;         // per window and law
+  std::vector<std::string> laws;  // names of FrictionLaws(); empty: all of them
+  double inertia_kg_m2 = 0.0;     // J when known (> 0): torques in N m as well
+  double noise_rad = 0.0;         // σ when known (> 0); 0: estimated from the data
+  double threshold = 1.5;         // a law explains the data when residual/noise ≤ this
+  int max_iterations = 60;        // per window and law
   bool IsValid(std::string* why) const;
 };
 
 struct FreeDecayValue {
-  std::string key, symbol, unit;   // "omega0_sq_per_s2", "ω₀²", "s⁻²"
+  std::string key, symbol, unit;  // "omega0_sq_per_s2", "ω₀²", "s⁻²"
   double value = 0.0, start = 0.0;
   double ci95_lo = std::numeric_limits<double>::quiet_NaN();
   double ci95_hi = std::numeric_limits<double>::quiet_NaN();
   double lower = 0.0, upper = std::numeric_limits<double>::infinity();  // the bounds
-  bool physical_lower = false;     // the lower bound is physics (friction ≥ 0), not a guess
-  bool at_bound = false;           // at a bound that is not physical
-  bool at_zero = false;            // at its physical lower bound 0
+  bool physical_lower = false;  // the lower bound is physics (friction ≥ 0), not a guess
+  bool at_bound = false;        // at a bound that is not physical
+  bool at_zero = false;         // at its physical lower bound 0
 };
 
 // One log as the fit saw it.
@@ -112,14 +112,14 @@ struct FreeDecayLog {
 struct FreeDecayFit {
   std::string law, formula;
   bool converged = false;
-  bool ok = false;             // converged inside its bounds, with intervals: a candidate
-  bool explains_data = false;  // and its residual is at most threshold × the noise
-  std::vector<std::string> problems;      // why the law is not ok
-  std::vector<FreeDecayValue> parameters; // ω₀² first, then the law's terms
+  bool ok = false;                    // converged inside its bounds, with intervals: a candidate
+  bool explains_data = false;         // and its residual is at most threshold × the noise
+  std::vector<std::string> problems;  // why the law is not ok
+  std::vector<FreeDecayValue> parameters;  // ω₀² first, then the law's terms
   std::vector<double> offset_rad, theta0_rad, velocity0_rad_s;  // per log
   double rss = 0.0, rms_residual_rad = 0.0, residual_to_noise = 0.0;
   double bic = 0.0, aic = 0.0;
-  int k = 0;                              // fitted values
+  int k = 0;  // fitted values
   int iterations = 0;
   // The fitted trajectory of every log at its samples (θ_measured units) and its envelope.
   std::vector<std::vector<double>> theta_model_rad;
@@ -127,18 +127,18 @@ struct FreeDecayFit {
 };
 
 struct FreeDecayResult {
-  bool ok = false;                        // a law was chosen, ok, and explains the data
-  std::string message;                    // why not, in words
+  bool ok = false;      // a law was chosen, ok, and explains the data
+  std::string message;  // why not, in words
   std::vector<FreeDecayLog> logs;
   std::vector<std::vector<double>> t_s, theta_rad;  // the data, t from each log's first sample
-  std::vector<FreeDecayFit> laws;         // in FrictionLaws() order (those asked for)
-  int chosen = -1, runner_up = -1;        // indices into laws
+  std::vector<FreeDecayFit> laws;                   // in FrictionLaws() order (those asked for)
+  int chosen = -1, runner_up = -1;                  // indices into laws
   double delta_bic = std::numeric_limits<double>::quiet_NaN();  // runner-up − chosen
-  double noise_rad = 0.0;                 // σ used for residual_to_noise
-  double quantisation_rad = 0.0;          // q/√12 of the coarsest log
-  double high_frequency_rad = 0.0;        // σ_hf of the reference law's residual
-  std::string noise_source;               // how noise_rad was obtained, in words
-  double epsilon_rad_s = 0.0;             // the dry terms' smoothing ε
+  double noise_rad = 0.0;                                       // σ used for residual_to_noise
+  double quantisation_rad = 0.0;                                // q/√12 of the coarsest log
+  double high_frequency_rad = 0.0;  // σ_hf of the reference law's residual
+  std::string noise_source;         // how noise_rad was obtained, in words
+  double epsilon_rad_s = 0.0;       // the dry terms' smoothing ε
   FreeDecayOptions options;
   double seconds = 0.0;
   // What the data determines and what it cannot, in sentences.

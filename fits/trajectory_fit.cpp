@@ -597,8 +597,7 @@ void ReportValues(ModelKind model, const PendulumParameters& start,
     if (follows) fp.interval = "tied to alpha_1";
     if (fp.free && fp.start > 0 && k != kAlpha1 && k != kAlpha2 &&
         (fp.value <= fp.start / bound_factor * (1 + 1e-6) ||
-         fp.value >= fp.start * bound_factor * (1 - 1e-6)))
-    {
+         fp.value >= fp.start * bound_factor * (1 - 1e-6))) {
       res->warnings.push_back(std::string(info.name) + " ended at its bound (start ×/÷ " +
                               Fmt(bound_factor) + "): the fit did not find an interior optimum");
       res->at_bound.push_back(info.name);
@@ -860,7 +859,8 @@ void Summarise(ModelKind model, const PendulumParameters& start, const Trajector
     std::string names;
     for (const std::string& n : res->at_bound) names += (names.empty() ? "" : ", ") + n;
     res->message = names + " ended at a bound set from the start values (start ×/÷ " +
-                   Fmt(opt.bound_factor) + "), not by physics: the bound, not the data, decided the "
+                   Fmt(opt.bound_factor) +
+                   "), not by physics: the bound, not the data, decided the "
                    "value; start nearer (--set, a spec's parameters) or hold it fixed";
   }
 }

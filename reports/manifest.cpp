@@ -44,7 +44,8 @@ void CopyArtifacts(const std::vector<Entry>& entries, const fs::path& report_dir
       WriteFileAtomically(report_dir / rel, bytes);
       std::string content;
       if (f == "result.json") {
-        if (const std::optional<json> r = TryParseJson(bytes)) content = Sha256Hex(StableResult(*r));
+        if (const std::optional<json> r = TryParseJson(bytes))
+          content = Sha256Hex(StableResult(*r));
       }
       manifest->Add(rel, bytes, "magpend run " + e.id, inputs, content);
     }

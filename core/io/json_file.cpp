@@ -25,6 +25,10 @@ nlohmann::json ParseJson(std::string_view text, const std::string& source) {
                     " levels; no file magpend writes nests so deep");
   } catch (const nlohmann::json::parse_error& e) {
     throw FileError(source + ": not valid JSON (byte " + std::to_string(e.byte) + ")");
+  } catch (const nlohmann::json::out_of_range&) {
+    throw FileError(source + ": not valid JSON (a number beyond the range of a double)");
+  } catch (const nlohmann::json::exception& e) {
+    throw FileError(source + ": not valid JSON (" + e.what() + ")");
   }
 }
 

@@ -58,12 +58,8 @@ int RunSpecs(const RunArgs& o) {
   for (auto& s : specs) ApplyProfile(o.profile, &s, nullptr);
   // Specs read other experiments' outputs (composite panels, fits' logs, from_fit): run what they
   // read first.
-  std::string cycle;
+  std::string cycle;  // none: LoadAll refused a cycle
   specs = OrderByDependencies(std::move(specs), &cycle);
-  if (!cycle.empty()) {
-    std::cerr << "magpend: specs depend on each other in a cycle: " << cycle << "\n";
-    return kBadInput;
-  }
   // Each spec fails alone: whatever goes wrong in one (a bad log, an exception, an output that
   // cannot be written) is its failure, reported, and the others still run. The exit status is 2
   // when any failed for an input, else 1 when any failed.
@@ -193,8 +189,7 @@ Command AddValidateCommand(CLI::App& app) {
             if (!LoadAll(*files, &specs)) return kBadInput;
             for (const auto& s : specs)
               std::cout << s.source_file.string() << ": ok (" << s.id << "; estimated "
-                        << DescribeCost(EstimateSpecCost(s)) << ValidateNotes(s, specs)
-                        << ")\n";
+                        << DescribeCost(EstimateSpecCost(s)) << ValidateNotes(s, specs) << ")\n";
             return kOk;
           }};
 }
@@ -304,8 +299,8 @@ bool LoadAll(const std::vector<std::string>& files, std::vector<ExperimentSpec>*
   std::string cycle;
   (void)OrderByDependencies(*specs, &cycle);
   if (!cycle.empty()) {
-    std::cerr << "specs " << cycle << ": they read each other's results (a cycle): none of them "
-              << "can run first\n";
+    std::cerr << "magpend: specs depend on each other in a cycle: " << cycle
+              << " (each reads another's result: none of them can run first)\n";
     ok = false;
   }
   for (const ExperimentSpec& s : *specs) {

@@ -11,8 +11,8 @@
 #include "core/analysis/summaries/summary_of.hpp"
 #include "core/analysis/tables.hpp"
 #include "core/io/atomic_file.hpp"
-#include "core/io/table_schema.hpp"
 #include "core/io/json_file.hpp"
+#include "core/io/table_schema.hpp"
 #include "pipeline/kinds/registry.hpp"
 #include "renderers/figures/figures.hpp"
 

@@ -44,29 +44,32 @@ std::string ReadWords(const std::filesystem::path& file, const EncoderLog& log,
   return s;
 }
 
-plot::Figure MakeFigure(const IdentifyOutcome& o) {
-  const FreeDecayResult& r = o.result;
-  plot::Figure fig({.width_mm = 170, .height_mm = 200}, 3, 1);
-  const bool have = r.chosen >= 0;
-  const FreeDecayFit* best = have ? &r.laws[static_cast<std::size_t>(r.chosen)] : nullptr;
-  // (a) the data and the fitted trajectory, first log.
-  plot::Axes& a = fig.At(0, 0);
+// (a) The data and the fitted trajectory of the first log.
+void TrajectoryPanel(const FreeDecayResult& r, const FreeDecayFit* best, plot::Axes& a) {
   a.title = "The first log and the fitted trajectory";
   a.x.label = "t (s)";
   a.y.label = "θ (rad)";
   a.legend = plot::LegendLocation::kBest;
-  a.Add(plot::Line{.x = r.t_s[0], .y = r.theta_rad[0], .color = plot::colors::kGrey,
-                   .width_pt = 1.6, .label = "data"});
-  if (have)
-    a.Add(plot::Line{.x = r.t_s[0], .y = best->theta_model_rad[0], .color = plot::CycleStyle(0).color,
-                     .width_pt = 0.7, .label = "fit (" + HtmlEscape(best->law) + ")"});
-  // (b) the residual.
-  plot::Axes& b = fig.At(1, 0);
+  a.Add(plot::Line{.x = r.t_s[0],
+                   .y = r.theta_rad[0],
+                   .color = plot::colors::kGrey,
+                   .width_pt = 1.6,
+                   .label = "data"});
+  if (best != nullptr)
+    a.Add(plot::Line{.x = r.t_s[0],
+                     .y = best->theta_model_rad[0],
+                     .color = plot::CycleStyle(0).color,
+                     .width_pt = 0.7,
+                     .label = "fit (" + HtmlEscape(best->law) + ")"});
+}
+
+// (b) The residual of the first log: the fitted window in colour, the rest after the last swing
+// (not fitted) in grey, and ±2σ.
+void ResidualPanel(const FreeDecayResult& r, const FreeDecayFit* best, plot::Axes& b) {
   b.title = "Residual (dashed: ±2 × the noise)";
   b.x.label = "t (s)";
   b.y.label = "θ<sub>model</sub> − θ<sub>data</sub> (mrad)";
-  if (have) {
-    // The fitted window in colour, the rest after the last swing (not fitted) in grey.
+  if (best != nullptr) {
     const std::size_t fitted = r.logs[0].fitted_samples;
     std::vector<double> t_in, res_in, t_out, res_out;
     for (std::size_t k = 0; k < r.t_s[0].size(); ++k) {
@@ -74,30 +77,43 @@ plot::Figure MakeFigure(const IdentifyOutcome& o) {
       (k < fitted ? t_in : t_out).push_back(r.t_s[0][k]);
       (k < fitted ? res_in : res_out).push_back(v);
     }
-    b.Add(plot::Line{.x = t_in, .y = res_in, .color = plot::CycleStyle(0).color, .width_pt = 0.6,
+    b.Add(plot::Line{.x = t_in,
+                     .y = res_in,
+                     .color = plot::CycleStyle(0).color,
+                     .width_pt = 0.6,
                      .label = "fitted"});
     if (!t_out.empty()) {
-      b.Add(plot::Line{.x = t_out, .y = res_out, .color = plot::colors::kGrey, .width_pt = 0.6,
+      b.Add(plot::Line{.x = t_out,
+                       .y = res_out,
+                       .color = plot::colors::kGrey,
+                       .width_pt = 0.6,
                        .label = "at rest, not fitted"});
       b.legend = plot::LegendLocation::kBest;
     }
     const double t_end = r.t_s[0].back();
     for (double s : {2.0, -2.0})
-      b.Add(plot::Line{.x = {0.0, t_end}, .y = {s * 1e3 * r.noise_rad, s * 1e3 * r.noise_rad},
-                       .color = plot::colors::kBlack, .width_pt = 0.8,
+      b.Add(plot::Line{.x = {0.0, t_end},
+                       .y = {s * 1e3 * r.noise_rad, s * 1e3 * r.noise_rad},
+                       .color = plot::colors::kBlack,
+                       .width_pt = 0.8,
                        .dash = plot::Dash::kDashed});
   }
-  // (c) the envelope: the data's extremes and every converged law's.
-  plot::Axes& c = fig.At(2, 0);
+}
+
+// (c) The envelope: the data's extremes and every converged law's, the chosen one bold.
+void EnvelopePanel(const FreeDecayResult& r, plot::Axes& c) {
   c.title = "Decay envelope: |θ − centre| at each extreme";
   c.x.label = "t (s)";
   c.y.label = "amplitude (rad)";
   c.y.scale = plot::Scale::kLog;
   c.legend = plot::LegendLocation::kBest;
   for (std::size_t l = 0; l < r.logs.size(); ++l)
-    c.Add(plot::Scatter{.x = r.logs[l].peak_t_s, .y = r.logs[l].peak_amplitude_rad,
-                        .shape = plot::MarkerShape::kCircle, .size_pt = 3.0,
-                        .color = plot::colors::kGrey, .label = l == 0 ? "data" : ""});
+    c.Add(plot::Scatter{.x = r.logs[l].peak_t_s,
+                        .y = r.logs[l].peak_amplitude_rad,
+                        .shape = plot::MarkerShape::kCircle,
+                        .size_pt = 3.0,
+                        .color = plot::colors::kGrey,
+                        .label = l == 0 ? "data" : ""});
   int style = 0;
   for (std::size_t i = 0; i < r.laws.size(); ++i) {
     const FreeDecayFit& f = r.laws[i];
@@ -114,10 +130,22 @@ plot::Figure MakeFigure(const IdentifyOutcome& o) {
       x.push_back(NAN);
       y.push_back(NAN);
     }
-    c.Add(plot::Line{.x = x, .y = y, .color = e.color, .width_pt = chosen ? 1.8 : 0.9,
+    c.Add(plot::Line{.x = x,
+                     .y = y,
+                     .color = e.color,
+                     .width_pt = chosen ? 1.8 : 0.9,
                      .dash = chosen ? plot::Dash::kSolid : e.dash,
                      .label = HtmlEscape(f.law) + (chosen ? " (chosen)" : "")});
   }
+}
+
+plot::Figure MakeFigure(const IdentifyOutcome& o) {
+  const FreeDecayResult& r = o.result;
+  plot::Figure fig({.width_mm = 170, .height_mm = 200}, 3, 1);
+  const FreeDecayFit* best = r.chosen >= 0 ? &r.laws[static_cast<std::size_t>(r.chosen)] : nullptr;
+  TrajectoryPanel(r, best, fig.At(0, 0));
+  ResidualPanel(r, best, fig.At(1, 0));
+  EnvelopePanel(r, fig.At(2, 0));
   return fig;
 }
 
@@ -148,8 +176,11 @@ std::string Html(const IdentifyOutcome& o) {
        "td,th{border-bottom:1px solid #ccc;padding:0.2em 0.6em;text-align:left}"
        "img{max-width:100%}.bad{color:#a00}</style></head><body>\n";
   h << "<h1>A free decay identified</h1>\n";
-  h << "<p>" << (r.ok ? "The identification holds." : "<span class=\"bad\">The identification "
-                "does not hold: " + HtmlEscape(r.message) + "</span>")
+  h << "<p>"
+    << (r.ok ? "The identification holds."
+             : "<span class=\"bad\">The identification "
+               "does not hold: " +
+                   HtmlEscape(r.message) + "</span>")
     << "</p>\n<h2>What the data determine</h2>\n<ul>\n";
   for (const std::string& s : r.determined) h << "<li>" << HtmlEscape(s) << "</li>\n";
   h << "</ul>\n<h2>What they do not</h2>\n<ul>\n";
@@ -181,7 +212,8 @@ std::string Html(const IdentifyOutcome& o) {
   h << "</table>\n";
   if (r.chosen >= 0) {
     const FreeDecayFit& f = r.laws[static_cast<std::size_t>(r.chosen)];
-    h << "<h2>Parameters (" << HtmlEscape(f.law) << ")</h2>\n<table><tr><th>quantity</th>"
+    h << "<h2>Parameters (" << HtmlEscape(f.law)
+      << ")</h2>\n<table><tr><th>quantity</th>"
          "<th>value</th><th>95 % interval</th><th>unit</th></tr>\n";
     for (const FreeDecayValue& v : f.parameters)
       h << "<tr><td>" << HtmlEscape(v.symbol) << "</td><td>" << Num(v.value, 6) << "</td><td>"

@@ -35,7 +35,7 @@ struct IdentifyRequest {
 
 struct IdentifyOutcome {
   FreeDecayResult result;
-  std::vector<std::string> read;   // per log: how it was read, in words
+  std::vector<std::string> read;                // per log: how it was read, in words
   std::vector<std::vector<std::string>> notes;  // per log, what the reader did (skipped lines,
                                                 // wraps, the rate)
 };

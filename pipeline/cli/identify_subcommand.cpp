@@ -40,15 +40,14 @@ int IdentifyAndPrint(IdentifyArgs o) {
   if (o.noise != 0) q.options.noise_rad = PositiveOption("--noise", o.noise);
   q.options.threshold = o.threshold;
   if (!(o.threshold >= 1) || !std::isfinite(o.threshold))
-    throw CLI::ValidationError("--threshold", "must be >= 1 (noise units), got " +
-                                                  FormatNumber(o.threshold, 6));
+    throw CLI::ValidationError("--threshold",
+                               "must be >= 1 (noise units), got " + FormatNumber(o.threshold, 6));
   std::string why;
   if (!q.options.IsValid(&why)) throw CLI::ValidationError("--laws", why);
   if (!o.no_report) q.out = o.out;
   const IdentifyOutcome r = Identify(q);
   std::cout << (o.json ? IdentifyJson(r).dump(2) + "\n" : FormatIdentify(r));
-  if (!o.json && !o.no_report)
-    std::cout << "Report: " << (q.out / "index.html").string() << "\n";
+  if (!o.json && !o.no_report) std::cout << "Report: " << (q.out / "index.html").string() << "\n";
   if (!r.result.ok) std::cerr << "magpend: not identified: " << r.result.message << "\n";
   return r.result.ok ? kOk : kComputationFailed;
 }
@@ -65,8 +64,9 @@ Command AddIdentifyCommand(CLI::App& app) {
                   "free-decay log(s) of one pendulum: magpend log v1, .lvm, or a table read with "
                   "the table options")
       ->required();
-  sub->add_option("--out", o->out, "folder of the report (identify.json, identify.png, trace.csv, "
-                                   "index.html)")
+  sub->add_option("--out", o->out,
+                  "folder of the report (identify.json, identify.png, trace.csv, "
+                  "index.html)")
       ->capture_default_str();
   sub->add_flag("--no-report", o->no_report, "write no files, only print");
   sub->add_flag("--json", o->json, "print JSON");

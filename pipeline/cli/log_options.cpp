@@ -67,8 +67,7 @@ void AddLogFormatOptions(CLI::App* sub, LvmChannels* lvm, TableLogFormat* table)
   sub->add_option("--lvm-segment", lvm->segment,
                   "LVM: the data segment to read (1, 2, ...; 0: all, concatenated)")
       ->capture_default_str();
-  AddNumber(sub, "--lvm-counts-per-rev", &lvm->counts_per_rev,
-            "LVM: encoder counts per revolution")
+  AddNumber(sub, "--lvm-counts-per-rev", &lvm->counts_per_rev, "LVM: encoder counts per revolution")
       ->capture_default_str();
   AddTableOptions(sub, table);
 }

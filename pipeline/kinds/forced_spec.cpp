@@ -121,8 +121,9 @@ BifurcationAnalysis BifurcationAnalysis::Read(MapReader& m, const ExperimentSpec
   if (auto v = m.TakeInteger("max_checks", 1, 100000)) {
     a.max_checks = static_cast<int>(*v);
     if (!a.check_by_shooting)
-      m.Error("max_checks", "max_checks bounds the checks by shooting, which are off: set "
-                            "check_by_shooting: true or drop max_checks");
+      m.Error("max_checks",
+              "max_checks bounds the checks by shooting, which are off: set "
+              "check_by_shooting: true or drop max_checks");
   }
   if (a.check_by_shooting && !o.lyapunov)
     m.Error("check_by_shooting", "the check compares classes with λ1: it needs lyapunov: true");

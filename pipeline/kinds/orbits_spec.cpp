@@ -193,11 +193,12 @@ Cost ContinuationAnalysis::Estimate(const ExperimentSpec& s) const {
   const double per_point = (4.0 * 4.0 + 1.0) * orbit_periods * period;
   // Each level of switched branches: about as many points again.
   const double points = double(directions + cascade.levels) * options.max_points;
-  return {.steps = Cost::AdaptiveSteps(Simulated(search, period) + points * per_point,
-                                       points * orbit_periods * options.shooting.samples_per_period),
-          .bytes = Cost::TableBytes(points * orbit_periods, 16),
-          .what = Cost::Num(points) + " branch points × ~5 shootings of " +
-                  Cost::Num(orbit_periods) + " periods"};
+  return {
+      .steps = Cost::AdaptiveSteps(Simulated(search, period) + points * per_point,
+                                   points * orbit_periods * options.shooting.samples_per_period),
+      .bytes = Cost::TableBytes(points * orbit_periods, 16),
+      .what = Cost::Num(points) + " branch points × ~5 shootings of " + Cost::Num(orbit_periods) +
+              " periods"};
 }
 
 }  // namespace magpend

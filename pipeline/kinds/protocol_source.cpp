@@ -4,9 +4,9 @@
 #include <filesystem>
 
 #include "core/io/atomic_file.hpp"
+#include "core/io/json_file.hpp"
 #include "core/io/lvm.hpp"
 #include "core/model/pendulum.hpp"
-#include "core/io/json_file.hpp"
 #include "pipeline/kinds/experiment.hpp"
 #include "pipeline/spec/read_options.hpp"
 #include "pipeline/spec/spec.hpp"

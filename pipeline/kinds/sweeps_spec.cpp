@@ -79,17 +79,16 @@ Cost PeriodMapAnalysis::Estimate(const ExperimentSpec&) const {
       o.settle_cap_periods > 0
           ? per_amplitude * o.amplitude_count * (o.settle_cap_periods + e.sample_periods) / periods
           : 0.0;
-  return {.steps = per_amplitude * o.amplitude_count + checks + settle,
-          .bytes = cells * 40.0 + Cost::TableBytes(cells, 7),
-          .what = Cost::Num(cells) + " cells × " + Cost::Num(periods) + " periods × " +
-                  Cost::Num(per_cell / std::max(1.0, periods)) +
-                  (adaptive ? " dopri5 steps (mean, at kernel_rtol " +
-                                  Cost::Num(e.control.rtol) + ")"
-                            : " RK4 steps (mean)") +
-                  (o.settle_cap_periods > 0
-                       ? ", and the attractor map's settling, at most " +
-                             Cost::Num(o.settle_cap_periods) + " periods a cell"
-                       : "")};
+  return {
+      .steps = per_amplitude * o.amplitude_count + checks + settle,
+      .bytes = cells * 40.0 + Cost::TableBytes(cells, 7),
+      .what = Cost::Num(cells) + " cells × " + Cost::Num(periods) + " periods × " +
+              Cost::Num(per_cell / std::max(1.0, periods)) +
+              (adaptive ? " dopri5 steps (mean, at kernel_rtol " + Cost::Num(e.control.rtol) + ")"
+                        : " RK4 steps (mean)") +
+              (o.settle_cap_periods > 0 ? ", and the attractor map's settling, at most " +
+                                              Cost::Num(o.settle_cap_periods) + " periods a cell"
+                                        : "")};
 }
 
 void PeriodMapAnalysis::Quick() {
@@ -147,9 +146,8 @@ Cost BasinsAnalysis::Estimate(const ExperimentSpec& s) const {
   const double cells = static_cast<double>(o.theta_count) * o.velocity_count;
   // At most: every cell to max_time_s (the energy exit ends most of them early).
   const bool adaptive = o.method == StepMethod::kDopri5;
-  const double per_cell =
-      adaptive ? o.max_time_s * EstimatedStepsPerSecond(o.control)
-               : std::ceil(o.max_time_s / o.step_s);
+  const double per_cell = adaptive ? o.max_time_s * EstimatedStepsPerSecond(o.control)
+                                   : std::ceil(o.max_time_s / o.step_s);
   const bool times = std::find(s.tables.begin(), s.tables.end(), "capture_times") != s.tables.end();
   return {.steps = (cells + o.exit_check_sample) * per_cell +
                    o.reference_sample * Cost::AdaptiveSteps(o.reference_time_s, 0),

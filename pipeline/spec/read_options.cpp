@@ -47,9 +47,9 @@ void ReadKernelMethod(MapReader& m, StepMethod* method, StepControl* control) {
   const auto atol = m.TakeNumber("kernel_atol", Range{1e-15, 1});
   const auto max_step = m.TakeNumber("kernel_max_step_s", Range{1e-6, 1});
   if (*method == StepMethod::kRk4)
-    for (const auto& [key, given] : {std::pair{"kernel_rtol", rtol.has_value()},
-                                     std::pair{"kernel_atol", atol.has_value()},
-                                     std::pair{"kernel_max_step_s", max_step.has_value()}})
+    for (const auto& [key, given] :
+         {std::pair{"kernel_rtol", rtol.has_value()}, std::pair{"kernel_atol", atol.has_value()},
+          std::pair{"kernel_max_step_s", max_step.has_value()}})
       if (given)
         m.Error(key, std::string(key) +
                          " sets dopri5's step control; with kernel_method rk4 (fixed steps, "

@@ -91,7 +91,8 @@ TEST(FreeDecay, ViscousDecayOfAnotherPendulum) {
   ExpectIdentified(r, "viscous", 20.0);
   EXPECT_NEAR(Chosen(r).parameters[1].value, 0.15, 0.15 * 0.02);
   // The noise is the 4096-count quantisation, q/√12 (estimated: within 5 %).
-  EXPECT_NEAR(r.noise_rad, 2 * kPi / 4096 / std::sqrt(12.0), 0.05 * 2 * kPi / 4096 / std::sqrt(12.0));
+  EXPECT_NEAR(r.noise_rad, 2 * kPi / 4096 / std::sqrt(12.0),
+              0.05 * 2 * kPi / 4096 / std::sqrt(12.0));
 }
 
 TEST(FreeDecay, DryFrictionSmoothedOtherwiseIsCoulomb) {

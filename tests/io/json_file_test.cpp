@@ -38,6 +38,9 @@ TEST(JsonFile, NestingUpToTheBoundIsReadDeeperIsRefused) {
 TEST(JsonFile, ASyntaxErrorNamesTheFileAndTheByte) {
   EXPECT_EQ(ErrorOf("{\"a\": tru}"), "r.json: not valid JSON (byte 10)");
   EXPECT_EQ(ErrorOf(""), "r.json: not valid JSON (byte 1)");
+  // Found by the json_fuzzer: a number beyond a double is nlohmann's out_of_range, not a
+  // parse_error.
+  EXPECT_EQ(ErrorOf("81e308"), "r.json: not valid JSON (a number beyond the range of a double)");
   std::string why;
   EXPECT_FALSE(TryParseJson("[1,", &why).has_value());
   EXPECT_EQ(why, "JSON: not valid JSON (byte 4)");

@@ -227,8 +227,9 @@ TEST(TableLog, ReadsWhitespaceColumnsWithoutTimesAtADeclaredRate) {
 
 TEST(TableLog, AWrappingCounterIsUnwrappedAndNoted) {
   // A 12-bit absolute encoder whose zero lies inside the swing: 4090, 4095 → 3, 10 and back.
-  const std::string text = "t_s,raw\n0,4080\n0.01,4090\n0.02,4095\n0.03,3\n0.04,10\n0.05,3\n"
-                           "0.06,4094\n0.07,4088\n";
+  const std::string text =
+      "t_s,raw\n0,4080\n0.01,4090\n0.02,4095\n0.03,3\n0.04,10\n0.05,3\n"
+      "0.06,4094\n0.07,4088\n";
   TableLogFormat f;
   f.time = "t_s";
   f.angle = "raw";
@@ -236,8 +237,9 @@ TEST(TableLog, AWrappingCounterIsUnwrappedAndNoted) {
   const EncoderLog log = ParseTableLog(text, "wrap.csv", f);
   const std::vector<double> expected = {4080, 4090, 4095, 4099, 4106, 4099, 4094, 4088};
   EXPECT_EQ(log.counts, expected);
-  EXPECT_TRUE(Has(Joined(log.notes), "wrap.csv: the counter wrapped 2 time(s) at 4096 counts "
-                                     "(first at line 5): unwrapped"));
+  EXPECT_TRUE(Has(Joined(log.notes),
+                  "wrap.csv: the counter wrapped 2 time(s) at 4096 counts "
+                  "(first at line 5): unwrapped"));
 }
 
 TEST(TableLog, AnAmbiguousDialectIsRefusedWithTheDialectsThatFit) {

@@ -21,7 +21,8 @@ S SummaryOf(const nlohmann::json& result, bool view = false) {
   const auto a = result.find("analysis");
   if (a == result.end() || !a->is_object()) throw JsonFieldError("result.json has no analysis");
   const auto s = a->find("summary");
-  const std::string kind = a->value("kind", std::string("?"));
+  const auto k = a->find("kind");
+  const std::string kind = k != a->end() && k->is_string() ? k->get<std::string>() : "?";
   if (s == a->end()) throw JsonFieldError("result.json of kind " + kind + " has no summary");
   return FromJson<S>(*s, "the summary of kind " + kind, !view);
 }
