@@ -41,6 +41,14 @@ void ReadVisits(MapReader& m, SteppedSineSetup* setup, SineReadOptions* reading,
                               std::to_string(r.max_period) + ")");
 }
 
+// Which way the ladder steps, in words ("from 0.5 up to 7 Hz and back"): `from` above `to`
+// steps down first, which the visits' "up" and "down" would hide.
+std::string LadderWords(const SteppedSineSetup& st) {
+  const std::string unit = st.sweep_frequency ? " Hz" : " A";
+  return "from " + Cost::Num(st.from) + (st.from < st.to ? " up" : " down") + " to " +
+         Cost::Num(st.to) + unit + (st.down ? " and back" : "");
+}
+
 }  // namespace
 
 SteppedSineAnalysis SteppedSineAnalysis::Read(MapReader& m, const ExperimentSpec& s) {
@@ -97,7 +105,8 @@ Cost SteppedSineAnalysis::Estimate(const ExperimentSpec&) const {
       .steps = (source.rig ? 4.0 * samples : 0.0) + sims * Cost::AdaptiveSteps(seconds, samples),
       .bytes = (1.0 + sims) * samples * (32.0 + 80.0),
       .what = Cost::Num(seconds) + " s of stepped sine (" + Cost::Num(samples) +
-              " samples), read and simulated for " + Cost::Num(sims) + " model(s)"};
+              " samples; " + LadderWords(setup) + "), read and simulated for " +
+              Cost::Num(sims) + " model(s)"};
 }
 
 // --- stepped-sine map (Figs 6–7) -----------------------------------------------------------

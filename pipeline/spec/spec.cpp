@@ -399,6 +399,14 @@ void ReadExperiment(YAML::Node root, MapReader& top, ExperimentSpec* s) {
   MapReader out = top.TakeMap("outputs");
   ReadOutputs(out, s);
   ReadRender(top.TakeMap("render"), AnalysisKindName(s->analysis), false, &s->render);
+  // The attractor map is drawn from the map's settling run, which only settle_cap_periods asks
+  // for: without it the figure would fail after the whole computation.
+  if (const auto* map = std::get_if<PeriodMapAnalysis>(&s->analysis);
+      map != nullptr && map->options.settle_cap_periods == 0 &&
+      std::find(s->render.figures.begin(), s->render.figures.end(), "attractor_map") !=
+          s->render.figures.end())
+    top.Error("render", "figure attractor_map is drawn from the settling run, which "
+                        "analysis.settle_cap_periods (> 0) asks for: set it, or draw period_map");
   out.Finish();
 }
 
