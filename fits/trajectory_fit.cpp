@@ -925,10 +925,11 @@ TrajectoryFitResult FitTrajectories(ModelKind model, const PendulumParameters& s
     res.message = "the fit failed: " + summary.message;
     // Ceres says only that an evaluation failed: say where to look.
     if (summary.message.find("evaluation failed") != std::string::npos)
-      res.message += " (the model gave a non-finite θ̈ or Jacobian along a segment: a start "
-                     "value far from the data's pendulum, or a step of the solver into it; check "
-                     "the start values against `magpend identify` on a free decay, the logs' "
-                     "counts per revolution and their currents)";
+      res.message +=
+          " (the model gave a non-finite θ̈ or Jacobian along a segment: a start "
+          "value far from the data's pendulum, or a step of the solver into it; check "
+          "the start values against `magpend identify` on a free decay, the logs' "
+          "counts per revolution and their currents)";
     return res;
   }
   Summarise(model, start, opt, is_free, tied, freedom, sh, &s, data, so, solution.threshold,

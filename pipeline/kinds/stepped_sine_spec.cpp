@@ -104,9 +104,8 @@ Cost SteppedSineAnalysis::Estimate(const ExperimentSpec&) const {
   return {
       .steps = (source.rig ? 4.0 * samples : 0.0) + sims * Cost::AdaptiveSteps(seconds, samples),
       .bytes = (1.0 + sims) * samples * (32.0 + 80.0),
-      .what = Cost::Num(seconds) + " s of stepped sine (" + Cost::Num(samples) +
-              " samples; " + LadderWords(setup) + "), read and simulated for " +
-              Cost::Num(sims) + " model(s)"};
+      .what = Cost::Num(seconds) + " s of stepped sine (" + Cost::Num(samples) + " samples; " +
+              LadderWords(setup) + "), read and simulated for " + Cost::Num(sims) + " model(s)"};
 }
 
 // --- stepped-sine map (Figs 6–7) -----------------------------------------------------------

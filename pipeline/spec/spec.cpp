@@ -405,8 +405,9 @@ void ReadExperiment(YAML::Node root, MapReader& top, ExperimentSpec* s) {
       map != nullptr && map->options.settle_cap_periods == 0 &&
       std::find(s->render.figures.begin(), s->render.figures.end(), "attractor_map") !=
           s->render.figures.end())
-    top.Error("render", "figure attractor_map is drawn from the settling run, which "
-                        "analysis.settle_cap_periods (> 0) asks for: set it, or draw period_map");
+    top.Error("render",
+              "figure attractor_map is drawn from the settling run, which "
+              "analysis.settle_cap_periods (> 0) asks for: set it, or draw period_map");
   out.Finish();
 }
 
