@@ -249,6 +249,45 @@ std::string CsvDialect(const std::string& header_row, const std::string& first_r
   return "";
 }
 
+// A sine run's current columns against the header's drive frequency: the share of a channel's
+// variance at that frequency (its projection on cos and sin of 2πft). A sinusoid over two periods
+// or more gives above 0.8 (leakage, clipping's harmonics, 2 mA of noise on 20 mA), a header of
+// another run near 0; below 0.5 the log is refused, with the channel's own frequency from its
+// zero crossings. Channels with a header amplitude under 20 mA, or under two periods, are not
+// checked.
+void CheckDriveFrequency(const EncoderLog& log, const std::string& file, int line) {
+  const double f = log.drive_frequency_hz;
+  const std::size_t n = log.t_s.size();
+  if (n < 8 || (log.t_s.back() - log.t_s.front()) * f < 2.0) return;
+  const std::pair<const char*, const std::vector<double>*> channels[] = {{"i1_A", &log.i1_a},
+                                                                         {"i2_A", &log.i2_a}};
+  const double amplitudes[] = {log.drive_amplitude_1_a, log.drive_amplitude_2_a};
+  for (int c = 0; c < 2; ++c) {
+    const std::vector<double>& i = *channels[c].second;
+    if (std::abs(amplitudes[c]) < 0.02 || i.size() != n || !std::isfinite(i[0])) continue;
+    double mean = 0;
+    for (double x : i) mean += x / static_cast<double>(n);
+    double re = 0, im = 0, var = 0;
+    int crossings = 0;
+    for (std::size_t k = 0; k < n; ++k) {
+      const double x = i[k] - mean, w = 2.0 * std::numbers::pi * f * log.t_s[k];
+      re += x * std::cos(w);
+      im += x * std::sin(w);
+      var += x * x;
+      if (k > 0 && (i[k - 1] - mean < 0) != (x < 0)) ++crossings;
+    }
+    const double share = var > 0 ? 2.0 * (re * re + im * im) / (static_cast<double>(n) * var) : 1;
+    if (share >= 0.5) continue;
+    const double own = crossings / (2.0 * (log.t_s.back() - log.t_s.front()));
+    ThrowLogError(file, line,
+                  std::string("the current column ") + channels[c].first +
+                      " does not oscillate at the header's drive_frequency_hz = " + Str(f) +
+                      " Hz: " + Str(100.0 * share, 3) +
+                      " % of its variance is at that frequency, and its zero crossings say about " +
+                      Str(own, 4) + " Hz (the header of another run?)");
+  }
+}
+
 }  // namespace
 
 void CheckSamples(EncoderLog* log, const SampleCheck& c) {
@@ -479,6 +518,7 @@ EncoderLog ParseEncoderLog(const std::string& input, const std::string& file) {
                                  .rate_line = key_lines["sample_rate_hz"],
                                  .rate_source = "the header's sample_rate_hz = " +
                                                 log.metadata["sample_rate_hz"] + " Hz"});
+  if (log.drive == "sine") CheckDriveFrequency(log, file, key_lines["drive_frequency_hz"]);
   return log;
 }
 
