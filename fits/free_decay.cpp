@@ -253,6 +253,13 @@ void TieStatic(const std::vector<int>& terms, T* x) {
     x[kStaticPerJ] = x[kCoulombPerJ];
 }
 
+// A value and, for a jet, every derivative finite.
+inline bool AllFinite(double x) { return std::isfinite(x); }
+template <class T, int N>
+bool AllFinite(const ceres::Jet<T, N>& j) {
+  return std::isfinite(j.a) && j.v.allFinite();
+}
+
 // Ceres residuals of one log: the law's coefficients (one block each), then (θ0, v0, offset).
 struct LogCost {
   const LogData* d;
@@ -270,7 +277,13 @@ struct LogCost {
     const T* s = p[terms.size()];
     std::vector<T> model(end);
     Simulate(x, s[0], s[1], s[2], *d, end, substeps, epsilon, model.data());
-    for (std::size_t k = 0; k < end; ++k) r[k] = d->used[k] ? T(model[k] - d->theta[k]) : T(0.0);
+    // A trial step that makes the trajectory blow up (a Stribeck law far from the data, say) is
+    // an evaluation that failed: Ceres rejects the step and shrinks its region, where a NaN
+    // residual would be reported at length on stderr.
+    for (std::size_t k = 0; k < end; ++k) {
+      if (!AllFinite(model[k])) return false;
+      r[k] = d->used[k] ? T(model[k] - d->theta[k]) : T(0.0);
+    }
     return true;
   }
 };
@@ -297,6 +310,32 @@ double Lag1Correlation(const std::vector<double>& r) {
     if (k > 0) num += r[k] * r[k - 1];
   }
   return den > 0 ? std::clamp(num / den, 0.0, 0.99) : 0.0;
+}
+
+// The covariance of every fitted value at the optimum, (JᵀJ)⁻¹ from Ceres' Jacobian over
+// `blocks` (in their order); false when a singular value is below 1e-10 of the largest after each
+// column is scaled to unit length: a direction the data do not see.
+bool Covariance(ceres::Problem* problem, const std::vector<double*>& blocks, Eigen::MatrixXd* cov) {
+  ceres::Problem::EvaluateOptions eo;
+  eo.parameter_blocks = blocks;
+  ceres::CRSMatrix crs;
+  if (!problem->Evaluate(eo, nullptr, nullptr, nullptr, &crs)) return false;
+  Eigen::MatrixXd jac = Eigen::MatrixXd::Zero(crs.num_rows, crs.num_cols);
+  for (int r = 0; r < crs.num_rows; ++r)
+    for (int i = crs.rows[static_cast<std::size_t>(r)];
+         i < crs.rows[static_cast<std::size_t>(r) + 1]; ++i)
+      jac(r, crs.cols[static_cast<std::size_t>(i)]) = crs.values[static_cast<std::size_t>(i)];
+  const Eigen::VectorXd norm = jac.colwise().norm();
+  if (norm.size() == 0 || !(norm.minCoeff() > 0)) return false;
+  for (Eigen::Index c = 0; c < norm.size(); ++c) jac.col(c) /= norm(c);
+  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(jac, Eigen::ComputeThinV);
+  const Eigen::VectorXd sv = svd.singularValues();
+  if (!(sv(sv.size() - 1) > 1e-10 * sv(0))) return false;
+  const Eigen::MatrixXd v = svd.matrixV();
+  const Eigen::VectorXd inv = sv.array().square().inverse().matrix();
+  *cov = norm.asDiagonal().inverse() * (v * inv.asDiagonal() * v.transpose()) *
+         norm.asDiagonal().inverse();
+  return true;
 }
 
 FreeDecayFit FitLaw(const FrictionLaw& law, std::vector<LogData>& data, double epsilon,
@@ -350,6 +389,7 @@ FreeDecayFit FitLaw(const FrictionLaw& law, std::vector<LogData>& data, double e
   windows.push_back(longest);
   ceres::Solver::Summary summary;
   std::unique_ptr<ceres::Problem> problem;
+  bool unevaluable = false;
   for (double window : windows) {
     problem = std::make_unique<ceres::Problem>();
     for (std::size_t l = 0; l < data.size(); ++l) {
@@ -381,12 +421,25 @@ FreeDecayFit FitLaw(const FrictionLaw& law, std::vector<LogData>& data, double e
     so.logging_type = ceres::SILENT;
     so.function_tolerance = 1e-10;
     so.parameter_tolerance = 1e-10;
+    // The longer window from the shorter one's solution: a law that cannot be evaluated there
+    // (its trajectory or derivatives blow up) has failed, said here rather than by Ceres' log.
+    ceres::CRSMatrix start_jacobian;
+    if (!problem->Evaluate(ceres::Problem::EvaluateOptions(), nullptr, nullptr, nullptr,
+                           &start_jacobian)) {
+      unevaluable = true;
+      break;
+    }
     ceres::Solve(so, problem.get(), &summary);
     fit.iterations += static_cast<int>(summary.iterations.size());
     if (!summary.IsSolutionUsable()) break;
   }
-  fit.converged = summary.IsSolutionUsable() && summary.termination_type == ceres::CONVERGENCE;
-  if (!fit.converged)
+  fit.converged =
+      !unevaluable && summary.IsSolutionUsable() && summary.termination_type == ceres::CONVERGENCE;
+  if (unevaluable)
+    fit.problems.push_back(
+        "the law's trajectory cannot be evaluated over the longer window from "
+        "the shorter one's solution (it blows up): the law does not fit");
+  else if (!fit.converged)
     fit.problems.push_back("the solver did not converge (" + summary.message + ")");
 
   // Residuals, the trajectory over each whole log, the envelope.
@@ -430,36 +483,11 @@ FreeDecayFit FitLaw(const FrictionLaw& law, std::vector<LogData>& data, double e
   // Intervals.
   const double rho = Lag1Correlation(residual);
   const double scale = fit.rss / std::max(1.0, nn - fit.k) * (1 + rho) / (1 - rho);
-  // The covariance of the coefficients: (JᵀJ)⁻¹ of every fitted value at the optimum, from
-  // Ceres' Jacobian; a singular value below 1e-10 of the largest (after scaling each column to
-  // unit length) is a direction the data do not see.
   std::vector<double*> blocks;
   for (std::size_t b = 0; b < terms.size(); ++b) blocks.push_back(&x[b]);
   for (auto& st : states) blocks.push_back(st.data());
-  ceres::Problem::EvaluateOptions eo;
-  eo.parameter_blocks = blocks;
-  ceres::CRSMatrix crs;
-  bool have_cov = false;
   Eigen::MatrixXd cov;
-  if (fit.converged && problem->Evaluate(eo, nullptr, nullptr, nullptr, &crs)) {
-    Eigen::MatrixXd jac = Eigen::MatrixXd::Zero(crs.num_rows, crs.num_cols);
-    for (int r = 0; r < crs.num_rows; ++r)
-      for (int i = crs.rows[static_cast<std::size_t>(r)];
-           i < crs.rows[static_cast<std::size_t>(r) + 1]; ++i)
-        jac(r, crs.cols[static_cast<std::size_t>(i)]) = crs.values[static_cast<std::size_t>(i)];
-    Eigen::VectorXd norm = jac.colwise().norm();
-    for (Eigen::Index c = 0; c < norm.size(); ++c)
-      if (norm(c) > 0) jac.col(c) /= norm(c);
-    const Eigen::JacobiSVD<Eigen::MatrixXd> svd(jac, Eigen::ComputeThinV);
-    const Eigen::VectorXd sv = svd.singularValues();
-    have_cov = sv.size() > 0 && sv(sv.size() - 1) > 1e-10 * sv(0) && norm.minCoeff() > 0;
-    if (have_cov) {
-      const Eigen::MatrixXd v = svd.matrixV();
-      const Eigen::VectorXd inv = sv.array().square().inverse().matrix();
-      cov = v * inv.asDiagonal() * v.transpose();
-      cov = norm.asDiagonal().inverse() * cov * norm.asDiagonal().inverse();
-    }
-  }
+  const bool have_cov = fit.converged && Covariance(problem.get(), blocks, &cov);
   if (fit.converged && !have_cov)
     fit.problems.push_back(
         "no intervals: the Jacobian is rank deficient (the law's terms are not "
@@ -500,6 +528,91 @@ FreeDecayFit FitLaw(const FrictionLaw& law, std::vector<LogData>& data, double e
 }
 
 std::string Num(double v, int digits = 4) { return FormatNumber(v, digits); }
+
+// The noise: the resolution's quantisation, and the high-frequency part of the residual of the
+// converged law with the least RSS (the most flexible one that worked), or the given σ.
+void EstimateNoise(const std::vector<LogData>& data, double q, const FreeDecayOptions& options,
+                   FreeDecayResult* res) {
+  res->quantisation_rad = q / std::sqrt(12.0);
+  int reference = -1;
+  for (std::size_t i = 0; i < res->laws.size(); ++i)
+    if (res->laws[i].converged &&
+        (reference < 0 || res->laws[i].rss < res->laws[static_cast<std::size_t>(reference)].rss))
+      reference = static_cast<int>(i);
+  if (reference >= 0) {
+    const FreeDecayFit& f = res->laws[static_cast<std::size_t>(reference)];
+    double s = 0;
+    std::size_t m = 0;
+    for (std::size_t l = 0; l < data.size(); ++l) {
+      const LogData& d = data[l];
+      for (std::size_t k = 1; k < d.fit_end; ++k) {
+        if (!d.used[k] || !d.used[k - 1]) continue;
+        const double r1 = f.theta_model_rad[l][k] - d.theta[k];
+        const double r0 = f.theta_model_rad[l][k - 1] - d.theta[k - 1];
+        s += (r1 - r0) * (r1 - r0);
+        ++m;
+      }
+    }
+    res->high_frequency_rad = m > 0 ? std::sqrt(s / (2.0 * static_cast<double>(m))) : 0.0;
+  }
+  if (options.noise_rad > 0) {
+    res->noise_rad = options.noise_rad;
+    res->noise_source = "given";
+  } else if (res->high_frequency_rad > res->quantisation_rad) {
+    res->noise_rad = res->high_frequency_rad;
+    res->noise_source = "the residual's high-frequency part, which exceeds the resolution's q/√12";
+  } else {
+    res->noise_rad = res->quantisation_rad;
+    res->noise_source = "the resolution's q/√12; the residual's high-frequency part is below it";
+  }
+}
+
+// What the data determine and what they cannot, in sentences, for the chosen law.
+void Explain(const FreeDecayOptions& options, FreeDecayResult* res) {
+  const FreeDecayFit& best = res->laws[static_cast<std::size_t>(res->chosen)];
+  const FreeDecayValue& w = best.parameters.front();
+  const double t0 = 2 * kPi / std::sqrt(w.value);
+  res->determined.push_back("ω₀² = γ/J = " + Num(w.value, 6) + " s⁻² (95 %: " + Num(w.ci95_lo, 6) +
+                            " to " + Num(w.ci95_hi, 6) + "): a small swing's period of " +
+                            Num(t0, 5) + " s, that of a simple pendulum " +
+                            Num(kGravity / w.value, 4) + " m long.");
+  std::string law =
+      "The friction is best described as " + best.law + " (f = " + best.formula + ", BIC)";
+  if (res->runner_up >= 0) {
+    const FreeDecayFit& ru = res->laws[static_cast<std::size_t>(res->runner_up)];
+    law += "; the runner-up, " + ru.law + ", has a BIC higher by " + Num(res->delta_bic, 3) +
+           (res->delta_bic > 10 ? " (strong evidence for the choice)"
+                                : (res->delta_bic > 2 ? " (positive evidence)"
+                                                      : " (the data barely tell them apart)"));
+  }
+  res->determined.push_back(law + ".");
+  for (std::size_t i = 1; i < best.parameters.size(); ++i) {
+    const FreeDecayValue& v = best.parameters[i];
+    if (v.at_zero)
+      res->undetermined.push_back(v.symbol +
+                                  " is at 0, its physical bound: this law's term adds "
+                                  "nothing the data show.");
+  }
+  if (options.inertia_kg_m2 > 0) {
+    const double j = options.inertia_kg_m2;
+    std::string s = "With J = " + Num(j, 5) + " kg m² (given): γ = " + Num(w.value * j, 5) + " N m";
+    for (std::size_t i = 1; i < best.parameters.size(); ++i) {
+      const FreeDecayValue& v = best.parameters[i];
+      if (v.key == "stribeck_velocity_rad_s") continue;
+      s += ", " + v.symbol.substr(0, v.symbol.find('/')) + " = " + Num(v.value * j, 4) + " " +
+           (v.key == "viscous_per_s" ? "N m s/rad"
+                                     : (v.key == "quadratic_per_rad" ? "N m s²/rad²" : "N m"));
+    }
+    res->determined.push_back(s + ".");
+  } else {
+    res->undetermined.push_back(
+        "J itself, and with it γ, β and the friction torques in N m: a free decay fixes only "
+        "their ratios to J (give the inertia, --inertia, to have them in N m).");
+  }
+  res->undetermined.push_back(
+      "The coils' torque law and angles: no current flows in a free decay (fit a driven log with "
+      "`magpend fit`, holding ω₀² and the friction found here).");
+}
 
 }  // namespace
 
@@ -611,40 +724,7 @@ FreeDecayResult IdentifyFreeDecay(const std::vector<EncoderLog>& logs,
   for (const FrictionLaw* l : laws)
     res.laws.push_back(FitLaw(*l, data, res.epsilon_rad_s, substeps, options));
 
-  // The noise: the resolution's quantisation, and the high-frequency part of the residual of the
-  // converged law with the least RSS (the most flexible one that worked).
-  res.quantisation_rad = q / std::sqrt(12.0);
-  int reference = -1;
-  for (std::size_t i = 0; i < res.laws.size(); ++i)
-    if (res.laws[i].converged &&
-        (reference < 0 || res.laws[i].rss < res.laws[static_cast<std::size_t>(reference)].rss))
-      reference = static_cast<int>(i);
-  if (reference >= 0) {
-    const FreeDecayFit& f = res.laws[static_cast<std::size_t>(reference)];
-    double s = 0;
-    std::size_t m = 0;
-    for (std::size_t l = 0; l < data.size(); ++l) {
-      const LogData& d = data[l];
-      for (std::size_t k = 1; k < d.fit_end; ++k) {
-        if (!d.used[k] || !d.used[k - 1]) continue;
-        const double r1 = f.theta_model_rad[l][k] - d.theta[k];
-        const double r0 = f.theta_model_rad[l][k - 1] - d.theta[k - 1];
-        s += (r1 - r0) * (r1 - r0);
-        ++m;
-      }
-    }
-    res.high_frequency_rad = m > 0 ? std::sqrt(s / (2.0 * static_cast<double>(m))) : 0.0;
-  }
-  if (options.noise_rad > 0) {
-    res.noise_rad = options.noise_rad;
-    res.noise_source = "given";
-  } else if (res.high_frequency_rad > res.quantisation_rad) {
-    res.noise_rad = res.high_frequency_rad;
-    res.noise_source = "the residual's high-frequency part, which exceeds the resolution's q/√12";
-  } else {
-    res.noise_rad = res.quantisation_rad;
-    res.noise_source = "the resolution's q/√12; the residual's high-frequency part is below it";
-  }
+  EstimateNoise(data, q, options, &res);
   for (FreeDecayFit& f : res.laws) {
     f.residual_to_noise = f.rms_residual_rad / res.noise_rad;
     f.explains_data = f.ok && f.residual_to_noise <= options.threshold;
@@ -679,49 +759,7 @@ FreeDecayResult IdentifyFreeDecay(const std::vector<EncoderLog>& logs,
                   ": the data hold motion that no friction law here describes (a drive, a "
                   "torsion spring, a second mode of the mount, a counter that wraps)";
 
-  // In words.
-  const FreeDecayValue& w = best.parameters.front();
-  const double t0 = 2 * kPi / std::sqrt(w.value);
-  res.determined.push_back("ω₀² = γ/J = " + Num(w.value, 6) + " s⁻² (95 %: " + Num(w.ci95_lo, 6) +
-                           " to " + Num(w.ci95_hi, 6) + "): a small swing's period of " +
-                           Num(t0, 5) + " s, that of a simple pendulum " +
-                           Num(kGravity / w.value, 4) + " m long.");
-  std::string law =
-      "The friction is best described as " + best.law + " (f = " + best.formula + ", BIC)";
-  if (res.runner_up >= 0) {
-    const FreeDecayFit& ru = res.laws[static_cast<std::size_t>(res.runner_up)];
-    law += "; the runner-up, " + ru.law + ", has a BIC higher by " + Num(res.delta_bic, 3) +
-           (res.delta_bic > 10 ? " (strong evidence for the choice)"
-                               : (res.delta_bic > 2 ? " (positive evidence)"
-                                                    : " (the data barely tell them apart)"));
-  }
-  res.determined.push_back(law + ".");
-  for (std::size_t i = 1; i < best.parameters.size(); ++i) {
-    const FreeDecayValue& v = best.parameters[i];
-    if (v.at_zero)
-      res.undetermined.push_back(v.symbol +
-                                 " is at 0, its physical bound: this law's term adds "
-                                 "nothing the data show.");
-  }
-  if (options.inertia_kg_m2 > 0) {
-    const double j = options.inertia_kg_m2;
-    std::string s = "With J = " + Num(j, 5) + " kg m² (given): γ = " + Num(w.value * j, 5) + " N m";
-    for (std::size_t i = 1; i < best.parameters.size(); ++i) {
-      const FreeDecayValue& v = best.parameters[i];
-      if (v.key == "stribeck_velocity_rad_s") continue;
-      s += ", " + v.symbol.substr(0, v.symbol.find('/')) + " = " + Num(v.value * j, 4) + " " +
-           (v.key == "viscous_per_s" ? "N m s/rad"
-                                     : (v.key == "quadratic_per_rad" ? "N m s²/rad²" : "N m"));
-    }
-    res.determined.push_back(s + ".");
-  } else {
-    res.undetermined.push_back(
-        "J itself, and with it γ, β and the friction torques in N m: a free decay fixes only "
-        "their ratios to J (give the inertia, --inertia, to have them in N m).");
-  }
-  res.undetermined.push_back(
-      "The coils' torque law and angles: no current flows in a free decay (fit a driven log with "
-      "`magpend fit`, holding ω₀² and the friction found here).");
+  Explain(options, &res);
   res.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   return res;
 }
