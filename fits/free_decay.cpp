@@ -338,8 +338,9 @@ bool Covariance(ceres::Problem* problem, const std::vector<double*>& blocks, Eig
   return true;
 }
 
-FreeDecayFit FitLaw(const FrictionLaw& law, std::vector<LogData>& data, double epsilon,
-                    int substeps, const FreeDecayOptions& opt) {
+// `w2` and `amax`: the logs' mean ω₀² start and their largest first amplitude.
+FreeDecayFit FitLaw(const FrictionLaw& law, const std::vector<LogData>& data, double w2,
+                    double amax, double epsilon, int substeps, const FreeDecayOptions& opt) {
   FreeDecayFit fit;
   fit.law = law.name;
   fit.formula = law.formula;
@@ -349,14 +350,10 @@ FreeDecayFit FitLaw(const FrictionLaw& law, std::vector<LogData>& data, double e
   // Starts from the first log's envelope (the logs are one pendulum), shared between the terms
   // that explain the same decay.
   const LogData& d0 = data.front();
-  double w2 = 0;
-  for (const LogData& d : data) w2 += d.omega0 * d.omega0 / static_cast<double>(data.size());
   const int dissipative = static_cast<int>(uses(kViscousPerJ)) +
                           static_cast<int>(uses(kCoulombPerJ)) +
                           static_cast<int>(uses(kQuadraticPerJ));
   const double share = 1.0 / std::max(1, dissipative);
-  double amax = 0;
-  for (const LogData& d : data) amax = std::max(amax, d.info.amplitude_start_rad);
   const double omega0 = std::sqrt(w2);
   std::vector<double> value(kFreeDecayTerms, 0.0), lower(kFreeDecayTerms, 0.0),
       upper(kFreeDecayTerms, std::numeric_limits<double>::infinity());
@@ -367,11 +364,11 @@ FreeDecayFit FitLaw(const FrictionLaw& law, std::vector<LogData>& data, double e
   value[kViscousPerJ] = std::max(d0.b * share, floor_b);
   value[kCoulombPerJ] = std::max(d0.c * share, floor_c);
   value[kQuadraticPerJ] = std::max(d0.d * share, 1e-4 / std::max(amax, 1e-3));
-  value[kStribeckVelocity] = 0.2 * omega0 * d0.info.amplitude_end_rad + 4 * epsilon;
   value[kStaticPerJ] = 2 * value[kCoulombPerJ];
   lower[kStribeckVelocity] = 2 * epsilon;
   upper[kStribeckVelocity] = omega0 * amax;
-  value[kStribeckVelocity] = std::clamp(value[kStribeckVelocity], 2.5 * epsilon, omega0 * amax);
+  value[kStribeckVelocity] = std::clamp(0.2 * omega0 * d0.info.amplitude_end_rad + 4 * epsilon,
+                                        2.5 * epsilon, omega0 * amax);
   std::vector<double> fixed(kFreeDecayTerms, 0.0);
   fixed[kStribeckVelocity] = 1.0;  // any: without a static term Ms = Mc, and exp(·) multiplies 0
 
@@ -393,7 +390,7 @@ FreeDecayFit FitLaw(const FrictionLaw& law, std::vector<LogData>& data, double e
   for (double window : windows) {
     problem = std::make_unique<ceres::Problem>();
     for (std::size_t l = 0; l < data.size(); ++l) {
-      LogData& d = data[l];
+      const LogData& d = data[l];
       const auto end = static_cast<std::size_t>(
           std::upper_bound(d.t.begin(), d.t.begin() + static_cast<std::ptrdiff_t>(d.fit_end),
                            window) -
@@ -722,7 +719,7 @@ FreeDecayResult IdentifyFreeDecay(const std::vector<EncoderLog>& logs,
         std::find(options.laws.begin(), options.laws.end(), l.name) != options.laws.end())
       laws.push_back(&l);
   for (const FrictionLaw* l : laws)
-    res.laws.push_back(FitLaw(*l, data, res.epsilon_rad_s, substeps, options));
+    res.laws.push_back(FitLaw(*l, data, w2, amax, res.epsilon_rad_s, substeps, options));
 
   EstimateNoise(data, q, options, &res);
   for (FreeDecayFit& f : res.laws) {

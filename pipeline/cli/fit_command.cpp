@@ -17,11 +17,15 @@
 
 namespace magpend {
 
-EncoderLog ReadAnyLog(const std::filesystem::path& file, const LvmChannels& lvm,
-                      const TableLogFormat& table) {
+bool IsLvmFile(const std::filesystem::path& file) {
   std::string ext = file.extension().string();
   for (auto& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  if (ext == ".lvm") return ReadLvm(file, lvm);
+  return ext == ".lvm";
+}
+
+EncoderLog ReadAnyLog(const std::filesystem::path& file, const LvmChannels& lvm,
+                      const TableLogFormat& table) {
+  if (IsLvmFile(file)) return ReadLvm(file, lvm);
   const std::string text = ReadLogText(file);
   if (IsMagpendLog(text)) return ParseEncoderLog(text, file.string());
   if (table.Given()) return ParseTableLog(text, file.string(), table);

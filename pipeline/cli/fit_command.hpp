@@ -42,6 +42,8 @@ struct FitLogRequest {
 // that describes the file and names the options.
 EncoderLog ReadAnyLog(const std::filesystem::path& file, const LvmChannels& lvm,
                       const TableLogFormat& table);
+// Whether ReadAnyLog reads `file` as LVM: its extension is .lvm, in any case.
+bool IsLvmFile(const std::filesystem::path& file);
 
 // Reads the logs and fits. Throws LogError or FileError for an unreadable log and
 // std::invalid_argument for bad parameters or a fitted window with too few samples of a log; a

@@ -33,11 +33,7 @@ FitLogRequest ParseFitRequest(const FitArgs& o) {
   ParseModel(o.model, &q.model);
   // Every input is checked here, before a log is read or a fit starts: a problem with one is
   // bad input (exit 2), not a failed fit.
-  for (const auto& f : o.logs) {
-    if (const std::string why = CheckLogFile(f, false); !why.empty())
-      throw CLI::ValidationError("--log", why);
-    q.logs.emplace_back(f);
-  }
+  q.logs = CheckedLogFiles("--log", o.logs);
   q.lvm = o.lvm;
   q.table = o.table;
   CheckLogFormat(&q.lvm, &q.table);

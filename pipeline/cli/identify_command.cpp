@@ -25,10 +25,8 @@ std::string ColumnWords(const std::string& c) {
 
 std::string ReadWords(const std::filesystem::path& file, const EncoderLog& log,
                       const LvmChannels& lvm, const TableLogFormat& table) {
-  std::string ext = file.extension().string();
-  for (auto& ch : ext) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
   const std::string n = std::to_string(log.t_s.size()) + " samples";
-  if (ext == ".lvm")
+  if (IsLvmFile(file))
     return "LabVIEW LVM, " + n + ": the angle is channel " + lvm.angle + " in " + lvm.angle_unit +
            ", the time from the file's X values";
   if (log.metadata.count("table:dialect") == 0)

@@ -9,7 +9,6 @@
 #include "pipeline/cli/commands.hpp"
 #include "pipeline/cli/identify_command.hpp"
 #include "pipeline/cli/log_options.hpp"
-#include "pipeline/kinds/log_source.hpp"
 
 namespace magpend::cli {
 namespace {
@@ -25,11 +24,7 @@ struct IdentifyArgs {
 
 int IdentifyAndPrint(IdentifyArgs o) {
   IdentifyRequest q;
-  for (const auto& f : o.logs) {
-    if (const std::string why = CheckLogFile(f, false); !why.empty())
-      throw CLI::ValidationError("LOG", why);
-    q.logs.emplace_back(f);
-  }
+  q.logs = CheckedLogFiles("LOG", o.logs);
   CheckLogFormat(&o.lvm, &o.table);
   q.lvm = o.lvm;
   q.table = o.table;

@@ -6,6 +6,7 @@
 
 #include "core/io/format.hpp"
 #include "pipeline/cli/commands.hpp"
+#include "pipeline/kinds/log_source.hpp"
 
 namespace magpend::cli {
 namespace {
@@ -42,6 +43,17 @@ void AddTableOptions(CLI::App* sub, TableLogFormat* t) {
 }
 
 }  // namespace
+
+std::vector<std::filesystem::path> CheckedLogFiles(const std::string& option,
+                                                   const std::vector<std::string>& files) {
+  std::vector<std::filesystem::path> out;
+  for (const auto& f : files) {
+    if (const std::string why = CheckLogFile(f, false); !why.empty())
+      throw CLI::ValidationError(option, why);
+    out.emplace_back(f);
+  }
+  return out;
+}
 
 double PositiveOption(const std::string& option, double v) {
   if (!std::isfinite(v) || v <= 0)

@@ -6,7 +6,9 @@
 //   CheckLogFormat(&lvm, &table);             // in the action: throws CLI::ValidationError
 #pragma once
 
+#include <filesystem>
 #include <string>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 
@@ -22,6 +24,11 @@ void AddLogFormatOptions(CLI::App* sub, LvmChannels* lvm, TableLogFormat* table)
 // Checks the values the options gave and writes the delimiter and decimal separator by name
 // (',' → comma); throws CLI::ValidationError naming the option.
 void CheckLogFormat(LvmChannels* lvm, TableLogFormat* table);
+
+// The log files given to `option`, each a regular file that exists (CheckLogFile), else a
+// CLI::ValidationError naming the option and the file.
+std::vector<std::filesystem::path> CheckedLogFiles(const std::string& option,
+                                                   const std::vector<std::string>& files);
 
 // `v` when it is a positive finite number, else a CLI::ValidationError naming the option.
 double PositiveOption(const std::string& option, double v);
