@@ -3,7 +3,7 @@ id: fig02b
 title: "Equilibrium positions versus I2, I1 = +1 A"
 paper_figure: "2b"
 caption: "Location of the equilibrium points obtained for alpha = pi/6 rad, and b) for I1 = 1.0 A."
-note: "Newton-Raphson roots of EQUAT10 beside the approximate roots of EQUAT13."
+note: "Newton-Raphson roots of Eq. (10) beside the approximate roots of Eq. (13)."
 model: 1
 parameters:
   preset: paper

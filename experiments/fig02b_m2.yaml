@@ -3,7 +3,7 @@ id: fig02b_m2
 title: "Equilibrium positions versus I2, I1 = +1 A (model 2 companion)"
 paper_figure: "2b"
 caption: "Location of the equilibrium points obtained for alpha = pi/6 rad, and b) for I1 = 1.0 A."
-note: "Newton-Raphson roots of the equilibrium condition with model 2's Gaussian torque (EQUAT5A); the approximate roots of EQUAT13 are written for model 1 and do not apply."
+note: "Newton-Raphson roots of the equilibrium condition with model 2's Gaussian torque of Eq. (9); the approximate roots of Eq. (13) are written for model 1 and do not apply."
 model: 2
 parameters:
   preset: paper

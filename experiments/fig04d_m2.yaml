@@ -3,7 +3,7 @@ id: fig04d_m2
 title: "Potential U(theta), I1 = 1 A, I2 = 1 A (model 2 companion)"
 paper_figure: "4d"
 caption: "Shape of the potential U for different values of the coil currents I1, I2 and for alpha = pi/6 rad. d) I1 = I2 = 1.0 A."
-note: "Model 2 companion: the same analysis with the fitted torque (EQUAT5A)."
+note: "Model 2 companion: the same analysis with the fitted torque of Eq. (9)."
 model: 2
 parameters:
   preset: paper

@@ -3,7 +3,7 @@ id: fig13a
 title: "Amplitude theta_m versus Im: harmonic balance and simulation, f = 1.8 Hz, alpha = pi/10"
 paper_figure: "13a"
 caption: "Amplitude of angle theta_m versus the magnitudes Im1 = Im2 of the current sources for f = 1.8 Hz and phi = 0 rad. a) alpha = pi/10 rad and b) alpha = pi/8 rad. The curves with solid lines correspond to analytical results, while the curves with dashed lines are obtained numerically."
-note: "Analytical: the paper's EQUAT16 (solid) and our own Galerkin balance of EQUAT13ABC (points). Numerical: f/2 amplitude of simulations of the approximate model and of model 1 from (0.57, 5.0). The paper does not say which model its dashed curve simulates. eta as printed (factor 9)."
+note: "Analytical: the paper's Eq. (20) (solid) and our own Galerkin balance of Eq. (17) (points). Numerical: f/2 amplitude of simulations of the approximate model and of model 1 from (0.57, 5.0). The paper does not say which model its dashed curve simulates. eta as printed (factor 9)."
 model: hb
 parameters:
   preset: paper

@@ -22,7 +22,7 @@ std::span<const PaperFigure> PaperFigures() {
       {11, "phase portrait and spectrum, f = 2 Hz, out of phase"},
       {12, "phase portrait and spectrum, f = 2 Hz, I_{m} = 0.4 A"},
       {13, "θ_{m} against I_{m}: harmonic balance and simulation",
-       "not applicable to the balance: EQUAT16 is the approximate model's, built from model 1 "
+       "not applicable to the balance: Eq. (20) is the approximate model's, built from model 1 "
        "(model 2 runs through the experiment's stepped amplitudes)",
        nullptr},
       {14, "response diagrams, α = π/10", nullptr,

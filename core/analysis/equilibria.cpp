@@ -174,7 +174,7 @@ ApproximateRoots ComputeApproximateRoots(const PendulumParameters& p, Currents c
   const double C = p.c_nm_per_rad, g = p.gamma_nm;
   const double ca = std::cos(a), sa = std::sin(a), se = std::sqrt(e);
   const double I[3] = {0.0, c.i1_a, c.i2_a};
-  // EQUAT12, as printed.
+  // Eq. (12), as printed.
   const double D1 = s * (c.i1_a - c.i2_a) * (1 + e - ca) * sa;
   const double E1 = 0.5 * s * (3 - 2 * ca - 2 * e * ca - ca * ca) * (c.i1_a + c.i2_a) +
                     (C + g) * std::pow(1 + e - ca, 2.5);

@@ -1,16 +1,16 @@
 // equilibria.hpp: equilibria of the pendulum under constant currents, their stability, and the
 // paper's approximate roots.
 //
-// Method. The equilibria are the zeros of F(θ) = Γ(θ) − Cθ − γ sin θ (EQUAT10) on [θmin, θmax].
+// Method. The equilibria are the zeros of F(θ) = Γ(θ) − Cθ − γ sin θ (Eq. (10)) on [θmin, θmax].
 // First the critical points of F (zeros of the analytic F') are bracketed on a fine grid and
 // refined by bisection; between two consecutive critical points F is monotone, so each such piece
 // holds at most one root, found by Newton's method safeguarded by bisection. Two roots closer than
 // the grid spacing are therefore still separated (their critical point lies between them), and a
 // double root (a saddle-node, F = F' = 0) is reported once, flagged degenerate. Stability follows
-// from the eigenvalues of the linearisation at θ̇ = 0 (EQUAT13a/13b, computed with Eigen).
+// from the eigenvalues of the linearisation at θ̇ = 0 (Eqs. (14)–(15), computed with Eigen).
 //
-// ApproximateRoots() evaluates EQUAT11–13 as printed (model 1 only), so Fig 2 can set them beside
-// the exact roots and report how far apart they are.
+// ApproximateRoots() evaluates Eqs. (11)–(13) as printed (model 1 only), so Fig 2 can set them
+// beside the exact roots and report how far apart they are.
 //
 //   EquilibriaResult r = FindEquilibria(pendulum, Currents{1.0, 1.0}, EquilibriaOptions{});
 //   for (const Equilibrium& e : r.equilibria) { e.theta_rad; e.stable; e.eigenvalues; }
@@ -62,8 +62,8 @@ EquilibriaResult FindEquilibria(const Pendulum& pendulum, Currents currents,
 // Returns an empty vector when the count does not fit the case.
 std::vector<std::string> PaperLabels(std::size_t count, Currents currents);
 
-// EQUAT13 evaluated with the coefficients of EQUAT12: θa, θb, θo, θc, θd (NaN where the formula has
-// no real value), and which of them the paper's case analysis says exist.
+// Eq. (13) evaluated with the coefficients of Eq. (12): θa, θb, θo, θc, θd (NaN where the
+// formula has no real value), and which of them the paper's case analysis says exist.
 struct ApproximateRoots {
   static constexpr std::array<const char*, 5> kLabels = {"a", "b", "o", "c", "d"};
   std::array<double, 5> theta_rad;  // in kLabels order

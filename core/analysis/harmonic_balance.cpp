@@ -177,7 +177,7 @@ void Compare(HarmonicBalanceResult* r, double tolerance) {
 
   std::string text = "ours θm = [";
   for (std::size_t k = 0; k < ours.size(); ++k) text.append(k ? ", " : "").append(Num(ours[k]));
-  text.append("] rad (non-trivial), paper EQUAT16 θm = [");
+  text.append("] rad (non-trivial), paper Eq. (20) θm = [");
   for (std::size_t k = 0; k < paper.size(); ++k) text.append(k ? ", " : "").append(Num(paper[k]));
   text.append("] rad; ");
   if (r->agrees) {

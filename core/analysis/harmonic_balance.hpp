@@ -1,11 +1,11 @@
 // harmonic_balance.hpp: the subharmonic (f/2) harmonic balance of the approximate model, the
 // paper's 12th-order amplitude polynomial, their comparison, and the f/2 amplitude of simulations.
 //
-// Model. The approximate model of EQUAT13ABC (ModelKind::kApproximate of Pendulum):
+// Model. The approximate model of Eq. (17) (ModelKind::kApproximate of Pendulum):
 //   J θ̈ + (β+χMs) θ̇ + Cθ + γ(θ − θ³/6) = η(θ−α) i1/((θ−α)²+μ²) + η(θ+α) i2/((θ+α)²+μ²),
-// i1 = Im1 sin ωt, i2 = Im2 sin(ωt − φ), ω = 2πf, with μ, η of EQUAT14ABC (EtaReading chooses η).
+// i1 = Im1 sin ωt, i2 = Im2 sin(ωt − φ), ω = 2πf, with μ, η of Eq. (18) (EtaReading chooses η).
 //
-// Method (our balance). One-term ansatz θ = A cos(ωt/2) + B sin(ωt/2) (EQUAT15). With r(t) the
+// Method (our balance). One-term ansatz θ = A cos(ωt/2) + B sin(ωt/2) (Eq. (19)). With r(t) the
 // equation residual of the ansatz (left side minus right side), the Galerkin residuals
 //   R_c(A,B) = (2/Tp) ∫ r(t) cos(ωt/2) dt,   R_s(A,B) = (2/Tp) ∫ r(t) sin(ωt/2) dt,  Tp = 4π/ω,
 // are evaluated by the uniform (trapezoid) rule with `quadrature_points` nodes, spectrally
@@ -20,7 +20,7 @@
 // ansatz is not an exact orbit, so this is an approximation of the true orbit's stability (the
 // tests check it against simulation).
 //
-// The paper's polynomial. EQUAT16 with the coefficients of EQUAT17 exactly as printed, in x = θm²
+// The paper's polynomial. Eq. (20) with the coefficients of Eq. (21) exactly as printed, in x = θm²
 // (β' = (β+χMs)ω, υ = μ² − α², ψ = Jω² − C − γ); its roots are the eigenvalues of the companion
 // matrix (Eigen), polished by Newton in x; the positive real x give θm = √x.
 //
@@ -29,7 +29,7 @@
 // periods, onto cos(ωt/2), sin(ωt/2) (t measured from the drive's t = 0, so (a, b) compare with
 // (A, B)); components at f, 3f/2, ... integrate out exactly.
 //
-// Reference: Nana, Polczyński, Woafo, Awrejcewicz, arXiv:2602.17836, EQUAT13ABC–EQUAT17, Fig 13.
+// Reference: Nana, Polczyński, Woafo, Awrejcewicz, arXiv:2602.17836, Eqs. (17)–(21), Fig 13.
 //
 //   PendulumParameters p = PaperParameters();  p.alpha_rad = pi / 10;  p.sigma_nm_per_a = sigma;
 //   HarmonicBalanceResult r = SolveHarmonicBalance(p, 1.0, 1.0, 1.8, 0.0, {});
@@ -65,8 +65,8 @@ struct HarmonicBalanceOptions {
 };
 
 struct HbBranch {
-  double a_rad = 0.0;  // A of EQUAT15, rad (sign chosen so that the phase is in (−π/2, π/2])
-  double b_rad = 0.0;  // B of EQUAT15, rad
+  double a_rad = 0.0;  // A of Eq. (19), rad (sign chosen so that the phase is in (−π/2, π/2])
+  double b_rad = 0.0;  // B of Eq. (19), rad
   double amplitude_rad = 0.0;  // θm = √(A²+B²), rad
   double phase_rad = 0.0;      // atan2(B, A), rad
   double residual_nm = 0.0;    // |(R_c, R_s)| at (A, B), N m
@@ -79,7 +79,7 @@ struct HbBranch {
 // One of our non-trivial branches paired with the nearest root of the paper's polynomial.
 struct HbPairing {
   double ours_rad = 0.0;        // our θm, rad
-  double paper_rad = 0.0;       // nearest positive root of EQUAT16, rad
+  double paper_rad = 0.0;       // nearest positive root of Eq. (20), rad
   double difference_rad = 0.0;  // ours − paper, rad
   double relative = 0.0;        // |difference| / max(ours, paper)
 };
@@ -91,11 +91,11 @@ struct HarmonicBalanceResult {
   double amplitude_1_a = 0.0;      // Im1, A
   double amplitude_2_a = 0.0;      // Im2, A
   double phase_rad = 0.0;          // φ, rad
-  double mu_rad = 0.0;             // μ of EQUAT14ABC, rad
-  double eta = 0.0;                // η of EQUAT14ABC (per parameters' eta_reading), N m rad/A
+  double mu_rad = 0.0;             // μ of Eq. (18), rad
+  double eta = 0.0;                // η of Eq. (18) (per parameters' eta_reading), N m rad/A
   std::vector<HbBranch> branches;  // every distinct solution, ordered by θm (trivial first)
-  std::vector<double> paper_coefficients;  // A0, A2, …, A12 of EQUAT17 (7 values)
-  std::vector<double> paper_roots_rad;     // positive real roots θm of EQUAT16, ascending, rad
+  std::vector<double> paper_coefficients;  // A0, A2, …, A12 of Eq. (21) (7 values)
+  std::vector<double> paper_roots_rad;     // positive real roots θm of Eq. (20), ascending, rad
   std::vector<HbPairing> pairings;         // each non-trivial branch with its nearest paper root
   std::vector<double> unpaired_paper_roots_rad;  // paper roots nearest to none of our branches
   double max_disagreement_relative = 0.0;  // max pairing relative (0 when there are no pairings)
@@ -120,7 +120,7 @@ std::array<std::complex<double>, 2> AnsatzFloquetMultipliers(const Pendulum& pen
                                                              double frequency_hz, double a_rad,
                                                              double b_rad, int steps);
 
-// A0, A2, …, A12 of EQUAT17 exactly as printed (7 values); p needs σ for η.
+// A0, A2, …, A12 of Eq. (21) exactly as printed (7 values); p needs σ for η.
 std::vector<double> PaperPolynomialCoefficients(const PendulumParameters& p, double amplitude_1_a,
                                                 double amplitude_2_a, double frequency_hz,
                                                 double phase_rad);

@@ -1,4 +1,4 @@
-// potential.hpp: the potential U(θ) of constant currents (EQUAT14 for model 1) and its shape.
+// potential.hpp: the potential U(θ) of constant currents (Eq. (16) for model 1) and its shape.
 //
 // U is sampled on a grid for the figure; its extrema are not read off the grid but taken from
 // FindEquilibria (the zeros of −dU/dθ), so minima and maxima are exact. The shape is summarised as

@@ -33,7 +33,7 @@ TableSchema ApproximateRoots(const std::string& swept_column) {
   TableSchema s{"approximate_roots",
                 {swept_column},
                 true,
-                "one sweep value: EQUAT13's roots, the expected ones, their deviation"};
+                "one sweep value: the roots of Eq. (13), the expected ones, their deviation"};
   for (const char* l : magpend::ApproximateRoots::kLabels)
     s.column_tolerances.emplace_back(std::string("expected_") + l, kExactTolerance);
   for (const char* l : magpend::ApproximateRoots::kLabels)
@@ -123,7 +123,7 @@ TableSchema BifurcationClassChecks(const std::string& parameter_column) {
 const TableSchema kBalance{"balance",
                            {"amplitude_a", "kind", "theta_m_rad", "stable"},
                            true,
-                           "kind 0: a branch of our balance (stable 0/1); 1: a root of EQUAT16",
+                           "kind 0: a branch of our balance (stable 0/1); 1: a root of Eq. (20)",
                            kNumericTolerance,
                            Exact({"kind", "stable"})};
 const TableSchema kSimulated{
@@ -300,7 +300,7 @@ const TableSchema kSineBalance{
     {"model", "amplitude_a", "kind", "theta_m_rad", "stable"},
     true,
     "a compared harmonic_balance experiment's balance table (model: its index in "
-    "analysis.summary.models; kind 0 our balance, 1 EQUAT16)",
+    "analysis.summary.models; kind 0 our balance, 1 Eq. (20))",
     kNumericTolerance,
     Exact({"model", "kind", "stable"})};
 const TableSchema kRamp{"ramp",

@@ -20,7 +20,7 @@ namespace magpend::tables {
 // Equilibria at constant currents; a sweep puts the swept current ("i1_a" / "i2_a") first.
 extern const TableSchema kEquilibria;
 TableSchema SweptEquilibria(const std::string& swept_column);
-// The paper's approximate roots (EQUAT13) along a sweep: θ, whether the paper's case expects the
+// The paper's approximate roots (Eq. (13)) along a sweep: θ, whether the paper's case expects the
 // root, and its deviation from Newton–Raphson, per root label.
 TableSchema ApproximateRoots(const std::string& swept_column);
 extern const TableSchema kPotential;

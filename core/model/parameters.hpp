@@ -20,7 +20,7 @@
 
 namespace magpend {
 
-// How η of the approximate (harmonic-balance) model is read from EQUAT14ABC.
+// How η of the approximate (harmonic-balance) model is read from Eq. (18).
 enum class EtaReading {
   kPrinted,  // η = 9 μ σ √(1−c²) / (2ε+2−s)^{3/2}, exactly as printed
   kPeakMatched,  // η = 2 μ σ √(1−c²) / (2ε+2−s)^{3/2}: the rational torque's peak equals model 1's

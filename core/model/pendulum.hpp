@@ -1,11 +1,11 @@
 // pendulum.hpp: the equation of motion of the two-coil pendulum as an OdeSystem.
 //
-//   J θ̈ = Γ(θ, t) − F(θ̇) − R(θ),   state y = (θ, θ̇)                       (EQUAT6 / EQUAT6A)
+//   J θ̈ = Γ(θ, t) − F(θ̇) − R(θ),   state y = (θ, θ̇)                      (Eq. (6) / Eq. (8))
 //
 // A model is a choice of three laws:
-//   model "1"  (charges):     Γ = ChargesLaw, F = βθ̇ + Γs(θ̇) (Stribeck, EQUAT8), R = Cθ + γ sin θ
+//   model "1"  (charges):     Γ = ChargesLaw, F = βθ̇ + Γs(θ̇) (Stribeck, Eq. (7)), R = Cθ + γ sin θ
 //   model "2"  (fitted):      Γ = FittedLaw,  F and R as model 1
-//   model "hb" (approximate): Γ = RationalLaw, F = (β + χMs) θ̇, R = Cθ + γ(θ − θ³/6)  (EQUAT13ABC)
+//   model "hb" (approximate): Γ = RationalLaw, F = (β + χMs) θ̇, R = Cθ + γ(θ − θ³/6)  (Eq. (17))
 // with Γ = i1 g(θ − α) + i2 g(θ + α). The right-hand side and the torques are the templates of
 // core/model/equation_of_motion.hpp evaluated in double (the fits evaluate the same templates with
 // jets). The Jacobian is analytic (tested against finite differences).
@@ -58,14 +58,14 @@ class Pendulum final : public OdeSystem {
   [[nodiscard]] double FrictionTorque(double velocity_rad_per_s) const;
   [[nodiscard]] double FrictionSlope(double velocity_rad_per_s) const;
 
-  // Γ(θ) − R(θ): zero at an equilibrium of constant currents (EQUAT10), N m; and its slope.
+  // Γ(θ) − R(θ): zero at an equilibrium of constant currents (Eq. (10)), N m; and its slope.
   [[nodiscard]] double StaticTorque(double theta_rad, Currents c) const;
   [[nodiscard]] double StaticTorqueSlope(double theta_rad, Currents c) const;
-  // Potential U(θ) with −dU/dθ = StaticTorque (EQUAT14 for model 1), J.
+  // Potential U(θ) with −dU/dθ = StaticTorque (Eq. (16) for model 1), J.
   [[nodiscard]] double Potential(double theta_rad, Currents c) const;
   // J θ̇²/2 + U(θ), J. Conserved when friction is zero and currents are constant.
   [[nodiscard]] double Energy(double theta_rad, double velocity_rad_per_s, Currents c) const;
-  // ∂(θ̇, θ̈)/∂(θ, θ̇) at a state for given currents; at θ̇ = 0 this is EQUAT13a.
+  // ∂(θ̇, θ̈)/∂(θ, θ̇) at a state for given currents; at θ̇ = 0 this is Eq. (14).
   [[nodiscard]] Eigen::Matrix2d Linearization(double theta_rad, double velocity_rad_per_s,
                                               Currents c) const;
 

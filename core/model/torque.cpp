@@ -10,7 +10,7 @@ namespace magpend {
 double ChargesLaw::Torque(double x) const { return eom::ChargesTorque(sigma_, eps_, x); }
 
 double ChargesLaw::TorqueSlope(double x) const {
-  // d/dx [sin x q^{-3/2}] = [cos x · q − (3/2) sin² x] / q^{5/2}; the same as EQUAT13b's
+  // d/dx [sin x q^{-3/2}] = [cos x · q − (3/2) sin² x] / q^{5/2}; the same as Eq. (15)'s
   // [cos 2x + 4(1+ε) cos x − 5] / (4 q^{5/2}).
   const double c = std::cos(x), s = std::sin(x);
   const double q = 1.0 + eps_ - c;

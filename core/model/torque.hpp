@@ -2,14 +2,14 @@
 //
 // Each law is a function of x = θ − θ_coil (θ_coil = +α for coil 1, −α for coil 2) and gives the
 // torque per ampere g(x), its slope g'(x) and a potential per ampere V(x) with −V'(x) = g(x), so
-// the constant-current potential of EQUAT14 follows for every model. A positive current repels the
+// the constant-current potential of Eq. (16) follows for every model. A positive current repels the
 // magnet from its coil's axis (g(x) has the sign of x). Torque() is the template of
 // core/model/equation_of_motion.hpp (the one definition the simulation and the fits share);
 // slopes and potentials are written here in double.
 //
-//   model 1, magnetic charges (EQUAT5):  g = σ sin x / (1+ε−cos x)^{3/2},  V = 2σ/√(1+ε−cos x)
-//   model 2, fitted (EQUAT5A):           g = (2a x/b) exp(−x²/b),          V = a exp(−x²/b)
-//   approximate (EQUAT13ABC):            g = η x/(x²+μ²),                  V = −(η/2) ln(x²+μ²)
+//   model 1, magnetic charges (Eq. (5)):  g = σ sin x / (1+ε−cos x)^{3/2},  V = 2σ/√(1+ε−cos x)
+//   model 2, fitted (Eq. (9)):            g = (2a x/b) exp(−x²/b),          V = a exp(−x²/b)
+//   approximate (Eq. (17)):               g = η x/(x²+μ²),                  V = −(η/2) ln(x²+μ²)
 //
 //   ChargesLaw law(sigma, eps);  double t = law.Torque(0.05);
 #pragma once
@@ -62,7 +62,7 @@ class RationalLaw final : public CoilTorqueLaw {
   double eta_, mu_;
 };
 
-// μ and η of EQUAT14ABC. μ is exactly the offset where model 1's torque peaks
+// μ and η of Eq. (18). μ is exactly the offset where model 1's torque peaks
 // (cos μ = √(ε²+2ε+4) − 1 − ε solves g1'(μ) = 0); η depends on the reading (see EtaReading).
 struct RationalCoefficients {
   double mu_rad;  // peak offset μ, rad

@@ -58,9 +58,9 @@ void ExtendSegments(double v, const EquilibriaResult& r, nlohmann::json* segment
   segments->push_back({{"from_a", v}, {"to_a", v}, {"equilibria", n}, {"stable", st}});
 }
 
-// One row of the approximate_roots table: EQUAT13's roots, whether the paper's case expects each,
-// and, where the exact count equals the expected one, each root's deviation from the exact root
-// of the same letter (accumulated into *cmp).
+// One row of the approximate_roots table: the roots of Eq. (13), whether the paper's case
+// expects each, and, where the exact count equals the expected one, each root's deviation from
+// the exact root of the same letter (accumulated into *cmp).
 std::vector<double> CompareApproximateRoots(const EquilibriaResult& r, const ApproximateRoots& ar,
                                             double v, RootComparison* cmp, double* deviation_sum) {
   std::vector<double> row = {v};
@@ -178,7 +178,7 @@ AnalysisOutput EquilibriumSweepAnalysis::Run(const RunContext& ctx) const {
     out.claims.push_back(claim.ToJson());
     out.tables.push_back(std::move(approx));
   } else {
-    out.summary["approximate_roots"] = "not applicable: EQUAT11-13 are written for model 1";
+    out.summary["approximate_roots"] = "not applicable: Eqs. (11)–(13) are written for model 1";
   }
   return out;
 }

@@ -44,7 +44,7 @@ struct EquilibriumSweepAnalysis {
       DriveNeed::kConstant,
       {"equilibria", "eigenvalues"},
       {1, 2, 3, 4},
-      "equilibria, eigenvalues and EQUAT13's roots along one current",
+      "equilibria, eigenvalues and the roots of Eq. (13) along one current",
       "model: 1\n"
       "drive: {kind: constant, current_1_a: 1, current_2_a: -1}\n"
       "analysis: {kind: equilibrium_sweep, from_a: -1, to_a: 1, count: 5}\n",

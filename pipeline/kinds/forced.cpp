@@ -430,7 +430,7 @@ AnalysisOutput HarmonicBalanceAnalysis::Run(const RunContext& ctx) const {
     out.message = r.message;
     return out;
   }
-  // balance: kind 0 = our branch (stable 0/1), 1 = a root of the paper's EQUAT16 (stable NaN).
+  // balance: kind 0 = our branch (stable 0/1), 1 = a root of the paper's Eq. (20) (stable NaN).
   Table balance = tables::kBalance.Make();
   // simulated: model 0 = approximate (hb), 1 = model 1, 2 = model 2; NaN amplitude when escaped.
   Table simulated = tables::kSimulated.Make();
@@ -472,7 +472,7 @@ AnalysisOutput HarmonicBalanceAnalysis::Run(const RunContext& ctx) const {
       {"count", a.count},
       {"points", points},
       {"method",
-       {{"ansatz", "theta = A cos(wt/2) + B sin(wt/2) (EQUAT15)"},
+       {{"ansatz", "theta = A cos(wt/2) + B sin(wt/2) (Eq. (19))"},
         {"quadrature_points", so.balance.quadrature_points},
         {"newton_starts", so.balance.start_amplitudes * so.balance.start_phases + 1},
         {"stability", "Floquet multipliers of the approximate model about the ansatz orbit"},

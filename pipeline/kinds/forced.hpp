@@ -84,7 +84,7 @@ struct BifurcationAnalysis {
   [[nodiscard]] Cost Estimate(const ExperimentSpec& s) const;
 };
 
-// Fig 13: θm against Im1 = Im2 by our harmonic balance and the paper's EQUAT16, beside the f/2
+// Fig 13: θm against Im1 = Im2 by our harmonic balance and the paper's Eq. (20), beside the f/2
 // amplitude of simulations of the approximate model and model 1.
 struct HarmonicBalanceAnalysis {
   static constexpr KindInfo kInfo{
@@ -92,7 +92,7 @@ struct HarmonicBalanceAnalysis {
       DriveNeed::kSine,
       {"amplitude"},
       {11},
-      "θm against Im by harmonic balance and EQUAT16, beside "
+      "θm against Im by harmonic balance and Eq. (20), beside "
       "simulations",
       "model: hb\n"
       "drive: {kind: sine, amplitude_1_a: 1, amplitude_2_a: 1, frequency_hz: 1.8}\n"

@@ -111,13 +111,13 @@ void BalancePanel(const std::filesystem::path& dir, const nlohmann::json& result
     s.x.push_back(ours[0][k]);
     s.y.push_back(ours[1][k]);
   }
-  // The paper's EQUAT16 has one positive root here, drawn as its solid curve (NaN breaks gaps).
+  // The paper's Eq. (20) has one positive root here, drawn as its solid curve (NaN breaks gaps).
   const auto paper = Select(bal, "kind", 1, {"amplitude_a", "theta_m_rad"});
   ax->Add(plot::Line{.x = paper[0],
                      .y = paper[1],
                      .color = SeriesColor(r, 2, kApproximate),
                      .width_pt = 1.2,
-                     .label = "EQUAT16 (paper, solid)"});
+                     .label = "Eq. (20), paper, solid"});
   const char* names[] = {"simulation, approximate model", "simulation, model 1",
                          "simulation, model 2"};
   const plot::Rgba colors[] = {plot::FromHex(0x009E73), plot::FromHex(0xD55E00),

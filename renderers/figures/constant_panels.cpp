@@ -75,7 +75,7 @@ void EquilibriaPanel(const std::filesystem::path& dir, const nlohmann::json& res
                                           .color = SeriesColor(r, 2, kApproximate),
                                           .width_pt = 0.9,
                                           .dash = plot::Dash::kDashed,
-                                          .label = first ? "EQUAT13 (approximate)" : ""});
+                                          .label = first ? "Eq. (13), approximate" : ""});
       first = false;
     }
     st.label = "Newton–Raphson, stable";

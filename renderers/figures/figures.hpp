@@ -2,7 +2,7 @@
 //
 // Each analysis kind offers figure kinds (its descriptor, pipeline/kinds): equilibrium_sweep draws
 // "equilibria" (θ of every equilibrium against the swept current, stable ● / unstable ×, with the
-// paper's approximate roots EQUAT13 as dashed lines: Fig 2) or "eigenvalues" (real parts of both
+// paper's approximate roots Eq. (13) as dashed lines: Fig 2) or "eigenvalues" (real parts of both
 // eigenvalues of each equilibrium: Fig 3); potential draws "potential" (U(θ) with minima ● and
 // maxima ×: Fig 4); trajectory draws "time_series" or "phase_portrait". A panel is built only from
 // the files of an output folder, so the same code draws a figure on its own and as one panel of a

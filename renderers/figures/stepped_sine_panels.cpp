@@ -93,7 +93,7 @@ void SteppedAmplitudePanel(const std::filesystem::path& dir, const nlohmann::jso
                            .stroke_pt = 0.5,
                            .label = "balance, unstable"};
     plot::Line paper{
-        .color = SeriesColor(r, 5, kApproximate), .width_pt = 1.0, .label = "EQUAT16 (paper)"};
+        .color = SeriesColor(r, 5, kApproximate), .width_pt = 1.0, .label = "Eq. (20), paper"};
     for (std::size_t n = 0; n < a.size(); ++n) {
       if (m[n] != 0) continue;  // the first compared balance
       if (k[n] == 0) {

@@ -79,7 +79,7 @@ TEST(Equilibria, EigenvaluesMatchTheClosedFormOfTheTwoByTwoJacobian) {
   const Currents c{1, 1};
   const Pendulum p = Make(ModelKind::kCharges, c);
   const PendulumParameters& q = p.parameters();
-  const double d = (q.beta_nm_s_per_rad + q.chi_s_per_rad * q.ms_nm) / q.j_kg_m2;  // EQUAT13a
+  const double d = (q.beta_nm_s_per_rad + q.chi_s_per_rad * q.ms_nm) / q.j_kg_m2;  // Eq. (14)
   for (const Equilibrium& e : Find(p, c).equilibria) {
     const double k = p.StaticTorqueSlope(e.theta_rad, c) / q.j_kg_m2;
     const std::complex<double> root = std::sqrt(std::complex<double>(d * d + 4 * k, 0));

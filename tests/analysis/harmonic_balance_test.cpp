@@ -1,5 +1,5 @@
-// Harmonic balance of the approximate model (EQUAT15), the paper's polynomial (EQUAT16/17), and
-// the simulated f/2 amplitude: closed forms first, then properties, then the Fig 13 numbers.
+// Harmonic balance of the approximate model (Eq. (19)), the paper's polynomial (Eqs. (20)–(21)),
+// and the simulated f/2 amplitude: closed forms first, then properties, then the Fig 13 numbers.
 #include <chrono>
 #include <cmath>
 #include <complex>
@@ -174,7 +174,7 @@ TEST(HarmonicBalance, PaperCoefficientsMatchHandDerivation) {
   const double im = 1.5, f = 1.8;
   const std::vector<double> c = PaperPolynomialCoefficients(p, im, im, f, 0.0);
   ASSERT_EQ(c.size(), 7u);
-  // EQUAT14ABC and EQUAT17 re-typed here from the paper.
+  // Eqs. (18) and (21) re-typed here from the paper.
   const double eps = p.r_m * p.r_m / (2.0 * p.ell_m * (p.ell_m + p.r_m));
   const double s = std::sqrt(eps * eps + 2.0 * eps + 4.0);
   const double mu = kPi - std::acos(1.0 + eps - s);

@@ -116,7 +116,7 @@ render: {formats: [svg]}
   const Table bal = ReadCsv(o.directory / "data" / "balance.csv");
   int paper = 0;
   for (const auto& row : bal.rows) paper += row[1] == 1;
-  EXPECT_EQ(paper, 2) << "EQUAT16 has one positive root at each of the two currents";
+  EXPECT_EQ(paper, 2) << "Eq. (20) has one positive root at each of the two currents";
   ASSERT_EQ(o.result["claims"].size(), 1u);
   EXPECT_EQ(o.result["claims"][0]["claim"], 11);
   EXPECT_EQ(o.result["claims"][0]["evidence"]["points_above"], 2);

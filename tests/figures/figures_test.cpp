@@ -90,7 +90,7 @@ render: {formats: [png]}
   ASSERT_EQ(scatters.size(), 2u);
   EXPECT_EQ(scatters[0]->x.size(), 33u);  // 11 points × 3 stable roots (five equilibria, tristable)
   EXPECT_EQ(scatters[1]->x.size(), 22u);            // 11 points × 2 saddles
-  EXPECT_EQ(ArtistsOf<plot::Line>(ax).size(), 5u);  // θa, θb, θo, θc, θd of EQUAT13
+  EXPECT_EQ(ArtistsOf<plot::Line>(ax).size(), 5u);  // θa, θb, θo, θc, θd of Eq. (13)
   EXPECT_EQ(ax.x.label, "I<sub>2</sub> (A)");
 }
 

@@ -3,7 +3,7 @@
 
 The logs of magpend's own virtual rig share its conventions (how counts are quantised, where the
 counter's zero is, how files are written), so they cannot catch a reader or a fit that relies on
-them. This script integrates model 2 itself (docs/model.md §1, EQUAT6A with EQUAT8, SciPy's
+them. This script integrates model 2 itself (docs/model.md §1, Eq. (8) with Eq. (7), SciPy's
 solve_ivp, DOP853) with the coil angles α₁ ≠ α₂, quantises the angle as an encoder that rounds
 (not floors), puts the counter's zero many revolutions away, and writes the logs as other
 software does:
