@@ -24,7 +24,7 @@ jobs:
       - name: The full report
         run: make report
       - name: Check the full report
-        run: scripts/check-report build/report
+        run: scripts/check-report build/report && scripts/check-accessibility build/report
       - name: The figure lint over the full report's figures
         run: scripts/lint-figures build/out
       - name: Find the last published report
