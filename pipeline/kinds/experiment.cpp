@@ -51,6 +51,11 @@ AnalysisOutput RigAnalysis::Run(const RunContext& ctx) const {
   RigBuild b;
   b.pendulum = p.parameters();
   b.bearing_friction_scale = a.bearing_friction_scale;
+  if (a.as_model) {  // model 1's magnet, coils and bearing
+    b.coil_1_angle_error_rad = b.coil_2_angle_error_rad = 0.0;
+    b.coil_1_gain = b.coil_2_gain = 1.0;
+    b.magnet_half_width_rad = 0.0;
+  }
   std::vector<EncoderLog> logs;
   std::vector<std::pair<std::string, std::string>> files;
   nlohmann::json truths = nlohmann::json::array();
@@ -94,6 +99,7 @@ AnalysisOutput RigAnalysis::Run(const RunContext& ctx) const {
   out.summary["truth"] = "logs/truth.json";
   out.summary["method"]["duration_s"] = a.duration_s;
   out.summary["method"]["bearing_friction_scale"] = a.bearing_friction_scale;
+  out.summary["method"]["as_model"] = a.as_model;
   for (std::size_t k = 0; k < out.summary["responses"].size(); ++k) {
     out.summary["responses"][k]["seed"] = a.seed + k;
     out.summary["responses"][k]["lvm"] =

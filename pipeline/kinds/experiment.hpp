@@ -45,6 +45,10 @@ struct RigAnalysis {
   std::uint64_t seed = 1;                      // run k uses seed + k
   bool write_lvm = true;                       // an LVM copy of every log
   double bearing_friction_scale = 1.15;        // the rig's Stribeck levels over the table's
+  // The rig reduced to model 1 (a point magnet, coils at their nominal angles with unit gain, the
+  // bearing at the table's levels), its coils' electrics, encoder and noise kept: logs of the
+  // model itself, against which a fit's intervals can be checked (estimation error alone).
+  bool as_model = false;
   LogResponseOptions response;
   ResponseClaimSpec claims;  // claims 9 and 10 from the measured responses
 

@@ -54,6 +54,10 @@ RigAnalysis RigAnalysis::Read(MapReader& m, const ExperimentSpec& s) {
   if (auto v = m.TakeBool("write_lvm")) a.write_lvm = *v;
   a.bearing_friction_scale =
       m.TakeNumber("bearing_friction_scale", a.bearing_friction_scale, Range{0, 100});
+  if (auto v = m.TakeBool("as_model")) a.as_model = *v;
+  if (a.as_model && m.Has("bearing_friction_scale"))
+    m.Error("bearing_friction_scale", "the rig as model 1 has the table's bearing (scale 1)");
+  if (a.as_model) a.bearing_friction_scale = 1.0;
   ReadResponseClaims(m, &a.claims);
   if (!a.claims.expected_peaks.empty() && s.drive.kind != DriveSpec::Kind::kSine)
     m.Error("claims", "spectral peaks are asked of a sine drive's responses");
