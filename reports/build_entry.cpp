@@ -7,6 +7,7 @@
 #include "core/analysis/summaries/summary_of.hpp"
 #include "renderers/figures/figures.hpp"
 #include "reports/build_report.hpp"
+#include "reports/claim_text.hpp"
 #include "reports/format.hpp"
 #include "reports/sha256.hpp"
 
@@ -15,12 +16,6 @@ namespace {
 
 namespace fs = std::filesystem;
 using json = nlohmann::json;
-
-// The evidence cut to `limit` bytes (the page shows more than the PDF's narrow column).
-std::string Cut(std::string evidence, std::size_t limit) {
-  if (evidence.size() > limit) evidence = evidence.substr(0, limit) + " …";
-  return evidence;
-}
 
 Heading EntryHeading(const Entry& e) {
   Text title;
@@ -46,20 +41,25 @@ Figure EntryFigure(const Entry& e, const fs::path& out_dir) {
   return f;
 }
 
-// The claims this experiment computes, with their evidence.
-Table EntryClaims(const json& claims) {
-  Table t{.columns = {{.header = "claim", .width = 0.08},
-                      {.header = "verdict", .width = 0.17},
-                      {.header = "evidence", .width = 0.75}}};
+// The claims this experiment computes: each verdict in words, then its numbers.
+void AddEntryClaims(const json& claims, Group* card, Media media) {
   for (const auto& c : claims) {
-    const std::string n = std::to_string(c.value("claim", 0));
-    const std::string ev = EvidenceText(c.value("evidence", json::object()));
-    t.rows.push_back({.cells = {{.text = Text().Link("#claim-" + n, n)},
-                                {.text = Text().Verdict(c.value("verdict", ""))},
-                                {.text = Text().HtmlOnly(Cut(ev, 600)).PdfOnly(Cut(ev, 300)),
-                                 .style = "small"}}});
+    const int n = c.value("claim", 0);
+    const std::string verdict = c.value("verdict", std::string("not computed"));
+    const ClaimReading r = ReadClaim(n, verdict, c.value("evidence", json::object()));
+    Text t;
+    t.HtmlOnly(Text().Link("#claim-" + std::to_string(n), "Claim " + std::to_string(n), kBold));
+    t.PdfOnly(Text().Bold("Claim " + std::to_string(n)));
+    t.Add(" ").Verdict(verdict).Add(". " + r.sentence);
+    card->Add(Paragraph{.text = t, .style = "small"}, media);
+    if (r.numbers.empty()) continue;
+    Table numbers{
+        .columns = {{.header = "quantity", .width = 0.5}, {.header = "value", .width = 0.25}},
+        .size_pt = 7.0};
+    for (const auto& [quantity, value] : r.numbers)
+      numbers.rows.push_back({.cells = {{.text = quantity}, {.text = value}}});
+    card->Add(std::move(numbers), media);
   }
-  return t;
 }
 
 // Numbers of agreement with the experiment (Figs 17–21).
@@ -180,14 +180,22 @@ Table SteppedSineAgreement(const json& agreement, const std::string& unit) {
   return t;
 }
 
-// The page's folded list of the experiment's files and how it ran.
-Group FilesAndProvenance(const Entry& e) {
+// The page's line of links under the experiment: its figure at full size, its data tables and
+// result.json.
+Paragraph DataLinks(const Entry& e) {
   const std::string base = "experiments/" + e.id + "/";
-  Text links;
+  Text links = Text().Bold("Data:").Add(" ");
+  bool first = true;
   for (const std::string& f : ArtifactsOf(e)) {
-    if (!links.empty()) links.Add(" · ");
+    if (!first) links.Add(" · ");
+    first = false;
     links.Link(base + f, f);
   }
+  return Paragraph{.text = links, .style = "small"};
+}
+
+// The page's folded account of how the experiment ran.
+Group Provenance(const Entry& e) {
   const json prov = e.r.value("provenance", json::object());
   Text how = Text("spec ").Code(prov.value("spec_file", ""));
   how.Add(", SHA-256 ").Code(Sha256Hex(prov.value("spec_text", "")));
@@ -196,8 +204,8 @@ Group FilesAndProvenance(const Entry& e) {
           "; magpend " + prov.value("git_revision", ""));
   if (e.r.contains("solver")) how.Add("; solver ").Code(e.r["solver"].dump());
   if (prov.contains("opengl")) how.Add("; OpenGL " + prov.value("opengl", ""));
-  Group g{.kind = GroupKind::kDetails, .summary = "data, figures and provenance"};
-  g.Add(Paragraph{.text = links, .style = "small"}).Add(Paragraph{.text = how, .style = "small"});
+  Group g{.kind = GroupKind::kDetails, .summary = "how it ran"};
+  g.Add(Paragraph{.text = how, .style = "small"});
   return g;
 }
 
@@ -215,6 +223,7 @@ Group EntryCard(const Entry& e, const fs::path& out_dir) {
         Paragraph{.text = "(no figure: this experiment writes data only)", .style = "muted small"},
         Media::kHtml);
   card.Add(EntryFigure(e, out_dir), rest);
+  card.Add(DataLinks(e), Media::kHtml);
   // The figure lint's findings (renderers/plot/lint.hpp), written by the run that drew it.
   const json lint = e.r.value("figure_lint", json::array());
   if (!lint.empty()) {
@@ -235,7 +244,7 @@ Group EntryCard(const Entry& e, const fs::path& out_dir) {
     card.Add(Paragraph{.text = Text().Bold("Reading taken:").Add(" " + note), .style = "small"},
              rest);
   const json claims = e.r.value("claims", json::array());
-  if (!claims.empty()) card.Add(EntryClaims(claims), rest);
+  AddEntryClaims(claims, &card, rest);
   if (e.r.contains("agreement")) {
     const json& a = e.r["agreement"];
     card.Add(Paragraph{.text = Text()
@@ -259,7 +268,7 @@ Group EntryCard(const Entry& e, const fs::path& out_dir) {
         break;
     }
   }
-  card.Add(FilesAndProvenance(e), Media::kHtml);
+  card.Add(Provenance(e), Media::kHtml);
   return card;
 }
 

@@ -1,5 +1,6 @@
 #include "reports/build_report.hpp"
 
+#include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <map>
@@ -16,6 +17,7 @@
 #include "core/analysis/summaries/summary_of.hpp"
 #include "core/analysis/summaries/sweeps.hpp"
 #include "core/version.hpp"
+#include "reports/fit_misses.hpp"
 #include "reports/format.hpp"
 #include "reports/paper_text.hpp"
 #include "reports/sha256.hpp"
@@ -50,137 +52,222 @@ void AddFrontMatter(const std::string& profile, Document* doc) {
   doc->Add(Paragraph{.text = pdf}, Media::kPdf);
 }
 
-// "4 hold, 3 partly, 1 does not hold, 2 not computed" of the twelve claims for one model.
-std::string VerdictCounts(const Claims& claims, bool model_two) {
-  std::map<std::string, int> n;
-  for (int c = 1; c <= kClaimCount; ++c) ++n[claims.Overall(c, model_two)];
-  std::string out;
-  for (const char* v : {"holds", "partly", "does not hold", "not computed", "not applicable"}) {
-    if (n[v] == 0) continue;
-    if (!out.empty()) out += ", ";
-    const std::string w = v;
-    out += std::to_string(n[v]) + " " +
-           (n[v] == 1              ? w
-            : w == "holds"         ? "hold"
-            : w == "does not hold" ? "do not hold"
-                                   : w);
+// Of the fits' parameters compared with the rig's truth, how many lie inside their intervals: in
+// the fits to the rig, and in the controls, the fits to logs of the model itself.
+struct Coverage {
+  int inside = 0, compared = 0;
+  int control_inside = 0, control_compared = 0;
+};
+Coverage FitsCoverTruth(const std::vector<Entry>& entries) {
+  Coverage c;
+  for (const Entry* f : FitEntries(entries)) {
+    const FitMisses m = MissesOf(*f, entries);
+    (m.control ? c.control_inside : c.inside) += m.inside;
+    (m.control ? c.control_compared : c.compared) += static_cast<int>(m.parameters.size());
   }
+  return c;
+}
+
+// `text` cut at a word to at most `limit` bytes, with " …" where it was cut.
+std::string Shorten(std::string text, std::size_t limit) {
+  if (text.size() <= limit) return text;
+  std::size_t cut = text.rfind(' ', limit);
+  if (cut == std::string::npos || cut < limit / 2) cut = limit;
+  while (cut > 0 && (static_cast<unsigned char>(text[cut]) & 0xC0) == 0x80) --cut;  // not mid-UTF-8
+  return text.substr(0, cut) + " …";
+}
+
+// "1, 2 and 3"
+std::string Series(const std::vector<std::string>& items) {
+  std::string out;
+  for (std::size_t k = 0; k < items.size(); ++k)
+    out += (k == 0 ? "" : k + 1 == items.size() ? " and " : ", ") + items[k];
   return out;
 }
 
-// The claims whose verdict for a model is `verdict`, as links to the checklist's rows, each with
-// its statement (`briefly`: the PDF's page 1 gives only the numbers, so that its contents fit).
-// The evidence line of the first experiment whose verdict on claim `c` is `verdict`, shortened
-// to its first sentence, its first three items and at most kHowMuchChars characters (at a word).
-std::string HowMuch(const Claims& claims, int c, bool model_two, const std::string& verdict) {
-  constexpr std::size_t kHowMuchChars = 160;
-  const auto it = claims.rows.find(c);
-  if (it == claims.rows.end()) return "";
-  for (const ClaimRow& r : it->second) {
-    if (r.model_two != model_two || r.verdict != verdict || r.evidence.empty()) continue;
-    std::string e = r.evidence;
-    if (const auto stop = e.find(". "); stop != std::string::npos) e.resize(stop);
-    // Its first three items ("key: value; …").
-    std::size_t at = std::string::npos, from = 0;
-    for (int items = 0; items < 3; ++items) {
-      at = e.find("; ", from);
-      if (at == std::string::npos) break;
-      from = at + 2;
-    }
-    if (at != std::string::npos) e = e.substr(0, at) + "; …";
-    if (e.size() > kHowMuchChars) {
-      std::size_t cut = e.rfind(' ', kHowMuchChars);
-      if (cut == std::string::npos || cut < kHowMuchChars / 2) cut = kHowMuchChars;
-      // Not inside a UTF-8 sequence.
-      while (cut > 0 && (static_cast<unsigned char>(e[cut]) & 0xC0) == 0x80) --cut;
-      e = e.substr(0, cut) + " …";
-    }
-    return e;
+// A claim's verdicts across the three columns, and what they say together.
+struct ClaimStatus {
+  int claim = 0;
+  std::string verdict[3];
+  enum Kind { kHolds, kPartly, kFails, kDisagree, kNotComputed } kind = kNotComputed;
+};
+
+ClaimStatus StatusOf(const Claims& claims, int c) {
+  ClaimStatus s;
+  s.claim = c;
+  std::set<std::string> seen;
+  for (const Side col : kSides) {
+    const std::string v = claims.Overall(c, col);
+    s.verdict[static_cast<int>(col)] = v;
+    if (v == "holds" || v == "partly" || v == "does not hold") seen.insert(v);
+  }
+  if (seen.empty()) return s;
+  if (seen.size() > 1)
+    s.kind = ClaimStatus::kDisagree;
+  else
+    s.kind = *seen.begin() == "holds"    ? ClaimStatus::kHolds
+             : *seen.begin() == "partly" ? ClaimStatus::kPartly
+                                         : ClaimStatus::kFails;
+  return s;
+}
+
+// The columns whose verdict is `v`: "model 1 and the experiment".
+std::string ColumnsWith(const ClaimStatus& s, const std::string& v) {
+  std::vector<std::string> names;
+  for (const Side col : kSides)
+    if (s.verdict[static_cast<int>(col)] == v) names.emplace_back(SideName(col));
+  if (names.size() == 3) return "both models and the experiment";
+  return Series(names);
+}
+
+bool Judged(const std::string& v) { return v == "holds" || v == "partly" || v == "does not hold"; }
+
+// Where claim `c` fails in the first column that does not hold, with the column named: "fails
+// for 0.05 ≤ I₂ ≤ 0.15 A (model 1)".
+std::string FirstWhere(const Claims& claims, const ClaimStatus& s, std::size_t limit) {
+  for (const Side col : kSides) {
+    const std::string& v = s.verdict[static_cast<int>(col)];
+    if (v != "partly" && v != "does not hold") continue;
+    const auto failures = claims.Failures(s.claim, col);
+    if (failures.empty()) continue;
+    return Shorten(failures.front().second, limit) + " (" + SideName(col) + ")";
   }
   return "";
 }
 
-Text ClaimsWith(const Claims& claims, bool model_two, const std::string& verdict, bool briefly) {
-  Text t;
-  for (int c = 1; c <= kClaimCount; ++c) {
-    if (claims.Overall(c, model_two) != verdict) continue;
-    const std::string n = std::to_string(c);
-    if (!t.empty()) t.HtmlOnly("; ").PdfOnly(briefly ? ", " : "; ");
-    t.HtmlOnly(Text().Link("#claim-" + n, n)).PdfOnly(n);
-    const std::string what = std::string(" (").append(ClaimStatement(c)).append(")");
-    if (briefly)
-      t.HtmlOnly(what);
-    else
-      t.Add(what);
-    // By how much: the evidence of the first experiment with this verdict, as it computed it.
-    if (const std::string by = HowMuch(claims, c, model_two, verdict); !by.empty()) {
-      if (briefly)
-        t.HtmlOnly(Text().Add(": ").Quiet(by));
-      else
-        t.Add(": ").Quiet(by);
+// "model 1 and model 2 hold in part, the experiment holds": the columns grouped by verdict, in
+// the columns' order.
+std::string VerdictsInWords(const ClaimStatus& s) {
+  std::vector<std::string> parts;
+  std::set<std::string> said;
+  for (const Side col : kSides) {
+    const std::string& v = s.verdict[static_cast<int>(col)];
+    if (!Judged(v) || !said.insert(v).second) continue;
+    std::vector<std::string> cols;
+    for (const Side c : kSides)
+      if (s.verdict[static_cast<int>(c)] == v)
+        cols.push_back(c == Side::kExperiment ? "the experiment" : SideName(c));
+    const bool many = cols.size() > 1;
+    const std::string verb = v == "holds"    ? (many ? "hold" : "holds")
+                             : v == "partly" ? (many ? "hold in part" : "holds in part")
+                                             : (many ? "do not hold" : "does not hold");
+    parts.push_back(Series(cols) + " " + verb);
+  }
+  std::string out;
+  for (const std::string& p : parts) out += (out.empty() ? "" : ", ") + p;
+  return out;
+}
+
+// What a disagreement between the columns suggests.
+std::string DisagreementMeaning(const ClaimStatus& s) {
+  const std::string& m1 = s.verdict[0];
+  const std::string& m2 = s.verdict[1];
+  const std::string& ex = s.verdict[2];
+  if (Judged(m1) && Judged(m2) && Judged(ex)) {
+    if (m1 == m2 && ex != m1)
+      return "The two models agree and the experiment does not: the virtual rig's extra physics "
+             "(a magnet of finite width, coils off their nominal angles, L–R coils, a Stribeck "
+             "bearing) or what a measurement can read (a ramp sees two branches at most, a "
+             "stepped sine a few periods) changes the answer";
+    if (m1 == ex && m2 != m1)
+      return "Model 2 alone differs: the claim turns on the coil torque law, and the rig, whose "
+             "magnet follows model 1's charge law, behaves here as model 1 does";
+    if (m2 == ex && m1 != m2)
+      return "Model 1 alone differs: the claim turns on the coil torque law, and the rig behaves "
+             "here as model 2's fitted torque does, not as model 1's point charges";
+    return "All three differ: the claim turns on the details in which they differ";
+  }
+  if (Judged(m1) && Judged(m2) && m1 != m2)
+    return "The models differ: the claim turns on the coil torque law, where they differ";
+  return "The verdicts differ between the sources that compute it";
+}
+
+// What the claims of one kind say in the abstract: "1 (topic) fails for … (model 1); 2 …".
+std::string AbstractItems(const Claims& claims, const std::vector<ClaimStatus>& status,
+                          ClaimStatus::Kind kind) {
+  constexpr std::size_t kWhere = 90;
+  std::string joined;
+  for (const ClaimStatus& s : status) {
+    if (s.kind != kind) continue;
+    std::string item = std::to_string(s.claim) + " (" + ClaimTopic(s.claim) + ")";
+    if (kind == ClaimStatus::kHolds) {
+      item += ": " + ColumnsWith(s, "holds");
+    } else if (kind == ClaimStatus::kDisagree) {
+      item += ": " + VerdictsInWords(s);
+    } else if (const std::string w = FirstWhere(claims, s, kWhere); !w.empty()) {
+      item += ": " + w;
     }
+    joined += (joined.empty() ? "" : "; ") + item;
+  }
+  return joined;
+}
+
+// Page 1's abstract, generated from the verdicts: what holds for every source, what holds only
+// in part and where it fails, what does not hold and why, where the sources disagree; the fits.
+Text AbstractText(const std::vector<Entry>& entries, const Claims& claims) {
+  std::vector<ClaimStatus> status;
+  for (int c = 1; c <= kClaimCount; ++c) status.push_back(StatusOf(claims, c));
+  Text t;
+  t.Add(
+      "The paper makes twelve claims about the pendulum. Each is checked here against model 1 "
+      "(magnetic charges), model 2 (the fitted torque) and the experiment (the virtual rig's "
+      "logs), wherever it applies.");
+  struct Part {
+    ClaimStatus::Kind kind;
+    const char* one;
+    const char* many;
+  };
+  for (const Part& p :
+       {Part{ClaimStatus::kHolds, " holds for every source that computes it",
+             " hold for every source that computes them"},
+        Part{ClaimStatus::kPartly, " holds only in part", " hold only in part"},
+        Part{ClaimStatus::kFails, " does not hold", " do not hold"},
+        Part{ClaimStatus::kDisagree, ": the sources disagree", ": the sources disagree"},
+        Part{ClaimStatus::kNotComputed, " is not computed", " are not computed"}}) {
+    std::vector<std::string> n;
+    for (const ClaimStatus& s : status)
+      if (s.kind == p.kind) n.push_back(std::to_string(s.claim));
+    if (n.empty()) continue;
+    const std::string claims_n = (n.size() == 1 ? "laim " : "laims ") + Series(n);
+    t.Add(" ").Bold(p.kind == ClaimStatus::kDisagree
+                        ? std::string("The sources disagree on c") + claims_n
+                        : "C" + claims_n + (n.size() == 1 ? p.one : p.many));
+    if (p.kind == ClaimStatus::kNotComputed) {
+      t.Add(" by any experiment of this run.");
+      continue;
+    }
+    t.Add(": " + AbstractItems(claims, status, p.kind) + ".");
+  }
+  if (const Coverage f = FitsCoverTruth(entries); f.compared > 0) {
+    t.Add(" Fitted to the rig's logs, " + std::to_string(f.inside) + " of " +
+          std::to_string(f.compared) +
+          " parameters lie inside their 95 % intervals of the rig's truth");
+    if (f.control_compared > 0)
+      t.Add("; fitted to logs of the model itself, " + std::to_string(f.control_inside) + " of " +
+            std::to_string(f.control_compared) +
+            (f.control_inside == f.control_compared
+                 ? ": the intervals are honest, and the misses are the models' simplifications of "
+                   "a richer rig"
+                 : ""));
+    t.Add(" (Parameters says by how much each misses).");
   }
   return t;
 }
 
-// Of the fits' parameters compared with the rig's truth: how many lie inside their intervals.
-std::pair<int, int> FitsCoverTruth(const std::vector<Entry>& entries) {
-  int inside = 0, compared = 0;
-  for (const Entry* f : FitEntries(entries)) {
-    if (!f->ok()) continue;
-    const json truth = SummaryOf<FitSummary>(f->r).against_rig_truth;
-    for (const auto& [key, t] : truth.items()) {
-      if (!t.is_object() || !t.contains("inside_ci95")) continue;
-      ++compared;
-      inside += t["inside_ci95"].get<bool>();
-    }
-  }
-  return {inside, compared};
-}
-
-// Page 1: what a reader can quote without turning a page (the claims' verdicts and the ones that
-// fail, σ, the fits against the rig's truth), and on the web page thumbnails of the key figures.
-void AddSummary(const std::vector<Entry>& entries, const Claims& claims, Document* doc) {
-  doc->Add(Heading{.level = 2, .title = "At a glance", .id = "summary"});
-  List list;
-  list.items.push_back(Text()
-                           .Bold("The paper's 12 claims")
-                           .Add(": model 1 with the experiment: " + VerdictCounts(claims, false) +
-                                "; model 2: " + VerdictCounts(claims, true) + "."));
-  for (const bool two : {false, true}) {
-    const Text no = ClaimsWith(claims, two, "does not hold", false);
-    if (!no.empty())
-      list.items.push_back(Text()
-                               .Bold(std::string("Do not hold for model ") + (two ? "2" : "1"))
-                               .Add(": ")
-                               .Append(no));
-    const Text partly = ClaimsWith(claims, two, "partly", true);
-    if (!partly.empty())
-      list.items.push_back(Text()
-                               .Bold(std::string("Hold in part for model ") + (two ? "2" : "1"))
-                               .Add(": ")
-                               .Append(partly));
-  }
+// Page 1: the abstract; on the web page thumbnails of the key figures after it.
+void AddAbstract(const std::vector<Entry>& entries, const Claims& claims, Document* doc) {
+  doc->Add(Heading{.level = 2, .title = "Abstract", .id = "summary"});
+  doc->Add(Paragraph{.text = AbstractText(entries, claims)});
   if (const Entry* t1 = TableOneSource(entries); t1 != nullptr && !t1->r["stages"].empty()) {
     const json& st = t1->r["stages"][0];
-    list.items.push_back(Text()
-                             .Bold("σ identified")
-                             .Add(" (model 1's coil torque fitted to model 2's): σ = " +
-                                  JsonNum(st.value("sigma_nm_per_a", json(nullptr)), 4) +
-                                  " N m/A, relative rms " +
-                                  JsonNum(st.value("relative_rms", json(nullptr)), 2) + "."));
+    doc->Add(Paragraph{.text = Text()
+                                   .Bold("σ identified")
+                                   .Add(" (model 1's coil torque fitted to model 2's): σ = " +
+                                        JsonNum(st.value("sigma_nm_per_a", json(nullptr)), 4) +
+                                        " N m/A, relative rms " +
+                                        JsonNum(st.value("relative_rms", json(nullptr)), 2) + "."),
+                       .style = "small"});
   }
-  if (const auto [inside, compared] = FitsCoverTruth(entries); compared > 0)
-    list.items.push_back(Text()
-                             .Bold("Fits to the virtual rig's logs")
-                             .Add(": " + std::to_string(inside) + " of " +
-                                  std::to_string(compared) +
-                                  " fitted parameters lie inside their 95 % intervals of the "
-                                  "rig's truth (")
-                             .HtmlOnly(Text().Link("#parameters", "Parameters"))
-                             .PdfOnly("Parameters")
-                             .Add(")."));
-  doc->Add(std::move(list));
   // Thumbnails of the key figures, each a link to its section (the page only: the PDF's
   // contents follow).
   Group grid{.kind = GroupKind::kGrid};
@@ -201,52 +288,55 @@ void AddSummary(const std::vector<Entry>& entries, const Claims& claims, Documen
   if (!grid.blocks.empty()) doc->Add(std::move(grid), Media::kHtml);
 }
 
-// Each experiment's verdict on claim `c`, linked to its card.
-Text ClaimEvidence(const Claims& claims, int c) {
-  Text ev;
-  if (auto it = claims.rows.find(c); it != claims.rows.end())
-    for (const ClaimRow& r : it->second) {
-      if (!ev.empty()) ev.HtmlOnly(Text().Break()).PdfOnly(", ");
-      ev.Link("#" + r.id, r.id).Add(": ").HtmlOnly(Text().Verdict(r.verdict)).PdfOnly(r.verdict);
-    }
-  if (ev.empty()) ev.Quiet("no experiment computes it");
-  if (*ClaimNotApplicableToModel2(c) != '\0')
-    ev.HtmlOnly(Text().Break())
-        .PdfOnly("; ")
-        .Quiet(std::string("model 2: not applicable (") + ClaimNotApplicableToModel2(c) + ")");
-  return ev;
+// A column's verdict on claim `c` with where it fails, or why it does not apply.
+Text VerdictCell(const Claims& claims, int c, Side col) {
+  const std::string v = claims.Overall(c, col);
+  Text t = Text().Verdict(v);
+  std::string why = v == "not applicable" ? NotApplicable(c, col) : claims.Where(c, col, 2);
+  if (why.empty() && v == "not computed") why = "no experiment of this column computes it";
+  if (!why.empty()) t.Break().Quiet(why);
+  return t;
 }
 
 void AddClaimsChecklist(const Claims& claims, Document* doc) {
   doc->Add(Heading{.title = "Claims checklist", .id = "claims"});
-  Text page = Text(
-      "Each verdict combines the verdicts the experiments computed (listed under each "
-      "claim): all alike gives that verdict; ");
-  page.Italic("holds").Add(" and ").Italic("does not hold").Add(" mixed give ").Italic("partly");
-  page.Add("; nothing computed gives ").Italic("not computed");
-  page.Add("; a claim about model 1's approximations is ").Italic("not applicable");
-  page.Add(" to model 2. Model 1 (with the experiment) and model 2 are combined separately.");
-  doc->Add(Paragraph{.text = page, .style = "small muted"}, Media::kHtml);
-  doc->Add(Paragraph{.text = "Each verdict combines the verdicts the experiments computed: all "
-                             "alike gives that verdict; holds and does-not-hold mixed give partly; "
-                             "nothing computed gives not computed; a claim about model 1's "
-                             "approximations is not applicable to model 2. Model 1 (with the "
-                             "experiment) and model 2 are combined separately.",
-                     .style = "small"},
-           Media::kPdf);
+  doc->Add(Paragraph{.text = Text("Model 1, model 2 and the experiment each have their own "
+                                  "verdict. A column combines the verdicts its experiments "
+                                  "computed, which each figure's section gives in words: all "
+                                  "alike give that verdict; ")
+                                 .Italic("holds")
+                                 .Add(" and ")
+                                 .Italic("does not hold")
+                                 .Add(" mixed give ")
+                                 .Italic("partly")
+                                 .Add(", followed by where it fails. The claims are stated in " +
+                                      Cite("§5") + "."),
+                     .style = "small"});
   Table t{.columns = {{.header = "#", .width = 0.04},
-                      {.header = Text("claim").HtmlOnly(" (" + Cite("§5") + ")"), .width = 0.36},
-                      {.header = "model 1", .width = 0.12},
-                      {.header = "model 2", .width = 0.12},
-                      {.header = "evidence", .width = 0.36}}};
-  for (int c = 1; c <= kClaimCount; ++c)
-    t.rows.push_back({.cells = {{.text = std::to_string(c)},
-                                {.text = ClaimStatement(c)},
-                                {.text = Text().Verdict(claims.Overall(c, false))},
-                                {.text = Text().Verdict(claims.Overall(c, true))},
-                                {.text = ClaimEvidence(claims, c), .style = "small"}},
-                      .id = "claim-" + std::to_string(c)});
+                      {.header = "claim", .width = 0.27},
+                      {.header = "model 1", .width = 0.23},
+                      {.header = "model 2", .width = 0.23},
+                      {.header = "experiment", .width = 0.23}}};
+  List disagree{.style = "small"};
+  for (int c = 1; c <= kClaimCount; ++c) {
+    Row row{.cells = {{.text = std::to_string(c)}, {.text = ClaimStatement(c)}},
+            .id = "claim-" + std::to_string(c)};
+    for (const Side col : kSides)
+      row.cells.push_back({.text = VerdictCell(claims, c, col), .style = "small"});
+    t.rows.push_back(std::move(row));
+    const ClaimStatus s = StatusOf(claims, c);
+    if (s.kind != ClaimStatus::kDisagree) continue;
+    std::string v = VerdictsInWords(s);
+    if (!v.empty()) v[0] = static_cast<char>(std::toupper(static_cast<unsigned char>(v[0])));
+    disagree.items.push_back(Text()
+                                 .Bold("Claim " + std::to_string(c))
+                                 .Add(" (" + std::string(ClaimTopic(c)) + "). " + v + ". " +
+                                      DisagreementMeaning(s) + "."));
+  }
   doc->Add(std::move(t));
+  if (disagree.items.empty()) return;
+  doc->Add(Heading{.level = 2, .title = "Where the sources disagree", .id = "disagreements"});
+  doc->Add(std::move(disagree));
 }
 
 // Table 1 as used: symbol, key, value, unit, what (a reading such as eta_reading in its row).
@@ -297,13 +387,14 @@ void AddTableOne(const Entry& t1, Document* doc) {
 // angle offset: start, estimate, the reported 95 % interval (profile likelihood where computed),
 // the linearised one, the rig's truth and the error.
 Table FitTable(const FitSummary& summary) {
-  Table t{.columns = {{.header = "parameter", .width = 0.16},
-                      {.header = "start (Table 1)", .width = 0.11},
-                      {.header = "fitted", .width = 0.12},
-                      {.header = "95 % interval", .width = 0.2},
-                      {.header = "linearised", .width = 0.19},
-                      {.header = "rig truth", .width = 0.11},
-                      {.header = "error", .width = 0.11}}};
+  Table t{.columns = {{.header = "parameter", .width = 0.15},
+                      {.header = "start (Table 1)", .width = 0.1},
+                      {.header = "fitted", .width = 0.11},
+                      {.header = "95 % interval", .width = 0.17},
+                      {.header = "linearised", .width = 0.16},
+                      {.header = "rig truth", .width = 0.12},
+                      {.header = "error", .width = 0.11},
+                      {.header = "miss", .width = 0.08}}};
   const json& truth = summary.against_rig_truth;
   const auto interval = [](const json& ci) {
     return ci.is_array() && ci.size() == 2 && !ci[0].is_null()
@@ -322,6 +413,13 @@ Table FitTable(const FitSummary& summary) {
     }
     std::string held = p.value("interval", std::string());
     if (held.empty()) held = "fixed";
+    // (fitted − truth) over the interval's half-width: within ±1 the interval covers the truth.
+    std::string miss = "–";
+    if (const json ci = p.value("ci95", json());
+        tr.contains("truth") && ci.is_array() && ci.size() == 2 && ci[0].is_number())
+      miss = Num((tr["value"].get<double>() - tr["truth"].get<double>()) /
+                     (0.5 * (ci[1].get<double>() - ci[0].get<double>())),
+                 2);
     t.rows.push_back(
         {.cells = {{.text = label + " (" + p.value("unit", "") + ")"},
                    {.text = JsonNum(p.value("start", json(nullptr)))},
@@ -329,7 +427,8 @@ Table FitTable(const FitSummary& summary) {
                    {.text = free ? interval(p.value("ci95", json())) : "(" + held + ")"},
                    {.text = free ? interval(p.value("ci95_linearised", json())) : "–"},
                    {.text = JsonNum(tr.value("truth", json(nullptr)))},
-                   {.text = error}}});
+                   {.text = error},
+                   {.text = miss}}});
   };
   const json& params = summary.parameters;
   for (auto it = params.begin(); it != params.end(); ++it)
@@ -364,6 +463,13 @@ Text FitQuality(const FitSummary& summary) {
 
 void AddFits(const std::vector<Entry>& entries, Document* doc) {
   doc->Add(Heading{.level = 2, .title = "Fitted to the virtual rig's logs (95 % intervals)"});
+  doc->Add(Paragraph{.text = "Each fit's parameters against the rig's truth. The miss is (fitted − "
+                             "truth) over the half-width of the 95 % interval: within ±1 the "
+                             "interval covers the truth. A fit to logs of the rig reduced to the "
+                             "model itself (a rig experiment run as the model) is the control of "
+                             "the fit of the same parameters to the full rig: its misses are "
+                             "estimation error alone.",
+                     .style = "small"});
   const auto fits = FitEntries(entries);
   if (fits.empty())
     doc->Add(Box{.kind = BoxKind::kMissing, .text = "No fit experiment ran."}, Media::kHtml);
@@ -377,6 +483,9 @@ void AddFits(const std::vector<Entry>& entries, Document* doc) {
                        .style = "small"});
     doc->Add(FitTable(sm));
     doc->Add(Paragraph{.text = FitQuality(sm), .style = "small"});
+    if (const std::string misses = FitMissesSentence(*f, entries); !misses.empty())
+      doc->Add(Paragraph{.text = Text().Bold("What the misses show:").Add(" " + misses),
+                         .style = "small"});
     for (const auto& w : sm.warnings)
       doc->Add(Paragraph{.text = "⚠ " + (w.is_string() ? w.get<std::string>() : w.dump()),
                          .style = "small fails"},
@@ -411,7 +520,7 @@ void AddParameters(const std::vector<Entry>& entries, Document* doc) {
   AddReadings(doc);
 }
 
-// What the paper claims about a figure, with the verdicts of its experiments combined.
+// What the paper claims about a figure: each column's verdict, with where it fails.
 List FigureClaims(const std::vector<GroupClaim>& claims) {
   List list{.style = "small"};
   for (const GroupClaim& g : claims) {
@@ -420,27 +529,31 @@ List FigureClaims(const std::vector<GroupClaim>& claims) {
     item.HtmlOnly(Text().Link("#claim-" + n, n).Add(". "));
     item.PdfOnly(Text().Bold("Claim " + n).Add(" ("));
     item.Add(ClaimStatement(g.claim)).PdfOnly(")");
-    item.Add(": model 1 ").Verdict(g.model_one).Add(", model 2 ").Verdict(g.model_two);
-    list.items.push_back(std::move(item));
+    item.Add(":");
+    for (const Side col : kSides) {
+      const auto k = static_cast<std::size_t>(col);
+      item.Add(std::string(col == Side::kModelOne ? " " : "; ") + SideName(col) + " ")
+          .Verdict(g.verdict[k]);
+      std::string why = g.verdict[k] == "not applicable" ? NotApplicable(g.claim, col) : g.where[k];
+      if (!why.empty()) item.Add(" (").Quiet(why).Add(")");
+    }
+    list.items.push_back(item.Add("."));
   }
   return list;
 }
 
 // Which of model 1, model 2 and the experiment the figure's experiments give, each id linked, and
 // why a column is absent.
-Text FigureColumns(const std::vector<const Entry*>& group, const PaperFigure& figure) {
-  std::vector<const Entry*> cols[3];  // model 1 (and the approximate model), model 2, experiment
-  for (const Entry* e : group) {
-    if (e->Composite()) continue;
-    const std::string label = e->Label();
-    const int c = label.rfind("experiment", 0) == 0 ? 2 : (e->ModelTwo() ? 1 : 0);
-    cols[c].push_back(e);
-  }
-  const char* names[] = {"model 1", "model 2", "experiment"};
+Text FigureColumns(const std::vector<const Entry*>& group, const std::vector<Entry>& entries,
+                   const PaperFigure& figure) {
+  std::vector<const Entry*> cols[3];  // by Side; model 1's holds the approximate model too
+  for (const Entry* e : group)
+    if (!e->Composite()) cols[static_cast<int>(SideOf(*e, entries))].push_back(e);
   const char* absent[] = {nullptr, figure.model_two_absent, figure.experiment_absent};
   Text t = Text().Bold("Columns:");
-  for (int c = 0; c < 3; ++c) {
-    t.Add(std::string(c == 0 ? " " : "; ") + names[c] + " ");
+  for (const Side col : kSides) {
+    const int c = static_cast<int>(col);
+    t.Add(std::string(c == 0 ? " " : "; ") + SideName(col) + " ");
     if (!cols[c].empty()) {
       for (std::size_t k = 0; k < cols[c].size(); ++k) {
         if (k > 0) t.Add(", ");
@@ -465,8 +578,8 @@ void AddFigureSection(const std::vector<Entry>& entries, const PaperFigure& figu
     doc->Add(Box{.kind = BoxKind::kMissing, .text = "No experiment reproduces this figure."});
     return;
   }
-  doc->Add(Paragraph{.text = FigureColumns(group, figure), .style = "small"});
-  const std::vector<GroupClaim> claims = GroupClaims(group);
+  doc->Add(Paragraph{.text = FigureColumns(group, entries, figure), .style = "small"});
+  const std::vector<GroupClaim> claims = GroupClaims(group, entries);
   if (!claims.empty()) {
     doc->Add(
         Paragraph{.text = Text()
@@ -946,7 +1059,7 @@ Document BuildReport(const std::vector<Entry>& entries, const Claims& claims,
                      const std::string& profile, const fs::path& out_dir) {
   Document doc;
   AddFrontMatter(profile, &doc);
-  AddSummary(entries, claims, &doc);
+  AddAbstract(entries, claims, &doc);
   doc.Add(Contents{.title = "Contents"});
   AddClaimsChecklist(claims, &doc);
   AddParameters(entries, &doc);

@@ -1,5 +1,7 @@
 #include "reports/html_writer.hpp"
 
+#include <algorithm>
+
 #include "reports/html.hpp"
 
 namespace magpend::report {
@@ -15,7 +17,7 @@ img{max-width:100%;height:auto;display:block;margin:.4rem 0;border:1px solid #ee
 .muted{color:var(--muted)}.small{font-size:.85rem}
 table{border-collapse:collapse;width:100%;font-size:.86rem;margin:.5rem 0}
 th,td{border-bottom:1px solid var(--line);padding:.28rem .4rem;text-align:left;vertical-align:top}
-th{background:#f3f4f6}.scroll{overflow-x:auto}
+th{background:#f3f4f6}.scroll{overflow-x:auto}.grid th,.grid td{overflow-wrap:anywhere}
 .v{font-weight:bold;white-space:nowrap}.holds{color:#1e7b34}.partly{color:#9a6700}
 .fails{color:#b42318}.none{color:#57606a}
 .card{border:1px solid var(--line);border-radius:6px;padding:.6rem .9rem;margin:.8rem 0}
@@ -24,7 +26,9 @@ th{background:#f3f4f6}.scroll{overflow-x:auto}
 .badge{display:inline-block;font-size:.78rem;border:1px solid var(--line);border-radius:1rem;
 padding:0 .5rem;margin-left:.4rem;color:var(--muted)}
 .grid{display:grid;grid-template-columns:repeat(auto-fill,minmax(18rem,1fr));gap:.6rem}
-nav ol{columns:2;font-size:.9rem}@media(max-width:40rem){nav ol{columns:1}body{font-size:14px}.v{white-space:normal}th,td{padding:.2rem .25rem}}
+nav ol{columns:2;font-size:.9rem;line-height:1.8}@media(max-width:40rem){nav ol{columns:1}body{font-size:14px}.v{white-space:normal}th,td{padding:.2rem .25rem;overflow-wrap:anywhere}}
+.to-contents{position:fixed;right:1rem;bottom:1rem;background:var(--bg);border:1px solid var(--line);
+border-radius:1rem;padding:.3rem .8rem;font-size:.85rem;line-height:1.5;box-shadow:0 1px 3px #0002}
 details{margin:.3rem 0}summary{cursor:pointer;color:var(--muted)}
 code{font-size:.85em;word-break:break-all}
 )";
@@ -84,11 +88,15 @@ class Writer {
       if (Shown(b.media, Media::kHtml)) std::visit(*this, b.content);
   }
   [[nodiscard]] const std::string& out() const { return out_; }
+  // Whether the page has a table of contents (then a link back to it stays in view).
+  [[nodiscard]] bool has_contents() const { return has_contents_; }
 
+  // h1 for the title, h2 for a section, h3 below; never more than one level below the heading
+  // before it (a subsection straight after the title is an h2), so that the outline has no gaps.
   void operator()(const Heading& h) {
-    const std::string tag = std::string("h").append(std::to_string(h.level == 0   ? 1
-                                                                   : h.level == 1 ? 2
-                                                                                  : 3));
+    const int natural = h.level == 0 ? 1 : h.level == 1 ? 2 : 3;
+    last_heading_ = std::min(natural, last_heading_ + 1);
+    const std::string tag = {'h', static_cast<char>('0' + last_heading_)};
     out_ += "<" + tag + Attribute("id", h.id) + ">" + HtmlText(h.title) + "</" + tag + ">\n";
   }
   void operator()(const Paragraph& p) {
@@ -111,12 +119,14 @@ class Writer {
  private:
   const Document& doc_;
   std::string out_;
+  int last_heading_ = 0;
+  bool has_contents_ = false;
 };
 
 void Writer::operator()(const Table& t) {
   out_ += "<div class=\"scroll\"><table><tr>";
   for (const Column& c : t.columns)
-    if (Shown(c.media, Media::kHtml)) out_ += Wrap("th", HtmlText(c.header));
+    if (Shown(c.media, Media::kHtml)) out_ += "<th scope=\"col\">" + HtmlText(c.header) + "</th>";
   out_ += "</tr>";
   for (const Row& row : t.rows) {
     out_ += "<tr" + Attribute("id", row.id) + ">";
@@ -140,13 +150,15 @@ void Writer::operator()(const Figure& f) {
 }
 
 void Writer::operator()(const Contents& c) {
-  out_ += "<nav>" + Wrap("h2", HtmlText(c.title)) + "<ol>";
+  out_ += "<nav id=\"contents\" aria-label=\"Contents\">" + Wrap("h2", HtmlText(c.title)) + "<ol>";
+  last_heading_ = 2;
   for (const Block& b : doc_.blocks) {
     const auto* h = std::get_if<Heading>(&b.content);
     if (h == nullptr || h->level != 1 || !Shown(b.media, Media::kHtml)) continue;
     out_ += "<li><a href=\"#" + Escape(h->id) + "\">" + HtmlText(h->title) + "</a></li>";
   }
   out_ += "</ol></nav>\n";
+  has_contents_ = true;
 }
 
 void Writer::operator()(const Group& g) {
@@ -180,8 +192,10 @@ std::string WriteHtml(const Document& document) {
   return "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">"
          "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">"
          "<title>" +
-         Escape(document.short_title) + "</title><style>" + kCss + "</style></head><body>\n" +
-         w.out() + "</body></html>\n";
+         Escape(document.short_title) + "</title><style>" + kCss + "</style></head><body><main>\n" +
+         w.out() +
+         (w.has_contents() ? "<a class=\"to-contents\" href=\"#contents\">Contents ↑</a>\n" : "") +
+         "</main></body></html>\n";
 }
 
 }  // namespace magpend::report

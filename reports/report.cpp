@@ -33,8 +33,13 @@ std::string Count(const std::vector<Entry>& entries, const report::Claims& claim
   for (const report::PaperFigure& f : report::PaperFigures())
     if (report::FigureGroup(entries, f.number).empty()) ++s->missing;
   for (int c = 1; c <= kClaimCount; ++c)
-    if (claims.Overall(c, false) != "not computed" || claims.Overall(c, true) != "not computed")
-      ++s->claims;
+    for (const report::Side col : report::kSides)
+      if (const std::string v = claims.Overall(c, col);
+          v != "not computed" && v != "not applicable") {
+        ++s->claims;
+        break;
+      }
+  s->unread = claims.Unread();
   return profile;
 }
 

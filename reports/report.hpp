@@ -40,6 +40,9 @@ struct ReportSummary {
   int missing = 0;      // paper figures with no experiment, or folders without a result
   int claims = 0;       // claim numbers with a computed verdict
   int pdf_pages = 0;
+  // Evidence keys that no sentence of the report reads (reports/claim_text.hpp), "id: claim n:
+  // key": their numbers are missing from the report's prose.
+  std::vector<std::string> unread;
 };
 
 // Throws FileError when the output folder cannot be read or the report cannot be written.

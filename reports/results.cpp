@@ -49,34 +49,6 @@ Entry LoadEntry(const fs::path& d) {
   return e;
 }
 
-std::string EvidenceText(const json& ev, int depth) {
-  if (ev.is_number()) return JsonNum(ev);
-  if (ev.is_string()) return ev.get<std::string>();
-  if (ev.is_boolean()) return ev.get<bool>() ? "yes" : "no";
-  if (ev.is_array()) {
-    std::string s = "[";
-    std::size_t k = 0;
-    for (const auto& x : ev) {
-      if (k++ == 6) {
-        s += ", …";
-        break;
-      }
-      s += (k > 1 ? ", " : "") + EvidenceText(x, depth + 1);
-    }
-    return s + "]";
-  }
-  if (ev.is_object()) {
-    if (depth >= 2) return "{…}";
-    std::string s;
-    for (auto it = ev.begin(); it != ev.end(); ++it) {
-      if (!s.empty()) s += "; ";
-      s += it.key() + ": " + EvidenceText(it.value(), depth + 1);
-    }
-    return depth == 0 ? s : "{" + s + "}";
-  }
-  return "";
-}
-
 }  // namespace
 
 bool Entry::ok() const { return problem.empty() && r.value("status", "") == "ok"; }
@@ -145,54 +117,136 @@ std::string Combine(const std::vector<std::string>& verdicts) {
   return "does not hold";
 }
 
-std::string EvidenceText(const json& evidence) { return EvidenceText(evidence, 0); }
+const char* SideName(Side c) {
+  switch (c) {
+    case Side::kModelOne:
+      return "model 1";
+    case Side::kModelTwo:
+      return "model 2";
+    case Side::kExperiment:
+      return "experiment";
+  }
+  return "";
+}
 
-std::string Claims::Overall(int claim, bool model_two) const {
+Side SideOf(const Entry& e, const std::vector<Entry>& entries) {
+  switch (e.role.source) {
+    case Source::kRig:
+    case Source::kLogs:
+    case Source::kProtocol:
+      return Side::kExperiment;
+    default:
+      break;
+  }
+  if (e.Composite()) {
+    // The column of the panels it draws, when they all share one.
+    std::set<Side> panels;
+    for (const json& p : e.r.value("panels", json::array())) {
+      if (!p.is_string()) continue;
+      const std::string id = p.get<std::string>().substr(0, p.get<std::string>().find(':'));
+      for (const Entry& x : entries)
+        if (x.id == id && !x.Composite()) panels.insert(SideOf(x, entries));
+    }
+    if (panels.size() == 1) return *panels.begin();
+  }
+  return e.ModelTwo() ? Side::kModelTwo : Side::kModelOne;
+}
+
+Side SideOf(const Entry& e, const json& claim, const std::vector<Entry>& entries) {
+  const std::string m = claim.value("model", std::string());
+  if (m == "1") return Side::kModelOne;
+  if (m == "2") return Side::kModelTwo;
+  if (m == "experiment") return Side::kExperiment;
+  return SideOf(e, entries);
+}
+
+std::string NotApplicable(int claim, Side column) {
+  if (column == Side::kModelTwo) return ClaimNotApplicableToModel2(claim);
+  if (column == Side::kExperiment) return ClaimNotApplicableToExperiment(claim);
+  return "";
+}
+
+std::string Claims::Overall(int claim, Side column) const {
   std::vector<std::string> v;
   if (auto it = rows.find(claim); it != rows.end())
     for (const auto& r : it->second)
-      if (r.model_two == model_two) v.push_back(r.verdict);
+      if (r.side == column) v.push_back(r.verdict);
   const std::string combined = Combine(v);
-  if (model_two && combined == "not computed" && *ClaimNotApplicableToModel2(claim) != '\0')
-    return "not applicable";
+  if (combined == "not computed" && !NotApplicable(claim, column).empty()) return "not applicable";
   return combined;
 }
 
-bool ClaimOfModelTwo(const Entry& e, const json& claim) {
-  if (claim.contains("model")) return claim.value("model", "") == "2";
-  return e.ModelTwo();
+std::vector<std::pair<std::string, std::string>> Claims::Failures(int claim, Side column) const {
+  std::vector<std::pair<std::string, std::string>> out;
+  const bool none_computed = Overall(claim, column) == "not computed";
+  if (auto it = rows.find(claim); it != rows.end())
+    for (const auto& r : it->second)
+      if (r.side == column && r.verdict != "holds" && !r.reading.where.empty() &&
+          (r.verdict != "not computed" || none_computed))
+        out.emplace_back(r.id, r.reading.where);
+  return out;
 }
 
-Claims CollectClaims(const std::vector<Entry>& entries) {
+std::string Claims::Where(int claim, Side column, std::size_t limit) const {
+  const auto failures = Failures(claim, column);
+  std::string out;
+  for (std::size_t k = 0; k < failures.size() && k < limit; ++k)
+    out += (k == 0 ? "" : "; ") + failures[k].first + ": " + failures[k].second;
+  if (failures.size() > limit) out += "; and " + std::to_string(failures.size() - limit) + " more";
+  return out;
+}
+
+std::vector<std::string> Claims::Unread() const {
+  std::vector<std::string> out;
+  for (const auto& [n, list] : rows)
+    for (const ClaimRow& r : list)
+      for (const std::string& k : r.reading.unread)
+        out.push_back(r.id + ": claim " + std::to_string(n) + ": " + k);
+  return out;
+}
+
+namespace {
+
+// The claims of the experiments `from`, each in its column among `all`.
+Claims CollectFrom(const std::vector<const Entry*>& from, const std::vector<Entry>& all) {
   Claims c;
-  for (const Entry& e : entries) {
-    if (!e.ok()) continue;
-    for (const auto& cl : e.r.value("claims", json::array())) {
-      ClaimRow row{e.id, e.Label(), cl.value("verdict", std::string("not computed")),
-                   EvidenceText(cl.value("evidence", json::object())), ClaimOfModelTwo(e, cl)};
-      if (row.evidence.size() > 400) row.evidence = row.evidence.substr(0, 400) + " …";
-      c.rows[cl.value("claim", 0)].push_back(std::move(row));
+  for (const Entry* e : from) {
+    if (!e->ok()) continue;
+    for (const auto& cl : e->r.value("claims", json::array())) {
+      const int n = cl.value("claim", 0);
+      const std::string verdict = cl.value("verdict", std::string("not computed"));
+      c.rows[n].push_back(ClaimRow{.id = e->id,
+                                   .label = e->Label(),
+                                   .verdict = verdict,
+                                   .reading = ReadClaim(n, verdict, cl.value("evidence", json())),
+                                   .side = SideOf(*e, cl, all)});
     }
   }
   return c;
 }
 
-std::vector<GroupClaim> GroupClaims(const std::vector<const Entry*>& group) {
-  std::map<int, std::pair<std::vector<std::string>, std::vector<std::string>>> v;
-  for (const Entry* e : group) {
-    if (!e->ok()) continue;
-    for (const auto& c : e->r.value("claims", json::array())) {
-      const int n = c.value("claim", 0);
-      if (n < 1 || n > kClaimCount) continue;
-      auto& side = ClaimOfModelTwo(*e, c) ? v[n].second : v[n].first;
-      side.push_back(c.value("verdict", std::string("not computed")));
-    }
-  }
+}  // namespace
+
+Claims CollectClaims(const std::vector<Entry>& entries) {
+  std::vector<const Entry*> all;
+  for (const Entry& e : entries) all.push_back(&e);
+  return CollectFrom(all, entries);
+}
+
+std::vector<GroupClaim> GroupClaims(const std::vector<const Entry*>& group,
+                                    const std::vector<Entry>& entries) {
+  const Claims claims = CollectFrom(group, entries);
   std::vector<GroupClaim> out;
-  for (const auto& [n, pair] : v) {
-    std::string two = Combine(pair.second);
-    if (two == "not computed" && *ClaimNotApplicableToModel2(n) != '\0') two = "not applicable";
-    out.push_back({n, Combine(pair.first), two});
+  for (const auto& [n, rows] : claims.rows) {
+    if (n < 1 || n > kClaimCount) continue;
+    GroupClaim g;
+    g.claim = n;
+    for (const Side col : kSides) {
+      const auto k = static_cast<std::size_t>(col);
+      g.verdict[k] = claims.Overall(n, col);
+      g.where[k] = claims.Where(n, col);
+    }
+    out.push_back(std::move(g));
   }
   return out;
 }

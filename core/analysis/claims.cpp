@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <set>
 
 #include "core/analysis/strobe.hpp"
 
@@ -13,7 +14,7 @@ const char* ClaimStatement(int number) {
       "I1 = I2",
       "Currents of opposite sign: three equilibria, asymmetric bistable",
       "I1, I2 > 0: five equilibria, three stable: tristable",
-      "The approximate roots (EQUAT13) agree with Newton–Raphson",
+      "The approximate roots of Eq. (13) agree with Newton–Raphson",
       "In phase, small current amplitudes: no oscillation; that region grows with α",
       "Out of phase, small current amplitudes: period-1 at any frequency",
       "Above 4 Hz the response is very sensitive to f and Im",
@@ -29,11 +30,38 @@ const char* ClaimStatement(int number) {
 }
 
 const char* ClaimNotApplicableToModel2(int number) {
-  if (number == 4) return "claim 4 is about EQUAT13, an approximation of model 1";
+  if (number == 4) return "claim 4 is about Eq. (13), an approximation of model 1";
   if (number == 11)
-    return "claim 11 is about EQUAT16, the harmonic balance of the approximate model built from "
-           "model 1 (EQUAT13ABC)";
+    return "claim 11 is about Eq. (20), the harmonic balance of the approximate model built from "
+           "model 1 (Eq. (17))";
   return "";
+}
+
+const char* ClaimNotApplicableToExperiment(int number) {
+  if (number == 4) return "claim 4 compares Eq. (13) with model 1's exact equilibria";
+  if (number == 11) return "claim 11 compares Eq. (20) with model 1's simulation";
+  if (number == 12)
+    return "claim 12 sets the experiment against each model: its verdicts stand in the models' "
+           "columns";
+  return "";
+}
+
+const char* ClaimTopic(int number) {
+  static constexpr const char* kTopics[kClaimCount] = {
+      "bistability for I₁, I₂ ≤ 0",
+      "asymmetric bistability for currents of opposite sign",
+      "tristability for I₁, I₂ > 0",
+      "the approximate roots of Eq. (13)",
+      "no oscillation in phase at small Im, growing with α",
+      "period 1 out of phase at small Im",
+      "sensitivity above 4 Hz",
+      "multistability in the bifurcation diagrams",
+      "four chaotic attractors at 1.35 Hz",
+      "the spectra of Figs 10–12",
+      "the harmonic balance",
+      "the experiment's multistability",
+  };
+  return number >= 1 && number <= kClaimCount ? kTopics[number - 1] : "";
 }
 
 nlohmann::json Claim::ToJson() const {
@@ -57,7 +85,8 @@ Claim EquilibriumCountClaim(const EquilibriaResult& eq, Currents c,
                     {"outer_two_stable", outer_stable},
                     {"symmetric", symmetric}};
   if (asymmetry) claim.evidence["potential_asymmetry"] = *asymmetry;
-  if (!eq.ok) {
+  if (!eq.ok) {  // the claim the currents select, not computed
+    claim.number = ClaimOfCurrents(c.i1_a, c.i2_a);
     claim.verdict = "not computed";
     claim.evidence["message"] = eq.message;
     return claim;
@@ -125,29 +154,48 @@ std::vector<Claim> AggregateSweepClaims(const std::vector<Claim>& per_point,
     Claim agg;
     agg.number = number;
     int points = 0, holds = 0;
+    double lo = INFINITY, hi = -INFINITY;
     nlohmann::json failing = nlohmann::json::array();
+    std::set<int> equilibria, stable;  // the counts found in the open failing range
+    const auto close_range = [&] {
+      if (failing.empty() || failing.back().contains("equilibria")) return;
+      failing.back()["equilibria"] = std::vector<int>(equilibria.begin(), equilibria.end());
+      failing.back()["stable"] = std::vector<int>(stable.begin(), stable.end());
+    };
     bool in_failure = false;
     for (std::size_t k = 0; k < per_point.size(); ++k) {
       const Claim& c = per_point[k];
       if (c.number != number) {
+        close_range();
         in_failure = false;
         continue;
       }
       ++points;
+      lo = std::min(lo, values[k]);
+      hi = std::max(hi, values[k]);
       if (c.verdict == "holds") {
         ++holds;
+        close_range();
         in_failure = false;
-      } else if (in_failure) {
+        continue;
+      }
+      if (in_failure) {
         failing.back()["to"] = values[k];
       } else {
         failing.push_back({{"from", values[k]}, {"to", values[k]}});
+        equilibria.clear();
+        stable.clear();
         in_failure = true;
       }
+      equilibria.insert(c.evidence.value("equilibria", 0));
+      stable.insert(c.evidence.value("stable", 0));
     }
+    close_range();
     if (points == 0) continue;
     agg.verdict = holds == points ? "holds" : (holds > 0 ? "partly" : "does not hold");
     agg.evidence = {{"sweep_points", points},
                     {"points_where_it_holds", holds},
+                    {"range_" + unit_key, {lo, hi}},
                     {"failing_ranges_" + unit_key, failing}};
     out.push_back(std::move(agg));
   }

@@ -4,7 +4,7 @@
 // A Claim carries its number in docs/model.md §5, a verdict ("holds", "does not hold", "partly",
 // "not computed") and the numbers behind it; its statement is ClaimStatement(number), the one
 // text of each claim. Every claim is a pure function of results: 1–3 (equilibrium counts and
-// stability by current signs), 4 (approximate roots EQUAT13 vs Newton–Raphson), 8–11 here; 5–7
+// stability by current signs), 4 (approximate roots of Eq. (13) vs Newton–Raphson), 8–11 here; 5–7
 // from period maps (period_map.hpp), 12 from the experiment's agreement (agreement.hpp).
 //
 //   Claim c = EquilibriumCountClaim(eq_result, currents, potential.asymmetry);
@@ -28,8 +28,15 @@ inline constexpr int kClaimCount = 12;
 // The statement of claim `number` (1..12); "" for any other number.
 const char* ClaimStatement(int number);
 // Why claim `number` does not apply to model 2, or "" when it does: claims 4 and 11 are about
-// the paper's approximations of model 1 (EQUAT13; the approximate model behind EQUAT16).
+// the paper's approximations of model 1 (Eq. (13); the approximate model behind Eq. (20)).
 const char* ClaimNotApplicableToModel2(int number);
+// Why claim `number` does not apply to the experiment, or "" when it does: claims 4 and 11 set
+// model 1's approximations against model 1, and claim 12 sets the experiment against each model
+// (its verdicts stand in the models' columns).
+const char* ClaimNotApplicableToExperiment(int number);
+// What claim `number` is about, in a few words ("bistability for I₁, I₂ ≤ 0"), for sentences that
+// name several claims; "" for any other number.
+const char* ClaimTopic(int number);
 
 struct Claim {
   int number = 0;  // docs/model.md §5 numbering
@@ -44,8 +51,9 @@ struct Claim {
 Claim EquilibriumCountClaim(const EquilibriaResult& eq, Currents currents,
                             std::optional<double> asymmetry);
 
-// Claims 1–3 along a sweep: per claim, the share of sweep points where it holds and the ranges of
-// the swept value where it does not. `values[k]` is the swept value of `per_point[k]`.
+// Claims 1–3 along a sweep: per claim, the sweep points where it holds, the range of the swept
+// value its sign region covers, and the ranges where it does not hold, each with the counts of
+// equilibria and of stable ones found there. `values[k]` is the swept value of `per_point[k]`.
 std::vector<Claim> AggregateSweepClaims(const std::vector<Claim>& per_point,
                                         const std::vector<double>& values,
                                         const std::string& unit_key);
@@ -71,7 +79,7 @@ struct RootComparison {
   double max_deviation_rad = 0.0;
   double mean_deviation_rad = 0.0;
   int compared_roots = 0;
-  int missing_approximations = 0;  // expected roots for which EQUAT13 has no real value
+  int missing_approximations = 0;  // expected roots for which Eq. (13) has no real value
   nlohmann::json per_label = nlohmann::json::object();  // label → max deviation, rad
 };
 Claim ApproximateRootsClaim(const RootComparison& comparison, double tolerance_rad);
@@ -116,7 +124,7 @@ std::vector<Claim> ResponseClaims(const ResponseClaimSpec& spec,
                                   const std::vector<int>& codes, const std::vector<double>& lambdas,
                                   const std::vector<int>& attractor, int distinct);
 // Claim 11 from a harmonic-balance sweep: at `points_above` amplitudes above `threshold_a`, how
-// many have a root of the paper's EQUAT16 (and of our balance) within `tolerance` (relative) of
+// many have a root of the paper's Eq. (20) (and of our balance) within `tolerance` (relative) of
 // model 1's simulated f/2 amplitude.
 Claim HarmonicBalanceClaim(double threshold_a, int points_above, int paper_agrees, int ours_agrees,
                            double tolerance);

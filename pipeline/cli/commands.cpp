@@ -143,6 +143,10 @@ int WriteReportPages(const ReportArgs& o) {
             << " failed, " << s.missing << " missing, " << s.claims << " of 12 claims computed";
   if (!o.no_pdf) std::cout << "; report.pdf: " << s.pdf_pages << " pages";
   std::cout << "\n";
+  // A number the report's sentences do not read is missing from its prose (scripts/check-report
+  // fails on a page that shows an evidence key).
+  for (const std::string& k : s.unread)
+    std::cerr << "warning: evidence without a sentence: " << k << "\n";
   return s.failed || s.missing ? kComputationFailed : kOk;
 }
 

@@ -204,13 +204,14 @@ nlohmann::json HysteresisClaimJson(const std::vector<Source>& sources, bool swee
 }
 
 constexpr const char* kSteppedSineMethod =
-    "each visit read over its last sample_periods drive periods: strobe points at the drive "
-    "phase's zeros (shifted by the logged current's lag), Savitzky-Golay theta and theta-dot, "
-    "period class with tolerance_rad, maxima by a zig-zag detector of prominence_rad, half "
+    "each visit read over its last sample periods of the drive: strobe points at the drive "
+    "phase's zeros (shifted by the logged current's lag), Savitzky-Golay θ and θ̇, the period "
+    "class within the angle tolerance, maxima by a zig-zag detector of the set prominence, half "
     "range and f/2 amplitude; models 1 and 2 simulated through the same protocol from the same "
     "start and read by the same code; classes and amplitudes compared visit by visit; a value's "
     "rising and falling visits differ (hysteresis) when classes differ or, both periodic, half "
-    "ranges differ by > 5 % + tolerance_rad (two chaotic visits are not told apart)";
+    "ranges differ by more than 5 % plus the angle tolerance (two chaotic visits are not told "
+    "apart)";
 
 }  // namespace
 

@@ -86,6 +86,21 @@ render: {formats: [png], width_mm: 80, height_mm: 60, dpi: 100}
   EXPECT_EQ(html.find("http://"), std::string::npos);
   EXPECT_EQ(html.find("https://"), std::string::npos);
   EXPECT_EQ(html.find("<script"), std::string::npos);
+  // The claims in words: three verdict columns, the potential's evidence read by a sentence and
+  // no key of it on the page.
+  EXPECT_TRUE(s.unread.empty()) << ::testing::PrintToString(s.unread);
+  EXPECT_NE(html.find("<th scope=\"col\">experiment</th>"), std::string::npos);
+  EXPECT_NE(html.find("Abstract"), std::string::npos);
+  const auto result = nlohmann::json::parse(ReadFile(dir_ / "out" / "fig04a" / "result.json"));
+  ASSERT_FALSE(result["claims"].empty());
+  for (const auto& c : result["claims"]) {
+    for (const auto& [key, value] : c["evidence"].items()) {
+      if (key.find('_') != std::string::npos) {
+        EXPECT_EQ(html.find(key), std::string::npos) << key;
+      }
+    }
+  }
+  EXPECT_EQ(html.find("EQUAT"), std::string::npos);
 
   const std::string pdf = ReadFile(dir_ / "report" / "report.pdf");
   EXPECT_EQ(pdf.substr(0, 5), "%PDF-");
