@@ -104,19 +104,7 @@ class Writer {
   Writer(int number, std::string verdict, const json& evidence)
       : n_(number), verdict_(std::move(verdict)), ev_(evidence) {}
   ClaimReading Read();
-
- private:
-  void Row(const std::string& quantity, const std::string& value) {
-    out_.numbers.emplace_back(quantity, value);
-  }
-  [[nodiscard]] bool Holds() const { return verdict_ == "holds"; }
-  [[nodiscard]] bool NotComputed() const { return verdict_ == "not computed"; }
-  void Source();  // the measurement's "source", said before the sentence
-  // `rest` after the source's prefix, or capitalised when there is none.
-  [[nodiscard]] std::string Lead(std::string rest) const {
-    if (prefix_.empty() && !rest.empty() && rest[0] >= 'a' && rest[0] <= 'z') rest[0] -= 'a' - 'A';
-    return prefix_ + rest;
-  }
+  // The readers, one per shape of evidence (kShapes).
   void EquilibriumPoint();
   void EquilibriumSweep();
   void Ramp();
@@ -131,6 +119,19 @@ class Writer {
   void SpectralPeaks();
   void HarmonicBalance();
   void ExperimentAgainstModel();
+
+ private:
+  void Row(const std::string& quantity, const std::string& value) {
+    out_.numbers.emplace_back(quantity, value);
+  }
+  [[nodiscard]] bool Holds() const { return verdict_ == "holds"; }
+  [[nodiscard]] bool NotComputed() const { return verdict_ == "not computed"; }
+  void Source();  // the measurement's "source", said before the sentence
+  // `rest` after the source's prefix, or capitalised when there is none.
+  [[nodiscard]] std::string Lead(std::string rest) const {
+    if (prefix_.empty() && !rest.empty() && rest[0] >= 'a' && rest[0] <= 'z') rest[0] -= 'a' - 'A';
+    return prefix_ + rest;
+  }
 
   int n_;
   std::string verdict_;
@@ -580,53 +581,36 @@ void Writer::ExperimentAgainstModel() {
     out_.where = "the experiment reaches " + Count(e, "attractor", "attractors") + ", " + models;
 }
 
+// The shapes of evidence: the claims they answer, a key (or the prefix of one) that tells the
+// shape apart, and its reader; the first that matches reads the claim.
+struct Shape {
+  int first_claim, last_claim;
+  const char* key;  // "" for any evidence
+  void (Writer::*read)();
+};
+constexpr Shape kShapes[] = {
+    {1, 3, "failing_ranges_", &Writer::EquilibriumSweep},
+    {1, 3, "compared_currents", &Writer::Ramp},
+    {1, 3, "equilibria", &Writer::EquilibriumPoint},
+    {4, 4, "", &Writer::ApproximateRoots},
+    {5, 5, "alpha_smaller_rad", &Writer::NoOscillationGrows},
+    {5, 5, "small_amplitude_cells", &Writer::NoOscillation},
+    {6, 6, "", &Writer::PeriodOne},
+    {7, 7, "", &Writer::Sensitivity},
+    {8, 8, "values_where_fixed_and_continued_differ", &Writer::Bifurcation},
+    {8, 8, "values_where_rising_and_falling_differ", &Writer::Hysteresis},
+    {9, 9, "", &Writer::ChaoticAttractors},
+    {10, 10, "", &Writer::SpectralPeaks},
+    {11, 11, "", &Writer::HarmonicBalance},
+    {12, 12, "", &Writer::ExperimentAgainstModel},
+};
+
 ClaimReading Writer::Read() {
-  switch (n_) {
-    case 1:
-    case 2:
-    case 3:
-      if (!ev_.KeyStartingWith("failing_ranges_").empty())
-        EquilibriumSweep();
-      else if (ev_.Has("compared_currents"))
-        Ramp();
-      else if (ev_.Has("equilibria"))
-        EquilibriumPoint();
-      break;
-    case 4:
-      ApproximateRoots();
-      break;
-    case 5:
-      if (ev_.Has("alpha_smaller_rad"))
-        NoOscillationGrows();
-      else if (ev_.Has("small_amplitude_cells"))
-        NoOscillation();
-      break;
-    case 6:
-      PeriodOne();
-      break;
-    case 7:
-      Sensitivity();
-      break;
-    case 8:
-      if (ev_.Has("values_where_fixed_and_continued_differ"))
-        Bifurcation();
-      else if (ev_.Has("values_where_rising_and_falling_differ"))
-        Hysteresis();
-      break;
-    case 9:
-      ChaoticAttractors();
-      break;
-    case 10:
-      SpectralPeaks();
-      break;
-    case 11:
-      HarmonicBalance();
-      break;
-    case 12:
-      ExperimentAgainstModel();
-      break;
-    default:
-      break;
+  for (const Shape& shape : kShapes) {
+    if (n_ < shape.first_claim || n_ > shape.last_claim) continue;
+    if (*shape.key != '\0' && ev_.KeyStartingWith(shape.key).empty()) continue;
+    (this->*shape.read)();
+    break;
   }
   if (out_.sentence.empty()) out_.sentence = "The computation gives no reading of this claim.";
   if (NotComputed() && out_.where.empty()) out_.where = "its evidence does not decide it";
