@@ -79,8 +79,17 @@ if(HELP2MAN)
 else()
   message(STATUS "help2man not found: no manual page (apt-get install help2man)")
 endif()
-install(FILES scripts/magpend-completion.bash DESTINATION ${CMAKE_INSTALL_DATADIR}/bash-completion/completions
-        RENAME magpend)
+# The bash completion, written by the binary from its own command line (pipeline/cli/completion).
+add_custom_command(
+  OUTPUT ${CMAKE_BINARY_DIR}/magpend-completion.bash
+  COMMAND magpend completion > ${CMAKE_BINARY_DIR}/magpend-completion.bash.tmp
+  COMMAND ${CMAKE_COMMAND} -E rename ${CMAKE_BINARY_DIR}/magpend-completion.bash.tmp
+          ${CMAKE_BINARY_DIR}/magpend-completion.bash
+  DEPENDS magpend
+  COMMENT "Writing the bash completion magpend-completion.bash")
+add_custom_target(completion ALL DEPENDS ${CMAKE_BINARY_DIR}/magpend-completion.bash)
+install(FILES ${CMAKE_BINARY_DIR}/magpend-completion.bash
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/bash-completion/completions RENAME magpend)
 
 include(CTest)
 if(BUILD_TESTING)

@@ -58,6 +58,12 @@ add_test(NAME Cli.ManPageHoldsEverySubcommand
                  ${CMAKE_CURRENT_BINARY_DIR}/man-page)
 set_tests_properties(Cli.ManPageHoldsEverySubcommand PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
 
+# The bash completion, generated from the command line, offers every subcommand and option.
+add_test(NAME Cli.CompletionOffersEverySubcommandAndOption
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/completion.sh $<TARGET_FILE:magpend>
+                 ${CMAKE_CURRENT_BINARY_DIR}/completion)
+set_tests_properties(Cli.CompletionOffersEverySubcommandAndOption PROPERTIES TIMEOUT 120)
+
 # A staged install (DESTDIR) is complete and its binary runs outside the checkout.
 add_test(NAME Cli.StagedInstallRunsOutsideTheCheckout
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/install.sh ${CMAKE_BINARY_DIR}

@@ -156,8 +156,11 @@ Command AddRunCommand(CLI::App& app) {
   auto o = std::make_shared<RunArgs>();
   CLI::App* run = app.add_subcommand(
       "run", "Run experiment specs; write <out>/<id>/result.json and data/*.csv");
-  run->add_option("specs", o->files, "spec files (YAML)")->required()->check(CLI::ExistingFile);
-  run->add_option("--out", o->out_dir, "output folder")->capture_default_str();
+  run->add_option("specs", o->files, "spec files (YAML)")
+      ->type_name("SPEC")
+      ->required()
+      ->check(CLI::ExistingFile);
+  run->add_option("--out", o->out_dir, "output folder")->type_name("DIR")->capture_default_str();
   run->add_flag("-q,--quiet", o->quiet, "print only failures");
   run->add_option("--profile", o->profile, "full, or quick: every spec at reduced resolution")
       ->check(CLI::IsMember(ProfileNames()))
@@ -173,21 +176,31 @@ Command AddDepsCommand(CLI::App& app, const std::string& self) {
   auto o = std::make_shared<DepsArgs>();
   CLI::App* deps = app.add_subcommand(
       "deps", "Write a makefile that reruns each spec when it, its inputs or magpend change");
-  deps->add_option("specs", o->files, "spec files (YAML)")->required()->check(CLI::ExistingFile);
-  deps->add_option("--out", o->out_dir, "output folder of the runs")->capture_default_str();
+  deps->add_option("specs", o->files, "spec files (YAML)")
+      ->type_name("SPEC")
+      ->required()
+      ->check(CLI::ExistingFile);
+  deps->add_option("--out", o->out_dir, "output folder of the runs")
+      ->type_name("DIR")
+      ->capture_default_str();
   deps->add_option("--profile", o->profile, "profile of the runs")
       ->check(CLI::IsMember(ProfileNames()))
       ->capture_default_str();
   deps->add_option("--makefile", o->makefile, "file to write (rewritten only when it changes)")
+      ->type_name("FILE")
       ->required();
-  deps->add_option("--magpend", o->binary, "the binary the rules run (default: this one)");
+  deps->add_option("--magpend", o->binary, "the binary the rules run (default: this one)")
+      ->type_name("FILE");
   return {deps, [o, self] { return WriteDeps(*o, self); }};
 }
 
 Command AddValidateCommand(CLI::App& app) {
   auto files = std::make_shared<std::vector<std::string>>();
   CLI::App* validate = app.add_subcommand("validate", "Check specs without running them");
-  validate->add_option("specs", *files, "spec files (YAML)")->required()->check(CLI::ExistingFile);
+  validate->add_option("specs", *files, "spec files (YAML)")
+      ->type_name("SPEC")
+      ->required()
+      ->check(CLI::ExistingFile);
   return {validate, [files] {
             std::vector<ExperimentSpec> specs;
             if (!LoadAll(*files, &specs)) return kBadInput;
@@ -205,12 +218,16 @@ Command AddSchemaCommand(CLI::App& app) {
       "schema",
       "Print the JSON Schema of specs, or write it with those of result.json and "
       "manifest.json into a folder, and the spec reference page");
-  schema->add_option("--out", *dir,
-                     "folder for spec.schema.json, result.schema.json and manifest.schema.json "
-                     "(the repository keeps them in schemas/)");
-  schema->add_option("--docs", *docs,
-                     "file for the reference of every spec key, in Markdown (the repository "
-                     "keeps it as docs/specs.md)");
+  schema
+      ->add_option("--out", *dir,
+                   "folder for spec.schema.json, result.schema.json and manifest.schema.json "
+                   "(the repository keeps them in schemas/)")
+      ->type_name("DIR");
+  schema
+      ->add_option("--docs", *docs,
+                   "file for the reference of every spec key, in Markdown (the repository "
+                   "keeps it as docs/specs.md)")
+      ->type_name("FILE");
   return {schema, [dir, docs] {
             if (dir->empty() && docs->empty()) {
               std::cout << SpecSchema().dump(2) << "\n";
@@ -235,7 +252,7 @@ Command AddIndexCommand(CLI::App& app) {
   auto dir = std::make_shared<std::string>("build/out");
   CLI::App* index = app.add_subcommand(
       "index", "Write <dir>/index.json and index.html from the results in <dir>");
-  index->add_option("dir", *dir, "output folder")->capture_default_str();
+  index->add_option("dir", *dir, "output folder")->type_name("DIR")->capture_default_str();
   return {index, [dir] {
             const IndexSummary s = WriteIndex(*dir);
             std::cout << *dir << "/index.json: " << s.experiments << " experiments, " << s.failed
@@ -253,8 +270,10 @@ Command AddReportCommand(CLI::App& app) {
   report
       ->add_option("--results,--out", o->out_dir,
                    "input: the folder of the runs' results (what `magpend run --out` wrote)")
+      ->type_name("DIR")
       ->capture_default_str();
   report->add_option("--report", o->report_dir, "output: the report folder to write")
+      ->type_name("DIR")
       ->capture_default_str();
   report->add_flag("--no-pdf", o->no_pdf, "skip report.pdf");
   return {report, [o] { return WriteReportPages(*o); }};

@@ -45,11 +45,17 @@ Command AddCompareCommand(CLI::App& app) {
       "result.json and the data tables within tolerance, classes, period codes, basin fractions "
       "and verdicts exactly, figures by pixels, files added or removed. Exit 0 same, 1 changed, "
       "2 bad input");
-  compare->add_option("old", a->old_path, "the earlier folder (or manifest.json)")->required();
-  compare->add_option("new", a->new_path, "the later folder (or manifest.json)")->required();
-  compare->add_option("--diff", a->diff_dir,
-                      "write DIR/compare.json, DIR/compare.html and a difference image of "
-                      "every changed figure");
+  compare->add_option("old", a->old_path, "the earlier folder (or manifest.json)")
+      ->type_name("PATH")
+      ->required();
+  compare->add_option("new", a->new_path, "the later folder (or manifest.json)")
+      ->type_name("PATH")
+      ->required();
+  compare
+      ->add_option("--diff", a->diff_dir,
+                   "write DIR/compare.json, DIR/compare.html and a difference image of "
+                   "every changed figure")
+      ->type_name("DIR");
   compare->add_flag("--json", a->json, "print the comparison as JSON instead of a table");
   return {compare, [a] { return Compare(*a); }};
 }

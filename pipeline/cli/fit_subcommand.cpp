@@ -84,6 +84,7 @@ Command AddFitCommand(CLI::App& app) {
       ->capture_default_str();
   fit->add_option("--log", o->logs,
                   "log file(s): magpend log v1, .lvm, or a table read with the table options")
+      ->type_name("FILE")
       ->required();
   fit->add_option("--free", o->free,
                   "parameters to fit, comma-separated: J, beta, C, gamma, Mc, Ms, vs, chi, alpha, "
@@ -94,7 +95,8 @@ Command AddFitCommand(CLI::App& app) {
                               "model 1 start sigma in N m/A (default: fit to model 2)");
   AddNumber(fit, "--segment", &o->segment_s, "shooting segment length, s")->capture_default_str();
   AddNumbers(fit, "--window", &o->window_s, "fitted time window from,to in s (default: all)");
-  fit->add_option("--trace", o->trace, "write data and fitted theta to this CSV");
+  fit->add_option("--trace", o->trace, "write data and fitted theta to this CSV")
+      ->type_name("FILE");
   fit->add_flag("--json", o->json, "print JSON");
   o->offset_option = AddNumber(fit, "--angle-offset", &o->offset_rad,
                                "the logs' known angle offset (theta_measured - theta), rad: "

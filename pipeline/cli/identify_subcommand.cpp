@@ -58,10 +58,12 @@ Command AddIdentifyCommand(CLI::App& app) {
   sub->add_option("LOG", o->logs,
                   "free-decay log(s) of one pendulum: magpend log v1, .lvm, or a table read with "
                   "the table options")
+      ->type_name("FILE")
       ->required();
   sub->add_option("--out", o->out,
                   "folder of the report (identify.json, identify.png, trace.csv, "
                   "index.html)")
+      ->type_name("DIR")
       ->capture_default_str();
   sub->add_flag("--no-report", o->no_report, "write no files, only print");
   sub->add_flag("--json", o->json, "print JSON");

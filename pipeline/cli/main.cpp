@@ -12,6 +12,7 @@
 #include "core/io/atomic_file.hpp"
 #include "core/version.hpp"
 #include "pipeline/cli/commands.hpp"
+#include "pipeline/cli/completion.hpp"
 
 namespace {
 
@@ -60,11 +61,11 @@ Limits, checked against each spec's estimated cost before it runs: MAGPEND_MAX_S
   });
   const std::string self = argc > 0 && argv[0] ? argv[0] : "magpend";
   // In the order `magpend --help` lists them.
-  const std::vector<Command> commands = {AddRunCommand(app),      AddDepsCommand(app, self),
-                                         AddValidateCommand(app), AddSchemaCommand(app),
-                                         AddIndexCommand(app),    AddReportCommand(app),
-                                         AddProbeCommand(app),    AddFitCommand(app),
-                                         AddIdentifyCommand(app), AddCompareCommand(app)};
+  const std::vector<Command> commands = {
+      AddRunCommand(app),     AddDepsCommand(app, self), AddValidateCommand(app),
+      AddSchemaCommand(app),  AddIndexCommand(app),      AddReportCommand(app),
+      AddProbeCommand(app),   AddFitCommand(app),        AddIdentifyCommand(app),
+      AddCompareCommand(app), AddCompletionCommand(app)};
 
   try {
     app.parse(argc, argv);
