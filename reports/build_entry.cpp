@@ -62,6 +62,45 @@ void AddEntryClaims(const json& claims, Group* card, Media media) {
   }
 }
 
+// A basin map's structure in words (core/analysis/basin_structure.hpp): its entropies against the
+// log 2 criterion, the uncertainty exponent and dimension of its boundary, the Wada test, read at
+// the grid's resolution. With constant currents the phase plane is two-dimensional: a boundary
+// is a saddle's stable manifold, a smooth curve, and what reads as fractal is its winding finer
+// than a cell.
+Text BasinStructureText(const json& b) {
+  Text t = Text().Bold("Basin boundaries:").Add(" ");
+  if (!b.value("ok", false))
+    return t.Add("not computed: " + b.value("message", std::string()) + ".");
+  const bool log2 = b.value("fractal_by_log2", false);
+  const std::string box = std::to_string(b.value("box_cells", 0));
+  std::string s = "basin entropy " + Num(b.value("entropy", 0.0), 3) + ", boundary basin entropy " +
+                  Num(b.value("boundary_entropy", 0.0), 3) + " nats in boxes of " + box + " × " +
+                  box + " cells, " +
+                  (log2 ? "above ln 2 = 0.693, which the log 2 criterion reads as fractal"
+                        : "below ln 2 = 0.693, where that criterion cannot tell");
+  bool finer = log2;
+  const json& ci = b.value("alpha_ci95", json());
+  if (b.value("alpha", json()).is_number() && ci.is_array() && ci.size() == 2) {
+    const double lo = 2.0 - ci[1].get<double>(), hi = 2.0 - ci[0].get<double>();
+    finer = finer || lo > 1.05;
+    s += "; the uncertainty exponent α = " + Num(b["alpha"].get<double>(), 2) + " [" +
+         Num(ci[0].get<double>(), 2) + ", " + Num(ci[1].get<double>(), 2) +
+         "] gives the boundary a dimension of " + Num(b.value("dimension", 0.0), 3) + " [" +
+         Num(lo, 3) + ", " + Num(hi, 3) + "] at this resolution";
+  }
+  const int basins = b.value("basins", 0);
+  s += basins < 3 ? "; with " + std::to_string(basins) + " basins there is no Wada test"
+       : b.value("wada", false)
+           ? "; Wada: every boundary cell touches all " + std::to_string(basins) + " basins"
+           : "; not Wada: one basin's boundary against the others strays up to " +
+                 Num(b.value("wada_distance_cells", 0.0), 3) + " cells from the whole boundary";
+  s += finer ? ". With constant currents the boundaries are the saddles' stable manifolds, smooth "
+               "curves; these wind more finely than the grid's cells, so at this resolution a "
+               "small error in the initial state decides the final one."
+             : ". The boundary is smooth at this resolution.";
+  return t.Add(s);
+}
+
 // Numbers of agreement with the experiment (Figs 17–21).
 Table Agreement(const json& agreement) {
   Table t{
@@ -245,6 +284,11 @@ Group EntryCard(const Entry& e, const fs::path& out_dir) {
              rest);
   const json claims = e.r.value("claims", json::array());
   AddEntryClaims(claims, &card, rest);
+  if (const json& a = e.r.value("analysis", json::object());
+      a.contains("summary") && a["summary"].contains("basin_structure"))
+    card.Add(
+        Paragraph{.text = BasinStructureText(a["summary"]["basin_structure"]), .style = "small"},
+        rest);
   if (e.r.contains("agreement")) {
     const json& a = e.r["agreement"];
     card.Add(Paragraph{.text = Text()

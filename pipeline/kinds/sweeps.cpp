@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "core/analysis/basin_structure.hpp"
 #include "core/analysis/claims.hpp"
 #include "core/analysis/tables.hpp"
 #include "core/model/pendulum.hpp"
@@ -204,6 +205,33 @@ AnalysisOutput PeriodMapAnalysis::Run(const RunContext& ctx) const {
 
 // --- basins --------------------------------------------------------------------------------------
 
+namespace {
+
+// The basin map's structure as its summary holds it (alpha and its interval null where f(ε) could
+// not be fitted).
+nlohmann::json BasinStructureJson(const BasinStructure& s) {
+  if (!s.ok) return {{"ok", false}, {"message", s.message}, {"basins", s.basins}};
+  const bool fitted = s.alpha_hi > s.alpha_lo;
+  return {{"ok", true},
+          {"message", ""},
+          {"basins", s.basins},
+          {"box_cells", BasinStructureOptions{}.box},
+          {"entropy", s.entropy},
+          {"boundary_entropy", s.boundary_entropy},
+          {"boxes", s.boxes},
+          {"boundary_boxes", s.boundary_boxes},
+          {"fractal_by_log2", s.fractal_by_log2},
+          {"epsilons_cells", s.epsilons},
+          {"uncertain_shares", s.uncertain},
+          {"alpha", fitted ? nlohmann::json(s.alpha) : nullptr},
+          {"alpha_ci95", fitted ? nlohmann::json({s.alpha_lo, s.alpha_hi}) : nullptr},
+          {"dimension", fitted ? nlohmann::json(s.dimension) : nullptr},
+          {"wada_distance_cells", s.wada_distance},
+          {"wada", s.wada}};
+}
+
+}  // namespace
+
 AnalysisOutput BasinsAnalysis::Run(const RunContext& ctx) const {
   const auto& a = *this;
   const Pendulum& p = ctx.pendulum;
@@ -276,6 +304,8 @@ AnalysisOutput BasinsAnalysis::Run(const RunContext& ctx) const {
                    {"compared", b.reference_compared},
                    {"agree", b.reference_agree},
                    {"seconds", b.reference_seconds}}}};
+  out.summary["basin_structure"] =
+      BasinStructureJson(StructureOfBasins(b.labels, static_cast<int>(nt), static_cast<int>(nv)));
   out.tables.push_back(std::move(basins));
   out.tables.push_back(std::move(eq));
   if (want_times) out.tables.push_back(std::move(times));

@@ -121,6 +121,7 @@ struct BasinsSummary {
   double mean_capture_time_s = 0.0;
   nlohmann::json exit_check;
   nlohmann::json reference;
+  nlohmann::json basin_structure;
   static const std::vector<JsonField<BasinsSummary>>& Fields() {
     using S = BasinsSummary;
     static const std::vector<JsonField<S>> f{
@@ -158,7 +159,13 @@ struct BasinsSummary {
         {"exit_check", &S::exit_check,
          "the sample rerun without the energy exit: {what, compared, agree}", "object"},
         {"reference", &S::reference,
-         "the SUNDIALS sample: {what, reference_time_s, compared, agree, seconds}", "object"}};
+         "the SUNDIALS sample: {what, reference_time_s, compared, agree, seconds}", "object"},
+        {"basin_structure", &S::basin_structure,
+         "how predictable the final state is (core/analysis/basin_structure.hpp): {ok, message, "
+         "basins, box_cells, entropy, boundary_entropy, boxes, boundary_boxes, fractal_by_log2, "
+         "epsilons_cells, uncertain_shares, alpha, alpha_ci95, dimension, wada_distance_cells, "
+         "wada}",
+         "object"}};
     return f;
   }
 };
