@@ -88,6 +88,8 @@ Text BasinStructureText(const json& b) {
          "] gives the boundary a dimension of " + Num(b.value("dimension", 0.0), 3) + " [" +
          Num(lo, 3) + ", " + Num(hi, 3) + "] at this resolution";
   }
+  if (const json& f = b.value("uncertain_shares", json()); f.is_array() && !f.empty())
+    s += "; " + Percent(f[0].get<double>()) + " of the cells lie within one cell of another basin";
   const int basins = b.value("basins", 0);
   s += basins < 3 ? "; with " + std::to_string(basins) + " basins there is no Wada test"
        : b.value("wada", false)

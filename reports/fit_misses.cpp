@@ -110,7 +110,11 @@ std::string FitMissesSentence(const Entry& fit, const std::vector<Entry>& entrie
     t += " The residual is " + Num(s.residual_to_noise, 2) +
          " × the encoder's noise: the model does not follow the rig's motion to its resolution.";
   if (m.control_fit == nullptr) {
-    if (!all)
+    if (!all && s.residual_to_noise > 1.5)
+      t += " No fit of these parameters to logs of the model itself ran, but a residual that far "
+           "above the noise is model error by itself: the misses are the price of the simpler "
+           "model.";
+    else if (!all)
       t += " No fit of these parameters to logs of the model itself ran, so model error and "
            "estimation error are not told apart here.";
     return t;
