@@ -127,6 +127,8 @@ class Writer {
   [[nodiscard]] bool Holds() const { return verdict_ == "holds"; }
   [[nodiscard]] bool NotComputed() const { return verdict_ == "not computed"; }
   void Source();  // the measurement's "source", said before the sentence
+  // Whether a map claim about `region` has no cell there (then its reading says so).
+  bool NoCellIn(int cells, const std::string& region);
   // `rest` after the source's prefix, or capitalised when there is none.
   [[nodiscard]] std::string Lead(std::string rest) const {
     if (prefix_.empty() && !rest.empty() && rest[0] >= 'a' && rest[0] <= 'z') rest[0] -= 'a' - 'A';
@@ -139,6 +141,14 @@ class Writer {
   ClaimReading out_;
   std::string prefix_;  // "From the measured …: "
 };
+
+bool Writer::NoCellIn(int cells, const std::string& region) {
+  if (cells > 0) return false;
+  out_.sentence = "No cell of the map has " + region +
+                  ": its grid does not reach the small amplitudes the claim is about.";
+  out_.where = "the map has no cell with " + region;
+  return true;
+}
 
 void Writer::Source() {
   const std::string s = ev_.Str("source");
@@ -321,12 +331,7 @@ void Writer::NoOscillation() {
   const double share = ev_.Num("small_amplitude_no_oscillation_share");
   const double all = ev_.Num("no_oscillation_share");
   const std::string region = "0 < Im ≤ " + Amps(small);
-  if (cells == 0) {
-    out_.sentence = "No cell of the map has " + region +
-                    ": its grid does not reach the small amplitudes the claim is about.";
-    out_.where = "the map has no cell with " + region;
-    return;
-  }
+  if (NoCellIn(cells, region)) return;
   out_.sentence =
       Lead("of the " + std::to_string(cells) + " cells with " + region + ", " + Percent(share) +
            " show no oscillation (class 0); the claim holds at 90 % and in part at 50 %. "
@@ -384,12 +389,7 @@ void Writer::PeriodOne() {
     f += (f.empty() ? "" : ", ") + Num(list[k].get<double>(), 3);
   if (list.size() > 6) f += ", …";
   const std::string region = "0 < Im ≤ " + Amps(small);
-  if (cells == 0) {
-    out_.sentence = "No cell of the map has " + region +
-                    ": its grid does not reach the small amplitudes the claim is about.";
-    out_.where = "the map has no cell with " + region;
-    return;
-  }
+  if (NoCellIn(cells, region)) return;
   out_.sentence =
       Lead("at " + Percent(row_share) + " of the frequencies every cell with " + region +
            " is period 1 (the claim holds at 95 %); " + Percent(cell_share) + " of those " +
