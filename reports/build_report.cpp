@@ -85,6 +85,9 @@ std::string Series(const std::vector<std::string>& items) {
   return out;
 }
 
+// Whether a verdict judges the claim (not "not computed" or "not applicable").
+bool Judged(const std::string& v) { return v == "holds" || v == "partly" || v == "does not hold"; }
+
 // A claim's verdicts across the three columns, and what they say together.
 struct ClaimStatus {
   int claim = 0;
@@ -99,7 +102,7 @@ ClaimStatus StatusOf(const Claims& claims, int c) {
   for (const Side col : kSides) {
     const std::string v = claims.Overall(c, col);
     s.verdict[static_cast<int>(col)] = v;
-    if (v == "holds" || v == "partly" || v == "does not hold") seen.insert(v);
+    if (Judged(v)) seen.insert(v);
   }
   if (seen.empty()) return s;
   if (seen.size() > 1)
@@ -119,8 +122,6 @@ std::string ColumnsWith(const ClaimStatus& s, const std::string& v) {
   if (names.size() == 3) return "both models and the experiment";
   return Series(names);
 }
-
-bool Judged(const std::string& v) { return v == "holds" || v == "partly" || v == "does not hold"; }
 
 // Where claim `c` fails in the first column that does not hold, with the column named: "fails
 // for 0.05 ≤ I₂ ≤ 0.15 A (model 1)".
@@ -212,26 +213,27 @@ Text AbstractText(const std::vector<Entry>& entries, const Claims& claims) {
       "The paper makes twelve claims about the pendulum. Each is checked here against model 1 "
       "(magnetic charges), model 2 (the fitted torque) and the experiment (the virtual rig's "
       "logs), wherever it applies.");
+  // Each kind of claim in bold: "Claims 2 and 3" + " hold only in part", then its items.
   struct Part {
     ClaimStatus::Kind kind;
-    const char* one;
-    const char* many;
+    const char* lead;        // before the claims' numbers
+    const char *one, *many;  // after them, for one claim and for several
   };
   for (const Part& p :
-       {Part{ClaimStatus::kHolds, " holds for every source that computes it",
+       {Part{ClaimStatus::kHolds, "", " holds for every source that computes it",
              " hold for every source that computes them"},
-        Part{ClaimStatus::kPartly, " holds only in part", " hold only in part"},
-        Part{ClaimStatus::kFails, " does not hold", " do not hold"},
-        Part{ClaimStatus::kDisagree, ": the sources disagree", ": the sources disagree"},
-        Part{ClaimStatus::kNotComputed, " is not computed", " are not computed"}}) {
+        Part{ClaimStatus::kPartly, "", " holds only in part", " hold only in part"},
+        Part{ClaimStatus::kFails, "", " does not hold", " do not hold"},
+        Part{ClaimStatus::kDisagree, "The sources disagree on ", "", ""},
+        Part{ClaimStatus::kNotComputed, "", " is not computed", " are not computed"}}) {
     std::vector<std::string> n;
     for (const ClaimStatus& s : status)
       if (s.kind == p.kind) n.push_back(std::to_string(s.claim));
     if (n.empty()) continue;
-    const std::string claims_n = (n.size() == 1 ? "laim " : "laims ") + Series(n);
-    t.Add(" ").Bold(p.kind == ClaimStatus::kDisagree
-                        ? std::string("The sources disagree on c") + claims_n
-                        : "C" + claims_n + (n.size() == 1 ? p.one : p.many));
+    std::string lead = std::string(p.lead) + (n.size() == 1 ? "claim " : "claims ") + Series(n) +
+                       (n.size() == 1 ? p.one : p.many);
+    lead[0] = static_cast<char>(std::toupper(static_cast<unsigned char>(lead[0])));
+    t.Add(" ").Bold(lead);
     if (p.kind == ClaimStatus::kNotComputed) {
       t.Add(" by any experiment of this run.");
       continue;
@@ -385,8 +387,8 @@ void AddTableOne(const Entry& t1, Document* doc) {
 
 // A fit's free parameters, then the coil angles α₁ and α₂ where they were held, then each log's
 // angle offset: start, estimate, the reported 95 % interval (profile likelihood where computed),
-// the linearised one, the rig's truth and the error.
-Table FitTable(const FitSummary& summary) {
+// the linearised one, the rig's truth, the error and the miss (`misses`, MissesOf the fit).
+Table FitTable(const FitSummary& summary, const FitMisses& misses) {
   Table t{.columns = {{.header = "parameter", .width = 0.15},
                       {.header = "start (Table 1)", .width = 0.1},
                       {.header = "fitted", .width = 0.11},
@@ -401,7 +403,8 @@ Table FitTable(const FitSummary& summary) {
                ? "[" + JsonNum(ci[0]) + ", " + JsonNum(ci[1]) + "]"
                : std::string("–");
   };
-  const auto row = [&](const std::string& label, const json& p, const json& tr) {
+  const auto row = [&](const std::string& label, const std::string& name, const json& p,
+                       const json& tr) {
     const bool free = p.value("free", false);
     std::string error = "–";
     if (tr.contains("relative_error")) {
@@ -413,13 +416,8 @@ Table FitTable(const FitSummary& summary) {
     }
     std::string held = p.value("interval", std::string());
     if (held.empty()) held = "fixed";
-    // (fitted − truth) over the interval's half-width: within ±1 the interval covers the truth.
-    std::string miss = "–";
-    if (const json ci = p.value("ci95", json());
-        tr.contains("truth") && ci.is_array() && ci.size() == 2 && ci[0].is_number())
-      miss = Num((tr["value"].get<double>() - tr["truth"].get<double>()) /
-                     (0.5 * (ci[1].get<double>() - ci[0].get<double>())),
-                 2);
+    const ParameterMiss* m = tr.contains("truth") ? misses.Find(name) : nullptr;
+    const std::string miss = m != nullptr ? Num(m->miss, 2) : "–";
     t.rows.push_back(
         {.cells = {{.text = label + " (" + p.value("unit", "") + ")"},
                    {.text = JsonNum(p.value("start", json(nullptr)))},
@@ -433,16 +431,17 @@ Table FitTable(const FitSummary& summary) {
   const json& params = summary.parameters;
   for (auto it = params.begin(); it != params.end(); ++it)
     if (it.value().value("free", false))
-      row(it.value().value("symbol", it.key()), it.value(), truth.value(it.key(), json::object()));
+      row(it.value().value("symbol", it.key()), it.key(), it.value(),
+          truth.value(it.key(), json::object()));
   for (const char* key : {"alpha_1", "alpha_2"})
     if (params.contains(key) && !params[key].value("free", false))
-      row(params[key].value("symbol", key), params[key], json::object());
+      row(params[key].value("symbol", key), key, params[key], json::object());
   const json& offsets = summary.offsets;
   for (std::size_t l = 0; l < offsets.size(); ++l) {
     const std::string name = offsets.size() == 1 ? "offset" : "offset[" + std::to_string(l) + "]";
     const std::string source = offsets[l].value("source", std::string());
     const std::string file = std::filesystem::path(source).filename().string();
-    row(offsets.size() == 1 ? name : name + " " + file, offsets[l],
+    row(offsets.size() == 1 ? name : name + " " + file, name, offsets[l],
         truth.value(name, json::object()));
   }
   return t;
@@ -481,9 +480,10 @@ void AddFits(const std::vector<Entry>& entries, Document* doc) {
     const FitSummary sm = SummaryOf<FitSummary>(f->r);
     doc->Add(Paragraph{.text = Text().Link("#" + f->id, f->id, kBold).Add(" (" + f->Label() + ")"),
                        .style = "small"});
-    doc->Add(FitTable(sm));
+    const FitMisses m = MissesOf(*f, entries);
+    doc->Add(FitTable(sm, m));
     doc->Add(Paragraph{.text = FitQuality(sm), .style = "small"});
-    if (const std::string misses = FitMissesSentence(*f, entries); !misses.empty())
+    if (const std::string misses = FitMissesSentence(*f, m, entries); !misses.empty())
       doc->Add(Paragraph{.text = Text().Bold("What the misses show:").Add(" " + misses),
                          .style = "small"});
     for (const auto& w : sm.warnings)

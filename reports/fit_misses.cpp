@@ -71,6 +71,12 @@ const ParameterMiss* FitMisses::Worst() const {
   return w;
 }
 
+const ParameterMiss* FitMisses::Find(const std::string& name) const {
+  for (const ParameterMiss& p : parameters)
+    if (p.name == name) return &p;
+  return nullptr;
+}
+
 FitMisses MissesOf(const Entry& fit, const std::vector<Entry>& entries) {
   FitMisses m;
   if (!fit.ok()) return m;
@@ -94,8 +100,8 @@ FitMisses MissesOf(const Entry& fit, const std::vector<Entry>& entries) {
   return m;
 }
 
-std::string FitMissesSentence(const Entry& fit, const std::vector<Entry>& entries) {
-  const FitMisses m = MissesOf(fit, entries);
+std::string FitMissesSentence(const Entry& fit, const FitMisses& m,
+                              const std::vector<Entry>& entries) {
   if (m.parameters.empty()) return "";
   const FitSummary s = SummaryOf<FitSummary>(fit.r);
   const bool all = m.inside == static_cast<int>(m.parameters.size());
@@ -119,7 +125,7 @@ std::string FitMissesSentence(const Entry& fit, const std::vector<Entry>& entrie
            "estimation error are not told apart here.";
     return t;
   }
-  const FitMisses c = MissesOf(*m.control_fit, entries);
+  const FitMisses c = MissesOf(*m.control_fit, entries);  // the control's own misses
   const FitSummary cs = SummaryOf<FitSummary>(m.control_fit->r);
   const bool control_all = c.inside == static_cast<int>(c.parameters.size());
   t += " The same fit to logs of the model itself (" + m.control_fit->id + "): " + Coverage(c, cs) +

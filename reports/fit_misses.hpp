@@ -10,7 +10,7 @@
 //
 //   const FitMisses m = MissesOf(fit, entries);
 //   m.inside;                            // parameters inside their intervals
-//   FitMissesSentence(fit, entries);     // "Against the rig, 4 of 6 … model error …"
+//   FitMissesSentence(fit, m, entries);  // "Against the rig, 4 of 6 … model error …"
 #pragma once
 
 #include <string>
@@ -32,10 +32,14 @@ struct FitMisses {
   bool control = false;                // every log is of the rig as the model (as_model)
   const Entry* control_fit = nullptr;  // this fit's control, when one ran
   [[nodiscard]] const ParameterMiss* Worst() const;  // the largest |miss|, nullptr when none
+  // The miss of parameter or offset `name`, nullptr when it has no truth or no interval.
+  [[nodiscard]] const ParameterMiss* Find(const std::string& name) const;
 };
 
 FitMisses MissesOf(const Entry& fit, const std::vector<Entry>& entries);
-// One or two sentences: how the fit misses, and whether that is estimation or model error.
-std::string FitMissesSentence(const Entry& fit, const std::vector<Entry>& entries);
+// One or two sentences: how the fit misses (`misses`, MissesOf the fit), and whether that is
+// estimation or model error.
+std::string FitMissesSentence(const Entry& fit, const FitMisses& misses,
+                              const std::vector<Entry>& entries);
 
 }  // namespace magpend::report

@@ -216,7 +216,6 @@ Claims CollectFrom(const std::vector<const Entry*>& from, const std::vector<Entr
       const int n = cl.value("claim", 0);
       const std::string verdict = cl.value("verdict", std::string("not computed"));
       c.rows[n].push_back(ClaimRow{.id = e->id,
-                                   .label = e->Label(),
                                    .verdict = verdict,
                                    .reading = ReadClaim(n, verdict, cl.value("evidence", json())),
                                    .side = SideOf(*e, cl, all)});

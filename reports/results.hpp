@@ -67,7 +67,7 @@ Side SideOf(const Entry& e, const std::vector<Entry>& entries);
 std::string NotApplicable(int claim, Side column);
 
 struct ClaimRow {
-  std::string id, label, verdict;
+  std::string id, verdict;
   ClaimReading reading;
   Side side = Side::kModelOne;
 };

@@ -68,28 +68,34 @@ void Entropies(const std::vector<int>& labels, int nx, int ny, int box, BasinStr
   s->fractal_by_log2 = s->boundary_entropy > std::log(2.0);
 }
 
+// The min and max of (lo_in, hi_in) over a window of ±eps cells along x (or along y), cut at
+// the grid's edge.
+void SlideMinMax(const std::vector<int>& lo_in, const std::vector<int>& hi_in, int nx, int ny,
+                 int eps, bool along_x, std::vector<int>* lo, std::vector<int>* hi) {
+  lo->resize(lo_in.size());
+  hi->resize(hi_in.size());
+  const int n = along_x ? nx : ny;
+  for (int y = 0; y < ny; ++y)
+    for (int x = 0; x < nx; ++x) {
+      const int at = along_x ? x : y;
+      int a = std::numeric_limits<int>::max(), b = std::numeric_limits<int>::min();
+      for (int w = std::max(0, at - eps); w <= std::min(n - 1, at + eps); ++w) {
+        const std::size_t k = along_x ? std::size_t(y) * nx + w : std::size_t(w) * nx + x;
+        a = std::min(a, lo_in[k]);
+        b = std::max(b, hi_in[k]);
+      }
+      (*lo)[std::size_t(y) * nx + x] = a;
+      (*hi)[std::size_t(y) * nx + x] = b;
+    }
+}
+
 // The share of cells whose (2ε+1)² neighbourhood holds another label (window min ≠ max).
 double UncertainShare(const std::vector<int>& labels, int nx, int ny, int eps) {
-  std::vector<int> lo(labels.size()), hi(labels.size());
-  for (int y = 0; y < ny; ++y)
-    for (int x = 0; x < nx; ++x) {
-      int a = std::numeric_limits<int>::max(), b = std::numeric_limits<int>::min();
-      for (int xx = std::max(0, x - eps); xx <= std::min(nx - 1, x + eps); ++xx) {
-        a = std::min(a, labels[std::size_t(y) * nx + xx]);
-        b = std::max(b, labels[std::size_t(y) * nx + xx]);
-      }
-      lo[std::size_t(y) * nx + x] = a, hi[std::size_t(y) * nx + x] = b;
-    }
+  std::vector<int> row_lo, row_hi, lo, hi;
+  SlideMinMax(labels, labels, nx, ny, eps, true, &row_lo, &row_hi);
+  SlideMinMax(row_lo, row_hi, nx, ny, eps, false, &lo, &hi);
   long uncertain = 0;
-  for (int y = 0; y < ny; ++y)
-    for (int x = 0; x < nx; ++x) {
-      int a = std::numeric_limits<int>::max(), b = std::numeric_limits<int>::min();
-      for (int yy = std::max(0, y - eps); yy <= std::min(ny - 1, y + eps); ++yy) {
-        a = std::min(a, lo[std::size_t(yy) * nx + x]);
-        b = std::max(b, hi[std::size_t(yy) * nx + x]);
-      }
-      uncertain += a != b;
-    }
+  for (std::size_t k = 0; k < labels.size(); ++k) uncertain += lo[k] != hi[k];
   return static_cast<double>(uncertain) / labels.size();
 }
 
